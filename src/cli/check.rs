@@ -1,0 +1,14 @@
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use super::CliError;
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// A PLY or OBJ file.
+    pub file: PathBuf,
+}
+
+pub fn run(_args: Args) -> Result<ExitCode, CliError> {
+    Err(CliError::NotAvailable { command: "check", issue: 3 })
+}

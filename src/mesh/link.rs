@@ -1,0 +1,143 @@
+//! Linking the free half-edges of a bulk-built mesh into boundary loops.
+//!
+//! Free half-edges are created with no `next`. Around each vertex, the face
+//! corners between two free half-edges form a *fan*; walking a fan from one
+//! free half-edge always reaches another (the walk tracks which *end* of a
+//! half-edge it stands on, so it is exact across flipped twins and
+//! self-loops). The two ends of a fan become consecutive on a boundary loop;
+//! where a vertex has several fans, they are chained cyclically (fan i's
+//! second end to fan i+1's first) so circulating the vertex visits all of
+//! them, as in OpenMesh. Finally each loop is walked once and every free
+//! half-edge is turned to run along it: on a Möbius band some must run the
+//! same way as their face side, and get the flip bit.
+
+use super::ids::NONE;
+use super::{Mesh, FLIPPED};
+
+/// An end of a free half-edge: `2 * local + 1` for its destination end,
+/// `2 * local` for its origin end.
+type End = u32;
+
+impl Mesh {
+    pub(super) fn link_free_halfedges(&mut self) {
+        let first = self.face_sides_len();
+        let n_free = self.halfedges.len() - first;
+        if n_free == 0 {
+            return;
+        }
+        let mut link = self.fan_ends(first, n_free);
+        self.chain_fans(first, &mut link);
+        self.orient_loops(first, &link);
+    }
+
+    /// Face sides come first in a bulk-built mesh, free half-edges after.
+    fn face_sides_len(&self) -> usize {
+        self.halfedges.iter().position(|r| r.face == NONE).unwrap_or(self.halfedges.len())
+    }
+
+    /// The vertex at `end`, before any free half-edge is re-oriented.
+    fn end_vertex(&self, first: usize, end: End) -> u32 {
+        let h = first + (end / 2) as usize;
+        let rec = &self.halfedges[h];
+        if end % 2 == 1 {
+            self.halfedges[rec.twin as usize].origin
+        } else {
+            rec.origin
+        }
+    }
+
+    /// Pairs the two ends of every fan.
+    fn fan_ends(&self, first: usize, n_free: usize) -> Vec<End> {
+        let mut mate = vec![NONE; 2 * n_free];
+        for end in 0..mate.len() as End {
+            if mate[end as usize] != NONE {
+                continue;
+            }
+            let other = self.walk_fan(first, end);
+            mate[end as usize] = other;
+            mate[other as usize] = end;
+        }
+        mate
+    }
+
+    /// Walks the face corners from one free end to the next free end.
+    fn walk_fan(&self, first: usize, end: End) -> End {
+        let mut l = (first + (end / 2) as usize) as u32;
+        let mut at_dest = end % 2 == 1;
+        // Each step visits a new corner, so the walk is shorter than the mesh.
+        for _ in 0..=self.halfedges.len() {
+            let rec = &self.halfedges[l as usize];
+            let t = rec.twin;
+            // Across an unflipped twin, one side's destination is the other's origin.
+            let t_at_dest = at_dest ^ (self.flags[l as usize] & FLIPPED == 0);
+            let trec = &self.halfedges[t as usize];
+            if trec.face == NONE {
+                return 2 * (t - first as u32) + u32::from(t_at_dest);
+            }
+            // Leave the corner through its other side.
+            (l, at_dest) = if t_at_dest { (trec.next, false) } else { (trec.prev, true) };
+        }
+        unreachable!("fan walk did not terminate: the face cycles are corrupt")
+    }
+
+    /// Where a vertex has several fans, chains them cyclically.
+    fn chain_fans(&self, first: usize, link: &mut [End]) {
+        let mut fans_at = vec![0u32; self.positions.len()];
+        let fans: Vec<(u32, End, End)> = (0..link.len() as End)
+            .filter(|&e| e < link[e as usize])
+            .map(|e| (self.end_vertex(first, e), e, link[e as usize]))
+            .collect();
+        for &(v, _, _) in &fans {
+            fans_at[v as usize] += 1;
+        }
+        let mut shared: Vec<(u32, End, End)> =
+            fans.into_iter().filter(|&(v, _, _)| fans_at[v as usize] > 1).collect();
+        shared.sort_unstable();
+        for group in shared.chunk_by(|a, b| a.0 == b.0) {
+            for (i, &(_, _, second)) in group.iter().enumerate() {
+                let (_, next_first, _) = group[(i + 1) % group.len()];
+                link[second as usize] = next_first;
+                link[next_first as usize] = second;
+            }
+        }
+    }
+
+    /// Walks each loop, setting `next`/`prev` and turning free half-edges to
+    /// run along the loop.
+    fn orient_loops(&mut self, first: usize, link: &[End]) {
+        let n_free = link.len() / 2;
+        let mut reversed = vec![false; n_free];
+        let mut visited = vec![false; n_free];
+        for start in 0..n_free {
+            if visited[start] {
+                continue;
+            }
+            let mut cur = start;
+            loop {
+                visited[cur] = true;
+                let dest_end = 2 * cur as End + u32::from(!reversed[cur]);
+                let joined = link[dest_end as usize];
+                let nxt = (joined / 2) as usize;
+                if nxt != start {
+                    // `nxt` must leave the vertex through the joined end.
+                    reversed[nxt] = joined % 2 == 1;
+                }
+                let (a, b) = ((first + cur) as u32, (first + nxt) as u32);
+                self.halfedges[a as usize].next = b;
+                self.halfedges[b as usize].prev = a;
+                if nxt == start {
+                    break;
+                }
+                cur = nxt;
+            }
+        }
+        for (k, _) in reversed.iter().enumerate().filter(|(_, &r)| r) {
+            let h = first + k;
+            let twin = self.halfedges[h].twin as usize;
+            // Turned around, it leaves the vertex its face side leaves.
+            self.halfedges[h].origin = self.halfedges[twin].origin;
+            self.flags[h] ^= FLIPPED;
+            self.flags[twin] ^= FLIPPED;
+        }
+    }
+}
