@@ -1,22 +1,65 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use chimesh::io::{self, Format};
+
 use super::CliError;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// Input file (.ply or .obj).
     pub input: PathBuf,
-    /// Output file.
+    /// Output file; `.ply` is written as binary little-endian unless `--to` says otherwise.
     pub output: PathBuf,
     /// ply (ascii), ply-le, ply-be or obj; default from the extension.
     #[arg(long)]
     pub to: Option<String>,
-    /// Split polygons into triangles.
+    /// Split polygons into triangles (fans for convex ones, ear clipping otherwise).
     #[arg(long)]
     pub triangulate: bool,
 }
 
-pub fn run(_args: Args) -> Result<ExitCode, CliError> {
-    Err(CliError::NotAvailable { command: "convert", issue: 3 })
+fn refuse(message: String) -> CliError {
+    CliError::Message { message, code: 2 }
+}
+
+pub fn run(args: Args) -> Result<ExitCode, CliError> {
+    let format = match &args.to {
+        Some(name) => Format::from_name(name).ok_or_else(|| {
+            refuse(format!(
+                "unknown --to `{name}`: expected ply, ply-le, ply-be or obj"
+            ))
+        })?,
+        None => Format::from_path(&args.output).ok_or_else(|| {
+            refuse(format!(
+                "{}: cannot tell the output format: use a .ply or .obj name, or --to",
+                args.output.display()
+            ))
+        })?,
+    };
+    let mut doc = io::read(&args.input)?;
+    for w in &doc.warnings {
+        eprintln!("chimesh: warning: {w}");
+    }
+    let bad = doc.out_of_range_corners();
+    if let Some(b) = bad.first() {
+        return Err(refuse(format!(
+            "{}: face {} corner {} refers to vertex {}, but there are only {} vertices ({} such corners); nothing written",
+            args.input.display(),
+            b.face,
+            b.corner,
+            b.index,
+            doc.positions.len(),
+            bad.len()
+        )));
+    }
+    if args.triangulate {
+        doc =
+            io::triangulate(&doc).map_err(|e| refuse(format!("{}: {e}", args.input.display())))?;
+    }
+    let report = io::write(&args.output, &doc, format)?;
+    if !report.dropped.is_empty() {
+        eprintln!("dropped: {}", report.dropped.join(", "));
+    }
+    Ok(ExitCode::SUCCESS)
 }

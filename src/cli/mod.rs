@@ -48,12 +48,20 @@ enum Command {
 pub enum CliError {
     #[error("`chimesh {command}` is not available yet (tracked in issue {issue})")]
     NotAvailable { command: &'static str, issue: u32 },
+    #[error(transparent)]
+    Io(#[from] chimesh::io::IoError),
+    /// A failure explained in words, with its exit code.
+    #[error("{message}")]
+    Message { message: String, code: u8 },
 }
 
 impl CliError {
-    /// 2 for unreadable input and unavailable commands.
+    /// 2 for unreadable input and unavailable commands; a message's own code.
     pub fn exit_code(&self) -> u8 {
-        2
+        match self {
+            CliError::Message { code, .. } => *code,
+            _ => 2,
+        }
     }
 }
 

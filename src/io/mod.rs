@@ -1,1 +1,191 @@
-//! (in progress)
+//! PLY and OBJ interchange.
+//!
+//! [`read`] turns a file into a [`Document`]: positions and a
+//! [`FaceList`](crate::FaceList) for the mesh layer, plus every other thing
+//! the file held (all PLY elements and properties with their declared types;
+//! OBJ texture coordinates, normals, per-corner indices, lines, groups,
+//! materials and comments). [`write`] puts it back, atomically. Converting
+//! between the formats maps normals, colours and texture coordinates and
+//! names whatever the target cannot carry in [`WriteReport::dropped`].
+//!
+//! Writing to a `.ply` path defaults to binary little-endian: it is exact,
+//! compact and the fastest to read back; ask for [`Format::PlyAscii`] (the
+//! CLI's `--to ply`) to get text.
+
+mod atomic;
+mod bridge;
+mod document;
+mod error;
+pub mod obj;
+pub mod ply;
+mod triangulate;
+
+use std::path::Path;
+
+pub use atomic::write_atomic;
+pub use document::{BadCorner, Document};
+pub use error::{IoError, Location};
+pub use triangulate::triangulate;
+
+/// A file encoding chimesh reads and writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    PlyAscii,
+    PlyBinaryLe,
+    PlyBinaryBe,
+    Obj,
+}
+
+impl Format {
+    /// The format for *writing* to `path`: `.ply` → binary little-endian,
+    /// `.obj` → OBJ (case-insensitive); `None` for anything else.
+    pub fn from_path(path: &Path) -> Option<Format> {
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        match ext.as_str() {
+            "ply" => Some(Format::PlyBinaryLe),
+            "obj" => Some(Format::Obj),
+            _ => None,
+        }
+    }
+
+    /// `ply` (ascii), `ply-le`, `ply-be` or `obj`.
+    pub fn from_name(s: &str) -> Option<Format> {
+        match s {
+            "ply" => Some(Format::PlyAscii),
+            "ply-le" => Some(Format::PlyBinaryLe),
+            "ply-be" => Some(Format::PlyBinaryBe),
+            "obj" => Some(Format::Obj),
+            _ => None,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Format::PlyAscii => "ply",
+            Format::PlyBinaryLe => "ply-le",
+            Format::PlyBinaryBe => "ply-be",
+            Format::Obj => "obj",
+        }
+    }
+
+    fn is_ply(self) -> bool {
+        self != Format::Obj
+    }
+}
+
+/// What a write could not carry into the target format, by name
+/// (e.g. "vertex property `quality` (float)"); empty when nothing was lost.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct WriteReport {
+    pub dropped: Vec<String>,
+}
+
+/// Reads a PLY or OBJ file: the format from the extension, else from the
+/// `ply` magic line. For OBJ, a `mtllib` file missing next to `path` becomes
+/// a warning in [`Document::warnings`].
+///
+/// # Errors
+/// [`IoError`] naming the file and the line or byte where reading failed.
+pub fn read(path: &Path) -> Result<Document, IoError> {
+    let name = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|source| IoError::Read {
+        file: name.clone(),
+        source,
+    })?;
+    let hint = path.extension().and_then(|e| e.to_str()).and_then(|e| {
+        match e.to_ascii_lowercase().as_str() {
+            "ply" => Some(Format::PlyAscii),
+            "obj" => Some(Format::Obj),
+            _ => None,
+        }
+    });
+    let mut doc = read_bytes(&bytes, &name, hint)?;
+    let dir = path.parent().unwrap_or(Path::new(""));
+    for lib in &doc.obj.mtllibs {
+        if !dir.join(lib).is_file() {
+            doc.warnings.push(format!(
+                "{name}: material library `{lib}` not found; material names are kept"
+            ));
+        }
+    }
+    Ok(doc)
+}
+
+/// Reads `bytes` as the file called `name` (used in messages). Any PLY hint
+/// means "PLY" (the header says which encoding); without a hint the `ply`
+/// magic line decides.
+///
+/// # Errors
+/// [`IoError`] naming `name` and the line or byte where reading failed.
+pub fn read_bytes(
+    bytes: &[u8],
+    name: &str,
+    format_hint: Option<Format>,
+) -> Result<Document, IoError> {
+    if bytes.is_empty() {
+        return Err(IoError::Empty {
+            file: name.to_string(),
+        });
+    }
+    let looks_ply = bytes.starts_with(b"ply\n") || bytes.starts_with(b"ply\r\n");
+    match format_hint {
+        Some(f) if f.is_ply() => ply::read_ply(bytes, name),
+        Some(_) => obj::read_obj(bytes, name),
+        None if looks_ply => ply::read_ply(bytes, name),
+        None => Err(IoError::UnknownFormat {
+            file: name.to_string(),
+        }),
+    }
+    .map_err(|e| name_file(e, name))
+}
+
+/// Fills in the file name for errors raised where it was not at hand.
+fn name_file(e: IoError, name: &str) -> IoError {
+    match e {
+        IoError::Invalid { file, message } if file.is_empty() => IoError::Invalid {
+            file: name.to_string(),
+            message,
+        },
+        e => e,
+    }
+}
+
+/// Serialises `doc` in `format`, deterministically.
+///
+/// # Errors
+/// [`IoError::Unrepresentable`] when a value does not fit its declared type
+/// (a 300-gon under a `uchar` list count) or columns disagree in length.
+pub fn to_bytes(doc: &Document, format: Format) -> Result<(Vec<u8>, WriteReport), IoError> {
+    to_bytes_named(doc, format, "<memory>")
+}
+
+fn to_bytes_named(
+    doc: &Document,
+    format: Format,
+    name: &str,
+) -> Result<(Vec<u8>, WriteReport), IoError> {
+    let encoding = match format {
+        Format::PlyAscii => ply::Encoding::Ascii,
+        Format::PlyBinaryLe => ply::Encoding::BinaryLe,
+        Format::PlyBinaryBe => ply::Encoding::BinaryBe,
+        Format::Obj => {
+            let (obj, dropped) = bridge::obj_data(doc);
+            return Ok((obj::write_obj(doc, &obj), WriteReport { dropped }));
+        }
+    };
+    let (table, dropped) = bridge::ply_table(doc);
+    Ok((
+        ply::write_ply(doc, &table, encoding, name)?,
+        WriteReport { dropped },
+    ))
+}
+
+/// Writes `doc` to `path` in `format` via [`write_atomic`].
+///
+/// # Errors
+/// As [`to_bytes`], and [`IoError::Write`] when the file cannot be written.
+pub fn write(path: &Path, doc: &Document, format: Format) -> Result<WriteReport, IoError> {
+    let (bytes, report) = to_bytes_named(doc, format, &path.display().to_string())?;
+    write_atomic(path, &bytes)?;
+    Ok(report)
+}

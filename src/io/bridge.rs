@@ -1,0 +1,452 @@
+//! Carrying data across formats: PLY normals, colours and texture
+//! coordinates become OBJ `vn`, vertex colours and `vt`, and back. Whatever
+//! the target cannot hold is named, never lost silently.
+
+use std::borrow::Cow;
+
+use glam::DVec3;
+
+use super::obj::{ObjData, TexCoord, NO_INDEX};
+use super::ply::{
+    complete_table, Column, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind, Scalar,
+    TypeName,
+};
+use super::Document;
+use crate::FaceList;
+
+const TEXCOORD_NAMES: [[&str; 2]; 3] = [["texture_u", "texture_v"], ["u", "v"], ["s", "t"]];
+
+/// The PLY table to write `doc` with, and what OBJ data it could not carry.
+pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>) {
+    let table = complete_table(doc);
+    if doc.obj.is_empty() {
+        return (table, Vec::new());
+    }
+    let mut table = table.into_owned();
+    let mut dropped = Vec::new();
+    let obj = &doc.obj;
+    if let Some(vi) = table.elements.iter().position(PlyElement::holds_positions) {
+        let vertex = &mut table.elements[vi];
+        colors_to_ply(vertex, &obj.colors, &mut dropped);
+        normals_to_ply(vertex, doc, &mut dropped);
+        texcoords_to_ply(&mut table, vi, doc, &mut dropped);
+    }
+    if obj.weights.iter().any(|&w| w != 1.0) {
+        dropped.push(format!(
+            "vertex coordinate `w` ({} vertices)",
+            obj.weights.iter().filter(|&&w| w != 1.0).count()
+        ));
+    }
+    lines_to_ply(&mut table, obj, &mut dropped);
+    if !obj.points.is_empty() {
+        dropped.push(format!("{} `p` point statements", obj.points.len()));
+    }
+    if obj.states.iter().any(|s| *s != Default::default()) {
+        dropped.push(format!(
+            "OBJ objects, groups, smoothing groups and materials ({} states)",
+            obj.states.len() - 1
+        ));
+    }
+    for m in &obj.mtllibs {
+        dropped.push(format!("material library `{m}`"));
+    }
+    if !obj.other.is_empty() {
+        dropped.push(format!(
+            "{} other OBJ statements (e.g. `{}`)",
+            obj.other.len(),
+            obj.other[0]
+        ));
+    }
+    (Cow::Owned(table), dropped)
+}
+
+/// The OBJ data to write `doc` with, and what PLY data it could not carry.
+pub(crate) fn obj_data(doc: &Document) -> (Cow<'_, ObjData>, Vec<String>) {
+    if doc.ply.is_empty() {
+        return (Cow::Borrowed(&doc.obj), Vec::new());
+    }
+    let mut obj = doc.obj.clone();
+    let mut dropped = Vec::new();
+    for e in &doc.ply.elements {
+        if e.holds_positions() {
+            vertex_to_obj(e, doc, &mut obj, &mut dropped);
+        } else if e.holds_faces() {
+            face_to_obj(e, doc, &mut obj, &mut dropped);
+        } else if e.name == "edge" && obj.lines.is_empty() {
+            edges_to_obj(e, &mut obj, &mut dropped);
+        } else {
+            let names: Vec<&str> = e.properties.iter().map(|p| p.name.as_str()).collect();
+            dropped.push(format!(
+                "element `{}` ({} elements; properties {})",
+                e.name,
+                e.count,
+                names.join(", ")
+            ));
+        }
+    }
+    if !doc.ply.obj_info.is_empty() {
+        dropped.push(format!("{} obj_info lines", doc.ply.obj_info.len()));
+    }
+    (Cow::Owned(obj), dropped)
+}
+
+fn describe(element: &str, p: &PlyProperty) -> String {
+    let ty = match p.kind {
+        PropertyKind::Scalar(t) => t.as_str().to_string(),
+        PropertyKind::List { count, item } => format!("list {} {}", count.as_str(), item.as_str()),
+    };
+    format!("{element} property `{}` ({ty})", p.name)
+}
+
+/// The scalar columns named `names`, if the element has all of them.
+fn columns<'a, const N: usize>(e: &'a PlyElement, names: [&str; N]) -> Option<[&'a Column; N]> {
+    let found: Vec<&Column> = names
+        .iter()
+        .filter_map(|n| match e.property(n).map(|p| &p.data) {
+            Some(PropertyData::Scalar(c)) => Some(c),
+            _ => None,
+        })
+        .collect();
+    found.try_into().ok()
+}
+
+// ------------------------------------------------------------- PLY → OBJ
+
+fn vertex_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mut Vec<String>) {
+    let mut used: Vec<&str> = Vec::new();
+    if let (Some(c), true) = (columns(e, ["nx", "ny", "nz"]), obj.normals.is_empty()) {
+        obj.normals = (0..c[0].len())
+            .map(|i| DVec3::new(c[0].get_f64(i), c[1].get_f64(i), c[2].get_f64(i)))
+            .collect();
+        obj.corner_normals = doc.faces.indices().to_vec();
+        used.extend(["nx", "ny", "nz"]);
+    }
+    if let (Some(c), true) = (columns(e, ["red", "green", "blue"]), obj.colors.is_empty()) {
+        let scale = |col: &Column| match col.scalar() {
+            Scalar::F32 | Scalar::F64 => 1.0,
+            Scalar::U16 => 65535.0,
+            _ => 255.0,
+        };
+        obj.colors = (0..c[0].len())
+            .map(|i| Some(c.map(|col| col.get_f64(i) / scale(col))))
+            .collect();
+        used.extend(["red", "green", "blue"]);
+    }
+    if let Some(names) = TEXCOORD_NAMES.iter().find(|n| columns(e, **n).is_some()) {
+        if obj.texcoords.is_empty() {
+            let c = columns(e, *names).expect("found above");
+            obj.texcoords = (0..c[0].len())
+                .map(|i| TexCoord {
+                    uvw: [c[0].get_f64(i), c[1].get_f64(i), 0.0],
+                    dims: 2,
+                })
+                .collect();
+            obj.corner_texcoords = doc.faces.indices().to_vec();
+            used.extend(names);
+        }
+    }
+    for p in &e.properties {
+        if !matches!(p.data, PropertyData::Position(_)) && !used.contains(&p.name.as_str()) {
+            dropped.push(describe(&e.name, p));
+        }
+    }
+}
+
+fn face_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mut Vec<String>) {
+    for p in &e.properties {
+        match &p.data {
+            PropertyData::FaceIndices => {}
+            PropertyData::List { offsets, values }
+                if p.name == "texcoord" && obj.corner_texcoords.is_empty() =>
+            {
+                if !wedge_texcoords_to_obj(offsets, values, &doc.faces, obj) {
+                    dropped.push(format!(
+                        "{} (not two values per corner)",
+                        describe(&e.name, p)
+                    ));
+                }
+            }
+            _ => dropped.push(describe(&e.name, p)),
+        }
+    }
+}
+
+/// MeshLab's per-corner `texcoord` list (u v per corner, or empty) as `vt`.
+fn wedge_texcoords_to_obj(
+    offsets: &[u32],
+    values: &Column,
+    faces: &FaceList,
+    obj: &mut ObjData,
+) -> bool {
+    let fits = faces
+        .iter()
+        .zip(offsets.windows(2))
+        .all(|(f, w)| matches!(w[1] - w[0], 0) || (w[1] - w[0]) as usize == 2 * f.len());
+    if !fits || offsets.len() != faces.len() + 1 {
+        return false;
+    }
+    for (f, w) in faces.iter().zip(offsets.windows(2)) {
+        for k in 0..f.len() {
+            if w[1] == w[0] {
+                obj.corner_texcoords.push(NO_INDEX);
+                continue;
+            }
+            let at = w[0] as usize + 2 * k;
+            obj.corner_texcoords.push(obj.texcoords.len() as u32);
+            obj.texcoords.push(TexCoord {
+                uvw: [values.get_f64(at), values.get_f64(at + 1), 0.0],
+                dims: 2,
+            });
+        }
+    }
+    true
+}
+
+fn edges_to_obj(e: &PlyElement, obj: &mut ObjData, dropped: &mut Vec<String>) {
+    let Some([a, b]) = columns(e, ["vertex1", "vertex2"]) else {
+        dropped.push(format!(
+            "element `edge` ({} elements without vertex1/vertex2)",
+            e.count
+        ));
+        return;
+    };
+    for i in 0..a.len() {
+        obj.lines.push(&[a.get_f64(i) as u32, b.get_f64(i) as u32]);
+    }
+    for p in e
+        .properties
+        .iter()
+        .filter(|p| p.name != "vertex1" && p.name != "vertex2")
+    {
+        dropped.push(describe(&e.name, p));
+    }
+}
+
+// ------------------------------------------------------------- OBJ → PLY
+
+/// `float` when every value is exactly an f32, else `double`.
+fn float_column(values: impl Iterator<Item = f64> + Clone) -> Column {
+    if values.clone().all(|x| (x as f32) as f64 == x || x.is_nan()) {
+        Column::F32(values.map(|x| x as f32).collect())
+    } else {
+        Column::F64(values.collect())
+    }
+}
+
+/// Adds scalar properties to `vertex` unless one of the names is taken.
+fn add_columns(
+    vertex: &mut PlyElement,
+    names: &[&str],
+    columns: Vec<Column>,
+    what: &str,
+    dropped: &mut Vec<String>,
+) {
+    if let Some(taken) = names.iter().find(|n| vertex.property(n).is_some()) {
+        dropped.push(format!("{what} (the vertex element already has `{taken}`)"));
+        return;
+    }
+    for (name, data) in names.iter().zip(columns) {
+        let kind = PropertyKind::Scalar(TypeName::new(data.scalar()));
+        vertex.properties.push(PlyProperty {
+            name: name.to_string(),
+            kind,
+            data: PropertyData::Scalar(data),
+        });
+    }
+}
+
+fn colors_to_ply(vertex: &mut PlyElement, colors: &[Option<[f64; 3]>], dropped: &mut Vec<String>) {
+    if colors.is_empty() {
+        return;
+    }
+    let channel = |k: usize| colors.iter().map(move |c| c.map_or(0.0, |c| c[k]));
+    let is_byte =
+        |x: f64| (0.0..=1.0).contains(&x) && ((x * 255.0).round() / 255.0 - x).abs() < 1e-12;
+    let columns: Vec<Column> = if (0..3).all(|k| channel(k).all(is_byte)) {
+        (0..3)
+            .map(|k| Column::U8(channel(k).map(|x| (x * 255.0).round() as u8).collect()))
+            .collect()
+    } else {
+        (0..3).map(|k| float_column(channel(k))).collect()
+    };
+    let plain = colors.iter().filter(|c| c.is_none()).count();
+    if plain > 0 {
+        dropped.push(format!(
+            "the absence of a colour on {plain} plain `v` lines (written as black)"
+        ));
+    }
+    add_columns(
+        vertex,
+        &["red", "green", "blue"],
+        columns,
+        "vertex colours",
+        dropped,
+    );
+}
+
+/// One value per vertex from per-corner references, if no two corners of a
+/// vertex disagree; otherwise the number of disagreeing corners.
+fn per_vertex<T: PartialEq + Copy>(
+    refs: &[u32],
+    values: &[T],
+    faces: &FaceList,
+    n: usize,
+) -> Result<Vec<Option<T>>, usize> {
+    let mut out: Vec<Option<T>> = vec![None; n];
+    let mut conflicts = 0;
+    for (&v, &r) in faces.indices().iter().zip(refs) {
+        let (Some(slot), Some(&value)) = (out.get_mut(v as usize), values.get(r as usize)) else {
+            continue;
+        };
+        match slot {
+            None => *slot = Some(value),
+            Some(old) if *old != value => conflicts += 1,
+            Some(_) => {}
+        }
+    }
+    if conflicts == 0 {
+        Ok(out)
+    } else {
+        Err(conflicts)
+    }
+}
+
+fn normals_to_ply(vertex: &mut PlyElement, doc: &Document, dropped: &mut Vec<String>) {
+    let obj = &doc.obj;
+    if obj.corner_normals.is_empty() {
+        if !obj.normals.is_empty() {
+            dropped.push(format!("{} `vn` normals no face uses", obj.normals.len()));
+        }
+        return;
+    }
+    match per_vertex(&obj.corner_normals, &obj.normals, &doc.faces, doc.positions.len()) {
+        Ok(normals) => {
+            let axis = |k: usize| normals.iter().map(move |n| n.map_or(0.0, |n| n[k]));
+            let columns = (0..3).map(|k| float_column(axis(k))).collect();
+            add_columns(vertex, &["nx", "ny", "nz"], columns, "`vn` normals", dropped);
+        }
+        Err(n) => dropped.push(format!(
+            "per-corner normals (`vn`): {n} corners disagree with another corner of their vertex, and PLY holds one normal per vertex"
+        )),
+    }
+}
+
+fn texcoords_to_ply(table: &mut PlyTable, vi: usize, doc: &Document, dropped: &mut Vec<String>) {
+    let obj = &doc.obj;
+    if obj.corner_texcoords.is_empty() {
+        if !obj.texcoords.is_empty() {
+            dropped.push(format!(
+                "{} `vt` texture coordinates no face uses",
+                obj.texcoords.len()
+            ));
+        }
+        return;
+    }
+    if obj.texcoords.iter().any(|t| t.dims == 3 && t.uvw[2] != 0.0) {
+        dropped.push("the third texture coordinate (`vt u v w`)".into());
+    }
+    let uv: Vec<[f64; 2]> = obj.texcoords.iter().map(|t| [t.uvw[0], t.uvw[1]]).collect();
+    match per_vertex(&obj.corner_texcoords, &uv, &doc.faces, doc.positions.len()) {
+        Ok(per) => {
+            let channel = |k: usize| per.iter().map(move |t| t.map_or(0.0, |t| t[k]));
+            let columns = (0..2).map(|k| float_column(channel(k))).collect();
+            add_columns(
+                &mut table.elements[vi],
+                &TEXCOORD_NAMES[0],
+                columns,
+                "`vt` texture coordinates",
+                dropped,
+            );
+        }
+        Err(_) => match table.elements.iter().position(PlyElement::holds_faces) {
+            Some(fi) => wedge_texcoords_to_ply(&mut table.elements[fi], doc, &uv, dropped),
+            None => dropped.push("`vt` texture coordinates (no face element)".into()),
+        },
+    }
+}
+
+/// Texture seams: MeshLab's per-corner `texcoord` face list (u v per
+/// corner; empty for a face with a corner lacking `vt`).
+fn wedge_texcoords_to_ply(
+    face: &mut PlyElement,
+    doc: &Document,
+    uv: &[[f64; 2]],
+    dropped: &mut Vec<String>,
+) {
+    if face.property("texcoord").is_some() {
+        dropped.push(
+            "per-corner `vt` texture coordinates (the face element already has `texcoord`)".into(),
+        );
+        return;
+    }
+    let refs = &doc.obj.corner_texcoords;
+    let (mut offsets, mut values) = (vec![0u32], Vec::new());
+    let mut partial = 0;
+    for w in doc.faces.offsets().windows(2) {
+        let corners = &refs[w[0] as usize..w[1] as usize];
+        match corners
+            .iter()
+            .map(|&r| uv.get(r as usize))
+            .collect::<Option<Vec<_>>>()
+        {
+            Some(all) => values.extend(all.into_iter().flatten()),
+            None => partial += usize::from(corners.iter().any(|&r| r != NO_INDEX)),
+        }
+        offsets.push(values.len() as u32);
+    }
+    if partial > 0 {
+        dropped.push(format!(
+            "`vt` of {partial} faces where only some corners have one"
+        ));
+    }
+    let values = float_column(values.into_iter());
+    let longest = offsets.windows(2).map(|w| w[1] - w[0]).max().unwrap_or(0);
+    let count = if longest > 255 {
+        Scalar::U32
+    } else {
+        Scalar::U8
+    };
+    let kind = PropertyKind::List {
+        count: TypeName::new(count),
+        item: TypeName::new(values.scalar()),
+    };
+    face.properties.push(PlyProperty {
+        name: "texcoord".into(),
+        kind,
+        data: PropertyData::List { offsets, values },
+    });
+}
+
+fn lines_to_ply(table: &mut PlyTable, obj: &ObjData, dropped: &mut Vec<String>) {
+    if obj.lines.is_empty() {
+        return;
+    }
+    if table.element("edge").is_some() {
+        dropped.push(format!(
+            "{} `l` lines (the table already has an `edge` element)",
+            obj.lines.len()
+        ));
+        return;
+    }
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for line in obj.lines.iter() {
+        for w in line.windows(2) {
+            a.push(w[0] as i32);
+            b.push(w[1] as i32);
+        }
+    }
+    if !obj.line_texcoords.is_empty() {
+        dropped.push("texture coordinates of `l` lines".into());
+    }
+    let prop = |name: &str, v: Vec<i32>| PlyProperty {
+        name: name.into(),
+        kind: PropertyKind::Scalar(TypeName::new(Scalar::I32)),
+        data: PropertyData::Scalar(Column::I32(v)),
+    };
+    let count = a.len();
+    table.elements.push(PlyElement {
+        name: "edge".into(),
+        count,
+        properties: vec![prop("vertex1", a), prop("vertex2", b)],
+    });
+}

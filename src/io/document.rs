@@ -1,0 +1,71 @@
+//! The in-memory form of a mesh file: positions and faces for the mesh
+//! layer, and everything else the file held, format by format.
+
+use glam::DVec3;
+
+use super::obj::ObjData;
+use super::ply::PlyTable;
+use crate::mesh::BuildError;
+use crate::{FaceList, Mesh};
+
+/// A face corner whose vertex index is out of range.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BadCorner {
+    pub face: usize,
+    pub corner: usize,
+    pub index: u32,
+}
+
+/// A mesh file's contents. Positions alone define connectivity; the PLY
+/// table and the OBJ data keep the rest so that writing back loses nothing.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Document {
+    pub positions: Vec<DVec3>,
+    pub faces: FaceList,
+    /// PLY `comment` lines or OBJ `#` lines, without the marker.
+    pub comments: Vec<String>,
+    /// All PLY elements and properties with their declared types.
+    pub ply: PlyTable,
+    /// OBJ texture coordinates, normals, per-corner indices, lines, groups, materials.
+    pub obj: ObjData,
+    /// Things worth telling a user that did not stop the read (a missing
+    /// `.mtl` file, trailing bytes), each naming the file.
+    pub warnings: Vec<String>,
+}
+
+impl Document {
+    /// Positions and faces of a half-edge mesh, faces in id order.
+    pub fn from_mesh(mesh: &Mesh) -> Document {
+        Document {
+            positions: mesh.positions().to_vec(),
+            faces: mesh.to_face_list(),
+            ..Document::default()
+        }
+    }
+
+    /// `Mesh::from_faces(positions, faces)`.
+    ///
+    /// # Errors
+    /// The [`BuildError`] of an empty face, an index out of range, or a mesh too large.
+    pub fn to_mesh(&self) -> Result<Mesh, BuildError> {
+        Mesh::from_faces(self.positions.clone(), &self.faces)
+    }
+
+    /// Every face corner referring past the last vertex, in face order.
+    pub fn out_of_range_corners(&self) -> Vec<BadCorner> {
+        let n = self.positions.len();
+        self.faces
+            .iter()
+            .enumerate()
+            .flat_map(|(face, f)| {
+                f.iter().enumerate().filter(|(_, &i)| i as usize >= n).map(
+                    move |(corner, &index)| BadCorner {
+                        face,
+                        corner,
+                        index,
+                    },
+                )
+            })
+            .collect()
+    }
+}

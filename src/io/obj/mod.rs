@@ -1,0 +1,84 @@
+//! Wavefront OBJ: everything beyond positions and face corners that a file
+//! holds, and its reader and writer. Texture coordinates and normals are
+//! per corner, so a UV seam never changes the topology: positions alone
+//! define connectivity.
+
+mod read;
+mod write;
+
+use glam::DVec3;
+
+use crate::FaceList;
+
+pub(crate) use read::read_obj;
+pub(crate) use write::write_obj;
+
+/// "No index" in the per-corner and per-point index arrays.
+pub const NO_INDEX: u32 = u32::MAX;
+
+/// A `vt` line: one to three coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexCoord {
+    pub uvw: [f64; 3],
+    /// How many coordinates the line gave (1 to 3).
+    pub dims: u8,
+}
+
+/// The `o`, `g`, `s` and `usemtl` settings in force for a face or line,
+/// each the statement's text as written (`None` before the first one).
+#[derive(Clone, Debug, Default, PartialEq, Eq, PartialOrd, Ord)]
+pub struct ObjState {
+    pub object: Option<String>,
+    pub group: Option<String>,
+    pub smoothing: Option<String>,
+    pub material: Option<String>,
+}
+
+/// OBJ data besides positions and face corners. Every per-vertex or
+/// per-corner array is empty when the file gave no such value at all, and
+/// otherwise runs parallel to positions (or to `faces.indices()`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ObjData {
+    /// `w` of each `v` line (1.0 where a line had none).
+    pub weights: Vec<f64>,
+    /// Colour of each `v x y z r g b` line; `None` for plain `v` lines.
+    pub colors: Vec<Option<[f64; 3]>>,
+    pub texcoords: Vec<TexCoord>,
+    pub normals: Vec<DVec3>,
+    /// Per face corner: index into `texcoords`, or [`NO_INDEX`].
+    pub corner_texcoords: Vec<u32>,
+    /// Per face corner: index into `normals`, or [`NO_INDEX`].
+    pub corner_normals: Vec<u32>,
+    /// `l` polylines, as position indices.
+    pub lines: FaceList,
+    /// Per polyline point: index into `texcoords`, or [`NO_INDEX`].
+    pub line_texcoords: Vec<u32>,
+    /// `p` statements, as position indices.
+    pub points: FaceList,
+    /// Distinct states; `face_states` and `line_states` index it.
+    pub states: Vec<ObjState>,
+    pub face_states: Vec<u32>,
+    pub line_states: Vec<u32>,
+    /// `mtllib` arguments, in order.
+    pub mtllibs: Vec<String>,
+    /// Other recognised OBJ statements (free-form geometry and the like), verbatim.
+    pub other: Vec<String>,
+}
+
+impl ObjData {
+    /// True when nothing beyond positions and faces is stored.
+    pub fn is_empty(&self) -> bool {
+        self.weights.is_empty()
+            && self.colors.is_empty()
+            && self.texcoords.is_empty()
+            && self.normals.is_empty()
+            && self.corner_texcoords.is_empty()
+            && self.corner_normals.is_empty()
+            && self.lines.is_empty()
+            && self.points.is_empty()
+            && self.face_states.is_empty()
+            && self.line_states.is_empty()
+            && self.mtllibs.is_empty()
+            && self.other.is_empty()
+    }
+}

@@ -1,0 +1,511 @@
+//! The OBJ reader: one logical line at a time (`\` joins lines), numbers
+//! by fast-float2, face corners by nom.
+
+use std::borrow::Cow;
+use std::collections::BTreeMap;
+
+use glam::DVec3;
+use nom::character::complete::{char, i64 as integer};
+use nom::combinator::opt;
+use nom::sequence::preceded;
+use nom::{IResult, Parser};
+
+use super::{ObjState, TexCoord, NO_INDEX};
+use crate::io::error::{excerpt, IoError, Location};
+use crate::io::Document;
+use crate::FaceList;
+
+/// Statements we keep verbatim without interpreting them.
+const KEPT_VERBATIM: &[&[u8]] = &[
+    b"vp",
+    b"cstype",
+    b"deg",
+    b"bmat",
+    b"step",
+    b"curv",
+    b"curv2",
+    b"surf",
+    b"parm",
+    b"trim",
+    b"hole",
+    b"scrv",
+    b"sp",
+    b"end",
+    b"con",
+    b"mg",
+    b"bevel",
+    b"c_interp",
+    b"d_interp",
+    b"lod",
+    b"usemap",
+    b"maplib",
+    b"shadow_obj",
+    b"trace_obj",
+    b"ctech",
+    b"stech",
+];
+
+/// Parses a whole OBJ file.
+pub(crate) fn read_obj(bytes: &[u8], file: &str) -> Result<Document, IoError> {
+    let mut r = Reader {
+        file,
+        line: 0,
+        doc: Document::default(),
+        face_offsets: vec![0],
+        face_indices: Vec::new(),
+        ..Reader::default()
+    };
+    let mut lines = LogicalLines {
+        bytes,
+        pos: 0,
+        number: 0,
+    };
+    while let Some((number, line)) = lines.next() {
+        r.line = number;
+        r.statement(&line)?;
+    }
+    r.finish()
+}
+
+#[derive(Default)]
+struct Reader<'a> {
+    file: &'a str,
+    line: usize,
+    doc: Document,
+    face_offsets: Vec<u32>,
+    face_indices: Vec<u32>,
+    state: ObjState,
+    state_ids: BTreeMap<ObjState, u32>,
+}
+
+/// Physical lines joined where one ends in `\`, with the first line's number.
+struct LogicalLines<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+    number: usize,
+}
+
+impl<'a> LogicalLines<'a> {
+    fn physical(&mut self) -> Option<&'a [u8]> {
+        if self.pos >= self.bytes.len() {
+            return None;
+        }
+        let rest = &self.bytes[self.pos..];
+        let end = memchr::memchr(b'\n', rest);
+        self.pos += end.map_or(rest.len(), |e| e + 1);
+        self.number += 1;
+        let line = &rest[..end.unwrap_or(rest.len())];
+        Some(line.strip_suffix(b"\r").unwrap_or(line))
+    }
+
+    fn next(&mut self) -> Option<(usize, Cow<'a, [u8]>)> {
+        let first = self.physical()?;
+        let number = self.number;
+        let Some(head) = first.strip_suffix(b"\\") else {
+            return Some((number, Cow::Borrowed(first)));
+        };
+        let mut joined = head.to_vec();
+        while let Some(next) = self.physical() {
+            joined.push(b' ');
+            match next.strip_suffix(b"\\") {
+                Some(h) => joined.extend_from_slice(h),
+                None => {
+                    joined.extend_from_slice(next);
+                    break;
+                }
+            }
+        }
+        Some((number, Cow::Owned(joined)))
+    }
+}
+
+fn is_blank(b: u8) -> bool {
+    b == b' ' || b == b'\t' || b == b'\r' || b == 0x0c
+}
+
+fn trim(mut s: &[u8]) -> &[u8] {
+    while let [b, rest @ ..] = s {
+        if !is_blank(*b) {
+            break;
+        }
+        s = rest;
+    }
+    while let [rest @ .., b] = s {
+        if !is_blank(*b) {
+            break;
+        }
+        s = rest;
+    }
+    s
+}
+
+impl Reader<'_> {
+    fn error(&self, expected: impl Into<String>, found: &[u8]) -> IoError {
+        IoError::Syntax {
+            file: self.file.to_string(),
+            at: Location::Line(self.line),
+            expected: expected.into(),
+            found: excerpt(found),
+        }
+    }
+
+    fn statement(&mut self, line: &[u8]) -> Result<(), IoError> {
+        let line = trim(line);
+        if let Some(text) = line.strip_prefix(b"#") {
+            let text = text.strip_prefix(b" ").unwrap_or(text);
+            self.doc
+                .comments
+                .push(String::from_utf8_lossy(text).into_owned());
+            return Ok(());
+        }
+        let line = trim(memchr::memchr(b'#', line).map_or(line, |i| &line[..i]));
+        let split = line.iter().position(|&b| is_blank(b)).unwrap_or(line.len());
+        let (keyword, rest) = (&line[..split], trim(&line[split..]));
+        match keyword {
+            b"" => Ok(()),
+            b"v" => self.vertex(rest),
+            b"vt" => self.texcoord(rest),
+            b"vn" => self.normal(rest),
+            b"f" => self.face(rest),
+            b"l" => self.polyline(rest),
+            b"p" => self.point(rest),
+            b"o" | b"g" | b"s" | b"usemtl" => self.set_state(keyword, rest),
+            b"mtllib" => {
+                self.doc.obj.mtllibs.push(self.text(rest)?);
+                Ok(())
+            }
+            k if KEPT_VERBATIM.contains(&k) => {
+                self.doc.obj.other.push(self.text(line)?);
+                Ok(())
+            }
+            _ => Err(self.error(
+                "an OBJ statement (v, vt, vn, f, l, p, o, g, s, usemtl, mtllib, …)",
+                line,
+            )),
+        }
+    }
+
+    fn text(&self, s: &[u8]) -> Result<String, IoError> {
+        String::from_utf8(s.to_vec()).map_err(|_| self.error("UTF-8 text", s))
+    }
+
+    /// Up to `N` numbers; returns how many there were.
+    fn numbers<const N: usize>(
+        &self,
+        mut s: &[u8],
+        form: &str,
+    ) -> Result<([f64; N], usize), IoError> {
+        let mut out = [0.0; N];
+        let mut n = 0;
+        loop {
+            s = trim(s);
+            if s.is_empty() {
+                return Ok((out, n));
+            }
+            let parsed = fast_float2::parse_partial::<f64, _>(s).ok();
+            let (x, len) = parsed
+                .filter(|&(_, len)| s.get(len).map_or(true, |&b| is_blank(b)))
+                .ok_or_else(|| self.error(form, s))?;
+            if n == N {
+                return Err(self.error(form, s));
+            }
+            out[n] = x;
+            n += 1;
+            s = &s[len..];
+        }
+    }
+
+    fn vertex(&mut self, rest: &[u8]) -> Result<(), IoError> {
+        let form = "`v x y z`, `v x y z w` or `v x y z r g b`";
+        let (v, n) = self.numbers::<6>(rest, form)?;
+        let obj = &mut self.doc.obj;
+        let k = self.doc.positions.len();
+        match n {
+            3 => {}
+            4 => backfill(&mut obj.weights, k, 1.0).push(v[3]),
+            6 => backfill(&mut obj.colors, k, None).push(Some([v[3], v[4], v[5]])),
+            _ => return Err(self.error(form, rest)),
+        }
+        if n != 4 && !obj.weights.is_empty() {
+            obj.weights.push(1.0);
+        }
+        if n != 6 && !obj.colors.is_empty() {
+            obj.colors.push(None);
+        }
+        self.doc.positions.push(DVec3::new(v[0], v[1], v[2]));
+        Ok(())
+    }
+
+    fn texcoord(&mut self, rest: &[u8]) -> Result<(), IoError> {
+        let (uvw, n) = self.numbers::<3>(rest, "`vt u [v [w]]`")?;
+        if n == 0 {
+            return Err(self.error("`vt u [v [w]]`", rest));
+        }
+        self.doc.obj.texcoords.push(TexCoord { uvw, dims: n as u8 });
+        Ok(())
+    }
+
+    fn normal(&mut self, rest: &[u8]) -> Result<(), IoError> {
+        let (v, n) = self.numbers::<3>(rest, "`vn x y z`")?;
+        if n != 3 {
+            return Err(self.error("`vn x y z`", rest));
+        }
+        self.doc.obj.normals.push(DVec3::from_array(v));
+        Ok(())
+    }
+
+    /// Turns a 1-based or negative (relative) OBJ index into a 0-based one.
+    fn resolve(&self, index: i64, count: usize, what: &str, token: &[u8]) -> Result<u32, IoError> {
+        let resolved = match index {
+            0 => {
+                return Err(self.error(
+                    format!("a non-zero {what} index (OBJ counts from 1)"),
+                    token,
+                ))
+            }
+            i if i > 0 => i - 1,
+            i => count as i64 + i,
+        };
+        if resolved < 0 {
+            return Err(self.error(
+                format!("a relative {what} index within the {count} defined so far"),
+                token,
+            ));
+        }
+        u32::try_from(resolved)
+            .ok()
+            .filter(|&r| r != NO_INDEX)
+            .ok_or_else(|| self.error(format!("a {what} index below 2^32 - 1"), token))
+    }
+
+    fn corners(&self, rest: &[u8], form: &str) -> Result<Vec<Corner>, IoError> {
+        let mut out = Vec::with_capacity(4);
+        for token in rest.split(|&b| is_blank(b)).filter(|t| !t.is_empty()) {
+            let Ok((b"", (v, t, n))) = corner(token) else {
+                return Err(self.error(form, token));
+            };
+            let counts = (
+                self.doc.positions.len(),
+                self.doc.obj.texcoords.len(),
+                self.doc.obj.normals.len(),
+            );
+            let opt = |x: Option<i64>, count, what| {
+                x.map(|x| self.resolve(x, count, what, token)).transpose()
+            };
+            out.push(Corner {
+                v: self.resolve(v, counts.0, "vertex", token)?,
+                t: opt(t, counts.1, "texture coordinate")?.unwrap_or(NO_INDEX),
+                n: opt(n, counts.2, "normal")?.unwrap_or(NO_INDEX),
+            });
+        }
+        if out.is_empty() {
+            return Err(self.error(form, rest));
+        }
+        Ok(out)
+    }
+
+    fn face(&mut self, rest: &[u8]) -> Result<(), IoError> {
+        let corners = self.corners(rest, "face corners `v`, `v/vt`, `v//vn` or `v/vt/vn`")?;
+        let before = self.face_indices.len();
+        let obj = &mut self.doc.obj;
+        if corners.iter().any(|c| c.t != NO_INDEX) {
+            backfill(&mut obj.corner_texcoords, before, NO_INDEX);
+        }
+        if corners.iter().any(|c| c.n != NO_INDEX) {
+            backfill(&mut obj.corner_normals, before, NO_INDEX);
+        }
+        for c in &corners {
+            self.face_indices.push(c.v);
+            if !obj.corner_texcoords.is_empty() {
+                obj.corner_texcoords.push(c.t);
+            }
+            if !obj.corner_normals.is_empty() {
+                obj.corner_normals.push(c.n);
+            }
+        }
+        self.face_offsets.push(self.face_indices.len() as u32);
+        if !self.state_ids.is_empty() {
+            let id = self.state_id();
+            self.doc.obj.face_states.push(id);
+        }
+        Ok(())
+    }
+
+    fn polyline(&mut self, rest: &[u8]) -> Result<(), IoError> {
+        let form = "line points `v` or `v/vt`";
+        let corners = self.corners(rest, form)?;
+        if corners.iter().any(|c| c.n != NO_INDEX) {
+            return Err(self.error(form, rest));
+        }
+        let before = self.doc.obj.lines.n_corners();
+        let obj = &mut self.doc.obj;
+        if corners.iter().any(|c| c.t != NO_INDEX) {
+            backfill(&mut obj.line_texcoords, before, NO_INDEX);
+        }
+        if !obj.line_texcoords.is_empty() {
+            obj.line_texcoords.extend(corners.iter().map(|c| c.t));
+        }
+        obj.lines
+            .push(&corners.iter().map(|c| c.v).collect::<Vec<_>>());
+        if !self.state_ids.is_empty() {
+            let id = self.state_id();
+            self.doc.obj.line_states.push(id);
+        }
+        Ok(())
+    }
+
+    fn point(&mut self, rest: &[u8]) -> Result<(), IoError> {
+        let form = "point vertices `v`";
+        let corners = self.corners(rest, form)?;
+        if corners.iter().any(|c| c.n != NO_INDEX || c.t != NO_INDEX) {
+            return Err(self.error(form, rest));
+        }
+        self.doc
+            .obj
+            .points
+            .push(&corners.iter().map(|c| c.v).collect::<Vec<_>>());
+        Ok(())
+    }
+
+    fn set_state(&mut self, keyword: &[u8], rest: &[u8]) -> Result<(), IoError> {
+        if self.state_ids.is_empty() {
+            // The first state statement: everything so far had the default state.
+            self.state_ids.insert(ObjState::default(), 0);
+            self.doc.obj.states.push(ObjState::default());
+            self.doc.obj.face_states = vec![0; self.face_offsets.len() - 1];
+            self.doc.obj.line_states = vec![0; self.doc.obj.lines.len()];
+        }
+        let value = Some(self.text(rest)?);
+        match keyword {
+            b"o" => self.state.object = value,
+            b"g" => self.state.group = value,
+            b"s" => self.state.smoothing = value,
+            _ => self.state.material = value,
+        }
+        Ok(())
+    }
+
+    fn state_id(&mut self) -> u32 {
+        if let Some(&id) = self.state_ids.get(&self.state) {
+            return id;
+        }
+        let id = self.doc.obj.states.len() as u32;
+        self.doc.obj.states.push(self.state.clone());
+        self.state_ids.insert(self.state.clone(), id);
+        id
+    }
+
+    fn finish(mut self) -> Result<Document, IoError> {
+        self.doc.faces =
+            FaceList::from_parts(self.face_offsets, self.face_indices).map_err(|_| {
+                IoError::Invalid {
+                    file: self.file.to_string(),
+                    message: "more face corners than chimesh's u32 indices can address".into(),
+                }
+            })?;
+        let obj = &self.doc.obj;
+        let bad = |refs: &[u32], count: usize| {
+            refs.iter()
+                .position(|&i| i != NO_INDEX && i as usize >= count)
+        };
+        let checks = [
+            (
+                bad(&obj.corner_texcoords, obj.texcoords.len()),
+                "texture coordinate",
+                obj.texcoords.len(),
+                &self.doc.faces,
+            ),
+            (
+                bad(&obj.corner_normals, obj.normals.len()),
+                "normal",
+                obj.normals.len(),
+                &self.doc.faces,
+            ),
+            (
+                bad(&obj.line_texcoords, obj.texcoords.len()),
+                "texture coordinate",
+                obj.texcoords.len(),
+                &obj.lines,
+            ),
+        ];
+        for (k, (hit, what, count, list)) in checks.into_iter().enumerate() {
+            if let Some(corner) = hit {
+                let owner = if k == 2 { "line" } else { "face" };
+                let item = list.offsets().partition_point(|&o| o as usize <= corner) - 1;
+                return Err(IoError::Invalid {
+                    file: self.file.to_string(),
+                    message: format!(
+                        "{owner} {item} refers to {what} {} but the file defines only {count}",
+                        [
+                            &obj.corner_texcoords,
+                            &obj.corner_normals,
+                            &obj.line_texcoords
+                        ][k][corner] as u64
+                            + 1
+                    ),
+                });
+            }
+        }
+        Ok(self.doc)
+    }
+}
+
+/// Pads `v` with `fill` up to length `k` (values before the first explicit one).
+fn backfill<T: Clone>(v: &mut Vec<T>, k: usize, fill: T) -> &mut Vec<T> {
+    if v.len() < k {
+        v.resize(k, fill);
+    }
+    v
+}
+
+struct Corner {
+    v: u32,
+    t: u32,
+    n: u32,
+}
+
+/// `v`, `v/vt`, `v//vn` or `v/vt/vn`.
+type RawCorner = (i64, Option<i64>, Option<i64>);
+
+fn corner(i: &[u8]) -> IResult<&[u8], RawCorner> {
+    let (i, v) = integer(i)?;
+    let (i, rest) = opt(preceded(
+        char('/'),
+        (opt(integer), opt(preceded(char('/'), integer))),
+    ))
+    .parse(i)?;
+    let (t, n) = rest.unwrap_or((None, None));
+    Ok((i, (v, t, n)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn corner_forms() {
+        assert_eq!(corner(b"3"), Ok((&b""[..], (3, None, None))));
+        assert_eq!(corner(b"3/-1"), Ok((&b""[..], (3, Some(-1), None))));
+        assert_eq!(corner(b"3//2"), Ok((&b""[..], (3, None, Some(2)))));
+        assert_eq!(corner(b"3/4/5"), Ok((&b""[..], (3, Some(4), Some(5)))));
+        assert_eq!(corner(b"3/4/").map(|r| r.0), Ok(&b"/"[..]));
+    }
+
+    #[test]
+    fn continuation_joins_lines_and_keeps_first_number() {
+        let mut l = LogicalLines {
+            bytes: b"a \\\r\nb\\\nc\nd",
+            pos: 0,
+            number: 0,
+        };
+        assert_eq!(
+            l.next().map(|(n, s)| (n, s.into_owned())),
+            Some((1, b"a  b c".to_vec()))
+        );
+        assert_eq!(
+            l.next().map(|(n, s)| (n, s.into_owned())),
+            Some((4, b"d".to_vec()))
+        );
+        assert!(l.next().is_none());
+    }
+}

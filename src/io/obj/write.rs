@@ -1,0 +1,155 @@
+//! The OBJ writer: comments, `mtllib`, `v` (with `w` or colour), `vt`,
+//! `vn`, then faces, lines and points with the state statements in force,
+//! then the statements kept verbatim. Floats are shortest-round-trip.
+
+use super::{ObjData, ObjState, NO_INDEX};
+use crate::io::Document;
+
+pub(crate) fn write_obj(doc: &Document, obj: &ObjData) -> Vec<u8> {
+    let mut w = Writer {
+        out: Vec::with_capacity(doc.positions.len() * 40 + doc.faces.n_corners() * 10),
+    };
+    for c in &doc.comments {
+        w.line(&["#", c]);
+    }
+    for m in &obj.mtllibs {
+        w.line(&["mtllib", m]);
+    }
+    w.vertices(doc, obj);
+    for t in &obj.texcoords {
+        w.keyword(b"vt");
+        t.uvw[..t.dims as usize].iter().for_each(|&x| w.float(x));
+        w.end();
+    }
+    for n in &obj.normals {
+        w.keyword(b"vn");
+        n.to_array().into_iter().for_each(|x| w.float(x));
+        w.end();
+    }
+    w.faces(doc, obj);
+    w.lines(obj);
+    for p in obj.points.iter() {
+        w.keyword(b"p");
+        p.iter().for_each(|&v| w.corner(v, NO_INDEX, NO_INDEX));
+        w.end();
+    }
+    for s in &obj.other {
+        w.line(&[s]);
+    }
+    w.out
+}
+
+struct Writer {
+    out: Vec<u8>,
+}
+
+impl Writer {
+    fn line(&mut self, words: &[&str]) {
+        self.out.extend_from_slice(words.join(" ").as_bytes());
+        self.out.push(b'\n');
+    }
+
+    fn keyword(&mut self, k: &[u8]) {
+        self.out.extend_from_slice(k);
+    }
+
+    fn float(&mut self, x: f64) {
+        self.out.push(b' ');
+        self.out
+            .extend_from_slice(ryu::Buffer::new().format(x).as_bytes());
+    }
+
+    fn end(&mut self) {
+        self.out.push(b'\n');
+    }
+
+    fn index(&mut self, i: u32) {
+        self.out
+            .extend_from_slice(itoa::Buffer::new().format(u64::from(i) + 1).as_bytes());
+    }
+
+    fn corner(&mut self, v: u32, t: u32, n: u32) {
+        self.out.push(b' ');
+        self.index(v);
+        if t != NO_INDEX || n != NO_INDEX {
+            self.out.push(b'/');
+        }
+        if t != NO_INDEX {
+            self.index(t);
+        }
+        if n != NO_INDEX {
+            self.out.push(b'/');
+            self.index(n);
+        }
+    }
+
+    fn vertices(&mut self, doc: &Document, obj: &ObjData) {
+        for (i, p) in doc.positions.iter().enumerate() {
+            self.keyword(b"v");
+            p.to_array().into_iter().for_each(|x| self.float(x));
+            match (obj.colors.get(i).copied().flatten(), obj.weights.get(i)) {
+                (Some(c), _) => c.into_iter().for_each(|x| self.float(x)),
+                (None, Some(&w)) if w != 1.0 => self.float(w),
+                _ => {}
+            }
+            self.end();
+        }
+    }
+
+    fn faces(&mut self, doc: &Document, obj: &ObjData) {
+        let mut state = ObjState::default();
+        let at = |refs: &[u32], k: usize| refs.get(k).copied().unwrap_or(NO_INDEX);
+        for (f, face) in doc.faces.iter().enumerate() {
+            self.state(&mut state, obj, obj.face_states.get(f));
+            self.keyword(b"f");
+            let first = doc.faces.offsets()[f] as usize;
+            for (k, &v) in face.iter().enumerate() {
+                self.corner(
+                    v,
+                    at(&obj.corner_texcoords, first + k),
+                    at(&obj.corner_normals, first + k),
+                );
+            }
+            self.end();
+        }
+    }
+
+    fn lines(&mut self, obj: &ObjData) {
+        let mut state = ObjState::default();
+        for (l, line) in obj.lines.iter().enumerate() {
+            self.state(&mut state, obj, obj.line_states.get(l));
+            self.keyword(b"l");
+            let first = obj.lines.offsets()[l] as usize;
+            for (k, &v) in line.iter().enumerate() {
+                self.corner(
+                    v,
+                    obj.line_texcoords
+                        .get(first + k)
+                        .copied()
+                        .unwrap_or(NO_INDEX),
+                    NO_INDEX,
+                );
+            }
+            self.end();
+        }
+    }
+
+    /// Writes the statements that change `current` into state `id`.
+    fn state(&mut self, current: &mut ObjState, obj: &ObjData, id: Option<&u32>) {
+        let Some(next) = id.and_then(|&i| obj.states.get(i as usize)) else {
+            return;
+        };
+        let fields = [
+            ("o", &current.object, &next.object),
+            ("g", &current.group, &next.group),
+            ("s", &current.smoothing, &next.smoothing),
+            ("usemtl", &current.material, &next.material),
+        ];
+        for (keyword, old, new) in fields {
+            if let (true, Some(value)) = (old != new, new) {
+                self.line(&[keyword, value]);
+            }
+        }
+        *current = next.clone();
+    }
+}
