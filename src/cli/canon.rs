@@ -13,5 +13,8 @@ pub struct Args {
 }
 
 pub fn run(_args: Args) -> Result<ExitCode, CliError> {
-    Err(CliError::NotAvailable { command: "canon", issue: 8 })
+    Err(CliError::NotAvailable {
+        command: "canon",
+        issue: 8,
+    })
 }

@@ -10,5 +10,8 @@ pub struct Args {
 }
 
 pub fn run(_args: Args) -> Result<ExitCode, CliError> {
-    Err(CliError::NotAvailable { command: "check", issue: 3 })
+    Err(CliError::NotAvailable {
+        command: "check",
+        issue: 3,
+    })
 }

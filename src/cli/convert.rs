@@ -18,5 +18,8 @@ pub struct Args {
 }
 
 pub fn run(_args: Args) -> Result<ExitCode, CliError> {
-    Err(CliError::NotAvailable { command: "convert", issue: 3 })
+    Err(CliError::NotAvailable {
+        command: "convert",
+        issue: 3,
+    })
 }

@@ -15,5 +15,8 @@ pub struct Args {
 }
 
 pub fn run(_args: Args) -> Result<ExitCode, CliError> {
-    Err(CliError::NotAvailable { command: "diff", issue: 8 })
+    Err(CliError::NotAvailable {
+        command: "diff",
+        issue: 8,
+    })
 }

@@ -13,5 +13,8 @@ pub struct Args {
 }
 
 pub fn run(_args: Args) -> Result<ExitCode, CliError> {
-    Err(CliError::NotAvailable { command: "info", issue: 4 })
+    Err(CliError::NotAvailable {
+        command: "info",
+        issue: 4,
+    })
 }

@@ -17,5 +17,8 @@ pub struct Args {
 }
 
 pub fn run(_args: Args) -> Result<ExitCode, CliError> {
-    Err(CliError::NotAvailable { command: "mesh", issue: 5 })
+    Err(CliError::NotAvailable {
+        command: "mesh",
+        issue: 5,
+    })
 }

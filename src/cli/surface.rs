@@ -19,5 +19,8 @@ pub struct Args {
 }
 
 pub fn run(_args: Args) -> Result<ExitCode, CliError> {
-    Err(CliError::NotAvailable { command: "surface", issue: 6 })
+    Err(CliError::NotAvailable {
+        command: "surface",
+        issue: 6,
+    })
 }

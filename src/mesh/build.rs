@@ -12,7 +12,12 @@ use super::{FaceList, HalfEdgeRecord, Mesh, CUT, FLIPPED};
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum BuildError {
     #[error("face {face} corner {corner} refers to vertex {index}, but there are only {vertices} vertices")]
-    IndexOutOfRange { face: usize, corner: usize, index: u32, vertices: usize },
+    IndexOutOfRange {
+        face: usize,
+        corner: usize,
+        index: u32,
+        vertices: usize,
+    },
     #[error("face {face} has no vertices")]
     EmptyFace { face: usize },
     #[error("the mesh is too large: {what} exceeds the 2^32 - 1 limit of chimesh's u32 handles")]
@@ -48,7 +53,10 @@ impl Mesh {
     }
 
     /// [`Mesh::from_faces`] for triangles.
-    pub fn from_triangles(positions: Vec<DVec3>, triangles: &[[u32; 3]]) -> Result<Mesh, BuildError> {
+    pub fn from_triangles(
+        positions: Vec<DVec3>,
+        triangles: &[[u32; 3]],
+    ) -> Result<Mesh, BuildError> {
         Self::from_faces(positions, &FaceList::from_triangles(triangles))
     }
 
@@ -156,22 +164,35 @@ impl Mesh {
         a == b
     }
 
-    /// Gives face side `s` a free twin running the other way.
+    /// Gives face side `s` a free twin running the other way (`flag` marks
+    /// the twin as a cut side of a non-manifold edge).
     fn attach_free(&mut self, s: u32, edge: u32, flag: u8) {
         let free = self.halfedges.len() as u32;
         let dest = self.halfedges[self.halfedges[s as usize].next as usize].origin;
-        self.halfedges.push(HalfEdgeRecord { origin: dest, twin: s, edge, ..HalfEdgeRecord::EMPTY });
+        self.halfedges.push(HalfEdgeRecord {
+            origin: dest,
+            twin: s,
+            edge,
+            ..HalfEdgeRecord::EMPTY
+        });
         self.flags.push(flag);
         let rec = &mut self.halfedges[s as usize];
         rec.twin = free;
         rec.edge = edge;
-        self.flags[s as usize] |= flag;
     }
 
     /// Anchors: the first free half-edge leaving each vertex, else its first side.
     pub(super) fn set_anchors(&mut self) {
-        let free_first = self.halfedges.iter().enumerate().filter(|(_, r)| r.face == NONE);
-        let sides = self.halfedges.iter().enumerate().filter(|(_, r)| r.face != NONE);
+        let free_first = self
+            .halfedges
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| r.face == NONE);
+        let sides = self
+            .halfedges
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| r.face != NONE);
         for (h, rec) in free_first.chain(sides) {
             let slot = &mut self.vertex_out[rec.origin as usize];
             if *slot == NONE {
@@ -184,17 +205,30 @@ impl Mesh {
 fn check_sizes(vertices: usize, faces: &FaceList) -> Result<(), BuildError> {
     // Face sides plus at most as many free half-edges must fit below u32::MAX.
     if vertices >= NONE as usize {
-        return Err(BuildError::TooLarge { what: "the vertex count" });
+        return Err(BuildError::TooLarge {
+            what: "the vertex count",
+        });
     }
     if faces.n_corners().saturating_mul(2) >= NONE as usize {
-        return Err(BuildError::TooLarge { what: "twice the corner count" });
+        return Err(BuildError::TooLarge {
+            what: "twice the corner count",
+        });
     }
     for (f, face) in faces.iter().enumerate() {
         if face.is_empty() {
             return Err(BuildError::EmptyFace { face: f });
         }
-        if let Some((corner, &index)) = face.iter().enumerate().find(|(_, &i)| i as usize >= vertices) {
-            return Err(BuildError::IndexOutOfRange { face: f, corner, index, vertices });
+        if let Some((corner, &index)) = face
+            .iter()
+            .enumerate()
+            .find(|(_, &i)| i as usize >= vertices)
+        {
+            return Err(BuildError::IndexOutOfRange {
+                face: f,
+                corner,
+                index,
+                vertices,
+            });
         }
     }
     Ok(())

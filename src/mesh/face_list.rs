@@ -17,13 +17,19 @@ impl Default for FaceList {
 
 impl FaceList {
     pub fn new() -> Self {
-        Self { offsets: vec![0], indices: Vec::new() }
+        Self {
+            offsets: vec![0],
+            indices: Vec::new(),
+        }
     }
 
     pub fn with_capacity(faces: usize, corners: usize) -> Self {
         let mut offsets = Vec::with_capacity(faces + 1);
         offsets.push(0);
-        Self { offsets, indices: Vec::with_capacity(corners) }
+        Self {
+            offsets,
+            indices: Vec::with_capacity(corners),
+        }
     }
 
     /// Builds a list from flat parts.
@@ -76,7 +82,9 @@ impl FaceList {
     }
 
     pub fn iter(&self) -> impl ExactSizeIterator<Item = &[u32]> + '_ {
-        self.offsets.windows(2).map(|w| &self.indices[w[0] as usize..w[1] as usize])
+        self.offsets
+            .windows(2)
+            .map(|w| &self.indices[w[0] as usize..w[1] as usize])
     }
 
     pub fn offsets(&self) -> &[u32] {

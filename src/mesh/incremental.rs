@@ -47,7 +47,11 @@ impl Mesh {
     ///
     /// # Errors
     /// See [`AddFaceError`]; on error the mesh is unchanged.
-    pub fn add_face_in_gaps(&mut self, vertices: &[VertexId], gaps: &[Option<HalfEdgeId>]) -> Result<FaceId, AddFaceError> {
+    pub fn add_face_in_gaps(
+        &mut self,
+        vertices: &[VertexId],
+        gaps: &[Option<HalfEdgeId>],
+    ) -> Result<FaceId, AddFaceError> {
         let n = vertices.len();
         self.check_new_face(vertices, gaps)?;
         // The existing boundary half-edge for each side, if any.
@@ -111,13 +115,21 @@ impl Mesh {
             self.halfedges[a.index()].next = b.raw();
             self.halfedges[b.index()].prev = a.raw();
         }
-        for (i, _) in needs_adjust.iter().enumerate().filter(|(_, &adjust)| adjust) {
+        for (i, _) in needs_adjust
+            .iter()
+            .enumerate()
+            .filter(|(_, &adjust)| adjust)
+        {
             self.adjust_anchor(vertices[i]);
         }
         Ok(face)
     }
 
-    fn check_new_face(&self, vertices: &[VertexId], gaps: &[Option<HalfEdgeId>]) -> Result<(), AddFaceError> {
+    fn check_new_face(
+        &self,
+        vertices: &[VertexId],
+        gaps: &[Option<HalfEdgeId>],
+    ) -> Result<(), AddFaceError> {
         if vertices.len() < 3 {
             return Err(AddFaceError::TooFewVertices(vertices.len()));
         }
@@ -132,9 +144,14 @@ impl Mesh {
                 return Err(AddFaceError::ComplexVertex(v));
             }
             if let Some(Some(hint)) = gaps.get(i) {
-                let ok = hint.index() < self.n_halfedges() && self.face(*hint).is_none() && self.origin(*hint) == v;
+                let ok = hint.index() < self.n_halfedges()
+                    && self.face(*hint).is_none()
+                    && self.origin(*hint) == v;
                 if !ok {
-                    return Err(AddFaceError::BadGap { vertex: v, hint: *hint });
+                    return Err(AddFaceError::BadGap {
+                        vertex: v,
+                        hint: *hint,
+                    });
                 }
             }
         }
@@ -152,7 +169,9 @@ impl Mesh {
         let n = vertices.len();
         for i in 0..n {
             let ii = (i + 1) % n;
-            let (Some(inner_prev), Some(inner_next)) = (sides[i], sides[ii]) else { continue };
+            let (Some(inner_prev), Some(inner_next)) = (sides[i], sides[ii]) else {
+                continue;
+            };
             if self.next(inner_prev) == inner_next {
                 continue;
             }
@@ -161,7 +180,9 @@ impl Mesh {
             let mut guard = self.n_halfedges();
             loop {
                 boundary_prev = self.twin(self.next(boundary_prev));
-                guard = guard.checked_sub(1).ok_or(AddFaceError::PatchRelinkFailed(vertices[ii]))?;
+                guard = guard
+                    .checked_sub(1)
+                    .ok_or(AddFaceError::PatchRelinkFailed(vertices[ii]))?;
                 if self.face(boundary_prev).is_none() && boundary_prev != inner_prev {
                     break;
                 }
@@ -184,8 +205,18 @@ impl Mesh {
         let h = self.halfedges.len() as u32;
         let edge = self.edge_rep.len() as u32;
         self.edge_rep.push(h);
-        self.halfedges.push(HalfEdgeRecord { origin: a.raw(), twin: h + 1, edge, ..HalfEdgeRecord::EMPTY });
-        self.halfedges.push(HalfEdgeRecord { origin: b.raw(), twin: h, edge, ..HalfEdgeRecord::EMPTY });
+        self.halfedges.push(HalfEdgeRecord {
+            origin: a.raw(),
+            twin: h + 1,
+            edge,
+            ..HalfEdgeRecord::EMPTY
+        });
+        self.halfedges.push(HalfEdgeRecord {
+            origin: b.raw(),
+            twin: h,
+            edge,
+            ..HalfEdgeRecord::EMPTY
+        });
         self.flags.extend([0, 0]);
         HalfEdgeId(h)
     }

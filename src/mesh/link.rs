@@ -32,7 +32,10 @@ impl Mesh {
 
     /// Face sides come first in a bulk-built mesh, free half-edges after.
     fn face_sides_len(&self) -> usize {
-        self.halfedges.iter().position(|r| r.face == NONE).unwrap_or(self.halfedges.len())
+        self.halfedges
+            .iter()
+            .position(|r| r.face == NONE)
+            .unwrap_or(self.halfedges.len())
     }
 
     /// The vertex at `end`, before any free half-edge is re-oriented.
@@ -75,7 +78,11 @@ impl Mesh {
                 return 2 * (t - first as u32) + u32::from(t_at_dest);
             }
             // Leave the corner through its other side.
-            (l, at_dest) = if t_at_dest { (trec.next, false) } else { (trec.prev, true) };
+            (l, at_dest) = if t_at_dest {
+                (trec.next, false)
+            } else {
+                (trec.prev, true)
+            };
         }
         unreachable!("fan walk did not terminate: the face cycles are corrupt")
     }
@@ -90,8 +97,10 @@ impl Mesh {
         for &(v, _, _) in &fans {
             fans_at[v as usize] += 1;
         }
-        let mut shared: Vec<(u32, End, End)> =
-            fans.into_iter().filter(|&(v, _, _)| fans_at[v as usize] > 1).collect();
+        let mut shared: Vec<(u32, End, End)> = fans
+            .into_iter()
+            .filter(|&(v, _, _)| fans_at[v as usize] > 1)
+            .collect();
         shared.sort_unstable();
         for group in shared.chunk_by(|a, b| a.0 == b.0) {
             for (i, &(_, _, second)) in group.iter().enumerate() {

@@ -90,7 +90,14 @@ pub(crate) struct HalfEdgeRecord {
 }
 
 impl HalfEdgeRecord {
-    const EMPTY: Self = Self { origin: NONE, next: NONE, prev: NONE, twin: NONE, face: NONE, edge: NONE };
+    const EMPTY: Self = Self {
+        origin: NONE,
+        next: NONE,
+        prev: NONE,
+        twin: NONE,
+        face: NONE,
+        edge: NONE,
+    };
 }
 
 /// A polygon mesh in half-edge form. See the [module docs](self) for the
@@ -229,7 +236,8 @@ impl Mesh {
     }
     /// True when `v` is isolated or lies on a free half-edge.
     pub fn is_boundary_vertex(&self, v: VertexId) -> bool {
-        self.vertex_halfedge(v).is_none_or(|h| self.face(h).is_none())
+        self.vertex_halfedge(v)
+            .is_none_or(|h| self.face(h).is_none())
     }
     /// True when the edge has three or more faces.
     pub fn is_non_manifold_edge(&self, e: EdgeId) -> bool {
@@ -270,7 +278,10 @@ impl Mesh {
             Some(sides) => sides.iter().map(|&h| HalfEdgeId(h)).collect(),
             None => {
                 let h = self.edge_halfedge(e);
-                [h, self.twin(h)].into_iter().filter(|&x| self.face(x).is_some()).collect()
+                [h, self.twin(h)]
+                    .into_iter()
+                    .filter(|&x| self.face(x).is_some())
+                    .collect()
             }
         }
     }

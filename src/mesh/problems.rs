@@ -43,7 +43,10 @@ impl Mesh {
     /// Finds every problem listed in [`MeshProblems`].
     pub fn problems(&self) -> MeshProblems {
         MeshProblems {
-            degenerate_faces: self.faces().filter(|&f| self.is_degenerate_face(f)).collect(),
+            degenerate_faces: self
+                .faces()
+                .filter(|&f| self.is_degenerate_face(f))
+                .collect(),
             duplicate_faces: self.duplicate_faces(),
             non_manifold_edges: self.non_manifold_edges().collect(),
             non_manifold_vertices: self.non_manifold_vertices(),
@@ -74,14 +77,27 @@ impl Mesh {
         let list = self.to_face_list();
         let mut sorted = list.clone();
         for i in 0..sorted.len() {
-            let (a, b) = (sorted.offsets()[i] as usize, sorted.offsets()[i + 1] as usize);
+            let (a, b) = (
+                sorted.offsets()[i] as usize,
+                sorted.offsets()[i + 1] as usize,
+            );
             sorted.indices_mut()[a..b].sort_unstable();
         }
         let mut order: Vec<u32> = (0..list.len() as u32).collect();
-        order.sort_by(|&a, &b| sorted.face(a as usize).cmp(sorted.face(b as usize)).then(a.cmp(&b)));
+        order.sort_by(|&a, &b| {
+            sorted
+                .face(a as usize)
+                .cmp(sorted.face(b as usize))
+                .then(a.cmp(&b))
+        });
         let mut dups: Vec<DuplicateFace> = order
             .chunk_by(|&a, &b| sorted.face(a as usize) == sorted.face(b as usize))
-            .flat_map(|run| run[1..].iter().map(move |&f| DuplicateFace { face: FaceId(f), same_as: FaceId(run[0]) }))
+            .flat_map(|run| {
+                run[1..].iter().map(move |&f| DuplicateFace {
+                    face: FaceId(f),
+                    same_as: FaceId(run[0]),
+                })
+            })
             .collect();
         dups.sort_unstable_by_key(|d| d.face);
         dups

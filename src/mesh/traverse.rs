@@ -46,10 +46,18 @@ impl Iterator for Outgoing<'_> {
         let (c, entered_by_out) = self.cur?;
         self.remaining = self.remaining.checked_sub(1)?;
         let m = self.mesh;
-        let (leave, leave_at_dest) = if entered_by_out { (m.prev(c), true) } else { (c, false) };
+        let (leave, leave_at_dest) = if entered_by_out {
+            (m.prev(c), true)
+        } else {
+            (c, false)
+        };
         let t = m.twin(leave);
         let t_at_dest = leave_at_dest ^ !m.is_twin_flipped(leave);
-        let next = if t_at_dest { (m.next(t), false) } else { (t, true) };
+        let next = if t_at_dest {
+            (m.next(t), false)
+        } else {
+            (t, true)
+        };
         self.cur = (Some(next) != self.start).then_some(next);
         Some(c)
     }
@@ -78,7 +86,11 @@ impl Mesh {
 
     /// The `next`-cycle through `h`: a face's sides or a boundary loop.
     pub fn loop_from(&self, h: HalfEdgeId) -> FaceHalfEdges<'_> {
-        FaceHalfEdges { mesh: self, start: h, cur: Some(h) }
+        FaceHalfEdges {
+            mesh: self,
+            start: h,
+            cur: Some(h),
+        }
     }
 
     /// The corners of `f`, in winding order from its first vertex.
@@ -94,7 +106,12 @@ impl Mesh {
     /// `v` is on the boundary). Empty for an isolated vertex.
     pub fn outgoing(&self, v: VertexId) -> Outgoing<'_> {
         let start = self.vertex_halfedge(v).map(|h| (h, true));
-        Outgoing { mesh: self, start, cur: start, remaining: 2 * self.n_halfedges() }
+        Outgoing {
+            mesh: self,
+            start,
+            cur: start,
+            remaining: 2 * self.n_halfedges(),
+        }
     }
 
     /// Vertices joined to `v` by an edge, in rotational order (a vertex may
