@@ -18,4 +18,5 @@ pub mod render;
 pub mod surface;
 pub mod topology;
 
+pub use glam;
 pub use mesh::{EdgeId, FaceId, FaceList, HalfEdgeId, Mesh, VertexId};

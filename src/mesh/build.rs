@@ -44,11 +44,11 @@ impl Mesh {
             face_start: Vec::with_capacity(faces.len()),
             ..Mesh::default()
         };
-        mesh.push_face_sides(faces);
-        let order = mesh.sides_by_edge();
-        mesh.pair_sides(&order);
-        mesh.link_free_halfedges();
-        mesh.set_anchors();
+        let keys = mesh.push_face_sides(faces);
+        let order = sides_by_edge(&keys, mesh.positions.len());
+        mesh.pair_sides(&order, &keys);
+        mesh.link_free_halfedges(faces.n_corners());
+        mesh.set_anchors(faces.n_corners());
         Ok(mesh)
     }
 
@@ -60,17 +60,26 @@ impl Mesh {
         Self::from_faces(positions, &FaceList::from_triangles(triangles))
     }
 
-    fn push_face_sides(&mut self, faces: &FaceList) {
+    /// Lays out the face sides; returns each side's undirected key.
+    fn push_face_sides(&mut self, faces: &FaceList) -> Vec<EdgeKey> {
+        let mut keys = Vec::with_capacity(faces.n_corners());
         for (f, face) in faces.iter().enumerate() {
             let start = self.halfedges.len() as u32;
             let d = face.len() as u32;
             self.face_start.push(start);
             for (j, &v) in face.iter().enumerate() {
                 let j = j as u32;
+                let next = if j + 1 == d { 0 } else { j + 1 };
+                let prev = if j == 0 { d - 1 } else { j - 1 };
+                let w = face[next as usize];
+                keys.push(EdgeKey {
+                    lo: v.min(w),
+                    hi: v.max(w),
+                });
                 self.halfedges.push(HalfEdgeRecord {
                     origin: v,
-                    next: start + (j + 1) % d,
-                    prev: start + (j + d - 1) % d,
+                    next: start + next,
+                    prev: start + prev,
                     twin: NONE,
                     face: f as u32,
                     edge: NONE,
@@ -78,77 +87,36 @@ impl Mesh {
             }
         }
         self.flags = vec![0; self.halfedges.len()];
-    }
-
-    /// Face sides sorted by (smaller vertex, larger vertex, side id).
-    fn sides_by_edge(&self) -> Vec<u32> {
-        let n = self.halfedges.len();
-        let key = |s: usize| {
-            let a = self.halfedges[s].origin;
-            let b = self.halfedges[self.halfedges[s].next as usize].origin;
-            (a.min(b), a.max(b))
-        };
-        let mut start = vec![0u32; self.positions.len() + 1];
-        for s in 0..n {
-            start[key(s).0 as usize + 1] += 1;
-        }
-        for i in 1..start.len() {
-            start[i] += start[i - 1];
-        }
-        let mut fill = start.clone();
-        let mut order = vec![0u32; n];
-        for s in 0..n {
-            let bucket = key(s).0 as usize;
-            order[fill[bucket] as usize] = s as u32;
-            fill[bucket] += 1;
-        }
-        for w in start.windows(2) {
-            let bucket = &mut order[w[0] as usize..w[1] as usize];
-            if bucket.len() > 1 {
-                // Sides were scattered in id order, so a stable sort by the
-                // larger vertex keeps ids ascending within an edge.
-                bucket.sort_by_key(|&s| key(s as usize).1);
-            }
-        }
-        order
+        keys
     }
 
     /// Creates the edges: twins for edges with two sides, free half-edges for
     /// lone sides and for every side of a non-manifold edge.
-    fn pair_sides(&mut self, order: &[u32]) {
-        let mut i = 0;
-        while i < order.len() {
-            let key = self.side_key(order[i]);
-            let mut j = i + 1;
-            while j < order.len() && self.side_key(order[j]) == key {
-                j += 1;
-            }
+    fn pair_sides(&mut self, order: &[u32], keys: &[EdgeKey]) {
+        for group in order.chunk_by(|&a, &b| keys[a as usize] == keys[b as usize]) {
             let edge = self.edge_rep.len() as u32;
-            self.edge_rep.push(order[i]);
-            let group = &order[i..j];
-            match group {
-                [lone] => self.attach_free(*lone, edge, 0),
-                [a, b] => self.join_twins(*a, *b, edge),
-                sides => {
-                    for &s in sides {
+            self.edge_rep.push(group[0]);
+            match *group {
+                [lone] => self.attach_free(lone, edge, 0),
+                [a, b] => {
+                    let loop_edge = keys[a as usize].lo == keys[a as usize].hi;
+                    self.join_twins(a, b, edge, loop_edge);
+                }
+                _ => {
+                    for &s in group {
                         self.attach_free(s, edge, CUT);
                     }
-                    self.non_manifold.insert(edge, sides.to_vec());
+                    self.non_manifold.insert(edge, group.to_vec());
                 }
             }
-            i = j;
         }
     }
 
-    fn side_key(&self, s: u32) -> (u32, u32) {
-        let a = self.halfedges[s as usize].origin;
-        let b = self.halfedges[self.halfedges[s as usize].next as usize].origin;
-        (a.min(b), a.max(b))
-    }
-
-    fn join_twins(&mut self, a: u32, b: u32, edge: u32) {
-        let flipped = self.halfedges[a as usize].origin == self.halfedges[b as usize].origin
-            && !self.is_self_loop_side(a);
+    /// Twins two sides; they are flipped when both leave the same vertex
+    /// (a self-loop runs both ways at once and is never flipped).
+    fn join_twins(&mut self, a: u32, b: u32, edge: u32, loop_edge: bool) {
+        let flipped =
+            !loop_edge && self.halfedges[a as usize].origin == self.halfedges[b as usize].origin;
         for (x, y) in [(a, b), (b, a)] {
             let rec = &mut self.halfedges[x as usize];
             rec.twin = y;
@@ -157,11 +125,6 @@ impl Mesh {
                 self.flags[x as usize] |= FLIPPED;
             }
         }
-    }
-
-    fn is_self_loop_side(&self, s: u32) -> bool {
-        let (a, b) = self.side_key(s);
-        a == b
     }
 
     /// Gives face side `s` a free twin running the other way (`flag` marks
@@ -182,23 +145,61 @@ impl Mesh {
     }
 
     /// Anchors: the first free half-edge leaving each vertex, else its first side.
-    pub(super) fn set_anchors(&mut self) {
-        let free_first = self
-            .halfedges
-            .iter()
-            .enumerate()
-            .filter(|(_, r)| r.face == NONE);
-        let sides = self
-            .halfedges
-            .iter()
-            .enumerate()
-            .filter(|(_, r)| r.face != NONE);
-        for (h, rec) in free_first.chain(sides) {
-            let slot = &mut self.vertex_out[rec.origin as usize];
+    fn set_anchors(&mut self, n_sides: usize) {
+        for h in (n_sides..self.halfedges.len()).chain(0..n_sides) {
+            let slot = &mut self.vertex_out[self.halfedges[h].origin as usize];
             if *slot == NONE {
                 *slot = h as u32;
             }
         }
+    }
+}
+
+/// The undirected vertex pair of a side, smaller id first.
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+struct EdgeKey {
+    lo: u32,
+    hi: u32,
+}
+
+/// Side ids sorted by (key, id): a counting sort on the smaller vertex, then
+/// an insertion sort of each (small) bucket on the larger one.
+fn sides_by_edge(keys: &[EdgeKey], n_vertices: usize) -> Vec<u32> {
+    let mut start = vec![0u32; n_vertices + 1];
+    for k in keys {
+        start[k.lo as usize + 1] += 1;
+    }
+    for i in 1..start.len() {
+        start[i] += start[i - 1];
+    }
+    let mut fill = start.clone();
+    let mut order = vec![0u32; keys.len()];
+    for (s, k) in keys.iter().enumerate() {
+        let slot = &mut fill[k.lo as usize];
+        order[*slot as usize] = s as u32;
+        *slot += 1;
+    }
+    for w in start.windows(2) {
+        insertion_sort_by_hi(&mut order[w[0] as usize..w[1] as usize], keys);
+    }
+    order
+}
+
+/// Stable, so ids stay ascending within an edge; buckets average six sides.
+fn insertion_sort_by_hi(bucket: &mut [u32], keys: &[EdgeKey]) {
+    if bucket.len() > 32 {
+        bucket.sort_by_key(|&s| keys[s as usize].hi);
+        return;
+    }
+    for i in 1..bucket.len() {
+        let s = bucket[i];
+        let hi = keys[s as usize].hi;
+        let mut j = i;
+        while j > 0 && keys[bucket[j - 1] as usize].hi > hi {
+            bucket[j] = bucket[j - 1];
+            j -= 1;
+        }
+        bucket[j] = s;
     }
 }
 

@@ -8,7 +8,12 @@
 //! new corner fills. The mesher knows this geometrically; the topology alone
 //! cannot.
 
+use smallvec::SmallVec;
+
 use super::{FaceId, HalfEdgeId, HalfEdgeRecord, Mesh, VertexId};
+
+/// Per-corner scratch: triangles and quads stay on the stack.
+type Corners<T> = SmallVec<[T; 6]>;
 
 /// Why a face cannot be added incrementally. The bulk builder
 /// ([`Mesh::from_faces`]) accepts all of these configurations; `add_face`
@@ -55,7 +60,7 @@ impl Mesh {
         let n = vertices.len();
         self.check_new_face(vertices, gaps)?;
         // The existing boundary half-edge for each side, if any.
-        let mut sides: Vec<Option<HalfEdgeId>> = Vec::with_capacity(n);
+        let mut sides: Corners<Option<HalfEdgeId>> = SmallVec::with_capacity(n);
         for i in 0..n {
             let (a, b) = (vertices[i], vertices[(i + 1) % n]);
             let found = self.find_halfedge(a, b);
@@ -64,16 +69,16 @@ impl Mesh {
             }
             sides.push(found);
         }
-        let mut next_cache: Vec<(HalfEdgeId, HalfEdgeId)> = Vec::with_capacity(3 * n);
+        let mut next_cache: SmallVec<[(HalfEdgeId, HalfEdgeId); 18]> = SmallVec::new();
         self.relink_patches(vertices, &sides, &mut next_cache)?;
 
-        let inner: Vec<HalfEdgeId> = (0..n)
+        let inner: Corners<HalfEdgeId> = (0..n)
             .map(|i| sides[i].unwrap_or_else(|| self.new_edge(vertices[i], vertices[(i + 1) % n])))
             .collect();
         let face = FaceId::new(self.face_start.len());
         self.face_start.push(inner[0].raw());
 
-        let mut needs_adjust = vec![false; n];
+        let mut needs_adjust: Corners<bool> = smallvec::smallvec![false; n];
         for i in 0..n {
             let ii = (i + 1) % n;
             let v = vertices[ii];
@@ -164,7 +169,7 @@ impl Mesh {
         &self,
         vertices: &[VertexId],
         sides: &[Option<HalfEdgeId>],
-        next_cache: &mut Vec<(HalfEdgeId, HalfEdgeId)>,
+        next_cache: &mut SmallVec<[(HalfEdgeId, HalfEdgeId); 18]>,
     ) -> Result<(), AddFaceError> {
         let n = vertices.len();
         for i in 0..n {

@@ -19,8 +19,9 @@ use super::{Mesh, FLIPPED};
 type End = u32;
 
 impl Mesh {
-    pub(super) fn link_free_halfedges(&mut self) {
-        let first = self.face_sides_len();
+    /// Face sides come first in a bulk-built mesh (`first` of them), free
+    /// half-edges after.
+    pub(super) fn link_free_halfedges(&mut self, first: usize) {
         let n_free = self.halfedges.len() - first;
         if n_free == 0 {
             return;
@@ -28,14 +29,6 @@ impl Mesh {
         let mut link = self.fan_ends(first, n_free);
         self.chain_fans(first, &mut link);
         self.orient_loops(first, &link);
-    }
-
-    /// Face sides come first in a bulk-built mesh, free half-edges after.
-    fn face_sides_len(&self) -> usize {
-        self.halfedges
-            .iter()
-            .position(|r| r.face == NONE)
-            .unwrap_or(self.halfedges.len())
     }
 
     /// The vertex at `end`, before any free half-edge is re-oriented.
