@@ -8,7 +8,12 @@
 //! new corner fills. The mesher knows this geometrically; the topology alone
 //! cannot.
 
+use smallvec::SmallVec;
+
 use super::{FaceId, HalfEdgeId, HalfEdgeRecord, Mesh, VertexId};
+
+/// Per-corner scratch: triangles and quads stay on the stack.
+type Corners<T> = SmallVec<[T; 6]>;
 
 /// Why a face cannot be added incrementally. The bulk builder
 /// ([`Mesh::from_faces`]) accepts all of these configurations; `add_face`
@@ -47,11 +52,15 @@ impl Mesh {
     ///
     /// # Errors
     /// See [`AddFaceError`]; on error the mesh is unchanged.
-    pub fn add_face_in_gaps(&mut self, vertices: &[VertexId], gaps: &[Option<HalfEdgeId>]) -> Result<FaceId, AddFaceError> {
+    pub fn add_face_in_gaps(
+        &mut self,
+        vertices: &[VertexId],
+        gaps: &[Option<HalfEdgeId>],
+    ) -> Result<FaceId, AddFaceError> {
         let n = vertices.len();
         self.check_new_face(vertices, gaps)?;
         // The existing boundary half-edge for each side, if any.
-        let mut sides: Vec<Option<HalfEdgeId>> = Vec::with_capacity(n);
+        let mut sides: Corners<Option<HalfEdgeId>> = SmallVec::with_capacity(n);
         for i in 0..n {
             let (a, b) = (vertices[i], vertices[(i + 1) % n]);
             let found = self.find_halfedge(a, b);
@@ -60,16 +69,16 @@ impl Mesh {
             }
             sides.push(found);
         }
-        let mut next_cache: Vec<(HalfEdgeId, HalfEdgeId)> = Vec::with_capacity(3 * n);
+        let mut next_cache: SmallVec<[(HalfEdgeId, HalfEdgeId); 18]> = SmallVec::new();
         self.relink_patches(vertices, &sides, &mut next_cache)?;
 
-        let inner: Vec<HalfEdgeId> = (0..n)
+        let inner: Corners<HalfEdgeId> = (0..n)
             .map(|i| sides[i].unwrap_or_else(|| self.new_edge(vertices[i], vertices[(i + 1) % n])))
             .collect();
         let face = FaceId::new(self.face_start.len());
         self.face_start.push(inner[0].raw());
 
-        let mut needs_adjust = vec![false; n];
+        let mut needs_adjust: Corners<bool> = smallvec::smallvec![false; n];
         for i in 0..n {
             let ii = (i + 1) % n;
             let v = vertices[ii];
@@ -111,13 +120,21 @@ impl Mesh {
             self.halfedges[a.index()].next = b.raw();
             self.halfedges[b.index()].prev = a.raw();
         }
-        for (i, _) in needs_adjust.iter().enumerate().filter(|(_, &adjust)| adjust) {
+        for (i, _) in needs_adjust
+            .iter()
+            .enumerate()
+            .filter(|(_, &adjust)| adjust)
+        {
             self.adjust_anchor(vertices[i]);
         }
         Ok(face)
     }
 
-    fn check_new_face(&self, vertices: &[VertexId], gaps: &[Option<HalfEdgeId>]) -> Result<(), AddFaceError> {
+    fn check_new_face(
+        &self,
+        vertices: &[VertexId],
+        gaps: &[Option<HalfEdgeId>],
+    ) -> Result<(), AddFaceError> {
         if vertices.len() < 3 {
             return Err(AddFaceError::TooFewVertices(vertices.len()));
         }
@@ -132,9 +149,14 @@ impl Mesh {
                 return Err(AddFaceError::ComplexVertex(v));
             }
             if let Some(Some(hint)) = gaps.get(i) {
-                let ok = hint.index() < self.n_halfedges() && self.face(*hint).is_none() && self.origin(*hint) == v;
+                let ok = hint.index() < self.n_halfedges()
+                    && self.face(*hint).is_none()
+                    && self.origin(*hint) == v;
                 if !ok {
-                    return Err(AddFaceError::BadGap { vertex: v, hint: *hint });
+                    return Err(AddFaceError::BadGap {
+                        vertex: v,
+                        hint: *hint,
+                    });
                 }
             }
         }
@@ -147,12 +169,14 @@ impl Mesh {
         &self,
         vertices: &[VertexId],
         sides: &[Option<HalfEdgeId>],
-        next_cache: &mut Vec<(HalfEdgeId, HalfEdgeId)>,
+        next_cache: &mut SmallVec<[(HalfEdgeId, HalfEdgeId); 18]>,
     ) -> Result<(), AddFaceError> {
         let n = vertices.len();
         for i in 0..n {
             let ii = (i + 1) % n;
-            let (Some(inner_prev), Some(inner_next)) = (sides[i], sides[ii]) else { continue };
+            let (Some(inner_prev), Some(inner_next)) = (sides[i], sides[ii]) else {
+                continue;
+            };
             if self.next(inner_prev) == inner_next {
                 continue;
             }
@@ -161,7 +185,9 @@ impl Mesh {
             let mut guard = self.n_halfedges();
             loop {
                 boundary_prev = self.twin(self.next(boundary_prev));
-                guard = guard.checked_sub(1).ok_or(AddFaceError::PatchRelinkFailed(vertices[ii]))?;
+                guard = guard
+                    .checked_sub(1)
+                    .ok_or(AddFaceError::PatchRelinkFailed(vertices[ii]))?;
                 if self.face(boundary_prev).is_none() && boundary_prev != inner_prev {
                     break;
                 }
@@ -184,8 +210,18 @@ impl Mesh {
         let h = self.halfedges.len() as u32;
         let edge = self.edge_rep.len() as u32;
         self.edge_rep.push(h);
-        self.halfedges.push(HalfEdgeRecord { origin: a.raw(), twin: h + 1, edge, ..HalfEdgeRecord::EMPTY });
-        self.halfedges.push(HalfEdgeRecord { origin: b.raw(), twin: h, edge, ..HalfEdgeRecord::EMPTY });
+        self.halfedges.push(HalfEdgeRecord {
+            origin: a.raw(),
+            twin: h + 1,
+            edge,
+            ..HalfEdgeRecord::EMPTY
+        });
+        self.halfedges.push(HalfEdgeRecord {
+            origin: b.raw(),
+            twin: h,
+            edge,
+            ..HalfEdgeRecord::EMPTY
+        });
         self.flags.extend([0, 0]);
         HalfEdgeId(h)
     }
