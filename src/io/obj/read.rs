@@ -204,7 +204,7 @@ impl Reader<'_> {
             }
             let parsed = fast_float2::parse_partial::<f64, _>(s).ok();
             let (x, len) = parsed
-                .filter(|&(_, len)| s.get(len).map_or(true, |&b| is_blank(b)))
+                .filter(|&(_, len)| s.get(len).is_none_or(|&b| is_blank(b)))
                 .ok_or_else(|| self.error(form, s))?;
             if n == N {
                 return Err(self.error(form, s));
@@ -308,18 +308,22 @@ impl Reader<'_> {
         let corners = self.corners(rest, "face corners `v`, `v/vt`, `v//vn` or `v/vt/vn`")?;
         let before = self.face_indices.len();
         let obj = &mut self.doc.obj;
-        if corners.iter().any(|c| c.t != NO_INDEX) {
-            backfill(&mut obj.corner_texcoords, before, NO_INDEX);
-        }
-        if corners.iter().any(|c| c.n != NO_INDEX) {
-            backfill(&mut obj.corner_normals, before, NO_INDEX);
-        }
+        let with_t = keep(
+            &mut obj.corner_texcoords,
+            before,
+            corners.iter().any(|c| c.t != NO_INDEX),
+        );
+        let with_n = keep(
+            &mut obj.corner_normals,
+            before,
+            corners.iter().any(|c| c.n != NO_INDEX),
+        );
         for c in &corners {
             self.face_indices.push(c.v);
-            if !obj.corner_texcoords.is_empty() {
+            if with_t {
                 obj.corner_texcoords.push(c.t);
             }
-            if !obj.corner_normals.is_empty() {
+            if with_n {
                 obj.corner_normals.push(c.n);
             }
         }
@@ -339,10 +343,11 @@ impl Reader<'_> {
         }
         let before = self.doc.obj.lines.n_corners();
         let obj = &mut self.doc.obj;
-        if corners.iter().any(|c| c.t != NO_INDEX) {
-            backfill(&mut obj.line_texcoords, before, NO_INDEX);
-        }
-        if !obj.line_texcoords.is_empty() {
+        if keep(
+            &mut obj.line_texcoords,
+            before,
+            corners.iter().any(|c| c.t != NO_INDEX),
+        ) {
             obj.line_texcoords.extend(corners.iter().map(|c| c.t));
         }
         obj.lines
@@ -448,6 +453,15 @@ impl Reader<'_> {
         }
         Ok(self.doc)
     }
+}
+
+/// Whether a per-corner array is kept: once any corner has a value, every
+/// earlier corner gets [`NO_INDEX`] and every later one an entry.
+fn keep(v: &mut Vec<u32>, corners_before: usize, any_here: bool) -> bool {
+    if any_here && v.is_empty() {
+        v.resize(corners_before, NO_INDEX);
+    }
+    any_here || !v.is_empty()
 }
 
 /// Pads `v` with `fill` up to length `k` (values before the first explicit one).

@@ -80,7 +80,9 @@ pub(crate) fn parse_header(bytes: &[u8], file: &str) -> Result<Header, IoError> 
         };
         let n = lines.number;
         let text = std::str::from_utf8(raw).map_err(|_| syntax(n, "an ASCII header line", raw))?;
-        match statement(text).map_err(|expected| syntax(n, &expected, raw))? {
+        let parsed = statement(text)
+            .map_err(|(expected, token)| syntax(n, &expected, token.unwrap_or(text).as_bytes()));
+        match parsed? {
             Statement::Format(e) if encoding.is_none() => encoding = Some(e),
             Statement::Format(_) => return Err(syntax(n, "a single `format` line", raw)),
             Statement::Comment(c) => comments.push(c.to_string()),
@@ -141,21 +143,42 @@ impl<'a> Lines<'a> {
     }
 }
 
+/// What was expected, and the offending word when it is not the whole line.
+type Expected<'a> = (String, Option<&'a str>);
+
 /// One header line, or the form that was expected for its keyword.
-fn statement(line: &str) -> Result<Statement<'_>, String> {
+fn statement(line: &str) -> Result<Statement<'_>, Expected<'_>> {
     let keyword = line.split([' ', '\t']).next().unwrap_or("");
     let (parsed, form): (IResult<&str, Statement<'_>>, String) = match keyword {
-        "format" => (all_consuming(format_line).parse(line), FORMAT_FORM.to_string()),
-        "comment" => (free_text("comment").map(Statement::Comment).parse(line), "`comment TEXT`".into()),
-        "obj_info" => (free_text("obj_info").map(Statement::ObjInfo).parse(line), "`obj_info TEXT`".into()),
-        "element" => (all_consuming(element_line).parse(line), "`element NAME COUNT`".into()),
+        "format" => (
+            all_consuming(format_line).parse(line),
+            FORMAT_FORM.to_string(),
+        ),
+        "comment" => (
+            free_text("comment").map(Statement::Comment).parse(line),
+            "`comment TEXT`".into(),
+        ),
+        "obj_info" => (
+            free_text("obj_info").map(Statement::ObjInfo).parse(line),
+            "`obj_info TEXT`".into(),
+        ),
+        "element" => (
+            all_consuming(element_line).parse(line),
+            "`element NAME COUNT`".into(),
+        ),
         "property" => return property_line(line),
-        "end_header" => (all_consuming((tag("end_header"), space0)).map(|_| Statement::EndHeader).parse(line), "`end_header`".into()),
+        "end_header" => (
+            all_consuming((tag("end_header"), space0))
+                .map(|_| Statement::EndHeader)
+                .parse(line),
+            "`end_header`".into(),
+        ),
         _ => {
-            return Err("a header line (`format`, `comment`, `obj_info`, `element`, `property` or `end_header`)".into())
+            let form = "a header line (`format`, `comment`, `obj_info`, `element`, `property` or `end_header`)";
+            return Err((form.into(), None));
         }
     };
-    parsed.map(|(_, s)| s).map_err(|_| form)
+    parsed.map(|(_, s)| s).map_err(|_| (form, None))
 }
 
 fn word(i: &str) -> IResult<&str, &str> {
@@ -189,17 +212,14 @@ fn element_line(i: &str) -> IResult<&str, Statement<'_>> {
         .parse(i)
 }
 
-fn property_line(line: &str) -> Result<Statement<'_>, String> {
+fn property_line(line: &str) -> Result<Statement<'_>, Expected<'_>> {
     let words: Vec<&str> = line.split([' ', '\t']).filter(|w| !w.is_empty()).collect();
-    let ty = |w: &str| TypeName::parse(w).ok_or_else(|| format!("{TYPES} instead of `{w}`"));
+    let ty = |w| TypeName::parse(w).ok_or((TYPES.to_string(), Some(w)));
     match words.as_slice() {
         ["property", "list", count, item, name] => {
             let count = ty(count)?;
             if count.scalar.is_float() {
-                return Err(format!(
-                    "an integer list count type instead of `{}`",
-                    count.as_str()
-                ));
+                return Err(("an integer list count type".into(), Some(words[2])));
             }
             Ok(Statement::Property(PropertyDecl {
                 name: name.to_string(),
@@ -209,12 +229,15 @@ fn property_line(line: &str) -> Result<Statement<'_>, String> {
                 },
             }))
         }
-        ["property", "list", ..] => Err("`property list COUNT_TYPE ITEM_TYPE NAME`".into()),
+        ["property", "list", ..] => Err(("`property list COUNT_TYPE ITEM_TYPE NAME`".into(), None)),
         ["property", t, name] => Ok(Statement::Property(PropertyDecl {
             name: name.to_string(),
             kind: PropertyKind::Scalar(ty(t)?),
         })),
-        _ => Err("`property TYPE NAME` or `property list COUNT_TYPE ITEM_TYPE NAME`".into()),
+        _ => Err((
+            "`property TYPE NAME` or `property list COUNT_TYPE ITEM_TYPE NAME`".into(),
+            None,
+        )),
     }
 }
 

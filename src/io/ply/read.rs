@@ -262,18 +262,22 @@ impl<'a> Body<'a> {
         let body = &self.bytes[self.pos..self.pos + count * stride];
         let mut offset = 0;
         let mut axes = [(0usize, Scalar::F32); 3];
+        let mut has_positions = false;
         for (p, sink) in decl.properties.iter().zip(sinks.iter_mut()) {
             let PropertyKind::Scalar(t) = p.kind else {
                 unreachable!("fixed records hold scalars only")
             };
             match sink {
                 Sink::Scalar(col) => extend_strided(col, body, stride, offset, self.big),
-                Sink::Position(a) => axes[*a] = (offset, t.scalar),
+                Sink::Position(a) => {
+                    axes[*a] = (offset, t.scalar);
+                    has_positions = true;
+                }
                 _ => unreachable!("fixed records hold scalars only"),
             }
             offset += t.scalar.size();
         }
-        if !self.positions.is_empty() {
+        if has_positions {
             fill_positions(&mut self.positions, body, stride, axes, self.big);
         }
         self.pos += count * stride;

@@ -1,0 +1,437 @@
+//! PLY reading and writing against the hand-made fixtures in fixtures/io/
+//! (see fixtures/io/README.md), with ply-rs-bw as the differential oracle.
+
+use std::path::{Path, PathBuf};
+
+use chimesh::io::ply::{Column, PropertyData, PropertyKind, Scalar, TypeName};
+use chimesh::io::{self, BadCorner, Document, Format, IoError};
+use chimesh::mesh::BuildError;
+use glam::DVec3;
+
+fn fixture(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fixtures/io")
+        .join(name)
+}
+
+fn read(name: &str) -> Document {
+    let bytes = std::fs::read(fixture(name)).unwrap();
+    io::read_bytes(&bytes, name, Some(Format::PlyAscii)).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn faces(doc: &Document) -> Vec<Vec<u32>> {
+    doc.faces.iter().map(<[u32]>::to_vec).collect()
+}
+
+fn column<'a>(doc: &'a Document, element: &str, property: &str) -> &'a Column {
+    match &doc
+        .ply
+        .element(element)
+        .unwrap()
+        .property(property)
+        .unwrap()
+        .data
+    {
+        PropertyData::Scalar(c) => c,
+        other => panic!("{element}.{property} is {other:?}"),
+    }
+}
+
+const CUBE: [[f64; 3]; 8] = [
+    [0., 0., 0.],
+    [1., 0., 0.],
+    [1., 1., 0.],
+    [0., 1., 0.],
+    [0., 0., 1.],
+    [1., 0., 1.],
+    [1., 1., 1.],
+    [0., 1., 1.],
+];
+const CUBE_FACES: [[u32; 4]; 6] = [
+    [0, 3, 2, 1],
+    [4, 5, 6, 7],
+    [0, 1, 5, 4],
+    [1, 2, 6, 5],
+    [2, 3, 7, 6],
+    [3, 0, 4, 7],
+];
+
+fn assert_cube(doc: &Document) {
+    let p: Vec<[f64; 3]> = doc.positions.iter().map(|p| p.to_array()).collect();
+    assert_eq!(p, CUBE);
+    assert_eq!(faces(doc), CUBE_FACES.map(|f| f.to_vec()));
+}
+
+const GOOD: &[&str] = &[
+    "cube-quads-colors.ply",
+    "crlf-line-endings.ply",
+    "binary-le-cube.ply",
+    "binary-be-cube.ply",
+    "type-aliases-int8-to-float64.ply",
+    "list-counts-ushort-uint.ply",
+    "vertex-index-name.ply",
+    "mixed-polygons.ply",
+    "custom-elements.ply",
+    "point-cloud-no-faces.ply",
+    "index-out-of-range.ply",
+];
+
+#[test]
+fn cube_with_colours_keeps_every_property() {
+    let doc = read("cube-quads-colors.ply");
+    assert_cube(&doc);
+    assert_eq!(doc.comments, ["a cube of quads"]);
+    assert_eq!(
+        column(&doc, "vertex", "red"),
+        &Column::U8(vec![255, 0, 0, 10, 1, 4, 7, 10])
+    );
+    assert_eq!(
+        column(&doc, "vertex", "quality"),
+        &Column::F32(vec![0.5, 0.25, 1., 2., 3., 4., 5., 6.])
+    );
+    assert_eq!(
+        column(&doc, "face", "flags"),
+        &Column::I32(vec![1, 2, 3, 4, 5, 6])
+    );
+}
+
+#[test]
+fn crlf_and_both_binary_encodings_read_the_same_cube() {
+    assert_cube(&read("crlf-line-endings.ply"));
+    assert_eq!(
+        read("crlf-line-endings.ply").comments,
+        ["written with CRLF"]
+    );
+    let (le, be) = (read("binary-le-cube.ply"), read("binary-be-cube.ply"));
+    assert_cube(&le);
+    assert_eq!(le.positions, be.positions);
+    assert_eq!(le.faces, be.faces);
+    assert_eq!(
+        column(&le, "vertex", "green"),
+        &Column::U8(vec![255, 225, 195, 165, 135, 105, 75, 45])
+    );
+    assert_eq!(
+        column(&be, "vertex", "green"),
+        column(&le, "vertex", "green")
+    );
+}
+
+#[test]
+fn every_type_and_alias_keeps_its_range_and_spelling() {
+    let doc = read("type-aliases-int8-to-float64.ply");
+    assert_eq!(doc.positions[0], DVec3::new(0.1, 0.2f32 as f64, 0.3));
+    assert_eq!(column(&doc, "vertex", "a"), &Column::I8(vec![-128, 127, 0]));
+    assert_eq!(column(&doc, "vertex", "b"), &Column::U8(vec![255, 0, 1]));
+    assert_eq!(
+        column(&doc, "vertex", "c"),
+        &Column::I16(vec![-32768, 32767, 0])
+    );
+    assert_eq!(column(&doc, "vertex", "d"), &Column::U16(vec![65535, 0, 1]));
+    assert_eq!(
+        column(&doc, "vertex", "e"),
+        &Column::I32(vec![i32::MIN, i32::MAX, 0])
+    );
+    assert_eq!(
+        column(&doc, "vertex", "f"),
+        &Column::U32(vec![u32::MAX, 0, 1])
+    );
+    let y = doc.ply.element("vertex").unwrap().property("y").unwrap();
+    assert_eq!(
+        y.kind,
+        PropertyKind::Scalar(TypeName {
+            scalar: Scalar::F32,
+            alias: true
+        })
+    );
+    let (bytes, _) = io::to_bytes(&doc, Format::PlyAscii).unwrap();
+    insta::assert_snapshot!(String::from_utf8(bytes).unwrap());
+}
+
+#[test]
+fn ushort_and_uint_list_counts_are_accepted() {
+    let doc = read("list-counts-ushort-uint.ply");
+    assert_eq!(faces(&doc), [vec![0, 1, 2], vec![0, 2, 3]]);
+    let weights = &doc
+        .ply
+        .element("face")
+        .unwrap()
+        .property("weights")
+        .unwrap()
+        .data;
+    assert_eq!(
+        weights,
+        &PropertyData::List {
+            offsets: vec![0, 2, 2],
+            values: Column::F32(vec![0.5, 0.25])
+        }
+    );
+    let (bytes, _) = io::to_bytes(&doc, Format::PlyAscii).unwrap();
+    insta::assert_snapshot!(String::from_utf8(bytes).unwrap());
+}
+
+#[test]
+fn vertex_index_is_a_face_list_too() {
+    assert_eq!(faces(&read("vertex-index-name.ply")), [vec![0, 1, 2]]);
+}
+
+#[test]
+fn mixed_polygons_and_reordered_coordinates() {
+    let doc = read("mixed-polygons.ply");
+    assert_eq!(
+        faces(&doc),
+        [vec![0, 1, 2], vec![0, 2, 3, 4], vec![2, 1, 5, 6, 4]]
+    );
+    // Properties are declared z, y, x.
+    assert_eq!(doc.positions[1], DVec3::new(1., 0., 0.));
+    assert_eq!(doc.positions[6], DVec3::new(2., 1.5, 0.));
+    let mesh = doc.to_mesh().unwrap();
+    assert_eq!((mesh.n_vertices(), mesh.n_faces()), (7, 3));
+}
+
+#[test]
+fn custom_elements_keep_their_order_and_data() {
+    let doc = read("custom-elements.ply");
+    let names: Vec<&str> = doc.ply.elements.iter().map(|e| e.name.as_str()).collect();
+    assert_eq!(names, ["material", "vertex", "face", "edge"]);
+    assert_eq!(
+        column(&doc, "material", "shininess"),
+        &Column::F32(vec![0.5, 0.75])
+    );
+    assert_eq!(
+        column(&doc, "vertex", "material_index"),
+        &Column::I16(vec![0, 1, 1])
+    );
+    assert_eq!(column(&doc, "edge", "crease"), &Column::U8(vec![1, 0]));
+    let (bytes, report) = io::to_bytes(&doc, Format::PlyAscii).unwrap();
+    assert!(report.dropped.is_empty());
+    insta::assert_snapshot!(String::from_utf8(bytes).unwrap());
+}
+
+#[test]
+fn point_cloud_has_no_faces() {
+    let doc = read("point-cloud-no-faces.ply");
+    assert_eq!(doc.positions, [DVec3::ZERO, DVec3::new(1., 2., 3.)]);
+    assert!(doc.faces.is_empty());
+    assert!(doc.ply.element("face").is_none());
+}
+
+#[test]
+fn out_of_range_index_is_kept_and_reported() {
+    let doc = read("index-out-of-range.ply");
+    assert_eq!(faces(&doc), [vec![0, 1, 2], vec![0, 7, 8]]);
+    assert_eq!(
+        doc.out_of_range_corners(),
+        [BadCorner {
+            face: 1,
+            corner: 2,
+            index: 8
+        }]
+    );
+    assert_eq!(
+        doc.to_mesh().unwrap_err(),
+        BuildError::IndexOutOfRange {
+            face: 1,
+            corner: 2,
+            index: 8,
+            vertices: 8
+        }
+    );
+}
+
+#[test]
+fn a_tiny_file_declaring_billions_is_refused_before_allocating() {
+    let err = io::read(&fixture("err-huge-count-tiny-file.ply")).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            IoError::TooManyElements {
+                count: 4_000_000_000,
+                min_bytes: 12,
+                available: 600,
+                ..
+            }
+        ),
+        "{err}"
+    );
+}
+
+#[test]
+fn every_bad_file_has_a_clear_error() {
+    insta::glob!("../fixtures/io", "err-*.ply", |path| {
+        let name = path.file_name().unwrap().to_str().unwrap();
+        let bytes = std::fs::read(path).unwrap();
+        let err = io::read_bytes(&bytes, name, Some(Format::PlyAscii)).unwrap_err();
+        insta::assert_snapshot!(err.to_string());
+    });
+}
+
+#[test]
+fn every_fixture_round_trips_bit_exactly_in_every_encoding() {
+    for name in GOOD {
+        let doc = read(name);
+        for format in [Format::PlyAscii, Format::PlyBinaryLe, Format::PlyBinaryBe] {
+            let (bytes, report) = io::to_bytes(&doc, format).unwrap();
+            assert!(report.dropped.is_empty(), "{name}: {:?}", report.dropped);
+            let back = io::read_bytes(&bytes, name, None).unwrap();
+            assert_eq!(back, doc, "{name} as {format:?}");
+            assert_eq!(
+                io::to_bytes(&back, format).unwrap().0,
+                bytes,
+                "{name} as {format:?} is not deterministic"
+            );
+        }
+    }
+}
+
+#[test]
+fn ascii_output_of_a_binary_file() {
+    let (bytes, _) = io::to_bytes(&read("binary-be-cube.ply"), Format::PlyAscii).unwrap();
+    insta::assert_snapshot!(String::from_utf8(bytes).unwrap());
+}
+
+#[test]
+fn fresh_documents_get_double_positions_and_uchar_counts() {
+    let mesh =
+        chimesh::Mesh::from_triangles(vec![DVec3::ZERO, DVec3::X, DVec3::Y], &[[0, 1, 2]]).unwrap();
+    let doc = Document::from_mesh(&mesh);
+    let (bytes, _) = io::to_bytes(&doc, Format::PlyAscii).unwrap();
+    insta::assert_snapshot!(String::from_utf8(bytes).unwrap());
+    let back = io::read_bytes(
+        &io::to_bytes(&doc, Format::PlyBinaryLe).unwrap().0,
+        "m.ply",
+        None,
+    )
+    .unwrap();
+    assert_eq!(back.to_mesh().unwrap().to_face_list(), mesh.to_face_list());
+    assert_eq!(back.positions, mesh.positions());
+}
+
+#[test]
+fn a_polygon_too_long_for_its_count_type_is_refused_and_the_old_file_kept() {
+    let mut doc = read("vertex-index-name.ply");
+    doc.faces.push(&[0; 300]);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out.ply");
+    std::fs::write(&out, b"previous").unwrap();
+    let err = io::write(&out, &doc, Format::PlyBinaryLe).unwrap_err();
+    insta::assert_snapshot!(err
+        .to_string()
+        .replace(&dir.path().display().to_string(), "DIR"));
+    assert_eq!(std::fs::read(&out).unwrap(), b"previous");
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        1,
+        "no temporary file is left"
+    );
+}
+
+#[test]
+fn formats_from_paths_and_names() {
+    assert_eq!(
+        Format::from_path(Path::new("a/b.PLY")),
+        Some(Format::PlyBinaryLe)
+    );
+    assert_eq!(Format::from_path(Path::new("b.obj")), Some(Format::Obj));
+    assert_eq!(Format::from_path(Path::new("b.stl")), None);
+    assert_eq!(Format::from_name("ply"), Some(Format::PlyAscii));
+    assert_eq!(Format::from_name("ply-le"), Some(Format::PlyBinaryLe));
+    assert_eq!(Format::from_name("ply-be"), Some(Format::PlyBinaryBe));
+    assert_eq!(Format::from_name("obj"), Some(Format::Obj));
+    assert_eq!(Format::from_name("stl"), None);
+}
+
+#[test]
+fn sniffing_without_an_extension() {
+    let bytes = std::fs::read(fixture("binary-le-cube.ply")).unwrap();
+    assert_cube(&io::read_bytes(&bytes, "noext", None).unwrap());
+    let err = io::read_bytes(b"v 0 0 0\n", "noext", None).unwrap_err();
+    assert!(matches!(err, IoError::UnknownFormat { .. }));
+}
+
+// ------------------------------------------------------------ differential
+
+fn oracle_number(p: &ply_rs_bw::ply::Property) -> f64 {
+    use ply_rs_bw::ply::Property as P;
+    match *p {
+        P::Char(x) => x.into(),
+        P::UChar(x) => x.into(),
+        P::Short(x) => x.into(),
+        P::UShort(x) => x.into(),
+        P::Int(x) => x.into(),
+        P::UInt(x) => x.into(),
+        P::Float(x) => x.into(),
+        P::Double(x) => x,
+        _ => panic!("not a scalar: {p:?}"),
+    }
+}
+
+fn oracle_list(p: &ply_rs_bw::ply::Property) -> Vec<u32> {
+    use ply_rs_bw::ply::Property as P;
+    match p {
+        P::ListChar(v) => v.iter().map(|&x| x as u32).collect(),
+        P::ListUChar(v) => v.iter().map(|&x| x as u32).collect(),
+        P::ListShort(v) => v.iter().map(|&x| x as u32).collect(),
+        P::ListUShort(v) => v.iter().map(|&x| x as u32).collect(),
+        P::ListInt(v) => v.iter().map(|&x| x as u32).collect(),
+        P::ListUInt(v) => v.clone(),
+        _ => panic!("not an integer list: {p:?}"),
+    }
+}
+
+#[test]
+fn ply_rs_bw_reads_the_same_positions_and_faces_from_every_fixture() {
+    let parser = ply_rs_bw::parser::Parser::<ply_rs_bw::ply::DefaultElement>::new();
+    for name in GOOD {
+        let ours = read(name);
+        let mut file = std::io::BufReader::new(std::fs::File::open(fixture(name)).unwrap());
+        let Ok(theirs) = parser.read_ply(&mut file) else {
+            // ply-rs-bw cannot read CRLF headers or uint list counts; record which.
+            assert!(
+                ["crlf-line-endings.ply", "list-counts-ushort-uint.ply"].contains(name),
+                "ply-rs-bw failed on {name}"
+            );
+            continue;
+        };
+        let vertices = &theirs.payload["vertex"];
+        assert_eq!(vertices.len(), ours.positions.len(), "{name}");
+        for (v, p) in vertices.iter().zip(&ours.positions) {
+            let q = DVec3::new(
+                oracle_number(&v["x"]),
+                oracle_number(&v["y"]),
+                oracle_number(&v["z"]),
+            );
+            assert_eq!(q, *p, "{name}");
+        }
+        let their_faces: Vec<Vec<u32>> = theirs.payload.get("face").map_or(Vec::new(), |fs| {
+            fs.iter()
+                .map(|f| oracle_list(f.get("vertex_indices").or(f.get("vertex_index")).unwrap()))
+                .collect()
+        });
+        assert_eq!(their_faces, faces(&ours), "{name}");
+    }
+}
+
+#[test]
+fn ply_rs_bw_reads_our_binary_output_of_every_fixture() {
+    let parser = ply_rs_bw::parser::Parser::<ply_rs_bw::ply::DefaultElement>::new();
+    for name in GOOD {
+        let ours = read(name);
+        for format in [Format::PlyAscii, Format::PlyBinaryLe, Format::PlyBinaryBe] {
+            let (bytes, _) = io::to_bytes(&ours, format).unwrap();
+            let Ok(theirs) = parser.read_ply(&mut &bytes[..]) else {
+                assert_eq!(
+                    *name, "list-counts-ushort-uint.ply",
+                    "ply-rs-bw failed on our {format:?} of {name}"
+                );
+                continue;
+            };
+            assert_eq!(
+                theirs.payload["vertex"].len(),
+                ours.positions.len(),
+                "{name} {format:?}"
+            );
+            let n_faces = theirs.payload.get("face").map_or(0, Vec::len);
+            assert_eq!(n_faces, ours.faces.len(), "{name} {format:?}");
+        }
+    }
+}
