@@ -315,7 +315,10 @@ fn normals_to_ply(vertex: &mut PlyElement, doc: &Document, dropped: &mut Vec<Str
     let obj = &doc.obj;
     if obj.corner_normals.is_empty() {
         if !obj.normals.is_empty() {
-            dropped.push(format!("{} `vn` normals no face uses", obj.normals.len()));
+            dropped.push(format!(
+                "{} `vn` normals no face corner uses",
+                obj.normals.len()
+            ));
         }
         return;
     }
@@ -336,7 +339,7 @@ fn texcoords_to_ply(table: &mut PlyTable, vi: usize, doc: &Document, dropped: &m
     if obj.corner_texcoords.is_empty() {
         if !obj.texcoords.is_empty() {
             dropped.push(format!(
-                "{} `vt` texture coordinates no face uses",
+                "{} `vt` texture coordinates no face corner uses",
                 obj.texcoords.len()
             ));
         }

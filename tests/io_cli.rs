@@ -1,0 +1,185 @@
+//! `chimesh convert` and `chimesh check` as a user runs them.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn fixture(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fixtures/io")
+        .join(name)
+}
+
+/// Runs chimesh in the fixture directory so messages name files relatively.
+fn chimesh(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_chimesh"))
+        .args(args)
+        .current_dir(fixture(""))
+        .output()
+        .unwrap()
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+fn outcome(out: &Output) -> String {
+    format!(
+        "exit {}\n--- stdout\n{}--- stderr\n{}",
+        out.status.code().unwrap(),
+        text(&out.stdout),
+        text(&out.stderr)
+    )
+}
+
+fn temp_out(dir: &tempfile::TempDir, name: &str) -> String {
+    dir.path().join(name).display().to_string()
+}
+
+#[test]
+fn convert_names_what_obj_cannot_hold() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = chimesh(&[
+        "convert",
+        "cube-quads-colors.ply",
+        &temp_out(&dir, "cube.obj"),
+    ]);
+    insta::assert_snapshot!(outcome(&out));
+    let obj = std::fs::read_to_string(dir.path().join("cube.obj")).unwrap();
+    assert_eq!(obj.lines().filter(|l| l.starts_with("f ")).count(), 6);
+    assert!(
+        obj.contains("\nv 0.0 1.0 0.0 0.0392156862745098 0.0784313725490196 0.11764705882352941\n"),
+        "{obj}"
+    );
+}
+
+#[test]
+fn ply_output_defaults_to_binary_little_endian_and_to_ply_means_ascii() {
+    let dir = tempfile::tempdir().unwrap();
+    assert!(
+        chimesh(&["convert", "uv-seam-cube.obj", &temp_out(&dir, "a.ply")])
+            .status
+            .success()
+    );
+    assert!(std::fs::read(dir.path().join("a.ply"))
+        .unwrap()
+        .starts_with(b"ply\nformat binary_little_endian 1.0\n"));
+    assert!(chimesh(&[
+        "convert",
+        "uv-seam-cube.obj",
+        &temp_out(&dir, "b.ply"),
+        "--to",
+        "ply"
+    ])
+    .status
+    .success());
+    assert!(std::fs::read(dir.path().join("b.ply"))
+        .unwrap()
+        .starts_with(b"ply\nformat ascii 1.0\n"));
+    assert!(chimesh(&[
+        "convert",
+        "uv-seam-cube.obj",
+        &temp_out(&dir, "c.dat"),
+        "--to",
+        "ply-be"
+    ])
+    .status
+    .success());
+    assert!(std::fs::read(dir.path().join("c.dat"))
+        .unwrap()
+        .starts_with(b"ply\nformat binary_big_endian 1.0\n"));
+}
+
+#[test]
+fn triangulate_splits_polygons_and_keeps_face_properties() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = temp_out(&dir, "tri.ply");
+    let run = chimesh(&[
+        "convert",
+        "mixed-polygons.ply",
+        &out,
+        "--to",
+        "ply",
+        "--triangulate",
+    ]);
+    assert!(run.status.success(), "{}", outcome(&run));
+    insta::assert_snapshot!(std::fs::read_to_string(&out).unwrap());
+}
+
+#[test]
+fn an_out_of_range_index_stops_convert_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = chimesh(&[
+        "convert",
+        "index-out-of-range.ply",
+        &temp_out(&dir, "x.obj"),
+    ]);
+    insta::assert_snapshot!(outcome(&out));
+    assert!(!dir.path().join("x.obj").exists());
+}
+
+#[test]
+fn a_failed_conversion_keeps_the_previous_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let target = dir.path().join("keep.obj");
+    std::fs::write(&target, "previous").unwrap();
+    let out = chimesh(&[
+        "convert",
+        "err-truncated-binary-body.ply",
+        &target.display().to_string(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(std::fs::read_to_string(&target).unwrap(), "previous");
+}
+
+#[test]
+fn convert_refuses_unknown_target_formats() {
+    let out = chimesh(&["convert", "cube-quads-colors.ply", "/tmp/x.stl"]);
+    insta::assert_snapshot!(outcome(&out));
+    let out = chimesh(&[
+        "convert",
+        "cube-quads-colors.ply",
+        "/tmp/x.ply",
+        "--to",
+        "stl",
+    ]);
+    insta::assert_snapshot!(outcome(&out));
+}
+
+#[test]
+fn check_a_clean_mesh_exits_0() {
+    let out = chimesh(&["check", "binary-le-cube.ply"]);
+    insta::assert_snapshot!(outcome(&out));
+}
+
+#[test]
+fn check_lists_problems_and_exits_1() {
+    insta::assert_snapshot!(
+        "out_of_range",
+        outcome(&chimesh(&["check", "index-out-of-range.ply"]))
+    );
+    insta::assert_snapshot!(
+        "unreferenced",
+        outcome(&chimesh(&["check", "point-cloud-no-faces.ply"]))
+    );
+    insta::assert_snapshot!(
+        "inconsistent",
+        outcome(&chimesh(&["check", "corner-forms.obj"]))
+    );
+}
+
+#[test]
+fn check_warns_about_a_missing_material_library() {
+    insta::assert_snapshot!(outcome(&chimesh(&[
+        "check",
+        "polygons-lines-groups-materials.obj"
+    ])));
+}
+
+#[test]
+fn check_an_unreadable_file_exits_2() {
+    insta::assert_snapshot!(
+        "truncated",
+        outcome(&chimesh(&["check", "err-truncated-binary-body.ply"]))
+    );
+    insta::assert_snapshot!("missing", outcome(&chimesh(&["check", "no-such-file.ply"])));
+}

@@ -1,0 +1,309 @@
+//! OBJ reading and writing against the hand-made fixtures in fixtures/io/,
+//! with tobj (triangulate and single_index off) as the differential oracle.
+
+use std::path::{Path, PathBuf};
+
+use chimesh::io::obj::{ObjState, TexCoord, NO_INDEX};
+use chimesh::io::{self, Document, Format};
+use glam::DVec3;
+
+fn fixture(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fixtures/io")
+        .join(name)
+}
+
+fn read(name: &str) -> Document {
+    io::read(&fixture(name)).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn faces(doc: &Document) -> Vec<Vec<u32>> {
+    doc.faces.iter().map(<[u32]>::to_vec).collect()
+}
+
+const GOOD: &[&str] = &[
+    "mixed-colored-and-plain-vertices.obj",
+    "corner-forms.obj",
+    "negative-indices-interleaved.obj",
+    "polygons-lines-groups-materials.obj",
+    "line-continuation.obj",
+    "crlf-and-comments.obj",
+    "uv-seam-cube.obj",
+    "vertex-w-weights.obj",
+    "free-form-statements-kept.obj",
+];
+
+#[test]
+fn colours_mixed_with_plain_vertices() {
+    let doc = read("mixed-colored-and-plain-vertices.obj");
+    assert_eq!(doc.positions.len(), 4);
+    assert_eq!(
+        doc.obj.colors,
+        [Some([1., 0., 0.]), None, Some([0., 0.5, 1.]), None]
+    );
+    assert_eq!(faces(&doc), [vec![0, 1, 2, 3]]);
+    assert_eq!(doc.comments, ["colours on some v lines only"]);
+}
+
+#[test]
+fn all_four_corner_forms() {
+    let doc = read("corner-forms.obj");
+    assert_eq!(
+        faces(&doc),
+        [vec![0, 1, 2], vec![0, 2, 3], vec![0, 1, 3], vec![1, 2, 3]]
+    );
+    let n = NO_INDEX;
+    assert_eq!(
+        doc.obj.corner_texcoords,
+        [n, n, n, 0, 2, 1, n, n, n, 1, 2, 0]
+    );
+    assert_eq!(doc.obj.corner_normals, [n, n, n, n, n, n, 0, 0, 0, 0, 0, 0]);
+    assert_eq!(
+        doc.obj.texcoords[2],
+        TexCoord {
+            uvw: [1., 1., 0.],
+            dims: 2
+        }
+    );
+}
+
+#[test]
+fn relative_indices_count_from_the_line_they_are_on() {
+    let doc = read("negative-indices-interleaved.obj");
+    assert_eq!(faces(&doc), [vec![0, 1, 2], vec![1, 3, 2], vec![4, 3, 1]]);
+    assert_eq!(&doc.obj.corner_texcoords[6..], [0, 0, 0]);
+}
+
+#[test]
+fn polygons_lines_groups_and_materials_survive() {
+    let doc = read("polygons-lines-groups-materials.obj");
+    assert_eq!(faces(&doc), [vec![0, 1, 2, 3], vec![1, 4, 2]]);
+    assert_eq!(
+        doc.obj.lines.iter().collect::<Vec<_>>(),
+        [&[0, 1, 4][..], &[3, 2]]
+    );
+    assert_eq!(doc.obj.line_texcoords, [NO_INDEX, NO_INDEX, NO_INDEX, 0, 0]);
+    assert_eq!(doc.obj.points.iter().collect::<Vec<_>>(), [&[4][..]]);
+    assert_eq!(doc.obj.mtllibs, ["missing.mtl"]);
+    let state = |o: &str, g: &str, s: &str, m: &str| ObjState {
+        object: Some(o.into()),
+        group: Some(g.into()),
+        smoothing: Some(s.into()),
+        material: Some(m.into()),
+    };
+    let [left, right] = [
+        state("thing", "left", "1", "red"),
+        state("thing", "right", "off", "blue"),
+    ];
+    assert_eq!(doc.obj.states, [ObjState::default(), left, right]);
+    assert_eq!(doc.obj.face_states, [1, 2]);
+    assert_eq!(doc.obj.line_states, [2, 2]);
+    assert_eq!(doc.warnings.len(), 1);
+    assert!(doc.warnings[0]
+        .ends_with("material library `missing.mtl` not found; material names are kept"));
+    let (bytes, _) = io::to_bytes(&doc, Format::Obj).unwrap();
+    insta::assert_snapshot!(String::from_utf8(bytes).unwrap());
+}
+
+#[test]
+fn backslash_continues_a_line() {
+    let doc = read("line-continuation.obj");
+    assert_eq!(doc.positions[0], DVec3::ZERO);
+    assert_eq!(faces(&doc), [vec![0, 1, 2]]);
+}
+
+#[test]
+fn crlf_blank_lines_and_trailing_comments() {
+    let doc = read("crlf-and-comments.obj");
+    assert_eq!(doc.positions, [DVec3::ZERO, DVec3::X, DVec3::Y]);
+    assert_eq!(faces(&doc), [vec![0, 1, 2]]);
+    assert_eq!(doc.comments, ["header comment", "between"]);
+}
+
+#[test]
+fn a_uv_seam_does_not_cut_the_surface() {
+    let doc = read("uv-seam-cube.obj");
+    assert_eq!(doc.positions.len(), 8);
+    assert_eq!(doc.obj.texcoords.len(), 5);
+    let mesh = doc.to_mesh().unwrap();
+    assert_eq!(
+        (mesh.n_vertices(), mesh.n_edges(), mesh.n_faces()),
+        (8, 12, 6)
+    );
+    assert!(mesh.boundary_loops().is_empty());
+    assert_eq!(mesh.euler_characteristic(), 2);
+}
+
+#[test]
+fn vertex_weights_default_to_one() {
+    let doc = read("vertex-w-weights.obj");
+    assert_eq!(doc.obj.weights, [0.5, 1.0, 2.0]);
+}
+
+#[test]
+fn free_form_statements_are_kept_verbatim() {
+    let doc = read("free-form-statements-kept.obj");
+    assert_eq!(doc.obj.other, ["vp 0.5 0.5", "cstype bezier"]);
+}
+
+#[test]
+fn every_bad_file_has_a_clear_error() {
+    insta::glob!("../fixtures/io", "err-*.obj", |path| {
+        let name = path.file_name().unwrap().to_str().unwrap();
+        let bytes = std::fs::read(path).unwrap();
+        let err = io::read_bytes(&bytes, name, Some(Format::Obj)).unwrap_err();
+        insta::assert_snapshot!(err.to_string());
+    });
+}
+
+#[test]
+fn every_fixture_round_trips_through_obj() {
+    for name in GOOD {
+        let doc = read(name);
+        let (bytes, report) = io::to_bytes(&doc, Format::Obj).unwrap();
+        assert!(report.dropped.is_empty(), "{name}: {:?}", report.dropped);
+        let mut back = io::read_bytes(&bytes, name, Some(Format::Obj)).unwrap();
+        back.warnings = doc.warnings.clone();
+        assert_eq!(back, doc, "{name}");
+        assert_eq!(io::to_bytes(&back, Format::Obj).unwrap().0, bytes, "{name}");
+    }
+}
+
+#[test]
+fn obj_extras_cross_to_ply_and_back() {
+    // Per-vertex colours and a texture seam: colours become float vertex
+    // properties, the seam a per-corner `texcoord` face list.
+    let mut doc = read("uv-seam-cube.obj");
+    doc.obj.colors = (0..8).map(|i| Some([i as f64 / 7.0, 0.5, 1.0])).collect();
+    let (ply, report) = io::to_bytes(&doc, Format::PlyBinaryLe).unwrap();
+    assert!(report.dropped.is_empty(), "{:?}", report.dropped);
+    let via_ply = io::read_bytes(&ply, "seam.ply", None).unwrap();
+    let (obj, report) = io::to_bytes(&via_ply, Format::Obj).unwrap();
+    assert!(report.dropped.is_empty(), "{:?}", report.dropped);
+    let back = io::read_bytes(&obj, "seam.obj", Some(Format::Obj)).unwrap();
+    assert_eq!(back.positions, doc.positions);
+    assert_eq!(back.faces, doc.faces);
+    assert_eq!(back.obj.colors, doc.obj.colors);
+    let uv = |d: &Document| {
+        d.obj
+            .corner_texcoords
+            .iter()
+            .map(|&t| d.obj.texcoords[t as usize].uvw)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(uv(&back), uv(&doc));
+}
+
+#[test]
+fn what_ply_cannot_hold_is_named() {
+    let (_, report) = io::to_bytes(
+        &read("polygons-lines-groups-materials.obj"),
+        Format::PlyAscii,
+    )
+    .unwrap();
+    insta::assert_snapshot!(report.dropped.join("\n"));
+}
+
+// ------------------------------------------------------------ differential
+
+/// Each face as its corners' coordinates, so models and re-indexing do not
+/// matter. tobj stores `l` polylines as faces too, so those of more than two
+/// points are appended (in the fixtures they follow the faces).
+fn corner_coordinates(doc: &Document) -> Vec<Vec<[f32; 3]>> {
+    let coords = |f: &[u32]| {
+        f.iter()
+            .map(|&v| doc.positions[v as usize].as_vec3().to_array())
+            .collect()
+    };
+    doc.faces
+        .iter()
+        .chain(doc.obj.lines.iter().filter(|l| l.len() > 2))
+        .map(coords)
+        .collect()
+}
+
+fn tobj_corner_coordinates(models: &[tobj::Model]) -> Vec<Vec<[f32; 3]>> {
+    let mut out = Vec::new();
+    for m in models {
+        let mesh = &m.mesh;
+        let arities: Vec<usize> = if mesh.face_arities.is_empty() {
+            vec![3; mesh.indices.len() / 3]
+        } else {
+            mesh.face_arities.iter().map(|&a| a as usize).collect()
+        };
+        let mut at = 0;
+        for a in arities {
+            let p = |i: u32| {
+                let i = 3 * i as usize;
+                [
+                    mesh.positions[i],
+                    mesh.positions[i + 1],
+                    mesh.positions[i + 2],
+                ]
+            };
+            out.push(mesh.indices[at..at + a].iter().map(|&i| p(i)).collect());
+            at += a;
+        }
+    }
+    out
+}
+
+#[test]
+fn tobj_reads_the_same_faces_from_every_fixture_it_can_read() {
+    let options = tobj::LoadOptions {
+        triangulate: false,
+        single_index: false,
+        ..Default::default()
+    };
+    // tobj divides by `w`, which OBJ defines as a rational-curve weight only.
+    for name in GOOD.iter().filter(|n| **n != "vertex-w-weights.obj") {
+        let ours = read(name);
+        match tobj::load_obj(fixture(name), &options) {
+            Ok((models, _)) => {
+                // tobj also turns two-point `l` segments and `p` points into faces.
+                let faces: Vec<_> = tobj_corner_coordinates(&models)
+                    .into_iter()
+                    .filter(|f| f.len() > 2)
+                    .collect();
+                assert_eq!(faces, corner_coordinates(&ours), "{name}");
+            }
+            // tobj rejects these; chimesh reads them (asserted above).
+            Err(e) => assert!(
+                [
+                    "mixed-colored-and-plain-vertices.obj",
+                    "line-continuation.obj"
+                ]
+                .contains(name),
+                "tobj failed on {name}: {e}"
+            ),
+        }
+    }
+}
+
+#[test]
+fn tobj_reads_our_output_of_every_fixture() {
+    let options = tobj::LoadOptions {
+        triangulate: false,
+        single_index: false,
+        ..Default::default()
+    };
+    let dir = tempfile::tempdir().unwrap();
+    for name in GOOD.iter().filter(|n| **n != "vertex-w-weights.obj") {
+        let ours = read(name);
+        let path = dir.path().join(name);
+        io::write(&path, &ours, Format::Obj).unwrap();
+        match tobj::load_obj(&path, &options) {
+            Ok((models, _)) => {
+                let faces: Vec<_> = tobj_corner_coordinates(&models)
+                    .into_iter()
+                    .filter(|f| f.len() > 2)
+                    .collect();
+                assert_eq!(faces, corner_coordinates(&ours), "{name}");
+            }
+            Err(e) => assert_eq!(
+                *name, "mixed-colored-and-plain-vertices.obj",
+                "tobj failed on our {name}: {e}"
+            ),
+        }
+    }
+}
