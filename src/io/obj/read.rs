@@ -101,7 +101,9 @@ impl<'a> LogicalLines<'a> {
     fn next(&mut self) -> Option<(usize, Cow<'a, [u8]>)> {
         let first = self.physical()?;
         let number = self.number;
-        let Some(head) = first.strip_suffix(b"\\") else {
+        // A comment ends at its line, whatever its last character.
+        let is_comment = first.iter().find(|&&b| !is_blank(b)) == Some(&b'#');
+        let Some(head) = first.strip_suffix(b"\\").filter(|_| !is_comment) else {
             return Some((number, Cow::Borrowed(first)));
         };
         let mut joined = head.to_vec();
@@ -150,8 +152,11 @@ impl Reader<'_> {
     }
 
     fn statement(&mut self, line: &[u8]) -> Result<(), IoError> {
-        let line = trim(line);
-        if let Some(text) = line.strip_prefix(b"#") {
+        let start = line
+            .iter()
+            .position(|&b| !is_blank(b))
+            .unwrap_or(line.len());
+        if let Some(text) = line[start..].strip_prefix(b"#") {
             let text = text.strip_prefix(b" ").unwrap_or(text);
             self.doc
                 .comments
