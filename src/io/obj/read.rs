@@ -5,7 +5,7 @@ use std::borrow::Cow;
 use std::collections::BTreeMap;
 
 use glam::DVec3;
-use nom::character::complete::{char, i64 as integer};
+use nom::character::complete::char;
 use nom::combinator::opt;
 use nom::sequence::preceded;
 use nom::{IResult, Parser};
@@ -76,6 +76,8 @@ struct Reader<'a> {
     face_indices: Vec<u32>,
     state: ObjState,
     state_ids: BTreeMap<ObjState, u32>,
+    /// Reused by every face so that reading allocates nothing per face.
+    corner_buf: Vec<Corner>,
 }
 
 /// Physical lines joined where one ends in `\`, with the first line's number.
@@ -283,8 +285,10 @@ impl Reader<'_> {
             .ok_or_else(|| self.error(format!("a {what} index below 2^32 - 1"), token))
     }
 
-    fn corners(&self, rest: &[u8], form: &str) -> Result<Vec<Corner>, IoError> {
-        let mut out = Vec::with_capacity(4);
+    /// The corners of a face, line or point statement, into the reused buffer.
+    fn corners(&mut self, rest: &[u8], form: &str) -> Result<Vec<Corner>, IoError> {
+        let mut out = std::mem::take(&mut self.corner_buf);
+        out.clear();
         for token in rest.split(|&b| is_blank(b)).filter(|t| !t.is_empty()) {
             let Ok((b"", (v, t, n))) = corner(token) else {
                 return Err(self.error(form, token));
@@ -337,6 +341,7 @@ impl Reader<'_> {
             let id = self.state_id();
             self.doc.obj.face_states.push(id);
         }
+        self.corner_buf = corners;
         Ok(())
     }
 
@@ -481,6 +486,22 @@ struct Corner {
     v: u32,
     t: u32,
     n: u32,
+}
+
+/// A signed decimal index (nom's generic `i64` parser is several times slower).
+fn integer(i: &[u8]) -> IResult<&[u8], i64> {
+    let sign = usize::from(matches!(i.first(), Some(b'-' | b'+')));
+    let digits = i[sign..].iter().take_while(|b| b.is_ascii_digit()).count();
+    if digits == 0 || digits > 18 {
+        return Err(nom::Err::Error(nom::error::Error::new(
+            i,
+            nom::error::ErrorKind::Digit,
+        )));
+    }
+    let x = i[sign..sign + digits]
+        .iter()
+        .fold(0i64, |x, &d| x * 10 + i64::from(d - b'0'));
+    Ok((&i[sign + digits..], if i[0] == b'-' { -x } else { x }))
 }
 
 /// `v`, `v/vt`, `v//vn` or `v/vt/vn`.

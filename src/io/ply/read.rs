@@ -294,15 +294,29 @@ impl<'a> Body<'a> {
         }
         let bytes = self.bytes;
         let mut pos = self.pos;
+        let word = |b: &[u8]| u32::from_le_bytes([b[0], b[1], b[2], b[3]]);
+        let (faces_before, corners_before) = (self.offsets.len(), self.indices.len());
         for _ in 0..count {
             let n = bytes.get(pos).copied().map(usize::from);
             let end = n.map(|n| pos + 1 + 4 * n).filter(|&e| e <= bytes.len());
-            let Some(end) = end else { return Ok(false) }; // let the general loop report it
-            self.indices.extend(
-                bytes[pos + 1..end]
+            let (Some(n), Some(end)) = (n, end) else {
+                // Truncated: undo, and let the general loop report where.
+                self.offsets.truncate(faces_before);
+                self.indices.truncate(corners_before);
+                return Ok(false);
+            };
+            let corners = &bytes[pos + 1..end];
+            if n == 3 {
+                self.indices.extend_from_slice(&[
+                    word(&corners[0..]),
+                    word(&corners[4..]),
+                    word(&corners[8..]),
+                ]);
+            } else {
+                corners
                     .chunks_exact(4)
-                    .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]])),
-            );
+                    .for_each(|b| self.indices.push(word(b)));
+            }
             self.offsets.push(self.indices.len() as u32);
             pos = end;
         }
@@ -600,65 +614,41 @@ impl Body<'_> {
         }
     }
 
-    /// The next token on this line, or an error naming `what` was expected.
-    fn token(&mut self, expected: &dyn Fn() -> String) -> Result<&[u8], IoError> {
-        self.skip_spaces();
-        let start = self.pos;
-        while matches!(self.bytes.get(self.pos), Some(b) if !b.is_ascii_whitespace()) {
-            self.pos += 1;
-        }
-        if start == self.pos {
-            return Err(self.syntax_here(expected()));
-        }
-        Ok(&self.bytes[start..self.pos])
-    }
-
     fn ascii_value(
         &mut self,
         t: TypeName,
         col: &mut Column,
         what: &dyn Fn() -> String,
     ) -> Result<(), IoError> {
-        let start = self.pos;
-        let tok = self.token(&|| expected_value(t, what))?;
-        let bad = |me: &mut Self| {
-            me.pos = start;
-            me.skip_spaces();
-            me.syntax_here(expected_value(t, what))
-        };
-        match col {
-            Column::F32(v) => v.push(fast_float2::parse(tok).map_err(|_| bad(self))?),
-            Column::F64(v) => v.push(fast_float2::parse(tok).map_err(|_| bad(self))?),
-            col => {
-                let (lo, hi) = t.scalar.int_range();
-                let x = parse_int(tok)
-                    .filter(|x| (lo..=hi).contains(x))
-                    .ok_or_else(|| bad(self))?;
-                col.push_f64(x as f64);
-            }
-        }
+        // Every PLY type is exact in f64, so the cast back in push_f64 is too.
+        let x = self.ascii_number(t, what)?;
+        col.push_f64(x);
         Ok(())
     }
 
-    /// A value of type `t` as f64 (exact for every PLY type).
+    /// A value of type `t` as f64 (exact for every PLY type), parsed in place.
     fn ascii_number(&mut self, t: TypeName, what: &dyn Fn() -> String) -> Result<f64, IoError> {
-        let start = self.pos;
-        let tok = self.token(&|| expected_value(t, what))?;
+        self.skip_spaces();
+        let rest = &self.bytes[self.pos..];
         let parsed = match t.scalar {
-            Scalar::F32 => fast_float2::parse::<f32, _>(tok).ok().map(f64::from),
-            Scalar::F64 => fast_float2::parse::<f64, _>(tok).ok(),
+            Scalar::F32 => fast_float2::parse_partial::<f32, _>(rest)
+                .ok()
+                .map(|(x, n)| (f64::from(x), n)),
+            Scalar::F64 => fast_float2::parse_partial::<f64, _>(rest).ok(),
             s => {
                 let (lo, hi) = s.int_range();
-                parse_int(tok)
-                    .filter(|x| (lo..=hi).contains(x))
-                    .map(|x| x as f64)
+                int_prefix(rest)
+                    .filter(|(x, _)| (lo..=hi).contains(x))
+                    .map(|(x, n)| (x as f64, n))
             }
         };
-        parsed.ok_or_else(|| {
-            self.pos = start;
-            self.skip_spaces();
-            self.syntax_here(expected_value(t, what))
-        })
+        match parsed {
+            Some((x, n)) if n > 0 && rest.get(n).is_none_or(u8::is_ascii_whitespace) => {
+                self.pos += n;
+                Ok(x)
+            }
+            _ => Err(self.syntax_here(expected_value(t, what))),
+        }
     }
 }
 
@@ -671,24 +661,22 @@ fn expected_value(t: TypeName, what: &dyn Fn() -> String) -> String {
     format!("{kind} ({}) for {}", t.as_str(), what())
 }
 
-/// A decimal integer with optional sign; None on anything else or overflow.
-fn parse_int(tok: &[u8]) -> Option<i64> {
-    let (neg, digits) = match tok {
-        [b'-', rest @ ..] => (true, rest),
-        [b'+', rest @ ..] => (false, rest),
-        _ => (false, tok),
+/// A decimal integer with optional sign at the start of `s`, and its
+/// length; None when there are no digits or more than 18.
+fn int_prefix(s: &[u8]) -> Option<(i64, usize)> {
+    let (neg, sign) = match s.first() {
+        Some(b'-') => (true, 1),
+        Some(b'+') => (false, 1),
+        _ => (false, 0),
     };
-    if digits.is_empty() || digits.len() > 18 {
+    let digits = s[sign..].iter().take_while(|b| b.is_ascii_digit()).count();
+    if digits == 0 || digits > 18 {
         return None;
     }
-    let mut x: i64 = 0;
-    for &d in digits {
-        if !d.is_ascii_digit() {
-            return None;
-        }
-        x = x * 10 + i64::from(d - b'0');
-    }
-    Some(if neg { -x } else { x })
+    let x = s[sign..sign + digits]
+        .iter()
+        .fold(0i64, |x, &d| x * 10 + i64::from(d - b'0'));
+    Some((if neg { -x } else { x }, sign + digits))
 }
 
 #[cfg(test)]
@@ -696,11 +684,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn parse_int_accepts_signs_and_rejects_junk() {
-        assert_eq!(parse_int(b"-12"), Some(-12));
-        assert_eq!(parse_int(b"+7"), Some(7));
-        assert_eq!(parse_int(b"1.0"), None);
-        assert_eq!(parse_int(b"-"), None);
-        assert_eq!(parse_int(b"9999999999999999999"), None);
+    fn int_prefix_reads_signs_and_stops_at_the_first_non_digit() {
+        assert_eq!(int_prefix(b"-12 "), Some((-12, 3)));
+        assert_eq!(int_prefix(b"+7"), Some((7, 2)));
+        assert_eq!(int_prefix(b"1.0"), Some((1, 1)));
+        assert_eq!(int_prefix(b"-"), None);
+        assert_eq!(int_prefix(b"x"), None);
+        assert_eq!(int_prefix(b"9999999999999999999"), None);
     }
 }
