@@ -31,6 +31,10 @@ const GOOD: &[&str] = &[
     "uv-seam-cube.obj",
     "vertex-w-weights.obj",
     "free-form-statements-kept.obj",
+    "openmesh-torus-normals.obj",
+    "openmesh-cube-quads.obj",
+    "meshlab-torus-normals.obj",
+    "meshlab-cube-quads.obj",
 ];
 
 #[test]
@@ -103,6 +107,26 @@ fn polygons_lines_groups_and_materials_survive() {
         .ends_with("material library `missing.mtl` not found; material names are kept"));
     let (bytes, _) = io::to_bytes(&doc, Format::Obj).unwrap();
     insta::assert_snapshot!(String::from_utf8(bytes).unwrap());
+}
+
+#[test]
+fn files_written_by_openmesh_and_meshlab() {
+    for (name, v, f, chi) in [
+        ("openmesh-torus-normals.obj", 96, 192, 0),
+        ("meshlab-torus-normals.obj", 60, 120, 0),
+        ("openmesh-cube-quads.obj", 8, 6, 2),
+        ("meshlab-cube-quads.obj", 8, 6, 2),
+    ] {
+        let doc = read(name);
+        assert_eq!((doc.positions.len(), doc.faces.len()), (v, f), "{name}");
+        assert_eq!(doc.to_mesh().unwrap().euler_characteristic(), chi, "{name}");
+    }
+    let om = read("openmesh-torus-normals.obj");
+    assert_eq!(
+        (om.obj.normals.len(), om.obj.corner_normals.len()),
+        (96, 576)
+    );
+    assert_eq!(read("meshlab-cube-quads.obj").faces.face(0), [3, 2, 1, 0]);
 }
 
 #[test]

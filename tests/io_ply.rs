@@ -74,6 +74,12 @@ const GOOD: &[&str] = &[
     "custom-elements.ply",
     "point-cloud-no-faces.ply",
     "index-out-of-range.ply",
+    "openmesh-torus-normals-colors-binary.ply",
+    "openmesh-torus-normals-colors-ascii.ply",
+    "openmesh-cube-quads.ply",
+    "meshlab-torus-colors-normals-binary.ply",
+    "meshlab-torus-colors-normals-ascii.ply",
+    "meshlab-cube-quads.ply",
 ];
 
 #[test]
@@ -167,6 +173,53 @@ fn ushort_and_uint_list_counts_are_accepted() {
     );
     let (bytes, _) = io::to_bytes(&doc, Format::PlyAscii).unwrap();
     insta::assert_snapshot!(String::from_utf8(bytes).unwrap());
+}
+
+#[test]
+fn files_written_by_openmesh_and_meshlab() {
+    // OpenMesh: a 12 x 8 torus grid with float normals and uchar colours.
+    let (bin, ascii) = (
+        read("openmesh-torus-normals-colors-binary.ply"),
+        read("openmesh-torus-normals-colors-ascii.ply"),
+    );
+    assert_eq!((bin.positions.len(), bin.faces.len()), (96, 192));
+    assert_eq!(bin.faces, ascii.faces);
+    assert_eq!(bin.positions[0], DVec3::new(3.0, 0.0, 0.0));
+    assert_eq!(
+        column(&bin, "vertex", "green"),
+        column(&ascii, "vertex", "green")
+    );
+    assert!(matches!(column(&bin, "vertex", "nx"), Column::F32(_)));
+    let torus = bin.to_mesh().unwrap();
+    assert_eq!(torus.euler_characteristic(), 0);
+    assert!(torus.problems().is_clean());
+    assert_cube(&read("openmesh-cube-quads.ply"));
+    // MeshLab: a 10 x 6 torus with double positions and normals, and its cube triangulated.
+    let (bin, ascii) = (
+        read("meshlab-torus-colors-normals-binary.ply"),
+        read("meshlab-torus-colors-normals-ascii.ply"),
+    );
+    assert_eq!((bin.positions.len(), bin.faces.len()), (60, 120));
+    assert_eq!(bin.faces, ascii.faces);
+    // MeshLab's ascii writer prints 16 significant digits, so only nearly equal.
+    assert!(bin
+        .positions
+        .iter()
+        .zip(&ascii.positions)
+        .all(|(a, b)| (*a - *b).abs().max_element() < 1e-14));
+    assert_eq!(bin.comments, ["VCGLIB generated"]);
+    assert!(matches!(column(&bin, "vertex", "nx"), Column::F64(_)));
+    assert_eq!(bin.to_mesh().unwrap().euler_characteristic(), 0);
+    let cube = read("meshlab-cube-quads.ply");
+    assert_eq!(
+        (
+            cube.positions.len(),
+            cube.faces.len(),
+            cube.faces.n_corners()
+        ),
+        (8, 12, 36)
+    );
+    assert_eq!(cube.to_mesh().unwrap().euler_characteristic(), 2);
 }
 
 #[test]

@@ -1,0 +1,137 @@
+"""The comparison behind tools/crosscheck-io (see there)."""
+import fnmatch
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+import pymeshlab
+
+CHIMESH, OM_DUMP, FIXTURES = sys.argv[1:4]
+FORMATS = {"ply": "ply", "ply-le": "ply", "ply-be": "ply", "obj": "obj"}
+
+# Peer limitations that are expected and documented: (fixture glob, tool, format glob) -> why.
+KNOWN = [
+    ("corner-forms.obj", "openmesh", "*", "OpenMesh refuses inconsistently wound faces ('complex edge') and re-adds them on duplicated vertices"),
+    ("cube-quads-colors.ply", "meshlab", "*", "MeshLab takes a face property named `flags` as its own face flags (odd values mark faces deleted)"),
+    ("list-counts-ushort-uint.ply", "*", "*", "OpenMesh and MeshLab reject `uint`/`ushort` list counts (chimesh accepts them)"),
+    ("uv-seam-cube.obj", "*", "ply*", "a UV seam on quads is written as a per-corner `texcoord` face list of 8 values; both peers expect 6 (triangles)"),
+]
+
+
+def header(path):
+    with open(path, "rb") as f:
+        head = f.read(4096)
+    return head.split(b"end_header")[0].decode(errors="replace") if head.startswith(b"ply") else ""
+
+
+def known(name, tool, fmt, out):
+    for n, t, f, why in KNOWN:
+        if fnmatch.fnmatch(name, n) and fnmatch.fnmatch(tool, t) and fnmatch.fnmatch(fmt, f):
+            return why
+    h = header(out)
+    if tool == "meshlab" and fmt == "ply-be" and ("double x" in h or "float64 x" in h):
+        return "MeshLab misreads big-endian `double` coordinates"
+    if tool == "openmesh" and "double nx" in h:
+        return "OpenMesh cannot read `double` normals ('unsupported conversion type to integral')"
+    return None
+
+
+def read_ascii_ply(path):
+    """Positions and faces from chimesh's own ascii output (any element layout)."""
+    with open(path, "rb") as f:
+        lines = f.read().decode().split("\n")
+    elements, i = [], 2
+    while lines[i] != "end_header":
+        w = lines[i].split()
+        if w[0] == "element":
+            elements.append((w[1], int(w[2]), []))
+        elif w[0] == "property":
+            elements[-1][2].append((w[-1], w[1] == "list"))
+        i += 1
+    tokens = " ".join(lines[i + 1:]).split()
+    at, pos, faces = 0, [], []
+    for name, count, props in elements:
+        for _ in range(count):
+            rec = {}
+            for pname, is_list in props:
+                if is_list:
+                    n = int(tokens[at]); rec[pname] = tokens[at + 1: at + 1 + n]; at += 1 + n
+                else:
+                    rec[pname] = tokens[at]; at += 1
+            if name == "vertex":
+                pos.append([float(rec["x"]), float(rec["y"]), float(rec["z"])])
+            elif name == "face":
+                faces.append([int(x) for x in rec.get("vertex_indices", rec.get("vertex_index", []))])
+    return np.array(pos).reshape(-1, 3), faces
+
+
+def openmesh(path):
+    out = subprocess.run([OM_DUMP, path], capture_output=True, text=True)
+    if out.returncode != 0:
+        return None
+    lines = out.stdout.splitlines()
+    nv, nf = map(int, lines[0].split())
+    pos = np.array([list(map(float, l.split())) for l in lines[1:1 + nv]]).reshape(-1, 3)
+    faces = [list(map(int, l.split()[1:])) for l in lines[1 + nv:1 + nv + nf]]
+    return pos, faces
+
+
+def meshlab(path):
+    ms = pymeshlab.MeshSet()
+    try:
+        ms.load_new_mesh(path)
+    except pymeshlab.PyMeshLabException:
+        return None
+    m = ms.current_mesh()
+    return m.vertex_matrix(), m.face_number()
+
+
+def compare(ref, got, tool, exact_faces):
+    rpos, rfaces = ref
+    if got is None:
+        return f"{tool} could not read it"
+    gpos, gfaces = got
+    if gpos.shape != rpos.shape:
+        return f"{tool}: {len(gpos)} vertices, expected {len(rpos)}"
+    if len(rpos) and not np.allclose(gpos, rpos, rtol=1e-6, atol=1e-6):
+        return f"{tool}: coordinates differ (max {np.abs(gpos - rpos).max():.3g})"
+    if exact_faces:
+        if gfaces != rfaces:
+            return f"{tool}: faces differ ({len(gfaces)} vs {len(rfaces)})"
+    elif gfaces != sum(len(f) - 2 for f in rfaces):
+        return f"{tool}: {gfaces} triangles, expected {sum(len(f) - 2 for f in rfaces)}"
+    return None
+
+
+def main():
+    names = sorted(n for n in os.listdir(FIXTURES)
+                   if n.endswith((".ply", ".obj")) and not n.startswith("err-") and n != "index-out-of-range.ply")
+    failures, checked, excused = 0, 0, 0
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in names:
+            src = os.path.join(FIXTURES, name)
+            ref_path = os.path.join(tmp, "ref.ply")
+            subprocess.run([CHIMESH, "convert", src, ref_path, "--to", "ply"], check=True, capture_output=True)
+            ref = read_ascii_ply(ref_path)
+            for fmt, ext in FORMATS.items():
+                out = os.path.join(tmp, f"out-{fmt}.{ext}")
+                subprocess.run([CHIMESH, "convert", src, out, "--to", fmt], check=True, capture_output=True)
+                for tool, got, exact in (("openmesh", openmesh(out), True), ("meshlab", meshlab(out), False)):
+                    checked += 1
+                    problem = compare(ref, got, tool, exact)
+                    why = known(name, tool, fmt, out)
+                    if problem and why:
+                        excused += 1
+                        print(f"known    {name} as {fmt}: {problem} ({why})")
+                    elif problem:
+                        failures += 1
+                        print(f"MISMATCH {name} as {fmt}: {problem}")
+    agree = checked - failures - excused
+    print(f"{checked} comparisons: {agree} agree, {excused} differ for a known peer limitation, {failures} mismatches")
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
