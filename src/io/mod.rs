@@ -136,18 +136,6 @@ pub fn read_bytes(
             file: name.to_string(),
         }),
     }
-    .map_err(|e| name_file(e, name))
-}
-
-/// Fills in the file name for errors raised where it was not at hand.
-fn name_file(e: IoError, name: &str) -> IoError {
-    match e {
-        IoError::Invalid { file, message } if file.is_empty() => IoError::Invalid {
-            file: name.to_string(),
-            message,
-        },
-        e => e,
-    }
 }
 
 /// Serialises `doc` in `format`, deterministically.

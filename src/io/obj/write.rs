@@ -10,7 +10,7 @@ pub(crate) fn write_obj(doc: &Document, obj: &ObjData) -> Vec<u8> {
         out: Vec::with_capacity(doc.positions.len() * 40 + doc.faces.n_corners() * 10),
     };
     for c in &doc.comments {
-        w.line(&["#", c]);
+        w.line(&["#", &c.replace(['\n', '\r'], " ")]);
     }
     for m in &obj.mtllibs {
         w.line(&["mtllib", m]);

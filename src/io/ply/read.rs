@@ -31,7 +31,7 @@ pub(crate) fn read_ply(bytes: &[u8], file: &str) -> Result<Document, IoError> {
     };
     let mut elements = Vec::with_capacity(header.elements.len());
     for (k, decl) in header.elements.iter().enumerate() {
-        let roles = roles(&header, k)?;
+        let roles = roles(&header, k, file)?;
         elements.push(match header.encoding {
             Encoding::Ascii => body.ascii_element(decl, &roles)?,
             _ => body.binary_element(decl, &roles)?,
@@ -51,7 +51,7 @@ enum Role {
 /// The first `vertex` element's x, y, z become positions and the first
 /// `face` element's first integer `vertex_indices` (or `vertex_index`) list
 /// becomes the face list.
-fn roles(header: &Header, k: usize) -> Result<Vec<Role>, IoError> {
+fn roles(header: &Header, k: usize, file: &str) -> Result<Vec<Role>, IoError> {
     let decl = &header.elements[k];
     let mut roles = vec![Role::Plain; decl.properties.len()];
     let first = |name: &str| header.elements.iter().position(|e| e.name == name) == Some(k);
@@ -62,7 +62,7 @@ fn roles(header: &Header, k: usize) -> Result<Vec<Role>, IoError> {
                 .iter()
                 .position(|p| p.name == name && matches!(p.kind, PropertyKind::Scalar(_)));
             let p = p.ok_or_else(|| IoError::Invalid {
-                file: String::new(),
+                file: file.to_string(),
                 message: format!("element `vertex` has no scalar property `{name}`"),
             })?;
             roles[p] = Role::Position(axis);

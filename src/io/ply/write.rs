@@ -199,7 +199,8 @@ fn index_value(s: Scalar, v: u32) -> i64 {
 fn header(doc: &Document, table: &PlyTable, counts: &[usize], encoding: Encoding) -> String {
     let mut h = format!("ply\nformat {} 1.0\n", encoding.keyword());
     for c in &doc.comments {
-        h += &format!("comment {c}\n");
+        // A line break would end the comment and corrupt the header.
+        h += &format!("comment {}\n", c.replace(['\n', '\r'], " "));
     }
     for c in &table.obj_info {
         h += &format!("obj_info {c}\n");
