@@ -14,16 +14,40 @@ use glam::DVec3;
 
 const RUNS: usize = 5;
 
-fn median(mut f: impl FnMut()) -> Duration {
-    let mut times: Vec<Duration> = (0..RUNS)
-        .map(|_| {
-            let t = Instant::now();
-            f();
-            t.elapsed()
-        })
-        .collect();
-    times.sort();
-    times[RUNS / 2]
+/// CPU time of this process: on a machine shared with other jobs it is a
+/// steadier measure than wall time, which also counts time spent waiting.
+fn cpu_time() -> Duration {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime writes one timespec through a valid pointer.
+    unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut t) };
+    Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
+}
+
+/// Median wall time and median CPU time of RUNS calls.
+#[derive(Clone, Copy)]
+struct Timing {
+    wall: Duration,
+    cpu: Duration,
+}
+
+fn median(mut f: impl FnMut()) -> Timing {
+    let mut wall = Vec::with_capacity(RUNS);
+    let mut cpu = Vec::with_capacity(RUNS);
+    for _ in 0..RUNS {
+        let (t, c) = (Instant::now(), cpu_time());
+        f();
+        wall.push(t.elapsed());
+        cpu.push(cpu_time() - c);
+    }
+    wall.sort();
+    cpu.sort();
+    Timing {
+        wall: wall[RUNS / 2],
+        cpu: cpu[RUNS / 2],
+    }
 }
 
 fn mbps(bytes: usize, t: Duration) -> f64 {
@@ -96,29 +120,31 @@ fn torus(n: u32, m: u32) -> Document {
 struct Row {
     what: String,
     bytes: usize,
-    ours: Duration,
-    peer: Option<(&'static str, Duration)>,
+    ours: Timing,
+    peer: Option<(&'static str, Timing)>,
 }
 
 fn print(rows: &[Row]) {
+    println!("MB/s as wall / CPU time; the ratio is peer CPU time over chimesh CPU time\n");
     println!(
-        "{:<34} {:>9} {:>12} {:>18} {:>8}",
+        "{:<34} {:>7} {:>14} {:>24} {:>7}",
         "operation", "MB", "chimesh MB/s", "peer MB/s", "ratio"
     );
+    let rate = |bytes, t: Timing| format!("{:.0} / {:.0}", mbps(bytes, t.wall), mbps(bytes, t.cpu));
     for r in rows {
-        let ours = mbps(r.bytes, r.ours);
         let (peer, ratio) = match r.peer {
             Some((name, t)) => (
-                format!("{:.0} ({name})", mbps(r.bytes, t)),
-                format!("{:.1}x", t.as_secs_f64() / r.ours.as_secs_f64()),
+                format!("{} {name}", rate(r.bytes, t)),
+                format!("{:.1}x", t.cpu.as_secs_f64() / r.ours.cpu.as_secs_f64()),
             ),
             None => ("-".into(), "-".into()),
         };
+        let mb = r.bytes as f64 / 1e6;
         println!(
-            "{:<34} {:>9.1} {:>12.0} {:>18} {:>8}",
+            "{:<34} {:>7.1} {:>14} {:>24} {:>7}",
             r.what,
-            r.bytes as f64 / 1e6,
-            ours,
+            mb,
+            rate(r.bytes, r.ours),
             peer,
             ratio
         );
@@ -132,7 +158,7 @@ fn ply_rs_read(path: &Path) {
     assert!(ply.payload["face"].len() > 0);
 }
 
-fn ply_rs_write(path: &Path, encoding: ply_rs_bw::ply::Encoding) -> Duration {
+fn ply_rs_write(path: &Path, encoding: ply_rs_bw::ply::Encoding) -> Timing {
     let parser = ply_rs_bw::parser::Parser::<ply_rs_bw::ply::DefaultElement>::new();
     let mut f = std::io::BufReader::new(std::fs::File::open(path).unwrap());
     let mut ply = parser.read_ply(&mut f).unwrap();
@@ -258,10 +284,9 @@ fn main() {
             ours: write,
             peer: write_peer,
         });
-        println!(
-            "{label}: {:.1} M faces/s into the half-edge mesh",
-            mesh_faces as f64 / 1e6 / to_mesh.as_secs_f64()
-        );
+        let per_s = |t: Duration| mesh_faces as f64 / 1e6 / t.as_secs_f64();
+        let (wall, cpu) = (per_s(to_mesh.wall), per_s(to_mesh.cpu));
+        println!("{label}: read into the half-edge mesh at {wall:.1} M faces/s (CPU time: {cpu:.1} M faces/s)");
     }
     println!();
     print(&rows);
