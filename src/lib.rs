@@ -10,6 +10,7 @@
 //!
 //! The library never prints; the `chimesh` binary does.
 
+pub mod canon;
 pub mod front;
 pub mod geom;
 pub mod io;
