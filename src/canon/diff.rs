@@ -85,6 +85,17 @@ pub fn diff(a: &MeshTable, b: &MeshTable, options: &DiffOptions) -> DiffReport {
         &cb.face_columns,
         &face_match,
     );
+    compare_corners(&mut report, &ca, &cb, &matching, &face_match);
+    for note in ca.notes.iter().filter(|n| !cb.notes.contains(n)) {
+        report
+            .property_differences
+            .push(format!("only in A: {note}"));
+    }
+    for note in cb.notes.iter().filter(|n| !ca.notes.contains(n)) {
+        report
+            .property_differences
+            .push(format!("only in B: {note}"));
+    }
     report.same = report.unmatched_vertices == [0, 0]
         && report.faces_only_in_a_count == 0
         && report.faces_only_in_b_count == 0
@@ -319,5 +330,66 @@ fn compare_columns(
     }
     for cb in b.iter().filter(|cb| !a.iter().any(|ca| ca.name == cb.name)) {
         report.properties_only_in_b.push(describe(cb));
+    }
+}
+
+/// Per-corner values of matched faces, corner by corner once the two faces'
+/// rotations are aligned through the vertex matching.
+fn compare_corners(
+    report: &mut DiffReport,
+    a: &MeshTable,
+    b: &MeshTable,
+    partner: &[Option<u32>],
+    face_match: &[Option<u32>],
+) {
+    let range =
+        |t: &MeshTable, f: usize| t.faces.offsets()[f] as usize..t.faces.offsets()[f + 1] as usize;
+    for ca in &a.corner_columns {
+        let Some(cb) = b.corner_columns.iter().find(|c| c.name == ca.name) else {
+            report
+                .properties_only_in_a
+                .push(format!("corner property `{}` ({})", ca.name, ca.type_name));
+            continue;
+        };
+        let mut differing = 0usize;
+        let mut first = None;
+        for (i, j) in face_match
+            .iter()
+            .enumerate()
+            .filter_map(|(i, j)| j.map(|j| (i, j as usize)))
+        {
+            let (fa, fb) = (a.faces.face(i), b.faces.face(j));
+            let Some(start) = partner.get(fa[0] as usize).copied().flatten() else {
+                continue;
+            };
+            let Some(shift) = fb.iter().position(|&v| v == start) else {
+                continue;
+            };
+            let (ra, rb) = (range(a, i), range(b, j));
+            for k in 0..fa.len() {
+                let (va, vb) = (
+                    &ca.values[ra.start + k],
+                    &cb.values[rb.start + (shift + k) % fb.len()],
+                );
+                if va != vb {
+                    differing += 1;
+                    first.get_or_insert((i, k, va.clone(), vb.clone()));
+                }
+            }
+        }
+        if let Some((i, k, va, vb)) = first {
+            report
+                .property_differences
+                .push(format!("corner property `{}`: {differing} values differ, first at face {i} corner {k}: {va} vs {vb}", ca.name));
+        }
+    }
+    for cb in b
+        .corner_columns
+        .iter()
+        .filter(|cb| !a.corner_columns.iter().any(|ca| ca.name == cb.name))
+    {
+        report
+            .properties_only_in_b
+            .push(format!("corner property `{}` ({})", cb.name, cb.type_name));
     }
 }

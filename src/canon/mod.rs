@@ -15,10 +15,12 @@
 //! element by element and says what differs.
 
 mod diff;
+mod document;
 mod order;
 mod text;
 
 pub use diff::{diff, DiffOptions, DiffReport, VertexMismatch};
+pub use document::document_text;
 pub use order::{canonicalize, Canonical};
 pub use text::canonical_text;
 
@@ -47,6 +49,12 @@ pub struct MeshTable {
     pub faces: FaceList,
     pub vertex_columns: Vec<Column>,
     pub face_columns: Vec<Column>,
+    /// One value per face corner, aligned with `faces.indices()`; rotates
+    /// with its face.
+    pub corner_columns: Vec<Column>,
+    /// Whole-file items that have no element order (other PLY elements,
+    /// OBJ groups and materials), already in a fixed order.
+    pub notes: Vec<String>,
 }
 
 #[cfg(test)]

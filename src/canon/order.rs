@@ -38,17 +38,14 @@ pub fn canonicalize(table: &MeshTable, precision: u32) -> Canonical {
     for (new, &old) in order.iter().enumerate() {
         vertex_rank[old as usize] = new as u32;
     }
-    let renumbered: Vec<Vec<u32>> = table
-        .faces
-        .iter()
-        .map(|f| {
-            rotate_to_min(
-                &f.iter()
-                    .map(|&i| rank_of(&vertex_rank, i))
-                    .collect::<Vec<_>>(),
-            )
-        })
-        .collect();
+    let mut renumbered: Vec<Vec<u32>> = Vec::with_capacity(table.faces.len());
+    let mut shifts: Vec<usize> = Vec::with_capacity(table.faces.len());
+    for f in table.faces.iter() {
+        let ranks: Vec<u32> = f.iter().map(|&i| rank_of(&vertex_rank, i)).collect();
+        let shift = min_rotation(&ranks);
+        renumbered.push(rotated(&ranks, shift));
+        shifts.push(shift);
+    }
     let mut face_order: Vec<u32> = (0..renumbered.len() as u32).collect();
     face_order.sort_by(|&a, &b| {
         renumbered[a as usize]
@@ -65,6 +62,8 @@ pub fn canonicalize(table: &MeshTable, precision: u32) -> Canonical {
         faces,
         vertex_columns: permute_columns(&table.vertex_columns, &order),
         face_columns: permute_columns(&table.face_columns, &face_order),
+        corner_columns: permute_corners(&table.corner_columns, &table.faces, &face_order, &shifts),
+        notes: table.notes.clone(),
     };
     Canonical {
         table: canonical,
@@ -145,19 +144,54 @@ fn cmp_values(columns: &[Column], a: usize, b: usize) -> Ordering {
         .unwrap_or(Ordering::Equal)
 }
 
-/// The rotation of `face` that is lexicographically smallest: it starts at
-/// the smallest index, and among repeated smallest indices at the best one.
-pub(crate) fn rotate_to_min(face: &[u32]) -> Vec<u32> {
+/// Where the lexicographically smallest rotation of `face` starts: at the
+/// smallest index, and among repeated smallest indices at the best one.
+pub(crate) fn min_rotation<T: Ord>(face: &[T]) -> usize {
     let n = face.len();
-    let best = (0..n)
+    (0..n)
         .min_by(|&a, &b| {
             (0..n)
                 .map(|k| face[(a + k) % n].cmp(&face[(b + k) % n]))
                 .find(|o| o.is_ne())
                 .unwrap_or(Ordering::Equal)
         })
-        .unwrap_or(0);
-    (0..n).map(|k| face[(best + k) % n]).collect()
+        .unwrap_or(0)
+}
+
+pub(crate) fn rotated<T: Clone>(face: &[T], shift: usize) -> Vec<T> {
+    face[shift..]
+        .iter()
+        .chain(&face[..shift])
+        .cloned()
+        .collect()
+}
+
+pub(crate) fn rotate_to_min(face: &[u32]) -> Vec<u32> {
+    rotated(face, min_rotation(face))
+}
+
+fn permute_corners(
+    columns: &[Column],
+    faces: &FaceList,
+    face_order: &[u32],
+    shifts: &[usize],
+) -> Vec<Column> {
+    columns
+        .iter()
+        .map(|c| {
+            let mut values = Vec::with_capacity(c.values.len());
+            for &f in face_order {
+                let range =
+                    faces.offsets()[f as usize] as usize..faces.offsets()[f as usize + 1] as usize;
+                values.extend(rotated(&c.values[range], shifts[f as usize]));
+            }
+            Column {
+                name: c.name.clone(),
+                type_name: c.type_name.clone(),
+                values,
+            }
+        })
+        .collect()
 }
 
 fn permute_columns(columns: &[Column], order: &[u32]) -> Vec<Column> {

@@ -23,11 +23,28 @@ fn cube() -> MeshTable {
         type_name: "uchar".into(),
         values: (0..8).map(|i| (i * 30).to_string()).collect(),
     };
+    // A per-corner value that depends on the face and the corner's vertex,
+    // like texture coordinates across a seam.
+    let corner_values = faces
+        .iter()
+        .enumerate()
+        .flat_map(|(f, face)| {
+            face.iter()
+                .map(move |&v| format!("{f}:{v}"))
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    let uv = Column {
+        name: "vt".into(),
+        type_name: "obj texcoord".into(),
+        values: corner_values,
+    };
     MeshTable {
         positions,
         faces,
         vertex_columns: vec![colours],
-        face_columns: vec![],
+        corner_columns: vec![uv],
+        ..MeshTable::default()
     }
 }
 
@@ -42,17 +59,26 @@ fn shuffled(t: &MeshTable, perm: &[u32], face_perm: &[usize], rot: &[usize]) -> 
         }
     }
     let mut faces = FaceList::new();
+    let mut corners = t.corner_columns.clone();
+    for c in &mut corners {
+        c.values.clear();
+    }
     for (k, &f) in face_perm.iter().enumerate() {
         let face: Vec<u32> = t.faces.face(f).iter().map(|&v| perm[v as usize]).collect();
         let r = rot[k] % face.len();
-        let rotated: Vec<u32> = face[r..].iter().chain(&face[..r]).copied().collect();
-        faces.push(&rotated);
+        faces.push(&super::order::rotated(&face, r));
+        let range = t.faces.offsets()[f] as usize..t.faces.offsets()[f + 1] as usize;
+        for (c, orig) in corners.iter_mut().zip(&t.corner_columns) {
+            c.values
+                .extend(super::order::rotated(&orig.values[range.clone()], r));
+        }
     }
     MeshTable {
         positions,
         faces,
         vertex_columns: columns,
-        face_columns: t.face_columns.clone(),
+        corner_columns: corners,
+        ..t.clone()
     }
 }
 
@@ -109,6 +135,19 @@ fn flipped_and_dropped_faces_are_told_apart() {
             r.faces_only_in_b_count
         ),
         (1, 1, 0)
+    );
+}
+
+#[test]
+fn corner_values_are_compared_after_aligning_rotations() {
+    let a = cube();
+    let mut b = cube();
+    b.corner_columns[0].values[5] = "changed".into();
+    let r = diff(&a, &b, &DiffOptions::default());
+    assert_eq!(r.property_differences.len(), 1, "{r:?}");
+    assert!(
+        r.property_differences[0].starts_with("corner property `vt`: 1 values differ"),
+        "{r:?}"
     );
 }
 

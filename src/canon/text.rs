@@ -30,6 +30,10 @@ pub fn canonical_text(canonical: &Canonical, summary: &[(String, String)]) -> St
     }
     write_property_list(&mut out, "vertex", &t.vertex_columns);
     write_property_list(&mut out, "face", &t.face_columns);
+    write_property_list(&mut out, "corner", &t.corner_columns);
+    for note in &t.notes {
+        let _ = writeln!(out, "note: {note}");
+    }
     let _ = writeln!(out, "vertices {}", t.positions.len());
     for (i, p) in t.positions.iter().enumerate() {
         let _ = write!(
@@ -53,6 +57,11 @@ pub fn canonical_text(canonical: &Canonical, summary: &[(String, String)]) -> St
             let _ = write!(out, "{v}");
         }
         write_values(&mut out, &t.face_columns, i);
+        write_corner_values(
+            &mut out,
+            &t.corner_columns,
+            t.faces.offsets()[i] as usize..t.faces.offsets()[i + 1] as usize,
+        );
         out.push('\n');
     }
     out
@@ -77,5 +86,15 @@ fn write_values(out: &mut String, columns: &[Column], i: usize) {
     for c in columns {
         out.push(' ');
         out.push_str(&c.values[i]);
+    }
+}
+
+fn write_corner_values(out: &mut String, columns: &[Column], corners: std::ops::Range<usize>) {
+    for c in columns {
+        let _ = write!(out, " | {}:", c.name);
+        for v in &c.values[corners.clone()] {
+            out.push(' ');
+            out.push_str(v);
+        }
     }
 }

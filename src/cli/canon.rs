@@ -1,20 +1,22 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use chimesh::canon;
+use chimesh::io;
+
 use super::CliError;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// A PLY or OBJ file.
     pub file: PathBuf,
-    /// Significant digits of the sort key.
-    #[arg(long)]
-    pub precision: Option<u32>,
+    /// Significant digits of the vertex sort key (positions are printed exactly).
+    #[arg(long, default_value_t = canon::DEFAULT_PRECISION, value_parser = clap::value_parser!(u32).range(1..=17))]
+    pub precision: u32,
 }
 
-pub fn run(_args: Args) -> Result<ExitCode, CliError> {
-    Err(CliError::NotAvailable {
-        command: "canon",
-        issue: 8,
-    })
+pub fn run(args: Args) -> Result<ExitCode, CliError> {
+    let doc = io::read(&args.file)?;
+    print!("{}", canon::document_text(&doc, args.precision));
+    Ok(ExitCode::SUCCESS)
 }

@@ -1,0 +1,230 @@
+//! A file's [`Document`] as a [`MeshTable`]: every property besides
+//! positions and corner indices becomes a column of value texts.
+
+use std::fmt::Write as _;
+
+use super::text::float_text;
+use super::{Column, MeshTable};
+use crate::io::obj::{ObjData, NO_INDEX};
+use crate::io::ply::{Column as Values, PlyElement, PropertyData, PropertyKind};
+use crate::io::Document;
+
+/// The canonical text of a read file, with a counts-and-topology header.
+pub fn document_text(doc: &Document, precision: u32) -> String {
+    let table = MeshTable::from_document(doc);
+    super::canonical_text(&super::canonicalize(&table, precision), &summary(doc))
+}
+
+fn summary(doc: &Document) -> Vec<(String, String)> {
+    let mut lines = vec![
+        ("vertices".to_string(), doc.positions.len().to_string()),
+        ("faces".to_string(), doc.faces.len().to_string()),
+    ];
+    match doc.to_mesh() {
+        Ok(mesh) => {
+            lines.push(("edges".into(), mesh.n_edges().to_string()));
+            lines.push((
+                "euler_characteristic".into(),
+                mesh.euler_characteristic().to_string(),
+            ));
+            lines.push((
+                "boundary_loops".into(),
+                mesh.boundary_loops().len().to_string(),
+            ));
+        }
+        Err(e) => lines.push(("topology".into(), format!("unavailable: {e}"))),
+    }
+    lines
+}
+
+impl MeshTable {
+    /// The table of a read file.
+    pub fn from_document(doc: &Document) -> MeshTable {
+        let mut table = MeshTable {
+            positions: doc.positions.clone(),
+            faces: doc.faces.clone(),
+            ..MeshTable::default()
+        };
+        for element in &doc.ply.elements {
+            if element.holds_positions() {
+                table.vertex_columns.extend(element_columns(element));
+            } else if element.holds_faces() {
+                table.face_columns.extend(element_columns(element));
+            } else {
+                table.notes.push(format!(
+                    "element {} ({}) with {}",
+                    element.name,
+                    element.count,
+                    property_names(element)
+                ));
+            }
+        }
+        add_obj_columns(&mut table, &doc.obj);
+        table
+    }
+}
+
+fn property_names(element: &PlyElement) -> String {
+    let names: Vec<String> = element
+        .properties
+        .iter()
+        .map(|p| format!("{} ({})", p.name, kind_name(&p.kind)))
+        .collect();
+    names.join(", ")
+}
+
+fn kind_name(kind: &PropertyKind) -> String {
+    match kind {
+        PropertyKind::Scalar(t) => t.as_str().to_string(),
+        PropertyKind::List { count, item } => format!("list {} {}", count.as_str(), item.as_str()),
+    }
+}
+
+fn value_text(values: &Values, i: usize) -> String {
+    let x = values.get_f64(i);
+    if matches!(values, Values::F32(_) | Values::F64(_)) {
+        float_text(x)
+    } else {
+        format!("{x}")
+    }
+}
+
+fn element_columns(element: &PlyElement) -> Vec<Column> {
+    element
+        .properties
+        .iter()
+        .filter_map(|p| {
+            let values: Vec<String> = match &p.data {
+                PropertyData::Scalar(col) => (0..col.len()).map(|i| value_text(col, i)).collect(),
+                PropertyData::List { offsets, values } => offsets
+                    .windows(2)
+                    .map(|w| {
+                        (w[0] as usize..w[1] as usize)
+                            .map(|i| value_text(values, i))
+                            .collect::<Vec<_>>()
+                            .join(" ")
+                    })
+                    .collect(),
+                PropertyData::Position(_) | PropertyData::FaceIndices => return None,
+            };
+            Some(Column {
+                name: p.name.clone(),
+                type_name: kind_name(&p.kind),
+                values,
+            })
+        })
+        .collect()
+}
+
+fn add_obj_columns(table: &mut MeshTable, obj: &ObjData) {
+    let triple = |v: [f64; 3]| {
+        format!(
+            "{} {} {}",
+            float_text(v[0]),
+            float_text(v[1]),
+            float_text(v[2])
+        )
+    };
+    if obj.colors.iter().any(Option::is_some) {
+        let values = obj
+            .colors
+            .iter()
+            .map(|c| c.map_or_else(|| "-".to_string(), triple))
+            .collect();
+        table.vertex_columns.push(Column {
+            name: "color".into(),
+            type_name: "obj rgb".into(),
+            values,
+        });
+    }
+    if obj.weights.iter().any(|&w| w != 1.0) {
+        let values = obj.weights.iter().map(|&w| float_text(w)).collect();
+        table.vertex_columns.push(Column {
+            name: "w".into(),
+            type_name: "obj weight".into(),
+            values,
+        });
+    }
+    // Corner attributes by value, not index: indices depend on file order.
+    if !obj.corner_texcoords.is_empty() {
+        let values = obj
+            .corner_texcoords
+            .iter()
+            .map(|&t| {
+                lookup(t, &obj.texcoords, |tc| {
+                    tc.uvw[..tc.dims as usize]
+                        .iter()
+                        .map(|&x| float_text(x))
+                        .collect::<Vec<_>>()
+                        .join(",")
+                })
+            })
+            .collect();
+        table.corner_columns.push(Column {
+            name: "vt".into(),
+            type_name: "obj texcoord".into(),
+            values,
+        });
+    }
+    if !obj.corner_normals.is_empty() {
+        let values = obj
+            .corner_normals
+            .iter()
+            .map(|&n| lookup(n, &obj.normals, |v| triple(v.to_array()).replace(' ', ",")))
+            .collect();
+        table.corner_columns.push(Column {
+            name: "vn".into(),
+            type_name: "obj normal".into(),
+            values,
+        });
+    }
+    if !obj.face_states.is_empty() {
+        let values = obj
+            .face_states
+            .iter()
+            .map(|&s| {
+                obj.states.get(s as usize).map_or_else(String::new, |st| {
+                    let mut out = String::new();
+                    for (key, v) in [
+                        ("o", &st.object),
+                        ("g", &st.group),
+                        ("s", &st.smoothing),
+                        ("usemtl", &st.material),
+                    ] {
+                        if let Some(v) = v {
+                            let _ =
+                                write!(out, "{}{key}={v}", if out.is_empty() { "" } else { ";" });
+                        }
+                    }
+                    if out.is_empty() {
+                        "-".into()
+                    } else {
+                        out
+                    }
+                })
+            })
+            .collect();
+        table.face_columns.push(Column {
+            name: "state".into(),
+            type_name: "obj o/g/s/usemtl".into(),
+            values,
+        });
+    }
+    for lib in &obj.mtllibs {
+        table.notes.push(format!("mtllib {lib}"));
+    }
+    if !obj.lines.is_empty() {
+        table
+            .notes
+            .push(format!("{} obj polylines (l)", obj.lines.len()));
+    }
+}
+
+fn lookup<T>(index: u32, items: &[T], text: impl Fn(&T) -> String) -> String {
+    if index == NO_INDEX {
+        return "-".into();
+    }
+    items
+        .get(index as usize)
+        .map_or_else(|| format!("#{index}?"), text)
+}

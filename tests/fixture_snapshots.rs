@@ -1,0 +1,30 @@
+//! One snapshot per fixture file: the canonical text of every mesh under
+//! fixtures/, or the error it gives. A change in any reader shows up here
+//! as a reviewed diff (`cargo insta review`).
+
+use std::path::Path;
+
+use chimesh::{canon, io};
+
+/// Errors name the file; keep that name relative so snapshots do not
+/// depend on where the checkout lives.
+fn canon_or_error(path: &Path) -> String {
+    match io::read(path) {
+        Ok(doc) => canon::document_text(&doc, canon::DEFAULT_PRECISION),
+        Err(e) => format!("error: {e}\n").replace(concat!(env!("CARGO_MANIFEST_DIR"), "/"), ""),
+    }
+}
+
+#[test]
+fn canon_of_every_ply_fixture() {
+    insta::glob!("../fixtures", "**/*.ply", |path| {
+        insta::assert_snapshot!(canon_or_error(path));
+    });
+}
+
+#[test]
+fn canon_of_every_obj_fixture() {
+    insta::glob!("../fixtures", "**/*.obj", |path| {
+        insta::assert_snapshot!(canon_or_error(path));
+    });
+}
