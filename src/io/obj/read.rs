@@ -204,7 +204,7 @@ impl Reader<'_> {
             }
             let parsed = fast_float2::parse_partial::<f64, _>(s).ok();
             let (x, len) = parsed
-                .filter(|&(_, len)| s.get(len).map_or(true, |&b| is_blank(b)))
+                .filter(|&(_, len)| s.get(len).is_none_or(|&b| is_blank(b)))
                 .ok_or_else(|| self.error(form, s))?;
             if n == N {
                 return Err(self.error(form, s));
