@@ -1,1 +1,198 @@
-//! (in progress)
+//! The topology report behind `chimesh info`: counts, defects, components,
+//! boundary, orientability, classification and exact homology of any mesh.
+//!
+//! The report never reads vertex positions: everything is a function of the
+//! cell complex — vertices (isolated ones included), the mesh's edges, and
+//! the faces with their boundary cycles as stored.
+//!
+//! Two ways to the homology, with the same answers (tests check it):
+//! - **closed forms** ([`closed_form`]) when every component is a surface or
+//!   a point: χ, boundary loops and orientability per component classify it,
+//!   and the classification gives H₀, H₁, H₂ in O(1). Linear time overall.
+//! - **exact** ([`homology::exact`]) for everything else (non-manifold edges
+//!   and vertices, degenerate or duplicate faces): sparse Smith-normal-form
+//!   elimination of the boundary matrix.
+
+mod census;
+mod classify;
+mod closed_form;
+mod components;
+pub mod homology;
+mod orientation;
+
+pub use classify::SurfaceClass;
+pub use components::Components;
+pub use homology::{AbelianGroup, Homology, HomologyOverflow};
+
+use crate::Mesh;
+
+use census::ComponentCensus;
+
+/// How the homology in a report was computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HomologyMethod {
+    ClosedForm,
+    Exact,
+}
+
+/// Everything `chimesh info` reports. Serializes with exactly the keys of
+/// issue 4's table, in its order, then the extras (`betti_z3`,
+/// `homology_method`).
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct TopologyReport {
+    pub vertices: usize,
+    pub edges: usize,
+    pub faces: usize,
+    pub isolated_vertices: usize,
+    pub euler_characteristic: i64,
+    pub components: usize,
+    pub boundary_edges: usize,
+    pub boundary_loops: usize,
+    pub non_manifold_edges: usize,
+    pub non_manifold_vertices: usize,
+    pub degenerate_faces: usize,
+    pub duplicate_faces: usize,
+    /// No non-manifold edge or vertex, degenerate or duplicate face, or
+    /// isolated vertex.
+    pub manifold: bool,
+    /// For manifold meshes: can the faces be oriented consistently.
+    pub orientable: Option<bool>,
+    /// The winding as stored agrees across every edge with two faces.
+    pub consistently_oriented: bool,
+    /// Orientable manifold: handles per component, summed.
+    pub genus: Option<u64>,
+    /// Non-orientable manifold: 2 − χ − b over the non-orientable
+    /// components, summed.
+    pub crosscaps: Option<u64>,
+    /// Manifold: one name per component, in component order (by smallest
+    /// vertex id).
+    pub surface: Option<Vec<String>>,
+    pub betti_z2: [u64; 3],
+    pub betti_q: [u64; 3],
+    /// H₀, H₁, H₂ over Z, free part first, torsion ascending.
+    pub homology_z: [String; 3],
+    pub betti_z3: [u64; 3],
+    pub homology_method: HomologyMethod,
+}
+
+/// The report, by closed forms where they apply and exact elimination
+/// elsewhere.
+pub fn report(mesh: &Mesh) -> TopologyReport {
+    build(mesh, false)
+}
+
+/// The report with homology always from the boundary matrices (for
+/// checking the closed forms, and for benchmarks).
+pub fn report_exact(mesh: &Mesh) -> TopologyReport {
+    build(mesh, true)
+}
+
+fn build(mesh: &Mesh, force_exact: bool) -> TopologyReport {
+    let problems = mesh.problems();
+    let components = Components::of(mesh);
+    let loops = mesh.boundary_loops();
+    // Surfaces and points only: what the closed forms need.
+    let cellular_surface = problems.non_manifold_edges.is_empty()
+        && problems.non_manifold_vertices.is_empty()
+        && problems.degenerate_faces.is_empty()
+        && problems.duplicate_faces.is_empty();
+    let manifold = cellular_surface && problems.unreferenced_vertices.is_empty();
+    let classes = if cellular_surface {
+        classify_components(mesh, &components, &loops)
+    } else {
+        None
+    };
+    let (homology, homology_method) = match &classes {
+        Some(classes) if !force_exact => {
+            (Ok(sum_closed_forms(classes)), HomologyMethod::ClosedForm)
+        }
+        _ => (homology::exact(mesh, &components), HomologyMethod::Exact),
+    };
+    // A manifold whose counts fit no surface cannot happen; if it did, the
+    // classification fields stay null rather than guess.
+    let surfaces = classes.filter(|_| manifold);
+    let orientable = surfaces
+        .as_ref()
+        .map(|c| c.iter().all(|k| k.crosscaps().is_none()));
+    let (betti_z2, betti_z3, betti_q, homology_z) = match homology {
+        Ok(h) => (h.betti_mod(2), h.betti_mod(3), h.betti_q(), h.to_strings()),
+        Err(overflow) => homology::field_fallback(mesh, &components, overflow),
+    };
+    TopologyReport {
+        vertices: mesh.n_vertices(),
+        edges: mesh.n_edges(),
+        faces: mesh.n_faces(),
+        isolated_vertices: problems.unreferenced_vertices.len(),
+        euler_characteristic: mesh.euler_characteristic(),
+        components: components.count(),
+        boundary_edges: mesh
+            .edges()
+            .filter(|&e| mesh.edge_face_count(e) == 1)
+            .count(),
+        boundary_loops: loops.len(),
+        non_manifold_edges: problems.non_manifold_edges.len(),
+        non_manifold_vertices: problems.non_manifold_vertices.len(),
+        degenerate_faces: problems.degenerate_faces.len(),
+        duplicate_faces: problems.duplicate_faces.len(),
+        manifold,
+        orientable,
+        consistently_oriented: problems.inconsistently_oriented_edges.is_empty(),
+        genus: surfaces
+            .as_ref()
+            .filter(|_| orientable == Some(true))
+            .map(|c| c.iter().filter_map(|k| k.genus()).sum()),
+        crosscaps: surfaces
+            .as_ref()
+            .filter(|_| orientable == Some(false))
+            .map(|c| c.iter().filter_map(|k| k.crosscaps()).sum()),
+        surface: surfaces.map(|c| c.iter().map(ToString::to_string).collect()),
+        betti_z2,
+        betti_q,
+        homology_z,
+        betti_z3,
+        homology_method,
+    }
+}
+
+/// The class of every component, or `None` if some component's counts fit
+/// no surface.
+fn classify_components(
+    mesh: &Mesh,
+    components: &Components,
+    loops: &[crate::mesh::BoundaryLoop],
+) -> Option<Vec<SurfaceClass>> {
+    let orientable = orientation::orientable_components(mesh, components);
+    census::census(mesh, components, loops)
+        .iter()
+        .zip(orientable)
+        .map(|(c, o): (&ComponentCensus, bool)| {
+            if c.is_point() {
+                Some(SurfaceClass::Point)
+            } else {
+                SurfaceClass::of_surface(c.euler_characteristic(), c.boundary_loops, o)
+            }
+        })
+        .collect()
+}
+
+/// The homology of the disjoint union, normalized once (not per component,
+/// which would be quadratic in the number of closed non-orientable parts).
+fn sum_closed_forms(classes: &[SurfaceClass]) -> Homology {
+    let mut ranks = [0u64; 3];
+    let mut torsion: [Vec<u128>; 3] = Default::default();
+    for &class in classes {
+        for (i, g) in closed_form::homology(class).groups.into_iter().enumerate() {
+            ranks[i] += g.rank;
+            torsion[i].extend(g.torsion);
+        }
+    }
+    let groups = [0, 1, 2].map(|i| {
+        AbelianGroup::from_diagonal(ranks[i], std::mem::take(&mut torsion[i]))
+            .expect("closed-form torsion is all Z/2, which cannot overflow")
+    });
+    Homology { groups }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,61 @@
+//! Connected components of the complex and a spanning forest of its
+//! 1-skeleton, from one union-find pass over the edges in id order.
+//!
+//! An isolated vertex is its own component. Components are numbered by their
+//! smallest vertex id, so the numbering is deterministic.
+
+use petgraph::unionfind::UnionFind;
+
+use crate::{Mesh, VertexId};
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Components {
+    of_vertex: Vec<u32>,
+    count: usize,
+    in_forest: Vec<bool>,
+}
+
+impl Components {
+    pub fn of(mesh: &Mesh) -> Self {
+        let mut uf = UnionFind::<u32>::new(mesh.n_vertices());
+        let in_forest = mesh
+            .edges()
+            .map(|e| {
+                let (a, b) = mesh.edge_vertices(e);
+                uf.union(a.raw(), b.raw())
+            })
+            .collect();
+        let mut label_of_root = vec![u32::MAX; mesh.n_vertices()];
+        let mut count = 0u32;
+        let of_vertex = (0..mesh.n_vertices() as u32)
+            .map(|v| {
+                let root = uf.find_mut(v) as usize;
+                if label_of_root[root] == u32::MAX {
+                    label_of_root[root] = count;
+                    count += 1;
+                }
+                label_of_root[root]
+            })
+            .collect();
+        Self {
+            of_vertex,
+            count: count as usize,
+            in_forest,
+        }
+    }
+
+    pub fn count(&self) -> usize {
+        self.count
+    }
+
+    /// The component of `v`, in 0..count.
+    pub fn of_vertex(&self, v: VertexId) -> usize {
+        self.of_vertex[v.index()] as usize
+    }
+
+    /// Per edge: whether it belongs to the spanning forest (it joined two
+    /// components when the edges were merged in id order).
+    pub fn in_forest(&self) -> &[bool] {
+        &self.in_forest
+    }
+}
