@@ -1,0 +1,188 @@
+//! Issue 4's ground-truth table: the unit square meshed and glued, at every
+//! resolution where the quotient is simplicial, through both the closed
+//! forms and the exact elimination.
+
+mod topology_support;
+
+use chimesh::topology::{report, report_exact, HomologyMethod, TopologyReport};
+use topology_support::{glued_square, Gluing, ALL};
+
+struct Truth {
+    euler: i64,
+    boundary_loops: usize,
+    orientable: bool,
+    genus: Option<u64>,
+    crosscaps: Option<u64>,
+    name: &'static str,
+    homology: [&'static str; 3],
+    betti_z2: [u64; 3],
+    betti_q: [u64; 3],
+}
+
+fn truth(kind: Gluing) -> Truth {
+    let t =
+        |euler, boundary_loops, orientable, genus, crosscaps, name, homology, betti_z2, betti_q| {
+            Truth {
+                euler,
+                boundary_loops,
+                orientable,
+                genus,
+                crosscaps,
+                name,
+                homology,
+                betti_z2,
+                betti_q,
+            }
+        };
+    match kind {
+        Gluing::Disk => t(
+            1,
+            1,
+            true,
+            Some(0),
+            None,
+            "disk",
+            ["Z", "0", "0"],
+            [1, 0, 0],
+            [1, 0, 0],
+        ),
+        Gluing::Cylinder => t(
+            0,
+            2,
+            true,
+            Some(0),
+            None,
+            "cylinder",
+            ["Z", "Z", "0"],
+            [1, 1, 0],
+            [1, 1, 0],
+        ),
+        Gluing::Mobius => t(
+            0,
+            1,
+            false,
+            None,
+            Some(1),
+            "Möbius band",
+            ["Z", "Z", "0"],
+            [1, 1, 0],
+            [1, 1, 0],
+        ),
+        Gluing::Torus => t(
+            0,
+            0,
+            true,
+            Some(1),
+            None,
+            "torus",
+            ["Z", "Z^2", "Z"],
+            [1, 2, 1],
+            [1, 2, 1],
+        ),
+        Gluing::Klein => t(
+            0,
+            0,
+            false,
+            None,
+            Some(2),
+            "Klein bottle",
+            ["Z", "Z + Z/2", "0"],
+            [1, 2, 1],
+            [1, 1, 0],
+        ),
+        Gluing::ProjectivePlane => t(
+            1,
+            0,
+            false,
+            None,
+            Some(1),
+            "projective plane",
+            ["Z", "Z/2", "0"],
+            [1, 1, 1],
+            [1, 0, 0],
+        ),
+        Gluing::Sphere => t(
+            2,
+            0,
+            true,
+            Some(0),
+            None,
+            "sphere",
+            ["Z", "0", "Z"],
+            [1, 0, 1],
+            [1, 0, 1],
+        ),
+    }
+}
+
+fn check(kind: Gluing, n: usize, r: &TopologyReport) {
+    let t = truth(kind);
+    let ctx = format!("{kind:?} n={n}");
+    assert_eq!(r.euler_characteristic, t.euler, "{ctx}");
+    assert_eq!(r.boundary_loops, t.boundary_loops, "{ctx}");
+    assert_eq!(r.components, 1, "{ctx}");
+    assert_eq!(r.orientable, Some(t.orientable), "{ctx}");
+    assert_eq!(r.genus, t.genus, "{ctx}");
+    assert_eq!(r.crosscaps, t.crosscaps, "{ctx}");
+    assert_eq!(
+        r.surface.as_deref(),
+        Some(&[t.name.to_string()][..]),
+        "{ctx}"
+    );
+    assert_eq!(r.homology_z, t.homology.map(String::from), "{ctx}");
+    assert_eq!(r.betti_z2, t.betti_z2, "{ctx}");
+    assert_eq!(r.betti_q, t.betti_q, "{ctx}");
+}
+
+#[test]
+fn ground_truth_at_every_simplicial_resolution() {
+    for kind in ALL {
+        let mut simplicial = 0;
+        for n in 1..=12 {
+            let m = glued_square(kind, n);
+            let fast = report(&m);
+            if !fast.manifold {
+                // Coarse quotients are not simplicial; from n = 4 every gluing is.
+                assert!(n < 4, "{kind:?} n={n} should be simplicial: {fast:?}");
+                continue;
+            }
+            simplicial += 1;
+            assert_eq!(fast.homology_method, HomologyMethod::ClosedForm);
+            check(kind, n, &fast);
+            let exact = report_exact(&m);
+            assert_eq!(exact.homology_method, HomologyMethod::Exact);
+            check(kind, n, &exact);
+        }
+        assert!(
+            simplicial >= 9,
+            "{kind:?}: only {simplicial} simplicial resolutions"
+        );
+    }
+}
+
+#[test]
+fn every_face_of_the_non_orientable_grids_is_kept() {
+    // OpenMesh drops n of the 2n² faces of a Möbius or Klein grid; chimesh
+    // keeps all of them, so V − E + F is the surface's.
+    for kind in [Gluing::Mobius, Gluing::Klein, Gluing::ProjectivePlane] {
+        let r = report(&glued_square(kind, 8));
+        assert_eq!(r.faces, 128, "{kind:?}");
+        assert_eq!(r.euler_characteristic, truth(kind).euler, "{kind:?}");
+        assert!(!r.consistently_oriented, "{kind:?}");
+    }
+}
+
+#[test]
+fn orientable_gluings_are_stored_consistently_wound() {
+    for kind in [
+        Gluing::Disk,
+        Gluing::Cylinder,
+        Gluing::Torus,
+        Gluing::Sphere,
+    ] {
+        assert!(
+            report(&glued_square(kind, 6)).consistently_oriented,
+            "{kind:?}"
+        );
+    }
+}
