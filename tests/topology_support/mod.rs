@@ -5,7 +5,7 @@
 //! Positions are all zero: the topology report never reads them.
 #![allow(dead_code)]
 
-use chimesh::{FaceList, Mesh};
+use chimesh::Mesh;
 use glam::DVec3;
 
 /// The gluings of the square's ground-truth table.
@@ -92,9 +92,8 @@ pub fn grid_triangles(n: usize) -> Vec<[u32; 3]> {
     tris
 }
 
-fn quotient(n_vertices: usize, classes: &mut Classes, triangles: &[[u32; 3]]) -> Mesh {
+fn quotient(classes: &mut Classes, triangles: &[[u32; 3]]) -> Mesh {
     let (label, count) = classes.labels();
-    let _ = n_vertices;
     let faces: Vec<[u32; 3]> = triangles
         .iter()
         .map(|t| t.map(|v| label[v as usize]))
@@ -133,7 +132,7 @@ pub fn glued_square(kind: Gluing, n: usize) -> Mesh {
             }
         }
     }
-    quotient(side * side, &mut classes, &tris)
+    quotient(&mut classes, &tris)
 }
 
 fn double_disk(n: usize, tris: &[[u32; 3]]) -> Mesh {
@@ -153,7 +152,7 @@ fn double_disk(n: usize, tris: &[[u32; 3]]) -> Mesh {
         tris.iter()
             .map(|t| [t[0] + copy as u32, t[2] + copy as u32, t[1] + copy as u32]),
     );
-    quotient(2 * copy, &mut classes, &all)
+    quotient(&mut classes, &all)
 }
 
 /// One side pairing of a polygon with 2·pairs + free sides.
@@ -243,6 +242,6 @@ impl PolygonWord {
                 }
             }
         }
-        quotient(centre + 1, &mut classes, &tris)
+        quotient(&mut classes, &tris)
     }
 }
