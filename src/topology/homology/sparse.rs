@@ -277,7 +277,7 @@ impl<R: Ring> Eliminator<R> {
 
 /// `Option::min` would prefer `None`; this keeps the smallest candidate seen.
 fn keep_smaller(best: &mut Option<(u128, u32)>, candidate: (u128, u32)) {
-    if best.map_or(true, |b| candidate < b) {
+    if best.is_none_or(|b| candidate < b) {
         *best = Some(candidate);
     }
 }
