@@ -198,7 +198,7 @@ impl PolygonWord {
         let orientable = self
             .sides
             .iter()
-            .all(|s| s.map_or(true, |(_, reversed)| reversed));
+            .all(|s| s.is_none_or(|(_, reversed)| reversed));
         WordTopology {
             euler: v as i64 - edges as i64 + 1,
             orientable,
