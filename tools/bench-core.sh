@@ -24,8 +24,9 @@ echo "$om_line"
 python3 - "$chimesh_lines" "$om_line" <<'PY'
 import json, sys
 rows = [json.loads(l) for l in sys.argv[1].splitlines() + [sys.argv[2]]]
-om = next(r for r in rows if r["tool"] == "openmesh")["faces_per_s"]
-print(f"\n{'tool':10} {'operation':15} {'faces/s':>14} {'vs OpenMesh':>12}")
+om = next(r for r in rows if r["tool"] == "openmesh")
+print(f"\n{'tool':10} {'operation':15} {'faces/s (wall)':>15} {'faces/CPU-s':>14} {'vs OpenMesh (CPU)':>18}")
 for r in rows:
-    print(f"{r['tool']:10} {r['op']:15} {r['faces_per_s']:14,.0f} {r['faces_per_s'] / om:11.2f}x")
+    print(f"{r['tool']:10} {r['op']:15} {r['faces_per_s']:15,.0f} {r['faces_per_cpu_s']:14,.0f} {r['faces_per_cpu_s'] / om['faces_per_cpu_s']:17.2f}x")
+print("\nCPU seconds are the thread's own (CLOCK_THREAD_CPUTIME_ID): robust to other load on the machine.")
 PY

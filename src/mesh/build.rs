@@ -42,11 +42,12 @@ impl Mesh {
             positions,
             halfedges: Vec::with_capacity(faces.n_corners() + faces.n_corners() / 8),
             face_start: Vec::with_capacity(faces.len()),
+            edge_rep: Vec::with_capacity(faces.n_corners() / 2 + 1),
             ..Mesh::default()
         };
-        let keys = mesh.push_face_sides(faces);
-        let order = sides_by_edge(&keys, mesh.positions.len());
-        mesh.pair_sides(&order, &keys);
+        mesh.push_face_sides(faces);
+        let buckets = SideBuckets::new(faces, mesh.positions.len());
+        mesh.pair_sides(&buckets);
         mesh.link_free_halfedges(faces.n_corners());
         mesh.set_anchors(faces.n_corners());
         Ok(mesh)
@@ -60,9 +61,8 @@ impl Mesh {
         Self::from_faces(positions, &FaceList::from_triangles(triangles))
     }
 
-    /// Lays out the face sides; returns each side's undirected key.
-    fn push_face_sides(&mut self, faces: &FaceList) -> Vec<EdgeKey> {
-        let mut keys = Vec::with_capacity(faces.n_corners());
+    /// Lays out the face sides, each face's cycle in order.
+    fn push_face_sides(&mut self, faces: &FaceList) {
         for (f, face) in faces.iter().enumerate() {
             let start = self.halfedges.len() as u32;
             let d = face.len() as u32;
@@ -71,11 +71,6 @@ impl Mesh {
                 let j = j as u32;
                 let next = if j + 1 == d { 0 } else { j + 1 };
                 let prev = if j == 0 { d - 1 } else { j - 1 };
-                let w = face[next as usize];
-                keys.push(EdgeKey {
-                    lo: v.min(w),
-                    hi: v.max(w),
-                });
                 self.halfedges.push(HalfEdgeRecord {
                     origin: v,
                     next: start + next,
@@ -87,26 +82,25 @@ impl Mesh {
             }
         }
         self.flags = vec![0; self.halfedges.len()];
-        keys
     }
 
     /// Creates the edges: twins for edges with two sides, free half-edges for
     /// lone sides and for every side of a non-manifold edge.
-    fn pair_sides(&mut self, order: &[u32], keys: &[EdgeKey]) {
-        for group in order.chunk_by(|&a, &b| keys[a as usize] == keys[b as usize]) {
-            let edge = self.edge_rep.len() as u32;
-            self.edge_rep.push(group[0]);
-            match *group {
-                [lone] => self.attach_free(lone, edge, 0),
-                [a, b] => {
-                    let loop_edge = keys[a as usize].lo == keys[a as usize].hi;
-                    self.join_twins(a, b, edge, loop_edge);
-                }
-                _ => {
-                    for &s in group {
-                        self.attach_free(s, edge, CUT);
+    fn pair_sides(&mut self, buckets: &SideBuckets) {
+        for lo in 0..buckets.n_buckets() {
+            for group in buckets.bucket(lo).chunk_by(|a, b| a.hi == b.hi) {
+                let edge = self.edge_rep.len() as u32;
+                self.edge_rep.push(group[0].side);
+                match *group {
+                    [lone] => self.attach_free(lone.side, edge, 0),
+                    [a, b] => self.join_twins(a.side, b.side, edge, a.hi == lo as u32),
+                    _ => {
+                        for s in group {
+                            self.attach_free(s.side, edge, CUT);
+                        }
+                        self.non_manifold
+                            .insert(edge, group.iter().map(|s| s.side).collect());
                     }
-                    self.non_manifold.insert(edge, group.to_vec());
                 }
             }
         }
@@ -155,47 +149,74 @@ impl Mesh {
     }
 }
 
-/// The undirected vertex pair of a side, smaller id first.
-#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-struct EdgeKey {
-    lo: u32,
+/// A face side filed under its smaller vertex: the larger vertex and the side id.
+#[derive(Clone, Copy)]
+struct Side {
     hi: u32,
+    side: u32,
 }
 
-/// Side ids sorted by (key, id): a counting sort on the smaller vertex, then
-/// an insertion sort of each (small) bucket on the larger one.
-fn sides_by_edge(keys: &[EdgeKey], n_vertices: usize) -> Vec<u32> {
-    let mut start = vec![0u32; n_vertices + 1];
-    for k in keys {
-        start[k.lo as usize + 1] += 1;
-    }
-    for i in 1..start.len() {
-        start[i] += start[i - 1];
-    }
-    let mut fill = start.clone();
-    let mut order = vec![0u32; keys.len()];
-    for (s, k) in keys.iter().enumerate() {
-        let slot = &mut fill[k.lo as usize];
-        order[*slot as usize] = s as u32;
-        *slot += 1;
-    }
-    for w in start.windows(2) {
-        insertion_sort_by_hi(&mut order[w[0] as usize..w[1] as usize], keys);
-    }
-    order
+/// Face sides grouped by their smaller vertex (a counting sort), each group
+/// sorted by the larger vertex and then by side id. Sorting and grouping
+/// then read memory in order: no indirection through a key array.
+struct SideBuckets {
+    start: Vec<u32>,
+    sides: Vec<Side>,
 }
 
-/// Stable, so ids stay ascending within an edge; buckets average six sides.
-fn insertion_sort_by_hi(bucket: &mut [u32], keys: &[EdgeKey]) {
+impl SideBuckets {
+    fn new(faces: &FaceList, n_vertices: usize) -> Self {
+        let mut start = vec![0u32; n_vertices + 1];
+        for_each_side(faces, |_, lo, _| start[lo as usize + 1] += 1);
+        for i in 1..start.len() {
+            start[i] += start[i - 1];
+        }
+        let mut fill = start.clone();
+        let mut sides = vec![Side { hi: 0, side: 0 }; faces.n_corners()];
+        for_each_side(faces, |side, lo, hi| {
+            let slot = &mut fill[lo as usize];
+            sides[*slot as usize] = Side { hi, side };
+            *slot += 1;
+        });
+        for w in start.windows(2) {
+            insertion_sort(&mut sides[w[0] as usize..w[1] as usize]);
+        }
+        Self { start, sides }
+    }
+
+    fn n_buckets(&self) -> usize {
+        self.start.len() - 1
+    }
+
+    fn bucket(&self, lo: usize) -> &[Side] {
+        &self.sides[self.start[lo] as usize..self.start[lo + 1] as usize]
+    }
+}
+
+/// Calls `visit(side id, smaller vertex, larger vertex)` for every face side,
+/// in side-id order (side j of a face runs from its corner j to j + 1).
+fn for_each_side(faces: &FaceList, mut visit: impl FnMut(u32, u32, u32)) {
+    let mut side = 0u32;
+    for face in faces.iter() {
+        for (j, &a) in face.iter().enumerate() {
+            let b = face[if j + 1 == face.len() { 0 } else { j + 1 }];
+            visit(side, a.min(b), a.max(b));
+            side += 1;
+        }
+    }
+}
+
+/// By (larger vertex, side id); buckets average six sides.
+fn insertion_sort(bucket: &mut [Side]) {
+    let key = |s: &Side| (u64::from(s.hi) << 32) | u64::from(s.side);
     if bucket.len() > 32 {
-        bucket.sort_by_key(|&s| keys[s as usize].hi);
+        bucket.sort_unstable_by_key(key);
         return;
     }
     for i in 1..bucket.len() {
         let s = bucket[i];
-        let hi = keys[s as usize].hi;
         let mut j = i;
-        while j > 0 && keys[bucket[j - 1] as usize].hi > hi {
+        while j > 0 && key(&bucket[j - 1]) > key(&s) {
             bucket[j] = bucket[j - 1];
             j -= 1;
         }

@@ -3,6 +3,7 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,9 +14,11 @@ typedef OpenMesh::TriMesh_ArrayKernelT<> Mesh;
 int main(int argc, char** argv) {
     const unsigned n = argc > 1 ? std::atoi(argv[1]) : 1000;
     const int runs = argc > 2 ? std::atoi(argv[2]) : 5;
-    std::vector<double> times;
+    std::vector<double> times, cpu;
+    auto cpu_now = [] { timespec ts; clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts); return ts.tv_sec + ts.tv_nsec * 1e-9; };
     for (int r = 0; r < runs; ++r) {
         auto t0 = std::chrono::steady_clock::now();
+        double c0 = cpu_now();
         Mesh mesh;
         std::vector<Mesh::VertexHandle> vh(n * n);
         for (unsigned j = 0; j < n; ++j)
@@ -31,10 +34,12 @@ int main(int argc, char** argv) {
                 mesh.add_face(vh[a], vh[c], vh[d]);
             }
         times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        cpu.push_back(cpu_now() - c0);
         if (mesh.n_faces() != 2 * n * n) { std::fprintf(stderr, "openmesh dropped faces\n"); return 1; }
     }
     std::sort(times.begin(), times.end());
-    double s = times[times.size() / 2], f = 2.0 * n * n;
-    std::printf("{\"tool\":\"openmesh\",\"op\":\"add_face_loop\",\"faces\":%.0f,\"seconds\":%g,\"faces_per_s\":%g}\n", f, s, f / s);
+    std::sort(cpu.begin(), cpu.end());
+    double s = times[times.size() / 2], c = cpu[cpu.size() / 2], f = 2.0 * n * n;
+    std::printf("{\"tool\":\"openmesh\",\"op\":\"add_face_loop\",\"faces\":%.0f,\"seconds\":%g,\"cpu_seconds\":%g,\"faces_per_s\":%g,\"faces_per_cpu_s\":%g}\n", f, s, c, f / s, f / c);
     return 0;
 }

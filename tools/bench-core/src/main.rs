@@ -28,9 +28,35 @@ fn torus_grid(n: u32) -> (Vec<DVec3>, FaceList) {
     (positions, faces)
 }
 
+/// CPU time of this thread: on a loaded machine it stays close to what an
+/// idle machine's wall clock would show.
+fn cpu_seconds() -> f64 {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime writes into the timespec we own.
+    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
+/// Runs `work` and returns (wall seconds, CPU seconds).
+fn timed(work: impl FnOnce()) -> (f64, f64) {
+    let (t, c) = (Instant::now(), cpu_seconds());
+    work();
+    (t.elapsed().as_secs_f64(), cpu_seconds() - c)
+}
+
 fn median(mut xs: Vec<f64>) -> f64 {
     xs.sort_by(f64::total_cmp);
     xs[xs.len() / 2]
+}
+
+fn report(op: &str, faces: f64, runs: Vec<(f64, f64)>) {
+    let wall = median(runs.iter().map(|r| r.0).collect());
+    let cpu = median(runs.iter().map(|r| r.1).collect());
+    println!(
+        "{{\"tool\":\"chimesh\",\"op\":\"{op}\",\"faces\":{faces},\"seconds\":{wall},\"cpu_seconds\":{cpu},\"faces_per_s\":{},\"faces_per_cpu_s\":{}}}",
+        faces / wall,
+        faces / cpu
+    );
 }
 
 fn main() {
@@ -39,25 +65,21 @@ fn main() {
     let (positions, faces) = torus_grid(n);
     let f = faces.len() as f64;
 
-    let bulk = median(
-        (0..runs)
-            .map(|_| {
-                let p = positions.clone();
-                let t = Instant::now();
-                let mesh = Mesh::from_faces(p, &faces).expect("torus builds");
-                let s = t.elapsed().as_secs_f64();
-                assert_eq!(mesh.euler_characteristic(), 0);
-                s
-            })
-            .collect(),
-    );
-    println!("{{\"tool\":\"chimesh\",\"op\":\"bulk_build\",\"faces\":{f},\"seconds\":{bulk},\"faces_per_s\":{}}}", f / bulk);
+    let bulk = (0..runs)
+        .map(|_| {
+            let p = positions.clone();
+            let mut mesh = None;
+            let t = timed(|| mesh = Some(Mesh::from_faces(p, &faces).expect("torus builds")));
+            assert_eq!(mesh.map(|m| m.euler_characteristic()), Some(0));
+            t
+        })
+        .collect();
+    report("bulk_build", f, bulk);
 
-    let incremental = median(
-        (0..runs)
-            .map(|_| {
-                let t = Instant::now();
-                let mut mesh = Mesh::new();
+    let incremental = (0..runs)
+        .map(|_| {
+            let mut mesh = Mesh::new();
+            let t = timed(|| {
                 for &p in &positions {
                     mesh.add_vertex(p);
                 }
@@ -65,14 +87,10 @@ fn main() {
                     let vs = [0, 1, 2].map(|k| VertexId::new(face[k] as usize));
                     mesh.add_face(&vs).expect("torus face adds");
                 }
-                let s = t.elapsed().as_secs_f64();
-                assert_eq!(mesh.euler_characteristic(), 0);
-                s
-            })
-            .collect(),
-    );
-    println!(
-        "{{\"tool\":\"chimesh\",\"op\":\"add_face_loop\",\"faces\":{f},\"seconds\":{incremental},\"faces_per_s\":{}}}",
-        f / incremental
-    );
+            });
+            assert_eq!(mesh.euler_characteristic(), 0);
+            t
+        })
+        .collect();
+    report("add_face_loop", f, incremental);
 }
