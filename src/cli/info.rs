@@ -1,5 +1,10 @@
+//! `chimesh info FILE [--json]`: the topology report of a PLY or OBJ file.
+
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+use chimesh::io;
+use chimesh::topology::{self, HomologyMethod, TopologyReport};
 
 use super::CliError;
 
@@ -7,14 +12,82 @@ use super::CliError;
 pub struct Args {
     /// A PLY or OBJ file.
     pub file: PathBuf,
-    /// One JSON object instead of a table.
+    /// One JSON object on one line instead of a table.
     #[arg(long)]
     pub json: bool,
 }
 
-pub fn run(_args: Args) -> Result<ExitCode, CliError> {
-    Err(CliError::NotAvailable {
-        command: "info",
-        issue: 4,
-    })
+/// Exit 0 with the report, 2 when the file cannot be read or built.
+pub fn run(args: Args) -> Result<ExitCode, CliError> {
+    let doc = io::read(&args.file)?;
+    for w in &doc.warnings {
+        eprintln!("chimesh: warning: {w}");
+    }
+    let mesh = doc.to_mesh().map_err(|e| CliError::Message {
+        message: format!("{}: cannot build the mesh: {e}", args.file.display()),
+        code: 2,
+    })?;
+    let report = topology::report(&mesh);
+    if args.json {
+        let text = serde_json::to_string(&report).map_err(|e| CliError::Message {
+            message: format!("cannot encode the report as JSON: {e}"),
+            code: 2,
+        })?;
+        println!("{text}");
+    } else {
+        print!("{}", table(&args.file.display().to_string(), &report));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The report as aligned `label  value` lines; "-" where a value does not
+/// apply (e.g. genus of a non-orientable or non-manifold mesh).
+pub fn table(file: &str, r: &TopologyReport) -> String {
+    let yes_no = |b: bool| if b { "yes" } else { "no" }.to_string();
+    let opt = |v: Option<String>| v.unwrap_or_else(|| "-".to_string());
+    let triple = |b: [u64; 3]| format!("{} {} {}", b[0], b[1], b[2]);
+    let rows: Vec<(&str, String)> = vec![
+        ("file", file.to_string()),
+        ("vertices", r.vertices.to_string()),
+        ("edges", r.edges.to_string()),
+        ("faces", r.faces.to_string()),
+        ("isolated vertices", r.isolated_vertices.to_string()),
+        ("Euler characteristic", r.euler_characteristic.to_string()),
+        ("components", r.components.to_string()),
+        ("boundary edges", r.boundary_edges.to_string()),
+        ("boundary loops", r.boundary_loops.to_string()),
+        ("non-manifold edges", r.non_manifold_edges.to_string()),
+        ("non-manifold vertices", r.non_manifold_vertices.to_string()),
+        ("degenerate faces", r.degenerate_faces.to_string()),
+        ("duplicate faces", r.duplicate_faces.to_string()),
+        ("manifold", yes_no(r.manifold)),
+        ("orientable", opt(r.orientable.map(yes_no))),
+        ("consistently oriented", yes_no(r.consistently_oriented)),
+        ("genus", opt(r.genus.map(|g| g.to_string()))),
+        ("crosscaps", opt(r.crosscaps.map(|k| k.to_string()))),
+        ("surface", opt(r.surface.as_ref().map(|s| s.join(", ")))),
+        ("Betti numbers over Z/2", triple(r.betti_z2)),
+        ("Betti numbers over Q", triple(r.betti_q)),
+        ("Betti numbers over Z/3", triple(r.betti_z3)),
+        ("H0, H1, H2 over Z", r.homology_z.join(", ")),
+        (
+            "homology computed by",
+            method(r.homology_method).to_string(),
+        ),
+    ];
+    let width = rows
+        .iter()
+        .map(|(k, _)| k.chars().count())
+        .max()
+        .unwrap_or(0);
+    rows.iter()
+        .map(|(k, v)| format!("{k:<width$}  {v}\n"))
+        .collect()
+}
+
+fn method(m: HomologyMethod) -> &'static str {
+    match m {
+        HomologyMethod::ClosedForm => "closed forms (manifold components)",
+        HomologyMethod::Exact => "exact elimination of the boundary matrices",
+    }
 }

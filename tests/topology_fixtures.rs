@@ -1,0 +1,90 @@
+//! Every file in fixtures/topology/ with its expected report as an insta
+//! snapshot (read each .snap: they are the expected answers), plus the CLI's
+//! table and JSON for one of them.
+
+use std::path::Path;
+use std::process::Command;
+
+use chimesh::topology::{report, report_exact, HomologyMethod, TopologyReport};
+
+fn load(path: &Path) -> chimesh::Mesh {
+    let doc = chimesh::io::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    doc.to_mesh()
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+#[test]
+fn fixture_reports() {
+    insta::glob!("../fixtures/topology", "*.{obj,ply}", |path| {
+        let mesh = load(path);
+        let r = report(&mesh);
+        // Whatever path the report took, the exact elimination agrees.
+        let exact = report_exact(&mesh);
+        assert_eq!(
+            TopologyReport {
+                homology_method: HomologyMethod::Exact,
+                ..r.clone()
+            },
+            exact,
+            "{}",
+            path.display()
+        );
+        insta::assert_json_snapshot!(r);
+    });
+}
+
+fn chimesh(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_chimesh"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn cli_table_and_json() {
+    let file = "fixtures/topology/klein.ply";
+    let table = chimesh(&["info", file]);
+    assert!(table.status.success());
+    insta::assert_snapshot!(String::from_utf8(table.stdout).unwrap());
+
+    let json = chimesh(&["info", "--json", file]);
+    assert!(json.status.success());
+    let text = String::from_utf8(json.stdout).unwrap();
+    assert_eq!(text.lines().count(), 1, "one JSON object on one line");
+    let parsed: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let expected = serde_json::to_value(report(&load(Path::new(file)))).unwrap();
+    assert_eq!(parsed, expected);
+    for key in [
+        "vertices",
+        "edges",
+        "faces",
+        "isolated_vertices",
+        "euler_characteristic",
+        "components",
+        "boundary_edges",
+        "boundary_loops",
+        "non_manifold_edges",
+        "non_manifold_vertices",
+        "degenerate_faces",
+        "duplicate_faces",
+        "manifold",
+        "orientable",
+        "consistently_oriented",
+        "genus",
+        "crosscaps",
+        "surface",
+        "betti_z2",
+        "betti_q",
+        "homology_z",
+    ] {
+        assert!(parsed.get(key).is_some(), "missing key {key}");
+    }
+}
+
+#[test]
+fn cli_unreadable_input_exits_2() {
+    let out = chimesh(&["info", "fixtures/topology/no-such-file.obj"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no-such-file.obj"));
+}
