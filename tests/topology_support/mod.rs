@@ -195,10 +195,7 @@ impl PolygonWord {
         let pairs = self.sides.iter().filter(|s| s.is_some()).count() / 2;
         let free = self.sides.iter().filter(|s| s.is_none()).count();
         let edges = pairs + free;
-        let orientable = self
-            .sides
-            .iter()
-            .all(|s| s.map_or(true, |(_, reversed)| reversed));
+        let orientable = self.sides.iter().all(|s| !matches!(s, Some((_, false))));
         WordTopology {
             euler: v as i64 - edges as i64 + 1,
             orientable,

@@ -277,8 +277,9 @@ impl<R: Ring> Eliminator<R> {
 
 /// `Option::min` would prefer `None`; this keeps the smallest candidate seen.
 fn keep_smaller(best: &mut Option<(u128, u32)>, candidate: (u128, u32)) {
-    if best.map_or(true, |b| candidate < b) {
-        *best = Some(candidate);
+    match best {
+        Some(b) if *b <= candidate => {}
+        _ => *best = Some(candidate),
     }
 }
 
