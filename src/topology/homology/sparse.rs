@@ -277,8 +277,9 @@ impl<R: Ring> Eliminator<R> {
 
 /// `Option::min` would prefer `None`; this keeps the smallest candidate seen.
 fn keep_smaller(best: &mut Option<(u128, u32)>, candidate: (u128, u32)) {
-    if best.is_none_or(|b| candidate < b) {
-        *best = Some(candidate);
+    match best {
+        Some(b) if *b <= candidate => {}
+        _ => *best = Some(candidate),
     }
 }
 
