@@ -1,3 +1,258 @@
 //! Geometry kernels shared by the mesher and the renderer: exact
-//! orientation and incircle predicates (the `robust` crate), angles and
-//! segment tests.
+//! orientation and incircle predicates (the `robust` crate, Shewchuk's
+//! adaptive arithmetic), segment tests built only on them, and angles.
+//!
+//! Every yes/no decision the mesher takes about positions goes through
+//! [`orient2d`]; floating-point arithmetic only *proposes* points.
+
+use glam::DVec2;
+use robust::Coord;
+
+#[inline]
+fn coord(p: DVec2) -> Coord<f64> {
+    Coord { x: p.x, y: p.y }
+}
+
+/// Exact sign of the area of `a, b, c`: positive when anticlockwise (c left
+/// of a→b), negative when clockwise, zero exactly when collinear. The
+/// magnitude is twice the area (approximately).
+#[inline]
+pub fn orient2d(a: DVec2, b: DVec2, c: DVec2) -> f64 {
+    robust::orient2d(coord(a), coord(b), coord(c))
+}
+
+/// Exact incircle test: positive when `d` lies inside the circle through the
+/// anticlockwise triangle `a, b, c`.
+#[inline]
+pub fn incircle(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
+    robust::incircle(coord(a), coord(b), coord(c), coord(d))
+}
+
+/// Sign of orient2d as -1, 0, 1.
+#[inline]
+fn sign(a: DVec2, b: DVec2, c: DVec2) -> i8 {
+    let o = orient2d(a, b, c);
+    if o > 0.0 {
+        1
+    } else if o < 0.0 {
+        -1
+    } else {
+        0
+    }
+}
+
+/// For `c` collinear with `a, b`: true when `c` lies on the closed segment.
+#[inline]
+fn on_collinear_segment(a: DVec2, b: DVec2, c: DVec2) -> bool {
+    c.x >= a.x.min(b.x) && c.x <= a.x.max(b.x) && c.y >= a.y.min(b.y) && c.y <= a.y.max(b.y)
+}
+
+/// True when the closed segments `p0p1` and `q0q1` share at least one point
+/// (exact).
+pub fn segments_intersect(p0: DVec2, p1: DVec2, q0: DVec2, q1: DVec2) -> bool {
+    let d1 = sign(q0, q1, p0);
+    let d2 = sign(q0, q1, p1);
+    let d3 = sign(p0, p1, q0);
+    let d4 = sign(p0, p1, q1);
+    if d1 * d2 < 0 && d3 * d4 < 0 {
+        return true;
+    }
+    (d1 == 0 && on_collinear_segment(q0, q1, p0))
+        || (d2 == 0 && on_collinear_segment(q0, q1, p1))
+        || (d3 == 0 && on_collinear_segment(p0, p1, q0))
+        || (d4 == 0 && on_collinear_segment(p0, p1, q1))
+}
+
+/// True when `c` lies on the closed segment `ab` (exact).
+pub fn point_on_segment(a: DVec2, b: DVec2, c: DVec2) -> bool {
+    sign(a, b, c) == 0 && on_collinear_segment(a, b, c)
+}
+
+/// Two segments sharing the endpoint `s` (`p = s→p1`, `q = s→q1`) overlap
+/// beyond it exactly when they leave `s` in the same direction.
+pub fn same_direction(s: DVec2, p1: DVec2, q1: DVec2) -> bool {
+    sign(s, p1, q1) == 0 && (p1 - s).dot(q1 - s) > 0.0
+}
+
+/// True when the direction `d` (from the apex `v`) lies in the closed sector
+/// swept anticlockwise from direction `from` to direction `to`, all given as
+/// points seen from `v`. A sector of zero or full turn (`from` and `to` in
+/// the same direction) contains nothing, which makes callers reject it.
+pub fn in_sector(v: DVec2, from: DVec2, to: DVec2, d: DVec2) -> bool {
+    let turn = sign(v, from, to);
+    let a = sign(v, from, d);
+    let b = sign(v, d, to);
+    match turn {
+        1 => a >= 0 && b >= 0 && !(a == 0 && b == 0),
+        // Reflex: inside unless strictly inside the convex complement.
+        -1 => d != v && !(sign(v, to, d) > 0 && sign(v, d, from) > 0),
+        _ => {
+            if (from - v).dot(to - v) > 0.0 {
+                false
+            } else {
+                // A straight sector: the closed left half-plane of `from`.
+                a > 0 || (a == 0 && (d - v).dot(from - v) != 0.0)
+            }
+        }
+    }
+}
+
+/// The angle at `v` swept anticlockwise from direction `v→from` to `v→to`,
+/// in [0, 2π).
+pub fn sweep_angle(v: DVec2, from: DVec2, to: DVec2) -> f64 {
+    let (a, b) = (from - v, to - v);
+    let ang = a.perp_dot(b).atan2(a.dot(b));
+    if ang < 0.0 {
+        ang + std::f64::consts::TAU
+    } else {
+        ang
+    }
+}
+
+/// Interior angles (radians) of the triangle `a, b, c`.
+pub fn triangle_angles(a: DVec2, b: DVec2, c: DVec2) -> [f64; 3] {
+    let angle = |p: DVec2, q: DVec2, r: DVec2| {
+        let (u, w) = (q - p, r - p);
+        u.perp_dot(w).abs().atan2(u.dot(w))
+    };
+    [angle(a, b, c), angle(b, c, a), angle(c, a, b)]
+}
+
+/// Signed area of the triangle (positive when anticlockwise), floating point.
+#[inline]
+pub fn triangle_area(a: DVec2, b: DVec2, c: DVec2) -> f64 {
+    0.5 * (b - a).perp_dot(c - a)
+}
+
+/// The shape quality q = 4√3·area / Σℓ²: 1 for an equilateral triangle,
+/// 0 for a degenerate one, negative when clockwise.
+#[inline]
+pub fn triangle_quality(a: DVec2, b: DVec2, c: DVec2) -> f64 {
+    let s = (b - a).length_squared() + (c - b).length_squared() + (a - c).length_squared();
+    if s == 0.0 {
+        return 0.0;
+    }
+    4.0 * 3f64.sqrt() * triangle_area(a, b, c) / s
+}
+
+/// Signed area of a closed polygon (shoelace), positive when anticlockwise.
+pub fn polygon_area(points: &[DVec2]) -> f64 {
+    let n = points.len();
+    (0..n)
+        .map(|i| points[i].perp_dot(points[(i + 1) % n]))
+        .sum::<f64>()
+        * 0.5
+}
+
+/// Even–odd point-in-polygon test (exact orientation decides each crossing).
+pub fn point_in_polygon(p: DVec2, polygon: &[DVec2]) -> bool {
+    let n = polygon.len();
+    let mut inside = false;
+    for i in 0..n {
+        let (a, b) = (polygon[i], polygon[(i + 1) % n]);
+        if (a.y > p.y) != (b.y > p.y) {
+            // The edge crosses the horizontal line through p; p is left of it
+            // when orient(lower, upper, p) > 0.
+            let (lo, hi) = if a.y < b.y { (a, b) } else { (b, a) };
+            if orient2d(lo, hi, p) > 0.0 {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f64, y: f64) -> DVec2 {
+        DVec2::new(x, y)
+    }
+
+    #[test]
+    fn orientation_signs() {
+        assert!(orient2d(v(0.0, 0.0), v(1.0, 0.0), v(0.0, 1.0)) > 0.0);
+        assert!(orient2d(v(0.0, 0.0), v(0.0, 1.0), v(1.0, 0.0)) < 0.0);
+        assert_eq!(orient2d(v(0.0, 0.0), v(1.0, 1.0), v(3.0, 3.0)), 0.0);
+        // Nearly collinear: exact arithmetic still decides.
+        let a = v(0.5, 0.5);
+        let b = v(12.0, 12.0);
+        let c = v(24.0, 24.0 + f64::EPSILON * 32.0);
+        assert!(orient2d(a, b, c) > 0.0);
+    }
+
+    #[test]
+    fn segment_intersections() {
+        assert!(segments_intersect(
+            v(0.0, 0.0),
+            v(1.0, 1.0),
+            v(0.0, 1.0),
+            v(1.0, 0.0)
+        ));
+        assert!(!segments_intersect(
+            v(0.0, 0.0),
+            v(1.0, 0.0),
+            v(0.0, 1.0),
+            v(1.0, 1.0)
+        ));
+        // Touching at an endpoint counts.
+        assert!(segments_intersect(
+            v(0.0, 0.0),
+            v(1.0, 0.0),
+            v(1.0, 0.0),
+            v(2.0, 5.0)
+        ));
+        // Collinear overlap and collinear disjoint.
+        assert!(segments_intersect(
+            v(0.0, 0.0),
+            v(2.0, 0.0),
+            v(1.0, 0.0),
+            v(3.0, 0.0)
+        ));
+        assert!(!segments_intersect(
+            v(0.0, 0.0),
+            v(1.0, 0.0),
+            v(2.0, 0.0),
+            v(3.0, 0.0)
+        ));
+        assert!(point_on_segment(v(0.0, 0.0), v(2.0, 2.0), v(1.0, 1.0)));
+        assert!(!point_on_segment(v(0.0, 0.0), v(2.0, 2.0), v(3.0, 3.0)));
+    }
+
+    #[test]
+    fn sectors() {
+        let o = v(0.0, 0.0);
+        // Convex quarter sector from +x to +y.
+        assert!(in_sector(o, v(1.0, 0.0), v(0.0, 1.0), v(1.0, 1.0)));
+        assert!(in_sector(o, v(1.0, 0.0), v(0.0, 1.0), v(1.0, 0.0)));
+        assert!(!in_sector(o, v(1.0, 0.0), v(0.0, 1.0), v(-1.0, 1.0)));
+        // Reflex sector from +y round to +x (270°).
+        assert!(in_sector(o, v(0.0, 1.0), v(1.0, 0.0), v(-1.0, -1.0)));
+        assert!(!in_sector(o, v(0.0, 1.0), v(1.0, 0.0), v(1.0, 1.0)));
+        // Straight sector: upper half-plane from +x to -x.
+        assert!(in_sector(o, v(1.0, 0.0), v(-1.0, 0.0), v(0.0, 1.0)));
+        assert!(!in_sector(o, v(1.0, 0.0), v(-1.0, 0.0), v(0.0, -1.0)));
+        // Degenerate sector contains nothing.
+        assert!(!in_sector(o, v(1.0, 0.0), v(2.0, 0.0), v(0.0, 1.0)));
+    }
+
+    #[test]
+    fn angles_and_quality() {
+        let s3 = 3f64.sqrt();
+        let q = triangle_quality(v(0.0, 0.0), v(1.0, 0.0), v(0.5, s3 / 2.0));
+        assert!((q - 1.0).abs() < 1e-12);
+        let ang = triangle_angles(v(0.0, 0.0), v(1.0, 0.0), v(0.0, 1.0));
+        assert!((ang[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        let sweep = sweep_angle(v(0.0, 0.0), v(1.0, 0.0), v(0.0, -1.0));
+        assert!((sweep - 1.5 * std::f64::consts::PI).abs() < 1e-12);
+        assert!(point_in_polygon(
+            v(0.5, 0.5),
+            &[v(0.0, 0.0), v(1.0, 0.0), v(1.0, 1.0), v(0.0, 1.0)]
+        ));
+        assert!(!point_in_polygon(
+            v(1.5, 0.5),
+            &[v(0.0, 0.0), v(1.0, 0.0), v(1.0, 1.0), v(0.0, 1.0)]
+        ));
+    }
+}

@@ -1,0 +1,172 @@
+//! The front: closed loops of directed edges with the unmeshed region on
+//! their left. Each front edge mirrors one free half-edge of the mesh under
+//! construction (`he`), except input boundary edges no triangle has touched
+//! yet, which have no half-edge until their triangle is added.
+//!
+//! Edges live in an arena (ids never reused, so ids order edges by age and
+//! break ties deterministically); loops carry an id and a length so a step
+//! knows whether it splits one loop or merges two, and when a loop is down
+//! to three edges.
+
+use glam::DVec2;
+
+use super::grid::Grid;
+
+pub(crate) const NONE: u32 = u32::MAX;
+
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Edge {
+    pub origin: u32,
+    pub next: u32,
+    pub prev: u32,
+    /// The mesh's free half-edge along this edge, or NONE.
+    pub he: u32,
+    pub lp: u32,
+    pub fails: u8,
+    pub alive: bool,
+}
+
+pub(crate) struct Front {
+    pub edges: Vec<Edge>,
+    /// Edge count per loop id; 0 once the loop is closed.
+    pub loop_len: Vec<u32>,
+    pub grid: Grid,
+    /// Vertex positions (the mesh's, in 2D).
+    pub pts: Vec<DVec2>,
+    /// The longest front edge ever made: how far a query box must reach.
+    pub max_len: f64,
+    pub alive: usize,
+    /// Alive edges without a mesh half-edge yet.
+    pub untouched: usize,
+}
+
+impl Front {
+    pub(crate) fn new(grid: Grid) -> Front {
+        Front {
+            edges: Vec::new(),
+            loop_len: Vec::new(),
+            grid,
+            pts: Vec::new(),
+            max_len: 0.0,
+            alive: 0,
+            untouched: 0,
+        }
+    }
+
+    /// Adds a whole loop of untouched edges through the given vertices.
+    pub(crate) fn add_loop(&mut self, vertices: &[u32]) -> u32 {
+        let lp = self.loop_len.len() as u32;
+        self.loop_len.push(vertices.len() as u32);
+        let first = self.edges.len() as u32;
+        let n = vertices.len() as u32;
+        for (i, &v) in vertices.iter().enumerate() {
+            let w = vertices[(i + 1) % vertices.len()];
+            let e = self.add_edge(v, w, lp, NONE);
+            self.edges[e as usize].next = first + (i as u32 + 1) % n;
+            self.edges[e as usize].prev = first + (i as u32 + n - 1) % n;
+        }
+        lp
+    }
+
+    /// A new unlinked edge origin→dest.
+    pub(crate) fn add_edge(&mut self, origin: u32, dest: u32, lp: u32, he: u32) -> u32 {
+        let id = self.edges.len() as u32;
+        self.edges.push(Edge {
+            origin,
+            next: NONE,
+            prev: NONE,
+            he,
+            lp,
+            fails: 0,
+            alive: true,
+        });
+        let (p, q) = (self.pts[origin as usize], self.pts[dest as usize]);
+        self.max_len = self.max_len.max(p.distance(q));
+        self.grid.insert(id, p);
+        self.alive += 1;
+        self.untouched += usize::from(he == NONE);
+        id
+    }
+
+    pub(crate) fn kill(&mut self, e: u32) {
+        let ed = &mut self.edges[e as usize];
+        ed.alive = false;
+        self.alive -= 1;
+        self.untouched -= usize::from(ed.he == NONE);
+        self.grid.remove(e);
+    }
+
+    #[inline]
+    pub(crate) fn link(&mut self, a: u32, b: u32) {
+        self.edges[a as usize].next = b;
+        self.edges[b as usize].prev = a;
+    }
+
+    #[inline]
+    pub(crate) fn e(&self, e: u32) -> &Edge {
+        &self.edges[e as usize]
+    }
+    #[inline]
+    pub(crate) fn next(&self, e: u32) -> u32 {
+        self.edges[e as usize].next
+    }
+    #[inline]
+    pub(crate) fn prev(&self, e: u32) -> u32 {
+        self.edges[e as usize].prev
+    }
+    #[inline]
+    pub(crate) fn origin(&self, e: u32) -> u32 {
+        self.edges[e as usize].origin
+    }
+    #[inline]
+    pub(crate) fn dest(&self, e: u32) -> u32 {
+        self.origin(self.next(e))
+    }
+    #[inline]
+    pub(crate) fn pos(&self, v: u32) -> DVec2 {
+        self.pts[v as usize]
+    }
+    pub(crate) fn len(&self, e: u32) -> f64 {
+        self.pos(self.origin(e)).distance(self.pos(self.dest(e)))
+    }
+
+    /// Gives every edge of the loop through `start` the loop id `lp`;
+    /// returns how many there are.
+    pub(crate) fn relabel(&mut self, start: u32, lp: u32) -> u32 {
+        let mut e = start;
+        let mut n = 0;
+        loop {
+            self.edges[e as usize].lp = lp;
+            n += 1;
+            e = self.next(e);
+            if e == start {
+                return n;
+            }
+        }
+    }
+
+    /// After a split made two loops through `x` and `y` out of loop `lp`
+    /// (total `total` edges), gives the shorter one a new id. Walking both in
+    /// lockstep costs only the shorter length, so all splits together stay
+    /// O(N log N).
+    pub(crate) fn split_loops(&mut self, x: u32, y: u32, lp: u32, total: u32) {
+        let (mut i, mut j, mut n) = (self.next(x), self.next(y), 1u32);
+        let smaller = loop {
+            if i == x {
+                break x;
+            }
+            if j == y {
+                break y;
+            }
+            i = self.next(i);
+            j = self.next(j);
+            n += 1;
+        };
+        let new_lp = self.loop_len.len() as u32;
+        self.loop_len.push(0);
+        let count = self.relabel(smaller, new_lp);
+        debug_assert_eq!(count, n);
+        self.loop_len[new_lp as usize] = count;
+        self.loop_len[lp as usize] = total - count;
+    }
+}

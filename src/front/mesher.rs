@@ -1,0 +1,664 @@
+//! The main loop: pick the shortest front edge, choose the paper's case from
+//! the front angles, check the candidate triangle exactly against the
+//! nearby front, and add it to the mesh with `add_face_in_gaps`.
+
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+use glam::{DVec2, DVec3};
+
+use super::audit::Auditor;
+use super::front::{Front, NONE};
+use super::grid::Grid;
+use super::step::{StepCounts, StepKind, StepRecord};
+use super::{MeshError, MeshOptions};
+use crate::geom;
+use crate::mesh::{HalfEdgeId, Mesh, VertexId};
+
+/// After this many failed attempts on one edge the front is stuck there.
+const MAX_FAILS: u8 = 6;
+
+/// A corner of the front at a vertex: the edge arriving and the edge leaving.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Corner {
+    inc: u32,
+    out: u32,
+}
+
+/// A triangle proposal: vertex ids (NONE for the new point), positions, and
+/// for existing vertices the front corner the triangle must fit in.
+struct Tri {
+    v: [u32; 3],
+    p: [DVec2; 3],
+    corner: [Option<Corner>; 3],
+}
+
+pub(crate) struct Mesher<'o> {
+    pub mesh: Mesh,
+    pub front: Front,
+    heap: BinaryHeap<Reverse<u64>>,
+    h: f64,
+    opts: &'o MeshOptions,
+    pub steps: Vec<StepRecord>,
+    pub counts: StepCounts,
+    auditor: Option<Auditor>,
+    /// Scratch buffers reused across steps.
+    near: Vec<u32>,
+    cands: Vec<(f64, u32, u32)>,
+    /// Expected triangle count, for reservations and the step bound.
+    estimate: usize,
+}
+
+impl<'o> Mesher<'o> {
+    pub(crate) fn new(
+        boundary: &[Vec<DVec2>],
+        opts: &'o MeshOptions,
+        chi_domain: i64,
+        estimate: usize,
+    ) -> Mesher<'o> {
+        let (lo, hi) = boundary.iter().flatten().fold(
+            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+            |(lo, hi), &p| (lo.min(p), hi.max(p)),
+        );
+        let mut front = Front::new(Grid::new(lo, hi, opts.h));
+        front.pts.reserve(estimate / 2 + 16);
+        front.edges.reserve(estimate + 16);
+        let mut mesh = Mesh::new();
+        for l in boundary {
+            let first = mesh.n_vertices() as u32;
+            for &p in l {
+                mesh.add_vertex(p.extend(0.0));
+                front.pts.push(p);
+            }
+            let ids: Vec<u32> = (first..first + l.len() as u32).collect();
+            front.add_loop(&ids);
+        }
+        let auditor = opts.audit.then(|| Auditor::new(chi_domain));
+        let mut m = Mesher {
+            mesh,
+            front,
+            heap: BinaryHeap::with_capacity(1024),
+            h: opts.h,
+            opts,
+            steps: Vec::new(),
+            counts: StepCounts::default(),
+            auditor,
+            near: Vec::new(),
+            cands: Vec::new(),
+            estimate,
+        };
+        for e in 0..m.front.edges.len() as u32 {
+            m.push(e);
+        }
+        m
+    }
+
+    /// Queue key: failures first (edges that failed wait for the front to
+    /// change around them), then length to about 1% (f32 with 7 mantissa
+    /// bits, so float noise does not reorder a uniform front), then age.
+    fn push(&mut self, e: u32) {
+        let len_key = ((self.front.len(e) as f32).to_bits() >> 16) as u64;
+        let key = (self.front.e(e).fails as u64) << 48 | len_key << 32 | e as u64;
+        self.heap.push(Reverse(key));
+    }
+
+    pub(crate) fn run(&mut self, progress: &mut dyn FnMut(usize)) -> Result<(), MeshError> {
+        let step_limit = 8 * self.estimate + 10_000;
+        let mut n_steps = 0usize;
+        while let Some(Reverse(key)) = self.heap.pop() {
+            let e = (key & 0xffff_ffff) as u32;
+            let fails = (key >> 48) as u8;
+            let ed = self.front.e(e);
+            if !ed.alive || ed.fails != fails {
+                continue;
+            }
+            n_steps += 1;
+            if n_steps > step_limit {
+                return Err(MeshError::StepLimit { steps: step_limit });
+            }
+            let before = self.counts_now();
+            match self.step(e)? {
+                Some(kind) => self.record(kind, before)?,
+                None => self.fail(e)?,
+            }
+            if n_steps & 0xffff == 0 {
+                progress(self.mesh.n_faces());
+            }
+        }
+        if self.front.alive != 0 {
+            return Err(MeshError::Internal(format!(
+                "{} front edges left with an empty queue",
+                self.front.alive
+            )));
+        }
+        Ok(())
+    }
+
+    fn fail(&mut self, e: u32) -> Result<(), MeshError> {
+        let fails = self.front.e(e).fails + 1;
+        if fails > MAX_FAILS {
+            let (a, b) = (
+                self.front.pos(self.front.origin(e)),
+                self.front.pos(self.front.dest(e)),
+            );
+            return Err(MeshError::Stuck {
+                x0: a.x,
+                y0: a.y,
+                x1: b.x,
+                y1: b.y,
+                attempts: fails as u32,
+                front_edges: self.front.alive,
+            });
+        }
+        self.front.edges[e as usize].fails = fails;
+        self.push(e);
+        Ok(())
+    }
+
+    fn counts_now(&self) -> (usize, usize, usize) {
+        (
+            self.mesh.n_vertices(),
+            self.mesh.n_edges() + self.front.untouched,
+            self.mesh.n_faces(),
+        )
+    }
+
+    fn record(&mut self, kind: StepKind, before: (usize, usize, usize)) -> Result<(), MeshError> {
+        self.counts.add(kind);
+        let (v, e, f) = self.counts_now();
+        if self.opts.record_steps {
+            self.steps.push(StepRecord::new(kind, v, e, f));
+        }
+        if let Some(aud) = &mut self.auditor {
+            aud.check(kind, before, (v, e, f), &self.front, self.counts.total())?;
+        }
+        Ok(())
+    }
+
+    /// One step on front edge `e`; `None` when every proposal failed.
+    fn step(&mut self, e: u32) -> Result<Option<StepKind>, MeshError> {
+        let lp = self.front.e(e).lp;
+        let len = self.front.loop_len[lp as usize];
+        if len == 3 {
+            let c = self.front.next(self.front.next(e));
+            if let Some(k) = self.try_apex(e, c)? {
+                return Ok(Some(k));
+            }
+        } else if len <= 5 {
+            if let Some(k) = self.try_small_loop(e)? {
+                return Ok(Some(k));
+            }
+        }
+        self.general_step(e)
+    }
+
+    fn general_step(&mut self, e: u32) -> Result<Option<StepKind>, MeshError> {
+        let f = &self.front;
+        let (pe, ne) = (f.prev(e), f.next(e));
+        let (z, a, b, c) = (f.origin(pe), f.origin(e), f.dest(e), f.dest(ne));
+        let (pz, pa, pb, pc) = (f.pos(z), f.pos(a), f.pos(b), f.pos(c));
+        let ang_a = geom::sweep_angle(pa, pb, pz);
+        let ang_b = geom::sweep_angle(pb, pc, pa);
+        let th = &self.opts.thresholds;
+        // Ends in order of smaller front angle (ties: the end at b).
+        let ends = if ang_b <= ang_a {
+            [(true, ang_b), (false, ang_a)]
+        } else {
+            [(false, ang_a), (true, ang_b)]
+        };
+        for &(at_b, ang) in &ends {
+            if ang <= th.close_max.to_radians() {
+                // Close at b: apex c, whose corner is left by next(ne); at a: apex z, left by pe.
+                let v_out = if at_b { self.front.next(ne) } else { pe };
+                if let Some(k) = self.try_apex(e, v_out)? {
+                    return Ok(Some(k));
+                }
+            }
+        }
+        let (at_b, ang) = ends[0];
+        if ang > th.close_max.to_radians() && ang <= th.two_max.to_radians() {
+            if let Some(k) = self.try_advance_two(e, at_b, ang)? {
+                return Ok(Some(k));
+            }
+        }
+        let l = pa.distance(pb);
+        let s = self.size_for(l);
+        let mid = 0.5 * (pa + pb);
+        let normal = (pb - pa).perp() / l;
+        let ideal = mid + normal * (0.75f64.sqrt() * s);
+        let clean = self.is_clean(ideal, s, [a, b]);
+        if clean {
+            if let Some(k) = self.try_point(e, ideal)? {
+                return Ok(Some(k));
+            }
+        }
+        let fails = self.front.e(e).fails as f64;
+        let radius = s * (1.0 + 0.5 * fails);
+        if let Some(k) = self.try_candidates(e, ideal, radius)? {
+            return Ok(Some(k));
+        }
+        if !clean {
+            return self.try_point(e, ideal);
+        }
+        Ok(None)
+    }
+
+    /// Target size of a triangle built on an edge of length `l`: h, but
+    /// grading smoothly (×1.5 per layer) away from short edges.
+    fn size_for(&self, l: f64) -> f64 {
+        self.h.min(1.5 * l).max(0.7 * l)
+    }
+
+    /// The paper's second case at `a` or `b`: a point on the bisector, one
+    /// triangle on `e`, then one closing the corner left at that end.
+    fn try_advance_two(
+        &mut self,
+        e: u32,
+        at_b: bool,
+        ang: f64,
+    ) -> Result<Option<StepKind>, MeshError> {
+        let f = &self.front;
+        let (pe, ne) = (f.prev(e), f.next(e));
+        let (v, from_edge, other) = if at_b {
+            (f.dest(e), ne, f.len(e))
+        } else {
+            (f.origin(e), e, f.len(pe))
+        };
+        let pv = f.pos(v);
+        let from_dir = (f.pos(f.dest(from_edge)) - pv).normalize();
+        let s = self.size_for(0.5 * (f.len(from_edge) + other));
+        let half = 0.5 * ang;
+        let dir = DVec2::new(half.cos(), half.sin()).rotate(from_dir);
+        let p = pv + dir * s;
+        if !self.is_clean(p, s, [f.origin(e), f.dest(e)]) {
+            return Ok(None);
+        }
+        // Build on the edge whose far end is not `v`, then close at `v`.
+        let base = if at_b { e } else { pe };
+        if self.try_point(base, p)?.is_none() {
+            return Ok(None);
+        }
+        // The new point's corner: its two front edges; close the corner at `v`.
+        let closed = if at_b {
+            // Front: … aP → Pb → ne …; triangle (P, b, c) is the apex step on ne with apex P.
+            let pb_edge = self.front.prev(ne);
+            self.apex_if_valid(ne, pb_edge)?
+        } else {
+            // Front: … zP → Pa → e …; triangle (P, a, b) is the apex step on e with apex P.
+            let pa_edge = self.front.prev(e);
+            self.apex_if_valid(e, pa_edge)?
+        };
+        match closed {
+            Some(_) => {
+                // Two triangles and one vertex in all.
+                Ok(Some(StepKind::AdvanceTwo))
+            }
+            None => Ok(Some(StepKind::AdvanceOne)),
+        }
+    }
+
+    /// No front vertex within 0.6·s of `p` and no front edge within 0.35·s
+    /// (the ends of the current edge excepted): `p` would make no short edge.
+    fn is_clean(&mut self, p: DVec2, s: f64, skip: [u32; 2]) -> bool {
+        let (rv, re) = (0.6 * s, 0.35 * s);
+        let reach = DVec2::splat(rv.max(re + self.front.max_len));
+        self.near.clear();
+        let near = &mut self.near;
+        self.front
+            .grid
+            .for_each_in_box(p - reach, p + reach, |i| near.push(i));
+        let f = &self.front;
+        self.near.iter().all(|&i| {
+            let o = f.origin(i);
+            let q = f.pos(o);
+            if !skip.contains(&o) && q.distance_squared(p) < rv * rv {
+                return false;
+            }
+            segment_distance_sq(p, q, f.pos(f.dest(i))) >= re * re
+        })
+    }
+
+    /// Existing front vertices near `ideal`, best triangle quality first.
+    fn try_candidates(
+        &mut self,
+        e: u32,
+        ideal: DVec2,
+        radius: f64,
+    ) -> Result<Option<StepKind>, MeshError> {
+        let f = &self.front;
+        let (a, b) = (f.origin(e), f.dest(e));
+        let (pa, pb) = (f.pos(a), f.pos(b));
+        let reach = DVec2::splat(radius);
+        self.cands.clear();
+        let cands = &mut self.cands;
+        f.grid.for_each_in_box(ideal - reach, ideal + reach, |i| {
+            let v = f.origin(i);
+            let q = f.pos(v);
+            if v != a && v != b && q.distance_squared(ideal) <= radius * radius {
+                let quality = geom::triangle_quality(pa, pb, q);
+                if quality > 0.0 && geom::orient2d(pa, pb, q) > 0.0 {
+                    cands.push((quality, v, i));
+                }
+            }
+        });
+        self.cands
+            .sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
+        let cands = std::mem::take(&mut self.cands);
+        let mut found = None;
+        for &(_, _, out) in &cands {
+            if let Some(k) = self.try_apex(e, out)? {
+                found = Some(k);
+                break;
+            }
+        }
+        self.cands = cands;
+        Ok(found)
+    }
+
+    /// Four- and five-edge loops: the triangulation (a fan) with the best
+    /// worst triangle, taken one ear at a time.
+    fn try_small_loop(&mut self, e: u32) -> Result<Option<StepKind>, MeshError> {
+        let f = &self.front;
+        let mut ring = vec![e];
+        let mut x = f.next(e);
+        while x != e {
+            ring.push(x);
+            x = f.next(x);
+        }
+        let m = ring.len();
+        let pts: Vec<DVec2> = ring.iter().map(|&r| f.pos(f.origin(r))).collect();
+        let mut fans: Vec<(f64, usize)> = (0..m)
+            .filter_map(|k| {
+                let mut worst = f64::INFINITY;
+                for i in 1..m - 1 {
+                    let (p, q, r) = (pts[k], pts[(k + i) % m], pts[(k + i + 1) % m]);
+                    if geom::orient2d(p, q, r) <= 0.0 {
+                        return None;
+                    }
+                    worst = worst.min(geom::triangle_quality(p, q, r));
+                }
+                Some((worst, k))
+            })
+            .collect();
+        fans.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)));
+        for (_, k) in fans {
+            // The ear (k, k+1, k+2): apex step on ring[k+1] with apex at vertex k, leaving by ring[k].
+            if let Some(kind) = self.try_apex(ring[(k + 1) % m], ring[k])? {
+                return Ok(Some(kind));
+            }
+        }
+        Ok(None)
+    }
+
+    fn corner_of(&self, out: u32) -> Corner {
+        Corner {
+            inc: self.front.prev(out),
+            out,
+        }
+    }
+
+    /// Triangle (a, b, v) on edge `e` = a→b, where v is the origin of front
+    /// edge `v_out` (so the triangle must fit v's corner before `v_out`).
+    fn try_apex(&mut self, e: u32, v_out: u32) -> Result<Option<StepKind>, MeshError> {
+        self.apex_if_valid(e, v_out)
+    }
+
+    fn apex_if_valid(&mut self, e: u32, v_out: u32) -> Result<Option<StepKind>, MeshError> {
+        let f = &self.front;
+        let (a, b, v) = (f.origin(e), f.dest(e), f.origin(v_out));
+        if v == a || v == b {
+            return Ok(None);
+        }
+        let tri = Tri {
+            v: [a, b, v],
+            p: [f.pos(a), f.pos(b), f.pos(v)],
+            corner: [
+                Some(self.corner_of(e)),
+                Some(Corner {
+                    inc: e,
+                    out: f.next(e),
+                }),
+                Some(self.corner_of(v_out)),
+            ],
+        };
+        if !self.valid(&tri) {
+            return Ok(None);
+        }
+        self.apply_apex(e, v_out).map(Some)
+    }
+
+    /// Triangle (a, b, P) on edge `e` with a new vertex at `p`.
+    fn try_point(&mut self, e: u32, p: DVec2) -> Result<Option<StepKind>, MeshError> {
+        let f = &self.front;
+        let (a, b) = (f.origin(e), f.dest(e));
+        let tri = Tri {
+            v: [a, b, NONE],
+            p: [f.pos(a), f.pos(b), p],
+            corner: [
+                Some(self.corner_of(e)),
+                Some(Corner {
+                    inc: e,
+                    out: f.next(e),
+                }),
+                None,
+            ],
+        };
+        if !self.valid(&tri) {
+            return Ok(None);
+        }
+        self.apply_point(e, p).map(Some)
+    }
+
+    /// The exact admissibility test: anticlockwise with positive area, each
+    /// existing corner inside its front corner, no new side meeting a front
+    /// edge other than at a shared vertex, no front vertex inside.
+    fn valid(&mut self, t: &Tri) -> bool {
+        let [p0, p1, p2] = t.p;
+        if geom::orient2d(p0, p1, p2) <= 0.0 {
+            return false;
+        }
+        let f = &self.front;
+        for i in 0..3 {
+            if let Some(c) = t.corner[i] {
+                let (x, from, to) = (t.p[i], f.pos(f.dest(c.out)), f.pos(f.origin(c.inc)));
+                if !geom::in_sector(x, from, to, t.p[(i + 1) % 3])
+                    || !geom::in_sector(x, from, to, t.p[(i + 2) % 3])
+                {
+                    return false;
+                }
+            }
+        }
+        // Side i runs v[i]→v[i+1]; it already is a front edge when the corner
+        // at v[i] leaves along it.
+        let existing = |i: usize| t.corner[i].is_some_and(|c| f.dest(c.out) == t.v[(i + 1) % 3]);
+        let new_sides: [bool; 3] = [!existing(0), !existing(1), !existing(2)];
+        let lo = p0.min(p1).min(p2) - DVec2::splat(f.max_len);
+        let hi = p0.max(p1).max(p2) + DVec2::splat(f.max_len);
+        self.near.clear();
+        let near = &mut self.near;
+        f.grid.for_each_in_box(lo, hi, |i| near.push(i));
+        for &g in &self.near {
+            let (x, y) = (f.origin(g), f.dest(g));
+            let (px, py) = (f.pos(x), f.pos(y));
+            for i in 0..3 {
+                if new_sides[i]
+                    && conflicts(
+                        (t.v[i], t.p[i]),
+                        (t.v[(i + 1) % 3], t.p[(i + 1) % 3]),
+                        (x, px),
+                        (y, py),
+                    )
+                {
+                    return false;
+                }
+            }
+            if !t.v.contains(&x)
+                && geom::orient2d(p0, p1, px) > 0.0
+                && geom::orient2d(p1, p2, px) > 0.0
+                && geom::orient2d(p2, p0, px) > 0.0
+            {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// The mesh's gap hint for a new corner at the vertex of corner `c`: the
+    /// free half-edge that ends the gap this corner of the front lies in.
+    fn gap_hint(&self, c: Corner) -> Option<HalfEdgeId> {
+        let out_he = self.front.e(c.out).he;
+        if out_he != NONE {
+            return Some(HalfEdgeId::new(out_he as usize));
+        }
+        let in_he = self.front.e(c.inc).he;
+        (in_he != NONE).then(|| self.mesh.next(HalfEdgeId::new(in_he as usize)))
+    }
+
+    /// Adds triangle [a, b, c] to the mesh; returns the free half-edges now
+    /// along its sides b→a... as (twin of side 1: c→b, twin of side 2: a→c).
+    fn add_triangle(
+        &mut self,
+        v: [u32; 3],
+        hints: [Option<HalfEdgeId>; 3],
+    ) -> Result<(u32, u32), MeshError> {
+        let ids = v.map(|x| VertexId::new(x as usize));
+        let face = self
+            .mesh
+            .add_face_in_gaps(&ids, &hints)
+            .map_err(|err| MeshError::Internal(format!("add_face {v:?} refused: {err}")))?;
+        let s0 = self.mesh.face_halfedge(face);
+        let s1 = self.mesh.next(s0);
+        let s2 = self.mesh.next(s1);
+        Ok((
+            self.mesh.twin(s1).index() as u32,
+            self.mesh.twin(s2).index() as u32,
+        ))
+    }
+
+    fn apply_apex(&mut self, e: u32, v_out: u32) -> Result<StepKind, MeshError> {
+        let f = &self.front;
+        let (pe, ne) = (f.prev(e), f.next(e));
+        let (a, b, v) = (f.origin(e), f.dest(e), f.origin(v_out));
+        let v_in = f.prev(v_out);
+        let hints = [
+            self.gap_hint(self.corner_of(e)),
+            self.gap_hint(Corner { inc: e, out: ne }),
+            self.gap_hint(Corner {
+                inc: v_in,
+                out: v_out,
+            }),
+        ];
+        let (he_vb, he_av) = self.add_triangle([a, b, v], hints)?;
+        let lp = self.front.e(e).lp;
+        let fr = &mut self.front;
+        let kind = if v_in == ne && v_out == pe {
+            fr.kill(e);
+            fr.kill(ne);
+            fr.kill(pe);
+            fr.loop_len[lp as usize] = 0;
+            StepKind::Finish
+        } else if v_in == ne {
+            fr.kill(e);
+            fr.kill(ne);
+            let av = fr.add_edge(a, v, lp, he_av);
+            fr.link(pe, av);
+            fr.link(av, v_out);
+            fr.loop_len[lp as usize] -= 1;
+            self.push(av);
+            StepKind::Close
+        } else if v_out == pe {
+            fr.kill(e);
+            fr.kill(pe);
+            let vb = fr.add_edge(v, b, lp, he_vb);
+            fr.link(v_in, vb);
+            fr.link(vb, ne);
+            fr.loop_len[lp as usize] -= 1;
+            self.push(vb);
+            StepKind::Close
+        } else {
+            let lv = fr.e(v_out).lp;
+            fr.kill(e);
+            let av = fr.add_edge(a, v, lp, he_av);
+            let vb = fr.add_edge(v, b, lp, he_vb);
+            fr.link(pe, av);
+            fr.link(av, v_out);
+            fr.link(v_in, vb);
+            fr.link(vb, ne);
+            let kind = if lv == lp {
+                let total = fr.loop_len[lp as usize] + 1;
+                fr.split_loops(av, vb, lp, total);
+                StepKind::Split
+            } else {
+                let (le, llv) = (fr.loop_len[lp as usize], fr.loop_len[lv as usize]);
+                let (keep, gone) = if le >= llv { (lp, lv) } else { (lv, lp) };
+                fr.relabel(av, keep);
+                fr.loop_len[keep as usize] = le + llv + 1;
+                fr.loop_len[gone as usize] = 0;
+                StepKind::Merge
+            };
+            self.push(av);
+            self.push(vb);
+            kind
+        };
+        Ok(kind)
+    }
+
+    fn apply_point(&mut self, e: u32, p: DVec2) -> Result<StepKind, MeshError> {
+        let f = &self.front;
+        let (pe, ne) = (f.prev(e), f.next(e));
+        let (a, b) = (f.origin(e), f.dest(e));
+        let hints = [
+            self.gap_hint(self.corner_of(e)),
+            self.gap_hint(Corner { inc: e, out: ne }),
+            None,
+        ];
+        let v = self.mesh.add_vertex(DVec3::new(p.x, p.y, 0.0)).index() as u32;
+        self.front.pts.push(p);
+        let (he_vb, he_av) = self.add_triangle([a, b, v], hints)?;
+        let lp = self.front.e(e).lp;
+        let fr = &mut self.front;
+        fr.kill(e);
+        let av = fr.add_edge(a, v, lp, he_av);
+        let vb = fr.add_edge(v, b, lp, he_vb);
+        fr.link(pe, av);
+        fr.link(av, vb);
+        fr.link(vb, ne);
+        fr.loop_len[lp as usize] += 1;
+        self.push(av);
+        self.push(vb);
+        Ok(StepKind::AdvanceOne)
+    }
+
+    pub(crate) fn finish_audit(&self) -> Result<(), MeshError> {
+        if let Some(aud) = &self.auditor {
+            aud.final_check(&self.mesh)?;
+        }
+        Ok(())
+    }
+}
+
+/// Squared distance from `p` to the segment `ab`.
+fn segment_distance_sq(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+    let ab = b - a;
+    let t = ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
+    (a + ab * t).distance_squared(p)
+}
+
+/// Whether a new side s0–s1 may not coexist with front edge x→y: they meet
+/// anywhere but at one shared vertex (exact).
+fn conflicts(s0: (u32, DVec2), s1: (u32, DVec2), x: (u32, DVec2), y: (u32, DVec2)) -> bool {
+    let shared_x = x.0 == s0.0 || x.0 == s1.0;
+    let shared_y = y.0 == s0.0 || y.0 == s1.0;
+    match (shared_x, shared_y) {
+        (true, true) => true,
+        (true, false) => {
+            let other = if x.0 == s0.0 { s1.1 } else { s0.1 };
+            geom::same_direction(x.1, other, y.1)
+        }
+        (false, true) => {
+            let other = if y.0 == s0.0 { s1.1 } else { s0.1 };
+            geom::same_direction(y.1, other, x.1)
+        }
+        (false, false) => geom::segments_intersect(s0.1, s1.1, x.1, y.1),
+    }
+}
