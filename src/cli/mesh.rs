@@ -1,5 +1,11 @@
-use std::path::PathBuf;
+//! `chimesh mesh`: mesh a domain, print the quality summary, write the step
+//! log and output files.
+
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+
+use chimesh::front::{self, Domain, MeshOptions, MeshOutput, QualityReport};
 
 use super::CliError;
 
@@ -9,13 +15,180 @@ pub struct Args {
     #[arg(default_value = "square")]
     pub domain: String,
     /// Target edge length.
-    #[arg(long)]
-    pub h: Option<f64>,
+    #[arg(long, default_value_t = 0.05)]
+    pub h: f64,
+    /// Laplacian smoothing passes (never inverting, never lowering a star's worst angle).
+    #[arg(long, default_value_t = 0)]
+    pub smooth: u32,
     /// Output files; the format follows the extension.
     #[arg(short = 'o', long = "output")]
     pub outputs: Vec<PathBuf>,
+    /// Write the step log (kind, ΔV, ΔE, ΔF, counts) as JSON lines.
+    #[arg(long)]
+    pub steps: Option<PathBuf>,
+    /// Print the summary as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Check the Euler identity after every step (slow: O(front) per step).
+    #[arg(long)]
+    pub audit: bool,
 }
 
-pub fn run(_args: Args) -> Result<ExitCode, CliError> {
-    Err(CliError::NotAvailable { command: "mesh", issue: 5 })
+/// Progress bars only for runs this large, and only on a terminal.
+const PROGRESS_MIN_TRIANGLES: f64 = 1e6;
+
+pub fn run(args: Args) -> Result<ExitCode, CliError> {
+    let domain = Domain::from_spec(&args.domain, args.h).map_err(|e| CliError::Failed {
+        message: e.to_string(),
+        code: 2,
+    })?;
+    let opts = MeshOptions {
+        smooth: args.smooth,
+        audit: args.audit,
+        record_steps: args.steps.is_some(),
+        ..MeshOptions::new(args.h)
+    };
+    let out = mesh_with_progress(&domain, &opts)?;
+    if let Some(path) = &args.steps {
+        write_atomic(path, &steps_jsonl(&out))?;
+    }
+    for path in &args.outputs {
+        write_output(path, &out)?;
+    }
+    let mut stdout = std::io::stdout().lock();
+    let text = if args.json {
+        summary_json(&args, &out)
+    } else {
+        summary_text(&args, &out)
+    };
+    // A closed pipe is not an error worth reporting.
+    let _ = stdout.write_all(text.as_bytes());
+    Ok(ExitCode::SUCCESS)
+}
+
+fn mesh_with_progress(domain: &Domain, opts: &MeshOptions) -> Result<MeshOutput, CliError> {
+    let estimate = front::estimate_triangles(domain, opts.h);
+    let bar = (estimate > PROGRESS_MIN_TRIANGLES && std::io::stderr().is_terminal()).then(|| {
+        let bar = indicatif::ProgressBar::new(estimate as u64);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{spinner} meshing {pos}/{len} triangles ({per_sec}, eta {eta})",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        bar
+    });
+    let mut tick = |n: usize| {
+        if let Some(b) = &bar {
+            b.set_position(n as u64);
+        }
+    };
+    let result = front::mesh_polygon_with_progress(domain, opts, &mut tick);
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    result.map_err(|e| CliError::Failed {
+        message: e.to_string(),
+        code: 1,
+    })
+}
+
+fn write_output(path: &Path, _out: &MeshOutput) -> Result<(), CliError> {
+    Err(CliError::Failed {
+        message: format!("cannot write {}: mesh file output (PLY/OBJ, issue 3) is not available in this build yet", path.display()),
+        code: 2,
+    })
+}
+
+fn steps_jsonl(out: &MeshOutput) -> Vec<u8> {
+    let mut buf = Vec::with_capacity(out.steps.len() * 64);
+    for (i, s) in out.steps.iter().enumerate() {
+        let line = serde_json::json!({
+            "step": i + 1, "kind": s.kind.name(), "dv": s.dv, "de": s.de, "df": s.df,
+            "v": s.v, "e": s.e, "f": s.f, "chi": s.v as i64 - s.e as i64 + s.f as i64,
+        });
+        buf.extend_from_slice(line.to_string().as_bytes());
+        buf.push(b'\n');
+    }
+    buf
+}
+
+/// Temp file in the target directory, then rename: readers never see half a file.
+fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    let fail = |e: std::io::Error| CliError::Failed {
+        message: format!("cannot write {}: {e}", path.display()),
+        code: 2,
+    };
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.tmp{}", std::process::id()));
+    std::fs::write(&tmp, bytes).map_err(fail)?;
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        fail(e)
+    })
+}
+
+fn summary_json(args: &Args, out: &MeshOutput) -> String {
+    let v = serde_json::json!({
+        "domain": args.domain,
+        "h": args.h,
+        "smooth": args.smooth,
+        "steps": out.counts,
+        "quality": out.quality,
+        "quality_before_smoothing": out.quality_raw,
+        "smoothing_moves": out.smoothing_moves,
+    });
+    let mut s = serde_json::to_string_pretty(&v).unwrap_or_default();
+    s.push('\n');
+    s
+}
+
+fn quality_lines(q: &QualityReport) -> String {
+    format!(
+        "angles     min {:.2}°, max {:.2}°, triangles with an angle < 30°: {:.3}%\n\
+         q          mean {:.4}, min {:.4}\n\
+         edge/h     mean {:.3}, p5 {:.3}, p95 {:.3}\n",
+        q.min_angle,
+        q.max_angle,
+        100.0 * q.below_30,
+        q.mean_q,
+        q.min_q,
+        q.edge_mean,
+        q.edge_p5,
+        q.edge_p95
+    )
+}
+
+fn summary_text(args: &Args, out: &MeshOutput) -> String {
+    let q = &out.quality;
+    let c = &out.counts;
+    let mut s = format!(
+        "domain     {} (h = {})\n\
+         triangles  {}, vertices {}, χ = {}\n\
+         steps      close {}, advance-two {}, advance-one {}, split {}, merge {}, finish {}\n",
+        args.domain,
+        args.h,
+        q.triangles,
+        q.vertices,
+        q.euler_characteristic,
+        c.close,
+        c.advance_two,
+        c.advance_one,
+        c.split,
+        c.merge,
+        c.finish
+    );
+    if args.smooth > 0 {
+        s.push_str("before smoothing:\n");
+        s.push_str(&quality_lines(&out.quality_raw));
+        s.push_str(&format!(
+            "after {} smoothing passes ({} moves):\n",
+            args.smooth, out.smoothing_moves
+        ));
+    }
+    s.push_str(&quality_lines(q));
+    s
 }

@@ -48,12 +48,18 @@ enum Command {
 pub enum CliError {
     #[error("`chimesh {command}` is not available yet (tracked in issue {issue})")]
     NotAvailable { command: &'static str, issue: u32 },
+    /// A subcommand's own failure, with its exit code (1 = problems found, 2 = bad input).
+    #[error("{message}")]
+    Failed { message: String, code: u8 },
 }
 
 impl CliError {
     /// 2 for unreadable input and unavailable commands.
     pub fn exit_code(&self) -> u8 {
-        2
+        match self {
+            CliError::NotAvailable { .. } => 2,
+            CliError::Failed { code, .. } => *code,
+        }
     }
 }
 

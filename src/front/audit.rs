@@ -7,7 +7,7 @@
 //! The audit walks the whole front each step (O(front)), so it is for tests
 //! and `--audit`, not for production runs.
 
-use super::front::Front;
+use super::loops::Front;
 use super::step::StepKind;
 use super::MeshError;
 use crate::mesh::Mesh;
@@ -80,7 +80,7 @@ impl Auditor {
                     return Err(format!("front loop {lp} is broken at edge {e}"));
                 }
                 self.seen[e as usize] = true;
-                untouched += usize::from(ed.he == super::front::NONE);
+                untouched += usize::from(ed.he == super::loops::NONE);
                 let (p, q) = (
                     front.pos(ed.origin) - anchor,
                     front.pos(front.dest(e)) - anchor,

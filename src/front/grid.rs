@@ -5,7 +5,7 @@
 
 use glam::DVec2;
 
-use super::front::NONE;
+use super::loops::NONE;
 
 pub(crate) struct Grid {
     lo: DVec2,

@@ -8,8 +8,8 @@ use std::collections::BinaryHeap;
 use glam::{DVec2, DVec3};
 
 use super::audit::Auditor;
-use super::front::{Front, NONE};
 use super::grid::Grid;
+use super::loops::{Front, NONE};
 use super::step::{StepCounts, StepKind, StepRecord};
 use super::{MeshError, MeshOptions};
 use crate::geom;
@@ -23,6 +23,36 @@ const MAX_FAILS: u8 = 6;
 struct Corner {
     inc: u32,
     out: u32,
+}
+
+/// What a proposal must meet beyond validity: the worst triangle shape, and
+/// the smallest front angle it leaves behind (a front corner of φ can only
+/// be filled by triangles with an angle below φ, so small corners are never
+/// made while there is any other choice). Relaxed as an edge keeps failing.
+#[derive(Clone, Copy, Debug)]
+struct Accept {
+    min_front: f64,
+    min_q: f64,
+}
+
+impl Accept {
+    const ANY: Accept = Accept {
+        min_front: 0.0,
+        min_q: 0.0,
+    };
+
+    fn for_fails(fails: u8) -> Accept {
+        let (deg, q) = match fails {
+            0 | 1 => (30.0f64, 0.5),
+            2 => (20.0, 0.3),
+            3 => (10.0, 0.15),
+            _ => return Accept::ANY,
+        };
+        Accept {
+            min_front: deg.to_radians(),
+            min_q: q,
+        }
+    }
 }
 
 /// A triangle proposal: vertex ids (NONE for the new point), positions, and
@@ -60,7 +90,7 @@ impl<'o> Mesher<'o> {
             (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
             |(lo, hi), &p| (lo.min(p), hi.max(p)),
         );
-        let mut front = Front::new(Grid::new(lo, hi, opts.h));
+        let mut front = Front::new(Grid::new(lo, hi, opts.h), opts.h);
         front.pts.reserve(estimate / 2 + 16);
         front.edges.reserve(estimate + 16);
         let mut mesh = Mesh::new();
@@ -181,7 +211,7 @@ impl<'o> Mesher<'o> {
         let len = self.front.loop_len[lp as usize];
         if len == 3 {
             let c = self.front.next(self.front.next(e));
-            if let Some(k) = self.try_apex(e, c)? {
+            if let Some(k) = self.try_apex(e, c, Accept::ANY)? {
                 return Ok(Some(k));
             }
         } else if len <= 5 {
@@ -200,6 +230,8 @@ impl<'o> Mesher<'o> {
         let ang_a = geom::sweep_angle(pa, pb, pz);
         let ang_b = geom::sweep_angle(pb, pc, pa);
         let th = &self.opts.thresholds;
+        let fails = f.e(e).fails;
+        let acc = Accept::for_fails(fails);
         // Ends in order of smaller front angle (ties: the end at b).
         let ends = if ang_b <= ang_a {
             [(true, ang_b), (false, ang_a)]
@@ -210,14 +242,14 @@ impl<'o> Mesher<'o> {
             if ang <= th.close_max.to_radians() {
                 // Close at b: apex c, whose corner is left by next(ne); at a: apex z, left by pe.
                 let v_out = if at_b { self.front.next(ne) } else { pe };
-                if let Some(k) = self.try_apex(e, v_out)? {
+                if let Some(k) = self.try_apex(e, v_out, acc)? {
                     return Ok(Some(k));
                 }
             }
         }
         let (at_b, ang) = ends[0];
         if ang > th.close_max.to_radians() && ang <= th.two_max.to_radians() {
-            if let Some(k) = self.try_advance_two(e, at_b, ang)? {
+            if let Some(k) = self.try_advance_two(e, at_b, ang, acc)? {
                 return Ok(Some(k));
             }
         }
@@ -228,17 +260,16 @@ impl<'o> Mesher<'o> {
         let ideal = mid + normal * (0.75f64.sqrt() * s);
         let clean = self.is_clean(ideal, s, [a, b]);
         if clean {
-            if let Some(k) = self.try_point(e, ideal)? {
+            if let Some(k) = self.try_point(e, ideal, acc)? {
                 return Ok(Some(k));
             }
         }
-        let fails = self.front.e(e).fails as f64;
-        let radius = s * (1.0 + 0.5 * fails);
-        if let Some(k) = self.try_candidates(e, ideal, radius)? {
+        let radius = s * (1.0 + 0.5 * fails as f64);
+        if let Some(k) = self.try_candidates(e, ideal, radius, acc)? {
             return Ok(Some(k));
         }
         if !clean {
-            return self.try_point(e, ideal);
+            return self.try_point(e, ideal, acc);
         }
         Ok(None)
     }
@@ -256,6 +287,7 @@ impl<'o> Mesher<'o> {
         e: u32,
         at_b: bool,
         ang: f64,
+        acc: Accept,
     ) -> Result<Option<StepKind>, MeshError> {
         let f = &self.front;
         let (pe, ne) = (f.prev(e), f.next(e));
@@ -275,18 +307,18 @@ impl<'o> Mesher<'o> {
         }
         // Build on the edge whose far end is not `v`, then close at `v`.
         let base = if at_b { e } else { pe };
-        if self.try_point(base, p)?.is_none() {
+        if self.try_point(base, p, acc)?.is_none() {
             return Ok(None);
         }
         // The new point's corner: its two front edges; close the corner at `v`.
         let closed = if at_b {
             // Front: … aP → Pb → ne …; triangle (P, b, c) is the apex step on ne with apex P.
             let pb_edge = self.front.prev(ne);
-            self.apex_if_valid(ne, pb_edge)?
+            self.try_apex(ne, pb_edge, acc)?
         } else {
             // Front: … zP → Pa → e …; triangle (P, a, b) is the apex step on e with apex P.
             let pa_edge = self.front.prev(e);
-            self.apex_if_valid(e, pa_edge)?
+            self.try_apex(e, pa_edge, acc)?
         };
         match closed {
             Some(_) => {
@@ -301,7 +333,7 @@ impl<'o> Mesher<'o> {
     /// (the ends of the current edge excepted): `p` would make no short edge.
     fn is_clean(&mut self, p: DVec2, s: f64, skip: [u32; 2]) -> bool {
         let (rv, re) = (0.6 * s, 0.35 * s);
-        let reach = DVec2::splat(rv.max(re + self.front.max_len));
+        let reach = DVec2::splat(rv.max(re + self.front.max_len()));
         self.near.clear();
         let near = &mut self.near;
         self.front
@@ -324,6 +356,7 @@ impl<'o> Mesher<'o> {
         e: u32,
         ideal: DVec2,
         radius: f64,
+        acc: Accept,
     ) -> Result<Option<StepKind>, MeshError> {
         let f = &self.front;
         let (a, b) = (f.origin(e), f.dest(e));
@@ -346,7 +379,7 @@ impl<'o> Mesher<'o> {
         let cands = std::mem::take(&mut self.cands);
         let mut found = None;
         for &(_, _, out) in &cands {
-            if let Some(k) = self.try_apex(e, out)? {
+            if let Some(k) = self.try_apex(e, out, acc)? {
                 found = Some(k);
                 break;
             }
@@ -383,7 +416,7 @@ impl<'o> Mesher<'o> {
         fans.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)));
         for (_, k) in fans {
             // The ear (k, k+1, k+2): apex step on ring[k+1] with apex at vertex k, leaving by ring[k].
-            if let Some(kind) = self.try_apex(ring[(k + 1) % m], ring[k])? {
+            if let Some(kind) = self.try_apex(ring[(k + 1) % m], ring[k], Accept::ANY)? {
                 return Ok(Some(kind));
             }
         }
@@ -399,11 +432,7 @@ impl<'o> Mesher<'o> {
 
     /// Triangle (a, b, v) on edge `e` = a→b, where v is the origin of front
     /// edge `v_out` (so the triangle must fit v's corner before `v_out`).
-    fn try_apex(&mut self, e: u32, v_out: u32) -> Result<Option<StepKind>, MeshError> {
-        self.apex_if_valid(e, v_out)
-    }
-
-    fn apex_if_valid(&mut self, e: u32, v_out: u32) -> Result<Option<StepKind>, MeshError> {
+    fn try_apex(&mut self, e: u32, v_out: u32, acc: Accept) -> Result<Option<StepKind>, MeshError> {
         let f = &self.front;
         let (a, b, v) = (f.origin(e), f.dest(e), f.origin(v_out));
         if v == a || v == b {
@@ -421,14 +450,14 @@ impl<'o> Mesher<'o> {
                 Some(self.corner_of(v_out)),
             ],
         };
-        if !self.valid(&tri) {
+        if !self.valid(&tri, acc) {
             return Ok(None);
         }
         self.apply_apex(e, v_out).map(Some)
     }
 
     /// Triangle (a, b, P) on edge `e` with a new vertex at `p`.
-    fn try_point(&mut self, e: u32, p: DVec2) -> Result<Option<StepKind>, MeshError> {
+    fn try_point(&mut self, e: u32, p: DVec2, acc: Accept) -> Result<Option<StepKind>, MeshError> {
         let f = &self.front;
         let (a, b) = (f.origin(e), f.dest(e));
         let tri = Tri {
@@ -443,7 +472,7 @@ impl<'o> Mesher<'o> {
                 None,
             ],
         };
-        if !self.valid(&tri) {
+        if !self.valid(&tri, acc) {
             return Ok(None);
         }
         self.apply_point(e, p).map(Some)
@@ -452,7 +481,7 @@ impl<'o> Mesher<'o> {
     /// The exact admissibility test: anticlockwise with positive area, each
     /// existing corner inside its front corner, no new side meeting a front
     /// edge other than at a shared vertex, no front vertex inside.
-    fn valid(&mut self, t: &Tri) -> bool {
+    fn valid(&mut self, t: &Tri, acc: Accept) -> bool {
         let [p0, p1, p2] = t.p;
         if geom::orient2d(p0, p1, p2) <= 0.0 {
             return false;
@@ -468,20 +497,29 @@ impl<'o> Mesher<'o> {
                 }
             }
         }
+        if !self.admits(t, acc) {
+            return false;
+        }
         // Side i runs v[i]→v[i+1]; it already is a front edge when the corner
         // at v[i] leaves along it.
         let existing = |i: usize| t.corner[i].is_some_and(|c| f.dest(c.out) == t.v[(i + 1) % 3]);
         let new_sides: [bool; 3] = [!existing(0), !existing(1), !existing(2)];
-        let lo = p0.min(p1).min(p2) - DVec2::splat(f.max_len);
-        let hi = p0.max(p1).max(p2) + DVec2::splat(f.max_len);
+        let lo = p0.min(p1).min(p2) - DVec2::splat(f.max_len());
+        let hi = p0.max(p1).max(p2) + DVec2::splat(f.max_len());
         self.near.clear();
         let near = &mut self.near;
         f.grid.for_each_in_box(lo, hi, |i| near.push(i));
+        let (tlo, thi) = (p0.min(p1).min(p2), p0.max(p1).max(p2));
         for &g in &self.near {
             let (x, y) = (f.origin(g), f.dest(g));
             let (px, py) = (f.pos(x), f.pos(y));
-            for i in 0..3 {
-                if new_sides[i]
+            // Neither a crossing nor a vertex inside is possible off the triangle's box.
+            let (elo, ehi) = (px.min(py), px.max(py));
+            if ehi.x < tlo.x || ehi.y < tlo.y || elo.x > thi.x || elo.y > thi.y {
+                continue;
+            }
+            for (i, &is_new) in new_sides.iter().enumerate() {
+                if is_new
                     && conflicts(
                         (t.v[i], t.p[i]),
                         (t.v[(i + 1) % 3], t.p[(i + 1) % 3]),
@@ -501,6 +539,28 @@ impl<'o> Mesher<'o> {
             }
         }
         true
+    }
+
+    /// Shape and leftover-front-angle criteria (see [`Accept`]).
+    fn admits(&self, t: &Tri, acc: Accept) -> bool {
+        if acc.min_q > 0.0 && geom::triangle_quality(t.p[0], t.p[1], t.p[2]) < acc.min_q {
+            return false;
+        }
+        if acc.min_front <= 0.0 {
+            return true;
+        }
+        let f = &self.front;
+        (0..3).all(|i| {
+            let Some(c) = t.corner[i] else { return true };
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            let x = t.p[i];
+            let (out_end, in_end) = (f.dest(c.out), f.origin(c.inc));
+            let before =
+                out_end == t.v[j] || geom::sweep_angle(x, f.pos(out_end), t.p[j]) >= acc.min_front;
+            let after =
+                in_end == t.v[k] || geom::sweep_angle(x, t.p[k], f.pos(in_end)) >= acc.min_front;
+            before && after
+        })
     }
 
     /// The mesh's gap hint for a new corner at the vertex of corner `c`: the

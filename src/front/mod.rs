@@ -13,8 +13,8 @@
 mod audit;
 mod discretize;
 mod domain;
-mod front;
 mod grid;
+mod loops;
 mod mesher;
 mod poly;
 mod quality;

@@ -33,21 +33,22 @@ pub(crate) struct Front {
     pub grid: Grid,
     /// Vertex positions (the mesh's, in 2D).
     pub pts: Vec<DVec2>,
-    /// The longest front edge ever made: how far a query box must reach.
-    pub max_len: f64,
+    /// Alive edge lengths, bucketed: how far a query box must reach.
+    lengths: LengthHistogram,
     pub alive: usize,
     /// Alive edges without a mesh half-edge yet.
     pub untouched: usize,
 }
 
 impl Front {
-    pub(crate) fn new(grid: Grid) -> Front {
+    /// An empty front; `unit` (about h) scales the length histogram.
+    pub(crate) fn new(grid: Grid, unit: f64) -> Front {
         Front {
             edges: Vec::new(),
             loop_len: Vec::new(),
             grid,
             pts: Vec::new(),
-            max_len: 0.0,
+            lengths: LengthHistogram::new(unit),
             alive: 0,
             untouched: 0,
         }
@@ -81,7 +82,7 @@ impl Front {
             alive: true,
         });
         let (p, q) = (self.pts[origin as usize], self.pts[dest as usize]);
-        self.max_len = self.max_len.max(p.distance(q));
+        self.lengths.insert(p.distance(q));
         self.grid.insert(id, p);
         self.alive += 1;
         self.untouched += usize::from(he == NONE);
@@ -89,11 +90,19 @@ impl Front {
     }
 
     pub(crate) fn kill(&mut self, e: u32) {
+        let len = self.len(e);
+        self.lengths.remove(len);
         let ed = &mut self.edges[e as usize];
         ed.alive = false;
         self.alive -= 1;
         self.untouched -= usize::from(ed.he == NONE);
         self.grid.remove(e);
+    }
+
+    /// An upper bound on the longest alive front edge.
+    #[inline]
+    pub(crate) fn max_len(&self) -> f64 {
+        self.lengths.max()
     }
 
     #[inline]
@@ -168,5 +177,67 @@ impl Front {
         debug_assert_eq!(count, n);
         self.loop_len[new_lp as usize] = count;
         self.loop_len[lp as usize] = total - count;
+    }
+}
+
+/// Counts of alive edge lengths in buckets of `unit`/8 up to 16·unit, and
+/// exact lengths beyond: the longest alive edge is known in O(1) amortized,
+/// so one long edge does not widen every later query forever.
+struct LengthHistogram {
+    inv_step: f64,
+    step: f64,
+    counts: Vec<u32>,
+    top: usize,
+    long: std::collections::BTreeMap<u64, u32>,
+}
+
+const BUCKETS: usize = 128;
+
+impl LengthHistogram {
+    fn new(unit: f64) -> Self {
+        let step = unit / 8.0;
+        LengthHistogram {
+            inv_step: 1.0 / step,
+            step,
+            counts: vec![0; BUCKETS],
+            top: 0,
+            long: Default::default(),
+        }
+    }
+
+    fn bucket(&self, len: f64) -> usize {
+        (len * self.inv_step).ceil() as usize
+    }
+
+    fn insert(&mut self, len: f64) {
+        let b = self.bucket(len);
+        if b < BUCKETS {
+            self.counts[b] += 1;
+            self.top = self.top.max(b);
+        } else {
+            *self.long.entry(len.to_bits()).or_insert(0) += 1;
+        }
+    }
+
+    fn remove(&mut self, len: f64) {
+        let b = self.bucket(len);
+        if b < BUCKETS {
+            self.counts[b] -= 1;
+            while self.top > 0 && self.counts[self.top] == 0 {
+                self.top -= 1;
+            }
+        } else if let Some(c) = self.long.get_mut(&len.to_bits()) {
+            *c -= 1;
+            if *c == 0 {
+                self.long.remove(&len.to_bits());
+            }
+        }
+    }
+
+    fn max(&self) -> f64 {
+        match self.long.last_key_value() {
+            Some((&bits, _)) => f64::from_bits(bits),
+            None => self.top as f64 * self.step,
+        }
     }
 }
