@@ -34,11 +34,12 @@ pub struct Args {
     pub audit: bool,
 }
 
+<<<<<<< HEAD
 /// Progress bars only for runs this large, and only on a terminal.
 const PROGRESS_MIN_TRIANGLES: f64 = 1e6;
 
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
-    let domain = Domain::from_spec(&args.domain, args.h).map_err(|e| CliError::Failed {
+    let domain = Domain::from_spec(&args.domain, args.h).map_err(|e| CliError::Message {
         message: e.to_string(),
         code: 2,
     })?;
@@ -87,14 +88,14 @@ fn mesh_with_progress(domain: &Domain, opts: &MeshOptions) -> Result<MeshOutput,
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    result.map_err(|e| CliError::Failed {
+    result.map_err(|e| CliError::Message {
         message: e.to_string(),
         code: 1,
     })
 }
 
 fn write_output(path: &Path, _out: &MeshOutput) -> Result<(), CliError> {
-    Err(CliError::Failed {
+    Err(CliError::Message {
         message: format!("cannot write {}: mesh file output (PLY/OBJ, issue 3) is not available in this build yet", path.display()),
         code: 2,
     })
@@ -115,7 +116,7 @@ fn steps_jsonl(out: &MeshOutput) -> Vec<u8> {
 
 /// Temp file in the target directory, then rename: readers never see half a file.
 fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    let fail = |e: std::io::Error| CliError::Failed {
+    let fail = |e: std::io::Error| CliError::Message {
         message: format!("cannot write {}: {e}", path.display()),
         code: 2,
     };
@@ -191,4 +192,11 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
     }
     s.push_str(&quality_lines(q));
     s
+=======
+pub fn run(_args: Args) -> Result<ExitCode, CliError> {
+    Err(CliError::NotAvailable {
+        command: "mesh",
+        issue: 5,
+    })
+>>>>>>> main
 }

@@ -48,17 +48,19 @@ enum Command {
 pub enum CliError {
     #[error("`chimesh {command}` is not available yet (tracked in issue {issue})")]
     NotAvailable { command: &'static str, issue: u32 },
-    /// A subcommand's own failure, with its exit code (1 = problems found, 2 = bad input).
+    #[error(transparent)]
+    Io(#[from] chimesh::io::IoError),
+    /// A failure explained in words, with its exit code.
     #[error("{message}")]
-    Failed { message: String, code: u8 },
+    Message { message: String, code: u8 },
 }
 
 impl CliError {
-    /// 2 for unreadable input and unavailable commands.
+    /// 2 for unreadable input and unavailable commands; a message's own code.
     pub fn exit_code(&self) -> u8 {
         match self {
-            CliError::NotAvailable { .. } => 2,
-            CliError::Failed { code, .. } => *code,
+            CliError::Message { code, .. } => *code,
+            _ => 2,
         }
     }
 }
