@@ -2,10 +2,11 @@
 //! log and output files.
 
 use std::io::{IsTerminal, Write};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use chimesh::front::{self, Domain, MeshOptions, MeshOutput, QualityReport};
+use chimesh::io::{self, Format};
 
 use super::CliError;
 
@@ -34,11 +35,11 @@ pub struct Args {
     pub audit: bool,
 }
 
-<<<<<<< HEAD
 /// Progress bars only for runs this large, and only on a terminal.
 const PROGRESS_MIN_TRIANGLES: f64 = 1e6;
 
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
+    let formats = output_formats(&args.outputs)?;
     let domain = Domain::from_spec(&args.domain, args.h).map_err(|e| CliError::Message {
         message: e.to_string(),
         code: 2,
@@ -51,10 +52,13 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     };
     let out = mesh_with_progress(&domain, &opts)?;
     if let Some(path) = &args.steps {
-        write_atomic(path, &steps_jsonl(&out))?;
+        io::write_atomic(path, &steps_jsonl(&out))?;
     }
-    for path in &args.outputs {
-        write_output(path, &out)?;
+    if !formats.is_empty() {
+        let doc = io::Document::from_mesh(&out.mesh);
+        for (path, format) in args.outputs.iter().zip(formats) {
+            io::write(path, &doc, format)?;
+        }
     }
     let mut stdout = std::io::stdout().lock();
     let text = if args.json {
@@ -94,11 +98,20 @@ fn mesh_with_progress(domain: &Domain, opts: &MeshOptions) -> Result<MeshOutput,
     })
 }
 
-fn write_output(path: &Path, _out: &MeshOutput) -> Result<(), CliError> {
-    Err(CliError::Message {
-        message: format!("cannot write {}: mesh file output (PLY/OBJ, issue 3) is not available in this build yet", path.display()),
-        code: 2,
-    })
+/// Every output's format, checked before any work is done.
+fn output_formats(outputs: &[PathBuf]) -> Result<Vec<Format>, CliError> {
+    outputs
+        .iter()
+        .map(|p| {
+            Format::from_path(p).ok_or_else(|| CliError::Message {
+                message: format!(
+                    "{}: cannot tell the output format: use a .ply or .obj name",
+                    p.display()
+                ),
+                code: 2,
+            })
+        })
+        .collect()
 }
 
 fn steps_jsonl(out: &MeshOutput) -> Vec<u8> {
@@ -112,24 +125,6 @@ fn steps_jsonl(out: &MeshOutput) -> Vec<u8> {
         buf.push(b'\n');
     }
     buf
-}
-
-/// Temp file in the target directory, then rename: readers never see half a file.
-fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    let fail = |e: std::io::Error| CliError::Message {
-        message: format!("cannot write {}: {e}", path.display()),
-        code: 2,
-    };
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.tmp{}", std::process::id()));
-    std::fs::write(&tmp, bytes).map_err(fail)?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        fail(e)
-    })
 }
 
 fn summary_json(args: &Args, out: &MeshOutput) -> String {
@@ -192,11 +187,4 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
     }
     s.push_str(&quality_lines(q));
     s
-=======
-pub fn run(_args: Args) -> Result<ExitCode, CliError> {
-    Err(CliError::NotAvailable {
-        command: "mesh",
-        issue: 5,
-    })
->>>>>>> main
 }
