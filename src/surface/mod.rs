@@ -1,1 +1,258 @@
-//! (in progress)
+//! Surfaces by identification: the meshed unit square glued along its sides
+//! into a disk, cylinder, Möbius band, torus, Klein bottle, real projective
+//! plane or sphere (issue 6).
+//!
+//! The pipeline, one module per step:
+//! 1. [`square`]: mesh the square with `n = ceil(1/h)` uniform segments per
+//!    side (nodes exactly at `k/n`, so both sides of a glued pair carry node
+//!    sets the side map sends onto each other), behind the [`SquareMesher`]
+//!    trait;
+//! 2. [`corners`]: give the corner classes of closed surfaces enough
+//!    triangles (the RP² and sphere pitfalls of DESIGN.md);
+//! 3. [`classes`]: vertex classes by union-find under the side maps of [`kind`];
+//! 4. [`quotient`]: check the glued complex is simplicial, then build it with
+//!    [`Mesh::from_faces`] on class indices — every face kept, seams twinned,
+//!    orientation-reversing seams as flipped twins;
+//! 5. [`embed`]: one position per class in R³ (or the square's own, flat).
+//!
+//! A mesh too coarse to glue simplicially is refused with
+//! [`SurfaceError::TooCoarse`], which names the largest `h` that works.
+
+pub mod classes;
+pub mod corners;
+pub mod embed;
+pub mod kind;
+pub mod quotient;
+pub mod square;
+
+use glam::{DVec2, DVec3};
+
+pub use classes::{ClassId, VertexClasses};
+pub use corners::CornerTreatment;
+pub use kind::{Gluing, Side, SurfaceKind, UnknownKind};
+pub use quotient::SimplicialDefect;
+pub use square::{GridMesher, SquareMesh, SquareMesher};
+
+use crate::mesh::{BuildError, Mesh};
+use square::BoundaryNodes;
+
+/// The default target edge length: smooth enough to look at.
+pub const DEFAULT_H: f64 = 0.05;
+/// The smallest accepted `h` (1000 segments per side, 2 million triangles).
+pub const MIN_H: f64 = 1e-3;
+/// How many finer resolutions to try when naming the largest `h` that works.
+const SCAN: u32 = 64;
+
+/// Why a surface cannot be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SurfaceError {
+    #[error("--h must be a finite number with {MIN_H} <= h, got {h}")]
+    InvalidH { h: f64 },
+    #[error(
+        "h = {h} ({n} segments per side) is too coarse for the {title}: {defect}; {advice}",
+        title = kind.title(),
+        advice = match suggestion {
+            Some(m) => format!("the largest h that works is 1/{m} = {}", 1.0 / f64::from(*m)),
+            None => format!("no h down to 1/{} works either", n + SCAN),
+        }
+    )]
+    TooCoarse {
+        kind: SurfaceKind,
+        h: f64,
+        n: u32,
+        defect: SimplicialDefect,
+        suggestion: Option<u32>,
+    },
+    #[error("square vertex {vertex} at ({x}, {y}) lies outside the unit square")]
+    OutsideSquare { vertex: u32, x: f64, y: f64 },
+    #[error("boundary vertex {vertex} at ({x}, {y}) is not at a multiple of 1/{n} along its side")]
+    OffLattice { vertex: u32, x: f64, y: f64, n: u32 },
+    #[error("square vertices {first} and {second} are both at ({x}, {y})")]
+    DuplicateNode {
+        first: u32,
+        second: u32,
+        x: f64,
+        y: f64,
+    },
+    #[error(
+        "the side map {map} sends the boundary point ({}, {}){} to ({}, {}), where the square mesh has no node",
+        at.0, at.1, partner.map(|v| format!(" (vertex {v})")).unwrap_or_default(), missing.0, missing.1
+    )]
+    MissingPartner {
+        partner: Option<u32>,
+        at: (f64, f64),
+        missing: (f64, f64),
+        map: &'static str,
+    },
+    #[error("the square mesher ({mesher}) failed: {message}")]
+    Mesher {
+        mesher: &'static str,
+        message: String,
+    },
+    #[error("building the glued mesh: {0}")]
+    Build(#[from] BuildError),
+}
+
+/// What to build.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfaceOptions {
+    /// Target edge length on the unit square.
+    pub h: f64,
+    /// Keep the square's coordinates (z = 0) instead of embedding in R³.
+    pub flat: bool,
+}
+
+impl Default for SurfaceOptions {
+    fn default() -> Self {
+        Self {
+            h: DEFAULT_H,
+            flat: false,
+        }
+    }
+}
+
+/// A glued surface and how it was made.
+#[derive(Clone, Debug)]
+pub struct Surface {
+    pub kind: SurfaceKind,
+    /// Segments per side of the square.
+    pub n: u32,
+    /// The square mesh after corner treatment; face `i` of `mesh` is its triangle `i`.
+    pub square: SquareMesh,
+    pub classes: VertexClasses,
+    pub corners: CornerTreatment,
+    /// The quotient: vertex `i` is class `i`.
+    pub mesh: Mesh,
+}
+
+/// The square mesher `build` uses.
+pub fn default_mesher() -> &'static dyn SquareMesher {
+    &GridMesher
+}
+
+/// Builds `kind` with the default mesher.
+///
+/// # Errors
+/// See [`SurfaceError`].
+pub fn build(kind: SurfaceKind, options: &SurfaceOptions) -> Result<Surface, SurfaceError> {
+    build_with(kind, options, default_mesher())
+}
+
+/// Builds `kind` from the squares `mesher` makes.
+///
+/// # Errors
+/// See [`SurfaceError`].
+pub fn build_with(
+    kind: SurfaceKind,
+    options: &SurfaceOptions,
+    mesher: &dyn SquareMesher,
+) -> Result<Surface, SurfaceError> {
+    let h = options.h;
+    if !(h.is_finite() && h >= MIN_H) {
+        return Err(SurfaceError::InvalidH { h });
+    }
+    let n = square::segments_for(h).max(1);
+    let glued = match glue(kind, n, mesher)? {
+        Ok(glued) => glued,
+        Err(defect) => {
+            let suggestion = first_working(kind, n, mesher)?;
+            return Err(SurfaceError::TooCoarse {
+                kind,
+                h,
+                n,
+                defect,
+                suggestion,
+            });
+        }
+    };
+    let positions = class_positions(kind, &glued.square, &glued.classes, options.flat);
+    let mesh = quotient::quotient_mesh(&glued.square, &glued.classes, positions)?;
+    Ok(Surface {
+        kind,
+        n,
+        square: glued.square,
+        classes: glued.classes,
+        corners: glued.corners,
+        mesh,
+    })
+}
+
+/// A square mesh glued into a simplicial complex.
+struct Glued {
+    square: SquareMesh,
+    classes: VertexClasses,
+    corners: CornerTreatment,
+}
+
+/// Meshes, treats corners, glues and checks at `n` segments per side; the
+/// inner error is the first simplicial defect.
+fn glue(
+    kind: SurfaceKind,
+    n: u32,
+    mesher: &dyn SquareMesher,
+) -> Result<Result<Glued, SimplicialDefect>, SurfaceError> {
+    let mut square = mesher.mesh_square(n)?;
+    let nodes = BoundaryNodes::locate(&square)?;
+    let corners = corners::treat_corners(kind, &mut square, &nodes);
+    let classes = VertexClasses::new(kind, &square, &nodes)?;
+    let defects = quotient::simplicial_defects(kind, &square, &nodes, &classes);
+    Ok(match defects.into_iter().next() {
+        Some(defect) => Err(defect),
+        None => Ok(Glued {
+            square,
+            classes,
+            corners,
+        }),
+    })
+}
+
+/// The smallest `m > n` (at most `n + SCAN`) at which `kind` glues.
+fn first_working(
+    kind: SurfaceKind,
+    n: u32,
+    mesher: &dyn SquareMesher,
+) -> Result<Option<u32>, SurfaceError> {
+    for m in n + 1..=n + SCAN {
+        if glue(kind, m, mesher)?.is_ok() {
+            return Ok(Some(m));
+        }
+    }
+    Ok(None)
+}
+
+/// One position per class: the image of its smallest member.
+fn class_positions(
+    kind: SurfaceKind,
+    square: &SquareMesh,
+    classes: &VertexClasses,
+    flat: bool,
+) -> Vec<DVec3> {
+    let place = |p: DVec2| {
+        if flat {
+            p.extend(0.0)
+        } else {
+            embed::embed(kind, p)
+        }
+    };
+    classes
+        .classes()
+        .map(|c| place(square.points[classes.representative(c) as usize]))
+        .collect()
+}
+
+impl Surface {
+    /// The largest distance between the images in R³ of two members of one
+    /// class (0 up to rounding when the embedding respects the gluing).
+    pub fn class_spread(&self) -> f64 {
+        let mut worst = 0.0f64;
+        for c in self.classes.classes() {
+            let members = self.classes.members(c);
+            let rep = embed::embed(self.kind, self.square.points[members[0] as usize]);
+            for &v in &members[1..] {
+                worst = worst
+                    .max(rep.distance(embed::embed(self.kind, self.square.points[v as usize])));
+            }
+        }
+        worst
+    }
+}
