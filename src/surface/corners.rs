@@ -117,7 +117,9 @@ fn add_triangle_at(square: &mut SquareMesh, c: u32, done: &mut CornerTreatment) 
     let Some((_, [_, p, q])) = widest else {
         return false;
     };
-    square.split_edge(p, q);
+    if square.split_edge(p, q).is_none() {
+        return false;
+    }
     done.splits += 1;
     true
 }

@@ -89,6 +89,8 @@ pub enum SurfaceError {
         mesher: &'static str,
         message: String,
     },
+    #[error("internal error (please report): {0}")]
+    Internal(String),
     #[error("building the glued mesh: {0}")]
     Build(#[from] BuildError),
 }
@@ -167,6 +169,7 @@ pub fn build_with(
     };
     let positions = class_positions(kind, &glued.square, &glued.classes, options.flat);
     let mesh = quotient::quotient_mesh(&glued.square, &glued.classes, positions)?;
+    check_topology(kind, &mesh)?;
     Ok(Surface {
         kind,
         n,
@@ -194,6 +197,12 @@ fn glue(
     let mut square = mesher.mesh_square(n)?;
     let nodes = BoundaryNodes::locate(&square)?;
     let corners = corners::treat_corners(kind, &mut square, &nodes);
+    // The treatment adds interior vertices only; re-reading the boundary proves it.
+    if BoundaryNodes::locate(&square)? != nodes {
+        return Err(SurfaceError::Internal(
+            "corner treatment moved a boundary node".into(),
+        ));
+    }
     let classes = VertexClasses::new(kind, &square, &nodes)?;
     let defects = quotient::simplicial_defects(kind, &square, &nodes, &classes);
     Ok(match defects.into_iter().next() {
@@ -204,6 +213,22 @@ fn glue(
             corners,
         }),
     })
+}
+
+/// A simplicial quotient of a triangulated square has the kind's χ and
+/// boundary; anything else means the square mesh broke its contract (e.g.
+/// overlapping triangles), which the checks above cannot see.
+fn check_topology(kind: SurfaceKind, mesh: &Mesh) -> Result<(), SurfaceError> {
+    let (chi, loops) = (mesh.euler_characteristic(), mesh.boundary_loops().len());
+    if chi != kind.euler_characteristic() || loops != kind.boundary_loops() {
+        return Err(SurfaceError::Internal(format!(
+            "the glued {} has χ = {chi} and {loops} boundary loops, expected χ = {} and {}",
+            kind.title(),
+            kind.euler_characteristic(),
+            kind.boundary_loops()
+        )));
+    }
+    Ok(())
 }
 
 /// The smallest `m > n` (at most `n + SCAN`) at which `kind` glues.

@@ -192,10 +192,16 @@ impl SquareMesh {
             .collect()
     }
 
-    /// Splits edge `u–v` at its midpoint; both triangles on it become two.
-    /// Returns the new vertex. The first half keeps the old triangle's slot
-    /// and the second is appended, so face order stays deterministic.
-    pub fn split_edge(&mut self, u: u32, v: u32) -> u32 {
+    /// Splits the interior edge `u–v` at its midpoint; both triangles on it
+    /// become two. Returns the new vertex, or `None` (and changes nothing)
+    /// when the edge does not have two triangles: a side segment must never
+    /// be split, or its side would leave the lattice `k/n`. The first half
+    /// keeps the old triangle's slot and the second is appended, so face
+    /// order stays deterministic.
+    pub fn split_edge(&mut self, u: u32, v: u32) -> Option<u32> {
+        if self.triangles_on_edge(u, v).len() != 2 {
+            return None;
+        }
         let m = self.points.len() as u32;
         self.points
             .push((self.points[u as usize] + self.points[v as usize]) / 2.0);
@@ -211,7 +217,7 @@ impl SquareMesh {
             self.triangles[t] = [a, m, w];
             self.triangles.push([m, b, w]);
         }
-        m
+        Some(m)
     }
 
     /// Flips the diagonal `a–b` of the two triangles on it, when the quad they
@@ -325,12 +331,20 @@ mod tests {
         // Corner (0,0) is the triangle [0, 1, 3]; its diagonal 1–3 is shared with [1, 4, 3].
         assert!(sq.flip_edge(0, 1, 3));
         assert_eq!(sq.fan(0).len(), 2);
-        let m = sq.split_edge(4, 3);
+        let m = sq.split_edge(4, 3).unwrap();
         assert_eq!(sq.fan(0).len(), 3);
         assert_eq!(sq.points[m as usize], DVec2::new(0.25, 0.5));
         assert_eq!(sq.triangles.len(), 10);
         assert!(sq.triangles.iter().all(|&t| sq.orient(t) > 0.0));
         assert!((area(&sq) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn side_segments_are_never_split() {
+        let mut sq = GridMesher.mesh_square(2).unwrap();
+        let before = sq.clone();
+        assert_eq!(sq.split_edge(0, 1), None);
+        assert_eq!(sq, before);
     }
 
     #[test]
