@@ -10,6 +10,7 @@
 //!
 //! The library never prints; the `chimesh` binary does.
 
+pub mod canon;
 pub mod front;
 pub mod geom;
 pub mod io;
@@ -18,4 +19,5 @@ pub mod render;
 pub mod surface;
 pub mod topology;
 
+pub use glam;
 pub use mesh::{EdgeId, FaceId, FaceList, HalfEdgeId, Mesh, VertexId};
