@@ -1,0 +1,141 @@
+//! `chimesh surface` end to end: files written, read back by chimesh's own
+//! readers with every face and the right topology; errors and exit codes.
+
+use std::path::Path;
+use std::process::Command;
+
+use chimesh::io;
+use chimesh::surface::SurfaceKind;
+
+fn chimesh(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_chimesh"))
+        .args(args)
+        .output()
+        .expect("run chimesh")
+}
+
+fn read_back(path: &Path) -> chimesh::Mesh {
+    io::read(path)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .to_mesh()
+        .unwrap()
+}
+
+#[test]
+fn every_kind_is_written_and_read_back_with_every_face() {
+    let dir = tempfile::tempdir().unwrap();
+    for kind in SurfaceKind::ALL {
+        let ply = dir.path().join(format!("{kind}.ply"));
+        let obj = dir.path().join(format!("{kind}.obj"));
+        let out = chimesh(&[
+            "surface",
+            kind.name(),
+            "--h",
+            "0.1",
+            "-o",
+            ply.to_str().unwrap(),
+            "-o",
+            obj.to_str().unwrap(),
+        ]);
+        assert!(
+            out.status.success(),
+            "{kind}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            stdout.contains(&format!("χ = {}", kind.euler_characteristic())),
+            "{stdout}"
+        );
+        let built = chimesh::surface::build(
+            kind,
+            &chimesh::surface::SurfaceOptions {
+                h: 0.1,
+                flat: false,
+            },
+        )
+        .unwrap();
+        for path in [&ply, &obj] {
+            let m = read_back(path);
+            assert_eq!(m.n_faces(), built.mesh.n_faces(), "{}", path.display());
+            assert_eq!(m.n_vertices(), built.mesh.n_vertices());
+            assert_eq!(m.euler_characteristic(), kind.euler_characteristic());
+            assert_eq!(m.boundary_loops().len(), kind.boundary_loops());
+            assert_eq!(
+                m.to_face_list(),
+                built.mesh.to_face_list(),
+                "{}",
+                path.display()
+            );
+            assert!(
+                m.problems().duplicate_faces.is_empty()
+                    && m.problems().non_manifold_edges.is_empty()
+            );
+        }
+    }
+}
+
+#[test]
+fn output_is_deterministic() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a.ply"), dir.path().join("b.ply"));
+    for p in [&a, &b] {
+        assert!(
+            chimesh(&["surface", "klein", "--h", "0.2", "-o", p.to_str().unwrap()])
+                .status
+                .success()
+        );
+    }
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+}
+
+#[test]
+fn too_coarse_h_exits_2_with_the_largest_h_that_works() {
+    let out = chimesh(&["surface", "rp2", "--h", "0.5"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("too coarse for the real projective plane"),
+        "{err}"
+    );
+    assert!(err.contains("the largest h that works is 1/3"), "{err}");
+}
+
+#[test]
+fn bad_arguments_are_refused_before_any_work() {
+    let out = chimesh(&["surface", "donut"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("unknown surface `donut`"));
+    let dir = tempfile::tempdir().unwrap();
+    let stl = dir.path().join("t.stl");
+    let out = chimesh(&["surface", "torus", "-o", stl.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot tell the output format"));
+    assert!(!stl.exists());
+    let out = chimesh(&["surface", "torus", "--h", "0"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--h must be"));
+}
+
+#[test]
+fn flat_output_lies_in_the_plane() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("flat.obj");
+    assert!(chimesh(&[
+        "surface",
+        "sphere",
+        "--h",
+        "0.25",
+        "--flat",
+        "-o",
+        p.to_str().unwrap()
+    ])
+    .status
+    .success());
+    let m = read_back(&p);
+    assert!(m
+        .positions()
+        .iter()
+        .all(|q| q.z == 0.0 && (0.0..=1.0).contains(&q.x) && (0.0..=1.0).contains(&q.y)));
+    assert_eq!(m.euler_characteristic(), 2);
+}
