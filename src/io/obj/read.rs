@@ -101,7 +101,9 @@ impl<'a> LogicalLines<'a> {
     fn next(&mut self) -> Option<(usize, Cow<'a, [u8]>)> {
         let first = self.physical()?;
         let number = self.number;
-        let Some(head) = first.strip_suffix(b"\\") else {
+        // A comment ends at its line, whatever its last character.
+        let is_comment = first.iter().find(|&&b| !is_blank(b)) == Some(&b'#');
+        let Some(head) = first.strip_suffix(b"\\").filter(|_| !is_comment) else {
             return Some((number, Cow::Borrowed(first)));
         };
         let mut joined = head.to_vec();
@@ -150,8 +152,11 @@ impl Reader<'_> {
     }
 
     fn statement(&mut self, line: &[u8]) -> Result<(), IoError> {
-        let line = trim(line);
-        if let Some(text) = line.strip_prefix(b"#") {
+        let start = line
+            .iter()
+            .position(|&b| !is_blank(b))
+            .unwrap_or(line.len());
+        if let Some(text) = line[start..].strip_prefix(b"#") {
             let text = text.strip_prefix(b" ").unwrap_or(text);
             self.doc
                 .comments
@@ -204,7 +209,7 @@ impl Reader<'_> {
             }
             let parsed = fast_float2::parse_partial::<f64, _>(s).ok();
             let (x, len) = parsed
-                .filter(|&(_, len)| s.get(len).map_or(true, |&b| is_blank(b)))
+                .filter(|&(_, len)| s.get(len).is_none_or(|&b| is_blank(b)))
                 .ok_or_else(|| self.error(form, s))?;
             if n == N {
                 return Err(self.error(form, s));
@@ -308,18 +313,22 @@ impl Reader<'_> {
         let corners = self.corners(rest, "face corners `v`, `v/vt`, `v//vn` or `v/vt/vn`")?;
         let before = self.face_indices.len();
         let obj = &mut self.doc.obj;
-        if corners.iter().any(|c| c.t != NO_INDEX) {
-            backfill(&mut obj.corner_texcoords, before, NO_INDEX);
-        }
-        if corners.iter().any(|c| c.n != NO_INDEX) {
-            backfill(&mut obj.corner_normals, before, NO_INDEX);
-        }
+        let with_t = keep(
+            &mut obj.corner_texcoords,
+            before,
+            corners.iter().any(|c| c.t != NO_INDEX),
+        );
+        let with_n = keep(
+            &mut obj.corner_normals,
+            before,
+            corners.iter().any(|c| c.n != NO_INDEX),
+        );
         for c in &corners {
             self.face_indices.push(c.v);
-            if !obj.corner_texcoords.is_empty() {
+            if with_t {
                 obj.corner_texcoords.push(c.t);
             }
-            if !obj.corner_normals.is_empty() {
+            if with_n {
                 obj.corner_normals.push(c.n);
             }
         }
@@ -339,10 +348,11 @@ impl Reader<'_> {
         }
         let before = self.doc.obj.lines.n_corners();
         let obj = &mut self.doc.obj;
-        if corners.iter().any(|c| c.t != NO_INDEX) {
-            backfill(&mut obj.line_texcoords, before, NO_INDEX);
-        }
-        if !obj.line_texcoords.is_empty() {
+        if keep(
+            &mut obj.line_texcoords,
+            before,
+            corners.iter().any(|c| c.t != NO_INDEX),
+        ) {
             obj.line_texcoords.extend(corners.iter().map(|c| c.t));
         }
         obj.lines
@@ -448,6 +458,15 @@ impl Reader<'_> {
         }
         Ok(self.doc)
     }
+}
+
+/// Whether a per-corner array is kept: once any corner has a value, every
+/// earlier corner gets [`NO_INDEX`] and every later one an entry.
+fn keep(v: &mut Vec<u32>, corners_before: usize, any_here: bool) -> bool {
+    if any_here && v.is_empty() {
+        v.resize(corners_before, NO_INDEX);
+    }
+    any_here || !v.is_empty()
 }
 
 /// Pads `v` with `fill` up to length `k` (values before the first explicit one).
