@@ -1,5 +1,5 @@
 //! A small surface per kind as canonical text — counts, χ, boundary,
-//! orientability, corner treatment and the full face list (class indices,
+//! orientability, homology (topology report), corner treatment and the full face list (class indices,
 //! square order and winding) — snapshotted with insta and reviewed by hand.
 
 use std::fmt::Write;
@@ -34,6 +34,13 @@ fn canonical(kind: SurfaceKind, h: f64) -> String {
         t,
         "orientable {} flipped seam edges {seams}",
         support::orientable(m)
+    )
+    .unwrap();
+    let r = chimesh::topology::report(m);
+    writeln!(
+        t,
+        "surface {:?} homology {:?} betti_z2 {:?} betti_q {:?}",
+        r.surface, r.homology_z, r.betti_z2, r.betti_q
     )
     .unwrap();
     writeln!(
