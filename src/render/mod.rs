@@ -1,1 +1,28 @@
-//! (in progress)
+//! Pictures as SVG: planar triangulations coloured by quality, frames of
+//! the advancing front, gluing diagrams of the square, and 3D views.
+//!
+//! Every function returns the document as a `String` and never prints or
+//! writes files (the CLI writes them atomically). Output is deterministic:
+//! elements in id order, numbers with a fixed number of decimals.
+
+pub mod colour;
+pub mod front_frames;
+pub mod gluing;
+pub mod histogram;
+mod layout;
+mod legend;
+pub mod planar;
+pub mod svg;
+pub mod view3d;
+
+pub use front_frames::{
+    frame_file_name, frame_steps, frames_index_html, front_frame, front_from_free_loops,
+    FrameError, FrameInfo, FrameSchedule, StepCase,
+};
+pub use gluing::{
+    gluing_svg, ArrowGroup, GluingDiagram, GluingError, GluingKind, Side, SideArrow, SideDirection,
+};
+pub use histogram::{min_angle_histogram, Histogram};
+pub use layout::Bounds;
+pub use planar::{planar_svg, PlanarStyle};
+pub use view3d::{view3d_svg, Projection, ViewStyle};

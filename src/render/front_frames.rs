@@ -1,0 +1,429 @@
+//! Frames of the advancing front: the meshed part with each triangle
+//! coloured by the paper's case that made it, the current front in bold,
+//! the shortest front edge marked; plus which steps get a frame and an
+//! `index.html` that steps through the frame files.
+
+use std::fmt::Write as _;
+
+use super::colour::Rgb;
+use super::layout::{self, Bounds, Strokes, Viewport, MARGIN};
+use super::legend::{self, Column};
+use super::planar::EDGE_COLOUR;
+use super::svg::Svg;
+use crate::{Mesh, VertexId};
+
+/// The step that created a triangle, mirroring the paper's cases and the
+/// mesher's extra kinds where fronts touch.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
+pub enum StepCase {
+    /// Angle ≤ 90°: one triangle from the two adjacent front edges.
+    Close,
+    /// 90°–180°: two triangles and one new vertex.
+    AdvanceTwo,
+    /// > 180°: one triangle and one new vertex.
+    AdvanceOne,
+    /// A triangle to an existing front vertex that splits the front in two.
+    Split,
+    /// A triangle that joins two fronts (a hole's into the outer one).
+    Merge,
+    /// The last triangles of a small (3- to 5-edge) front.
+    Finish,
+}
+
+impl StepCase {
+    pub const ALL: [StepCase; 6] = [
+        StepCase::Close,
+        StepCase::AdvanceTwo,
+        StepCase::AdvanceOne,
+        StepCase::Split,
+        StepCase::Merge,
+        StepCase::Finish,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            StepCase::Close => "close (angle ≤ 90°)",
+            StepCase::AdvanceTwo => "advance two (90°–180°)",
+            StepCase::AdvanceOne => "advance one (> 180°)",
+            StepCase::Split => "split front",
+            StepCase::Merge => "merge fronts",
+            StepCase::Finish => "finish small front",
+        }
+    }
+
+    pub fn colour(self) -> Rgb {
+        match self {
+            StepCase::Close => Rgb(0x59, 0xa1, 0x4f),
+            StepCase::AdvanceTwo => Rgb(0xf2, 0x8e, 0x2b),
+            StepCase::AdvanceOne => Rgb(0xed, 0xc9, 0x48),
+            StepCase::Split => Rgb(0xe1, 0x57, 0x59),
+            StepCase::Merge => Rgb(0xb0, 0x7a, 0xa1),
+            StepCase::Finish => Rgb(0x76, 0xb7, 0xb2),
+        }
+    }
+}
+
+/// Everything a frame shows besides the mesh, as plain data.
+#[derive(Clone, Debug, Default)]
+pub struct FrameInfo {
+    /// Steps done when the frame was taken.
+    pub step: usize,
+    /// Steps of the whole run, when known.
+    pub total_steps: Option<usize>,
+    /// The front as directed edges (the unmeshed region on their left).
+    pub front: Vec<[VertexId; 2]>,
+    /// The front edge the next step starts from.
+    pub shortest: Option<[VertexId; 2]>,
+    /// The case that created each face, indexed by face id.
+    pub face_cases: Vec<StepCase>,
+    /// Faces with this id or above are new since the previous frame and
+    /// drawn in full colour; older ones are faded.
+    pub first_new_face: usize,
+    /// The region to show; fix it (e.g. to the domain's box) so frames do
+    /// not jump. Defaults to the box of the mesh's vertices.
+    pub bounds: Option<Bounds>,
+}
+
+/// Why frame data does not fit its mesh, or a schedule cannot be made.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum FrameError {
+    #[error("the frame has {cases} face cases but the mesh has {faces} faces")]
+    CaseCountMismatch { cases: usize, faces: usize },
+    #[error("the frame's {what} refers to vertex {vertex}, but the mesh has {vertices} vertices")]
+    VertexOutOfRange {
+        what: &'static str,
+        vertex: usize,
+        vertices: usize,
+    },
+    #[error("first new face {first} is past the mesh's {faces} faces")]
+    FirstNewFaceOutOfRange { first: usize, faces: usize },
+    #[error("a frame every 0 steps: --every must be at least 1")]
+    ZeroInterval,
+}
+
+/// The front of a mesh whose front is its free half-edges, as directed
+/// edges in [`Mesh::free_loops`] order.
+pub fn front_from_free_loops(mesh: &Mesh) -> Vec<[VertexId; 2]> {
+    mesh.free_loops()
+        .iter()
+        .flat_map(|l| l.halfedges.iter().map(|&h| [mesh.origin(h), mesh.dest(h)]))
+        .collect()
+}
+
+fn check(mesh: &Mesh, info: &FrameInfo) -> Result<(), FrameError> {
+    if info.face_cases.len() != mesh.n_faces() {
+        return Err(FrameError::CaseCountMismatch {
+            cases: info.face_cases.len(),
+            faces: mesh.n_faces(),
+        });
+    }
+    if info.first_new_face > mesh.n_faces() {
+        return Err(FrameError::FirstNewFaceOutOfRange {
+            first: info.first_new_face,
+            faces: mesh.n_faces(),
+        });
+    }
+    let edges = info
+        .front
+        .iter()
+        .map(|e| ("front", e))
+        .chain(info.shortest.iter().map(|e| ("shortest edge", e)));
+    for (what, e) in edges {
+        if let Some(v) = e.iter().find(|v| v.index() >= mesh.n_vertices()) {
+            return Err(FrameError::VertexOutOfRange {
+                what,
+                vertex: v.index(),
+                vertices: mesh.n_vertices(),
+            });
+        }
+    }
+    Ok(())
+}
+
+const FRONT_COLOUR: Rgb = Rgb(0x1f, 0x3f, 0xbf);
+const SHORTEST_COLOUR: Rgb = Rgb(0xe6, 0x00, 0x7e);
+/// How much white older faces get.
+const FADE: f64 = 0.6;
+
+/// One frame of the front's evolution as SVG. One filled `<polygon>` per
+/// face, in face id order.
+///
+/// # Errors
+/// When `info` does not fit `mesh` (see [`FrameError`]).
+pub fn front_frame(mesh: &Mesh, info: &FrameInfo) -> Result<String, FrameError> {
+    check(mesh, info)?;
+    let vp = Viewport::fit(
+        info.bounds.unwrap_or_else(|| Bounds::of_mesh(mesh)),
+        [MARGIN, MARGIN],
+    );
+    let strokes = Strokes::for_mesh(mesh, &vp);
+    let width = vp.right() + 2.0 * MARGIN + legend::WIDTH;
+    let height = (vp.bottom() + MARGIN).max(360.0);
+    let mut svg = Svg::new(width, height);
+    svg.rect([0.0, 0.0], [width, height], &[("fill", Rgb::WHITE.into())]);
+    layout::draw_faces(&mut svg, mesh, &vp, (EDGE_COLOUR, strokes.edge), |f| {
+        let c = info.face_cases[f.index()].colour();
+        if f.index() >= info.first_new_face {
+            c
+        } else {
+            c.fade(FADE)
+        }
+    });
+    draw_front(&mut svg, mesh, &vp, info, &strokes);
+    frame_legend(&mut svg, &vp, mesh, info);
+    Ok(svg.finish())
+}
+
+fn draw_front(svg: &mut Svg, mesh: &Mesh, vp: &Viewport, info: &FrameInfo, strokes: &Strokes) {
+    let at = |v: VertexId| vp.map(mesh.position(v));
+    svg.open_group(&[
+        ("stroke", FRONT_COLOUR.into()),
+        ("stroke-width", strokes.bold.into()),
+        ("stroke-linecap", "round".into()),
+    ]);
+    for &[a, b] in &info.front {
+        svg.line(at(a), at(b), &[]);
+    }
+    svg.close_group();
+    svg.open_group(&[("fill", FRONT_COLOUR.into())]);
+    for &[a, _] in &info.front {
+        svg.circle(at(a), strokes.bold * 0.9, &[]);
+    }
+    svg.close_group();
+    if let Some([a, b]) = info.shortest {
+        let w = strokes.bold * 2.2;
+        svg.line(
+            at(a),
+            at(b),
+            &[
+                ("stroke", SHORTEST_COLOUR.into()),
+                ("stroke-width", w.into()),
+                ("stroke-linecap", "round".into()),
+            ],
+        );
+        for v in [a, b] {
+            svg.circle(at(v), w, &[("fill", SHORTEST_COLOUR.into())]);
+        }
+    }
+}
+
+fn frame_legend(svg: &mut Svg, vp: &Viewport, mesh: &Mesh, info: &FrameInfo) {
+    let mut col = Column::new(vp.right() + MARGIN, MARGIN - 10.0);
+    let step = match info.total_steps {
+        Some(t) => format!("step {} of {t}", info.step),
+        None => format!("step {}", info.step),
+    };
+    col.heading(svg, 20.0, &step);
+    col.line(
+        svg,
+        14.0,
+        &format!(
+            "{} triangles, {} new · χ(meshed) {}",
+            mesh.n_faces(),
+            mesh.n_faces() - info.first_new_face,
+            meshed_euler_characteristic(mesh)
+        ),
+    );
+    col.line(svg, 14.0, &format!("front: {} edges", info.front.len()));
+    col.heading(svg, 15.0, "triangles by case");
+    for case in StepCase::ALL {
+        let n = info.face_cases.iter().filter(|&&c| c == case).count();
+        col.swatch(svg, case.colour(), &format!("{} · {n}", case.name()));
+    }
+    col.gap(6.0);
+    col.line(svg, 12.0, "faded: made before the previous frame");
+    col.heading(svg, 15.0, "front");
+    col.swatch(svg, FRONT_COLOUR, "front edges");
+    if info.shortest.is_some() {
+        col.swatch(svg, SHORTEST_COLOUR, "current shortest edge");
+    }
+}
+
+/// χ of the faces and the vertices on them: the vertices the mesher has
+/// placed but not yet used (isolated) are not part of the meshed region.
+pub fn meshed_euler_characteristic(mesh: &Mesh) -> i64 {
+    let used = mesh.vertices().filter(|&v| !mesh.is_isolated(v)).count() as i64;
+    used - mesh.n_edges() as i64 + mesh.n_faces() as i64
+}
+
+/// When frames are taken: after 0, K, 2K, … steps, and after the last step
+/// when it is not a multiple of K — ⌈steps / K⌉ + 1 frames, the last one
+/// showing the final mesh.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FrameSchedule {
+    every: usize,
+}
+
+impl FrameSchedule {
+    /// # Errors
+    /// [`FrameError::ZeroInterval`] for `every == 0`.
+    pub fn new(every: usize) -> Result<Self, FrameError> {
+        if every == 0 {
+            return Err(FrameError::ZeroInterval);
+        }
+        Ok(FrameSchedule { every })
+    }
+
+    pub fn every(&self) -> usize {
+        self.every
+    }
+
+    /// Whether the state after `steps_done` steps is a regular frame (the
+    /// initial state, `steps_done == 0`, always is).
+    pub fn captures_after(&self, steps_done: usize) -> bool {
+        steps_done.is_multiple_of(self.every)
+    }
+
+    /// Whether a run of `total` steps needs one more frame at its end.
+    pub fn needs_final(&self, total: usize) -> bool {
+        !self.captures_after(total)
+    }
+
+    pub fn frame_count(&self, total: usize) -> usize {
+        total.div_ceil(self.every) + 1
+    }
+
+    /// The steps-done count of every frame of a `total`-step run, in order.
+    pub fn steps(&self, total: usize) -> Vec<usize> {
+        let mut s: Vec<usize> = (0..=total).step_by(self.every).collect();
+        if self.needs_final(total) {
+            s.push(total);
+        }
+        s
+    }
+}
+
+/// [`FrameSchedule::steps`] for `every`.
+///
+/// # Errors
+/// [`FrameError::ZeroInterval`] for `every == 0`.
+pub fn frame_steps(total: usize, every: usize) -> Result<Vec<usize>, FrameError> {
+    Ok(FrameSchedule::new(every)?.steps(total))
+}
+
+/// Digits in frame file numbers; `index.html` builds the same names.
+const FRAME_DIGITS: usize = 6;
+
+/// The file name of frame `i` (from 0): `frame-000000.svg`, …
+pub fn frame_file_name(i: usize) -> String {
+    format!("frame-{i:0FRAME_DIGITS$}.svg")
+}
+
+/// A self-contained `index.html` (no external resources) that steps
+/// through frames `0..n_frames` named by [`frame_file_name`], in the same
+/// directory: buttons, a slider, ← / → / Home / End keys, space to play.
+pub fn frames_index_html(n_frames: usize) -> String {
+    let mut html = String::with_capacity(4096);
+    html.push_str(INDEX_HEAD);
+    let first = if n_frames == 0 {
+        String::new()
+    } else {
+        frame_file_name(0)
+    };
+    let last = n_frames.saturating_sub(1);
+    let _ = write!(
+        html,
+        "<div class=\"bar\">\n<button id=\"first\">⏮</button> <button id=\"prev\">◀</button> \
+         <button id=\"play\">▶ play</button> <button id=\"next\">▶</button> <button id=\"last\">⏭</button>\n\
+         <input id=\"slider\" type=\"range\" min=\"0\" max=\"{last}\" value=\"0\">\n\
+         <span id=\"label\"></span>\n</div>\n<img id=\"frame\" src=\"{first}\" alt=\"frame\">\n\
+         <script>\nconst N = {n_frames};\nconst DIGITS = {FRAME_DIGITS};\n"
+    );
+    html.push_str(INDEX_SCRIPT);
+    html
+}
+
+const INDEX_HEAD: &str = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+<title>chimesh: advancing front</title>\n<style>\n\
+body { font-family: sans-serif; margin: 1em; background: #fafafa; }\n\
+.bar { margin-bottom: 0.6em; }\n#slider { width: 40em; vertical-align: middle; }\n\
+#frame { max-width: 100%; max-height: 85vh; border: 1px solid #ccc; background: #fff; }\n\
+button { font-size: 1.1em; }\n</style>\n</head>\n<body>\n";
+
+const INDEX_SCRIPT: &str = r#"let i = 0;
+let timer = null;
+const img = document.getElementById("frame");
+const slider = document.getElementById("slider");
+const label = document.getElementById("label");
+function name(k) { return "frame-" + String(k).padStart(DIGITS, "0") + ".svg"; }
+function show(k) {
+  if (N === 0) { label.textContent = "no frames"; return; }
+  i = Math.max(0, Math.min(N - 1, k));
+  img.src = name(i);
+  slider.value = i;
+  label.textContent = "frame " + (i + 1) + " / " + N;
+}
+function play() {
+  if (timer !== null) { clearInterval(timer); timer = null; return; }
+  if (i >= N - 1) { show(0); }
+  timer = setInterval(function () {
+    if (i >= N - 1) { clearInterval(timer); timer = null; } else { show(i + 1); }
+  }, 400);
+}
+document.getElementById("first").onclick = function () { show(0); };
+document.getElementById("prev").onclick = function () { show(i - 1); };
+document.getElementById("next").onclick = function () { show(i + 1); };
+document.getElementById("last").onclick = function () { show(N - 1); };
+document.getElementById("play").onclick = play;
+slider.oninput = function () { show(Number(slider.value)); };
+document.addEventListener("keydown", function (e) {
+  if (e.key === "ArrowLeft") { show(i - 1); }
+  else if (e.key === "ArrowRight") { show(i + 1); }
+  else if (e.key === "Home") { show(0); }
+  else if (e.key === "End") { show(N - 1); }
+  else if (e.key === " ") { e.preventDefault(); play(); }
+});
+show(0);
+</script>
+</body>
+</html>
+"#;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn schedule_counts_frames_and_ends_on_the_last_step() {
+        for every in 1..=7 {
+            let sched = FrameSchedule::new(every).unwrap();
+            for total in 0..40 {
+                let steps = sched.steps(total);
+                assert_eq!(
+                    steps.len(),
+                    total.div_ceil(every) + 1,
+                    "total {total} every {every}"
+                );
+                assert_eq!(steps.len(), sched.frame_count(total));
+                assert_eq!(steps.first(), Some(&0));
+                assert_eq!(steps.last(), Some(&total));
+                assert!(steps.windows(2).all(|w| w[0] < w[1]), "{steps:?}");
+                // The online rule (capture when divisible, plus a final one)
+                // picks exactly the same steps.
+                let mut online: Vec<usize> =
+                    (0..=total).filter(|&s| sched.captures_after(s)).collect();
+                if sched.needs_final(total) {
+                    online.push(total);
+                }
+                assert_eq!(online, steps);
+            }
+        }
+        assert_eq!(frame_steps(10, 3).unwrap(), vec![0, 3, 6, 9, 10]);
+        assert_eq!(frame_steps(9, 3).unwrap(), vec![0, 3, 6, 9]);
+        assert_eq!(frame_steps(0, 5).unwrap(), vec![0]);
+        assert_eq!(frame_steps(4, 0), Err(FrameError::ZeroInterval));
+    }
+
+    #[test]
+    fn index_names_frames_like_the_writer() {
+        assert_eq!(frame_file_name(0), "frame-000000.svg");
+        assert_eq!(frame_file_name(1234), "frame-001234.svg");
+        let html = frames_index_html(5);
+        assert!(html.contains("src=\"frame-000000.svg\""));
+        assert!(html.contains("const N = 5;"));
+        assert!(html.contains("const DIGITS = 6;"));
+        assert!(html.contains("max=\"4\""));
+        assert!(!html.contains("http"), "no external resources");
+        assert!(frames_index_html(0).contains("const N = 0;"));
+    }
+}

@@ -1,0 +1,464 @@
+//! Pictures: every SVG parses as XML with exactly one filled polygon per
+//! face, rendering is deterministic, small pictures are snapshot-tested, and
+//! the frame schedule ends on the final mesh.
+
+use std::f64::consts::TAU;
+
+use chimesh::glam::{dvec3, DVec3};
+use chimesh::render::{
+    front_frame, front_from_free_loops, gluing_svg, min_angle_histogram, planar_svg, view3d_svg,
+    FrameInfo, FrameSchedule, GluingDiagram, GluingKind, PlanarStyle, Projection, StepCase,
+    ViewStyle,
+};
+use chimesh::{Mesh, VertexId};
+use quick_xml::events::Event;
+use quick_xml::Reader;
+
+/// The unit square as two triangles.
+fn two_triangle_square() -> Mesh {
+    let p = vec![
+        dvec3(0., 0., 0.),
+        dvec3(1., 0., 0.),
+        dvec3(1., 1., 0.),
+        dvec3(0., 1., 0.),
+    ];
+    Mesh::from_triangles(p, &[[0, 1, 2], [0, 2, 3]]).unwrap()
+}
+
+/// Grid vertices (i, j) ↦ i·(m+1) + j over [0,1]² and its triangles in
+/// row order, two per cell.
+fn grid(n: u32) -> (Vec<DVec3>, Vec<[u32; 3]>) {
+    let mut p = Vec::new();
+    for i in 0..=n {
+        for j in 0..=n {
+            p.push(dvec3(
+                f64::from(j) / f64::from(n),
+                f64::from(i) / f64::from(n),
+                0.0,
+            ));
+        }
+    }
+    let id = |i: u32, j: u32| i * (n + 1) + j;
+    let mut t = Vec::new();
+    for i in 0..n {
+        for j in 0..n {
+            t.push([id(i, j), id(i, j + 1), id(i + 1, j + 1)]);
+            t.push([id(i, j), id(i + 1, j + 1), id(i + 1, j)]);
+        }
+    }
+    (p, t)
+}
+
+/// A square with a square hole (cells of the middle removed): two boundary loops.
+fn holed_square() -> Mesh {
+    let (p, t) = grid(3);
+    let t: Vec<[u32; 3]> = t
+        .into_iter()
+        .enumerate()
+        .filter(|&(k, _)| k / 2 != 4)
+        .map(|(_, x)| x)
+        .collect();
+    Mesh::from_triangles(p, &t).unwrap()
+}
+
+/// A coarse torus (R = 2, r = 0.7) of n × m quads split into triangles.
+fn torus(n: u32, m: u32) -> Mesh {
+    let mut p = Vec::new();
+    for i in 0..n {
+        let u = TAU * f64::from(i) / f64::from(n);
+        for j in 0..m {
+            let v = TAU * f64::from(j) / f64::from(m);
+            let rho = 2.0 + 0.7 * v.cos();
+            p.push(dvec3(rho * u.cos(), rho * u.sin(), 0.7 * v.sin()));
+        }
+    }
+    let id = |i: u32, j: u32| (i % n) * m + (j % m);
+    let mut t = Vec::new();
+    for i in 0..n {
+        for j in 0..m {
+            t.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+            t.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+        }
+    }
+    Mesh::from_triangles(p, &t).unwrap()
+}
+
+/// What the parser saw in a document.
+#[derive(Debug, Default)]
+struct Parsed {
+    /// `points` of every `<polygon>` whose fill is not `none`.
+    filled_polygons: Vec<String>,
+    /// Polygons with no fill or `fill="none"`.
+    other_polygons: usize,
+    elements: usize,
+}
+
+/// Parses the whole document, failing the test on any XML error.
+fn parse(svg: &str) -> Parsed {
+    let mut reader = Reader::from_str(svg);
+    reader.config_mut().check_end_names = true;
+    let mut out = Parsed::default();
+    let mut depth = 0i64;
+    let mut saw_root = false;
+    loop {
+        let ev = reader
+            .read_event()
+            .unwrap_or_else(|e| panic!("XML error at {}: {e}", reader.buffer_position()));
+        let (el, opens) = match &ev {
+            Event::Start(e) => (Some(e.clone()), true),
+            Event::Empty(e) => (Some(e.clone()), false),
+            Event::End(_) => {
+                depth -= 1;
+                (None, false)
+            }
+            Event::Eof => break,
+            _ => (None, false),
+        };
+        if let Some(e) = el {
+            out.elements += 1;
+            if depth == 0 {
+                assert!(!saw_root, "one root element");
+                assert_eq!(e.name().as_ref(), b"svg");
+                saw_root = true;
+            }
+            if opens {
+                depth += 1;
+            }
+            if e.name().as_ref() == b"polygon" {
+                let attr = |name: &[u8]| {
+                    e.attributes()
+                        .map(|a| a.unwrap())
+                        .find(|a| a.key.as_ref() == name)
+                        .map(|a| String::from_utf8(a.value.to_vec()).unwrap())
+                };
+                match attr(b"fill") {
+                    Some(f) if f != "none" => {
+                        out.filled_polygons.push(attr(b"points").expect("points"))
+                    }
+                    _ => out.other_polygons += 1,
+                }
+            }
+        }
+    }
+    assert_eq!(depth, 0, "every element closed");
+    assert!(saw_root);
+    out
+}
+
+fn assert_one_polygon_per_face(svg: &str, mesh: &Mesh) -> Parsed {
+    let parsed = parse(svg);
+    assert_eq!(parsed.filled_polygons.len(), mesh.n_faces());
+    assert_eq!(parsed.other_polygons, 0);
+    parsed
+}
+
+/// The frame data of a finished or partial grid run (one triangle a step).
+fn frame_info(mesh: &Mesh, step: usize, first_new_face: usize) -> FrameInfo {
+    let cases = (0..mesh.n_faces())
+        .map(|f| StepCase::ALL[f % StepCase::ALL.len()])
+        .collect();
+    let front = front_from_free_loops(mesh);
+    FrameInfo {
+        step,
+        total_steps: Some(18),
+        shortest: front.first().copied(),
+        front,
+        face_cases: cases,
+        first_new_face,
+        bounds: None,
+    }
+}
+
+#[test]
+fn planar_svg_has_one_polygon_per_face() {
+    let style = PlanarStyle {
+        labels: true,
+        title: Some("test".into()),
+        ..Default::default()
+    };
+    for mesh in [
+        two_triangle_square(),
+        holed_square(),
+        Mesh::from_triangles(grid(30).0, &grid(30).1).unwrap(),
+    ] {
+        let svg = planar_svg(&mesh, &style);
+        let parsed = assert_one_polygon_per_face(&svg, &mesh);
+        assert!(parsed.elements > mesh.n_faces());
+        assert_eq!(svg, planar_svg(&mesh, &style), "deterministic");
+    }
+}
+
+#[test]
+fn planar_draws_each_boundary_loop_bold() {
+    let mesh = holed_square();
+    assert_eq!(mesh.boundary_loops().len(), 2);
+    let svg = planar_svg(&mesh, &PlanarStyle::default());
+    let bold = svg
+        .lines()
+        .filter(|l| l.starts_with("<path") && l.contains("stroke=\"#101010\""))
+        .count();
+    assert_eq!(bold, 2, "outer boundary and hole");
+    assert!(svg.contains("boundary loops 2"));
+}
+
+#[test]
+fn planar_legend_holds_the_histogram() {
+    let mesh = two_triangle_square();
+    let hist = min_angle_histogram(&mesh);
+    assert_eq!(hist.counts[8], 2, "two right isosceles triangles in 40–45°");
+    let svg = planar_svg(&mesh, &PlanarStyle::default());
+    for i in 0..12 {
+        let label = format!("{}–{}°", 5 * i, 5 * i + 5);
+        assert!(
+            svg.contains(&format!(">{label}</text>")),
+            "legend row {label}"
+        );
+    }
+}
+
+#[test]
+fn labels_are_left_out_of_large_meshes_visibly() {
+    let (p, t) = grid(40);
+    let mesh = Mesh::from_triangles(p, &t).unwrap();
+    let svg = planar_svg(
+        &mesh,
+        &PlanarStyle {
+            labels: true,
+            ..Default::default()
+        },
+    );
+    assert!(svg.contains("labels left out: 3200 faces"));
+    assert!(!svg.contains(">v0</text>"));
+    let small = planar_svg(
+        &two_triangle_square(),
+        &PlanarStyle {
+            labels: true,
+            ..Default::default()
+        },
+    );
+    assert!(small.contains(">v3</text>") && small.contains(">f1</text>"));
+}
+
+#[test]
+fn non_finite_coordinates_still_give_valid_svg_with_a_warning() {
+    let p = vec![
+        dvec3(0., 0., 0.),
+        dvec3(1., 0., 0.),
+        dvec3(f64::NAN, 1., 0.),
+    ];
+    let mesh = Mesh::from_triangles(p, &[[0, 1, 2]]).unwrap();
+    let svg = planar_svg(&mesh, &PlanarStyle::default());
+    assert_one_polygon_per_face(&svg, &mesh);
+    assert!(svg.contains("warning: 1 vertices with non-finite coordinates"));
+    assert!(svg.contains("undefined angle: 1"));
+    let v = view3d_svg(&mesh, &ViewStyle::default());
+    assert_one_polygon_per_face(&v, &mesh);
+}
+
+#[test]
+fn view3d_has_one_polygon_per_face_and_is_deterministic() {
+    let mesh = torus(24, 12);
+    for wireframe in [false, true] {
+        for projection in [Projection::Perspective, Projection::Orthographic] {
+            let style = ViewStyle {
+                wireframe,
+                projection,
+                ..Default::default()
+            };
+            let svg = view3d_svg(&mesh, &style);
+            assert_one_polygon_per_face(&svg, &mesh);
+            assert_eq!(svg, view3d_svg(&mesh, &style));
+        }
+    }
+}
+
+#[test]
+fn view3d_paints_far_faces_first() {
+    // Two parallel squares, the near one (towards the default eye) drawn last.
+    let mut p = Vec::new();
+    for z in [0.0, 1.0] {
+        p.extend([
+            dvec3(0., 0., z),
+            dvec3(1., 0., z),
+            dvec3(1., 1., z),
+            dvec3(0., 1., z),
+        ]);
+    }
+    let mesh = Mesh::from_triangles(p, &[[4, 5, 6], [4, 6, 7], [0, 1, 2], [0, 2, 3]]).unwrap();
+    let svg = view3d_svg(
+        &mesh,
+        &ViewStyle {
+            tint_back_faces: false,
+            ..Default::default()
+        },
+    );
+    assert_eq!(svg.matches("<polygon").count(), 4);
+    // The camera looks down from above: the lower square (faces 2, 3) is
+    // farther and must be painted first, although it comes later in id order.
+    let first = svg.lines().find(|l| l.starts_with("<polygon")).unwrap();
+    let last = svg.lines().rfind(|l| l.starts_with("<polygon")).unwrap();
+    let y_of = |l: &str| -> f64 {
+        let pts = l
+            .split("points=\"")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap();
+        pts.split(' ')
+            .map(|xy| xy.split(',').nth(1).unwrap().parse::<f64>().unwrap())
+            .sum::<f64>()
+    };
+    assert!(
+        y_of(first) > y_of(last),
+        "the lower square sits lower on screen and is painted first"
+    );
+}
+
+#[test]
+fn gluing_diagrams_for_every_kind() {
+    let (p, t) = grid(4);
+    let mesh = Mesh::from_triangles(p, &t).unwrap();
+    for kind in GluingKind::ALL {
+        // Class ids: glue the left and right columns for a visible seam.
+        let classes: Vec<u32> = (0..mesh.n_vertices() as u32)
+            .map(|v| if v % 5 == 4 { v - 4 } else { v })
+            .collect();
+        let diagram = GluingDiagram::for_kind(kind).with_classes(classes);
+        let svg = gluing_svg(&mesh, &diagram).unwrap();
+        assert_one_polygon_per_face(&svg, &mesh);
+        assert_eq!(svg, gluing_svg(&mesh, &diagram).unwrap());
+        let arrows = kind.arrows().iter().flatten().count();
+        let heads = svg
+            .lines()
+            .filter(|l| l.starts_with("<path") && l.contains("stroke-linejoin"))
+            .count();
+        let doubles = kind
+            .arrows()
+            .iter()
+            .flatten()
+            .filter(|a| a.group == chimesh::render::ArrowGroup::Double)
+            .count();
+        assert_eq!(
+            heads,
+            arrows + doubles,
+            "{kind:?}: one head per single arrow, two per double"
+        );
+        // 5 seam classes of 2 vertices each.
+        assert_eq!(svg.matches("<circle").count(), 10, "{kind:?}");
+    }
+    let bad = GluingDiagram::for_kind(GluingKind::Torus).with_classes(vec![0; 3]);
+    assert!(gluing_svg(&mesh, &bad).is_err());
+}
+
+/// Meshes the 3×3 grid one triangle per step, taking frames on the
+/// schedule, as the mesher will.
+fn simulated_run(every: usize) -> (Vec<(usize, String)>, Mesh) {
+    let (p, t) = grid(3);
+    let sched = FrameSchedule::new(every).unwrap();
+    let mut mesh = Mesh::new();
+    for &x in &p {
+        mesh.add_vertex(x);
+    }
+    let mut frames = Vec::new();
+    let mut last_frame_faces = 0;
+    let mut take = |mesh: &Mesh, step: usize, frames: &mut Vec<(usize, String)>| {
+        let svg = front_frame(mesh, &frame_info(mesh, step, last_frame_faces)).unwrap();
+        last_frame_faces = mesh.n_faces();
+        frames.push((step, svg));
+    };
+    take(&mesh, 0, &mut frames);
+    for (k, tri) in t.iter().enumerate() {
+        let vs: Vec<VertexId> = tri.iter().map(|&i| VertexId::new(i as usize)).collect();
+        mesh.add_face(&vs).unwrap();
+        if sched.captures_after(k + 1) {
+            take(&mesh, k + 1, &mut frames);
+        }
+    }
+    if sched.needs_final(t.len()) {
+        take(&mesh, t.len(), &mut frames);
+    }
+    (frames, mesh)
+}
+
+#[test]
+fn frames_follow_the_schedule_and_end_on_the_final_mesh() {
+    let (p, t) = grid(3);
+    let final_mesh = Mesh::from_triangles(p, &t).unwrap();
+    let final_polygons = parse(&planar_svg(&final_mesh, &PlanarStyle::default())).filled_polygons;
+    for every in [1, 4, 5, 18, 40] {
+        let (frames, mesh) = simulated_run(every);
+        assert_eq!(frames.len(), t.len().div_ceil(every) + 1, "every {every}");
+        let steps: Vec<usize> = frames.iter().map(|f| f.0).collect();
+        assert_eq!(steps, chimesh::render::frame_steps(t.len(), every).unwrap());
+        for (step, svg) in &frames {
+            let parsed = parse(svg);
+            assert_eq!(parsed.filled_polygons.len(), *step, "one triangle per step");
+        }
+        let last = parse(&frames.last().unwrap().1);
+        assert_eq!(
+            last.filled_polygons, final_polygons,
+            "the last frame shows the final mesh"
+        );
+        assert_eq!(mesh.n_faces(), final_mesh.n_faces());
+    }
+}
+
+#[test]
+fn frame_data_must_fit_the_mesh() {
+    let mesh = two_triangle_square();
+    let mut info = frame_info(&mesh, 2, 0);
+    info.face_cases.pop();
+    assert!(front_frame(&mesh, &info).is_err());
+    let mut info = frame_info(&mesh, 2, 0);
+    info.shortest = Some([VertexId::new(0), VertexId::new(9)]);
+    let err = front_frame(&mesh, &info).unwrap_err().to_string();
+    assert!(err.contains("vertex 9"), "{err}");
+    let mut info = frame_info(&mesh, 2, 0);
+    info.first_new_face = 3;
+    assert!(front_frame(&mesh, &info).is_err());
+}
+
+// Snapshots: small pictures, reviewed by reading the .snap files.
+
+#[test]
+fn snapshot_planar_square() {
+    let svg = planar_svg(
+        &two_triangle_square(),
+        &PlanarStyle {
+            labels: true,
+            ..Default::default()
+        },
+    );
+    insta::assert_snapshot!(svg);
+}
+
+#[test]
+fn snapshot_torus_view() {
+    let svg = view3d_svg(
+        &torus(8, 5),
+        &ViewStyle {
+            wireframe: true,
+            ..Default::default()
+        },
+    );
+    insta::assert_snapshot!(svg);
+}
+
+#[test]
+fn snapshot_torus_gluing_diagram() {
+    let svg = gluing_svg(
+        &two_triangle_square(),
+        &GluingDiagram::for_kind(GluingKind::Torus).with_classes(vec![0; 4]),
+    )
+    .unwrap();
+    insta::assert_snapshot!(svg);
+}
+
+#[test]
+fn snapshot_front_frame() {
+    let mesh = two_triangle_square();
+    let mut info = frame_info(&mesh, 2, 1);
+    info.face_cases = vec![StepCase::Close, StepCase::Finish];
+    insta::assert_snapshot!(front_frame(&mesh, &info).unwrap());
+}
