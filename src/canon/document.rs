@@ -22,15 +22,24 @@ fn summary(doc: &Document) -> Vec<(String, String)> {
     ];
     match doc.to_mesh() {
         Ok(mesh) => {
-            lines.push(("edges".into(), mesh.n_edges().to_string()));
-            lines.push((
-                "euler_characteristic".into(),
-                mesh.euler_characteristic().to_string(),
-            ));
-            lines.push((
-                "boundary_loops".into(),
-                mesh.boundary_loops().len().to_string(),
-            ));
+            let t = crate::topology::report(&mesh);
+            let opt = |v: Option<String>| v.unwrap_or_else(|| "n/a".into());
+            lines.extend([
+                ("edges".into(), t.edges.to_string()),
+                (
+                    "euler_characteristic".into(),
+                    t.euler_characteristic.to_string(),
+                ),
+                ("components".into(), t.components.to_string()),
+                ("boundary_loops".into(), t.boundary_loops.to_string()),
+                ("manifold".into(), t.manifold.to_string()),
+                (
+                    "orientable".into(),
+                    opt(t.orientable.map(|o| o.to_string())),
+                ),
+                ("surface".into(), opt(t.surface.map(|s| s.join("; ")))),
+                ("homology_z".into(), t.homology_z.join(", ")),
+            ]);
         }
         Err(e) => lines.push(("topology".into(), format!("unavailable: {e}"))),
     }
