@@ -8,6 +8,7 @@ use std::process::ExitCode;
 use clap::Parser;
 
 fn main() -> ExitCode {
+    restore_sigpipe();
     let args = cli::Cli::parse();
     match cli::run(args) {
         Ok(code) => code,
@@ -15,5 +16,15 @@ fn main() -> ExitCode {
             eprintln!("chimesh: {err}");
             ExitCode::from(err.exit_code())
         }
+    }
+}
+
+/// Rust ignores SIGPIPE, so `println!` into a closed pipe (`chimesh check f |
+/// head -1`) would panic. A command-line filter should just stop, as C tools do.
+fn restore_sigpipe() {
+    #[cfg(unix)]
+    // SAFETY: called first thing in main, before any thread exists.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
 }

@@ -4,12 +4,13 @@
 //! corners between two free half-edges form a *fan*; walking a fan from one
 //! free half-edge always reaches another (the walk tracks which *end* of a
 //! half-edge it stands on, so it is exact across flipped twins and
-//! self-loops). The two ends of a fan become consecutive on a boundary loop;
-//! where a vertex has several fans, they are chained cyclically (fan i's
-//! second end to fan i+1's first) so circulating the vertex visits all of
-//! them, as in OpenMesh. Finally each loop is walked once and every free
-//! half-edge is turned to run along it: on a Möbius band some must run the
-//! same way as their face side, and get the flip bit.
+//! self-loops). The two ends of a fan become consecutive on a boundary loop,
+//! so where several fans meet at a vertex each closes its own gap: the loops
+//! are those of the surface cut open at its pinched vertices, the same
+//! whatever order the faces came in, and on an oriented mesh every free
+//! half-edge runs opposite its face side. Finally each loop is walked once
+//! and every free half-edge is turned to run along it: on a Möbius band some
+//! must run the same way as their face side, and get the flip bit.
 
 use super::ids::NONE;
 use super::{Mesh, FLIPPED};
@@ -26,20 +27,8 @@ impl Mesh {
         if n_free == 0 {
             return;
         }
-        let mut link = self.fan_ends(first, n_free);
-        self.chain_fans(first, &mut link);
+        let link = self.fan_ends(first, n_free);
         self.orient_loops(first, &link);
-    }
-
-    /// The vertex at `end`, before any free half-edge is re-oriented.
-    fn end_vertex(&self, first: usize, end: End) -> u32 {
-        let h = first + (end / 2) as usize;
-        let rec = &self.halfedges[h];
-        if end % 2 == 1 {
-            self.halfedges[rec.twin as usize].origin
-        } else {
-            rec.origin
-        }
     }
 
     /// Pairs the two ends of every fan.
@@ -78,30 +67,6 @@ impl Mesh {
             };
         }
         unreachable!("fan walk did not terminate: the face cycles are corrupt")
-    }
-
-    /// Where a vertex has several fans, chains them cyclically.
-    fn chain_fans(&self, first: usize, link: &mut [End]) {
-        let mut fans_at = vec![0u32; self.positions.len()];
-        let fans: Vec<(u32, End, End)> = (0..link.len() as End)
-            .filter(|&e| e < link[e as usize])
-            .map(|e| (self.end_vertex(first, e), e, link[e as usize]))
-            .collect();
-        for &(v, _, _) in &fans {
-            fans_at[v as usize] += 1;
-        }
-        let mut shared: Vec<(u32, End, End)> = fans
-            .into_iter()
-            .filter(|&(v, _, _)| fans_at[v as usize] > 1)
-            .collect();
-        shared.sort_unstable();
-        for group in shared.chunk_by(|a, b| a.0 == b.0) {
-            for (i, &(_, _, second)) in group.iter().enumerate() {
-                let (_, next_first, _) = group[(i + 1) % group.len()];
-                link[second as usize] = next_first;
-                link[next_first as usize] = second;
-            }
-        }
     }
 
     /// Walks each loop, setting `next`/`prev` and turning free half-edges to

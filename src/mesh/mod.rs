@@ -30,9 +30,12 @@
 //! complex cut along its singular edges), while vertex and edge ids record
 //! the true complex, so counts, χ and homology are computed on the complex
 //! itself and a file round trip keeps every face. Non-manifold vertices
-//! (fans pinched at one vertex) need nothing special: their fans are linked
-//! through boundary gaps as in OpenMesh, or simply not reachable from one
-//! another when closed; [`Mesh::problems`] reports them.
+//! (fans pinched at one vertex) need nothing special: the bulk builder lets
+//! each fan close its own boundary gap (the surface cut open at the pinch),
+//! while `add_face` links a new corner into an existing gap as OpenMesh
+//! does, which is what the mesher's front needs when it touches itself.
+//! A circulator round a pinched vertex visits the fans reachable from its
+//! anchor; [`Mesh::problems`] reports the vertex.
 //!
 //! # Invariants (checked by [`Mesh::validate`])
 //!

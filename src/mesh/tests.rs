@@ -265,6 +265,33 @@ fn incremental_pinch_then_fill_relinks_patches() {
     assert_eq!(mesh.neighbours(centre).count(), 6);
 }
 
+/// A lone triangle touching a strip at one vertex: the fans there are
+/// chained so that on an oriented mesh no free half-edge needs the flip bit.
+#[test]
+fn pinched_fans_on_an_oriented_mesh_keep_free_halfedges_opposite() {
+    let tris = [
+        [0, 1, 19],
+        [19, 1, 20],
+        [1, 2, 20],
+        [20, 2, 21],
+        [2, 3, 21],
+        [21, 3, 22],
+        [3, 4, 22],
+        [4, 5, 6],
+    ];
+    let mesh = Mesh::from_triangles(vec![DVec3::ZERO; 23], &tris).unwrap();
+    assert_valid(&mesh);
+    let flipped: Vec<HalfEdgeId> = mesh
+        .halfedges()
+        .filter(|&h| mesh.is_twin_flipped(h))
+        .collect();
+    assert!(flipped.is_empty(), "flipped free half-edges: {flipped:?}");
+    assert_eq!(
+        mesh.problems().non_manifold_vertices,
+        vec![VertexId::new(4)]
+    );
+}
+
 fn arb_faces() -> impl Strategy<Value = (usize, Vec<Vec<u32>>)> {
     (1usize..12).prop_flat_map(|nv| {
         let face = prop::collection::vec(0..nv as u32, 1..6);
