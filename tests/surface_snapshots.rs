@@ -45,8 +45,8 @@ fn canonical(kind: SurfaceKind, h: f64) -> String {
     .unwrap();
     writeln!(
         t,
-        "corner treatment: {} flips, {} splits",
-        s.corners.flips, s.corners.splits
+        "corner treatment: {} flips, {} splits, {} fold splits",
+        s.corners.flips, s.corners.splits, s.corners.fold_splits
     )
     .unwrap();
     writeln!(t, "classes with several square vertices:").unwrap();

@@ -87,10 +87,11 @@ fn print_summary(s: &Surface, h: f64) {
         m.boundary_loops().len()
     );
     println!("orientation-reversing seam edges (flipped twins): {seams}");
-    if s.corners.flips + s.corners.splits > 0 {
+    let c = &s.corners;
+    if c.flips + c.splits + c.fold_splits > 0 {
         println!(
-            "corner treatment: {} edge flips, {} edge splits",
-            s.corners.flips, s.corners.splits
+            "corner treatment: {} edge flips, {} corner splits, {} fold splits",
+            c.flips, c.splits, c.fold_splits
         );
     }
 }

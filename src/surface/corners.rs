@@ -21,6 +21,19 @@
 //! adjacent to both `a` and `b` (glued, so a double edge), and the split that
 //! follows removes one of those edges. The gluing is always checked
 //! afterwards.
+//!
+//! Along a fold (the sphere's (x,0) ~ (0,x)), glued nodes near the fold
+//! corner are close in the square, so an interior vertex `v` near the
+//! diagonal may be joined to both `(k/n, 0)` and its mirror `(0, k/n)`: two
+//! edges on one vertex pair after gluing, at every resolution.
+//! [`repair_folds`] splits the second of those edges at its midpoint (the new
+//! vertex is joined to `v`, the mirror node and the two vertices across, none
+//! glued to another), and repeats while such pairs remain. Opposite-side
+//! gluings never need this: there the two glued nodes are a whole side apart,
+//! and an interior vertex joined to both means the mesh is genuinely too
+//! coarse.
+
+use std::collections::{BTreeMap, BTreeSet};
 
 use super::kind::{Lattice, SurfaceKind};
 use super::square::{BoundaryNodes, SquareMesh};
@@ -32,11 +45,67 @@ const MIN_LINK: usize = 3;
 /// kind on the meshes chimesh makes, the rest is slack for other meshers.
 const MAX_STEPS: usize = 4;
 
+/// Rounds of [`repair_folds`]; each round's splits are new vertices one
+/// step closer to the boundary, and one round suffices on chimesh's meshes.
+const MAX_FOLD_ROUNDS: usize = 3;
+
 /// What the treatment changed, for the report.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct CornerTreatment {
     pub flips: usize,
     pub splits: usize,
+    /// Edges split by [`repair_folds`].
+    pub fold_splits: usize,
+}
+
+/// Splits edges that would join an interior vertex twice to one glued
+/// pair of fold nodes (see the module docs).
+pub fn repair_folds(
+    kind: SurfaceKind,
+    square: &mut SquareMesh,
+    nodes: &BoundaryNodes,
+    done: &mut CornerTreatment,
+) {
+    let mut mirror: BTreeMap<u32, u32> = BTreeMap::new();
+    for gluing in kind.gluings().iter().filter(|g| g.is_fold()) {
+        for (a, b) in gluing.node_pairs(square.n) {
+            if let (Some(va), Some(vb)) = (nodes.at(a), nodes.at(b)) {
+                if va != vb {
+                    mirror.insert(va, vb);
+                    mirror.insert(vb, va);
+                }
+            }
+        }
+    }
+    if mirror.is_empty() {
+        return;
+    }
+    let boundary: BTreeSet<u32> = nodes.iter().map(|(_, v)| v).collect();
+    for _ in 0..MAX_FOLD_ROUNDS {
+        let adjacent = square.neighbours();
+        let mut doubled = BTreeSet::new();
+        for (v, around) in adjacent.iter().enumerate() {
+            let v = v as u32;
+            if boundary.contains(&v) {
+                continue;
+            }
+            for &p in around {
+                if let Some(&q) = mirror.get(&p) {
+                    if p < q && around.contains(&q) {
+                        doubled.insert((v, q));
+                    }
+                }
+            }
+        }
+        if doubled.is_empty() {
+            return;
+        }
+        for (v, q) in doubled {
+            if square.split_edge(v, q).is_some() {
+                done.fold_splits += 1;
+            }
+        }
+    }
 }
 
 /// Treats the corners of `square` for `kind` in place.
@@ -128,7 +197,7 @@ fn add_triangle_at(square: &mut SquareMesh, c: u32, done: &mut CornerTreatment) 
 mod tests {
     use super::*;
     use crate::surface::classes::VertexClasses;
-    use crate::surface::quotient::simplicial_defects;
+    use crate::surface::quotient::{simplicial_defects, SimplicialDefect};
     use crate::surface::square::{GridMesher, SquareMesher};
 
     #[test]
@@ -168,7 +237,7 @@ mod tests {
             t,
             CornerTreatment {
                 flips: 2,
-                splits: 0
+                ..CornerTreatment::default()
             }
         );
         let nodes = BoundaryNodes::locate(&sq).unwrap();
@@ -187,7 +256,8 @@ mod tests {
             t,
             CornerTreatment {
                 flips: 3,
-                splits: 2
+                splits: 2,
+                fold_splits: 0
             }
         );
         assert_eq!(sq.fan(0).len(), 3);
@@ -199,6 +269,60 @@ mod tests {
             simplicial_defects(SurfaceKind::Sphere, &sq, &nodes, &classes),
             vec![]
         );
+    }
+
+    /// An n×n grid with every diagonal running from (i+1, j) to (i, j+1):
+    /// (1,1)/n is joined to (2,0)/n and (0,2)/n, which the fold glues.
+    fn anti_diagonal_grid(n: u32) -> SquareMesh {
+        let mut sq = GridMesher.mesh_square(n).unwrap();
+        let id = |i: u32, j: u32| j * (n + 1) + i;
+        sq.triangles.clear();
+        for j in 0..n {
+            for i in 0..n {
+                let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+                sq.triangles.extend([[a, b, d], [b, c, d]]);
+            }
+        }
+        sq
+    }
+
+    #[test]
+    fn fold_repair_removes_mirror_double_edges() {
+        let n = 6;
+        let mut sq = anti_diagonal_grid(n);
+        let nodes = BoundaryNodes::locate(&sq).unwrap();
+        let mut done = treat_corners(SurfaceKind::Sphere, &mut sq, &nodes);
+        let defects = |sq: &SquareMesh| {
+            let classes = VertexClasses::new(SurfaceKind::Sphere, sq, &nodes).unwrap();
+            simplicial_defects(SurfaceKind::Sphere, sq, &nodes, &classes)
+        };
+        assert!(
+            defects(&sq)
+                .iter()
+                .any(|d| matches!(d, SimplicialDefect::DoubleEdge { .. })),
+            "the corner treatment alone leaves the mirror double edges"
+        );
+        repair_folds(SurfaceKind::Sphere, &mut sq, &nodes, &mut done);
+        // (1,1)/n and (5,5)/n each lose one of their two mirror edges.
+        assert_eq!(done.fold_splits, 2);
+        assert_eq!(defects(&sq), vec![]);
+        assert!(sq.triangles.iter().all(|&tri| sq.orient(tri) > 0.0));
+    }
+
+    #[test]
+    fn fold_repair_leaves_other_kinds_alone() {
+        let mut sq = anti_diagonal_grid(4);
+        let nodes = BoundaryNodes::locate(&sq).unwrap();
+        let before = sq.clone();
+        for kind in SurfaceKind::ALL
+            .into_iter()
+            .filter(|&k| k != SurfaceKind::Sphere)
+        {
+            let mut done = CornerTreatment::default();
+            repair_folds(kind, &mut sq, &nodes, &mut done);
+            assert_eq!(done.fold_splits, 0);
+        }
+        assert_eq!(sq, before);
     }
 
     #[test]

@@ -66,6 +66,15 @@ impl Gluing {
         }
     }
 
+    /// True when the two sides meet at a corner: the map folds the square
+    /// there (the sphere's), so glued nodes near that corner are close.
+    pub fn is_fold(&self) -> bool {
+        let corner = |s: Side| [s.node(0, 1), s.node(1, 1)];
+        corner(self.from)
+            .iter()
+            .any(|p| corner(self.to).contains(p))
+    }
+
     /// The index on `to` of node `k` of `from`.
     pub fn image_index(&self, k: u32, n: u32) -> u32 {
         if self.reversed {
@@ -260,6 +269,18 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    #[test]
+    fn only_the_sphere_folds() {
+        for kind in SurfaceKind::ALL {
+            let folds = kind.gluings().iter().filter(|g| g.is_fold()).count();
+            assert_eq!(
+                folds,
+                if kind == SurfaceKind::Sphere { 2 } else { 0 },
+                "{kind}"
+            );
         }
     }
 

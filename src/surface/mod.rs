@@ -63,6 +63,10 @@ pub enum SurfaceError {
         defect: SimplicialDefect,
         suggestion: Option<u32>,
     },
+    #[error("square triangle {triangle} {reason}")]
+    BadTriangle { triangle: usize, reason: String },
+    #[error("the square mesh's triangles cover an area of {area}, not 1 (overlap or gap)")]
+    AreaMismatch { area: f64 },
     #[error("square vertex {vertex} at ({x}, {y}) lies outside the unit square")]
     OutsideSquare { vertex: u32, x: f64, y: f64 },
     #[error("boundary vertex {vertex} at ({x}, {y}) is not at a multiple of 1/{n} along its side")]
@@ -195,8 +199,10 @@ fn glue(
     mesher: &dyn SquareMesher,
 ) -> Result<Result<Glued, SimplicialDefect>, SurfaceError> {
     let mut square = mesher.mesh_square(n)?;
+    square.check_contract()?;
     let nodes = BoundaryNodes::locate(&square)?;
-    let corners = corners::treat_corners(kind, &mut square, &nodes);
+    let mut corners = corners::treat_corners(kind, &mut square, &nodes);
+    corners::repair_folds(kind, &mut square, &nodes, &mut corners);
     // The treatment adds interior vertices only; re-reading the boundary proves it.
     if BoundaryNodes::locate(&square)? != nodes {
         return Err(SurfaceError::Internal(

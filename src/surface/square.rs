@@ -7,7 +7,7 @@
 //! node's lattice index, so gluing is exact index arithmetic, never a
 //! floating-point comparison.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 use glam::DVec2;
 
@@ -172,11 +172,61 @@ fn lattice_index(c: f64, n: u32) -> Option<u32> {
 }
 
 impl SquareMesh {
+    /// Checks what [`BoundaryNodes::locate`] does not: every triangle refers
+    /// to existing points, is strictly counter-clockwise, and together they
+    /// cover exactly the unit area (no overlap, no gap).
+    ///
+    /// # Errors
+    /// [`SurfaceError::BadTriangle`] or [`SurfaceError::AreaMismatch`].
+    pub fn check_contract(&self) -> Result<(), SurfaceError> {
+        let n_points = self.points.len();
+        let mut area = 0.0;
+        for (t, tri) in self.triangles.iter().enumerate() {
+            if let Some(&v) = tri.iter().find(|&&v| v as usize >= n_points) {
+                let reason = format!("refers to vertex {v}, but there are {n_points}");
+                return Err(SurfaceError::BadTriangle {
+                    triangle: t,
+                    reason,
+                });
+            }
+            let o = self.orient(*tri);
+            if o <= 0.0 {
+                let reason = if o == 0.0 {
+                    "is degenerate"
+                } else {
+                    "is clockwise"
+                };
+                return Err(SurfaceError::BadTriangle {
+                    triangle: t,
+                    reason: reason.into(),
+                });
+            }
+            area += o / 2.0;
+        }
+        if (area - 1.0).abs() > 1e-9 {
+            return Err(SurfaceError::AreaMismatch { area });
+        }
+        Ok(())
+    }
+
     /// The triangles having both `u` and `v` as corners.
     fn triangles_on_edge(&self, u: u32, v: u32) -> Vec<usize> {
         (0..self.triangles.len())
             .filter(|&t| self.triangles[t].contains(&u) && self.triangles[t].contains(&v))
             .collect()
+    }
+
+    /// Each vertex's neighbours, sorted.
+    pub fn neighbours(&self) -> Vec<BTreeSet<u32>> {
+        let mut around = vec![BTreeSet::new(); self.points.len()];
+        for tri in &self.triangles {
+            for k in 0..3 {
+                let (a, b) = (tri[k], tri[(k + 1) % 3]);
+                around[a as usize].insert(b);
+                around[b as usize].insert(a);
+            }
+        }
+        around
     }
 
     /// The triangles having `c` as a corner, each rotated to start at `c`.
@@ -337,6 +387,30 @@ mod tests {
         assert_eq!(sq.triangles.len(), 10);
         assert!(sq.triangles.iter().all(|&t| sq.orient(t) > 0.0));
         assert!((area(&sq) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_contract_catches_flipped_overlapping_and_dangling_triangles() {
+        let good = GridMesher.mesh_square(3).unwrap();
+        assert_eq!(good.check_contract(), Ok(()));
+        let mut flipped = good.clone();
+        flipped.triangles[4].swap(0, 1);
+        assert!(matches!(
+            flipped.check_contract(),
+            Err(SurfaceError::BadTriangle { triangle: 4, .. })
+        ));
+        let mut overlap = good.clone();
+        overlap.triangles.push(good.triangles[0]);
+        assert!(matches!(
+            overlap.check_contract(),
+            Err(SurfaceError::AreaMismatch { .. })
+        ));
+        let mut dangling = good;
+        dangling.triangles[0][2] = 99;
+        assert!(matches!(
+            dangling.check_contract(),
+            Err(SurfaceError::BadTriangle { triangle: 0, .. })
+        ));
     }
 
     #[test]
