@@ -3,7 +3,10 @@
 //! half-edge core offers (counts, χ, boundary loops, problems, flipped twins)
 //! and an orientability check by 2-colouring faces across twins.
 
-use chimesh::surface::{self, SimplicialDefect, SurfaceError, SurfaceKind, SurfaceOptions};
+use chimesh::surface::{
+    self, FrontMesher, GridMesher, SimplicialDefect, SquareMesher, SurfaceError, SurfaceKind,
+    SurfaceOptions,
+};
 
 #[path = "surface_support/mod.rs"]
 mod support;
@@ -11,11 +14,11 @@ use support::{connected, orientable};
 
 const RESOLUTIONS: [f64; 4] = [0.2, 0.1, 0.05, 0.02];
 
-fn check(kind: SurfaceKind, h: f64) {
-    let s = surface::build(kind, &SurfaceOptions { h, flat: false })
-        .unwrap_or_else(|e| panic!("{kind} at h = {h}: {e}"));
+fn check(kind: SurfaceKind, h: f64, mesher: &dyn SquareMesher) {
+    let s = surface::build_with(kind, &SurfaceOptions { h, flat: false }, mesher)
+        .unwrap_or_else(|e| panic!("{kind} at h = {h} ({}): {e}", mesher.name()));
     let m = &s.mesh;
-    let ctx = format!("{kind} at h = {h} (n = {})", s.n);
+    let ctx = format!("{kind} at h = {h} (n = {}, {})", s.n, mesher.name());
     assert!(m.validate().is_ok(), "{ctx}: {}", m.validate());
     assert_eq!(
         m.n_faces(),
@@ -76,9 +79,12 @@ fn check(kind: SurfaceKind, h: f64) {
 
 #[test]
 fn every_kind_at_every_resolution() {
-    for kind in SurfaceKind::ALL {
-        for h in RESOLUTIONS {
-            check(kind, h);
+    let meshers: [&dyn SquareMesher; 2] = [&FrontMesher { smooth: 0 }, &GridMesher];
+    for mesher in meshers {
+        for kind in SurfaceKind::ALL {
+            for h in RESOLUTIONS {
+                check(kind, h, mesher);
+            }
         }
     }
 }
@@ -178,15 +184,13 @@ fn the_coarse_error_message_names_the_defect_and_the_largest_h() {
         text.contains("the largest h that works is 1/3 = 0.333"),
         "{text}"
     );
+    // The message names the first defect found (which one depends on the mesher).
+    let SurfaceError::TooCoarse { defect, .. } = &err else {
+        panic!("{err:?}")
+    };
+    assert!(text.contains(&defect.to_string()), "{text}");
     assert!(
-        matches!(
-            err,
-            SurfaceError::TooCoarse {
-                defect: SimplicialDefect::DoubleEdge { .. },
-                ..
-            }
-        ),
-        "{err:?}"
+        !matches!(defect, SimplicialDefect::DuplicateFace { .. }) || text.contains("same three")
     );
 }
 

@@ -6,7 +6,8 @@
 //! 1. [`square`]: mesh the square with `n = ceil(1/h)` uniform segments per
 //!    side (nodes exactly at `k/n`, so both sides of a glued pair carry node
 //!    sets the side map sends onto each other), behind the [`SquareMesher`]
-//!    trait;
+//!    trait: the advancing front ([`FrontMesher`], the default) or a
+//!    structured grid ([`GridMesher`]);
 //! 2. [`corners`]: give the corner classes of closed surfaces enough
 //!    triangles (the RP² and sphere pitfalls of DESIGN.md);
 //! 3. [`classes`]: vertex classes by union-find under the side maps of [`kind`];
@@ -31,7 +32,7 @@ pub use classes::{ClassId, VertexClasses};
 pub use corners::CornerTreatment;
 pub use kind::{Gluing, Side, SurfaceKind, UnknownKind};
 pub use quotient::SimplicialDefect;
-pub use square::{GridMesher, SquareMesh, SquareMesher};
+pub use square::{FrontMesher, GridMesher, SquareMesh, SquareMesher};
 
 use crate::mesh::{BuildError, Mesh};
 use square::BoundaryNodes;
@@ -131,9 +132,10 @@ pub struct Surface {
     pub mesh: Mesh,
 }
 
-/// The square mesher `build` uses.
+/// The square mesher `build` uses: the advancing front, as in the paper.
+/// ([`GridMesher`] stays as a structured fallback and test input.)
 pub fn default_mesher() -> &'static dyn SquareMesher {
-    &GridMesher
+    &FrontMesher { smooth: 0 }
 }
 
 /// Builds `kind` with the default mesher.

@@ -81,6 +81,52 @@ impl SquareMesher for GridMesher {
     }
 }
 
+/// The advancing-front mesher of [`crate::front`] on the unit square. Its
+/// boundary discretization splits each side into `ceil(1/h)` equal parts
+/// with exact `k/n` coordinates; `h` is passed a hair above `1/n` so the
+/// ceiling cannot round up to `n + 1`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FrontMesher {
+    /// Laplacian smoothing passes (interior vertices only).
+    pub smooth: u32,
+}
+
+impl SquareMesher for FrontMesher {
+    fn name(&self) -> &'static str {
+        "advancing front"
+    }
+
+    fn mesh_square(&self, n: u32) -> Result<SquareMesh, SurfaceError> {
+        use crate::front::{mesh_polygon, Domain, MeshOptions};
+        let mut options = MeshOptions::new((1.0 + 1e-9) / f64::from(n.max(1)));
+        options.smooth = self.smooth;
+        let out =
+            mesh_polygon(&Domain::square(1.0), &options).map_err(|e| SurfaceError::Mesher {
+                mesher: self.name(),
+                message: e.to_string(),
+            })?;
+        let mesh = &out.mesh;
+        let points = mesh.positions().iter().map(|p| p.truncate()).collect();
+        let mut triangles = Vec::with_capacity(mesh.n_faces());
+        for f in mesh.faces() {
+            let corners: Vec<u32> = mesh.face_vertices(f).map(|v| v.index() as u32).collect();
+            let &[a, b, c] = &corners[..] else {
+                let message = format!("face {f} has {} corners, not 3", corners.len());
+                return Err(SurfaceError::Mesher {
+                    mesher: self.name(),
+                    message,
+                });
+            };
+            triangles.push([a, b, c]);
+        }
+        Ok(SquareMesh {
+            n,
+            points,
+            triangles,
+        })
+    }
+}
+
 /// Segments per side for a target edge length `h`: `ceil(1/h)`, robust to
 /// `1/h` landing a rounding error above an integer (h = 1/3).
 pub fn segments_for(h: f64) -> u32 {
