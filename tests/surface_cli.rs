@@ -139,3 +139,65 @@ fn flat_output_lies_in_the_plane() {
         .all(|q| q.z == 0.0 && (0.0..=1.0).contains(&q.x) && (0.0..=1.0).contains(&q.y)));
     assert_eq!(m.euler_characteristic(), 2);
 }
+
+#[test]
+fn svg_outputs_are_a_3d_view_or_with_flat_the_gluing_diagram() {
+    let dir = tempfile::tempdir().unwrap();
+    let view = dir.path().join("klein.svg");
+    let out = chimesh(&[
+        "surface",
+        "klein",
+        "--h",
+        "0.2",
+        "-o",
+        view.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let diagram = dir.path().join("rp2.svg");
+    let out = chimesh(&[
+        "surface",
+        "rp2",
+        "--h",
+        "0.2",
+        "--flat",
+        "-o",
+        diagram.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let built = |k| {
+        chimesh::surface::build(k, &chimesh::surface::SurfaceOptions { h: 0.2, flat: true })
+            .unwrap()
+    };
+    for (path, faces) in [
+        (&view, built(SurfaceKind::Klein).mesh.n_faces()),
+        (&diagram, built(SurfaceKind::Rp2).square.triangles.len()),
+    ] {
+        let text = std::fs::read_to_string(path).unwrap();
+        assert!(
+            text.starts_with("<svg") || text.starts_with("<?xml"),
+            "{}",
+            path.display()
+        );
+        assert!(text.trim_end().ends_with("</svg>"));
+        // One filled polygon per face in both pictures.
+        assert_eq!(
+            text.matches("<polygon").count(),
+            faces,
+            "{}",
+            path.display()
+        );
+    }
+    let text = std::fs::read_to_string(&diagram).unwrap();
+    assert!(
+        text.contains("real projective plane"),
+        "the title names the surface"
+    );
+}

@@ -1,7 +1,8 @@
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use chimesh::io::{self, Document, Format};
+use chimesh::render::{gluing_svg, view3d_svg, GluingDiagram, GluingKind, ViewStyle};
 use chimesh::surface::{self, Surface, SurfaceKind, SurfaceOptions, DEFAULT_H};
 
 use super::CliError;
@@ -16,13 +17,37 @@ pub struct Args {
     /// Keep the square's own coordinates (z = 0) instead of embedding in R³.
     #[arg(long)]
     pub flat: bool,
-    /// Output files; the format follows the extension (.ply binary, .obj).
+    /// Output files by extension: .ply (binary), .obj, or .svg (a 3D view;
+    /// with --flat, the gluing diagram of the meshed square).
     #[arg(short = 'o', long = "output")]
     pub outputs: Vec<PathBuf>,
 }
 
+/// What one `-o` path gets.
+#[derive(Clone, Copy)]
+enum Output {
+    Mesh(Format),
+    Svg,
+}
+
 fn refuse(message: String) -> CliError {
     CliError::Message { message, code: 2 }
+}
+
+fn output_kind(path: &Path) -> Result<Output, CliError> {
+    let svg = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("svg"));
+    if svg {
+        return Ok(Output::Svg);
+    }
+    Format::from_path(path).map(Output::Mesh).ok_or_else(|| {
+        refuse(format!(
+            "{}: cannot tell the output format: use a .ply, .obj or .svg name",
+            path.display()
+        ))
+    })
 }
 
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
@@ -31,17 +56,10 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         .parse()
         .map_err(|e: surface::UnknownKind| refuse(e.to_string()))?;
     // Refuse an unwritable format before doing any work.
-    let formats = args
+    let outputs = args
         .outputs
         .iter()
-        .map(|path| {
-            Format::from_path(path).map(|f| (path, f)).ok_or_else(|| {
-                refuse(format!(
-                    "{}: cannot tell the output format: use a .ply or .obj name",
-                    path.display()
-                ))
-            })
-        })
+        .map(|path| output_kind(path).map(|o| (path, o)))
         .collect::<Result<Vec<_>, _>>()?;
     let built = surface::build(
         kind,
@@ -59,11 +77,39 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         if args.flat { " --flat" } else { "" },
         built.n
     ));
-    for (path, format) in formats {
-        io::write(path, &doc, format)?;
+    for (path, output) in outputs {
+        match output {
+            Output::Mesh(format) => {
+                io::write(path, &doc, format)?;
+            }
+            Output::Svg => io::write_atomic(path, svg(&built, args.flat)?.as_bytes())?,
+        }
         println!("wrote {}", path.display());
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The 3D view of the surface, or with `flat` the gluing diagram of the square.
+fn svg(s: &Surface, flat: bool) -> Result<String, CliError> {
+    let title = format!(
+        "{} (χ = {}), h = 1/{}",
+        s.kind.title(),
+        s.mesh.euler_characteristic(),
+        s.n
+    );
+    if !flat {
+        let style = ViewStyle {
+            wireframe: true,
+            title: Some(title),
+            ..ViewStyle::default()
+        };
+        return Ok(view3d_svg(&s.mesh, &style));
+    }
+    let gluing: GluingKind = s.kind.name().parse().map_err(|e| refuse(format!("{e}")))?;
+    let square = s.square_mesh().map_err(|e| refuse(e.to_string()))?;
+    let mut diagram = GluingDiagram::for_kind(gluing).with_classes(s.class_labels());
+    diagram.title = Some(title);
+    gluing_svg(&square, &diagram).map_err(|e| refuse(e.to_string()))
 }
 
 fn print_summary(s: &Surface, h: f64) {

@@ -274,6 +274,22 @@ fn class_positions(
 }
 
 impl Surface {
+    /// The square mesh itself (z = 0), before gluing: for gluing diagrams.
+    ///
+    /// # Errors
+    /// Only the builder's size limits.
+    pub fn square_mesh(&self) -> Result<Mesh, BuildError> {
+        let points = self.square.points.iter().map(|p| p.extend(0.0)).collect();
+        Mesh::from_triangles(points, &self.square.triangles)
+    }
+
+    /// The class of each square vertex, in square vertex order.
+    pub fn class_labels(&self) -> Vec<u32> {
+        (0..self.square.points.len() as u32)
+            .map(|v| self.classes.class_of(v).0)
+            .collect()
+    }
+
     /// The largest distance between the images in R³ of two members of one
     /// class (0 up to rounding when the embedding respects the gluing).
     pub fn class_spread(&self) -> f64 {
