@@ -4,12 +4,13 @@
 //! and an orientability check by 2-colouring faces across twins.
 
 use chimesh::surface::{
-    self, FrontMesher, GridMesher, SimplicialDefect, SquareMesher, SurfaceError, SurfaceKind,
-    SurfaceOptions,
+    self, FrontMesher, GridMesher, SimplicialDefect, SquareMesh, SquareMesher, SurfaceError,
+    SurfaceKind, SurfaceOptions,
 };
 
 #[path = "surface_support/mod.rs"]
 mod support;
+use glam::DVec2;
 use support::{connected, orientable};
 
 const RESOLUTIONS: [f64; 4] = [0.2, 0.1, 0.05, 0.02];
@@ -201,4 +202,103 @@ fn invalid_h_is_refused() {
             surface::build(SurfaceKind::Disk, &SurfaceOptions { h, flat: false }).unwrap_err();
         assert!(matches!(err, SurfaceError::InvalidH { .. }), "{h}: {err:?}");
     }
+}
+
+/// The square as one fan from its centre over all 4n boundary segments: a
+/// valid triangulation meeting the contract, but the centre is joined to
+/// both (0,y) and (1,y), a double edge on the cylinder at every resolution.
+struct CentreFan;
+
+impl SquareMesher for CentreFan {
+    fn name(&self) -> &'static str {
+        "centre fan"
+    }
+    fn mesh_square(&self, n: u32) -> Result<SquareMesh, SurfaceError> {
+        let nf = f64::from(n);
+        let t = |k: u32| f64::from(k) / nf;
+        let mut points = vec![DVec2::splat(0.5)];
+        // The boundary anticlockwise from (0,0).
+        points.extend((0..n).map(|k| DVec2::new(t(k), 0.0)));
+        points.extend((0..n).map(|k| DVec2::new(1.0, t(k))));
+        points.extend((0..n).map(|k| DVec2::new(t(n - k), 1.0)));
+        points.extend((0..n).map(|k| DVec2::new(0.0, t(n - k))));
+        let m = 4 * n;
+        let triangles = (0..m).map(|i| [0, 1 + i, 1 + (i + 1) % m]).collect();
+        Ok(SquareMesh {
+            n,
+            points,
+            triangles,
+        })
+    }
+}
+
+#[test]
+fn a_mesh_no_resolution_fixes_is_refused_without_a_suggestion() {
+    let opts = |h| SurfaceOptions { h, flat: false };
+    let coarse = surface::build_with(SurfaceKind::Cylinder, &opts(0.1), &CentreFan).unwrap_err();
+    assert!(
+        matches!(
+            coarse,
+            SurfaceError::TooCoarse {
+                suggestion: None,
+                n: 10,
+                ..
+            }
+        ),
+        "{coarse:?}"
+    );
+    assert!(
+        coarse
+            .to_string()
+            .contains("no h down to 1/74 works either"),
+        "{coarse}"
+    );
+    // Fine enough that coarseness is not the explanation: no scan, a different error.
+    let fine = surface::build_with(SurfaceKind::Cylinder, &opts(0.01), &CentreFan).unwrap_err();
+    assert!(
+        matches!(
+            fine,
+            SurfaceError::NotSimplicial {
+                n: 100,
+                defect: SimplicialDefect::DoubleEdge { .. },
+                ..
+            }
+        ),
+        "{fine:?}"
+    );
+    // The same mesh is a fine disk.
+    let disk = surface::build_with(SurfaceKind::Disk, &opts(0.1), &CentreFan).unwrap();
+    assert_eq!(disk.mesh.euler_characteristic(), 1);
+}
+
+/// A square mesh with a node no triangle uses (the fan from (0,0) skips the
+/// bottom side's inner nodes): refused by the contract check.
+struct HangingNodes;
+
+impl SquareMesher for HangingNodes {
+    fn name(&self) -> &'static str {
+        "hanging nodes"
+    }
+    fn mesh_square(&self, n: u32) -> Result<SquareMesh, SurfaceError> {
+        let mut sq = CentreFan.mesh_square(n)?;
+        // Merge the bottom side's triangles into one from the centre to (0,0)–(1,0).
+        sq.triangles.retain(|t| t[1] > n);
+        sq.triangles.push([0, 1, n + 1]);
+        Ok(sq)
+    }
+}
+
+#[test]
+fn a_mesh_with_hanging_side_nodes_breaks_the_contract() {
+    let err = surface::build_with(
+        SurfaceKind::Torus,
+        &SurfaceOptions {
+            h: 0.25,
+            flat: false,
+        },
+        &HangingNodes,
+    )
+    .unwrap_err();
+    assert!(matches!(err, SurfaceError::NotConforming { .. }), "{err:?}");
+    assert!(err.to_string().contains("(0, 0)"), "{err}");
 }

@@ -43,6 +43,10 @@ pub const DEFAULT_H: f64 = 0.05;
 pub const MIN_H: f64 = 1e-3;
 /// How many finer resolutions to try when naming the largest `h` that works.
 const SCAN: u32 = 64;
+/// Above this many segments per side a defect is not coarseness (every
+/// kind glues from n = 3 on) but a square mesh the treatment cannot fix,
+/// and scanning finer meshes would only burn time.
+const COARSE_LIMIT: u32 = 64;
 
 /// Why a surface cannot be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -63,6 +67,21 @@ pub enum SurfaceError {
         n: u32,
         defect: SimplicialDefect,
         suggestion: Option<u32>,
+    },
+    #[error(
+        "the {title} glued from the square mesh with {n} segments per side is not simplicial: {defect}",
+        title = kind.title()
+    )]
+    NotSimplicial {
+        kind: SurfaceKind,
+        n: u32,
+        defect: SimplicialDefect,
+    },
+    #[error("the square mesh's edge from ({}, {}) to ({}, {}) {what}", from.0, from.1, to.0, to.1)]
+    NotConforming {
+        from: (f64, f64),
+        to: (f64, f64),
+        what: String,
     },
     #[error("square triangle {triangle} {reason}")]
     BadTriangle { triangle: usize, reason: String },
@@ -162,6 +181,9 @@ pub fn build_with(
     let n = square::segments_for(h).max(1);
     let glued = match glue(kind, n, mesher)? {
         Ok(glued) => glued,
+        Err(defect) if n > COARSE_LIMIT => {
+            return Err(SurfaceError::NotSimplicial { kind, n, defect })
+        }
         Err(defect) => {
             let suggestion = first_working(kind, n, mesher)?;
             return Err(SurfaceError::TooCoarse {
@@ -203,6 +225,7 @@ fn glue(
     let mut square = mesher.mesh_square(n)?;
     square.check_contract()?;
     let nodes = BoundaryNodes::locate(&square)?;
+    square.check_sides(&nodes)?;
     let mut corners = corners::treat_corners(kind, &mut square, &nodes);
     corners::repair_folds(kind, &mut square, &nodes, &mut corners);
     // The treatment adds interior vertices only; re-reading the boundary proves it.

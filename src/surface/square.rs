@@ -11,7 +11,7 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use glam::DVec2;
 
-use super::kind::Lattice;
+use super::kind::{Lattice, Side};
 use super::SurfaceError;
 
 /// A triangulated unit square with `n` segments per side.
@@ -251,6 +251,66 @@ impl SquareMesh {
         }
         if (area - 1.0).abs() > 1e-9 {
             return Err(SurfaceError::AreaMismatch { area });
+        }
+        Ok(())
+    }
+
+    /// Checks that the triangles conform along the sides: the edges with one
+    /// triangle are exactly the 4n side segments between consecutive nodes,
+    /// and no edge has more than two — so every side node is a corner, and
+    /// the gluing has an edge to glue for every segment.
+    ///
+    /// # Errors
+    /// [`SurfaceError::NotConforming`] naming the first segment or edge at fault.
+    pub fn check_sides(&self, nodes: &BoundaryNodes) -> Result<(), SurfaceError> {
+        let mut count: BTreeMap<(u32, u32), u32> = BTreeMap::new();
+        for tri in &self.triangles {
+            for k in 0..3 {
+                let (a, b) = (tri[k], tri[(k + 1) % 3]);
+                *count.entry((a.min(b), a.max(b))).or_default() += 1;
+            }
+        }
+        let at = |v: u32| (self.points[v as usize].x, self.points[v as usize].y);
+        let not_conforming = |(a, b): (u32, u32), what: &str| SurfaceError::NotConforming {
+            from: at(a),
+            to: at(b),
+            what: what.to_string(),
+        };
+        let n = self.n;
+        let mut segments = BTreeSet::new();
+        for side in [Side::Bottom, Side::Right, Side::Top, Side::Left] {
+            for k in 0..n {
+                let (p, q) = (side.node(k, n), side.node(k + 1, n));
+                let (Some(a), Some(b)) = (nodes.at(p), nodes.at(q)) else {
+                    let at_lattice = |(i, j): Lattice| {
+                        (f64::from(i) / f64::from(n), f64::from(j) / f64::from(n))
+                    };
+                    return Err(SurfaceError::NotConforming {
+                        from: at_lattice(p),
+                        to: at_lattice(q),
+                        what: "has no node at one of its ends".into(),
+                    });
+                };
+                let key = (a.min(b), a.max(b));
+                if count.get(&key) != Some(&1) {
+                    return Err(not_conforming(
+                        key,
+                        "is a side segment but not an edge of exactly one triangle",
+                    ));
+                }
+                segments.insert(key);
+            }
+        }
+        for (&key, &c) in &count {
+            if c > 2 {
+                return Err(not_conforming(key, "is an edge of three or more triangles"));
+            }
+            if c == 1 && !segments.contains(&key) {
+                return Err(not_conforming(
+                    key,
+                    "has one triangle but is not a side segment",
+                ));
+            }
         }
         Ok(())
     }
