@@ -201,3 +201,44 @@ fn svg_outputs_are_a_3d_view_or_with_flat_the_gluing_diagram() {
         "the title names the surface"
     );
 }
+
+#[test]
+fn chimesh_info_classifies_every_written_surface() {
+    let dir = tempfile::tempdir().unwrap();
+    let names = [
+        (SurfaceKind::Disk, "disk"),
+        (SurfaceKind::Cylinder, "cylinder"),
+        (SurfaceKind::Mobius, "Möbius band"),
+        (SurfaceKind::Torus, "torus"),
+        (SurfaceKind::Klein, "Klein bottle"),
+        (SurfaceKind::Rp2, "projective plane"),
+        (SurfaceKind::Sphere, "sphere"),
+    ];
+    for (kind, name) in names {
+        let path = dir.path().join(format!("{kind}.ply"));
+        assert!(chimesh(&[
+            "surface",
+            kind.name(),
+            "--h",
+            "0.1",
+            "-o",
+            path.to_str().unwrap()
+        ])
+        .status
+        .success());
+        let out = chimesh(&["info", path.to_str().unwrap(), "--json"]);
+        assert!(
+            out.status.success(),
+            "{kind}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(r["surface"], serde_json::json!([name]), "{kind}");
+        assert_eq!(
+            r["euler_characteristic"],
+            kind.euler_characteristic(),
+            "{kind}"
+        );
+        assert_eq!(r["orientable"], kind.is_orientable(), "{kind}");
+    }
+}
