@@ -10,7 +10,6 @@
 //! through the side maps, and two square edges that land on one class pair
 //! without being glued are a defect.
 
-use std::collections::BTreeMap;
 use std::fmt;
 
 use glam::DVec3;
@@ -83,74 +82,75 @@ fn pinched_faces(square: &SquareMesh, classes: &VertexClasses) -> Vec<Simplicial
     out
 }
 
-/// The square's edges as sorted vertex pairs, in order, with an index each.
-fn square_edges(square: &SquareMesh) -> BTreeMap<(u32, u32), usize> {
-    let mut edges = BTreeMap::new();
-    for tri in &square.triangles {
-        for k in 0..3 {
-            let (a, b) = (tri[k], tri[(k + 1) % 3]);
-            let next = edges.len();
-            edges.entry((a.min(b), a.max(b))).or_insert(next);
-        }
-    }
-    edges
-}
-
 fn double_edges(
     kind: SurfaceKind,
     square: &SquareMesh,
     nodes: &BoundaryNodes,
     classes: &VertexClasses,
 ) -> Vec<SimplicialDefect> {
-    let edges = square_edges(square);
+    let edges: Vec<(u32, u32)> = square.edges().into_iter().map(|(key, _)| key).collect();
     // Square edges glued by the side maps share a union-find root.
     let mut glued = UnionFind::<usize>::new(edges.len());
     let lookup = |[p, q]: [(u32, u32); 2]| {
         let (a, b) = (nodes.at(p)?, nodes.at(q)?);
-        edges.get(&(a.min(b), a.max(b))).copied()
+        edges.binary_search(&(a.min(b), a.max(b))).ok()
     };
     for gluing in kind.gluings() {
         for (s, t) in gluing.segment_pairs(square.n) {
-            // A side segment the mesh lacks is not glued; the missing edge
-            // itself is the mesher's fault and shows as a boundary mismatch.
+            // Side conformity is checked before gluing; a missing segment
+            // simply has nothing to glue.
             if let (Some(x), Some(y)) = (lookup(s), lookup(t)) {
                 glued.union(x, y);
             }
         }
     }
-    let mut first_on_pair: BTreeMap<(ClassId, ClassId), ((u32, u32), usize)> = BTreeMap::new();
+    let class_pair = |e: usize| {
+        let (ca, cb) = (classes.class_of(edges[e].0), classes.class_of(edges[e].1));
+        (ca.min(cb), ca.max(cb))
+    };
+    // Edges by class pair, then by id: each run is one vertex pair of the surface.
+    let mut order: Vec<usize> = (0..edges.len()).collect();
+    order.sort_unstable_by_key(|&e| (class_pair(e), e));
     let mut out = Vec::new();
-    for (&(a, b), &e) in &edges {
-        let (ca, cb) = (classes.class_of(a), classes.class_of(b));
-        let key = (ca.min(cb), ca.max(cb));
-        match first_on_pair.get(&key) {
-            None => {
-                first_on_pair.insert(key, ((a, b), e));
-            }
-            Some(&(first, fe)) if !glued.equiv(fe, e) => {
-                out.push(SimplicialDefect::DoubleEdge {
-                    classes: key,
-                    edges: [first, (a, b)],
-                });
-            }
-            Some(_) => {}
+    for run in order.chunk_by(|&a, &b| class_pair(a) == class_pair(b)) {
+        let first = run[0];
+        if let Some(&other) = run[1..].iter().find(|&&e| !glued.equiv(first, e)) {
+            out.push(SimplicialDefect::DoubleEdge {
+                classes: class_pair(first),
+                edges: [edges[first], edges[other]],
+            });
         }
     }
+    out.sort_unstable_by_key(|d| match d {
+        SimplicialDefect::DoubleEdge { edges, .. } => edges[1],
+        _ => (0, 0),
+    });
     out
 }
 
 fn duplicate_faces(square: &SquareMesh, classes: &VertexClasses) -> Vec<SimplicialDefect> {
-    let mut first: BTreeMap<[ClassId; 3], usize> = BTreeMap::new();
-    let mut out = Vec::new();
-    for (face, tri) in square.triangles.iter().enumerate() {
-        let mut key = tri.map(|v| classes.class_of(v));
-        key.sort_unstable();
-        if let Some(&same_as) = first.get(&key) {
-            out.push(SimplicialDefect::DuplicateFace { face, same_as });
-        } else {
-            first.insert(key, face);
-        }
-    }
+    let key = |f: usize| {
+        let mut k = square.triangles[f].map(|v| classes.class_of(v));
+        k.sort_unstable();
+        k
+    };
+    let mut order: Vec<usize> = (0..square.triangles.len()).collect();
+    order.sort_unstable_by_key(|&f| (key(f), f));
+    let mut out: Vec<SimplicialDefect> = order
+        .chunk_by(|&a, &b| key(a) == key(b))
+        .flat_map(|run| {
+            run[1..]
+                .iter()
+                .map(move |&face| SimplicialDefect::DuplicateFace {
+                    face,
+                    same_as: run[0],
+                })
+        })
+        .collect();
+    out.sort_unstable_by_key(|d| match d {
+        SimplicialDefect::DuplicateFace { face, .. } => *face,
+        _ => 0,
+    });
     out
 }
 

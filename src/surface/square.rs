@@ -263,13 +263,12 @@ impl SquareMesh {
     /// # Errors
     /// [`SurfaceError::NotConforming`] naming the first segment or edge at fault.
     pub fn check_sides(&self, nodes: &BoundaryNodes) -> Result<(), SurfaceError> {
-        let mut count: BTreeMap<(u32, u32), u32> = BTreeMap::new();
-        for tri in &self.triangles {
-            for k in 0..3 {
-                let (a, b) = (tri[k], tri[(k + 1) % 3]);
-                *count.entry((a.min(b), a.max(b))).or_default() += 1;
-            }
-        }
+        let edges = self.edges();
+        let count = |key: (u32, u32)| {
+            edges
+                .binary_search_by_key(&key, |e| e.0)
+                .map_or(0, |i| edges[i].1)
+        };
         let at = |v: u32| (self.points[v as usize].x, self.points[v as usize].y);
         let not_conforming = |(a, b): (u32, u32), what: &str| SurfaceError::NotConforming {
             from: at(a),
@@ -292,7 +291,7 @@ impl SquareMesh {
                     });
                 };
                 let key = (a.min(b), a.max(b));
-                if count.get(&key) != Some(&1) {
+                if count(key) != 1 {
                     return Err(not_conforming(
                         key,
                         "is a side segment but not an edge of exactly one triangle",
@@ -301,7 +300,7 @@ impl SquareMesh {
                 segments.insert(key);
             }
         }
-        for (&key, &c) in &count {
+        for &(key, c) in &edges {
             if c > 2 {
                 return Err(not_conforming(key, "is an edge of three or more triangles"));
             }
@@ -313,6 +312,21 @@ impl SquareMesh {
             }
         }
         Ok(())
+    }
+
+    /// The distinct edges as sorted vertex pairs, ascending, each with the
+    /// number of triangles on it. An edge's id is its index here.
+    pub fn edges(&self) -> Vec<((u32, u32), u32)> {
+        let mut keys: Vec<(u32, u32)> = self
+            .triangles
+            .iter()
+            .flat_map(|t| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])])
+            .map(|(a, b)| (a.min(b), a.max(b)))
+            .collect();
+        keys.sort_unstable();
+        keys.chunk_by(|a, b| a == b)
+            .map(|run| (run[0], run.len() as u32))
+            .collect()
     }
 
     /// The triangles having both `u` and `v` as corners.
