@@ -6,7 +6,8 @@
 //! 1. [`square`]: mesh the square with `n = ceil(1/h)` uniform segments per
 //!    side (nodes exactly at `k/n`, so both sides of a glued pair carry node
 //!    sets the side map sends onto each other), behind the [`SquareMesher`]
-//!    trait;
+//!    trait: the advancing front ([`FrontMesher`], the default) or a
+//!    structured grid ([`GridMesher`]);
 //! 2. [`corners`]: give the corner classes of closed surfaces enough
 //!    triangles (the RP² and sphere pitfalls of DESIGN.md);
 //! 3. [`classes`]: vertex classes by union-find under the side maps of [`kind`];
@@ -31,7 +32,7 @@ pub use classes::{ClassId, VertexClasses};
 pub use corners::CornerTreatment;
 pub use kind::{Gluing, Side, SurfaceKind, UnknownKind};
 pub use quotient::SimplicialDefect;
-pub use square::{GridMesher, SquareMesh, SquareMesher};
+pub use square::{FrontMesher, GridMesher, SquareMesh, SquareMesher};
 
 use crate::mesh::{BuildError, Mesh};
 use square::BoundaryNodes;
@@ -42,6 +43,10 @@ pub const DEFAULT_H: f64 = 0.05;
 pub const MIN_H: f64 = 1e-3;
 /// How many finer resolutions to try when naming the largest `h` that works.
 const SCAN: u32 = 64;
+/// Above this many segments per side a defect is not coarseness (every
+/// kind glues from n = 3 on) but a square mesh the treatment cannot fix,
+/// and scanning finer meshes would only burn time.
+const COARSE_LIMIT: u32 = 64;
 
 /// Why a surface cannot be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -63,6 +68,25 @@ pub enum SurfaceError {
         defect: SimplicialDefect,
         suggestion: Option<u32>,
     },
+    #[error(
+        "the {title} glued from the square mesh with {n} segments per side is not simplicial: {defect}",
+        title = kind.title()
+    )]
+    NotSimplicial {
+        kind: SurfaceKind,
+        n: u32,
+        defect: SimplicialDefect,
+    },
+    #[error("the square mesh's edge from ({}, {}) to ({}, {}) {what}", from.0, from.1, to.0, to.1)]
+    NotConforming {
+        from: (f64, f64),
+        to: (f64, f64),
+        what: String,
+    },
+    #[error("square triangle {triangle} {reason}")]
+    BadTriangle { triangle: usize, reason: String },
+    #[error("the square mesh's triangles cover an area of {area}, not 1 (overlap or gap)")]
+    AreaMismatch { area: f64 },
     #[error("square vertex {vertex} at ({x}, {y}) lies outside the unit square")]
     OutsideSquare { vertex: u32, x: f64, y: f64 },
     #[error("boundary vertex {vertex} at ({x}, {y}) is not at a multiple of 1/{n} along its side")]
@@ -127,9 +151,10 @@ pub struct Surface {
     pub mesh: Mesh,
 }
 
-/// The square mesher `build` uses.
+/// The square mesher `build` uses: the advancing front, as in the paper.
+/// ([`GridMesher`] stays as a structured fallback and test input.)
 pub fn default_mesher() -> &'static dyn SquareMesher {
-    &GridMesher
+    &FrontMesher { smooth: 0 }
 }
 
 /// Builds `kind` with the default mesher.
@@ -156,6 +181,9 @@ pub fn build_with(
     let n = square::segments_for(h).max(1);
     let glued = match glue(kind, n, mesher)? {
         Ok(glued) => glued,
+        Err(defect) if n > COARSE_LIMIT => {
+            return Err(SurfaceError::NotSimplicial { kind, n, defect })
+        }
         Err(defect) => {
             let suggestion = first_working(kind, n, mesher)?;
             return Err(SurfaceError::TooCoarse {
@@ -195,8 +223,11 @@ fn glue(
     mesher: &dyn SquareMesher,
 ) -> Result<Result<Glued, SimplicialDefect>, SurfaceError> {
     let mut square = mesher.mesh_square(n)?;
+    square.check_contract()?;
     let nodes = BoundaryNodes::locate(&square)?;
-    let corners = corners::treat_corners(kind, &mut square, &nodes);
+    square.check_sides(&nodes)?;
+    let mut corners = corners::treat_corners(kind, &mut square, &nodes);
+    corners::repair_folds(kind, &mut square, &nodes, &mut corners);
     // The treatment adds interior vertices only; re-reading the boundary proves it.
     if BoundaryNodes::locate(&square)? != nodes {
         return Err(SurfaceError::Internal(
@@ -266,6 +297,22 @@ fn class_positions(
 }
 
 impl Surface {
+    /// The square mesh itself (z = 0), before gluing: for gluing diagrams.
+    ///
+    /// # Errors
+    /// Only the builder's size limits.
+    pub fn square_mesh(&self) -> Result<Mesh, BuildError> {
+        let points = self.square.points.iter().map(|p| p.extend(0.0)).collect();
+        Mesh::from_triangles(points, &self.square.triangles)
+    }
+
+    /// The class of each square vertex, in square vertex order.
+    pub fn class_labels(&self) -> Vec<u32> {
+        (0..self.square.points.len() as u32)
+            .map(|v| self.classes.class_of(v).0)
+            .collect()
+    }
+
     /// The largest distance between the images in R³ of two members of one
     /// class (0 up to rounding when the embedding respects the gluing).
     pub fn class_spread(&self) -> f64 {

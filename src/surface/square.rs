@@ -7,11 +7,11 @@
 //! node's lattice index, so gluing is exact index arithmetic, never a
 //! floating-point comparison.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 use glam::DVec2;
 
-use super::kind::Lattice;
+use super::kind::{Lattice, Side};
 use super::SurfaceError;
 
 /// A triangulated unit square with `n` segments per side.
@@ -72,6 +72,52 @@ impl SquareMesher for GridMesher {
                     triangles.extend([[a, b, c], [a, c, d]]);
                 }
             }
+        }
+        Ok(SquareMesh {
+            n,
+            points,
+            triangles,
+        })
+    }
+}
+
+/// The advancing-front mesher of [`crate::front`] on the unit square. Its
+/// boundary discretization splits each side into `ceil(1/h)` equal parts
+/// with exact `k/n` coordinates; `h` is passed a hair above `1/n` so the
+/// ceiling cannot round up to `n + 1`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FrontMesher {
+    /// Laplacian smoothing passes (interior vertices only).
+    pub smooth: u32,
+}
+
+impl SquareMesher for FrontMesher {
+    fn name(&self) -> &'static str {
+        "advancing front"
+    }
+
+    fn mesh_square(&self, n: u32) -> Result<SquareMesh, SurfaceError> {
+        use crate::front::{mesh_polygon, Domain, MeshOptions};
+        let mut options = MeshOptions::new((1.0 + 1e-9) / f64::from(n.max(1)));
+        options.smooth = self.smooth;
+        let out =
+            mesh_polygon(&Domain::square(1.0), &options).map_err(|e| SurfaceError::Mesher {
+                mesher: self.name(),
+                message: e.to_string(),
+            })?;
+        let mesh = &out.mesh;
+        let points = mesh.positions().iter().map(|p| p.truncate()).collect();
+        let mut triangles = Vec::with_capacity(mesh.n_faces());
+        for f in mesh.faces() {
+            let corners: Vec<u32> = mesh.face_vertices(f).map(|v| v.index() as u32).collect();
+            let &[a, b, c] = &corners[..] else {
+                let message = format!("face {f} has {} corners, not 3", corners.len());
+                return Err(SurfaceError::Mesher {
+                    mesher: self.name(),
+                    message,
+                });
+            };
+            triangles.push([a, b, c]);
         }
         Ok(SquareMesh {
             n,
@@ -172,11 +218,135 @@ fn lattice_index(c: f64, n: u32) -> Option<u32> {
 }
 
 impl SquareMesh {
+    /// Checks what [`BoundaryNodes::locate`] does not: every triangle refers
+    /// to existing points, is strictly counter-clockwise, and together they
+    /// cover exactly the unit area (no overlap, no gap).
+    ///
+    /// # Errors
+    /// [`SurfaceError::BadTriangle`] or [`SurfaceError::AreaMismatch`].
+    pub fn check_contract(&self) -> Result<(), SurfaceError> {
+        let n_points = self.points.len();
+        let mut area = 0.0;
+        for (t, tri) in self.triangles.iter().enumerate() {
+            if let Some(&v) = tri.iter().find(|&&v| v as usize >= n_points) {
+                let reason = format!("refers to vertex {v}, but there are {n_points}");
+                return Err(SurfaceError::BadTriangle {
+                    triangle: t,
+                    reason,
+                });
+            }
+            let o = self.orient(*tri);
+            if o <= 0.0 {
+                let reason = if o == 0.0 {
+                    "is degenerate"
+                } else {
+                    "is clockwise"
+                };
+                return Err(SurfaceError::BadTriangle {
+                    triangle: t,
+                    reason: reason.into(),
+                });
+            }
+            area += o / 2.0;
+        }
+        if (area - 1.0).abs() > 1e-9 {
+            return Err(SurfaceError::AreaMismatch { area });
+        }
+        Ok(())
+    }
+
+    /// Checks that the triangles conform along the sides: the edges with one
+    /// triangle are exactly the 4n side segments between consecutive nodes,
+    /// and no edge has more than two — so every side node is a corner, and
+    /// the gluing has an edge to glue for every segment.
+    ///
+    /// # Errors
+    /// [`SurfaceError::NotConforming`] naming the first segment or edge at fault.
+    pub fn check_sides(&self, nodes: &BoundaryNodes) -> Result<(), SurfaceError> {
+        let edges = self.edges();
+        let count = |key: (u32, u32)| {
+            edges
+                .binary_search_by_key(&key, |e| e.0)
+                .map_or(0, |i| edges[i].1)
+        };
+        let at = |v: u32| (self.points[v as usize].x, self.points[v as usize].y);
+        let not_conforming = |(a, b): (u32, u32), what: &str| SurfaceError::NotConforming {
+            from: at(a),
+            to: at(b),
+            what: what.to_string(),
+        };
+        let n = self.n;
+        let mut segments = BTreeSet::new();
+        for side in [Side::Bottom, Side::Right, Side::Top, Side::Left] {
+            for k in 0..n {
+                let (p, q) = (side.node(k, n), side.node(k + 1, n));
+                let (Some(a), Some(b)) = (nodes.at(p), nodes.at(q)) else {
+                    let at_lattice = |(i, j): Lattice| {
+                        (f64::from(i) / f64::from(n), f64::from(j) / f64::from(n))
+                    };
+                    return Err(SurfaceError::NotConforming {
+                        from: at_lattice(p),
+                        to: at_lattice(q),
+                        what: "has no node at one of its ends".into(),
+                    });
+                };
+                let key = (a.min(b), a.max(b));
+                if count(key) != 1 {
+                    return Err(not_conforming(
+                        key,
+                        "is a side segment but not an edge of exactly one triangle",
+                    ));
+                }
+                segments.insert(key);
+            }
+        }
+        for &(key, c) in &edges {
+            if c > 2 {
+                return Err(not_conforming(key, "is an edge of three or more triangles"));
+            }
+            if c == 1 && !segments.contains(&key) {
+                return Err(not_conforming(
+                    key,
+                    "has one triangle but is not a side segment",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The distinct edges as sorted vertex pairs, ascending, each with the
+    /// number of triangles on it. An edge's id is its index here.
+    pub fn edges(&self) -> Vec<((u32, u32), u32)> {
+        let mut keys: Vec<(u32, u32)> = self
+            .triangles
+            .iter()
+            .flat_map(|t| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])])
+            .map(|(a, b)| (a.min(b), a.max(b)))
+            .collect();
+        keys.sort_unstable();
+        keys.chunk_by(|a, b| a == b)
+            .map(|run| (run[0], run.len() as u32))
+            .collect()
+    }
+
     /// The triangles having both `u` and `v` as corners.
     fn triangles_on_edge(&self, u: u32, v: u32) -> Vec<usize> {
         (0..self.triangles.len())
             .filter(|&t| self.triangles[t].contains(&u) && self.triangles[t].contains(&v))
             .collect()
+    }
+
+    /// Each vertex's neighbours, sorted.
+    pub fn neighbours(&self) -> Vec<BTreeSet<u32>> {
+        let mut around = vec![BTreeSet::new(); self.points.len()];
+        for tri in &self.triangles {
+            for k in 0..3 {
+                let (a, b) = (tri[k], tri[(k + 1) % 3]);
+                around[a as usize].insert(b);
+                around[b as usize].insert(a);
+            }
+        }
+        around
     }
 
     /// The triangles having `c` as a corner, each rotated to start at `c`.
@@ -337,6 +507,30 @@ mod tests {
         assert_eq!(sq.triangles.len(), 10);
         assert!(sq.triangles.iter().all(|&t| sq.orient(t) > 0.0));
         assert!((area(&sq) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_contract_catches_flipped_overlapping_and_dangling_triangles() {
+        let good = GridMesher.mesh_square(3).unwrap();
+        assert_eq!(good.check_contract(), Ok(()));
+        let mut flipped = good.clone();
+        flipped.triangles[4].swap(0, 1);
+        assert!(matches!(
+            flipped.check_contract(),
+            Err(SurfaceError::BadTriangle { triangle: 4, .. })
+        ));
+        let mut overlap = good.clone();
+        overlap.triangles.push(good.triangles[0]);
+        assert!(matches!(
+            overlap.check_contract(),
+            Err(SurfaceError::AreaMismatch { .. })
+        ));
+        let mut dangling = good;
+        dangling.triangles[0][2] = 99;
+        assert!(matches!(
+            dangling.check_contract(),
+            Err(SurfaceError::BadTriangle { triangle: 0, .. })
+        ));
     }
 
     #[test]
