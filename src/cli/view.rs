@@ -1,5 +1,10 @@
+//! `chimesh view FILE -o out.svg`: a picture of any mesh file — a 3D view
+//! by default, the x, y plane coloured by triangle quality with `--flat`.
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+use chimesh::io;
+use chimesh::render::{self, PlanarStyle, Projection, ViewStyle};
 
 use super::CliError;
 
@@ -10,11 +15,87 @@ pub struct Args {
     /// The SVG to write.
     #[arg(short = 'o', long = "output")]
     pub output: PathBuf,
+    /// Draw every face's edges (3D view).
+    #[arg(long)]
+    pub wireframe: bool,
+    /// Parallel projection instead of perspective (3D view).
+    #[arg(long)]
+    pub orthographic: bool,
+    /// Shade faces seen from behind like front faces (3D view).
+    #[arg(long)]
+    pub no_back_tint: bool,
+    /// Draw x, y as a planar mesh coloured by minimum angle, with the
+    /// boundary in bold and the min-angle histogram in the legend.
+    #[arg(long)]
+    pub flat: bool,
+    /// Vertex and face ids (with --flat, up to 2000 faces).
+    #[arg(long)]
+    pub label: bool,
 }
 
-pub fn run(_args: Args) -> Result<ExitCode, CliError> {
-    Err(CliError::NotAvailable {
-        command: "view",
-        issue: 7,
-    })
+fn refuse(message: String) -> CliError {
+    CliError::Message { message, code: 2 }
+}
+
+pub fn run(args: Args) -> Result<ExitCode, CliError> {
+    let is_svg = args
+        .output
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("svg"));
+    if !is_svg {
+        return Err(refuse(format!(
+            "{}: `chimesh view` writes SVG: give an output name ending in .svg",
+            args.output.display()
+        )));
+    }
+    if args.label && !args.flat {
+        return Err(refuse(
+            "--label needs --flat (labels are drawn on the planar picture)".into(),
+        ));
+    }
+    let doc = io::read(&args.file)?;
+    for w in &doc.warnings {
+        eprintln!("chimesh: warning: {w}");
+    }
+    let mesh = doc
+        .to_mesh()
+        .map_err(|e| refuse(format!("{}: {e}", args.file.display())))?;
+    let title = args
+        .file
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned());
+    let svg = if args.flat {
+        if args.label && mesh.n_faces() > render::planar::LABEL_FACE_LIMIT {
+            eprintln!(
+                "chimesh: warning: {} faces: labels are drawn only up to {}",
+                mesh.n_faces(),
+                render::planar::LABEL_FACE_LIMIT
+            );
+        }
+        render::planar_svg(
+            &mesh,
+            &PlanarStyle {
+                labels: args.label,
+                title,
+                no_legend: false,
+            },
+        )
+    } else {
+        let style = ViewStyle {
+            projection: if args.orthographic {
+                Projection::Orthographic
+            } else {
+                Projection::Perspective
+            },
+            wireframe: args.wireframe,
+            tint_back_faces: !args.no_back_tint,
+            title,
+            ..ViewStyle::default()
+        };
+        render::view3d_svg(&mesh, &style)
+    };
+    io::write_atomic(&args.output, svg.as_bytes())?;
+    println!("wrote {} ({} faces)", args.output.display(), mesh.n_faces());
+    Ok(ExitCode::SUCCESS)
 }
