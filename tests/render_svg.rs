@@ -7,7 +7,7 @@ use std::f64::consts::TAU;
 use chimesh::glam::{dvec3, DVec3};
 use chimesh::render::{
     front_frame, front_from_free_loops, gluing_svg, min_angle_histogram, planar_svg, view3d_svg,
-    FrameInfo, FrameSchedule, GluingDiagram, GluingKind, PlanarStyle, Projection, StepCase,
+    FrameInfo, FrameRecorder, GluingDiagram, GluingKind, PlanarStyle, Projection, StepCase,
     ViewStyle,
 };
 use chimesh::{Mesh, VertexId};
@@ -351,33 +351,44 @@ fn gluing_diagrams_for_every_kind() {
     assert!(gluing_svg(&mesh, &bad).is_err());
 }
 
-/// Meshes the 3×3 grid one triangle per step, taking frames on the
-/// schedule, as the mesher will.
+/// Meshes the 3×3 grid one triangle per step, taking frames with a
+/// [`FrameRecorder`] as the mesher will.
 fn simulated_run(every: usize) -> (Vec<(usize, String)>, Mesh) {
     let (p, t) = grid(3);
-    let sched = FrameSchedule::new(every).unwrap();
+    let mut rec = FrameRecorder::new(every, None).unwrap();
     let mut mesh = Mesh::new();
     for &x in &p {
         mesh.add_vertex(x);
     }
     let mut frames = Vec::new();
-    let mut last_frame_faces = 0;
-    let mut take = |mesh: &Mesh, step: usize, frames: &mut Vec<(usize, String)>| {
-        let svg = front_frame(mesh, &frame_info(mesh, step, last_frame_faces)).unwrap();
-        last_frame_faces = mesh.n_faces();
-        frames.push((step, svg));
+    let take = |mesh: &Mesh, rec: &mut FrameRecorder, frames: &mut Vec<(usize, String)>| {
+        let front = front_from_free_loops(mesh);
+        let step = rec.steps();
+        let frame = rec
+            .capture(mesh, front.clone(), front.first().copied(), Some(t.len()))
+            .unwrap();
+        assert_eq!(
+            frame.file_name,
+            chimesh::render::frame_file_name(frames.len())
+        );
+        frames.push((step, frame.svg));
     };
-    take(&mesh, 0, &mut frames);
+    assert!(rec.due(), "the initial state is a frame");
+    take(&mesh, &mut rec, &mut frames);
+    assert!(!rec.due(), "no frame twice");
     for (k, tri) in t.iter().enumerate() {
         let vs: Vec<VertexId> = tri.iter().map(|&i| VertexId::new(i as usize)).collect();
         mesh.add_face(&vs).unwrap();
-        if sched.captures_after(k + 1) {
-            take(&mesh, k + 1, &mut frames);
+        rec.step(StepCase::ALL[k % 6], 1);
+        if rec.due() {
+            take(&mesh, &mut rec, &mut frames);
         }
     }
-    if sched.needs_final(t.len()) {
-        take(&mesh, t.len(), &mut frames);
+    if rec.final_due() {
+        take(&mesh, &mut rec, &mut frames);
     }
+    assert!(!rec.final_due());
+    assert_eq!(rec.frames(), frames.len());
     (frames, mesh)
 }
 

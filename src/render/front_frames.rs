@@ -301,6 +301,106 @@ pub fn frame_steps(total: usize, every: usize) -> Result<Vec<usize>, FrameError>
     Ok(FrameSchedule::new(every)?.steps(total))
 }
 
+/// Follows a meshing run step by step and renders its frames on a
+/// [`FrameSchedule`]: the mesher reports each step's case and how many
+/// faces it added; the recorder keeps the per-face cases, knows when a
+/// frame is due, and which faces are new since the last frame.
+#[derive(Clone, Debug)]
+pub struct FrameRecorder {
+    schedule: FrameSchedule,
+    steps: usize,
+    face_cases: Vec<StepCase>,
+    last_frame: Option<usize>,
+    first_new_face: usize,
+    frames: usize,
+    bounds: Option<Bounds>,
+}
+
+/// A rendered frame: its file name (see [`frame_file_name`]) and SVG.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Frame {
+    pub file_name: String,
+    pub svg: String,
+}
+
+impl FrameRecorder {
+    /// A recorder taking a frame every `every` steps, all frames showing
+    /// `bounds` (pass the domain's box so frames do not jump).
+    ///
+    /// # Errors
+    /// [`FrameError::ZeroInterval`] for `every == 0`.
+    pub fn new(every: usize, bounds: Option<Bounds>) -> Result<Self, FrameError> {
+        Ok(FrameRecorder {
+            schedule: FrameSchedule::new(every)?,
+            steps: 0,
+            face_cases: Vec::new(),
+            last_frame: None,
+            first_new_face: 0,
+            frames: 0,
+            bounds,
+        })
+    }
+
+    /// Records one step that added `faces_added` faces (with the next face ids).
+    pub fn step(&mut self, case: StepCase, faces_added: usize) {
+        self.steps += 1;
+        self.face_cases
+            .extend(std::iter::repeat_n(case, faces_added));
+    }
+
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// Frames rendered so far.
+    pub fn frames(&self) -> usize {
+        self.frames
+    }
+
+    /// Whether the state now is a scheduled frame not yet taken (after
+    /// 0, K, 2K, … steps).
+    pub fn due(&self) -> bool {
+        self.schedule.captures_after(self.steps) && self.last_frame != Some(self.steps)
+    }
+
+    /// Whether the run, ending now, still needs its final frame.
+    pub fn final_due(&self) -> bool {
+        self.last_frame != Some(self.steps)
+    }
+
+    /// Renders the current state as the next frame. `front` and `shortest`
+    /// as in [`FrameInfo`]; `total_steps` when known (e.g. on the final frame).
+    ///
+    /// # Errors
+    /// [`FrameError`] when the mesh's face count differs from the faces
+    /// recorded, or the front names a vertex the mesh lacks.
+    pub fn capture(
+        &mut self,
+        mesh: &Mesh,
+        front: Vec<[VertexId; 2]>,
+        shortest: Option<[VertexId; 2]>,
+        total_steps: Option<usize>,
+    ) -> Result<Frame, FrameError> {
+        let info = FrameInfo {
+            step: self.steps,
+            total_steps,
+            front,
+            shortest,
+            face_cases: std::mem::take(&mut self.face_cases),
+            first_new_face: self.first_new_face,
+            bounds: self.bounds,
+        };
+        let svg = front_frame(mesh, &info);
+        self.face_cases = info.face_cases;
+        let svg = svg?;
+        self.last_frame = Some(self.steps);
+        self.first_new_face = mesh.n_faces();
+        let file_name = frame_file_name(self.frames);
+        self.frames += 1;
+        Ok(Frame { file_name, svg })
+    }
+}
+
 /// Digits in frame file numbers; `index.html` builds the same names.
 const FRAME_DIGITS: usize = 6;
 
