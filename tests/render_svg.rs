@@ -473,3 +473,67 @@ fn snapshot_front_frame() {
     info.face_cases = vec![StepCase::Close, StepCase::Finish];
     insta::assert_snapshot!(front_frame(&mesh, &info).unwrap());
 }
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// A jittered n×n grid with some cells removed (holes, several
+    /// components, bow-tie vertices) and random heights.
+    fn random_mesh() -> impl Strategy<Value = Mesh> {
+        (2u32..9).prop_flat_map(|n| {
+            let cells = (n * n) as usize;
+            let pts = ((n + 1) * (n + 1)) as usize;
+            (
+                Just(n),
+                proptest::collection::vec(any::<bool>(), cells),
+                proptest::collection::vec((-0.3f64..0.3, -0.3f64..0.3, -1.0f64..1.0), pts),
+            )
+                .prop_map(|(n, keep, jitter)| {
+                    let (mut p, t) = grid(n);
+                    for (q, (dx, dy, z)) in p.iter_mut().zip(jitter) {
+                        *q += dvec3(dx / f64::from(n), dy / f64::from(n), z);
+                    }
+                    let t: Vec<[u32; 3]> = t
+                        .into_iter()
+                        .enumerate()
+                        .filter(|(k, _)| keep[k / 2])
+                        .map(|(_, x)| x)
+                        .collect();
+                    Mesh::from_triangles(p, &t).unwrap()
+                })
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+
+        #[test]
+        fn every_picture_parses_with_one_polygon_per_face(mesh in random_mesh(), labels in any::<bool>(), wire in any::<bool>()) {
+            let planar = planar_svg(&mesh, &PlanarStyle { labels, ..Default::default() });
+            assert_one_polygon_per_face(&planar, &mesh);
+            prop_assert_eq!(&planar, &planar_svg(&mesh, &PlanarStyle { labels, ..Default::default() }));
+            let view = view3d_svg(&mesh, &ViewStyle { wireframe: wire, ..Default::default() });
+            assert_one_polygon_per_face(&view, &mesh);
+            let cases = vec![StepCase::AdvanceTwo; mesh.n_faces()];
+            let front = front_from_free_loops(&mesh);
+            let info = FrameInfo { step: 1, front, face_cases: cases, ..Default::default() };
+            assert_one_polygon_per_face(&front_frame(&mesh, &info).unwrap(), &mesh);
+            let diagram = GluingDiagram::for_kind(GluingKind::Klein).with_classes((0..mesh.n_vertices() as u32).map(|v| v / 2).collect());
+            assert_one_polygon_per_face(&gluing_svg(&mesh, &diagram).unwrap(), &mesh);
+            let bold = planar.lines().filter(|l| l.starts_with("<path") && l.contains("stroke=\"#101010\"")).count();
+            prop_assert_eq!(bold, mesh.boundary_loops().len());
+        }
+
+        #[test]
+        fn histogram_counts_every_face_in_its_bin(mesh in random_mesh()) {
+            let h = min_angle_histogram(&mesh);
+            prop_assert_eq!(h.total() as usize, mesh.n_faces());
+            for f in mesh.faces() {
+                let a = chimesh::render::histogram::face_min_angle(&mesh, f).unwrap();
+                let bin = chimesh::render::Histogram::bin_of(a);
+                prop_assert!(a >= 5.0 * bin as f64 - 1e-6 && a <= 5.0 * (bin + 1) as f64 + 1e-6);
+            }
+        }
+    }
+}
