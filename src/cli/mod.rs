@@ -46,8 +46,6 @@ enum Command {
 /// A failure the binary reports on stderr.
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
-    #[error("`chimesh {command}` is not available yet (tracked in issue {issue})")]
-    NotAvailable { command: &'static str, issue: u32 },
     #[error(transparent)]
     Io(#[from] chimesh::io::IoError),
     /// A failure explained in words, with its exit code.
@@ -56,7 +54,7 @@ pub enum CliError {
 }
 
 impl CliError {
-    /// 2 for unreadable input and unavailable commands; a message's own code.
+    /// 2 for unreadable input; a message's own code.
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::Message { code, .. } => *code,

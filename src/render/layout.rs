@@ -173,7 +173,11 @@ pub fn draw_faces(
     svg.close_group();
 }
 
-/// Each loop as one closed path.
+/// Each loop as one path. Every free half-edge is drawn between the ends
+/// of its twin face side: at a pinched vertex the bulk builder may link a
+/// lone fan's free half-edges with the flip bit set, so the free
+/// half-edges' own origins need not trace the loop, but a face side's ends
+/// always are the edge's.
 pub fn draw_loops(
     svg: &mut Svg,
     mesh: &Mesh,
@@ -181,15 +185,17 @@ pub fn draw_loops(
     loops: &[BoundaryLoop],
     attrs: &[(&str, Val<'_>)],
 ) {
-    let mut pts = Vec::new();
+    let mut segments = Vec::new();
     for l in loops {
-        pts.clear();
-        pts.extend(
-            l.halfedges
-                .iter()
-                .map(|&h| vp.map(mesh.position(mesh.origin(h)))),
-        );
-        svg.path(&pts, true, attrs);
+        segments.clear();
+        segments.extend(l.halfedges.iter().map(|&h| {
+            let side = mesh.twin(h);
+            [
+                vp.map(mesh.position(mesh.origin(side))),
+                vp.map(mesh.position(mesh.dest(side))),
+            ]
+        }));
+        svg.segments(&segments, attrs);
     }
 }
 

@@ -16,8 +16,8 @@ pub mod svg;
 pub mod view3d;
 
 pub use front_frames::{
-    frame_file_name, frame_steps, frames_index_html, front_frame, front_from_free_loops, Frame,
-    FrameError, FrameInfo, FrameRecorder, FrameSchedule, StepCase,
+    frame_file_name, frame_steps, frames_index_html, front_frame, front_from_free_loops,
+    replay_frames, Frame, FrameError, FrameInfo, FrameRecorder, FrameSchedule, StepCase,
 };
 pub use gluing::{
     gluing_svg, ArrowGroup, GluingDiagram, GluingError, GluingKind, Side, SideArrow, SideDirection,

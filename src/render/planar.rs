@@ -62,7 +62,7 @@ pub fn planar_svg(mesh: &Mesh, style: &PlanarStyle) -> String {
             ("fill", "none".into()),
             ("stroke", BOUNDARY_COLOUR.into()),
             ("stroke-width", strokes.bold.into()),
-            ("stroke-linejoin", "round".into()),
+            ("stroke-linecap", "round".into()),
         ],
     );
     let labelled = style.labels && mesh.n_faces() <= LABEL_FACE_LIMIT;

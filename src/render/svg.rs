@@ -196,6 +196,24 @@ impl Svg {
         self.buf.push_str("/>\n");
     }
 
+    /// Disconnected segments as one path (`M a L b` each).
+    pub fn segments(&mut self, segments: &[[[f64; 2]; 2]], attrs: &[(&str, Val<'_>)]) {
+        self.buf.push_str("<path d=\"");
+        for [a, b] in segments {
+            self.buf.push('M');
+            num(&mut self.buf, a[0]);
+            self.buf.push(' ');
+            num(&mut self.buf, a[1]);
+            self.buf.push('L');
+            num(&mut self.buf, b[0]);
+            self.buf.push(' ');
+            num(&mut self.buf, b[1]);
+        }
+        self.buf.push('"');
+        self.attrs(attrs);
+        self.buf.push_str("/>\n");
+    }
+
     pub fn line(&mut self, a: [f64; 2], b: [f64; 2], attrs: &[(&str, Val<'_>)]) {
         self.buf.push_str("<line");
         self.attrs(&[
