@@ -7,7 +7,7 @@ use std::f64::consts::TAU;
 use chimesh::glam::{dvec3, DVec3};
 use chimesh::render::{
     front_frame, front_from_free_loops, gluing_svg, min_angle_histogram, planar_svg, view3d_svg,
-    FrameInfo, FrameSchedule, GluingDiagram, GluingKind, PlanarStyle, Projection, StepCase,
+    FrameInfo, FrameRecorder, GluingDiagram, GluingKind, PlanarStyle, Projection, StepCase,
     ViewStyle,
 };
 use chimesh::{Mesh, VertexId};
@@ -351,33 +351,44 @@ fn gluing_diagrams_for_every_kind() {
     assert!(gluing_svg(&mesh, &bad).is_err());
 }
 
-/// Meshes the 3×3 grid one triangle per step, taking frames on the
-/// schedule, as the mesher will.
+/// Meshes the 3×3 grid one triangle per step, taking frames with a
+/// [`FrameRecorder`] as the mesher will.
 fn simulated_run(every: usize) -> (Vec<(usize, String)>, Mesh) {
     let (p, t) = grid(3);
-    let sched = FrameSchedule::new(every).unwrap();
+    let mut rec = FrameRecorder::new(every, None).unwrap();
     let mut mesh = Mesh::new();
     for &x in &p {
         mesh.add_vertex(x);
     }
     let mut frames = Vec::new();
-    let mut last_frame_faces = 0;
-    let mut take = |mesh: &Mesh, step: usize, frames: &mut Vec<(usize, String)>| {
-        let svg = front_frame(mesh, &frame_info(mesh, step, last_frame_faces)).unwrap();
-        last_frame_faces = mesh.n_faces();
-        frames.push((step, svg));
+    let take = |mesh: &Mesh, rec: &mut FrameRecorder, frames: &mut Vec<(usize, String)>| {
+        let front = front_from_free_loops(mesh);
+        let step = rec.steps();
+        let frame = rec
+            .capture(mesh, front.clone(), front.first().copied(), Some(t.len()))
+            .unwrap();
+        assert_eq!(
+            frame.file_name,
+            chimesh::render::frame_file_name(frames.len())
+        );
+        frames.push((step, frame.svg));
     };
-    take(&mesh, 0, &mut frames);
+    assert!(rec.due(), "the initial state is a frame");
+    take(&mesh, &mut rec, &mut frames);
+    assert!(!rec.due(), "no frame twice");
     for (k, tri) in t.iter().enumerate() {
         let vs: Vec<VertexId> = tri.iter().map(|&i| VertexId::new(i as usize)).collect();
         mesh.add_face(&vs).unwrap();
-        if sched.captures_after(k + 1) {
-            take(&mesh, k + 1, &mut frames);
+        rec.step(StepCase::ALL[k % 6], 1);
+        if rec.due() {
+            take(&mesh, &mut rec, &mut frames);
         }
     }
-    if sched.needs_final(t.len()) {
-        take(&mesh, t.len(), &mut frames);
+    if rec.final_due() {
+        take(&mesh, &mut rec, &mut frames);
     }
+    assert!(!rec.final_due());
+    assert_eq!(rec.frames(), frames.len());
     (frames, mesh)
 }
 
@@ -461,4 +472,68 @@ fn snapshot_front_frame() {
     let mut info = frame_info(&mesh, 2, 1);
     info.face_cases = vec![StepCase::Close, StepCase::Finish];
     insta::assert_snapshot!(front_frame(&mesh, &info).unwrap());
+}
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// A jittered n×n grid with some cells removed (holes, several
+    /// components, bow-tie vertices) and random heights.
+    fn random_mesh() -> impl Strategy<Value = Mesh> {
+        (2u32..9).prop_flat_map(|n| {
+            let cells = (n * n) as usize;
+            let pts = ((n + 1) * (n + 1)) as usize;
+            (
+                Just(n),
+                proptest::collection::vec(any::<bool>(), cells),
+                proptest::collection::vec((-0.3f64..0.3, -0.3f64..0.3, -1.0f64..1.0), pts),
+            )
+                .prop_map(|(n, keep, jitter)| {
+                    let (mut p, t) = grid(n);
+                    for (q, (dx, dy, z)) in p.iter_mut().zip(jitter) {
+                        *q += dvec3(dx / f64::from(n), dy / f64::from(n), z);
+                    }
+                    let t: Vec<[u32; 3]> = t
+                        .into_iter()
+                        .enumerate()
+                        .filter(|(k, _)| keep[k / 2])
+                        .map(|(_, x)| x)
+                        .collect();
+                    Mesh::from_triangles(p, &t).unwrap()
+                })
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+
+        #[test]
+        fn every_picture_parses_with_one_polygon_per_face(mesh in random_mesh(), labels in any::<bool>(), wire in any::<bool>()) {
+            let planar = planar_svg(&mesh, &PlanarStyle { labels, ..Default::default() });
+            assert_one_polygon_per_face(&planar, &mesh);
+            prop_assert_eq!(&planar, &planar_svg(&mesh, &PlanarStyle { labels, ..Default::default() }));
+            let view = view3d_svg(&mesh, &ViewStyle { wireframe: wire, ..Default::default() });
+            assert_one_polygon_per_face(&view, &mesh);
+            let cases = vec![StepCase::AdvanceTwo; mesh.n_faces()];
+            let front = front_from_free_loops(&mesh);
+            let info = FrameInfo { step: 1, front, face_cases: cases, ..Default::default() };
+            assert_one_polygon_per_face(&front_frame(&mesh, &info).unwrap(), &mesh);
+            let diagram = GluingDiagram::for_kind(GluingKind::Klein).with_classes((0..mesh.n_vertices() as u32).map(|v| v / 2).collect());
+            assert_one_polygon_per_face(&gluing_svg(&mesh, &diagram).unwrap(), &mesh);
+            let bold = planar.lines().filter(|l| l.starts_with("<path") && l.contains("stroke=\"#101010\"")).count();
+            prop_assert_eq!(bold, mesh.boundary_loops().len());
+        }
+
+        #[test]
+        fn histogram_counts_every_face_in_its_bin(mesh in random_mesh()) {
+            let h = min_angle_histogram(&mesh);
+            prop_assert_eq!(h.total() as usize, mesh.n_faces());
+            for f in mesh.faces() {
+                let a = chimesh::render::histogram::face_min_angle(&mesh, f).unwrap();
+                let bin = chimesh::render::Histogram::bin_of(a);
+                prop_assert!(a >= 5.0 * bin as f64 - 1e-6 && a <= 5.0 * (bin + 1) as f64 + 1e-6);
+            }
+        }
+    }
 }
