@@ -1,5 +1,5 @@
-//! Connected components of the complex and a spanning forest of its
-//! 1-skeleton, from one union-find pass over the edges in id order.
+//! Connected components of the complex, and a spanning forest of its
+//! 1-skeleton for the exact homology path.
 //!
 //! An isolated vertex is its own component. Components are numbered by their
 //! smallest vertex id, so the numbering is deterministic.
@@ -12,19 +12,16 @@ use crate::{Mesh, VertexId};
 pub struct Components {
     of_vertex: Vec<u32>,
     count: usize,
-    in_forest: Vec<bool>,
 }
 
 impl Components {
     pub fn of(mesh: &Mesh) -> Self {
         let mut uf = UnionFind::<u32>::new(mesh.n_vertices());
-        let in_forest = mesh
-            .edges()
-            .map(|e| {
-                let (a, b) = mesh.edge_vertices(e);
-                uf.union(a.raw(), b.raw())
-            })
-            .collect();
+        // Half-edges in storage order: a face's sides are consecutive, so
+        // this walks memory sequentially (edge by edge would jump around).
+        for h in mesh.halfedges() {
+            uf.union(mesh.origin(h).raw(), mesh.dest(h).raw());
+        }
         let mut label_of_root = vec![u32::MAX; mesh.n_vertices()];
         let mut count = 0u32;
         let of_vertex = (0..mesh.n_vertices() as u32)
@@ -40,7 +37,6 @@ impl Components {
         Self {
             of_vertex,
             count: count as usize,
-            in_forest,
         }
     }
 
@@ -52,10 +48,16 @@ impl Components {
     pub fn of_vertex(&self, v: VertexId) -> usize {
         self.of_vertex[v.index()] as usize
     }
+}
 
-    /// Per edge: whether it belongs to the spanning forest (it joined two
-    /// components when the edges were merged in id order).
-    pub fn in_forest(&self) -> &[bool] {
-        &self.in_forest
-    }
+/// Per edge: whether it is in the spanning forest that merging the edges in
+/// id order builds (an edge is kept when it joins two trees).
+pub fn spanning_forest(mesh: &Mesh) -> Vec<bool> {
+    let mut uf = UnionFind::<u32>::new(mesh.n_vertices());
+    mesh.edges()
+        .map(|e| {
+            let (a, b) = mesh.edge_vertices(e);
+            uf.union(a.raw(), b.raw())
+        })
+        .collect()
 }

@@ -17,11 +17,13 @@ mod census;
 mod classify;
 mod closed_form;
 mod components;
+mod defects;
 pub mod homology;
 mod orientation;
 
 pub use classify::SurfaceClass;
 pub use components::Components;
+pub use defects::DefectCounts;
 pub use homology::{AbelianGroup, Homology, HomologyOverflow};
 
 use crate::Mesh;
@@ -89,15 +91,15 @@ pub fn report_exact(mesh: &Mesh) -> TopologyReport {
 }
 
 fn build(mesh: &Mesh, force_exact: bool) -> TopologyReport {
-    let problems = mesh.problems();
+    let defects = DefectCounts::of(mesh);
     let components = Components::of(mesh);
     let loops = mesh.boundary_loops();
     // Surfaces and points only: what the closed forms need.
-    let cellular_surface = problems.non_manifold_edges.is_empty()
-        && problems.non_manifold_vertices.is_empty()
-        && problems.degenerate_faces.is_empty()
-        && problems.duplicate_faces.is_empty();
-    let manifold = cellular_surface && problems.unreferenced_vertices.is_empty();
+    let cellular_surface = defects.non_manifold_edges == 0
+        && defects.non_manifold_vertices == 0
+        && defects.degenerate_faces == 0
+        && defects.duplicate_faces == 0;
+    let manifold = cellular_surface && defects.isolated_vertices == 0;
     let classes = if cellular_surface {
         classify_components(mesh, &components, &loops)
     } else {
@@ -123,7 +125,7 @@ fn build(mesh: &Mesh, force_exact: bool) -> TopologyReport {
         vertices: mesh.n_vertices(),
         edges: mesh.n_edges(),
         faces: mesh.n_faces(),
-        isolated_vertices: problems.unreferenced_vertices.len(),
+        isolated_vertices: defects.isolated_vertices,
         euler_characteristic: mesh.euler_characteristic(),
         components: components.count(),
         boundary_edges: mesh
@@ -131,13 +133,13 @@ fn build(mesh: &Mesh, force_exact: bool) -> TopologyReport {
             .filter(|&e| mesh.edge_face_count(e) == 1)
             .count(),
         boundary_loops: loops.len(),
-        non_manifold_edges: problems.non_manifold_edges.len(),
-        non_manifold_vertices: problems.non_manifold_vertices.len(),
-        degenerate_faces: problems.degenerate_faces.len(),
-        duplicate_faces: problems.duplicate_faces.len(),
+        non_manifold_edges: defects.non_manifold_edges,
+        non_manifold_vertices: defects.non_manifold_vertices,
+        degenerate_faces: defects.degenerate_faces,
+        duplicate_faces: defects.duplicate_faces,
         manifold,
         orientable,
-        consistently_oriented: problems.inconsistently_oriented_edges.is_empty(),
+        consistently_oriented: defects.inconsistently_oriented_edges == 0,
         genus: surfaces
             .as_ref()
             .filter(|_| orientable == Some(true))

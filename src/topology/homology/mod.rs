@@ -16,7 +16,7 @@ pub use group::AbelianGroup;
 
 use crate::Mesh;
 
-use super::components::Components;
+use super::components::{spanning_forest, Components};
 use ring::{Overflow, Ring};
 use sparse::SparseMatrix;
 
@@ -55,7 +55,7 @@ pub struct HomologyOverflow;
 
 /// The homology of `mesh`'s complex, computed from its boundary matrices.
 pub fn exact(mesh: &Mesh, components: &Components) -> Result<Homology, HomologyOverflow> {
-    let d2 = chain::reduced_boundary(mesh, components.in_forest());
+    let d2 = chain::reduced_boundary(mesh, &spanning_forest(mesh));
     let diagonal = match integer_diagonal::<i64>(&d2) {
         Ok(d) => d,
         Err(Overflow) => integer_diagonal::<i128>(&d2).map_err(|_| HomologyOverflow)?,
@@ -88,7 +88,7 @@ pub(crate) fn field_fallback(
     components: &Components,
     _overflow: HomologyOverflow,
 ) -> ([u64; 3], [u64; 3], [u64; 3], [String; 3]) {
-    let d2 = chain::reduced_boundary(mesh, components.in_forest());
+    let d2 = chain::reduced_boundary(mesh, &spanning_forest(mesh));
     let betti = |rank: usize| {
         let rank = rank as u64;
         [

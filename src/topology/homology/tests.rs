@@ -94,3 +94,56 @@ fn reduction_by_the_spanning_forest_matches_the_full_complex() {
         assert_eq!(h.betti_q(), betti_over_field::<{ (1u64 << 61) - 1 }>(m));
     }
 }
+
+/// Random face soups: any degree from 1 to 6, repeated vertices, duplicates,
+/// non-manifold everything. The integer path's Betti numbers must match
+/// independent eliminations of the unreduced complex over Z/2, Z/3 and
+/// Z/(2⁶¹ − 1).
+#[test]
+fn random_soups_agree_with_field_eliminations() {
+    let mut seed = 0x9e3779b97f4a7c15u64;
+    let mut next = |m: u64| {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed % m
+    };
+    for _ in 0..300 {
+        let n = 2 + next(7) as usize;
+        let mut list = crate::FaceList::new();
+        for _ in 0..1 + next(12) {
+            let d = 1 + next(6) as usize;
+            let face: Vec<u32> = (0..d).map(|_| next(n as u64) as u32).collect();
+            list.push(&face);
+        }
+        let m = Mesh::from_faces(vec![DVec3::ZERO; n], &list).unwrap();
+        let h = exact(&m, &Components::of(&m)).unwrap();
+        let ctx = format!("{:?}", m.to_face_list());
+        assert_eq!(h.betti_mod(2), betti_over_field::<2>(&m), "{ctx}");
+        assert_eq!(h.betti_mod(3), betti_over_field::<3>(&m), "{ctx}");
+        assert_eq!(
+            h.betti_q(),
+            betti_over_field::<{ (1u64 << 61) - 1 }>(&m),
+            "{ctx}"
+        );
+        let p = m.problems();
+        let d = crate::topology::DefectCounts::of(&m);
+        let listed = (
+            p.degenerate_faces.len(),
+            p.duplicate_faces.len(),
+            p.non_manifold_edges.len(),
+            p.non_manifold_vertices.len(),
+            p.unreferenced_vertices.len(),
+            p.inconsistently_oriented_edges.len(),
+        );
+        let counted = (
+            d.degenerate_faces,
+            d.duplicate_faces,
+            d.non_manifold_edges,
+            d.non_manifold_vertices,
+            d.isolated_vertices,
+            d.inconsistently_oriented_edges,
+        );
+        assert_eq!(counted, listed, "{ctx}");
+    }
+}
