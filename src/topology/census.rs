@@ -35,7 +35,8 @@ pub fn census(
         out[components.of_vertex(v)].vertices += 1;
     }
     for e in mesh.edges() {
-        out[components.of_vertex(mesh.edge_vertices(e).0)].edges += 1;
+        // Both ends are in one component; the origin is one lookup away.
+        out[components.of_vertex(mesh.origin(mesh.edge_halfedge(e)))].edges += 1;
     }
     for f in mesh.faces() {
         out[components.of_vertex(mesh.origin(mesh.face_halfedge(f)))].faces += 1;

@@ -100,8 +100,9 @@ fn build(mesh: &Mesh, force_exact: bool) -> TopologyReport {
         && defects.degenerate_faces == 0
         && defects.duplicate_faces == 0;
     let manifold = cellular_surface && defects.isolated_vertices == 0;
+    let consistently_oriented = defects.inconsistently_oriented_edges == 0;
     let classes = if cellular_surface {
-        classify_components(mesh, &components, &loops)
+        classify_components(mesh, &components, &loops, consistently_oriented)
     } else {
         None
     };
@@ -139,7 +140,7 @@ fn build(mesh: &Mesh, force_exact: bool) -> TopologyReport {
         duplicate_faces: defects.duplicate_faces,
         manifold,
         orientable,
-        consistently_oriented: defects.inconsistently_oriented_edges == 0,
+        consistently_oriented,
         genus: surfaces
             .as_ref()
             .filter(|_| orientable == Some(true))
@@ -163,8 +164,14 @@ fn classify_components(
     mesh: &Mesh,
     components: &Components,
     loops: &[crate::mesh::BoundaryLoop],
+    consistently_oriented: bool,
 ) -> Option<Vec<SurfaceClass>> {
-    let orientable = orientation::orientable_components(mesh, components);
+    // Winding that already agrees everywhere is an orientation: no search needed.
+    let orientable = if consistently_oriented {
+        vec![true; components.count()]
+    } else {
+        orientation::orientable_components(mesh, components)
+    };
     census::census(mesh, components, loops)
         .iter()
         .zip(orientable)
