@@ -5,7 +5,7 @@ use std::borrow::Cow;
 use std::collections::BTreeMap;
 
 use glam::DVec3;
-use nom::character::complete::{char, i64 as integer};
+use nom::character::complete::char;
 use nom::combinator::opt;
 use nom::sequence::preceded;
 use nom::{IResult, Parser};
@@ -76,6 +76,8 @@ struct Reader<'a> {
     face_indices: Vec<u32>,
     state: ObjState,
     state_ids: BTreeMap<ObjState, u32>,
+    /// Reused by every face so that reading allocates nothing per face.
+    corner_buf: Vec<Corner>,
 }
 
 /// Physical lines joined where one ends in `\`, with the first line's number.
@@ -101,7 +103,9 @@ impl<'a> LogicalLines<'a> {
     fn next(&mut self) -> Option<(usize, Cow<'a, [u8]>)> {
         let first = self.physical()?;
         let number = self.number;
-        let Some(head) = first.strip_suffix(b"\\") else {
+        // A comment ends at its line, whatever its last character.
+        let is_comment = first.iter().find(|&&b| !is_blank(b)) == Some(&b'#');
+        let Some(head) = first.strip_suffix(b"\\").filter(|_| !is_comment) else {
             return Some((number, Cow::Borrowed(first)));
         };
         let mut joined = head.to_vec();
@@ -150,8 +154,11 @@ impl Reader<'_> {
     }
 
     fn statement(&mut self, line: &[u8]) -> Result<(), IoError> {
-        let line = trim(line);
-        if let Some(text) = line.strip_prefix(b"#") {
+        let start = line
+            .iter()
+            .position(|&b| !is_blank(b))
+            .unwrap_or(line.len());
+        if let Some(text) = line[start..].strip_prefix(b"#") {
             let text = text.strip_prefix(b" ").unwrap_or(text);
             self.doc
                 .comments
@@ -204,7 +211,7 @@ impl Reader<'_> {
             }
             let parsed = fast_float2::parse_partial::<f64, _>(s).ok();
             let (x, len) = parsed
-                .filter(|&(_, len)| s.get(len).map_or(true, |&b| is_blank(b)))
+                .filter(|&(_, len)| s.get(len).is_none_or(|&b| is_blank(b)))
                 .ok_or_else(|| self.error(form, s))?;
             if n == N {
                 return Err(self.error(form, s));
@@ -278,8 +285,10 @@ impl Reader<'_> {
             .ok_or_else(|| self.error(format!("a {what} index below 2^32 - 1"), token))
     }
 
-    fn corners(&self, rest: &[u8], form: &str) -> Result<Vec<Corner>, IoError> {
-        let mut out = Vec::with_capacity(4);
+    /// The corners of a face, line or point statement, into the reused buffer.
+    fn corners(&mut self, rest: &[u8], form: &str) -> Result<Vec<Corner>, IoError> {
+        let mut out = std::mem::take(&mut self.corner_buf);
+        out.clear();
         for token in rest.split(|&b| is_blank(b)).filter(|t| !t.is_empty()) {
             let Ok((b"", (v, t, n))) = corner(token) else {
                 return Err(self.error(form, token));
@@ -308,18 +317,22 @@ impl Reader<'_> {
         let corners = self.corners(rest, "face corners `v`, `v/vt`, `v//vn` or `v/vt/vn`")?;
         let before = self.face_indices.len();
         let obj = &mut self.doc.obj;
-        if corners.iter().any(|c| c.t != NO_INDEX) {
-            backfill(&mut obj.corner_texcoords, before, NO_INDEX);
-        }
-        if corners.iter().any(|c| c.n != NO_INDEX) {
-            backfill(&mut obj.corner_normals, before, NO_INDEX);
-        }
+        let with_t = keep(
+            &mut obj.corner_texcoords,
+            before,
+            corners.iter().any(|c| c.t != NO_INDEX),
+        );
+        let with_n = keep(
+            &mut obj.corner_normals,
+            before,
+            corners.iter().any(|c| c.n != NO_INDEX),
+        );
         for c in &corners {
             self.face_indices.push(c.v);
-            if !obj.corner_texcoords.is_empty() {
+            if with_t {
                 obj.corner_texcoords.push(c.t);
             }
-            if !obj.corner_normals.is_empty() {
+            if with_n {
                 obj.corner_normals.push(c.n);
             }
         }
@@ -328,6 +341,7 @@ impl Reader<'_> {
             let id = self.state_id();
             self.doc.obj.face_states.push(id);
         }
+        self.corner_buf = corners;
         Ok(())
     }
 
@@ -339,10 +353,11 @@ impl Reader<'_> {
         }
         let before = self.doc.obj.lines.n_corners();
         let obj = &mut self.doc.obj;
-        if corners.iter().any(|c| c.t != NO_INDEX) {
-            backfill(&mut obj.line_texcoords, before, NO_INDEX);
-        }
-        if !obj.line_texcoords.is_empty() {
+        if keep(
+            &mut obj.line_texcoords,
+            before,
+            corners.iter().any(|c| c.t != NO_INDEX),
+        ) {
             obj.line_texcoords.extend(corners.iter().map(|c| c.t));
         }
         obj.lines
@@ -450,6 +465,15 @@ impl Reader<'_> {
     }
 }
 
+/// Whether a per-corner array is kept: once any corner has a value, every
+/// earlier corner gets [`NO_INDEX`] and every later one an entry.
+fn keep(v: &mut Vec<u32>, corners_before: usize, any_here: bool) -> bool {
+    if any_here && v.is_empty() {
+        v.resize(corners_before, NO_INDEX);
+    }
+    any_here || !v.is_empty()
+}
+
 /// Pads `v` with `fill` up to length `k` (values before the first explicit one).
 fn backfill<T: Clone>(v: &mut Vec<T>, k: usize, fill: T) -> &mut Vec<T> {
     if v.len() < k {
@@ -462,6 +486,22 @@ struct Corner {
     v: u32,
     t: u32,
     n: u32,
+}
+
+/// A signed decimal index (nom's generic `i64` parser is several times slower).
+fn integer(i: &[u8]) -> IResult<&[u8], i64> {
+    let sign = usize::from(matches!(i.first(), Some(b'-' | b'+')));
+    let digits = i[sign..].iter().take_while(|b| b.is_ascii_digit()).count();
+    if digits == 0 || digits > 18 {
+        return Err(nom::Err::Error(nom::error::Error::new(
+            i,
+            nom::error::ErrorKind::Digit,
+        )));
+    }
+    let x = i[sign..sign + digits]
+        .iter()
+        .fold(0i64, |x, &d| x * 10 + i64::from(d - b'0'));
+    Ok((&i[sign + digits..], if i[0] == b'-' { -x } else { x }))
 }
 
 /// `v`, `v/vt`, `v//vn` or `v/vt/vn`.
