@@ -102,11 +102,11 @@ pub(crate) fn field_fallback(
     let z3 = betti(field_rank(sparse::rank(&d2.map(ring::F3::from_i64))));
     let q = betti(field_rank(sparse::rank(&d2.map(ring::FBig::from_i64))));
     let free = |r: u64| AbelianGroup::free(r).to_string();
-    let strings = [
-        free(q[0]),
-        format!("{} + unknown torsion (overflow)", free(q[1])),
-        free(q[2]),
-    ];
+    let h1 = match q[1] {
+        0 => "unknown torsion (overflow)".to_string(),
+        r => format!("{} + unknown torsion (overflow)", free(r)),
+    };
+    let strings = [free(q[0]), h1, free(q[2])];
     (z2, z3, q, strings)
 }
 

@@ -154,5 +154,5 @@ fn the_overflow_fallback_reports_field_betti_numbers() {
     let m = triangles(6, &RP2_6);
     let (z2, z3, q, strings) = field_fallback(&m, &Components::of(&m), HomologyOverflow);
     assert_eq!((z2, z3, q), ([1, 1, 1], [1, 0, 0], [1, 0, 0]));
-    assert_eq!(strings, ["Z", "0 + unknown torsion (overflow)", "0"]);
+    assert_eq!(strings, ["Z", "unknown torsion (overflow)", "0"]);
 }
