@@ -109,6 +109,18 @@ pub fn sweep_angle(v: DVec2, from: DVec2, to: DVec2) -> f64 {
     }
 }
 
+/// `sweep_angle(v, from, to) >= θ` for θ in [0, π], given cos θ, without atan2.
+#[inline]
+pub fn sweep_at_least(v: DVec2, from: DVec2, to: DVec2, cos_theta: f64) -> bool {
+    let (a, b) = (from - v, to - v);
+    let cross = a.perp_dot(b);
+    if cross < 0.0 {
+        // Beyond a half turn.
+        return true;
+    }
+    a.dot(b) <= cos_theta * (a.length_squared() * b.length_squared()).sqrt()
+}
+
 /// Interior angles (radians) of the triangle `a, b, c`.
 pub fn triangle_angles(a: DVec2, b: DVec2, c: DVec2) -> [f64; 3] {
     let angle = |p: DVec2, q: DVec2, r: DVec2| {
@@ -245,6 +257,9 @@ mod tests {
         let ang = triangle_angles(v(0.0, 0.0), v(1.0, 0.0), v(0.0, 1.0));
         assert!((ang[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
         let sweep = sweep_angle(v(0.0, 0.0), v(1.0, 0.0), v(0.0, -1.0));
+        for (deg, to, want) in [(30.0f64, v(1.0, 0.6), true), (30.0, v(1.0, 0.5), false), (90.0, v(-1.0, -0.1), true)] {
+            assert_eq!(sweep_at_least(v(0.0, 0.0), v(1.0, 0.0), to, deg.to_radians().cos()), want, "{deg} {to}");
+        }
         assert!((sweep - 1.5 * std::f64::consts::PI).abs() < 1e-12);
         assert!(point_in_polygon(
             v(0.5, 0.5),

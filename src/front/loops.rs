@@ -83,7 +83,8 @@ impl Front {
         });
         let (p, q) = (self.pts[origin as usize], self.pts[dest as usize]);
         self.lengths.insert(p.distance(q));
-        self.grid.insert(id, p);
+        // Filed under its midpoint: every point of it is within max_len/2.
+        self.grid.insert(id, 0.5 * (p + q));
         self.alive += 1;
         self.untouched += usize::from(he == NONE);
         id
@@ -99,10 +100,11 @@ impl Front {
         self.grid.remove(e);
     }
 
-    /// An upper bound on the longest alive front edge.
+    /// How far beyond a query region the grid must be searched: every
+    /// alive edge lies within this distance of the point it is filed under.
     #[inline]
-    pub(crate) fn max_len(&self) -> f64 {
-        self.lengths.max()
+    pub(crate) fn reach(&self) -> f64 {
+        0.5 * self.lengths.max()
     }
 
     #[inline]

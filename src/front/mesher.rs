@@ -32,14 +32,13 @@ struct Corner {
 #[derive(Clone, Copy, Debug)]
 struct Accept {
     min_front: f64,
+    /// cos(min_front), for the atan2-free comparison.
+    min_front_cos: f64,
     min_q: f64,
 }
 
 impl Accept {
-    const ANY: Accept = Accept {
-        min_front: 0.0,
-        min_q: 0.0,
-    };
+    const ANY: Accept = Accept { min_front: 0.0, min_front_cos: 1.0, min_q: 0.0 };
 
     fn for_fails(fails: u8) -> Accept {
         let (deg, q) = match fails {
@@ -48,10 +47,8 @@ impl Accept {
             3 => (10.0, 0.15),
             _ => return Accept::ANY,
         };
-        Accept {
-            min_front: deg.to_radians(),
-            min_q: q,
-        }
+        let min_front = deg.to_radians();
+        Accept { min_front, min_front_cos: min_front.cos(), min_q: q }
     }
 }
 
@@ -333,7 +330,7 @@ impl<'o> Mesher<'o> {
     /// (the ends of the current edge excepted): `p` would make no short edge.
     fn is_clean(&mut self, p: DVec2, s: f64, skip: [u32; 2]) -> bool {
         let (rv, re) = (0.6 * s, 0.35 * s);
-        let reach = DVec2::splat(rv.max(re + self.front.max_len()));
+        let reach = DVec2::splat(rv.max(re) + self.front.reach());
         self.near.clear();
         let near = &mut self.near;
         self.front
@@ -361,7 +358,7 @@ impl<'o> Mesher<'o> {
         let f = &self.front;
         let (a, b) = (f.origin(e), f.dest(e));
         let (pa, pb) = (f.pos(a), f.pos(b));
-        let reach = DVec2::splat(radius);
+        let reach = DVec2::splat(radius + f.reach());
         self.cands.clear();
         let cands = &mut self.cands;
         f.grid.for_each_in_box(ideal - reach, ideal + reach, |i| {
@@ -504,8 +501,8 @@ impl<'o> Mesher<'o> {
         // at v[i] leaves along it.
         let existing = |i: usize| t.corner[i].is_some_and(|c| f.dest(c.out) == t.v[(i + 1) % 3]);
         let new_sides: [bool; 3] = [!existing(0), !existing(1), !existing(2)];
-        let lo = p0.min(p1).min(p2) - DVec2::splat(f.max_len());
-        let hi = p0.max(p1).max(p2) + DVec2::splat(f.max_len());
+        let lo = p0.min(p1).min(p2) - DVec2::splat(f.reach());
+        let hi = p0.max(p1).max(p2) + DVec2::splat(f.reach());
         self.near.clear();
         let near = &mut self.near;
         f.grid.for_each_in_box(lo, hi, |i| near.push(i));
@@ -556,9 +553,9 @@ impl<'o> Mesher<'o> {
             let x = t.p[i];
             let (out_end, in_end) = (f.dest(c.out), f.origin(c.inc));
             let before =
-                out_end == t.v[j] || geom::sweep_angle(x, f.pos(out_end), t.p[j]) >= acc.min_front;
+                out_end == t.v[j] || geom::sweep_at_least(x, f.pos(out_end), t.p[j], acc.min_front_cos);
             let after =
-                in_end == t.v[k] || geom::sweep_angle(x, t.p[k], f.pos(in_end)) >= acc.min_front;
+                in_end == t.v[k] || geom::sweep_at_least(x, t.p[k], f.pos(in_end), acc.min_front_cos);
             before && after
         })
     }
