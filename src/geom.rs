@@ -257,8 +257,16 @@ mod tests {
         let ang = triangle_angles(v(0.0, 0.0), v(1.0, 0.0), v(0.0, 1.0));
         assert!((ang[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
         let sweep = sweep_angle(v(0.0, 0.0), v(1.0, 0.0), v(0.0, -1.0));
-        for (deg, to, want) in [(30.0f64, v(1.0, 0.6), true), (30.0, v(1.0, 0.5), false), (90.0, v(-1.0, -0.1), true)] {
-            assert_eq!(sweep_at_least(v(0.0, 0.0), v(1.0, 0.0), to, deg.to_radians().cos()), want, "{deg} {to}");
+        for (deg, to, want) in [
+            (30.0f64, v(1.0, 0.6), true),
+            (30.0, v(1.0, 0.5), false),
+            (90.0, v(-1.0, -0.1), true),
+        ] {
+            assert_eq!(
+                sweep_at_least(v(0.0, 0.0), v(1.0, 0.0), to, deg.to_radians().cos()),
+                want,
+                "{deg} {to}"
+            );
         }
         assert!((sweep - 1.5 * std::f64::consts::PI).abs() < 1e-12);
         assert!(point_in_polygon(

@@ -92,9 +92,16 @@ fn mesh_with_progress(domain: &Domain, opts: &MeshOptions) -> Result<MeshOutput,
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    result.map_err(|e| CliError::Message {
-        message: e.to_string(),
-        code: 1,
+    result.map_err(|e| {
+        // A bad size is bad input; a mesher that could not finish is a problem found.
+        let code = match e {
+            front::MeshError::BadSize(_) | front::MeshError::TooLarge { .. } => 2,
+            _ => 1,
+        };
+        CliError::Message {
+            message: e.to_string(),
+            code,
+        }
     })
 }
 

@@ -373,7 +373,7 @@ fn check_crossings(loops: &[Vec<DVec2>], refs: &[Vec<SegmentRef>]) -> Result<(),
                 if let Some(overlap) = conflict(&segs[x.min(y)], &segs[x.max(y)], loops) {
                     let pair = (x.min(y), x.max(y), overlap);
                     // Report the first pair in segment order, whatever the bucketing.
-                    if found.map_or(true, |f| (pair.0, pair.1) < (f.0, f.1)) {
+                    if found.is_none_or(|f| (pair.0, pair.1) < (f.0, f.1)) {
                         found = Some(pair);
                     }
                 }

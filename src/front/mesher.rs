@@ -38,7 +38,11 @@ struct Accept {
 }
 
 impl Accept {
-    const ANY: Accept = Accept { min_front: 0.0, min_front_cos: 1.0, min_q: 0.0 };
+    const ANY: Accept = Accept {
+        min_front: 0.0,
+        min_front_cos: 1.0,
+        min_q: 0.0,
+    };
 
     fn for_fails(fails: u8) -> Accept {
         let (deg, q) = match fails {
@@ -48,7 +52,11 @@ impl Accept {
             _ => return Accept::ANY,
         };
         let min_front = deg.to_radians();
-        Accept { min_front, min_front_cos: min_front.cos(), min_q: q }
+        Accept {
+            min_front,
+            min_front_cos: min_front.cos(),
+            min_q: q,
+        }
     }
 }
 
@@ -552,10 +560,10 @@ impl<'o> Mesher<'o> {
             let (j, k) = ((i + 1) % 3, (i + 2) % 3);
             let x = t.p[i];
             let (out_end, in_end) = (f.dest(c.out), f.origin(c.inc));
-            let before =
-                out_end == t.v[j] || geom::sweep_at_least(x, f.pos(out_end), t.p[j], acc.min_front_cos);
-            let after =
-                in_end == t.v[k] || geom::sweep_at_least(x, t.p[k], f.pos(in_end), acc.min_front_cos);
+            let before = out_end == t.v[j]
+                || geom::sweep_at_least(x, f.pos(out_end), t.p[j], acc.min_front_cos);
+            let after = in_end == t.v[k]
+                || geom::sweep_at_least(x, t.p[k], f.pos(in_end), acc.min_front_cos);
             before && after
         })
     }

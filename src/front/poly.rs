@@ -183,7 +183,8 @@ fn read_segments(
     Ok(segments)
 }
 
-fn read_holes(lines: &mut Lines) -> Result<Vec<DVec2>, DomainError> {
+/// Hole points with their numbers as written.
+fn read_holes(lines: &mut Lines) -> Result<Vec<(usize, DVec2)>, DomainError> {
     let Ok((line, head)) = lines.next("the hole header `<#holes>`", 1) else {
         // Triangle requires the hole count, but a file that stops after its
         // segments plainly has no holes.
@@ -193,10 +194,12 @@ fn read_holes(lines: &mut Lines) -> Result<Vec<DVec2>, DomainError> {
     let mut points = Vec::with_capacity(n.min(1 << 16));
     for _ in 0..n {
         let (line, toks) = lines.next("a hole line `<#> <x> <y>`", 3)?;
-        points.push(DVec2::new(
+        let id = lines.int(line, toks[0], "the hole number")?;
+        let p = DVec2::new(
             lines.float(line, toks[1], "x")?,
             lines.float(line, toks[2], "y")?,
-        ));
+        );
+        points.push((id, p));
     }
     Ok(points)
 }
@@ -261,8 +264,8 @@ fn trace_loops(
     Ok((loops, refs))
 }
 
-fn check_hole_points(holes: &[Vec<DVec2>], points: &[DVec2]) -> Result<(), DomainError> {
-    for (index, &q) in points.iter().enumerate() {
+fn check_hole_points(holes: &[Vec<DVec2>], points: &[(usize, DVec2)]) -> Result<(), DomainError> {
+    for &(index, q) in points {
         if !holes.iter().any(|h| geom::point_in_polygon(q, h)) {
             return Err(DomainError::HolePointOutside {
                 index,
@@ -272,7 +275,7 @@ fn check_hole_points(holes: &[Vec<DVec2>], points: &[DVec2]) -> Result<(), Domai
         }
     }
     for h in holes {
-        if !points.iter().any(|&q| geom::point_in_polygon(q, h)) {
+        if !points.iter().any(|&(_, q)| geom::point_in_polygon(q, h)) {
             return Err(DomainError::HoleWithoutPoint {
                 x: h[0].x,
                 y: h[0].y,

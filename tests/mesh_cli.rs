@@ -1,0 +1,80 @@
+//! The `chimesh mesh` command: outputs, determinism, exit codes.
+
+use std::process::Command;
+
+fn chimesh(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_chimesh"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn same_input_same_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a.ply"), dir.path().join("b.ply"));
+    let (sa, sb) = (dir.path().join("a.jsonl"), dir.path().join("b.jsonl"));
+    for (out, steps) in [(&a, &sa), (&b, &sb)] {
+        let o = chimesh(&[
+            "mesh",
+            "key",
+            "--h",
+            "0.05",
+            "-o",
+            out.to_str().unwrap(),
+            "--steps",
+            steps.to_str().unwrap(),
+            "--smooth",
+            "2",
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+    assert_eq!(std::fs::read(&sa).unwrap(), std::fs::read(&sb).unwrap());
+    // The step log is JSON lines; the last has the final counts: χ = 0 for the key (one hole).
+    let log = std::fs::read_to_string(&sa).unwrap();
+    let last: serde_json::Value = serde_json::from_str(log.lines().last().unwrap()).unwrap();
+    assert_eq!(last["chi"], 0);
+    assert_eq!(last["kind"], "finish");
+}
+
+#[test]
+fn json_summary_and_obj_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let obj = dir.path().join("m.obj");
+    let o = chimesh(&[
+        "mesh",
+        "lshape",
+        "--h",
+        "0.1",
+        "--json",
+        "-o",
+        obj.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let tris = v["quality"]["triangles"].as_u64().unwrap();
+    assert!(tris > 50);
+    assert_eq!(v["quality"]["euler_characteristic"], 1);
+    let text = std::fs::read_to_string(&obj).unwrap();
+    assert_eq!(
+        text.lines().filter(|l| l.starts_with("f ")).count() as u64,
+        tris
+    );
+}
+
+#[test]
+fn bad_input_exit_codes() {
+    let o = chimesh(&["mesh", "no-such-domain"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("unknown built-in domain"));
+    let o = chimesh(&["mesh", "square", "--h=-1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("h must be a positive"));
+    let o = chimesh(&["mesh", "square", "-o", "out.stl"]);
+    assert_eq!(o.status.code(), Some(2));
+    let bowtie = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/front/bowtie.poly");
+    let o = chimesh(&["mesh", bowtie]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("intersect"));
+}
