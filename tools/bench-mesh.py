@@ -7,7 +7,7 @@ import triangle
 import gmsh
 
 CHIMESH = sys.argv[1]
-QUICK = "--quick" in sys.argv
+QUICK = "--quick" in sys.argv  # fewer cases, one repeat
 REPEATS = 1 if QUICK else 3
 
 
@@ -141,7 +141,8 @@ for name, make, area, target in CASES:
     c = run_chimesh(name, h, smooth=3)
     t = run_triangle(loops, holes, h)
     rows = [("chimesh", c), ("triangle", t)]
-    if target <= 1e5 or not QUICK:
+    # Gmsh runs at ~10⁴ triangles/s here: at 10⁶ that is minutes, so only on request.
+    if target <= 1e5 or "--gmsh-all" in sys.argv:
         rows.append(("gmsh", run_gmsh(loops, h)))
     for mesher, r in rows:
         note = ""
