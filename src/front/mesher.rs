@@ -16,7 +16,7 @@ use crate::geom;
 use crate::mesh::{HalfEdgeId, Mesh, VertexId};
 
 /// After this many failed attempts on one edge the front is stuck there.
-const MAX_FAILS: u8 = 6;
+const MAX_FAILS: u8 = 8;
 
 /// A corner of the front at a vertex: the edge arriving and the edge leaving.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -47,8 +47,10 @@ impl Accept {
     fn for_fails(fails: u8) -> Accept {
         let (deg, q) = match fails {
             0 | 1 => (30.0f64, 0.5),
-            2 => (20.0, 0.3),
-            3 => (10.0, 0.15),
+            2 => (25.0, 0.4),
+            3 => (20.0, 0.3),
+            4 => (15.0, 0.2),
+            5 => (10.0, 0.1),
             _ => return Accept::ANY,
         };
         let min_front = deg.to_radians();
@@ -128,12 +130,16 @@ impl<'o> Mesher<'o> {
         m
     }
 
-    /// Queue key: failures first (edges that failed wait for the front to
-    /// change around them), then length to about 1% (f32 with 7 mantissa
-    /// bits, so float noise does not reorder a uniform front), then age.
+    /// Queue key: length to about 1% (f32 with 7 mantissa bits, so float
+    /// noise does not reorder a uniform front), stretched by (1 + failures)
+    /// so an edge that failed waits until the front nearby has moved (but
+    /// not until the end, where a deferred gap could only be closed badly);
+    /// then the failure count (to spot stale entries), then age.
     fn push(&mut self, e: u32) {
-        let len_key = ((self.front.len(e) as f32).to_bits() >> 16) as u64;
-        let key = (self.front.e(e).fails as u64) << 48 | len_key << 32 | e as u64;
+        let fails = self.front.e(e).fails;
+        let len = self.front.len(e) * (1.0 + fails as f64);
+        let len_key = ((len as f32).to_bits() >> 16) as u64;
+        let key = len_key << 40 | (fails as u64) << 32 | e as u64;
         self.heap.push(Reverse(key));
     }
 
@@ -142,7 +148,7 @@ impl<'o> Mesher<'o> {
         let mut n_steps = 0usize;
         while let Some(Reverse(key)) = self.heap.pop() {
             let e = (key & 0xffff_ffff) as u32;
-            let fails = (key >> 48) as u8;
+            let fails = (key >> 32) as u8;
             let ed = self.front.e(e);
             if !ed.alive || ed.fails != fails {
                 continue;
@@ -220,7 +226,10 @@ impl<'o> Mesher<'o> {
                 return Ok(Some(k));
             }
         } else if len <= 5 {
-            if let Some(k) = self.try_small_loop(e)? {
+            // A bad fan is refused until the edge has failed a few times: the
+            // general step may still place a better point inside.
+            let acc = Accept::for_fails(self.front.e(e).fails);
+            if let Some(k) = self.try_small_loop(e, acc)? {
                 return Ok(Some(k));
             }
         }
@@ -395,7 +404,7 @@ impl<'o> Mesher<'o> {
 
     /// Four- and five-edge loops: the triangulation (a fan) with the best
     /// worst triangle, taken one ear at a time.
-    fn try_small_loop(&mut self, e: u32) -> Result<Option<StepKind>, MeshError> {
+    fn try_small_loop(&mut self, e: u32, acc: Accept) -> Result<Option<StepKind>, MeshError> {
         let f = &self.front;
         let mut ring = vec![e];
         let mut x = f.next(e);
@@ -421,7 +430,7 @@ impl<'o> Mesher<'o> {
         fans.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)));
         for (_, k) in fans {
             // The ear (k, k+1, k+2): apex step on ring[k+1] with apex at vertex k, leaving by ring[k].
-            if let Some(kind) = self.try_apex(ring[(k + 1) % m], ring[k], Accept::ANY)? {
+            if let Some(kind) = self.try_apex(ring[(k + 1) % m], ring[k], acc)? {
                 return Ok(Some(kind));
             }
         }
