@@ -56,6 +56,8 @@ pub enum DomainError {
     Empty(String),
     #[error("{source_name}:{line}: coordinate is not a finite number")]
     NonFinite { source_name: String, line: usize },
+    #[error("vertex {index} of loop {ring} is not finite")]
+    NonFiniteVertex { ring: usize, index: usize },
     #[error("a boundary loop needs at least 3 vertices, loop {ring} has {count}")]
     TooFewVertices { ring: usize, count: usize },
     #[error("{0} has zero length")]
@@ -286,6 +288,9 @@ fn classify(loops: &[Vec<DVec2>], refs: &[Vec<SegmentRef>]) -> Result<usize, Dom
         return Err(DomainError::BadNesting("no boundary loop given".into()));
     }
     for (r, l) in loops.iter().enumerate() {
+        if let Some(index) = l.iter().position(|p| !p.is_finite()) {
+            return Err(DomainError::NonFiniteVertex { ring: r, index });
+        }
         if l.len() < 3 {
             return Err(DomainError::TooFewVertices {
                 ring: r,
@@ -462,6 +467,11 @@ mod tests {
         assert!(matches!(
             Domain::from_loops(vec![zero]),
             Err(DomainError::ZeroLength(_))
+        ));
+        let nan = vec![p(0.0, 0.0), p(f64::NAN, 0.0), p(0.0, 1.0)];
+        assert!(matches!(
+            Domain::from_loops(vec![nan]),
+            Err(DomainError::NonFiniteVertex { ring: 0, index: 1 })
         ));
         let two = vec![p(0.0, 0.0), p(1.0, 0.0)];
         assert!(matches!(
