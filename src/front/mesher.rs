@@ -143,10 +143,31 @@ impl<'o> Mesher<'o> {
         self.heap.push(Reverse(key));
     }
 
+    /// Steps until the front is empty. An edge that keeps failing is parked
+    /// (out of the queue) while the rest of the front moves; when only parked
+    /// edges are left they get another round, and a round in which nothing at
+    /// all succeeds ends in [`MeshError::Stuck`] naming the first of them. Each
+    /// round needs a successful step, so this always terminates.
     pub(crate) fn run(&mut self, progress: &mut dyn FnMut(usize)) -> Result<(), MeshError> {
         let step_limit = 8 * self.estimate + 10_000;
-        let mut n_steps = 0usize;
-        while let Some(Reverse(key)) = self.heap.pop() {
+        let (mut n_steps, mut parked, mut progressed) = (0usize, Vec::new(), false);
+        loop {
+            let Some(Reverse(key)) = self.heap.pop() else {
+                parked.retain(|&e| self.front.e(e).alive);
+                if parked.is_empty() {
+                    break;
+                }
+                if !progressed {
+                    return Err(self.stuck(parked[0]));
+                }
+                progressed = false;
+                for e in parked.drain(..) {
+                    // Back to the relaxed criteria, not to the strict ones.
+                    self.front.edges[e as usize].fails = MAX_FAILS - 2;
+                    self.push(e);
+                }
+                continue;
+            };
             let e = (key & 0xffff_ffff) as u32;
             let fails = (key >> 32) as u8;
             let ed = self.front.e(e);
@@ -159,8 +180,15 @@ impl<'o> Mesher<'o> {
             }
             let before = self.counts_now();
             match self.step(e)? {
-                Some(kind) => self.record(kind, before)?,
-                None => self.fail(e)?,
+                Some(kind) => {
+                    progressed = true;
+                    self.record(kind, before)?;
+                }
+                None if fails >= MAX_FAILS => parked.push(e),
+                None => {
+                    self.front.edges[e as usize].fails = fails + 1;
+                    self.push(e);
+                }
             }
             if n_steps & 0xffff == 0 {
                 progress(self.mesh.n_faces());
@@ -175,25 +203,19 @@ impl<'o> Mesher<'o> {
         Ok(())
     }
 
-    fn fail(&mut self, e: u32) -> Result<(), MeshError> {
-        let fails = self.front.e(e).fails + 1;
-        if fails > MAX_FAILS {
-            let (a, b) = (
-                self.front.pos(self.front.origin(e)),
-                self.front.pos(self.front.dest(e)),
-            );
-            return Err(MeshError::Stuck {
-                x0: a.x,
-                y0: a.y,
-                x1: b.x,
-                y1: b.y,
-                attempts: fails as u32,
-                front_edges: self.front.alive,
-            });
+    fn stuck(&self, e: u32) -> MeshError {
+        let (a, b) = (
+            self.front.pos(self.front.origin(e)),
+            self.front.pos(self.front.dest(e)),
+        );
+        MeshError::Stuck {
+            x0: a.x,
+            y0: a.y,
+            x1: b.x,
+            y1: b.y,
+            attempts: self.front.e(e).fails as u32 + 1,
+            front_edges: self.front.alive,
         }
-        self.front.edges[e as usize].fails = fails;
-        self.push(e);
-        Ok(())
     }
 
     fn counts_now(&self) -> (usize, usize, usize) {
