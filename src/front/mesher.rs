@@ -16,7 +16,7 @@ use crate::geom;
 use crate::mesh::{HalfEdgeId, Mesh, VertexId};
 
 /// After this many failed attempts on one edge the front is stuck there.
-const MAX_FAILS: u8 = 6;
+const MAX_FAILS: u8 = 8;
 
 /// A corner of the front at a vertex: the edge arriving and the edge leaving.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -32,24 +32,31 @@ struct Corner {
 #[derive(Clone, Copy, Debug)]
 struct Accept {
     min_front: f64,
+    /// cos(min_front), for the atan2-free comparison.
+    min_front_cos: f64,
     min_q: f64,
 }
 
 impl Accept {
     const ANY: Accept = Accept {
         min_front: 0.0,
+        min_front_cos: 1.0,
         min_q: 0.0,
     };
 
     fn for_fails(fails: u8) -> Accept {
         let (deg, q) = match fails {
             0 | 1 => (30.0f64, 0.5),
-            2 => (20.0, 0.3),
-            3 => (10.0, 0.15),
+            2 => (25.0, 0.4),
+            3 => (20.0, 0.3),
+            4 => (15.0, 0.2),
+            5 => (10.0, 0.1),
             _ => return Accept::ANY,
         };
+        let min_front = deg.to_radians();
         Accept {
-            min_front: deg.to_radians(),
+            min_front,
+            min_front_cos: min_front.cos(),
             min_q: q,
         }
     }
@@ -123,21 +130,46 @@ impl<'o> Mesher<'o> {
         m
     }
 
-    /// Queue key: failures first (edges that failed wait for the front to
-    /// change around them), then length to about 1% (f32 with 7 mantissa
-    /// bits, so float noise does not reorder a uniform front), then age.
+    /// Queue key: length to about 1% (f32 with 7 mantissa bits, so float
+    /// noise does not reorder a uniform front), stretched by (1 + failures)
+    /// so an edge that failed waits until the front nearby has moved (but
+    /// not until the end, where a deferred gap could only be closed badly);
+    /// then the failure count (to spot stale entries), then age.
     fn push(&mut self, e: u32) {
-        let len_key = ((self.front.len(e) as f32).to_bits() >> 16) as u64;
-        let key = (self.front.e(e).fails as u64) << 48 | len_key << 32 | e as u64;
+        let fails = self.front.e(e).fails;
+        let len = self.front.len(e) * (1.0 + fails as f64);
+        let len_key = ((len as f32).to_bits() >> 16) as u64;
+        let key = len_key << 40 | (fails as u64) << 32 | e as u64;
         self.heap.push(Reverse(key));
     }
 
+    /// Steps until the front is empty. An edge that keeps failing is parked
+    /// (out of the queue) while the rest of the front moves; when only parked
+    /// edges are left they get another round, and a round in which nothing at
+    /// all succeeds ends in [`MeshError::Stuck`] naming the first of them. Each
+    /// round needs a successful step, so this always terminates.
     pub(crate) fn run(&mut self, progress: &mut dyn FnMut(usize)) -> Result<(), MeshError> {
         let step_limit = 8 * self.estimate + 10_000;
-        let mut n_steps = 0usize;
-        while let Some(Reverse(key)) = self.heap.pop() {
+        let (mut n_steps, mut parked, mut progressed) = (0usize, Vec::new(), false);
+        loop {
+            let Some(Reverse(key)) = self.heap.pop() else {
+                parked.retain(|&e| self.front.e(e).alive);
+                if parked.is_empty() {
+                    break;
+                }
+                if !progressed {
+                    return Err(self.stuck(parked[0]));
+                }
+                progressed = false;
+                for e in parked.drain(..) {
+                    // Back to the relaxed criteria, not to the strict ones.
+                    self.front.edges[e as usize].fails = MAX_FAILS - 2;
+                    self.push(e);
+                }
+                continue;
+            };
             let e = (key & 0xffff_ffff) as u32;
-            let fails = (key >> 48) as u8;
+            let fails = (key >> 32) as u8;
             let ed = self.front.e(e);
             if !ed.alive || ed.fails != fails {
                 continue;
@@ -148,8 +180,15 @@ impl<'o> Mesher<'o> {
             }
             let before = self.counts_now();
             match self.step(e)? {
-                Some(kind) => self.record(kind, before)?,
-                None => self.fail(e)?,
+                Some(kind) => {
+                    progressed = true;
+                    self.record(kind, before)?;
+                }
+                None if fails >= MAX_FAILS => parked.push(e),
+                None => {
+                    self.front.edges[e as usize].fails = fails + 1;
+                    self.push(e);
+                }
             }
             if n_steps & 0xffff == 0 {
                 progress(self.mesh.n_faces());
@@ -164,25 +203,19 @@ impl<'o> Mesher<'o> {
         Ok(())
     }
 
-    fn fail(&mut self, e: u32) -> Result<(), MeshError> {
-        let fails = self.front.e(e).fails + 1;
-        if fails > MAX_FAILS {
-            let (a, b) = (
-                self.front.pos(self.front.origin(e)),
-                self.front.pos(self.front.dest(e)),
-            );
-            return Err(MeshError::Stuck {
-                x0: a.x,
-                y0: a.y,
-                x1: b.x,
-                y1: b.y,
-                attempts: fails as u32,
-                front_edges: self.front.alive,
-            });
+    fn stuck(&self, e: u32) -> MeshError {
+        let (a, b) = (
+            self.front.pos(self.front.origin(e)),
+            self.front.pos(self.front.dest(e)),
+        );
+        MeshError::Stuck {
+            x0: a.x,
+            y0: a.y,
+            x1: b.x,
+            y1: b.y,
+            attempts: self.front.e(e).fails as u32 + 1,
+            front_edges: self.front.alive,
         }
-        self.front.edges[e as usize].fails = fails;
-        self.push(e);
-        Ok(())
     }
 
     fn counts_now(&self) -> (usize, usize, usize) {
@@ -215,7 +248,10 @@ impl<'o> Mesher<'o> {
                 return Ok(Some(k));
             }
         } else if len <= 5 {
-            if let Some(k) = self.try_small_loop(e)? {
+            // A bad fan is refused until the edge has failed a few times: the
+            // general step may still place a better point inside.
+            let acc = Accept::for_fails(self.front.e(e).fails);
+            if let Some(k) = self.try_small_loop(e, acc)? {
                 return Ok(Some(k));
             }
         }
@@ -333,7 +369,7 @@ impl<'o> Mesher<'o> {
     /// (the ends of the current edge excepted): `p` would make no short edge.
     fn is_clean(&mut self, p: DVec2, s: f64, skip: [u32; 2]) -> bool {
         let (rv, re) = (0.6 * s, 0.35 * s);
-        let reach = DVec2::splat(rv.max(re + self.front.max_len()));
+        let reach = DVec2::splat(rv.max(re) + self.front.reach());
         self.near.clear();
         let near = &mut self.near;
         self.front
@@ -361,7 +397,7 @@ impl<'o> Mesher<'o> {
         let f = &self.front;
         let (a, b) = (f.origin(e), f.dest(e));
         let (pa, pb) = (f.pos(a), f.pos(b));
-        let reach = DVec2::splat(radius);
+        let reach = DVec2::splat(radius + f.reach());
         self.cands.clear();
         let cands = &mut self.cands;
         f.grid.for_each_in_box(ideal - reach, ideal + reach, |i| {
@@ -390,7 +426,7 @@ impl<'o> Mesher<'o> {
 
     /// Four- and five-edge loops: the triangulation (a fan) with the best
     /// worst triangle, taken one ear at a time.
-    fn try_small_loop(&mut self, e: u32) -> Result<Option<StepKind>, MeshError> {
+    fn try_small_loop(&mut self, e: u32, acc: Accept) -> Result<Option<StepKind>, MeshError> {
         let f = &self.front;
         let mut ring = vec![e];
         let mut x = f.next(e);
@@ -416,7 +452,7 @@ impl<'o> Mesher<'o> {
         fans.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)));
         for (_, k) in fans {
             // The ear (k, k+1, k+2): apex step on ring[k+1] with apex at vertex k, leaving by ring[k].
-            if let Some(kind) = self.try_apex(ring[(k + 1) % m], ring[k], Accept::ANY)? {
+            if let Some(kind) = self.try_apex(ring[(k + 1) % m], ring[k], acc)? {
                 return Ok(Some(kind));
             }
         }
@@ -504,8 +540,8 @@ impl<'o> Mesher<'o> {
         // at v[i] leaves along it.
         let existing = |i: usize| t.corner[i].is_some_and(|c| f.dest(c.out) == t.v[(i + 1) % 3]);
         let new_sides: [bool; 3] = [!existing(0), !existing(1), !existing(2)];
-        let lo = p0.min(p1).min(p2) - DVec2::splat(f.max_len());
-        let hi = p0.max(p1).max(p2) + DVec2::splat(f.max_len());
+        let lo = p0.min(p1).min(p2) - DVec2::splat(f.reach());
+        let hi = p0.max(p1).max(p2) + DVec2::splat(f.reach());
         self.near.clear();
         let near = &mut self.near;
         f.grid.for_each_in_box(lo, hi, |i| near.push(i));
@@ -555,10 +591,10 @@ impl<'o> Mesher<'o> {
             let (j, k) = ((i + 1) % 3, (i + 2) % 3);
             let x = t.p[i];
             let (out_end, in_end) = (f.dest(c.out), f.origin(c.inc));
-            let before =
-                out_end == t.v[j] || geom::sweep_angle(x, f.pos(out_end), t.p[j]) >= acc.min_front;
-            let after =
-                in_end == t.v[k] || geom::sweep_angle(x, t.p[k], f.pos(in_end)) >= acc.min_front;
+            let before = out_end == t.v[j]
+                || geom::sweep_at_least(x, f.pos(out_end), t.p[j], acc.min_front_cos);
+            let after = in_end == t.v[k]
+                || geom::sweep_at_least(x, t.p[k], f.pos(in_end), acc.min_front_cos);
             before && after
         })
     }
