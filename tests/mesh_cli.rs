@@ -78,3 +78,64 @@ fn bad_input_exit_codes() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("intersect"));
 }
+
+#[test]
+fn svg_and_frames_outputs() {
+    let dir = tempfile::tempdir().unwrap();
+    let (svg, frames, steps) = (
+        dir.path().join("m.svg"),
+        dir.path().join("frames"),
+        dir.path().join("s.jsonl"),
+    );
+    let o = chimesh(&[
+        "mesh",
+        "annulus",
+        "--h",
+        "0.1",
+        "-o",
+        svg.to_str().unwrap(),
+        "--steps",
+        steps.to_str().unwrap(),
+        "--frames",
+        frames.to_str().unwrap(),
+        "--every",
+        "7",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let picture = std::fs::read_to_string(&svg).unwrap();
+    let n_steps = std::fs::read_to_string(&steps).unwrap().lines().count();
+    let n_frames = std::fs::read_dir(&frames)
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .path()
+                .extension()
+                .is_some_and(|x| x == "svg")
+        })
+        .count();
+    assert_eq!(n_frames, n_steps.div_ceil(7) + 1);
+    assert!(frames.join("index.html").exists());
+    // The planar picture: one filled polygon per triangle.
+    let summary = String::from_utf8_lossy(&o.stdout);
+    let triangles: usize = summary
+        .split("triangles  ")
+        .nth(1)
+        .and_then(|s| s.split(',').next())
+        .unwrap()
+        .trim()
+        .parse()
+        .unwrap();
+    assert_eq!(picture.matches("<polygon").count(), triangles);
+    assert!(summary.contains("min angle per triangle, 5° bins"));
+    // Frames show the front as it advanced: smoothing afterwards is refused.
+    let o = chimesh(&[
+        "mesh",
+        "square",
+        "--smooth",
+        "1",
+        "--frames",
+        frames.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+}

@@ -5,8 +5,10 @@ use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use chimesh::front::{self, Domain, MeshOptions, MeshOutput, QualityReport};
+use chimesh::front::{self, Domain, MeshOptions, MeshOutput, QualityReport, StepKind};
 use chimesh::io::{self, Format};
+use chimesh::render::{self, PlanarStyle, StepCase};
+use chimesh::VertexId;
 
 use super::CliError;
 
@@ -21,9 +23,18 @@ pub struct Args {
     /// Laplacian smoothing passes (never inverting, never lowering a star's worst angle).
     #[arg(long, default_value_t = 0)]
     pub smooth: u32,
-    /// Output files; the format follows the extension.
+    /// Output files; the format follows the extension (.ply, .obj, .svg).
     #[arg(short = 'o', long = "output")]
     pub outputs: Vec<PathBuf>,
+    /// Vertex and face ids in SVG output (small meshes only).
+    #[arg(long)]
+    pub label: bool,
+    /// Write numbered SVG frames of the advancing front and an index.html into DIR.
+    #[arg(long, value_name = "DIR")]
+    pub frames: Option<PathBuf>,
+    /// With --frames: one frame every K steps (plus the first and the last).
+    #[arg(long, value_name = "K", default_value_t = 1, requires = "frames")]
+    pub every: usize,
     /// Write the step log (kind, ΔV, ΔE, ΔF, counts) as JSON lines.
     #[arg(long)]
     pub steps: Option<PathBuf>,
@@ -40,6 +51,12 @@ const PROGRESS_MIN_TRIANGLES: f64 = 1e6;
 
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
     let formats = output_formats(&args.outputs)?;
+    if args.frames.is_some() && args.smooth > 0 {
+        return Err(CliError::Message {
+            message: "--frames shows the front as it advanced; it cannot be combined with --smooth, which moves vertices afterwards".into(),
+            code: 2,
+        });
+    }
     let domain = Domain::from_spec(&args.domain, args.h).map_err(|e| CliError::Message {
         message: e.to_string(),
         code: 2,
@@ -47,18 +64,16 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     let opts = MeshOptions {
         smooth: args.smooth,
         audit: args.audit,
-        record_steps: args.steps.is_some(),
+        record_steps: args.steps.is_some() || args.frames.is_some(),
         ..MeshOptions::new(args.h)
     };
     let out = mesh_with_progress(&domain, &opts)?;
     if let Some(path) = &args.steps {
         io::write_atomic(path, &steps_jsonl(&out))?;
     }
-    if !formats.is_empty() {
-        let doc = io::Document::from_mesh(&out.mesh);
-        for (path, format) in args.outputs.iter().zip(formats) {
-            io::write(path, &doc, format)?;
-        }
+    write_outputs(&args, &out, &formats)?;
+    if let Some(dir) = &args.frames {
+        write_frames(dir, &out, args.every)?;
     }
     let mut stdout = std::io::stdout().lock();
     let text = if args.json {
@@ -105,20 +120,102 @@ fn mesh_with_progress(domain: &Domain, opts: &MeshOptions) -> Result<MeshOutput,
     })
 }
 
+/// A mesh file, or a picture.
+enum Output {
+    Mesh(Format),
+    Svg,
+}
+
 /// Every output's format, checked before any work is done.
-fn output_formats(outputs: &[PathBuf]) -> Result<Vec<Format>, CliError> {
+fn output_formats(outputs: &[PathBuf]) -> Result<Vec<Output>, CliError> {
     outputs
         .iter()
         .map(|p| {
-            Format::from_path(p).ok_or_else(|| CliError::Message {
-                message: format!(
-                    "{}: cannot tell the output format: use a .ply or .obj name",
-                    p.display()
-                ),
-                code: 2,
-            })
+            let is_svg = p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg"));
+            if is_svg {
+                return Ok(Output::Svg);
+            }
+            Format::from_path(p)
+                .map(Output::Mesh)
+                .ok_or_else(|| CliError::Message {
+                    message: format!(
+                        "{}: cannot tell the output format: use a .ply, .obj or .svg name",
+                        p.display()
+                    ),
+                    code: 2,
+                })
         })
         .collect()
+}
+
+fn write_outputs(args: &Args, out: &MeshOutput, formats: &[Output]) -> Result<(), CliError> {
+    let doc = io::Document::from_mesh(&out.mesh);
+    for (path, format) in args.outputs.iter().zip(formats) {
+        match format {
+            Output::Mesh(f) => {
+                io::write(path, &doc, *f)?;
+            }
+            Output::Svg => {
+                let style = PlanarStyle {
+                    labels: args.label,
+                    title: Some(format!("{} (h = {})", args.domain, args.h)),
+                    ..PlanarStyle::default()
+                };
+                io::write_atomic(path, render::planar_svg(&out.mesh, &style).as_bytes())?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The frames are replayed from the final mesh and the step log: the
+/// mesher numbers the discretized boundary first, loop by loop.
+fn write_frames(dir: &std::path::Path, out: &MeshOutput, every: usize) -> Result<(), CliError> {
+    let frame_error = |e: render::FrameError| CliError::Message {
+        message: format!("{}: {e}", dir.display()),
+        code: 2,
+    };
+    let mut first = 0;
+    let boundary: Vec<Vec<VertexId>> = out
+        .boundary
+        .iter()
+        .map(|l| {
+            let ids = (first..first + l.len()).map(VertexId::new).collect();
+            first += l.len();
+            ids
+        })
+        .collect();
+    let steps: Vec<(StepCase, usize)> = out
+        .steps
+        .iter()
+        .map(|s| (step_case(s.kind), s.f as usize))
+        .collect();
+    let replay = render::replay_frames(&out.mesh, &boundary, &steps, every).map_err(frame_error)?;
+    std::fs::create_dir_all(dir).map_err(|e| CliError::Message {
+        message: format!("{}: cannot create the frames directory: {e}", dir.display()),
+        code: 2,
+    })?;
+    let n = replay.len();
+    for frame in replay {
+        let frame = frame.map_err(frame_error)?;
+        io::write_atomic(&dir.join(&frame.file_name), frame.svg.as_bytes())?;
+    }
+    io::write_atomic(
+        &dir.join("index.html"),
+        render::frames_index_html(n).as_bytes(),
+    )?;
+    Ok(())
+}
+
+fn step_case(kind: StepKind) -> StepCase {
+    match kind {
+        StepKind::Close => StepCase::Close,
+        StepKind::AdvanceTwo => StepCase::AdvanceTwo,
+        StepKind::AdvanceOne => StepCase::AdvanceOne,
+        StepKind::Split => StepCase::Split,
+        StepKind::Merge => StepCase::Merge,
+        StepKind::Finish => StepCase::Finish,
+    }
 }
 
 fn steps_jsonl(out: &MeshOutput) -> Vec<u8> {
@@ -143,6 +240,7 @@ fn summary_json(args: &Args, out: &MeshOutput) -> String {
         "quality": out.quality,
         "quality_before_smoothing": out.quality_raw,
         "smoothing_moves": out.smoothing_moves,
+        "min_angle_histogram": render::min_angle_histogram(&out.mesh),
     });
     let mut s = serde_json::to_string_pretty(&v).unwrap_or_default();
     s.push('\n');
@@ -193,5 +291,7 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
         ));
     }
     s.push_str(&quality_lines(q));
+    s.push_str("min angle per triangle, 5° bins:\n");
+    s.push_str(&render::min_angle_histogram(&out.mesh).to_text(40));
     s
 }
