@@ -47,6 +47,11 @@ def main():
     ms.add_mesh(cube_quads(), "cube")
     ms.save_current_mesh(os.path.join(OUT, "meshlab-cube-quads.ply"), binary=False)
     ms.save_current_mesh(os.path.join(OUT, "meshlab-cube-quads.obj"), save_polygonal=True)
+    # The same mesh through both tools: MeshLab re-saves OpenMesh's cube, so
+    # `chimesh diff` must find them equal although MeshLab reorders.
+    ms.load_new_mesh(os.path.join(OUT, "openmesh-cube-quads.obj"))
+    ms.save_current_mesh(os.path.join(OUT, "meshlab-resave-of-openmesh-cube-quads.obj"), save_polygonal=True,
+                         save_vertex_normal=False)
 
 
 if __name__ == "__main__":
