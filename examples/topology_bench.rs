@@ -42,15 +42,49 @@ fn non_manifold(n: u32, pages: u32, dups: u32) -> (usize, Vec<[u32; 3]>) {
     (v, t)
 }
 
-fn time<T>(f: impl FnOnce() -> T) -> (T, f64) {
-    let start = Instant::now();
+/// Wall-clock seconds, and this thread's CPU seconds where Linux tells
+/// (/proc/thread-self/stat, 10 ms ticks): on a shared machine the CPU time is
+/// what the work costs, the wall time includes waiting for a core.
+fn time<T>(f: impl FnOnce() -> T) -> (T, Seconds) {
+    let (start, cpu0) = (Instant::now(), thread_cpu());
     let out = f();
-    (out, start.elapsed().as_secs_f64())
+    let cpu = thread_cpu().zip(cpu0).map(|(b, a)| b - a);
+    (
+        out,
+        Seconds {
+            wall: start.elapsed().as_secs_f64(),
+            cpu,
+        },
+    )
 }
 
-fn line(case: &str, faces: usize, build: f64, rep: f64, r: &TopologyReport) {
+#[derive(Clone, Copy)]
+struct Seconds {
+    wall: f64,
+    cpu: Option<f64>,
+}
+
+impl std::fmt::Display for Seconds {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.cpu {
+            Some(c) => write!(f, "{:>7.3} s (cpu {:.2} s)", self.wall, c),
+            None => write!(f, "{:>7.3} s", self.wall),
+        }
+    }
+}
+
+fn thread_cpu() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").ok()?;
+    // Fields after the parenthesized command name; utime and stime are 14 and 15.
+    let rest = &stat[stat.rfind(')')? + 2..];
+    let fields: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: f64 = fields.get(11)?.parse::<f64>().ok()? + fields.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
+}
+
+fn line(case: &str, faces: usize, build: Seconds, rep: Seconds, r: &TopologyReport) {
     println!(
-        "{case:<44} faces {faces:>8}  build {build:>7.3} s  report {rep:>7.3} s  ({:?}; chi {}, H = {})",
+        "{case:<44} faces {faces:>8}  build {build}  report {rep}  ({:?}; chi {}, H = {})",
         r.homology_method,
         r.euler_characteristic,
         r.homology_z.join(", ")
@@ -104,8 +138,8 @@ fn main() {
     println!(
         "ratios: exact/closed on the {}-face torus {:.1}x; on the {}-face torus {:.1}x",
         2 * n_big * n_big,
-        t_exact_big / t_closed,
+        t_exact_big.wall / t_closed.wall,
         2 * n_small * n_small,
-        t_e / t_c
+        t_e.wall / t_c.wall
     );
 }

@@ -129,10 +129,8 @@ fn build(mesh: &Mesh, force_exact: bool) -> TopologyReport {
         isolated_vertices: defects.isolated_vertices,
         euler_characteristic: mesh.euler_characteristic(),
         components: components.count(),
-        boundary_edges: mesh
-            .edges()
-            .filter(|&e| mesh.edge_face_count(e) == 1)
-            .count(),
+        // An edge with one face has exactly one true-boundary free half-edge.
+        boundary_edges: mesh.halfedges().filter(|&h| mesh.is_boundary(h)).count(),
         boundary_loops: loops.len(),
         non_manifold_edges: defects.non_manifold_edges,
         non_manifold_vertices: defects.non_manifold_vertices,
