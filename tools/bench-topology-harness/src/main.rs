@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use chimesh::topology::{report, report_exact, TopologyReport};
 use chimesh::Mesh;
-use glam::DVec3;
+use chimesh::glam::DVec3;
 
 /// The n×n torus grid (vertex (i, j) = (j mod n)·n + (i mod n)), 2n² triangles.
 fn torus_triangles(n: u32) -> Vec<[u32; 3]> {
