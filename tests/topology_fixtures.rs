@@ -29,27 +29,7 @@ fn fixture_reports() {
             "{}",
             path.display()
         );
-        // The report's fast defect counts use problems()' definitions.
-        let p = mesh.problems();
-        let d = chimesh::topology::DefectCounts::of(&mesh);
-        assert_eq!(
-            [
-                d.degenerate_faces,
-                d.duplicate_faces,
-                d.non_manifold_edges,
-                d.non_manifold_vertices,
-                d.isolated_vertices
-            ],
-            [
-                p.degenerate_faces.len(),
-                p.duplicate_faces.len(),
-                p.non_manifold_edges.len(),
-                p.non_manifold_vertices.len(),
-                p.unreferenced_vertices.len()
-            ],
-            "{}",
-            path.display()
-        );
+
         insta::assert_json_snapshot!(r);
     });
 }

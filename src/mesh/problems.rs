@@ -40,14 +40,13 @@ impl MeshProblems {
 }
 
 impl Mesh {
-    /// Finds every problem listed in [`MeshProblems`].
+    /// Finds every problem listed in [`MeshProblems`], in linear time
+    /// (plus a sort of each small bucket of faces sharing a smallest vertex).
     pub fn problems(&self) -> MeshProblems {
+        let sorted = SortedFaces::of(self);
         MeshProblems {
-            degenerate_faces: self
-                .faces()
-                .filter(|&f| self.is_degenerate_face(f))
-                .collect(),
-            duplicate_faces: self.duplicate_faces(),
+            degenerate_faces: self.faces().filter(|&f| sorted.is_degenerate(f)).collect(),
+            duplicate_faces: sorted.duplicates(self.n_vertices()),
             non_manifold_edges: self.non_manifold_edges().collect(),
             non_manifold_vertices: self.non_manifold_vertices(),
             unreferenced_vertices: self.vertices().filter(|&v| self.is_isolated(v)).collect(),
@@ -67,40 +66,8 @@ impl Mesh {
     /// Fewer than 3 corners, or a vertex repeated.
     pub fn is_degenerate_face(&self, f: FaceId) -> bool {
         let mut vs: Vec<VertexId> = self.face_vertices(f).collect();
-        let degree = vs.len();
         vs.sort_unstable();
-        vs.dedup();
-        degree < 3 || vs.len() < degree
-    }
-
-    fn duplicate_faces(&self) -> Vec<DuplicateFace> {
-        let list = self.to_face_list();
-        let mut sorted = list.clone();
-        for i in 0..sorted.len() {
-            let (a, b) = (
-                sorted.offsets()[i] as usize,
-                sorted.offsets()[i + 1] as usize,
-            );
-            sorted.indices_mut()[a..b].sort_unstable();
-        }
-        let mut order: Vec<u32> = (0..list.len() as u32).collect();
-        order.sort_by(|&a, &b| {
-            sorted
-                .face(a as usize)
-                .cmp(sorted.face(b as usize))
-                .then(a.cmp(&b))
-        });
-        let mut dups: Vec<DuplicateFace> = order
-            .chunk_by(|&a, &b| sorted.face(a as usize) == sorted.face(b as usize))
-            .flat_map(|run| {
-                run[1..].iter().map(move |&f| DuplicateFace {
-                    face: FaceId(f),
-                    same_as: FaceId(run[0]),
-                })
-            })
-            .collect();
-        dups.sort_unstable_by_key(|d| d.face);
-        dups
+        is_degenerate(&vs)
     }
 
     /// Vertices where the faces do not form one fan or one closed cycle:
@@ -132,5 +99,79 @@ impl Mesh {
                 reached as u32 != corners[i]
             })
             .collect()
+    }
+}
+
+/// A face's sorted vertex ids: fewer than 3, or one repeated.
+fn is_degenerate<T: PartialEq>(sorted: &[T]) -> bool {
+    sorted.len() < 3 || sorted.windows(2).any(|w| w[0] == w[1])
+}
+
+/// Each face's vertex ids, sorted, stored flat (one allocation for all faces).
+struct SortedFaces {
+    offsets: Vec<u32>,
+    vertices: Vec<u32>,
+}
+
+impl SortedFaces {
+    fn of(mesh: &Mesh) -> Self {
+        let mut offsets = Vec::with_capacity(mesh.n_faces() + 1);
+        let mut vertices = Vec::with_capacity(mesh.n_halfedges());
+        offsets.push(0);
+        for f in mesh.faces() {
+            let start = vertices.len();
+            vertices.extend(mesh.face_vertices(f).map(|v| v.raw()));
+            vertices[start..].sort_unstable();
+            offsets.push(vertices.len() as u32);
+        }
+        Self { offsets, vertices }
+    }
+
+    fn face(&self, f: usize) -> &[u32] {
+        &self.vertices[self.offsets[f] as usize..self.offsets[f + 1] as usize]
+    }
+
+    fn is_degenerate(&self, f: FaceId) -> bool {
+        is_degenerate(self.face(f.index()))
+    }
+
+    /// Faces whose vertex set equals an earlier face's. Equal sets share
+    /// their smallest vertex, so a counting sort by it leaves tiny buckets.
+    fn duplicates(&self, n_vertices: usize) -> Vec<DuplicateFace> {
+        let n_faces = self.offsets.len() - 1;
+        let mut start = vec![0u32; n_vertices + 1];
+        for f in 0..n_faces {
+            start[self.face(f)[0] as usize + 1] += 1;
+        }
+        for i in 1..start.len() {
+            start[i] += start[i - 1];
+        }
+        let mut fill = start.clone();
+        let mut order = vec![0u32; n_faces];
+        for f in 0..n_faces {
+            let b = self.face(f)[0] as usize;
+            order[fill[b] as usize] = f as u32;
+            fill[b] += 1;
+        }
+        let mut dups = Vec::new();
+        for w in start.windows(2) {
+            let bucket = &mut order[w[0] as usize..w[1] as usize];
+            if bucket.len() < 2 {
+                continue;
+            }
+            bucket.sort_unstable_by(|&a, &b| {
+                self.face(a as usize)
+                    .cmp(self.face(b as usize))
+                    .then(a.cmp(&b))
+            });
+            for run in bucket.chunk_by(|&a, &b| self.face(a as usize) == self.face(b as usize)) {
+                dups.extend(run[1..].iter().map(|&f| DuplicateFace {
+                    face: FaceId(f),
+                    same_as: FaceId(run[0]),
+                }));
+            }
+        }
+        dups.sort_unstable_by_key(|d| d.face);
+        dups
     }
 }

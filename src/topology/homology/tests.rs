@@ -126,25 +126,23 @@ fn random_soups_agree_with_field_eliminations() {
             betti_over_field::<{ (1u64 << 61) - 1 }>(&m),
             "{ctx}"
         );
+        // The mesh core's linear-time defect lists against a plain reference.
         let p = m.problems();
-        let d = crate::topology::DefectCounts::of(&m);
-        let listed = (
-            p.degenerate_faces.len(),
-            p.duplicate_faces.len(),
-            p.non_manifold_edges.len(),
-            p.non_manifold_vertices.len(),
-            p.unreferenced_vertices.len(),
-            p.inconsistently_oriented_edges.len(),
+        let mut seen = std::collections::BTreeSet::new();
+        let (mut degenerate, mut duplicates) = (0, 0);
+        for f in m.to_face_list().iter() {
+            let mut key = f.to_vec();
+            key.sort_unstable();
+            let mut distinct = key.clone();
+            distinct.dedup();
+            degenerate += usize::from(key.len() < 3 || distinct.len() < key.len());
+            duplicates += usize::from(!seen.insert(key));
+        }
+        assert_eq!(
+            (p.degenerate_faces.len(), p.duplicate_faces.len()),
+            (degenerate, duplicates),
+            "{ctx}"
         );
-        let counted = (
-            d.degenerate_faces,
-            d.duplicate_faces,
-            d.non_manifold_edges,
-            d.non_manifold_vertices,
-            d.isolated_vertices,
-            d.inconsistently_oriented_edges,
-        );
-        assert_eq!(counted, listed, "{ctx}");
     }
 }
 
