@@ -36,6 +36,10 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         println!("{text}");
     } else {
         print!("{}", table(&args.file.display().to_string(), &report));
+        if mesh.n_faces() > 0 {
+            println!("min angle per face, 5° bins:");
+            print!("{}", chimesh::render::min_angle_histogram(&mesh).to_text(40));
+        }
     }
     Ok(ExitCode::SUCCESS)
 }
