@@ -2,105 +2,15 @@
 //! topology report (closed forms at every resolution, exact elimination at
 //! the coarser ones and at the smallest accepted grid).
 
+mod ground_truth;
+
 use chimesh::surface::{self, SurfaceKind, SurfaceOptions};
 use chimesh::topology::{report, report_exact, HomologyMethod, TopologyReport};
-
-struct Truth {
-    boundary_loops: usize,
-    orientable: bool,
-    genus: Option<u64>,
-    crosscaps: Option<u64>,
-    name: &'static str,
-    homology: [&'static str; 3],
-    betti_z2: [u64; 3],
-    betti_q: [u64; 3],
-}
+use ground_truth::Truth;
 
 /// Issue 4's table, row by row.
 fn truth(kind: SurfaceKind) -> Truth {
-    let row =
-        |boundary_loops, orientable, genus, crosscaps, name, homology, betti_z2, betti_q| Truth {
-            boundary_loops,
-            orientable,
-            genus,
-            crosscaps,
-            name,
-            homology,
-            betti_z2,
-            betti_q,
-        };
-    match kind {
-        SurfaceKind::Disk => row(
-            1,
-            true,
-            Some(0),
-            None,
-            "disk",
-            ["Z", "0", "0"],
-            [1, 0, 0],
-            [1, 0, 0],
-        ),
-        SurfaceKind::Cylinder => row(
-            2,
-            true,
-            Some(0),
-            None,
-            "cylinder",
-            ["Z", "Z", "0"],
-            [1, 1, 0],
-            [1, 1, 0],
-        ),
-        SurfaceKind::Mobius => row(
-            1,
-            false,
-            None,
-            Some(1),
-            "Möbius band",
-            ["Z", "Z", "0"],
-            [1, 1, 0],
-            [1, 1, 0],
-        ),
-        SurfaceKind::Torus => row(
-            0,
-            true,
-            Some(1),
-            None,
-            "torus",
-            ["Z", "Z^2", "Z"],
-            [1, 2, 1],
-            [1, 2, 1],
-        ),
-        SurfaceKind::Klein => row(
-            0,
-            false,
-            None,
-            Some(2),
-            "Klein bottle",
-            ["Z", "Z + Z/2", "0"],
-            [1, 2, 1],
-            [1, 1, 0],
-        ),
-        SurfaceKind::Rp2 => row(
-            0,
-            false,
-            None,
-            Some(1),
-            "projective plane",
-            ["Z", "Z/2", "0"],
-            [1, 1, 1],
-            [1, 0, 0],
-        ),
-        SurfaceKind::Sphere => row(
-            0,
-            true,
-            Some(0),
-            None,
-            "sphere",
-            ["Z", "0", "Z"],
-            [1, 0, 1],
-            [1, 0, 1],
-        ),
-    }
+    ground_truth::truth(kind.name())
 }
 
 fn assert_matches(kind: SurfaceKind, r: &TopologyReport, ctx: &str) {
@@ -111,6 +21,7 @@ fn assert_matches(kind: SurfaceKind, r: &TopologyReport, ctx: &str) {
         "{ctx}: χ"
     );
     assert_eq!(r.components, 1, "{ctx}");
+    assert_eq!(r.euler_characteristic, t.euler, "{ctx}: χ");
     assert_eq!(r.boundary_loops, t.boundary_loops, "{ctx}: boundary loops");
     assert!(r.manifold, "{ctx}: manifold");
     assert_eq!(

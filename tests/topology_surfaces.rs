@@ -2,117 +2,23 @@
 //! resolution where the quotient is simplicial, through both the closed
 //! forms and the exact elimination.
 
+mod ground_truth;
 mod topology_support;
 
 use chimesh::topology::{report, report_exact, HomologyMethod, TopologyReport};
+use ground_truth::Truth;
 use topology_support::{glued_square, Gluing, ALL};
 
-struct Truth {
-    euler: i64,
-    boundary_loops: usize,
-    orientable: bool,
-    genus: Option<u64>,
-    crosscaps: Option<u64>,
-    name: &'static str,
-    homology: [&'static str; 3],
-    betti_z2: [u64; 3],
-    betti_q: [u64; 3],
-}
-
 fn truth(kind: Gluing) -> Truth {
-    let t =
-        |euler, boundary_loops, orientable, genus, crosscaps, name, homology, betti_z2, betti_q| {
-            Truth {
-                euler,
-                boundary_loops,
-                orientable,
-                genus,
-                crosscaps,
-                name,
-                homology,
-                betti_z2,
-                betti_q,
-            }
-        };
-    match kind {
-        Gluing::Disk => t(
-            1,
-            1,
-            true,
-            Some(0),
-            None,
-            "disk",
-            ["Z", "0", "0"],
-            [1, 0, 0],
-            [1, 0, 0],
-        ),
-        Gluing::Cylinder => t(
-            0,
-            2,
-            true,
-            Some(0),
-            None,
-            "cylinder",
-            ["Z", "Z", "0"],
-            [1, 1, 0],
-            [1, 1, 0],
-        ),
-        Gluing::Mobius => t(
-            0,
-            1,
-            false,
-            None,
-            Some(1),
-            "Möbius band",
-            ["Z", "Z", "0"],
-            [1, 1, 0],
-            [1, 1, 0],
-        ),
-        Gluing::Torus => t(
-            0,
-            0,
-            true,
-            Some(1),
-            None,
-            "torus",
-            ["Z", "Z^2", "Z"],
-            [1, 2, 1],
-            [1, 2, 1],
-        ),
-        Gluing::Klein => t(
-            0,
-            0,
-            false,
-            None,
-            Some(2),
-            "Klein bottle",
-            ["Z", "Z + Z/2", "0"],
-            [1, 2, 1],
-            [1, 1, 0],
-        ),
-        Gluing::ProjectivePlane => t(
-            1,
-            0,
-            false,
-            None,
-            Some(1),
-            "projective plane",
-            ["Z", "Z/2", "0"],
-            [1, 1, 1],
-            [1, 0, 0],
-        ),
-        Gluing::Sphere => t(
-            2,
-            0,
-            true,
-            Some(0),
-            None,
-            "sphere",
-            ["Z", "0", "Z"],
-            [1, 0, 1],
-            [1, 0, 1],
-        ),
-    }
+    ground_truth::truth(match kind {
+        Gluing::Disk => "disk",
+        Gluing::Cylinder => "cylinder",
+        Gluing::Mobius => "mobius",
+        Gluing::Torus => "torus",
+        Gluing::Klein => "klein",
+        Gluing::ProjectivePlane => "rp2",
+        Gluing::Sphere => "sphere",
+    })
 }
 
 fn check(kind: Gluing, n: usize, r: &TopologyReport) {

@@ -38,7 +38,10 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         print!("{}", table(&args.file.display().to_string(), &report));
         if mesh.n_faces() > 0 {
             println!("min angle per face, 5° bins:");
-            print!("{}", chimesh::render::min_angle_histogram(&mesh).to_text(40));
+            print!(
+                "{}",
+                chimesh::render::min_angle_histogram(&mesh).to_text(40)
+            );
         }
     }
     Ok(ExitCode::SUCCESS)
