@@ -84,6 +84,12 @@ pub enum DomainError {
     HoleWithoutPoint { x: f64, y: f64 },
     #[error("a {what} must be a positive finite number, got {value}")]
     BadParameter { what: &'static str, value: f64 },
+    /// A geometric error in a file's boundary, with the file named.
+    #[error("{path}: {source}")]
+    InFile {
+        path: String,
+        source: Box<DomainError>,
+    },
 }
 
 impl Domain {

@@ -102,9 +102,14 @@ pub(super) fn parse(text: &str, source: &str) -> Result<Domain, DomainError> {
     let (vertices, base) = read_vertices(&mut lines)?;
     let segments = read_segments(&mut lines, vertices.len(), base)?;
     let hole_points = read_holes(&mut lines)?;
-    let (loops, refs) = trace_loops(&vertices, &segments, base)?;
-    let (outer, holes) = check_and_classify(loops, &refs)?;
-    check_hole_points(&holes, &hole_points)?;
+    // Geometric errors name segments and vertices; say which file they are in.
+    let named = |e: DomainError| DomainError::InFile {
+        path: source.to_string(),
+        source: Box::new(e),
+    };
+    let (loops, refs) = trace_loops(&vertices, &segments, base).map_err(named)?;
+    let (outer, holes) = check_and_classify(loops, &refs).map_err(named)?;
+    check_hole_points(&holes, &hole_points).map_err(named)?;
     Ok(normalise(outer, holes))
 }
 
