@@ -55,7 +55,10 @@ fn bad_poly_files_are_named_errors() {
             err.contains(needle),
             "{name}: got `{err}`, expected it to contain `{needle}`"
         );
-        assert!(err.contains(name), "{name}: the error must name the file: `{err}`");
+        assert!(
+            err.contains(name),
+            "{name}: the error must name the file: `{err}`"
+        );
     }
     let missing = Domain::read_poly(&fixture("no-such.poly"))
         .unwrap_err()
