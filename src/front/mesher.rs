@@ -631,6 +631,29 @@ impl<'o> Mesher<'o> {
         ))
     }
 
+    /// The close case on either side: two consecutive front edges of loop
+    /// `lp` give way to one new edge `from → to` (free half-edge `he`)
+    /// between `before` and `after`.
+    fn close_two(
+        &mut self,
+        gone: [u32; 2],
+        (from, to): (u32, u32),
+        lp: u32,
+        he: u32,
+        (before, after): (u32, u32),
+    ) -> StepKind {
+        let fr = &mut self.front;
+        for g in gone {
+            fr.kill(g);
+        }
+        let new = fr.add_edge(from, to, lp, he);
+        fr.link(before, new);
+        fr.link(new, after);
+        fr.loop_len[lp as usize] -= 1;
+        self.push(new);
+        StepKind::Close
+    }
+
     fn apply_apex(&mut self, e: u32, v_out: u32) -> Result<StepKind, MeshError> {
         let f = &self.front;
         let (pe, ne) = (f.prev(e), f.next(e));
@@ -654,23 +677,9 @@ impl<'o> Mesher<'o> {
             fr.loop_len[lp as usize] = 0;
             StepKind::Finish
         } else if v_in == ne {
-            fr.kill(e);
-            fr.kill(ne);
-            let av = fr.add_edge(a, v, lp, he_av);
-            fr.link(pe, av);
-            fr.link(av, v_out);
-            fr.loop_len[lp as usize] -= 1;
-            self.push(av);
-            StepKind::Close
+            self.close_two([e, ne], (a, v), lp, he_av, (pe, v_out))
         } else if v_out == pe {
-            fr.kill(e);
-            fr.kill(pe);
-            let vb = fr.add_edge(v, b, lp, he_vb);
-            fr.link(v_in, vb);
-            fr.link(vb, ne);
-            fr.loop_len[lp as usize] -= 1;
-            self.push(vb);
-            StepKind::Close
+            self.close_two([e, pe], (v, b), lp, he_vb, (v_in, ne))
         } else {
             let lv = fr.e(v_out).lp;
             fr.kill(e);
