@@ -121,6 +121,53 @@ pub fn sweep_at_least(v: DVec2, from: DVec2, to: DVec2, cos_theta: f64) -> bool 
     a.dot(b) <= cos_theta * (a.length_squared() * b.length_squared()).sqrt()
 }
 
+/// Whether every interior angle of the anticlockwise triangle `a, b, c` is
+/// at least θ (θ ≤ 60°), given cos θ: the smallest angle is the one facing
+/// the shortest side, so one law-of-cosines test decides, with no atan2.
+#[inline]
+pub fn min_angle_at_least(a: DVec2, b: DVec2, c: DVec2, cos_theta: f64) -> bool {
+    let (la, lb, lc) = (
+        b.distance_squared(c),
+        c.distance_squared(a),
+        a.distance_squared(b),
+    );
+    let (short, x, y) = if la <= lb && la <= lc {
+        (la, lb, lc)
+    } else if lb <= lc {
+        (lb, lc, la)
+    } else {
+        (lc, la, lb)
+    };
+    x + y - short <= 2.0 * cos_theta * (x * y).sqrt()
+}
+
+/// The smallest interior angle (radians) of the triangle `a, b, c`.
+#[inline]
+pub fn triangle_min_angle(a: DVec2, b: DVec2, c: DVec2) -> f64 {
+    angle_facing(a, b, c, f64::min)
+}
+
+/// The largest interior angle (radians) of the triangle `a, b, c`.
+#[inline]
+pub fn triangle_max_angle(a: DVec2, b: DVec2, c: DVec2) -> f64 {
+    angle_facing(a, b, c, f64::max)
+}
+
+/// The angle facing the side that `pick` selects by squared length (the
+/// shortest side faces the smallest angle, the longest the largest), from
+/// tan A = 2|cross| / (b² + c² − a²): one atan2, accurate for slivers.
+#[inline]
+fn angle_facing(a: DVec2, b: DVec2, c: DVec2, pick: fn(f64, f64) -> f64) -> f64 {
+    let (la, lb, lc) = (
+        b.distance_squared(c),
+        c.distance_squared(a),
+        a.distance_squared(b),
+    );
+    let side = pick(pick(la, lb), lc);
+    let twice_area = (b - a).perp_dot(c - a).abs();
+    (2.0 * twice_area).atan2(la + lb + lc - 2.0 * side)
+}
+
 /// Interior angles (radians) of the triangle `a, b, c`.
 pub fn triangle_angles(a: DVec2, b: DVec2, c: DVec2) -> [f64; 3] {
     let angle = |p: DVec2, q: DVec2, r: DVec2| {

@@ -32,6 +32,13 @@ fn star(angles: &[f64], radii: &[f64]) -> Vec<DVec2> {
         .collect()
 }
 
+fn soak_cases(default: u32) -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|c| c.parse().ok())
+        .unwrap_or(default)
+}
+
 fn arb_star() -> impl Strategy<Value = Vec<DVec2>> {
     (3usize..200).prop_flat_map(|n| {
         (
@@ -43,7 +50,8 @@ fn arb_star() -> impl Strategy<Value = Vec<DVec2>> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 40, ..ProptestConfig::default() })]
+    // 40 cases in CI; PROPTEST_CASES=2000 for a long soak.
+    #![proptest_config(ProptestConfig { cases: soak_cases(40), ..ProptestConfig::default() })]
 
     #[test]
     fn random_star_polygons(poly in arb_star(), h in 0.04f64..0.4) {

@@ -149,11 +149,13 @@ fn output_formats(outputs: &[PathBuf]) -> Result<Vec<Output>, CliError> {
 }
 
 fn write_outputs(args: &Args, out: &MeshOutput, formats: &[Output]) -> Result<(), CliError> {
-    let doc = io::Document::from_mesh(&out.mesh);
+    // Built on first use: a run with only pictures (or none) never needs it.
+    let mut doc = None;
     for (path, format) in args.outputs.iter().zip(formats) {
         match format {
             Output::Mesh(f) => {
-                io::write(path, &doc, *f)?;
+                let doc = doc.get_or_insert_with(|| io::Document::from_mesh(&out.mesh));
+                io::write(path, doc, *f)?;
             }
             Output::Svg => {
                 let style = PlanarStyle {
@@ -240,7 +242,7 @@ fn summary_json(args: &Args, out: &MeshOutput) -> String {
         "quality": out.quality,
         "quality_before_smoothing": out.quality_raw,
         "smoothing_moves": out.smoothing_moves,
-        "min_angle_histogram": render::min_angle_histogram(&out.mesh),
+        "min_angle_histogram": out.quality.min_angle_histogram,
     });
     let mut s = serde_json::to_string_pretty(&v).unwrap_or_default();
     s.push('\n');
@@ -292,6 +294,6 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
     }
     s.push_str(&quality_lines(q));
     s.push_str("min angle per triangle, 5° bins:\n");
-    s.push_str(&render::min_angle_histogram(&out.mesh).to_text(40));
+    s.push_str(&out.quality.min_angle_histogram.to_text(40));
     s
 }

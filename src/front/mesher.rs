@@ -84,6 +84,8 @@ pub(crate) struct Mesher<'o> {
     cands: Vec<(f64, u32, u32)>,
     /// Expected triangle count, for reservations and the step bound.
     estimate: usize,
+    /// Puts h mid-bin in the queue key (see `push`).
+    key_scale: f64,
 }
 
 impl<'o> Mesher<'o> {
@@ -123,6 +125,7 @@ impl<'o> Mesher<'o> {
             near: Vec::new(),
             cands: Vec::new(),
             estimate,
+            key_scale: 1.118 / opts.h,
         };
         for e in 0..m.front.edges.len() as u32 {
             m.push(e);
@@ -130,16 +133,22 @@ impl<'o> Mesher<'o> {
         m
     }
 
-    /// Queue key: length to about 1% (f32 with 7 mantissa bits, so float
-    /// noise does not reorder a uniform front), stretched by (1 + failures)
+    /// Queue key: length in bins 14–25% wide (an f32's exponent and two
+    /// mantissa bits, scaled so that h sits mid-bin), stretched by (1 + failures)
     /// so an edge that failed waits until the front nearby has moved (but
     /// not until the end, where a deferred gap could only be closed badly);
-    /// then the failure count (to spot stale entries), then age.
+    /// then the failure count (to spot stale entries), then age. Coarse bins
+    /// matter: with fine ones the ±10% spread of a layer's edge lengths
+    /// decides the order, the front roughens, and colliding ripples split it
+    /// into thousands of small loops (37k splits at 10⁶ triangles, mean q
+    /// 0.987); with coarse bins a layer goes in age order, as a wave (433
+    /// splits, mean q 0.9997). Short features still go first: they are bins
+    /// apart.
     fn push(&mut self, e: u32) {
         let fails = self.front.e(e).fails;
         let len = self.front.len(e) * (1.0 + fails as f64);
-        let len_key = ((len as f32).to_bits() >> 16) as u64;
-        let key = len_key << 40 | (fails as u64) << 32 | e as u64;
+        let len_key = ((len * self.key_scale) as f32).to_bits() >> 21;
+        let key = (len_key as u64) << 40 | (fails as u64) << 32 | e as u64;
         self.heap.push(Reverse(key));
     }
 
@@ -610,17 +619,25 @@ impl<'o> Mesher<'o> {
         (in_he != NONE).then(|| self.mesh.next(HalfEdgeId::new(in_he as usize)))
     }
 
-    /// Adds triangle [a, b, c] to the mesh; returns the free half-edges now
-    /// along its sides b→a... as (twin of side 1: c→b, twin of side 2: a→c).
+    /// The mesh's free half-edge along front edge `e`, if `e` has one yet.
+    fn side_of(&self, e: u32) -> Option<HalfEdgeId> {
+        let he = self.front.e(e).he;
+        (he != NONE).then(|| HalfEdgeId::new(he as usize))
+    }
+
+    /// Adds triangle [a, b, c] to the mesh, given the free half-edge along
+    /// each side that is a front edge (`None`: a new edge); returns the free
+    /// half-edges now along sides 1 and 2 (c→b, a→c).
     fn add_triangle(
         &mut self,
         v: [u32; 3],
         hints: [Option<HalfEdgeId>; 3],
+        sides: [Option<HalfEdgeId>; 3],
     ) -> Result<(u32, u32), MeshError> {
         let ids = v.map(|x| VertexId::new(x as usize));
         let face = self
             .mesh
-            .add_face_in_gaps(&ids, &hints)
+            .add_face_with_sides(&ids, &hints, &sides)
             .map_err(|err| MeshError::Internal(format!("add_face {v:?} refused: {err}")))?;
         let s0 = self.mesh.face_halfedge(face);
         let s1 = self.mesh.next(s0);
@@ -667,7 +684,13 @@ impl<'o> Mesher<'o> {
                 out: v_out,
             }),
         ];
-        let (he_vb, he_av) = self.add_triangle([a, b, v], hints)?;
+        // Sides b→v and v→a exist exactly when they are the front edges ne and pe.
+        let sides = [
+            self.side_of(e),
+            if v_in == ne { self.side_of(ne) } else { None },
+            if v_out == pe { self.side_of(pe) } else { None },
+        ];
+        let (he_vb, he_av) = self.add_triangle([a, b, v], hints, sides)?;
         let lp = self.front.e(e).lp;
         let fr = &mut self.front;
         let kind = if v_in == ne && v_out == pe {
@@ -719,7 +742,8 @@ impl<'o> Mesher<'o> {
         ];
         let v = self.mesh.add_vertex(DVec3::new(p.x, p.y, 0.0)).index() as u32;
         self.front.pts.push(p);
-        let (he_vb, he_av) = self.add_triangle([a, b, v], hints)?;
+        let sides = [self.side_of(e), None, None];
+        let (he_vb, he_av) = self.add_triangle([a, b, v], hints, sides)?;
         let lp = self.front.e(e).lp;
         let fr = &mut self.front;
         fr.kill(e);

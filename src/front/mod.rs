@@ -11,6 +11,7 @@
 //! ```
 
 mod audit;
+mod cleanup;
 mod discretize;
 mod domain;
 mod grid;
@@ -21,6 +22,7 @@ mod quality;
 mod smooth;
 mod step;
 
+pub use cleanup::{flip_thin_triangles, THIN_DEGREES};
 pub use discretize::{discretize, parts};
 pub use domain::{Domain, DomainError, SegmentRef};
 pub use quality::QualityReport;
@@ -67,6 +69,10 @@ pub struct MeshOptions {
     /// Keep the step log in the output.
     pub record_steps: bool,
     pub thresholds: CaseThresholds,
+    /// After the front closes, flip diagonals around triangles thinner
+    /// than [`THIN_DEGREES`] (see [`flip_thin_triangles`]). On by default;
+    /// off gives the front's own triangles.
+    pub flip_cleanup: bool,
 }
 
 impl MeshOptions {
@@ -77,6 +83,7 @@ impl MeshOptions {
             audit: false,
             record_steps: false,
             thresholds: CaseThresholds::QUALITY,
+            flip_cleanup: true,
         }
     }
 }
@@ -98,6 +105,8 @@ pub struct MeshOutput {
     pub boundary: Vec<Vec<glam::DVec2>>,
     /// Smoothing moves accepted.
     pub smoothing_moves: usize,
+    /// Cleanup flips made (see [`MeshOptions::flip_cleanup`]).
+    pub cleanup_flips: usize,
 }
 
 /// Why meshing failed.
@@ -175,6 +184,11 @@ pub fn mesh_polygon_with_progress(
             ),
         });
     }
+    let cleanup_flips = if opts.flip_cleanup {
+        flip_thin_triangles(&mut mesh)
+    } else {
+        0
+    };
     let quality_raw = QualityReport::measure(&mesh, h);
     let smoothing_moves = if opts.smooth > 0 {
         smooth(&mut mesh, opts.smooth)
@@ -194,5 +208,6 @@ pub fn mesh_polygon_with_progress(
         quality,
         boundary,
         smoothing_moves,
+        cleanup_flips,
     })
 }

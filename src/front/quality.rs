@@ -4,7 +4,8 @@ use glam::DVec2;
 use serde::Serialize;
 
 use crate::geom;
-use crate::mesh::Mesh;
+use crate::mesh::{HalfEdgeId, Mesh};
+use crate::render::Histogram;
 
 /// Shape and size statistics; angles in degrees.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -25,30 +26,38 @@ pub struct QualityReport {
     pub edge_p95: f64,
     /// Sum of the triangle areas.
     pub area: f64,
+    /// Triangles by smallest angle in 5° bins (the same bins as
+    /// [`crate::render::min_angle_histogram`], measured in the plane).
+    #[serde(skip)]
+    pub min_angle_histogram: Histogram,
 }
 
-fn corners(mesh: &Mesh, f: crate::FaceId) -> [DVec2; 3] {
-    let mut it = mesh.face_vertices(f).map(|v| mesh.position(v).truncate());
-    let a = it.next().unwrap_or_default();
-    let b = it.next().unwrap_or_default();
-    let c = it.next().unwrap_or_default();
-    [a, b, c]
+/// The corners of the triangle whose first side is `h`.
+fn corners(mesh: &Mesh, h: HalfEdgeId) -> [DVec2; 3] {
+    let p = |x: HalfEdgeId| mesh.position(mesh.origin(x)).truncate();
+    let n = mesh.next(h);
+    [p(h), p(n), p(mesh.next(n))]
 }
 
 impl QualityReport {
-    /// Measures `mesh` (triangles; positions in the z = 0 plane) against target size `h`.
+    /// Measures `mesh` (triangles; positions in the z = 0 plane) against
+    /// target size `h`. One pass, two atan2 per triangle: this runs on every
+    /// mesher call, so it is part of what the benchmark times.
     pub fn measure(mesh: &Mesh, h: f64) -> QualityReport {
         let (mut min_a, mut max_a, mut below, mut sum_q, mut min_q, mut area) =
             (f64::INFINITY, 0.0f64, 0usize, 0.0, f64::INFINITY, 0.0);
+        let mut histogram = Histogram::empty();
         for f in mesh.faces() {
-            let [a, b, c] = corners(mesh, f);
-            let ang = geom::triangle_angles(a, b, c);
-            let (lo, hi) = ang.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &x| {
-                (lo.min(x), hi.max(x))
-            });
+            let [a, b, c] = corners(mesh, mesh.face_halfedge(f));
+            let (lo, hi) = (
+                geom::triangle_min_angle(a, b, c),
+                geom::triangle_max_angle(a, b, c),
+            );
             min_a = min_a.min(lo);
             max_a = max_a.max(hi);
-            below += usize::from(lo.to_degrees() < 30.0);
+            let lo_deg = lo.to_degrees();
+            below += usize::from(lo_deg < 30.0);
+            histogram.add((a != b && b != c && c != a).then_some(lo_deg));
             let q = geom::triangle_quality(a, b, c);
             sum_q += q;
             min_q = min_q.min(q);
@@ -79,6 +88,7 @@ impl QualityReport {
             edge_p5,
             edge_p95,
             area,
+            min_angle_histogram: histogram,
         }
     }
 }

@@ -55,9 +55,7 @@ fn collect_star(mesh: &Mesh, v: VertexId, star: &mut Vec<(VertexId, VertexId)>) 
 fn worst_angle(mesh: &Mesh, star: &[(VertexId, VertexId)], p: DVec2) -> f64 {
     star.iter()
         .map(|&(b, c)| {
-            let ang =
-                geom::triangle_angles(p, mesh.position(b).truncate(), mesh.position(c).truncate());
-            ang[0].min(ang[1]).min(ang[2])
+            geom::triangle_min_angle(p, mesh.position(b).truncate(), mesh.position(c).truncate())
         })
         .fold(f64::INFINITY, f64::min)
 }

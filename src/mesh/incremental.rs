@@ -69,8 +69,55 @@ impl Mesh {
             }
             sides.push(found);
         }
+        self.add_face_on_sides(vertices, gaps, &sides)
+    }
+
+    /// [`Mesh::add_face_in_gaps`] for a caller that already knows, for each
+    /// side `vertices[i] → vertices[i+1]`, the free half-edge along it, or
+    /// that the edge does not exist yet (`None`). The mesher's front knows
+    /// both, which saves a circulation per corner. Given half-edges are
+    /// checked; a `None` is trusted (checked in debug builds), which is why
+    /// this is crate-private.
+    pub(crate) fn add_face_with_sides(
+        &mut self,
+        vertices: &[VertexId],
+        gaps: &[Option<HalfEdgeId>],
+        sides: &[Option<HalfEdgeId>],
+    ) -> Result<FaceId, AddFaceError> {
+        let n = vertices.len();
+        self.check_new_face(vertices, gaps)?;
+        for (i, side) in sides.iter().enumerate() {
+            let (a, b) = (vertices[i], vertices[(i + 1) % n]);
+            let fits = match *side {
+                Some(h) => {
+                    h.index() < self.n_halfedges()
+                        && self.face(h).is_none()
+                        && self.origin(h) == a
+                        && self.dest(h) == b
+                }
+                None => {
+                    debug_assert!(self.find_halfedge(a, b).is_none());
+                    true
+                }
+            };
+            if !fits {
+                return Err(AddFaceError::ComplexEdge(a, b));
+            }
+        }
+        self.add_face_on_sides(vertices, gaps, sides)
+    }
+
+    /// The shared second half of face insertion, once each side's existing
+    /// free half-edge (or its absence) is known.
+    fn add_face_on_sides(
+        &mut self,
+        vertices: &[VertexId],
+        gaps: &[Option<HalfEdgeId>],
+        sides: &[Option<HalfEdgeId>],
+    ) -> Result<FaceId, AddFaceError> {
+        let n = vertices.len();
         let mut next_cache: SmallVec<[(HalfEdgeId, HalfEdgeId); 18]> = SmallVec::new();
-        self.relink_patches(vertices, &sides, &mut next_cache)?;
+        self.relink_patches(vertices, sides, &mut next_cache)?;
 
         let inner: Corners<HalfEdgeId> = (0..n)
             .map(|i| sides[i].unwrap_or_else(|| self.new_edge(vertices[i], vertices[(i + 1) % n])))

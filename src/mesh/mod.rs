@@ -58,6 +58,7 @@
 
 mod build;
 mod face_list;
+mod flip;
 mod ids;
 mod incremental;
 mod link;
@@ -71,6 +72,7 @@ use glam::DVec3;
 
 pub use build::BuildError;
 pub use face_list::FaceList;
+pub use flip::FlipError;
 pub use ids::{EdgeId, FaceId, HalfEdgeId, VertexId};
 pub use incremental::AddFaceError;
 pub use problems::{DuplicateFace, MeshProblems};
