@@ -7,9 +7,9 @@ use std::f64::consts::TAU;
 use chimesh::glam::{dvec3, DVec3};
 use chimesh::render::{
     front_frame, front_from_free_loops, gluing_svg, min_angle_histogram, planar_svg, view3d_svg,
-    FrameInfo, FrameRecorder, GluingDiagram, GluingKind, PlanarStyle, Projection, StepCase,
-    ViewStyle,
+    FrameInfo, FrameRecorder, GluingDiagram, PlanarStyle, Projection, StepCase, ViewStyle,
 };
+use chimesh::surface::SurfaceKind;
 use chimesh::{Mesh, VertexId};
 use quick_xml::events::Event;
 use quick_xml::Reader;
@@ -319,7 +319,7 @@ fn view3d_paints_far_faces_first() {
 fn gluing_diagrams_for_every_kind() {
     let (p, t) = grid(4);
     let mesh = Mesh::from_triangles(p, &t).unwrap();
-    for kind in GluingKind::ALL {
+    for kind in SurfaceKind::ALL {
         // Class ids: glue the left and right columns for a visible seam.
         let classes: Vec<u32> = (0..mesh.n_vertices() as u32)
             .map(|v| if v % 5 == 4 { v - 4 } else { v })
@@ -328,13 +328,13 @@ fn gluing_diagrams_for_every_kind() {
         let svg = gluing_svg(&mesh, &diagram).unwrap();
         assert_one_polygon_per_face(&svg, &mesh);
         assert_eq!(svg, gluing_svg(&mesh, &diagram).unwrap());
-        let arrows = kind.arrows().iter().flatten().count();
+        let arrows = diagram.sides.iter().flatten().count();
         let heads = svg
             .lines()
             .filter(|l| l.starts_with("<path") && l.contains("stroke-linejoin"))
             .count();
-        let doubles = kind
-            .arrows()
+        let doubles = diagram
+            .sides
             .iter()
             .flatten()
             .filter(|a| a.group == chimesh::render::ArrowGroup::Double)
@@ -347,7 +347,7 @@ fn gluing_diagrams_for_every_kind() {
         // 5 seam classes of 2 vertices each.
         assert_eq!(svg.matches("<circle").count(), 10, "{kind:?}");
     }
-    let bad = GluingDiagram::for_kind(GluingKind::Torus).with_classes(vec![0; 3]);
+    let bad = GluingDiagram::for_kind(SurfaceKind::Torus).with_classes(vec![0; 3]);
     assert!(gluing_svg(&mesh, &bad).is_err());
 }
 
@@ -460,7 +460,7 @@ fn snapshot_torus_view() {
 fn snapshot_torus_gluing_diagram() {
     let svg = gluing_svg(
         &two_triangle_square(),
-        &GluingDiagram::for_kind(GluingKind::Torus).with_classes(vec![0; 4]),
+        &GluingDiagram::for_kind(SurfaceKind::Torus).with_classes(vec![0; 4]),
     )
     .unwrap();
     insta::assert_snapshot!(svg);
@@ -519,7 +519,7 @@ mod properties {
             let front = front_from_free_loops(&mesh);
             let info = FrameInfo { step: 1, front, face_cases: cases, ..Default::default() };
             assert_one_polygon_per_face(&front_frame(&mesh, &info).unwrap(), &mesh);
-            let diagram = GluingDiagram::for_kind(GluingKind::Klein).with_classes((0..mesh.n_vertices() as u32).map(|v| v / 2).collect());
+            let diagram = GluingDiagram::for_kind(SurfaceKind::Klein).with_classes((0..mesh.n_vertices() as u32).map(|v| v / 2).collect());
             assert_one_polygon_per_face(&gluing_svg(&mesh, &diagram).unwrap(), &mesh);
             let bold = planar.lines().filter(|l| l.starts_with("<path") && l.contains("stroke=\"#101010\"")).count();
             prop_assert_eq!(bold, mesh.boundary_loops().len());

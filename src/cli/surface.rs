@@ -2,7 +2,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use chimesh::io::{self, Document, Format};
-use chimesh::render::{gluing_svg, view3d_svg, GluingDiagram, GluingKind, ViewStyle};
+use chimesh::render::{gluing_svg, view3d_svg, GluingDiagram, ViewStyle};
 use chimesh::surface::{self, Surface, SurfaceKind, SurfaceOptions, DEFAULT_H};
 
 use super::CliError;
@@ -105,9 +105,8 @@ fn svg(s: &Surface, flat: bool) -> Result<String, CliError> {
         };
         return Ok(view3d_svg(&s.mesh, &style));
     }
-    let gluing: GluingKind = s.kind.name().parse().map_err(|e| refuse(format!("{e}")))?;
     let square = s.square_mesh().map_err(|e| refuse(e.to_string()))?;
-    let mut diagram = GluingDiagram::for_kind(gluing).with_classes(s.class_labels());
+    let mut diagram = GluingDiagram::for_kind(s.kind).with_classes(s.class_labels());
     diagram.title = Some(title);
     gluing_svg(&square, &diagram).map_err(|e| refuse(e.to_string()))
 }

@@ -3,7 +3,6 @@
 //! and the seam vertices coloured by the class they are glued into.
 
 use std::collections::BTreeMap;
-use std::str::FromStr;
 
 use glam::DVec2;
 
@@ -11,31 +10,25 @@ use super::colour::{categorical, Rgb};
 use super::layout::{self, Bounds, Strokes, Viewport, MARGIN};
 use super::legend::{self, Column};
 use super::svg::Svg;
+use crate::surface::kind::{Gluing, Side, SurfaceKind};
 use crate::Mesh;
 
-/// A side of the unit square, in anticlockwise order from the bottom.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Side {
-    Bottom,
-    Right,
-    Top,
-    Left,
+/// The side's ends, in the square's anticlockwise direction.
+fn ends(side: Side) -> [DVec2; 2] {
+    let c = [
+        DVec2::new(0., 0.),
+        DVec2::new(1., 0.),
+        DVec2::new(1., 1.),
+        DVec2::new(0., 1.),
+    ];
+    let i = side as usize;
+    [c[i], c[(i + 1) % 4]]
 }
 
-impl Side {
-    pub const ALL: [Side; 4] = [Side::Bottom, Side::Right, Side::Top, Side::Left];
-
-    /// The side's ends, in the square's anticlockwise direction.
-    pub fn ends(self) -> [DVec2; 2] {
-        let c = [
-            DVec2::new(0., 0.),
-            DVec2::new(1., 0.),
-            DVec2::new(1., 1.),
-            DVec2::new(0., 1.),
-        ];
-        let i = self as usize;
-        [c[i], c[(i + 1) % 4]]
-    }
+/// True when the side's nodes are numbered anticlockwise (bottom and right
+/// run towards increasing x or y, which is anticlockwise there).
+fn numbered_anticlockwise(side: Side) -> bool {
+    matches!(side, Side::Bottom | Side::Right)
 }
 
 /// Which pair of glued sides an arrow belongs to: one arrowhead or two.
@@ -73,138 +66,58 @@ pub struct GluingDiagram {
     pub notes: Vec<String>,
 }
 
-/// The seven surfaces made from the square.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum GluingKind {
-    Disk,
-    Cylinder,
-    Mobius,
-    Torus,
-    Klein,
-    Rp2,
-    Sphere,
-}
-
 /// Why a gluing diagram cannot be drawn.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum GluingError {
-    #[error(
-        "unknown surface kind `{0}`: expected disk, cylinder, mobius, torus, klein, rp2 or sphere"
-    )]
-    UnknownKind(String),
     #[error(
         "the diagram has {classes} vertex classes entries but the mesh has {vertices} vertices"
     )]
     ClassCountMismatch { classes: usize, vertices: usize },
 }
 
-impl GluingKind {
-    pub const ALL: [GluingKind; 7] = [
-        GluingKind::Disk,
-        GluingKind::Cylinder,
-        GluingKind::Mobius,
-        GluingKind::Torus,
-        GluingKind::Klein,
-        GluingKind::Rp2,
-        GluingKind::Sphere,
-    ];
-
-    /// The command-line name (`rp2`, `mobius`, …).
-    pub fn name(self) -> &'static str {
-        match self {
-            GluingKind::Disk => "disk",
-            GluingKind::Cylinder => "cylinder",
-            GluingKind::Mobius => "mobius",
-            GluingKind::Torus => "torus",
-            GluingKind::Klein => "klein",
-            GluingKind::Rp2 => "rp2",
-            GluingKind::Sphere => "sphere",
+/// The arrows of side maps: the first map's sides get one arrowhead, the
+/// second's two. Matched points come first along both arrows of a map;
+/// of the two, the arrow on the side earlier in anticlockwise order runs
+/// anticlockwise (the textbook drawings, e.g. both Möbius arrows upwards).
+fn arrows(gluings: &[Gluing]) -> [Option<SideArrow>; 4] {
+    let mut sides = [None; 4];
+    for (g, group) in gluings.iter().zip([ArrowGroup::Single, ArrowGroup::Double]) {
+        let (first, second) = (g.from.min(g.to), g.from.max(g.to));
+        // Whether each arrow runs the way the side's nodes are numbered:
+        // the map sends node k to node k, or to n − k when reversed.
+        let first_up = numbered_anticlockwise(first);
+        let second_up = first_up != g.reversed;
+        let direction = |side: Side, up: bool| {
+            if up == numbered_anticlockwise(side) {
+                SideDirection::Along
+            } else {
+                SideDirection::Against
+            }
+        };
+        for (side, up) in [(first, first_up), (second, second_up)] {
+            sides[side as usize] = Some(SideArrow {
+                group,
+                direction: direction(side, up),
+            });
         }
     }
-
-    pub fn title(self) -> &'static str {
-        match self {
-            GluingKind::Disk => "disk",
-            GluingKind::Cylinder => "cylinder",
-            GluingKind::Mobius => "Möbius band",
-            GluingKind::Torus => "torus",
-            GluingKind::Klein => "Klein bottle",
-            GluingKind::Rp2 => "real projective plane",
-            GluingKind::Sphere => "sphere",
-        }
-    }
-
-    /// The side maps in unit-square coordinates.
-    pub fn side_maps(self) -> &'static [&'static str] {
-        match self {
-            GluingKind::Disk => &[],
-            GluingKind::Cylinder => &["(0,y) ~ (1,y)"],
-            GluingKind::Mobius => &["(0,y) ~ (1,1−y)"],
-            GluingKind::Torus => &["(0,y) ~ (1,y)", "(x,0) ~ (x,1)"],
-            GluingKind::Klein => &["(0,y) ~ (1,y)", "(x,0) ~ (1−x,1)"],
-            GluingKind::Rp2 => &["(0,y) ~ (1,1−y)", "(x,0) ~ (1−x,1)"],
-            GluingKind::Sphere => &["(x,0) ~ (0,x)", "(1,y) ~ (y,1)"],
-        }
-    }
-
-    /// The arrows of the side maps: matched points come first along both
-    /// arrows of a group.
-    pub fn arrows(self) -> [Option<SideArrow>; 4] {
-        use ArrowGroup::{Double, Single};
-        use SideDirection::{Against, Along};
-        let a = |group, direction| Some(SideArrow { group, direction });
-        // [bottom, right, top, left]; "along" runs anticlockwise, so an
-        // upward arrow is along on the right side and against on the left.
-        match self {
-            GluingKind::Disk => [None; 4],
-            GluingKind::Cylinder => [None, a(Single, Along), None, a(Single, Against)],
-            GluingKind::Mobius => [None, a(Single, Along), None, a(Single, Along)],
-            GluingKind::Torus => [
-                a(Double, Along),
-                a(Single, Along),
-                a(Double, Against),
-                a(Single, Against),
-            ],
-            GluingKind::Klein => [
-                a(Double, Along),
-                a(Single, Along),
-                a(Double, Along),
-                a(Single, Against),
-            ],
-            GluingKind::Rp2 => [
-                a(Double, Along),
-                a(Single, Along),
-                a(Double, Along),
-                a(Single, Along),
-            ],
-            GluingKind::Sphere => [
-                a(Single, Along),
-                a(Double, Along),
-                a(Double, Against),
-                a(Single, Against),
-            ],
-        }
-    }
+    sides
 }
 
-impl FromStr for GluingKind {
-    type Err = GluingError;
-    fn from_str(s: &str) -> Result<Self, GluingError> {
-        GluingKind::ALL
-            .into_iter()
-            .find(|k| k.name() == s)
-            .ok_or_else(|| GluingError::UnknownKind(s.to_string()))
-    }
+/// A side map as the legend prints it, with true minus signs.
+fn typeset(formula: &str) -> String {
+    formula.replace('-', "\u{2212}")
 }
 
 impl GluingDiagram {
-    /// The diagram of `kind`, with its title and side maps, no classes.
-    pub fn for_kind(kind: GluingKind) -> Self {
+    /// The diagram of `kind`: arrows and notes from its side maps
+    /// ([`SurfaceKind::gluings`]), its title, no classes.
+    pub fn for_kind(kind: SurfaceKind) -> Self {
         GluingDiagram {
-            sides: kind.arrows(),
+            sides: arrows(kind.gluings()),
             vertex_classes: None,
             title: Some(kind.title().to_string()),
-            notes: kind.side_maps().iter().map(|s| s.to_string()).collect(),
+            notes: kind.gluings().iter().map(|g| typeset(g.formula)).collect(),
         }
     }
 
@@ -319,7 +232,7 @@ fn draw_classes(
 fn draw_sides(svg: &mut Svg, vp: &Viewport, diagram: &GluingDiagram) {
     let size = 0.045 * layout::DRAW_SIZE;
     for side in Side::ALL {
-        let [a, b] = side.ends();
+        let [a, b] = ends(side);
         let (pa, pb) = (vp.map(a.extend(0.0)), vp.map(b.extend(0.0)));
         let arrow = diagram.sides[side as usize];
         let colour = arrow.map_or(SQUARE_COLOUR, |x| group_colour(x.group));
@@ -449,111 +362,87 @@ fn gluing_legend(
 mod tests {
     use super::*;
 
-    #[test]
-    fn kinds_parse_by_name() {
-        for k in GluingKind::ALL {
-            assert_eq!(k.name().parse::<GluingKind>(), Ok(k));
-        }
-        assert_eq!(
-            "klien".parse::<GluingKind>(),
-            Err(GluingError::UnknownKind("klien".into()))
-        );
+    /// The point at unit-square lattice position `(i, j) / n`.
+    fn unit((i, j): (u32, u32), n: u32) -> DVec2 {
+        DVec2::new(f64::from(i), f64::from(j)) / f64::from(n)
     }
 
-    /// The arrows agree with the side maps: walking each arrow of a group
-    /// from tail to head visits points the map matches.
+    /// The arrows agree with the side maps: walking the two arrows of a
+    /// group from tail to head visits, step by step, nodes the map glues.
     #[test]
     fn arrows_follow_the_side_maps() {
-        // The map of each kind from one side's parameter t ∈ [0,1] (as the
-        // arrow runs) to the point on the other side.
-        type Map = fn(f64) -> (DVec2, DVec2);
-        let cases: [(GluingKind, &[(ArrowGroup, Map)]); 6] = [
-            (
-                GluingKind::Cylinder,
-                &[(ArrowGroup::Single, |y| {
-                    (DVec2::new(0., y), DVec2::new(1., y))
-                })],
-            ),
-            (
-                GluingKind::Mobius,
-                &[(ArrowGroup::Single, |y| {
-                    (DVec2::new(0., y), DVec2::new(1., 1. - y))
-                })],
-            ),
-            (
-                GluingKind::Torus,
-                &[
-                    (ArrowGroup::Single, |y| {
-                        (DVec2::new(0., y), DVec2::new(1., y))
-                    }),
-                    (ArrowGroup::Double, |x| {
-                        (DVec2::new(x, 0.), DVec2::new(x, 1.))
-                    }),
-                ],
-            ),
-            (
-                GluingKind::Klein,
-                &[
-                    (ArrowGroup::Single, |y| {
-                        (DVec2::new(0., y), DVec2::new(1., y))
-                    }),
-                    (ArrowGroup::Double, |x| {
-                        (DVec2::new(x, 0.), DVec2::new(1. - x, 1.))
-                    }),
-                ],
-            ),
-            (
-                GluingKind::Rp2,
-                &[
-                    (ArrowGroup::Single, |y| {
-                        (DVec2::new(0., y), DVec2::new(1., 1. - y))
-                    }),
-                    (ArrowGroup::Double, |x| {
-                        (DVec2::new(x, 0.), DVec2::new(1. - x, 1.))
-                    }),
-                ],
-            ),
-            (
-                GluingKind::Sphere,
-                &[
-                    (ArrowGroup::Single, |x| {
-                        (DVec2::new(x, 0.), DVec2::new(0., x))
-                    }),
-                    (ArrowGroup::Double, |y| {
-                        (DVec2::new(1., y), DVec2::new(y, 1.))
-                    }),
-                ],
-            ),
-        ];
-        for (kind, maps) in cases {
-            let arrows = kind.arrows();
-            for &(group, map) in maps {
+        let n = 4;
+        for kind in SurfaceKind::ALL {
+            let arrows = arrows(kind.gluings());
+            for (g, group) in kind
+                .gluings()
+                .iter()
+                .zip([ArrowGroup::Single, ArrowGroup::Double])
+            {
                 let sides: Vec<Side> = Side::ALL
                     .into_iter()
                     .filter(|&s| arrows[s as usize].is_some_and(|a| a.group == group))
                     .collect();
-                assert_eq!(sides.len(), 2, "{kind:?} {group:?}");
+                assert_eq!(sides, [g.from.min(g.to), g.from.max(g.to)], "{kind}");
                 // The point at arrow parameter t on a side.
                 let at = |s: Side, t: f64| {
-                    let [a, b] = s.ends();
-                    match arrows[s as usize].unwrap().direction {
+                    let [a, b] = ends(s);
+                    match arrows[s as usize].expect("a glued side").direction {
                         SideDirection::Along => a + (b - a) * t,
                         SideDirection::Against => b + (a - b) * t,
                     }
                 };
-                for t in [0.0, 0.25, 0.5, 1.0] {
+                let pairs: Vec<(DVec2, DVec2)> = g
+                    .node_pairs(n)
+                    .map(|(a, b)| (unit(a, n), unit(b, n)))
+                    .collect();
+                for k in 0..=n {
+                    let t = f64::from(k) / f64::from(n);
                     let (p, q) = (at(sides[0], t), at(sides[1], t));
-                    // The map sends the tail-to-head walk of one arrow onto the other's.
-                    let matched = (0..=100).map(|k| map(k as f64 / 100.0)).any(|(u, v)| {
+                    let glued = pairs.iter().any(|&(u, v)| {
                         (u.distance(p) < 1e-12 && v.distance(q) < 1e-12)
                             || (u.distance(q) < 1e-12 && v.distance(p) < 1e-12)
                     });
-                    assert!(matched, "{kind:?} {group:?} t={t}: {p} vs {q}");
+                    assert!(glued, "{kind} {group:?} t={t}: {p} vs {q}");
                 }
             }
             let glued = arrows.iter().flatten().count();
-            assert_eq!(glued, 2 * maps.len(), "{kind:?}");
+            assert_eq!(glued, 2 * kind.gluings().len(), "{kind}");
         }
-        assert_eq!(GluingKind::Disk.arrows(), [None; 4]);
+    }
+
+    /// Either orientation of a pair of arrows draws the same gluing; the
+    /// textbook Möbius band has both upwards.
+    #[test]
+    fn the_earlier_side_of_a_pair_runs_anticlockwise() {
+        use SideDirection::Along;
+        let up = |group| {
+            Some(SideArrow {
+                group,
+                direction: Along,
+            })
+        };
+        let mobius = arrows(SurfaceKind::Mobius.gluings());
+        assert_eq!(
+            mobius,
+            [None, up(ArrowGroup::Single), None, up(ArrowGroup::Single)]
+        );
+        let rp2 = arrows(SurfaceKind::Rp2.gluings());
+        assert_eq!(
+            rp2,
+            [
+                up(ArrowGroup::Double),
+                up(ArrowGroup::Single),
+                up(ArrowGroup::Double),
+                up(ArrowGroup::Single)
+            ]
+        );
+    }
+
+    #[test]
+    fn legend_notes_use_true_minus_signs() {
+        let d = GluingDiagram::for_kind(SurfaceKind::Klein);
+        assert_eq!(d.notes, ["(0,y) ~ (1,y)", "(x,0) ~ (1\u{2212}x,1)"]);
+        assert_eq!(d.title.as_deref(), Some("Klein bottle"));
     }
 }

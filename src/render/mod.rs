@@ -19,9 +19,7 @@ pub use front_frames::{
     frame_file_name, frame_steps, frames_index_html, front_frame, front_from_free_loops,
     replay_frames, Frame, FrameError, FrameInfo, FrameRecorder, FrameSchedule, StepCase,
 };
-pub use gluing::{
-    gluing_svg, ArrowGroup, GluingDiagram, GluingError, GluingKind, Side, SideArrow, SideDirection,
-};
+pub use gluing::{gluing_svg, ArrowGroup, GluingDiagram, GluingError, SideArrow, SideDirection};
 pub use histogram::{min_angle_histogram, Histogram};
 pub use layout::Bounds;
 pub use planar::{planar_svg, PlanarStyle};

@@ -9,6 +9,7 @@ use std::fmt;
 use std::str::FromStr;
 
 /// A side of the unit square, walked in the direction of increasing `x` or `y`.
+/// Declared anticlockwise from the bottom: pictures index sides by `as usize`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Side {
     /// y = 0, from (0,0) to (1,0).
@@ -25,6 +26,8 @@ pub enum Side {
 pub type Lattice = (u32, u32);
 
 impl Side {
+    pub const ALL: [Side; 4] = [Side::Bottom, Side::Right, Side::Top, Side::Left];
+
     /// Node `k` (0 ≤ k ≤ n) of this side.
     pub fn node(self, k: u32, n: u32) -> Lattice {
         match self {
