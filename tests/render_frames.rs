@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 
 use chimesh::front::{self, Domain, MeshOptions, MeshOutput, StepKind};
-use chimesh::render::{self, replay_frames, PlanarStyle, StepCase};
+use chimesh::render::{self, replay_frames, PlanarStyle};
 use chimesh::VertexId;
 
 fn run(domain: &str, h: f64) -> MeshOutput {
@@ -34,22 +34,8 @@ fn boundary_ids(out: &MeshOutput) -> Vec<Vec<VertexId>> {
         .collect()
 }
 
-fn case(kind: StepKind) -> StepCase {
-    match kind {
-        StepKind::Close => StepCase::Close,
-        StepKind::AdvanceTwo => StepCase::AdvanceTwo,
-        StepKind::AdvanceOne => StepCase::AdvanceOne,
-        StepKind::Split => StepCase::Split,
-        StepKind::Merge => StepCase::Merge,
-        StepKind::Finish => StepCase::Finish,
-    }
-}
-
-fn steps(out: &MeshOutput) -> Vec<(StepCase, usize)> {
-    out.steps
-        .iter()
-        .map(|s| (case(s.kind), s.f as usize))
-        .collect()
+fn steps(out: &MeshOutput) -> Vec<(StepKind, usize)> {
+    out.steps.iter().map(|s| (s.kind, s.f as usize)).collect()
 }
 
 /// The front's edges as drawn: the `<line>`s of the front group.

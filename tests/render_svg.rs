@@ -4,10 +4,11 @@
 
 use std::f64::consts::TAU;
 
+use chimesh::front::StepKind;
 use chimesh::glam::{dvec3, DVec3};
 use chimesh::render::{
     front_frame, front_from_free_loops, gluing_svg, min_angle_histogram, planar_svg, view3d_svg,
-    FrameInfo, FrameRecorder, GluingDiagram, PlanarStyle, Projection, StepCase, ViewStyle,
+    FrameInfo, FrameRecorder, GluingDiagram, PlanarStyle, Projection, ViewStyle,
 };
 use chimesh::surface::SurfaceKind;
 use chimesh::{Mesh, VertexId};
@@ -155,7 +156,7 @@ fn assert_one_polygon_per_face(svg: &str, mesh: &Mesh) -> Parsed {
 /// The frame data of a finished or partial grid run (one triangle a step).
 fn frame_info(mesh: &Mesh, step: usize, first_new_face: usize) -> FrameInfo {
     let cases = (0..mesh.n_faces())
-        .map(|f| StepCase::ALL[f % StepCase::ALL.len()])
+        .map(|f| StepKind::ALL[f % StepKind::ALL.len()])
         .collect();
     let front = front_from_free_loops(mesh);
     FrameInfo {
@@ -379,7 +380,7 @@ fn simulated_run(every: usize) -> (Vec<(usize, String)>, Mesh) {
     for (k, tri) in t.iter().enumerate() {
         let vs: Vec<VertexId> = tri.iter().map(|&i| VertexId::new(i as usize)).collect();
         mesh.add_face(&vs).unwrap();
-        rec.step(StepCase::ALL[k % 6], 1);
+        rec.step(StepKind::ALL[k % 6], 1);
         if rec.due() {
             take(&mesh, &mut rec, &mut frames);
         }
@@ -470,7 +471,7 @@ fn snapshot_torus_gluing_diagram() {
 fn snapshot_front_frame() {
     let mesh = two_triangle_square();
     let mut info = frame_info(&mesh, 2, 1);
-    info.face_cases = vec![StepCase::Close, StepCase::Finish];
+    info.face_cases = vec![StepKind::Close, StepKind::Finish];
     insta::assert_snapshot!(front_frame(&mesh, &info).unwrap());
 }
 
@@ -515,7 +516,7 @@ mod properties {
             prop_assert_eq!(&planar, &planar_svg(&mesh, &PlanarStyle { labels, ..Default::default() }));
             let view = view3d_svg(&mesh, &ViewStyle { wireframe: wire, ..Default::default() });
             assert_one_polygon_per_face(&view, &mesh);
-            let cases = vec![StepCase::AdvanceTwo; mesh.n_faces()];
+            let cases = vec![StepKind::AdvanceTwo; mesh.n_faces()];
             let front = front_from_free_loops(&mesh);
             let info = FrameInfo { step: 1, front, face_cases: cases, ..Default::default() };
             assert_one_polygon_per_face(&front_frame(&mesh, &info).unwrap(), &mesh);

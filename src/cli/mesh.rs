@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 use chimesh::front::{self, Domain, MeshOptions, MeshOutput, QualityReport, StepKind};
 use chimesh::io::{self, Format};
-use chimesh::render::{self, PlanarStyle, StepCase};
+use chimesh::render::{self, PlanarStyle};
 use chimesh::VertexId;
 
 use super::CliError;
@@ -185,11 +185,7 @@ fn write_frames(dir: &std::path::Path, out: &MeshOutput, every: usize) -> Result
             ids
         })
         .collect();
-    let steps: Vec<(StepCase, usize)> = out
-        .steps
-        .iter()
-        .map(|s| (step_case(s.kind), s.f as usize))
-        .collect();
+    let steps: Vec<(StepKind, usize)> = out.steps.iter().map(|s| (s.kind, s.f as usize)).collect();
     let replay = render::replay_frames(&out.mesh, &boundary, &steps, every).map_err(frame_error)?;
     std::fs::create_dir_all(dir).map_err(|e| CliError::Message {
         message: format!("{}: cannot create the frames directory: {e}", dir.display()),
@@ -205,17 +201,6 @@ fn write_frames(dir: &std::path::Path, out: &MeshOutput, every: usize) -> Result
         render::frames_index_html(n).as_bytes(),
     )?;
     Ok(())
-}
-
-fn step_case(kind: StepKind) -> StepCase {
-    match kind {
-        StepKind::Close => StepCase::Close,
-        StepKind::AdvanceTwo => StepCase::AdvanceTwo,
-        StepKind::AdvanceOne => StepCase::AdvanceOne,
-        StepKind::Split => StepCase::Split,
-        StepKind::Merge => StepCase::Merge,
-        StepKind::Finish => StepCase::Finish,
-    }
 }
 
 fn steps_jsonl(out: &MeshOutput) -> Vec<u8> {

@@ -11,56 +11,30 @@ use super::layout::{self, Bounds, Strokes, Viewport, MARGIN};
 use super::legend::{self, Column};
 use super::planar::EDGE_COLOUR;
 use super::svg::Svg;
+use crate::front::StepKind;
 use crate::{FaceList, Mesh, VertexId};
 
-/// The step that created a triangle, mirroring the paper's cases and the
-/// mesher's extra kinds where fronts touch.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
-pub enum StepCase {
-    /// Angle ≤ 90°: one triangle from the two adjacent front edges.
-    Close,
-    /// 90°–180°: two triangles and one new vertex.
-    AdvanceTwo,
-    /// > 180°: one triangle and one new vertex.
-    AdvanceOne,
-    /// A triangle to an existing front vertex that splits the front in two.
-    Split,
-    /// A triangle that joins two fronts (a hole's into the outer one).
-    Merge,
-    /// The last triangles of a small (3- to 5-edge) front.
-    Finish,
+/// A case's legend text: the paper's angle ranges, and the mesher's extra
+/// kinds where fronts touch.
+fn case_label(case: StepKind) -> &'static str {
+    match case {
+        StepKind::Close => "close (angle ≤ 90°)",
+        StepKind::AdvanceTwo => "advance two (90°–180°)",
+        StepKind::AdvanceOne => "advance one (> 180°)",
+        StepKind::Split => "split front",
+        StepKind::Merge => "merge fronts",
+        StepKind::Finish => "finish small front",
+    }
 }
 
-impl StepCase {
-    pub const ALL: [StepCase; 6] = [
-        StepCase::Close,
-        StepCase::AdvanceTwo,
-        StepCase::AdvanceOne,
-        StepCase::Split,
-        StepCase::Merge,
-        StepCase::Finish,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            StepCase::Close => "close (angle ≤ 90°)",
-            StepCase::AdvanceTwo => "advance two (90°–180°)",
-            StepCase::AdvanceOne => "advance one (> 180°)",
-            StepCase::Split => "split front",
-            StepCase::Merge => "merge fronts",
-            StepCase::Finish => "finish small front",
-        }
-    }
-
-    pub fn colour(self) -> Rgb {
-        match self {
-            StepCase::Close => Rgb(0x59, 0xa1, 0x4f),
-            StepCase::AdvanceTwo => Rgb(0xf2, 0x8e, 0x2b),
-            StepCase::AdvanceOne => Rgb(0xed, 0xc9, 0x48),
-            StepCase::Split => Rgb(0xe1, 0x57, 0x59),
-            StepCase::Merge => Rgb(0xb0, 0x7a, 0xa1),
-            StepCase::Finish => Rgb(0x76, 0xb7, 0xb2),
-        }
+fn case_colour(case: StepKind) -> Rgb {
+    match case {
+        StepKind::Close => Rgb(0x59, 0xa1, 0x4f),
+        StepKind::AdvanceTwo => Rgb(0xf2, 0x8e, 0x2b),
+        StepKind::AdvanceOne => Rgb(0xed, 0xc9, 0x48),
+        StepKind::Split => Rgb(0xe1, 0x57, 0x59),
+        StepKind::Merge => Rgb(0xb0, 0x7a, 0xa1),
+        StepKind::Finish => Rgb(0x76, 0xb7, 0xb2),
     }
 }
 
@@ -76,7 +50,7 @@ pub struct FrameInfo {
     /// The front edge the next step starts from.
     pub shortest: Option<[VertexId; 2]>,
     /// The case that created each face, indexed by face id.
-    pub face_cases: Vec<StepCase>,
+    pub face_cases: Vec<StepKind>,
     /// Faces with this id or above are new since the previous frame and
     /// drawn in full colour; older ones are faded.
     pub first_new_face: usize,
@@ -178,7 +152,7 @@ pub fn front_frame(mesh: &Mesh, info: &FrameInfo) -> Result<String, FrameError> 
     let mut svg = Svg::new(width, height);
     svg.rect([0.0, 0.0], [width, height], &[("fill", Rgb::WHITE.into())]);
     layout::draw_faces(&mut svg, mesh, &vp, (EDGE_COLOUR, strokes.edge), |f| {
-        let c = info.face_cases[f.index()].colour();
+        let c = case_colour(info.face_cases[f.index()]);
         if f.index() >= info.first_new_face {
             c
         } else {
@@ -242,9 +216,13 @@ fn frame_legend(svg: &mut Svg, vp: &Viewport, mesh: &Mesh, info: &FrameInfo) {
     );
     col.line(svg, 14.0, &format!("front: {} edges", info.front.len()));
     col.heading(svg, 15.0, "triangles by case");
-    for case in StepCase::ALL {
+    for case in StepKind::ALL {
         let n = info.face_cases.iter().filter(|&&c| c == case).count();
-        col.swatch(svg, case.colour(), &format!("{} · {n}", case.name()));
+        col.swatch(
+            svg,
+            case_colour(case),
+            &format!("{} · {n}", case_label(case)),
+        );
     }
     col.gap(6.0);
     col.line(svg, 12.0, "faded: made before the previous frame");
@@ -325,7 +303,7 @@ pub fn frame_steps(total: usize, every: usize) -> Result<Vec<usize>, FrameError>
 pub struct FrameRecorder {
     schedule: FrameSchedule,
     steps: usize,
-    face_cases: Vec<StepCase>,
+    face_cases: Vec<StepKind>,
     last_frame: Option<usize>,
     first_new_face: usize,
     frames: usize,
@@ -358,7 +336,7 @@ impl FrameRecorder {
     }
 
     /// Records one step that added `faces_added` faces (with the next face ids).
-    pub fn step(&mut self, case: StepCase, faces_added: usize) {
+    pub fn step(&mut self, case: StepKind, faces_added: usize) {
         self.steps += 1;
         self.face_cases
             .extend(std::iter::repeat_n(case, faces_added));
@@ -430,7 +408,7 @@ pub struct FrameReplay<'a> {
     domain_edges: Vec<(u32, u32)>,
     domain: BTreeSet<(u32, u32)>,
     /// The case of every face of the final mesh.
-    cases: Vec<StepCase>,
+    cases: Vec<StepKind>,
     /// Faces after each step.
     faces_after: Vec<usize>,
     frame_steps: Vec<usize>,
@@ -450,7 +428,7 @@ pub struct FrameReplay<'a> {
 pub fn replay_frames<'a>(
     mesh: &'a Mesh,
     boundary: &[Vec<VertexId>],
-    steps: &[(StepCase, usize)],
+    steps: &[(StepKind, usize)],
     every: usize,
 ) -> Result<FrameReplay<'a>, FrameError> {
     let schedule = FrameSchedule::new(every)?;

@@ -17,7 +17,7 @@ pub mod view3d;
 
 pub use front_frames::{
     frame_file_name, frame_steps, frames_index_html, front_frame, front_from_free_loops,
-    replay_frames, Frame, FrameError, FrameInfo, FrameRecorder, FrameSchedule, StepCase,
+    replay_frames, Frame, FrameError, FrameInfo, FrameRecorder, FrameSchedule,
 };
 pub use gluing::{gluing_svg, ArrowGroup, GluingDiagram, GluingError, SideArrow, SideDirection};
 pub use histogram::{min_angle_histogram, Histogram};
