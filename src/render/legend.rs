@@ -3,7 +3,7 @@
 
 use super::colour::{Rgb, Scale};
 use super::histogram::{Histogram, BIN_DEGREES};
-use super::svg::{Anchor, Svg};
+use super::svg::{Anchor, Svg, Val};
 
 /// Width of the legend column in canvas units.
 pub const WIDTH: f64 = 300.0;
@@ -22,26 +22,26 @@ impl Column {
 
     /// A line of text, `size` units high.
     pub fn line(&mut self, svg: &mut Svg, size: f64, text: &str) {
-        self.y += size * 1.3;
-        svg.text(
-            [self.x, self.y],
-            size,
-            Anchor::Start,
-            text,
-            &[("fill", TEXT.into())],
-        );
+        self.text(svg, size, 1.3, text, &[("fill", TEXT.into())]);
     }
 
     /// A bold heading.
     pub fn heading(&mut self, svg: &mut Svg, size: f64, text: &str) {
-        self.y += size * 1.5;
-        svg.text(
-            [self.x, self.y],
-            size,
-            Anchor::Start,
-            text,
-            &[("fill", TEXT.into()), ("font-weight", "bold".into())],
-        );
+        let attrs = [("fill", TEXT.into()), ("font-weight", "bold".into())];
+        self.text(svg, size, 1.5, text, &attrs);
+    }
+
+    /// Text on the next baseline, `spacing` times its size below the last.
+    fn text(
+        &mut self,
+        svg: &mut Svg,
+        size: f64,
+        spacing: f64,
+        text: &str,
+        attrs: &[(&str, Val<'_>)],
+    ) {
+        self.y += size * spacing;
+        svg.text([self.x, self.y], size, Anchor::Start, text, attrs);
     }
 
     pub fn gap(&mut self, dy: f64) {

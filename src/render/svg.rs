@@ -133,8 +133,14 @@ impl Svg {
 
     /// An element with attributes and no content.
     pub fn empty(&mut self, tag: &str, attrs: &[(&str, Val<'_>)]) {
+        self.shape(tag, &[], attrs);
+    }
+
+    /// An empty element: its geometry attributes, then the caller's.
+    fn shape(&mut self, tag: &str, geometry: &[(&str, Val<'_>)], attrs: &[(&str, Val<'_>)]) {
         self.buf.push('<');
         self.buf.push_str(tag);
+        self.attrs(geometry);
         self.attrs(attrs);
         self.buf.push_str("/>\n");
     }
@@ -215,34 +221,28 @@ impl Svg {
     }
 
     pub fn line(&mut self, a: [f64; 2], b: [f64; 2], attrs: &[(&str, Val<'_>)]) {
-        self.buf.push_str("<line");
-        self.attrs(&[
+        let geometry = [
             ("x1", a[0].into()),
             ("y1", a[1].into()),
             ("x2", b[0].into()),
             ("y2", b[1].into()),
-        ]);
-        self.attrs(attrs);
-        self.buf.push_str("/>\n");
+        ];
+        self.shape("line", &geometry, attrs);
     }
 
     pub fn circle(&mut self, c: [f64; 2], r: f64, attrs: &[(&str, Val<'_>)]) {
-        self.buf.push_str("<circle");
-        self.attrs(&[("cx", c[0].into()), ("cy", c[1].into()), ("r", r.into())]);
-        self.attrs(attrs);
-        self.buf.push_str("/>\n");
+        let geometry = [("cx", c[0].into()), ("cy", c[1].into()), ("r", r.into())];
+        self.shape("circle", &geometry, attrs);
     }
 
     pub fn rect(&mut self, corner: [f64; 2], size: [f64; 2], attrs: &[(&str, Val<'_>)]) {
-        self.buf.push_str("<rect");
-        self.attrs(&[
+        let geometry = [
             ("x", corner[0].into()),
             ("y", corner[1].into()),
             ("width", size[0].into()),
             ("height", size[1].into()),
-        ]);
-        self.attrs(attrs);
-        self.buf.push_str("/>\n");
+        ];
+        self.shape("rect", &geometry, attrs);
     }
 
     /// A line of text at `at` (baseline), `size` units high.
