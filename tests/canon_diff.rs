@@ -1,24 +1,18 @@
 //! `canon` and `diff` on files written by different tools.
 
 use std::path::Path;
-use std::process::Command;
 
 use chimesh::canon::{self, DiffOptions, MeshTable};
 use chimesh::io;
+
+mod common;
+use common::{chimesh, chimesh_ok, stderr};
 
 fn table(name: &str) -> MeshTable {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("fixtures/io")
         .join(name);
     MeshTable::from_document(&io::read(&path).unwrap())
-}
-
-fn chimesh(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_chimesh"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(args)
-        .output()
-        .unwrap()
 }
 
 /// MeshLab re-saved OpenMesh's cube with its faces rotated: same mesh.
@@ -34,8 +28,7 @@ fn openmesh_and_meshlab_files_of_one_mesh_are_equal() {
         "the files differ as bytes"
     );
     assert_eq!(chimesh(&["diff", a, b]).status.code(), Some(0));
-    let (ca, cb) = (chimesh(&["canon", a]), chimesh(&["canon", b]));
-    assert!(ca.status.success());
+    let (ca, cb) = (chimesh_ok(&["canon", a]), chimesh_ok(&["canon", b]));
     assert_eq!(
         String::from_utf8_lossy(&ca.stdout),
         String::from_utf8_lossy(&cb.stdout)
@@ -103,5 +96,5 @@ fn unreadable_input_is_exit_2() {
         "fixtures/io/openmesh-cube-quads.obj",
     ]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("err-empty.ply"));
+    assert!(stderr(&o).contains("err-empty.ply"));
 }

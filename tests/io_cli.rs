@@ -1,7 +1,9 @@
 //! `chimesh convert` and `chimesh check` as a user runs them.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
+
+mod common;
 
 fn fixture(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -11,11 +13,11 @@ fn fixture(name: &str) -> PathBuf {
 
 /// Runs chimesh in the fixture directory so messages name files relatively.
 fn chimesh(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_chimesh"))
-        .args(args)
-        .current_dir(fixture(""))
-        .output()
-        .unwrap()
+    common::chimesh_in(&fixture(""), args)
+}
+
+fn chimesh_ok(args: &[&str]) -> Output {
+    common::chimesh_ok_in(&fixture(""), args)
 }
 
 fn text(bytes: &[u8]) -> String {
@@ -55,38 +57,21 @@ fn convert_names_what_obj_cannot_hold() {
 #[test]
 fn ply_output_defaults_to_binary_little_endian_and_to_ply_means_ascii() {
     let dir = tempfile::tempdir().unwrap();
-    assert!(
-        chimesh(&["convert", "uv-seam-cube.obj", &temp_out(&dir, "a.ply")])
-            .status
-            .success()
-    );
-    assert!(std::fs::read(dir.path().join("a.ply"))
-        .unwrap()
-        .starts_with(b"ply\nformat binary_little_endian 1.0\n"));
-    assert!(chimesh(&[
-        "convert",
-        "uv-seam-cube.obj",
-        &temp_out(&dir, "b.ply"),
-        "--to",
-        "ply"
-    ])
-    .status
-    .success());
-    assert!(std::fs::read(dir.path().join("b.ply"))
-        .unwrap()
-        .starts_with(b"ply\nformat ascii 1.0\n"));
-    assert!(chimesh(&[
-        "convert",
-        "uv-seam-cube.obj",
-        &temp_out(&dir, "c.dat"),
-        "--to",
-        "ply-be"
-    ])
-    .status
-    .success());
-    assert!(std::fs::read(dir.path().join("c.dat"))
-        .unwrap()
-        .starts_with(b"ply\nformat binary_big_endian 1.0\n"));
+    let cases: [(&str, &[&str], &[u8]); 3] = [
+        ("a.ply", &[], b"ply\nformat binary_little_endian 1.0\n"),
+        ("b.ply", &["--to", "ply"], b"ply\nformat ascii 1.0\n"),
+        (
+            "c.dat",
+            &["--to", "ply-be"],
+            b"ply\nformat binary_big_endian 1.0\n",
+        ),
+    ];
+    for (name, to, header) in cases {
+        let out = temp_out(&dir, name);
+        chimesh_ok(&[&["convert", "uv-seam-cube.obj", &out][..], to].concat());
+        let bytes = std::fs::read(dir.path().join(name)).unwrap();
+        assert!(bytes.starts_with(header), "{name}");
+    }
 }
 
 #[test]

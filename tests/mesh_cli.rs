@@ -1,13 +1,7 @@
 //! The `chimesh mesh` command: outputs, determinism, exit codes.
 
-use std::process::Command;
-
-fn chimesh(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_chimesh"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+mod common;
+use common::{chimesh, chimesh_ok, stderr};
 
 #[test]
 fn same_input_same_bytes() {
@@ -15,7 +9,7 @@ fn same_input_same_bytes() {
     let (a, b) = (dir.path().join("a.ply"), dir.path().join("b.ply"));
     let (sa, sb) = (dir.path().join("a.jsonl"), dir.path().join("b.jsonl"));
     for (out, steps) in [(&a, &sa), (&b, &sb)] {
-        let o = chimesh(&[
+        chimesh_ok(&[
             "mesh",
             "key",
             "--h",
@@ -27,7 +21,6 @@ fn same_input_same_bytes() {
             "--smooth",
             "2",
         ]);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
     assert_eq!(std::fs::read(&sa).unwrap(), std::fs::read(&sb).unwrap());
@@ -42,7 +35,7 @@ fn same_input_same_bytes() {
 fn json_summary_and_obj_output() {
     let dir = tempfile::tempdir().unwrap();
     let obj = dir.path().join("m.obj");
-    let o = chimesh(&[
+    let o = chimesh_ok(&[
         "mesh",
         "lshape",
         "--h",
@@ -51,7 +44,6 @@ fn json_summary_and_obj_output() {
         "-o",
         obj.to_str().unwrap(),
     ]);
-    assert!(o.status.success());
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let tris = v["quality"]["triangles"].as_u64().unwrap();
     assert!(tris > 50);
@@ -67,16 +59,16 @@ fn json_summary_and_obj_output() {
 fn bad_input_exit_codes() {
     let o = chimesh(&["mesh", "no-such-domain"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("unknown built-in domain"));
+    assert!(stderr(&o).contains("unknown built-in domain"));
     let o = chimesh(&["mesh", "square", "--h=-1"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("h must be a positive"));
+    assert!(stderr(&o).contains("h must be a positive"));
     let o = chimesh(&["mesh", "square", "-o", "out.stl"]);
     assert_eq!(o.status.code(), Some(2));
     let bowtie = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/front/bowtie.poly");
     let o = chimesh(&["mesh", bowtie]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("intersect"));
+    assert!(stderr(&o).contains("intersect"));
 }
 
 #[test]
@@ -87,7 +79,7 @@ fn svg_and_frames_outputs() {
         dir.path().join("frames"),
         dir.path().join("s.jsonl"),
     );
-    let o = chimesh(&[
+    let o = chimesh_ok(&[
         "mesh",
         "annulus",
         "--h",
@@ -101,7 +93,6 @@ fn svg_and_frames_outputs() {
         "--every",
         "7",
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let picture = std::fs::read_to_string(&svg).unwrap();
     let n_steps = std::fs::read_to_string(&steps).unwrap().lines().count();
     let n_frames = std::fs::read_dir(&frames)

@@ -1,7 +1,6 @@
 //! `chimesh view` as a user runs it.
 
 use std::path::Path;
-use std::process::{Command, Output};
 
 use chimesh::glam::dvec3;
 use chimesh::io::{self, Document, Format};
@@ -9,16 +8,8 @@ use chimesh::Mesh;
 use quick_xml::events::Event;
 use quick_xml::Reader;
 
-fn chimesh(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_chimesh"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
+mod common;
+use common::{chimesh, stderr};
 
 /// Filled polygons in a document that must parse as XML.
 fn filled_polygons(svg: &str) -> usize {

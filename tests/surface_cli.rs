@@ -2,17 +2,12 @@
 //! readers with every face and the right topology; errors and exit codes.
 
 use std::path::Path;
-use std::process::Command;
 
 use chimesh::io;
 use chimesh::surface::SurfaceKind;
 
-fn chimesh(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_chimesh"))
-        .args(args)
-        .output()
-        .expect("run chimesh")
-}
+mod common;
+use common::{chimesh, chimesh_ok, stderr};
 
 fn read_back(path: &Path) -> chimesh::Mesh {
     io::read(path)
@@ -27,7 +22,7 @@ fn every_kind_is_written_and_read_back_with_every_face() {
     for kind in SurfaceKind::ALL {
         let ply = dir.path().join(format!("{kind}.ply"));
         let obj = dir.path().join(format!("{kind}.obj"));
-        let out = chimesh(&[
+        let out = chimesh_ok(&[
             "surface",
             kind.name(),
             "--h",
@@ -37,11 +32,6 @@ fn every_kind_is_written_and_read_back_with_every_face() {
             "-o",
             obj.to_str().unwrap(),
         ]);
-        assert!(
-            out.status.success(),
-            "{kind}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
         let stdout = String::from_utf8_lossy(&out.stdout);
         assert!(
             stdout.contains(&format!("χ = {}", kind.euler_characteristic())),
@@ -80,11 +70,7 @@ fn output_is_deterministic() {
     let dir = tempfile::tempdir().unwrap();
     let (a, b) = (dir.path().join("a.ply"), dir.path().join("b.ply"));
     for p in [&a, &b] {
-        assert!(
-            chimesh(&["surface", "klein", "--h", "0.2", "-o", p.to_str().unwrap()])
-                .status
-                .success()
-        );
+        chimesh_ok(&["surface", "klein", "--h", "0.2", "-o", p.to_str().unwrap()]);
     }
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
 }
@@ -93,7 +79,7 @@ fn output_is_deterministic() {
 fn too_coarse_h_exits_2_with_the_largest_h_that_works() {
     let out = chimesh(&["surface", "rp2", "--h", "0.5"]);
     assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = stderr(&out);
     assert!(
         err.contains("too coarse for the real projective plane"),
         "{err}"
@@ -105,33 +91,31 @@ fn too_coarse_h_exits_2_with_the_largest_h_that_works() {
 fn bad_arguments_are_refused_before_any_work() {
     let out = chimesh(&["surface", "donut"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("unknown surface `donut`"));
+    assert!(stderr(&out).contains("unknown surface `donut`"));
     let dir = tempfile::tempdir().unwrap();
     let stl = dir.path().join("t.stl");
     let out = chimesh(&["surface", "torus", "-o", stl.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot tell the output format"));
+    assert!(stderr(&out).contains("cannot tell the output format"));
     assert!(!stl.exists());
     let out = chimesh(&["surface", "torus", "--h", "0"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--h must be"));
+    assert!(stderr(&out).contains("--h must be"));
 }
 
 #[test]
 fn flat_output_lies_in_the_plane() {
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("flat.obj");
-    assert!(chimesh(&[
+    chimesh_ok(&[
         "surface",
         "sphere",
         "--h",
         "0.25",
         "--flat",
         "-o",
-        p.to_str().unwrap()
-    ])
-    .status
-    .success());
+        p.to_str().unwrap(),
+    ]);
     let m = read_back(&p);
     assert!(m
         .positions()
@@ -144,7 +128,7 @@ fn flat_output_lies_in_the_plane() {
 fn svg_outputs_are_a_3d_view_or_with_flat_the_gluing_diagram() {
     let dir = tempfile::tempdir().unwrap();
     let view = dir.path().join("klein.svg");
-    let out = chimesh(&[
+    chimesh_ok(&[
         "surface",
         "klein",
         "--h",
@@ -152,13 +136,8 @@ fn svg_outputs_are_a_3d_view_or_with_flat_the_gluing_diagram() {
         "-o",
         view.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let diagram = dir.path().join("rp2.svg");
-    let out = chimesh(&[
+    chimesh_ok(&[
         "surface",
         "rp2",
         "--h",
@@ -167,11 +146,6 @@ fn svg_outputs_are_a_3d_view_or_with_flat_the_gluing_diagram() {
         "-o",
         diagram.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let built = |k| {
         chimesh::surface::build(k, &chimesh::surface::SurfaceOptions { h: 0.2, flat: true })
             .unwrap()
@@ -216,22 +190,15 @@ fn chimesh_info_classifies_every_written_surface() {
     ];
     for (kind, name) in names {
         let path = dir.path().join(format!("{kind}.ply"));
-        assert!(chimesh(&[
+        chimesh_ok(&[
             "surface",
             kind.name(),
             "--h",
             "0.1",
             "-o",
-            path.to_str().unwrap()
-        ])
-        .status
-        .success());
-        let out = chimesh(&["info", path.to_str().unwrap(), "--json"]);
-        assert!(
-            out.status.success(),
-            "{kind}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+            path.to_str().unwrap(),
+        ]);
+        let out = chimesh_ok(&["info", path.to_str().unwrap(), "--json"]);
         let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         assert_eq!(r["surface"], serde_json::json!([name]), "{kind}");
         assert_eq!(

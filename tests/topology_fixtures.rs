@@ -3,9 +3,11 @@
 //! table and JSON for one of them.
 
 use std::path::Path;
-use std::process::Command;
 
 use chimesh::topology::{report, report_exact, HomologyMethod, TopologyReport};
+
+mod common;
+use common::{chimesh, chimesh_ok, stderr};
 
 fn load(path: &Path) -> chimesh::Mesh {
     let doc = chimesh::io::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -34,23 +36,13 @@ fn fixture_reports() {
     });
 }
 
-fn chimesh(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_chimesh"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap()
-}
-
 #[test]
 fn cli_table_and_json() {
     let file = "fixtures/topology/klein.ply";
-    let table = chimesh(&["info", file]);
-    assert!(table.status.success());
+    let table = chimesh_ok(&["info", file]);
     insta::assert_snapshot!(String::from_utf8(table.stdout).unwrap());
 
-    let json = chimesh(&["info", "--json", file]);
-    assert!(json.status.success());
+    let json = chimesh_ok(&["info", "--json", file]);
     let text = String::from_utf8(json.stdout).unwrap();
     assert_eq!(text.lines().count(), 1, "one JSON object on one line");
     let parsed: serde_json::Value = serde_json::from_str(&text).unwrap();
@@ -87,5 +79,5 @@ fn cli_table_and_json() {
 fn cli_unreadable_input_exits_2() {
     let out = chimesh(&["info", "fixtures/topology/no-such-file.obj"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("no-such-file.obj"));
+    assert!(stderr(&out).contains("no-such-file.obj"));
 }
