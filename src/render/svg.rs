@@ -40,6 +40,25 @@ pub fn fmt_num(x: f64) -> String {
     s
 }
 
+/// `x y`, as path data wants a point.
+fn coordinates(out: &mut String, p: [f64; 2]) {
+    num(out, p[0]);
+    out.push(' ');
+    num(out, p[1]);
+}
+
+/// `x,y x,y …`, as `points` wants them.
+fn point_list(out: &mut String, points: &[[f64; 2]]) {
+    for (i, p) in points.iter().enumerate() {
+        if i > 0 {
+            out.push(' ');
+        }
+        num(out, p[0]);
+        out.push(',');
+        num(out, p[1]);
+    }
+}
+
 /// Escapes `&`, `<`, `>` and `"` for text content and attribute values.
 pub fn escape(out: &mut String, text: &str) {
     for c in text.chars() {
@@ -140,7 +159,11 @@ impl Svg {
     fn shape(&mut self, tag: &str, geometry: &[(&str, Val<'_>)], attrs: &[(&str, Val<'_>)]) {
         self.buf.push('<');
         self.buf.push_str(tag);
-        self.attrs(geometry);
+        self.shape_end(geometry, attrs);
+    }
+
+    fn shape_end(&mut self, fixed: &[(&str, Val<'_>)], attrs: &[(&str, Val<'_>)]) {
+        self.attrs(fixed);
         self.attrs(attrs);
         self.buf.push_str("/>\n");
     }
@@ -169,55 +192,66 @@ impl Svg {
 
     /// A filled polygon; the only element that the drawings use for faces.
     pub fn polygon(&mut self, points: &[[f64; 2]], attrs: &[(&str, Val<'_>)]) {
-        self.buf.push_str("<polygon points=\"");
-        self.point_list(points);
-        self.buf.push('"');
-        self.attrs(attrs);
-        self.buf.push_str("/>\n");
+        self.data_shape("polygon", "points", |b| point_list(b, points), &[], attrs);
     }
 
     /// An open polyline (no fill).
     pub fn polyline(&mut self, points: &[[f64; 2]], attrs: &[(&str, Val<'_>)]) {
-        self.buf.push_str("<polyline points=\"");
-        self.point_list(points);
-        self.buf.push_str("\" fill=\"none\"");
-        self.attrs(attrs);
-        self.buf.push_str("/>\n");
+        let no_fill = [("fill", "none".into())];
+        self.data_shape(
+            "polyline",
+            "points",
+            |b| point_list(b, points),
+            &no_fill,
+            attrs,
+        );
     }
 
     /// A path through `points`, closed with `Z` when `closed`.
     pub fn path(&mut self, points: &[[f64; 2]], closed: bool, attrs: &[(&str, Val<'_>)]) {
-        self.buf.push_str("<path d=\"");
-        for (i, p) in points.iter().enumerate() {
-            self.buf.push(if i == 0 { 'M' } else { 'L' });
-            num(&mut self.buf, p[0]);
-            self.buf.push(' ');
-            num(&mut self.buf, p[1]);
-        }
-        if closed {
-            self.buf.push('Z');
-        }
-        self.buf.push('"');
-        self.attrs(attrs);
-        self.buf.push_str("/>\n");
+        let d = |buf: &mut String| {
+            for (i, p) in points.iter().enumerate() {
+                buf.push(if i == 0 { 'M' } else { 'L' });
+                coordinates(buf, *p);
+            }
+            if closed {
+                buf.push('Z');
+            }
+        };
+        self.data_shape("path", "d", d, &[], attrs);
     }
 
     /// Disconnected segments as one path (`M a L b` each).
     pub fn segments(&mut self, segments: &[[[f64; 2]; 2]], attrs: &[(&str, Val<'_>)]) {
-        self.buf.push_str("<path d=\"");
-        for [a, b] in segments {
-            self.buf.push('M');
-            num(&mut self.buf, a[0]);
-            self.buf.push(' ');
-            num(&mut self.buf, a[1]);
-            self.buf.push('L');
-            num(&mut self.buf, b[0]);
-            self.buf.push(' ');
-            num(&mut self.buf, b[1]);
-        }
+        let d = |buf: &mut String| {
+            for [a, b] in segments {
+                buf.push('M');
+                coordinates(buf, *a);
+                buf.push('L');
+                coordinates(buf, *b);
+            }
+        };
+        self.data_shape("path", "d", d, &[], attrs);
+    }
+
+    /// An empty element whose first attribute, `name`, holds point data
+    /// written by `data`; then the fixed attributes, then the caller's.
+    fn data_shape(
+        &mut self,
+        tag: &str,
+        name: &str,
+        data: impl FnOnce(&mut String),
+        fixed: &[(&str, Val<'_>)],
+        attrs: &[(&str, Val<'_>)],
+    ) {
+        self.buf.push('<');
+        self.buf.push_str(tag);
+        self.buf.push(' ');
+        self.buf.push_str(name);
+        self.buf.push_str("=\"");
+        data(&mut self.buf);
         self.buf.push('"');
-        self.attrs(attrs);
-        self.buf.push_str("/>\n");
+        self.shape_end(fixed, attrs);
     }
 
     pub fn line(&mut self, a: [f64; 2], b: [f64; 2], attrs: &[(&str, Val<'_>)]) {
@@ -297,17 +331,6 @@ impl Svg {
     /// helpers above do not cover. The caller guarantees it is well formed.
     pub fn raw(&mut self, markup: &str) {
         self.buf.push_str(markup);
-    }
-
-    fn point_list(&mut self, points: &[[f64; 2]]) {
-        for (i, p) in points.iter().enumerate() {
-            if i > 0 {
-                self.buf.push(' ');
-            }
-            num(&mut self.buf, p[0]);
-            self.buf.push(',');
-            num(&mut self.buf, p[1]);
-        }
     }
 
     /// Closes any open groups and the document.
