@@ -3,6 +3,7 @@
 //! one or two triangles in every combination) and interior points jittered —
 //! through the `SquareMesher` boundary, checked by the topology report.
 
+use chimesh::surface::square::grid_triangles;
 use chimesh::surface::{self, SquareMesh, SquareMesher, SurfaceError, SurfaceKind, SurfaceOptions};
 use chimesh::topology::report;
 use glam::DVec2;
@@ -35,21 +36,12 @@ impl SquareMesher for RandomGrid {
                 points.push(p);
             }
         }
-        let mut triangles = Vec::new();
-        for j in 0..n {
-            for i in 0..n {
-                let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
-                if self.diagonals[((j * n + i) as usize) % self.diagonals.len()] {
-                    triangles.extend([[a, b, d], [b, c, d]]);
-                } else {
-                    triangles.extend([[a, b, c], [a, c, d]]);
-                }
-            }
-        }
+        let diagonal =
+            |i: u32, j: u32| self.diagonals[((j * n + i) as usize) % self.diagonals.len()];
         Ok(SquareMesh {
             n,
             points,
-            triangles,
+            triangles: grid_triangles(n, diagonal),
         })
     }
 }

@@ -33,8 +33,8 @@ pub trait SquareMesher {
     fn mesh_square(&self, n: u32) -> Result<SquareMesh, SurfaceError>;
 }
 
-/// An `n × n` grid, each cell cut by a diagonal that alternates with the
-/// parity of `i + j`. Cell (0,0) gets the diagonal that leaves a single
+/// An `n × n` grid ([`grid_triangles`]), each cell cut by a diagonal that
+/// alternates with the parity of `i + j`. Cell (0,0) gets the diagonal that leaves a single
 /// triangle in the corner, so for even `n` all four corners are closed by one
 /// triangle — the paper's first case and the hardest input for the gluing.
 #[derive(Clone, Copy, Debug, Default)]
@@ -53,7 +53,6 @@ impl SquareMesher for GridMesher {
             });
         }
         let side = n + 1;
-        let id = |i: u32, j: u32| j * side + i;
         let points = (0..side)
             .flat_map(|j| {
                 (0..side).map(move |i| {
@@ -61,24 +60,33 @@ impl SquareMesher for GridMesher {
                 })
             })
             .collect();
-        let mut triangles = Vec::with_capacity(2 * (n as usize).pow(2));
-        for j in 0..n {
-            for i in 0..n {
-                let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
-                if (i + j) % 2 == 0 {
-                    // Diagonal b–d: a's corner is one triangle.
-                    triangles.extend([[a, b, d], [b, c, d]]);
-                } else {
-                    triangles.extend([[a, b, c], [a, c, d]]);
-                }
-            }
-        }
         Ok(SquareMesh {
             n,
             points,
-            triangles,
+            triangles: grid_triangles(n, |i, j| (i + j) % 2 == 0),
         })
     }
+}
+
+/// The triangles of the `n × n` grid whose lattice point `(i, j)` has id
+/// `j·(n + 1) + i`, two per cell in row order, anticlockwise. Cell `(i, j)`
+/// with corners a b c d (anticlockwise from its lower left) is cut along
+/// b–d, leaving a's corner as one triangle, when `cut_bd(i, j)`; along a–c
+/// otherwise.
+pub fn grid_triangles(n: u32, cut_bd: impl Fn(u32, u32) -> bool) -> Vec<[u32; 3]> {
+    let id = |i: u32, j: u32| j * (n + 1) + i;
+    let mut triangles = Vec::with_capacity(2 * (n as usize).pow(2));
+    for j in 0..n {
+        for i in 0..n {
+            let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+            if cut_bd(i, j) {
+                triangles.extend([[a, b, d], [b, c, d]]);
+            } else {
+                triangles.extend([[a, b, c], [a, c, d]]);
+            }
+        }
+    }
+    triangles
 }
 
 /// The advancing-front mesher of [`crate::front`] on the unit square. Its
