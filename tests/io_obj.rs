@@ -272,25 +272,29 @@ fn tobj_corner_coordinates(models: &[tobj::Model]) -> Vec<Vec<[f32; 3]>> {
     out
 }
 
-#[test]
-fn tobj_reads_the_same_faces_from_every_fixture_it_can_read() {
+/// The polygons tobj reads from `path`, as corner coordinates. Loaded with
+/// `single_index` off (it can change topology) and no triangulation; tobj
+/// also turns two-point `l` segments and `p` points into faces, left out here.
+fn tobj_polygons(path: &Path) -> Result<Vec<Vec<[f32; 3]>>, tobj::LoadError> {
     let options = tobj::LoadOptions {
         triangulate: false,
         single_index: false,
         ..Default::default()
     };
+    let (models, _) = tobj::load_obj(path, &options)?;
+    Ok(tobj_corner_coordinates(&models)
+        .into_iter()
+        .filter(|f| f.len() > 2)
+        .collect())
+}
+
+#[test]
+fn tobj_reads_the_same_faces_from_every_fixture_it_can_read() {
     // tobj divides by `w`, which OBJ defines as a rational-curve weight only.
     for name in GOOD.iter().filter(|n| **n != "vertex-w-weights.obj") {
         let ours = read(name);
-        match tobj::load_obj(fixture(name), &options) {
-            Ok((models, _)) => {
-                // tobj also turns two-point `l` segments and `p` points into faces.
-                let faces: Vec<_> = tobj_corner_coordinates(&models)
-                    .into_iter()
-                    .filter(|f| f.len() > 2)
-                    .collect();
-                assert_eq!(faces, corner_coordinates(&ours), "{name}");
-            }
+        match tobj_polygons(&fixture(name)) {
+            Ok(faces) => assert_eq!(faces, corner_coordinates(&ours), "{name}"),
             // tobj rejects these; chimesh reads them (asserted above).
             Err(e) => assert!(
                 [
@@ -306,24 +310,13 @@ fn tobj_reads_the_same_faces_from_every_fixture_it_can_read() {
 
 #[test]
 fn tobj_reads_our_output_of_every_fixture() {
-    let options = tobj::LoadOptions {
-        triangulate: false,
-        single_index: false,
-        ..Default::default()
-    };
     let dir = tempfile::tempdir().unwrap();
     for name in GOOD.iter().filter(|n| **n != "vertex-w-weights.obj") {
         let ours = read(name);
         let path = dir.path().join(name);
         io::write(&path, &ours, Format::Obj).unwrap();
-        match tobj::load_obj(&path, &options) {
-            Ok((models, _)) => {
-                let faces: Vec<_> = tobj_corner_coordinates(&models)
-                    .into_iter()
-                    .filter(|f| f.len() > 2)
-                    .collect();
-                assert_eq!(faces, corner_coordinates(&ours), "{name}");
-            }
+        match tobj_polygons(&path) {
+            Ok(faces) => assert_eq!(faces, corner_coordinates(&ours), "{name}"),
             Err(e) => assert_eq!(
                 *name, "mixed-colored-and-plain-vertices.obj",
                 "tobj failed on our {name}: {e}"

@@ -38,15 +38,6 @@ fn type_name(choices: &[Scalar]) -> impl Strategy<Value = TypeName> {
         .prop_map(|(scalar, alias)| TypeName { scalar, alias })
 }
 
-const INTEGERS: [Scalar; 6] = [
-    Scalar::I8,
-    Scalar::U8,
-    Scalar::I16,
-    Scalar::U16,
-    Scalar::I32,
-    Scalar::U32,
-];
-
 /// A scalar or list property over `n` elements, named later.
 fn property(n: usize) -> BoxedStrategy<PlyProperty> {
     let scalar = type_name(&Scalar::ALL).prop_flat_map(move |t| {
@@ -56,8 +47,9 @@ fn property(n: usize) -> BoxedStrategy<PlyProperty> {
             data: PropertyData::Scalar(c),
         })
     });
+    let integers: Vec<Scalar> = Scalar::ALL.into_iter().filter(|s| !s.is_float()).collect();
     let list = (
-        type_name(&INTEGERS),
+        type_name(&integers),
         type_name(&Scalar::ALL),
         vec(0usize..4, n),
     )
