@@ -5,23 +5,16 @@
 mod ground_truth;
 mod topology_support;
 
+use chimesh::surface::SurfaceKind;
 use chimesh::topology::{report, report_exact, HomologyMethod, TopologyReport};
 use ground_truth::Truth;
-use topology_support::{glued_square, Gluing, ALL};
+use topology_support::glued_square;
 
-fn truth(kind: Gluing) -> Truth {
-    ground_truth::truth(match kind {
-        Gluing::Disk => "disk",
-        Gluing::Cylinder => "cylinder",
-        Gluing::Mobius => "mobius",
-        Gluing::Torus => "torus",
-        Gluing::Klein => "klein",
-        Gluing::ProjectivePlane => "rp2",
-        Gluing::Sphere => "sphere",
-    })
+fn truth(kind: SurfaceKind) -> Truth {
+    ground_truth::truth(kind.name())
 }
 
-fn check(kind: Gluing, n: usize, r: &TopologyReport) {
+fn check(kind: SurfaceKind, n: usize, r: &TopologyReport) {
     let t = truth(kind);
     let ctx = format!("{kind:?} n={n}");
     assert_eq!(r.euler_characteristic, t.euler, "{ctx}");
@@ -42,7 +35,7 @@ fn check(kind: Gluing, n: usize, r: &TopologyReport) {
 
 #[test]
 fn ground_truth_at_every_simplicial_resolution() {
-    for kind in ALL {
+    for kind in SurfaceKind::ALL {
         let mut simplicial = 0;
         for n in 1..=12 {
             let m = glued_square(kind, n);
@@ -70,7 +63,7 @@ fn ground_truth_at_every_simplicial_resolution() {
 fn every_face_of_the_non_orientable_grids_is_kept() {
     // OpenMesh drops n of the 2n² faces of a Möbius or Klein grid; chimesh
     // keeps all of them, so V − E + F is the surface's.
-    for kind in [Gluing::Mobius, Gluing::Klein, Gluing::ProjectivePlane] {
+    for kind in [SurfaceKind::Mobius, SurfaceKind::Klein, SurfaceKind::Rp2] {
         let r = report(&glued_square(kind, 8));
         assert_eq!(r.faces, 128, "{kind:?}");
         assert_eq!(r.euler_characteristic, truth(kind).euler, "{kind:?}");
@@ -81,10 +74,10 @@ fn every_face_of_the_non_orientable_grids_is_kept() {
 #[test]
 fn orientable_gluings_are_stored_consistently_wound() {
     for kind in [
-        Gluing::Disk,
-        Gluing::Cylinder,
-        Gluing::Torus,
-        Gluing::Sphere,
+        SurfaceKind::Disk,
+        SurfaceKind::Cylinder,
+        SurfaceKind::Torus,
+        SurfaceKind::Sphere,
     ] {
         assert!(
             report(&glued_square(kind, 6)).consistently_oriented,

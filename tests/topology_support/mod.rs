@@ -5,30 +5,10 @@
 //! Positions are all zero: the topology report never reads them.
 #![allow(dead_code)]
 
+use chimesh::surface::square::grid_triangles;
+use chimesh::surface::SurfaceKind;
 use chimesh::Mesh;
 use glam::DVec3;
-
-/// The gluings of the square's ground-truth table.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Gluing {
-    Disk,
-    Cylinder,
-    Mobius,
-    Torus,
-    Klein,
-    ProjectivePlane,
-    Sphere,
-}
-
-pub const ALL: [Gluing; 7] = [
-    Gluing::Disk,
-    Gluing::Cylinder,
-    Gluing::Mobius,
-    Gluing::Torus,
-    Gluing::Klein,
-    Gluing::ProjectivePlane,
-    Gluing::Sphere,
-];
 
 /// Union-find over vertex indices, classes numbered by smallest member.
 pub struct Classes {
@@ -74,22 +54,9 @@ impl Classes {
 /// diagonal runs towards the square's centre, so every square corner has two
 /// triangles and no triangle has three vertices on the boundary (for n ≥ 2).
 /// Vertex (i, j) is `j * (n + 1) + i`.
-pub fn grid_triangles(n: usize) -> Vec<[u32; 3]> {
-    let id = |i: usize, j: usize| (j * (n + 1) + i) as u32;
-    let mut tris = Vec::with_capacity(2 * n * n);
-    for j in 0..n {
-        for i in 0..n {
-            let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
-            if (2 * i < n) == (2 * j < n) {
-                tris.push([a, b, c]);
-                tris.push([a, c, d]);
-            } else {
-                tris.push([a, b, d]);
-                tris.push([b, c, d]);
-            }
-        }
-    }
-    tris
+fn union_jack(n: usize) -> Vec<[u32; 3]> {
+    let half = |k: u32| 2 * k < n as u32;
+    grid_triangles(n as u32, |i, j| half(i) != half(j))
 }
 
 fn quotient(classes: &mut Classes, triangles: &[[u32; 3]]) -> Mesh {
@@ -103,30 +70,31 @@ fn quotient(classes: &mut Classes, triangles: &[[u32; 3]]) -> Mesh {
 
 /// The square glued as `kind`, from an n×n grid (the sphere is two grids
 /// glued along their boundary: folding one square's corners is never
-/// simplicial with this triangulation).
-pub fn glued_square(kind: Gluing, n: usize) -> Mesh {
+/// simplicial with this triangulation). The side maps are written out here,
+/// independently of `chimesh::surface`, which these tests check against.
+pub fn glued_square(kind: SurfaceKind, n: usize) -> Mesh {
     let side = n + 1;
     let id = |i: usize, j: usize| j * side + i;
-    let tris = grid_triangles(n);
-    if kind == Gluing::Sphere {
+    let tris = union_jack(n);
+    if kind == SurfaceKind::Sphere {
         return double_disk(n, &tris);
     }
     let mut classes = Classes::new(side * side);
     for t in 0..=n {
         let r = n - t;
         match kind {
-            Gluing::Disk | Gluing::Sphere => {}
-            Gluing::Cylinder => classes.union(id(0, t), id(n, t)),
-            Gluing::Mobius => classes.union(id(0, t), id(n, r)),
-            Gluing::Torus => {
+            SurfaceKind::Disk | SurfaceKind::Sphere => {}
+            SurfaceKind::Cylinder => classes.union(id(0, t), id(n, t)),
+            SurfaceKind::Mobius => classes.union(id(0, t), id(n, r)),
+            SurfaceKind::Torus => {
                 classes.union(id(0, t), id(n, t));
                 classes.union(id(t, 0), id(t, n));
             }
-            Gluing::Klein => {
+            SurfaceKind::Klein => {
                 classes.union(id(0, t), id(n, t));
                 classes.union(id(t, 0), id(r, n));
             }
-            Gluing::ProjectivePlane => {
+            SurfaceKind::Rp2 => {
                 classes.union(id(0, t), id(n, r));
                 classes.union(id(t, 0), id(r, n));
             }
