@@ -102,6 +102,17 @@ impl Viewport {
     }
 }
 
+/// "V …  E …  F …  χ …", the counts line of the planar and 3D pictures.
+pub fn counts(mesh: &Mesh) -> String {
+    format!(
+        "V {}  E {}  F {}  χ {}",
+        mesh.n_vertices(),
+        mesh.n_edges(),
+        mesh.n_faces(),
+        mesh.euler_characteristic()
+    )
+}
+
 /// Mean length of the mesh's edges in the plane (x, y), the picture's
 /// natural unit: strokes and labels scale with it. `None` without edges.
 pub fn mean_edge_length(mesh: &Mesh) -> Option<f64> {

@@ -103,17 +103,7 @@ fn summary_lines(
     angles: &[Option<f64>],
     n_loops: usize,
 ) {
-    col.line(
-        svg,
-        14.0,
-        &format!(
-            "V {}  E {}  F {}  χ {}",
-            mesh.n_vertices(),
-            mesh.n_edges(),
-            mesh.n_faces(),
-            mesh.euler_characteristic()
-        ),
-    );
+    col.line(svg, 14.0, &layout::counts(mesh));
     col.line(svg, 14.0, &format!("boundary loops {n_loops}"));
     let defined: Vec<f64> = angles.iter().flatten().copied().collect();
     if let (Some(min), Some(max)) = (

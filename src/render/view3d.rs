@@ -215,13 +215,7 @@ pub fn view3d_svg(mesh: &Mesh, style: &ViewStyle) -> String {
 }
 
 fn caption(svg: &mut Svg, mesh: &Mesh, style: &ViewStyle, at: [f64; 2]) {
-    let mut text = format!(
-        "V {}  E {}  F {}  χ {}",
-        mesh.n_vertices(),
-        mesh.n_edges(),
-        mesh.n_faces(),
-        mesh.euler_characteristic()
-    );
+    let mut text = layout::counts(mesh);
     if let Some(t) = &style.title {
         text = format!("{t} · {text}");
     }
