@@ -4,12 +4,13 @@
 
 use std::f64::consts::TAU;
 
+use chimesh::front::StepKind;
 use chimesh::glam::{dvec3, DVec3};
 use chimesh::render::{
     front_frame, front_from_free_loops, gluing_svg, min_angle_histogram, planar_svg, view3d_svg,
-    FrameInfo, FrameRecorder, GluingDiagram, GluingKind, PlanarStyle, Projection, StepCase,
-    ViewStyle,
+    FrameInfo, FrameRecorder, GluingDiagram, PlanarStyle, Projection, ViewStyle,
 };
+use chimesh::surface::SurfaceKind;
 use chimesh::{Mesh, VertexId};
 use quick_xml::events::Event;
 use quick_xml::Reader;
@@ -155,7 +156,7 @@ fn assert_one_polygon_per_face(svg: &str, mesh: &Mesh) -> Parsed {
 /// The frame data of a finished or partial grid run (one triangle a step).
 fn frame_info(mesh: &Mesh, step: usize, first_new_face: usize) -> FrameInfo {
     let cases = (0..mesh.n_faces())
-        .map(|f| StepCase::ALL[f % StepCase::ALL.len()])
+        .map(|f| StepKind::ALL[f % StepKind::ALL.len()])
         .collect();
     let front = front_from_free_loops(mesh);
     FrameInfo {
@@ -319,7 +320,7 @@ fn view3d_paints_far_faces_first() {
 fn gluing_diagrams_for_every_kind() {
     let (p, t) = grid(4);
     let mesh = Mesh::from_triangles(p, &t).unwrap();
-    for kind in GluingKind::ALL {
+    for kind in SurfaceKind::ALL {
         // Class ids: glue the left and right columns for a visible seam.
         let classes: Vec<u32> = (0..mesh.n_vertices() as u32)
             .map(|v| if v % 5 == 4 { v - 4 } else { v })
@@ -328,13 +329,13 @@ fn gluing_diagrams_for_every_kind() {
         let svg = gluing_svg(&mesh, &diagram).unwrap();
         assert_one_polygon_per_face(&svg, &mesh);
         assert_eq!(svg, gluing_svg(&mesh, &diagram).unwrap());
-        let arrows = kind.arrows().iter().flatten().count();
+        let arrows = diagram.sides.iter().flatten().count();
         let heads = svg
             .lines()
             .filter(|l| l.starts_with("<path") && l.contains("stroke-linejoin"))
             .count();
-        let doubles = kind
-            .arrows()
+        let doubles = diagram
+            .sides
             .iter()
             .flatten()
             .filter(|a| a.group == chimesh::render::ArrowGroup::Double)
@@ -347,7 +348,7 @@ fn gluing_diagrams_for_every_kind() {
         // 5 seam classes of 2 vertices each.
         assert_eq!(svg.matches("<circle").count(), 10, "{kind:?}");
     }
-    let bad = GluingDiagram::for_kind(GluingKind::Torus).with_classes(vec![0; 3]);
+    let bad = GluingDiagram::for_kind(SurfaceKind::Torus).with_classes(vec![0; 3]);
     assert!(gluing_svg(&mesh, &bad).is_err());
 }
 
@@ -379,7 +380,7 @@ fn simulated_run(every: usize) -> (Vec<(usize, String)>, Mesh) {
     for (k, tri) in t.iter().enumerate() {
         let vs: Vec<VertexId> = tri.iter().map(|&i| VertexId::new(i as usize)).collect();
         mesh.add_face(&vs).unwrap();
-        rec.step(StepCase::ALL[k % 6], 1);
+        rec.step(StepKind::ALL[k % 6], 1);
         if rec.due() {
             take(&mesh, &mut rec, &mut frames);
         }
@@ -460,7 +461,7 @@ fn snapshot_torus_view() {
 fn snapshot_torus_gluing_diagram() {
     let svg = gluing_svg(
         &two_triangle_square(),
-        &GluingDiagram::for_kind(GluingKind::Torus).with_classes(vec![0; 4]),
+        &GluingDiagram::for_kind(SurfaceKind::Torus).with_classes(vec![0; 4]),
     )
     .unwrap();
     insta::assert_snapshot!(svg);
@@ -470,7 +471,7 @@ fn snapshot_torus_gluing_diagram() {
 fn snapshot_front_frame() {
     let mesh = two_triangle_square();
     let mut info = frame_info(&mesh, 2, 1);
-    info.face_cases = vec![StepCase::Close, StepCase::Finish];
+    info.face_cases = vec![StepKind::Close, StepKind::Finish];
     insta::assert_snapshot!(front_frame(&mesh, &info).unwrap());
 }
 
@@ -515,11 +516,11 @@ mod properties {
             prop_assert_eq!(&planar, &planar_svg(&mesh, &PlanarStyle { labels, ..Default::default() }));
             let view = view3d_svg(&mesh, &ViewStyle { wireframe: wire, ..Default::default() });
             assert_one_polygon_per_face(&view, &mesh);
-            let cases = vec![StepCase::AdvanceTwo; mesh.n_faces()];
+            let cases = vec![StepKind::AdvanceTwo; mesh.n_faces()];
             let front = front_from_free_loops(&mesh);
             let info = FrameInfo { step: 1, front, face_cases: cases, ..Default::default() };
             assert_one_polygon_per_face(&front_frame(&mesh, &info).unwrap(), &mesh);
-            let diagram = GluingDiagram::for_kind(GluingKind::Klein).with_classes((0..mesh.n_vertices() as u32).map(|v| v / 2).collect());
+            let diagram = GluingDiagram::for_kind(SurfaceKind::Klein).with_classes((0..mesh.n_vertices() as u32).map(|v| v / 2).collect());
             assert_one_polygon_per_face(&gluing_svg(&mesh, &diagram).unwrap(), &mesh);
             let bold = planar.lines().filter(|l| l.starts_with("<path") && l.contains("stroke=\"#101010\"")).count();
             prop_assert_eq!(bold, mesh.boundary_loops().len());
