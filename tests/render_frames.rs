@@ -22,18 +22,6 @@ fn run(domain: &str, h: f64) -> MeshOutput {
 
 /// The boundary loops as vertex ids: the mesher numbers the discretized
 /// boundary first, loop by loop, in loop order.
-fn boundary_ids(out: &MeshOutput) -> Vec<Vec<VertexId>> {
-    let mut next = 0;
-    out.boundary
-        .iter()
-        .map(|l| {
-            let ids = (next..next + l.len()).map(VertexId::new).collect();
-            next += l.len();
-            ids
-        })
-        .collect()
-}
-
 fn steps(out: &MeshOutput) -> Vec<(StepKind, usize)> {
     out.steps.iter().map(|s| (s.kind, s.f as usize)).collect()
 }
@@ -75,7 +63,7 @@ fn polygons(svg: &str) -> Vec<&str> {
 fn replayed_frames_follow_the_run() {
     for (domain, h) in [("square", 0.2), ("annulus", 0.2), ("lshape", 0.25)] {
         let out = run(domain, h);
-        let boundary = boundary_ids(&out);
+        let boundary = out.boundary_vertex_ids();
         let steps = steps(&out);
         let n_boundary: usize = boundary.iter().map(Vec::len).sum();
         let final_svg = render::planar_svg(&out.mesh, &PlanarStyle::default());
@@ -127,7 +115,7 @@ fn replayed_frames_follow_the_run() {
 #[test]
 fn replay_is_deterministic_and_checks_its_input() {
     let out = run("square", 0.25);
-    let boundary = boundary_ids(&out);
+    let boundary = out.boundary_vertex_ids();
     let steps = steps(&out);
     let a: Vec<String> = replay_frames(&out.mesh, &boundary, &steps, 3)
         .unwrap()

@@ -8,7 +8,6 @@ use std::process::ExitCode;
 use chimesh::front::{self, Domain, MeshOptions, MeshOutput, QualityReport, StepKind};
 use chimesh::io::{self, Format};
 use chimesh::render::{self, PlanarStyle};
-use chimesh::VertexId;
 
 use super::CliError;
 
@@ -177,16 +176,7 @@ fn write_frames(dir: &std::path::Path, out: &MeshOutput, every: usize) -> Result
         message: format!("{}: {e}", dir.display()),
         code: 2,
     };
-    let mut first = 0;
-    let boundary: Vec<Vec<VertexId>> = out
-        .boundary
-        .iter()
-        .map(|l| {
-            let ids = (first..first + l.len()).map(VertexId::new).collect();
-            first += l.len();
-            ids
-        })
-        .collect();
+    let boundary = out.boundary_vertex_ids();
     let steps: Vec<(StepKind, usize)> = out.steps.iter().map(|s| (s.kind, s.f as usize)).collect();
     let replay = render::replay_frames(&out.mesh, &boundary, &steps, every).map_err(frame_error)?;
     std::fs::create_dir_all(dir).map_err(|e| CliError::Message {

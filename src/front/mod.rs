@@ -109,6 +109,24 @@ pub struct MeshOutput {
     pub cleanup_flips: usize,
 }
 
+impl MeshOutput {
+    /// The vertex ids of each boundary loop: the mesher numbers the
+    /// discretized boundary first, loop by loop, in [`MeshOutput::boundary`] order.
+    pub fn boundary_vertex_ids(&self) -> Vec<Vec<crate::mesh::VertexId>> {
+        let mut first = 0;
+        self.boundary
+            .iter()
+            .map(|l| {
+                let ids = (first..first + l.len())
+                    .map(crate::mesh::VertexId::new)
+                    .collect();
+                first += l.len();
+                ids
+            })
+            .collect()
+    }
+}
+
 /// Why meshing failed.
 #[derive(Debug, thiserror::Error)]
 pub enum MeshError {
