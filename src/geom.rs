@@ -79,19 +79,52 @@ pub fn same_direction(s: DVec2, p1: DVec2, q1: DVec2) -> bool {
 /// points seen from `v`. A sector of zero or full turn (`from` and `to` in
 /// the same direction) contains nothing, which makes callers reject it.
 pub fn in_sector(v: DVec2, from: DVec2, to: DVec2, d: DVec2) -> bool {
-    let turn = sign(v, from, to);
-    let a = sign(v, from, d);
-    let b = sign(v, d, to);
-    match turn {
-        1 => a >= 0 && b >= 0 && !(a == 0 && b == 0),
-        // Reflex: inside unless strictly inside the convex complement.
-        -1 => d != v && !(sign(v, to, d) > 0 && sign(v, d, from) > 0),
-        _ => {
-            if (from - v).dot(to - v) > 0.0 {
-                false
-            } else {
-                // A straight sector: the closed left half-plane of `from`.
-                a > 0 || (a == 0 && (d - v).dot(from - v) != 0.0)
+    Sector::new(v, from, to).contains(d)
+}
+
+/// The closed sector of [`in_sector`], with its turn computed once for
+/// several directions.
+#[derive(Clone, Copy, Debug)]
+pub struct Sector {
+    v: DVec2,
+    from: DVec2,
+    to: DVec2,
+    turn: i8,
+}
+
+impl Sector {
+    pub fn new(v: DVec2, from: DVec2, to: DVec2) -> Sector {
+        Sector {
+            v,
+            from,
+            to,
+            turn: sign(v, from, to),
+        }
+    }
+
+    /// A zero-turn sector (`from` and `to` in the same direction): it
+    /// contains nothing. Any other sector contains its two bounding rays.
+    pub fn is_empty(&self) -> bool {
+        self.turn == 0 && (self.from - self.v).dot(self.to - self.v) > 0.0
+    }
+
+    pub fn contains(&self, d: DVec2) -> bool {
+        let Sector { v, from, to, turn } = *self;
+        match turn {
+            1 => {
+                let (a, b) = (sign(v, from, d), sign(v, d, to));
+                a >= 0 && b >= 0 && !(a == 0 && b == 0)
+            }
+            // Reflex: inside unless strictly inside the convex complement.
+            -1 => d != v && !(sign(v, to, d) > 0 && sign(v, d, from) > 0),
+            _ => {
+                if self.is_empty() {
+                    false
+                } else {
+                    // A straight sector: the closed left half-plane of `from`.
+                    let a = sign(v, from, d);
+                    a > 0 || (a == 0 && (d - v).dot(from - v) != 0.0)
+                }
             }
         }
     }
@@ -106,6 +139,37 @@ pub fn sweep_angle(v: DVec2, from: DVec2, to: DVec2) -> f64 {
         ang + std::f64::consts::TAU
     } else {
         ang
+    }
+}
+
+/// A monotone stand-in for [`sweep_angle`], in [0, 4) for [0, 2π): the
+/// "diamond angle" of `v→to` measured from `v→from`. It orders and
+/// compares angles (against [`pseudo_angle`] of a threshold) with one
+/// division and no atan2.
+#[inline]
+pub fn sweep_pseudo(v: DVec2, from: DVec2, to: DVec2) -> f64 {
+    let (a, b) = (from - v, to - v);
+    diamond(a.dot(b), a.perp_dot(b))
+}
+
+/// The [`sweep_pseudo`] value of the angle `radians` (in [0, 2π)).
+pub fn pseudo_angle(radians: f64) -> f64 {
+    diamond(radians.cos(), radians.sin())
+}
+
+/// Diamond angle of the direction (x, y): 0, 1, 2, 3 on the axes,
+/// monotone in between.
+#[inline]
+fn diamond(x: f64, y: f64) -> f64 {
+    let l1 = x.abs() + y.abs();
+    if l1 == 0.0 {
+        return 0.0;
+    }
+    match (y >= 0.0, x >= 0.0) {
+        (true, true) => y / l1,
+        (true, false) => 1.0 - x / l1,
+        (false, false) => 2.0 - y / l1,
+        (false, true) => 3.0 + x / l1,
     }
 }
 

@@ -22,6 +22,9 @@ pub(crate) struct Edge {
     /// The mesh's free half-edge along this edge, or NONE.
     pub he: u32,
     pub lp: u32,
+    /// Length, rounded up to f32: stored once (edges never change their
+    /// ends), never below the true length, so query reaches stay safe.
+    pub len: f32,
     pub fails: u8,
     pub alive: bool,
 }
@@ -72,17 +75,19 @@ impl Front {
     /// A new unlinked edge origin→dest.
     pub(crate) fn add_edge(&mut self, origin: u32, dest: u32, lp: u32, he: u32) -> u32 {
         let id = self.edges.len() as u32;
+        let (p, q) = (self.pts[origin as usize], self.pts[dest as usize]);
+        let len = round_up_f32(p.distance(q));
         self.edges.push(Edge {
             origin,
             next: NONE,
             prev: NONE,
             he,
             lp,
+            len,
             fails: 0,
             alive: true,
         });
-        let (p, q) = (self.pts[origin as usize], self.pts[dest as usize]);
-        self.lengths.insert(p.distance(q));
+        self.lengths.insert(len as f64);
         // Filed under its midpoint: every point of it is within max_len/2.
         self.grid.insert(id, 0.5 * (p + q));
         self.alive += 1;
@@ -137,8 +142,10 @@ impl Front {
     pub(crate) fn pos(&self, v: u32) -> DVec2 {
         self.pts[v as usize]
     }
+    /// The edge's length (rounded up to f32; see [`Edge::len`]).
+    #[inline]
     pub(crate) fn len(&self, e: u32) -> f64 {
-        self.pos(self.origin(e)).distance(self.pos(self.dest(e)))
+        self.edges[e as usize].len as f64
     }
 
     /// Gives every edge of the loop through `start` the loop id `lp`;
@@ -179,6 +186,16 @@ impl Front {
         debug_assert_eq!(count, n);
         self.loop_len[new_lp as usize] = count;
         self.loop_len[lp as usize] = total - count;
+    }
+}
+
+/// The nearest f32 at or above `x`.
+fn round_up_f32(x: f64) -> f32 {
+    let y = x as f32;
+    if (y as f64) < x {
+        y.next_up()
+    } else {
+        y
     }
 }
 

@@ -84,8 +84,12 @@ pub(crate) struct Mesher<'o> {
     cands: Vec<(f64, u32, u32)>,
     /// Expected triangle count, for reservations and the step bound.
     estimate: usize,
+    /// Front edges made by the current step, queued when it ends.
+    pending: Vec<u32>,
     /// Puts h mid-bin in the queue key (see `push`).
     key_scale: f64,
+    /// The case thresholds as [`geom::sweep_pseudo`] values.
+    case_pseudo: (f64, f64),
 }
 
 impl<'o> Mesher<'o> {
@@ -99,7 +103,10 @@ impl<'o> Mesher<'o> {
             (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
             |(lo, hi), &p| (lo.min(p), hi.max(p)),
         );
-        let mut front = Front::new(Grid::new(lo, hi, opts.h), opts.h);
+        // Cells of 2h: a step's queries (reach about 1.1h round a point)
+        // then touch about four cells; smaller cells cost more cell visits
+        // than they save in edges looked at (measured at 0.7h–4h).
+        let mut front = Front::new(Grid::new(lo, hi, 2.0 * opts.h), opts.h);
         front.pts.reserve(estimate / 2 + 16);
         front.edges.reserve(estimate + 16);
         let mut mesh = Mesh::new();
@@ -125,7 +132,12 @@ impl<'o> Mesher<'o> {
             near: Vec::new(),
             cands: Vec::new(),
             estimate,
+            pending: Vec::new(),
             key_scale: 1.118 / opts.h,
+            case_pseudo: (
+                geom::pseudo_angle(opts.thresholds.close_max.to_radians()),
+                geom::pseudo_angle(opts.thresholds.two_max.to_radians()),
+            ),
         };
         for e in 0..m.front.edges.len() as u32 {
             m.push(e);
@@ -188,7 +200,18 @@ impl<'o> Mesher<'o> {
                 return Err(MeshError::StepLimit { steps: step_limit });
             }
             let before = self.counts_now();
-            match self.step(e)? {
+            let outcome = self.step(e)?;
+            // Queued only now: an edge made and consumed within the step
+            // (advance-two's middle edge) never reaches the heap.
+            let mut pending = std::mem::take(&mut self.pending);
+            for &new in &pending {
+                if self.front.e(new).alive {
+                    self.push(new);
+                }
+            }
+            pending.clear();
+            self.pending = pending;
+            match outcome {
                 Some(kind) => {
                     progressed = true;
                     self.record(kind, before)?;
@@ -272,9 +295,10 @@ impl<'o> Mesher<'o> {
         let (pe, ne) = (f.prev(e), f.next(e));
         let (z, a, b, c) = (f.origin(pe), f.origin(e), f.dest(e), f.dest(ne));
         let (pz, pa, pb, pc) = (f.pos(z), f.pos(a), f.pos(b), f.pos(c));
-        let ang_a = geom::sweep_angle(pa, pb, pz);
-        let ang_b = geom::sweep_angle(pb, pc, pa);
-        let th = &self.opts.thresholds;
+        // Pseudo-angles (monotone in the angle, no atan2) pick the case.
+        let ang_a = geom::sweep_pseudo(pa, pb, pz);
+        let ang_b = geom::sweep_pseudo(pb, pc, pa);
+        let (close_max, two_max) = self.case_pseudo;
         let fails = f.e(e).fails;
         let acc = Accept::for_fails(fails);
         // Ends in order of smaller front angle (ties: the end at b).
@@ -284,7 +308,7 @@ impl<'o> Mesher<'o> {
             [(false, ang_a), (true, ang_b)]
         };
         for &(at_b, ang) in &ends {
-            if ang <= th.close_max.to_radians() {
+            if ang <= close_max {
                 // Close at b: apex c, whose corner is left by next(ne); at a: apex z, left by pe.
                 let v_out = if at_b { self.front.next(ne) } else { pe };
                 if let Some(k) = self.try_apex(e, v_out, acc)? {
@@ -293,8 +317,8 @@ impl<'o> Mesher<'o> {
             }
         }
         let (at_b, ang) = ends[0];
-        if ang > th.close_max.to_radians() && ang <= th.two_max.to_radians() {
-            if let Some(k) = self.try_advance_two(e, at_b, ang, acc)? {
+        if ang > close_max && ang <= two_max {
+            if let Some(k) = self.try_advance_two(e, at_b, acc)? {
                 return Ok(Some(k));
             }
         }
@@ -331,21 +355,28 @@ impl<'o> Mesher<'o> {
         &mut self,
         e: u32,
         at_b: bool,
-        ang: f64,
         acc: Accept,
     ) -> Result<Option<StepKind>, MeshError> {
         let f = &self.front;
         let (pe, ne) = (f.prev(e), f.next(e));
-        let (v, from_edge, other) = if at_b {
-            (f.dest(e), ne, f.len(e))
+        // The corner at v lies between the edges `leaving` and `arriving`.
+        let (v, leaving, arriving) = if at_b {
+            (f.dest(e), ne, e)
         } else {
-            (f.origin(e), e, f.len(pe))
+            (f.origin(e), e, pe)
         };
         let pv = f.pos(v);
-        let from_dir = (f.pos(f.dest(from_edge)) - pv).normalize();
-        let s = self.size_for(0.5 * (f.len(from_edge) + other));
-        let half = 0.5 * ang;
-        let dir = DVec2::new(half.cos(), half.sin()).rotate(from_dir);
+        let out_dir = (f.pos(f.dest(leaving)) - pv).normalize();
+        let in_dir = (f.pos(f.origin(arriving)) - pv).normalize();
+        let s = self.size_for(0.5 * (f.len(leaving) + f.len(arriving)));
+        // The corner is at most straight, so the unit sum is its bisector,
+        // or (straight: the paper's 180° threshold) the left normal.
+        let sum = out_dir + in_dir;
+        let dir = if sum.length_squared() > 1e-18 {
+            sum.normalize()
+        } else {
+            out_dir.perp()
+        };
         let p = pv + dir * s;
         if !self.is_clean(p, s, [f.origin(e), f.dest(e)]) {
             return Ok(None);
@@ -533,11 +564,16 @@ impl<'o> Mesher<'o> {
         }
         let f = &self.front;
         for i in 0..3 {
-            if let Some(c) = t.corner[i] {
-                let (x, from, to) = (t.p[i], f.pos(f.dest(c.out)), f.pos(f.origin(c.inc)));
-                if !geom::in_sector(x, from, to, t.p[(i + 1) % 3])
-                    || !geom::in_sector(x, from, to, t.p[(i + 2) % 3])
-                {
+            let Some(c) = t.corner[i] else { continue };
+            let (from_v, to_v) = (f.dest(c.out), f.origin(c.inc));
+            let sector = geom::Sector::new(t.p[i], f.pos(from_v), f.pos(to_v));
+            if sector.is_empty() {
+                return false;
+            }
+            for j in [(i + 1) % 3, (i + 2) % 3] {
+                // A side along the corner's own front edge is on its boundary ray.
+                let on_ray = t.v[j] == from_v || t.v[j] == to_v;
+                if !on_ray && !sector.contains(t.p[j]) {
                     return false;
                 }
             }
@@ -667,7 +703,7 @@ impl<'o> Mesher<'o> {
         fr.link(before, new);
         fr.link(new, after);
         fr.loop_len[lp as usize] -= 1;
-        self.push(new);
+        self.pending.push(new);
         StepKind::Close
     }
 
@@ -724,8 +760,8 @@ impl<'o> Mesher<'o> {
                 fr.loop_len[gone as usize] = 0;
                 StepKind::Merge
             };
-            self.push(av);
-            self.push(vb);
+            self.pending.push(av);
+            self.pending.push(vb);
             kind
         };
         Ok(kind)
@@ -753,8 +789,8 @@ impl<'o> Mesher<'o> {
         fr.link(av, vb);
         fr.link(vb, ne);
         fr.loop_len[lp as usize] += 1;
-        self.push(av);
-        self.push(vb);
+        self.pending.push(av);
+        self.pending.push(vb);
         Ok(StepKind::AdvanceOne)
     }
 
