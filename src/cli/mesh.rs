@@ -43,6 +43,11 @@ pub struct Args {
     /// Check the Euler identity after every step (slow: O(front) per step).
     #[arg(long)]
     pub audit: bool,
+    /// Keep the front's own triangles: no cleanup flips around thin
+    /// triangles after the front closes (implied by --frames, which replays
+    /// the front's steps).
+    #[arg(long)]
+    pub no_flips: bool,
 }
 
 /// Progress bars only for runs this large, and only on a terminal.
@@ -64,6 +69,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         smooth: args.smooth,
         audit: args.audit,
         record_steps: args.steps.is_some() || args.frames.is_some(),
+        flip_cleanup: !(args.no_flips || args.frames.is_some()),
         ..MeshOptions::new(args.h)
     };
     let out = mesh_with_progress(&domain, &opts)?;
@@ -217,6 +223,7 @@ fn summary_json(args: &Args, out: &MeshOutput) -> String {
         "quality": out.quality,
         "quality_before_smoothing": out.quality_raw,
         "smoothing_moves": out.smoothing_moves,
+        "cleanup_flips": out.cleanup_flips,
         "min_angle_histogram": out.quality.min_angle_histogram,
     });
     let mut s = serde_json::to_string_pretty(&v).unwrap_or_default();
@@ -259,6 +266,11 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
         c.merge,
         c.finish
     );
+    s.push_str(&format!(
+        "cleanup    {} flips around triangles below {}°\n",
+        out.cleanup_flips,
+        front::THIN_DEGREES
+    ));
     if args.smooth > 0 {
         s.push_str("before smoothing:\n");
         s.push_str(&quality_lines(&out.quality_raw));

@@ -107,9 +107,14 @@ impl<'o> Mesher<'o> {
         // then touch about four cells; smaller cells cost more cell visits
         // than they save in edges looked at (measured at 0.7h–4h).
         let mut front = Front::new(Grid::new(lo, hi, 2.0 * opts.h), opts.h);
+        // About 1.5 front edges are made per triangle (advance-two makes three for two).
         front.pts.reserve(estimate / 2 + 16);
-        front.edges.reserve(estimate + 16);
+        front.edges.reserve(3 * estimate / 2 + 16);
         let mut mesh = Mesh::new();
+        // Near-equilateral triangles: V ≈ F/2, E ≈ 3F/2; 5% slack.
+        let n_boundary: usize = boundary.iter().map(Vec::len).sum();
+        let faces = estimate + estimate / 20;
+        mesh.reserve(faces / 2 + n_boundary, 3 * faces / 2 + n_boundary, faces);
         for l in boundary {
             let first = mesh.n_vertices() as u32;
             for &p in l {

@@ -129,6 +129,18 @@ impl Mesh {
         Self::default()
     }
 
+    /// Makes room for about this many more vertices, edges and faces, so a
+    /// mesh grown face by face (the mesher) does not copy its arrays as
+    /// they double. Untouched reserved pages cost no memory.
+    pub fn reserve(&mut self, vertices: usize, edges: usize, faces: usize) {
+        self.positions.reserve(vertices);
+        self.vertex_out.reserve(vertices);
+        self.halfedges.reserve(2 * edges);
+        self.flags.reserve(2 * edges);
+        self.edge_rep.reserve(edges);
+        self.face_start.reserve(faces);
+    }
+
     /// Adds an isolated vertex.
     pub fn add_vertex(&mut self, position: DVec3) -> VertexId {
         let id = VertexId::new(self.positions.len());
