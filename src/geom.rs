@@ -208,28 +208,62 @@ pub fn min_angle_at_least(a: DVec2, b: DVec2, c: DVec2, cos_theta: f64) -> bool 
 /// The smallest interior angle (radians) of the triangle `a, b, c`.
 #[inline]
 pub fn triangle_min_angle(a: DVec2, b: DVec2, c: DVec2) -> f64 {
-    angle_facing(a, b, c, f64::min)
+    AngleTerms::of(a, b, c).min_angle()
 }
 
 /// The largest interior angle (radians) of the triangle `a, b, c`.
 #[inline]
 pub fn triangle_max_angle(a: DVec2, b: DVec2, c: DVec2) -> f64 {
-    angle_facing(a, b, c, f64::max)
+    AngleTerms::of(a, b, c).max_angle()
 }
 
-/// The angle facing the side that `pick` selects by squared length (the
-/// shortest side faces the smallest angle, the longest the largest), from
-/// tan A = 2|cross| / (b² + c² − a²): one atan2, accurate for slivers.
-#[inline]
-fn angle_facing(a: DVec2, b: DVec2, c: DVec2, pick: fn(f64, f64) -> f64) -> f64 {
-    let (la, lb, lc) = (
-        b.distance_squared(c),
-        c.distance_squared(a),
-        a.distance_squared(b),
-    );
-    let side = pick(pick(la, lb), lc);
-    let twice_area = (b - a).perp_dot(c - a).abs();
-    (2.0 * twice_area).atan2(la + lb + lc - 2.0 * side)
+/// The smallest and largest angle of a triangle as atan2 arguments: the
+/// smallest faces the shortest side a, and tan A = 2|cross| / (b² + c² − a²)
+/// (likewise the largest and the longest side). One atan2 per angle, exact
+/// for slivers; `cot_*` order angles with no atan2 at all.
+#[derive(Clone, Copy, Debug)]
+pub struct AngleTerms {
+    /// 2·|cross| = 4·area.
+    pub y: f64,
+    /// b² + c² − a² for the shortest side a.
+    pub x_min: f64,
+    /// The same for the longest side.
+    pub x_max: f64,
+}
+
+impl AngleTerms {
+    #[inline]
+    pub fn of(a: DVec2, b: DVec2, c: DVec2) -> AngleTerms {
+        let (la, lb, lc) = (
+            b.distance_squared(c),
+            c.distance_squared(a),
+            a.distance_squared(b),
+        );
+        let sum = la + lb + lc;
+        AngleTerms {
+            y: 2.0 * (b - a).perp_dot(c - a).abs(),
+            x_min: sum - 2.0 * la.min(lb).min(lc),
+            x_max: sum - 2.0 * la.max(lb).max(lc),
+        }
+    }
+    #[inline]
+    pub fn min_angle(&self) -> f64 {
+        self.y.atan2(self.x_min)
+    }
+    #[inline]
+    pub fn max_angle(&self) -> f64 {
+        self.y.atan2(self.x_max)
+    }
+    /// cot of the smallest angle (decreasing in it; +∞ for a flat triangle).
+    #[inline]
+    pub fn cot_min(&self) -> f64 {
+        self.x_min / self.y
+    }
+    /// cot of the largest angle.
+    #[inline]
+    pub fn cot_max(&self) -> f64 {
+        self.x_max / self.y
+    }
 }
 
 /// Interior angles (radians) of the triangle `a, b, c`.

@@ -86,20 +86,38 @@ impl Grid {
         self.cell[i] = NONE;
     }
 
-    /// Calls `f` for every item filed in a cell meeting the box `[lo, hi]`.
+    /// Whether `hit` holds for some item filed in a cell meeting the box
+    /// `[lo, hi]`; stops at the first.
     #[inline]
-    pub(crate) fn for_each_in_box(&self, lo: DVec2, hi: DVec2, mut f: impl FnMut(u32)) {
+    pub(crate) fn any_in_box(
+        &self,
+        lo: DVec2,
+        hi: DVec2,
+        mut hit: impl FnMut(u32) -> bool,
+    ) -> bool {
         let (x0, y0) = self.coords(lo);
         let (x1, y1) = self.coords(hi);
         for cy in y0..=y1 {
             for cx in x0..=x1 {
                 let mut it = self.head[cy * self.nx + cx];
                 while it != NONE {
-                    f(it);
+                    if hit(it) {
+                        return true;
+                    }
                     it = self.next[it as usize];
                 }
             }
         }
+        false
+    }
+
+    /// Calls `f` for every item filed in a cell meeting the box `[lo, hi]`.
+    #[inline]
+    pub(crate) fn for_each_in_box(&self, lo: DVec2, hi: DVec2, mut f: impl FnMut(u32)) {
+        self.any_in_box(lo, hi, |i| {
+            f(i);
+            false
+        });
     }
 }
 

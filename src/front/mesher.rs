@@ -79,8 +79,7 @@ pub(crate) struct Mesher<'o> {
     pub steps: Vec<StepRecord>,
     pub counts: StepCounts,
     auditor: Option<Auditor>,
-    /// Scratch buffers reused across steps.
-    near: Vec<u32>,
+    /// Scratch buffer for candidate apexes, reused across steps.
     cands: Vec<(f64, u32, u32)>,
     /// Expected triangle count, for reservations and the step bound.
     estimate: usize,
@@ -134,7 +133,6 @@ impl<'o> Mesher<'o> {
             steps: Vec::new(),
             counts: StepCounts::default(),
             auditor,
-            near: Vec::new(),
             cands: Vec::new(),
             estimate,
             pending: Vec::new(),
@@ -412,22 +410,15 @@ impl<'o> Mesher<'o> {
 
     /// No front vertex within 0.6·s of `p` and no front edge within 0.35·s
     /// (the ends of the current edge excepted): `p` would make no short edge.
-    fn is_clean(&mut self, p: DVec2, s: f64, skip: [u32; 2]) -> bool {
+    fn is_clean(&self, p: DVec2, s: f64, skip: [u32; 2]) -> bool {
         let (rv, re) = (0.6 * s, 0.35 * s);
         let reach = DVec2::splat(rv.max(re) + self.front.reach());
-        self.near.clear();
-        let near = &mut self.near;
-        self.front
-            .grid
-            .for_each_in_box(p - reach, p + reach, |i| near.push(i));
         let f = &self.front;
-        self.near.iter().all(|&i| {
+        !f.grid.any_in_box(p - reach, p + reach, |i| {
             let o = f.origin(i);
             let q = f.pos(o);
-            if !skip.contains(&o) && q.distance_squared(p) < rv * rv {
-                return false;
-            }
-            segment_distance_sq(p, q, f.pos(f.dest(i))) >= re * re
+            (!skip.contains(&o) && q.distance_squared(p) < rv * rv)
+                || segment_distance_sq(p, q, f.pos(f.dest(i))) < re * re
         })
     }
 
@@ -562,7 +553,7 @@ impl<'o> Mesher<'o> {
     /// The exact admissibility test: anticlockwise with positive area, each
     /// existing corner inside its front corner, no new side meeting a front
     /// edge other than at a shared vertex, no front vertex inside.
-    fn valid(&mut self, t: &Tri, acc: Accept) -> bool {
+    fn valid(&self, t: &Tri, acc: Accept) -> bool {
         let [p0, p1, p2] = t.p;
         if geom::orient2d(p0, p1, p2) <= 0.0 {
             return false;
@@ -592,39 +583,31 @@ impl<'o> Mesher<'o> {
         let new_sides: [bool; 3] = [!existing(0), !existing(1), !existing(2)];
         let lo = p0.min(p1).min(p2) - DVec2::splat(f.reach());
         let hi = p0.max(p1).max(p2) + DVec2::splat(f.reach());
-        self.near.clear();
-        let near = &mut self.near;
-        f.grid.for_each_in_box(lo, hi, |i| near.push(i));
         let (tlo, thi) = (p0.min(p1).min(p2), p0.max(p1).max(p2));
-        for &g in &self.near {
+        let blocked = f.grid.any_in_box(lo, hi, |g| {
             let (x, y) = (f.origin(g), f.dest(g));
             let (px, py) = (f.pos(x), f.pos(y));
             // Neither a crossing nor a vertex inside is possible off the triangle's box.
             let (elo, ehi) = (px.min(py), px.max(py));
             if ehi.x < tlo.x || ehi.y < tlo.y || elo.x > thi.x || elo.y > thi.y {
-                continue;
+                return false;
             }
-            for (i, &is_new) in new_sides.iter().enumerate() {
-                if is_new
+            let crosses = (0..3).any(|i| {
+                new_sides[i]
                     && conflicts(
                         (t.v[i], t.p[i]),
                         (t.v[(i + 1) % 3], t.p[(i + 1) % 3]),
                         (x, px),
                         (y, py),
                     )
-                {
-                    return false;
-                }
-            }
-            if !t.v.contains(&x)
-                && geom::orient2d(p0, p1, px) > 0.0
-                && geom::orient2d(p1, p2, px) > 0.0
-                && geom::orient2d(p2, p0, px) > 0.0
-            {
-                return false;
-            }
-        }
-        true
+            });
+            crosses
+                || (!t.v.contains(&x)
+                    && geom::orient2d(p0, p1, px) > 0.0
+                    && geom::orient2d(p1, p2, px) > 0.0
+                    && geom::orient2d(p2, p0, px) > 0.0)
+        });
+        !blocked
     }
 
     /// Shape and leftover-front-angle criteria (see [`Accept`]).

@@ -3,7 +3,7 @@
 use glam::DVec2;
 use serde::Serialize;
 
-use crate::geom;
+use crate::geom::{self, AngleTerms};
 use crate::mesh::{HalfEdgeId, Mesh};
 use crate::render::Histogram;
 
@@ -41,28 +41,43 @@ fn corners(mesh: &Mesh, h: HalfEdgeId) -> [DVec2; 3] {
 
 impl QualityReport {
     /// Measures `mesh` (triangles; positions in the z = 0 plane) against
-    /// target size `h`. One pass, two atan2 per triangle: this runs on every
-    /// mesher call, so it is part of what the benchmark times.
+    /// target size `h`. One pass; angles are ordered by their cotangents and
+    /// only triangles outside the top histogram bin need an atan2: this runs
+    /// on every mesher call, so it is part of what the benchmark times.
     pub fn measure(mesh: &Mesh, h: f64) -> QualityReport {
-        let (mut min_a, mut max_a, mut below, mut sum_q, mut min_q, mut area) =
-            (f64::INFINITY, 0.0f64, 0usize, 0.0, f64::INFINITY, 0.0);
+        let (mut below, mut sum_q, mut min_q, mut area) = (0usize, 0.0, f64::INFINITY, 0.0);
+        // The smallest and largest angle so far, as (cot, terms).
+        let mut smallest: Option<(f64, AngleTerms)> = None;
+        let mut largest: Option<(f64, AngleTerms)> = None;
         let mut histogram = Histogram::empty();
+        let cot_30 = 1.0 / 30f64.to_radians().tan();
+        // Above 55.001° a triangle is in the 55–60° bin however its angle rounds.
+        let cot_top = 1.0 / 55.001f64.to_radians().tan();
         for f in mesh.faces() {
             let [a, b, c] = corners(mesh, mesh.face_halfedge(f));
-            let (lo, hi) = (
-                geom::triangle_min_angle(a, b, c),
-                geom::triangle_max_angle(a, b, c),
-            );
-            min_a = min_a.min(lo);
-            max_a = max_a.max(hi);
-            let lo_deg = lo.to_degrees();
-            below += usize::from(lo_deg < 30.0);
-            histogram.add((a != b && b != c && c != a).then_some(lo_deg));
+            let t = AngleTerms::of(a, b, c);
+            let (cot_min, cot_max) = (cot(t.x_min, t.y), cot(t.x_max, t.y));
+            if smallest.is_none_or(|(s, _)| cot_min > s) {
+                smallest = Some((cot_min, t));
+            }
+            if largest.is_none_or(|(l, _)| cot_max < l) {
+                largest = Some((cot_max, t));
+            }
+            below += usize::from(cot_min > cot_30);
+            if a == b || b == c || c == a {
+                histogram.add(None);
+            } else if cot_min < cot_top {
+                histogram.add_to_bin(TOP_BIN);
+            } else {
+                histogram.add(Some(t.min_angle().to_degrees()));
+            }
             let q = geom::triangle_quality(a, b, c);
             sum_q += q;
             min_q = min_q.min(q);
             area += geom::triangle_area(a, b, c);
         }
+        let min_a = smallest.map_or(0.0, |(_, t)| t.min_angle());
+        let max_a = largest.map_or(0.0, |(_, t)| t.max_angle());
         let mut lens: Vec<f64> = mesh
             .edges()
             .map(|e| {
@@ -79,7 +94,7 @@ impl QualityReport {
             triangles: mesh.n_faces(),
             vertices: mesh.n_vertices(),
             euler_characteristic: mesh.euler_characteristic(),
-            min_angle: if empty { 0.0 } else { min_a.to_degrees() },
+            min_angle: min_a.to_degrees(),
             max_angle: max_a.to_degrees(),
             below_30: below as f64 / nf,
             mean_q: sum_q / nf,
@@ -90,6 +105,21 @@ impl QualityReport {
             area,
             min_angle_histogram: histogram,
         }
+    }
+}
+
+/// The histogram bin of 55–60°, where a triangle's smallest angle can be at most.
+const TOP_BIN: usize = 11;
+
+/// cot of the angle atan2(y, x) for y ≥ 0: decreasing in the angle, ±∞ at
+/// 0 and π (a flat triangle), so comparisons never meet a NaN.
+fn cot(x: f64, y: f64) -> f64 {
+    if y > 0.0 {
+        x / y
+    } else if x < 0.0 {
+        f64::NEG_INFINITY
+    } else {
+        f64::INFINITY
     }
 }
 
@@ -121,6 +151,13 @@ mod tests {
         assert!((q.mean_q - 1.0).abs() < 1e-12);
         assert_eq!(q.below_30, 0.0);
         assert!((q.edge_p5 - 1.0).abs() < 1e-12 && (q.edge_p95 - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_top_bin_is_55_to_60_degrees() {
+        assert_eq!(Histogram::bin_of(55.002), TOP_BIN);
+        assert_eq!(Histogram::bin_of(60.0), TOP_BIN);
+        assert_eq!(Histogram::bin_of(55.0), TOP_BIN - 1);
     }
 
     #[test]

@@ -73,6 +73,12 @@ impl Histogram {
         }
     }
 
+    /// Counts one face in bin `bin` (clamped to the last), for a caller that
+    /// already knows the bin without the angle.
+    pub fn add_to_bin(&mut self, bin: usize) {
+        self.counts[bin.min(N_BINS - 1)] += 1;
+    }
+
     pub fn add(&mut self, angle: Option<f64>) {
         match angle {
             Some(a) => self.counts[Self::bin_of(a)] += 1,
