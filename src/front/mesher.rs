@@ -2,14 +2,12 @@
 //! the front angles, check the candidate triangle exactly against the
 //! nearby front, and add it to the mesh with `add_face_in_gaps`.
 
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
-
 use glam::{DVec2, DVec3};
 
 use super::audit::Auditor;
 use super::grid::Grid;
 use super::loops::{Front, NONE};
+use super::queue::EdgeQueue;
 use super::step::{StepCounts, StepKind, StepRecord};
 use super::{MeshError, MeshOptions};
 use crate::geom;
@@ -73,7 +71,7 @@ struct Tri {
 pub(crate) struct Mesher<'o> {
     pub mesh: Mesh,
     pub front: Front,
-    heap: BinaryHeap<Reverse<u64>>,
+    queue: EdgeQueue,
     h: f64,
     opts: &'o MeshOptions,
     pub steps: Vec<StepRecord>,
@@ -127,7 +125,7 @@ impl<'o> Mesher<'o> {
         let mut m = Mesher {
             mesh,
             front,
-            heap: BinaryHeap::with_capacity(1024),
+            queue: EdgeQueue::default(),
             h: opts.h,
             opts,
             steps: Vec::new(),
@@ -152,7 +150,8 @@ impl<'o> Mesher<'o> {
     /// mantissa bits, scaled so that h sits mid-bin), stretched by (1 + failures)
     /// so an edge that failed waits until the front nearby has moved (but
     /// not until the end, where a deferred gap could only be closed badly);
-    /// then the failure count (to spot stale entries), then age. Coarse bins
+    /// then the failure count (to spot stale entries), then age (FIFO within
+    /// a bucket, see [`EdgeQueue`]). Coarse bins
     /// matter: with fine ones the ±10% spread of a layer's edge lengths
     /// decides the order, the front roughens, and colliding ripples split it
     /// into thousands of small loops (37k splits at 10⁶ triangles, mean q
@@ -163,8 +162,7 @@ impl<'o> Mesher<'o> {
         let fails = self.front.e(e).fails;
         let len = self.front.len(e) * (1.0 + fails as f64);
         let len_key = ((len * self.key_scale) as f32).to_bits() >> 21;
-        let key = (len_key as u64) << 40 | (fails as u64) << 32 | e as u64;
-        self.heap.push(Reverse(key));
+        self.queue.push(len_key << 8 | fails as u32, e);
     }
 
     /// Steps until the front is empty. An edge that keeps failing is parked
@@ -176,7 +174,7 @@ impl<'o> Mesher<'o> {
         let step_limit = 8 * self.estimate + 10_000;
         let (mut n_steps, mut parked, mut progressed) = (0usize, Vec::new(), false);
         loop {
-            let Some(Reverse(key)) = self.heap.pop() else {
+            let Some((key, e)) = self.queue.pop() else {
                 parked.retain(|&e| self.front.e(e).alive);
                 if parked.is_empty() {
                     break;
@@ -192,8 +190,7 @@ impl<'o> Mesher<'o> {
                 }
                 continue;
             };
-            let e = (key & 0xffff_ffff) as u32;
-            let fails = (key >> 32) as u8;
+            let fails = (key & 0xff) as u8;
             let ed = self.front.e(e);
             if !ed.alive || ed.fails != fails {
                 continue;
@@ -205,7 +202,7 @@ impl<'o> Mesher<'o> {
             let before = self.counts_now();
             let outcome = self.step(e)?;
             // Queued only now: an edge made and consumed within the step
-            // (advance-two's middle edge) never reaches the heap.
+            // (advance-two's middle edge) never reaches the queue.
             let mut pending = std::mem::take(&mut self.pending);
             for &new in &pending {
                 if self.front.e(new).alive {

@@ -19,6 +19,7 @@ mod loops;
 mod mesher;
 mod poly;
 mod quality;
+mod queue;
 mod smooth;
 mod step;
 
