@@ -1,6 +1,11 @@
 """Driver for tools/bench-mesh: runs chimesh (whole process), Triangle and
-Gmsh (their meshing calls alone) on the same domains and prints figures."""
-import json, math, os, subprocess, sys, time
+Gmsh (their meshing calls alone) on the same domains and prints figures.
+
+Times are CPU seconds (user + system; best of REPEATS): the machine is
+shared, and wall time there measures the neighbours as much as the mesher.
+chimesh's are its whole process's (rusage of the child), the peers' those
+of their meshing call in this process."""
+import json, math, os, resource, subprocess, sys, time
 
 import numpy as np
 import triangle
@@ -56,15 +61,21 @@ def run_chimesh(name, h, smooth):
     cmd = [CHIMESH, "mesh", name, "--h", repr(h), "--json"]
     best, out = None, None
     for _ in range(REPEATS):
-        t0 = time.perf_counter()
+        t0 = child_cpu()
         out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-        dt = time.perf_counter() - t0
+        dt = child_cpu() - t0
         best = dt if best is None else min(best, dt)
     raw = json.loads(out)["quality"]
     smoothed = json.loads(subprocess.run(cmd + ["--smooth", str(smooth)], check=True, capture_output=True, text=True).stdout)["quality"]
     rss = peak_rss(cmd)
     return {"tris": raw["triangles"], "secs": best, "min_angle": raw["min_angle"], "below_30": raw["below_30"], "mean_q": raw["mean_q"],
             "smoothed_min_angle": smoothed["min_angle"], "smoothed_mean_q": smoothed["mean_q"], "rss_bytes_per_tri": rss / max(1, raw["triangles"])}
+
+
+def child_cpu():
+    """User + system CPU seconds of all waited-for children so far."""
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 
 
 def peak_rss(cmd):
@@ -89,9 +100,9 @@ def run_triangle(loops, holes, h):
     opts = "pq30Ya%.15f" % (math.sqrt(3) / 4 * h * h)
     best, res = None, None
     for _ in range(REPEATS):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         res = triangle.triangulate(data, opts)
-        dt = time.perf_counter() - t0
+        dt = time.process_time() - t0
         best = dt if best is None else min(best, dt)
     tris = res["triangles"]
     return {"tris": len(tris), "secs": best, **quality(res["vertices"], tris)}
@@ -113,9 +124,9 @@ def run_gmsh(loops, h):
         curve_loops.append(gmsh.model.geo.addCurveLoop(lines))
     gmsh.model.geo.addPlaneSurface(curve_loops)
     gmsh.model.geo.synchronize()
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     gmsh.model.mesh.generate(2)
-    dt = time.perf_counter() - t0
+    dt = time.process_time() - t0
     tags, coords, _ = gmsh.model.mesh.getNodes()
     pts = coords.reshape(-1, 3)[:, :2]
     index = {t: i for i, t in enumerate(tags)}
@@ -133,7 +144,7 @@ CASES = [("square", square, 1.0, 1e5), ("square", square, 1.0, 1e6), ("lshape", 
 if QUICK:
     CASES = [("square", square, 1.0, 1e5), ("annulus", None, 1 - math.pi / 16, 2e4)]
 
-print(f"{'case':22} {'mesher':8} {'tris':>9} {'secs':>8} {'tris/s':>11} {'min∠':>7} {'<30°':>8} {'mean q':>7}  notes")
+print(f"{'case':22} {'mesher':8} {'tris':>9} {'cpu s':>8} {'tris/s':>11} {'min∠':>7} {'<30°':>8} {'mean q':>7}  notes")
 for name, make, area, target in CASES:
     h = h_for(target, area)
     loops, holes = annulus(h) if name == "annulus" else make()
