@@ -13,9 +13,23 @@ pub(crate) struct Grid {
     nx: usize,
     ny: usize,
     head: Vec<u32>,
-    next: Vec<u32>,
-    prev: Vec<u32>,
-    cell: Vec<u32>,
+    /// Per item: its list links and its cell (NONE when not filed).
+    nodes: Vec<Node>,
+}
+
+#[derive(Clone, Copy)]
+struct Node {
+    next: u32,
+    prev: u32,
+    cell: u32,
+}
+
+impl Node {
+    const UNFILED: Node = Node {
+        next: NONE,
+        prev: NONE,
+        cell: NONE,
+    };
 }
 
 /// At most this many cells, whatever h is (the grid then just holds more per cell).
@@ -37,9 +51,7 @@ impl Grid {
             nx,
             ny,
             head: vec![NONE; nx * ny],
-            next: vec![],
-            prev: vec![],
-            cell: vec![],
+            nodes: Vec::new(),
         }
     }
 
@@ -53,37 +65,41 @@ impl Grid {
         )
     }
 
+    /// Room for items with ids below `n` without regrowing.
+    pub(crate) fn reserve(&mut self, n: usize) {
+        self.nodes.reserve(n.saturating_sub(self.nodes.len()));
+    }
+
     pub(crate) fn insert(&mut self, item: u32, p: DVec2) {
         let i = item as usize;
-        if self.next.len() <= i {
-            self.next.resize(i + 1, NONE);
-            self.prev.resize(i + 1, NONE);
-            self.cell.resize(i + 1, NONE);
+        if self.nodes.len() <= i {
+            self.nodes.resize(i + 1, Node::UNFILED);
         }
         let (cx, cy) = self.coords(p);
         let c = cy * self.nx + cx;
         let h = self.head[c];
-        self.next[i] = h;
-        self.prev[i] = NONE;
+        self.nodes[i] = Node {
+            next: h,
+            prev: NONE,
+            cell: c as u32,
+        };
         if h != NONE {
-            self.prev[h as usize] = item;
+            self.nodes[h as usize].prev = item;
         }
         self.head[c] = item;
-        self.cell[i] = c as u32;
     }
 
     pub(crate) fn remove(&mut self, item: u32) {
-        let i = item as usize;
-        let (n, p) = (self.next[i], self.prev[i]);
-        if p == NONE {
-            self.head[self.cell[i] as usize] = n;
+        let Node { next, prev, cell } = self.nodes[item as usize];
+        if prev == NONE {
+            self.head[cell as usize] = next;
         } else {
-            self.next[p as usize] = n;
+            self.nodes[prev as usize].next = next;
         }
-        if n != NONE {
-            self.prev[n as usize] = p;
+        if next != NONE {
+            self.nodes[next as usize].prev = prev;
         }
-        self.cell[i] = NONE;
+        self.nodes[item as usize] = Node::UNFILED;
     }
 
     /// Whether `hit` holds for some item filed in a cell meeting the box
@@ -104,7 +120,7 @@ impl Grid {
                     if hit(it) {
                         return true;
                     }
-                    it = self.next[it as usize];
+                    it = self.nodes[it as usize].next;
                 }
             }
         }

@@ -224,8 +224,13 @@ impl LengthHistogram {
         }
     }
 
+    /// ⌈len / step⌉, without a libm call (`f64::ceil` is one unless the
+    /// target has SSE4.1, and this runs twice per front edge).
+    #[inline]
     fn bucket(&self, len: f64) -> usize {
-        (len * self.inv_step).ceil() as usize
+        let x = len * self.inv_step;
+        let b = x as usize;
+        b + usize::from((b as f64) < x)
     }
 
     fn insert(&mut self, len: f64) {

@@ -107,6 +107,7 @@ impl<'o> Mesher<'o> {
         // About 1.5 front edges are made per triangle (advance-two makes three for two).
         front.pts.reserve(estimate / 2 + 16);
         front.edges.reserve(3 * estimate / 2 + 16);
+        front.grid.reserve(3 * estimate / 2 + 16);
         let mut mesh = Mesh::new();
         // Near-equilateral triangles: V ≈ F/2, E ≈ 3F/2; 5% slack.
         let n_boundary: usize = boundary.iter().map(Vec::len).sum();
