@@ -16,8 +16,11 @@ mod atomic;
 mod bridge;
 mod document;
 mod error;
+mod huge;
+mod number;
 pub mod obj;
 pub mod ply;
+mod source;
 mod triangulate;
 
 use std::path::Path;
@@ -88,7 +91,7 @@ pub struct WriteReport {
 /// [`IoError`] naming the file and the line or byte where reading failed.
 pub fn read(path: &Path) -> Result<Document, IoError> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|source| IoError::Read {
+    let bytes = source::load(path).map_err(|source| IoError::Read {
         file: name.clone(),
         source,
     })?;

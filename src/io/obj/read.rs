@@ -12,7 +12,7 @@ use nom::{IResult, Parser};
 
 use super::{ObjState, TexCoord, NO_INDEX};
 use crate::io::error::{excerpt, IoError, Location};
-use crate::io::Document;
+use crate::io::{number, Document};
 use crate::FaceList;
 
 /// Statements we keep verbatim without interpreting them.
@@ -62,7 +62,9 @@ pub(crate) fn read_obj(bytes: &[u8], file: &str) -> Result<Document, IoError> {
     };
     while let Some((number, line)) = lines.next() {
         r.line = number;
-        r.statement(&line)?;
+        if !r.plain_statement(&line) {
+            r.statement(&line)?;
+        }
     }
     r.finish()
 }
@@ -209,7 +211,7 @@ impl Reader<'_> {
             if s.is_empty() {
                 return Ok((out, n));
             }
-            let parsed = fast_float2::parse_partial::<f64, _>(s).ok();
+            let parsed = number::parse_partial::<f64>(s);
             let (x, len) = parsed
                 .filter(|&(_, len)| s.get(len).is_none_or(|&b| is_blank(b)))
                 .ok_or_else(|| self.error(form, s))?;
@@ -222,16 +224,55 @@ impl Reader<'_> {
         }
     }
 
+    /// The two statements that make up nearly every file, `v x y z` and
+    /// `f a b c …` with plain positive indices, single-space separated and
+    /// without comments, read in a tight loop. Returns false, having changed
+    /// nothing, for any other line: [`Reader::statement`] reads it (and
+    /// reports what is wrong with it).
+    fn plain_statement(&mut self, line: &[u8]) -> bool {
+        match line {
+            [b'v', b' ', rest @ ..] => {
+                let mut v = [0.0; 3];
+                let n = plain_fields(rest, &mut v, |t| {
+                    number::parse_partial::<f64>(t).filter(|&(_, len)| len == t.len())
+                });
+                n == Some(3) && {
+                    self.add_vertex(v, 3);
+                    true
+                }
+            }
+            [b'f', b' ', rest @ ..] => {
+                let mut corners = std::mem::take(&mut self.corner_buf);
+                corners.clear();
+                let ok = plain_indices(rest, &mut corners);
+                if ok {
+                    self.add_face(&corners);
+                }
+                self.corner_buf = corners;
+                ok
+            }
+            _ => false,
+        }
+    }
+
     fn vertex(&mut self, rest: &[u8]) -> Result<(), IoError> {
         let form = "`v x y z`, `v x y z w` or `v x y z r g b`";
         let (v, n) = self.numbers::<6>(rest, form)?;
+        if !matches!(n, 3 | 4 | 6) {
+            return Err(self.error(form, rest));
+        }
+        self.add_vertex(v, n);
+        Ok(())
+    }
+
+    /// A `v` line's position, and its `w` or colour when it has 4 or 6 values.
+    fn add_vertex<const N: usize>(&mut self, v: [f64; N], n: usize) {
         let obj = &mut self.doc.obj;
         let k = self.doc.positions.len();
         match n {
-            3 => {}
             4 => backfill(&mut obj.weights, k, 1.0).push(v[3]),
             6 => backfill(&mut obj.colors, k, None).push(Some([v[3], v[4], v[5]])),
-            _ => return Err(self.error(form, rest)),
+            _ => {}
         }
         if n != 4 && !obj.weights.is_empty() {
             obj.weights.push(1.0);
@@ -240,7 +281,6 @@ impl Reader<'_> {
             obj.colors.push(None);
         }
         self.doc.positions.push(DVec3::new(v[0], v[1], v[2]));
-        Ok(())
     }
 
     fn texcoord(&mut self, rest: &[u8]) -> Result<(), IoError> {
@@ -315,6 +355,12 @@ impl Reader<'_> {
 
     fn face(&mut self, rest: &[u8]) -> Result<(), IoError> {
         let corners = self.corners(rest, "face corners `v`, `v/vt`, `v//vn` or `v/vt/vn`")?;
+        self.add_face(&corners);
+        self.corner_buf = corners;
+        Ok(())
+    }
+
+    fn add_face(&mut self, corners: &[Corner]) {
         let before = self.face_indices.len();
         let obj = &mut self.doc.obj;
         let with_t = keep(
@@ -327,7 +373,7 @@ impl Reader<'_> {
             before,
             corners.iter().any(|c| c.n != NO_INDEX),
         );
-        for c in &corners {
+        for c in corners {
             self.face_indices.push(c.v);
             if with_t {
                 obj.corner_texcoords.push(c.t);
@@ -341,8 +387,6 @@ impl Reader<'_> {
             let id = self.state_id();
             self.doc.obj.face_states.push(id);
         }
-        self.corner_buf = corners;
-        Ok(())
     }
 
     fn polyline(&mut self, rest: &[u8]) -> Result<(), IoError> {
@@ -482,6 +526,53 @@ fn backfill<T: Clone>(v: &mut Vec<T>, k: usize, fill: T) -> &mut Vec<T> {
     v
 }
 
+/// Up to `N` values parsed by `value` from `s`, tokens separated by single
+/// spaces; `None` unless that is all `s` holds.
+#[inline]
+fn plain_fields<const N: usize>(
+    s: &[u8],
+    out: &mut [f64; N],
+    value: impl Fn(&[u8]) -> Option<(f64, usize)>,
+) -> Option<usize> {
+    let mut n = 0;
+    for token in s.split(|&b| b == b' ') {
+        let (x, _) = value(token)?;
+        *out.get_mut(n)? = x;
+        n += 1;
+    }
+    Some(n)
+}
+
+/// Plain positive vertex indices separated by single spaces, as corners
+/// without texture coordinates or normals; false for anything else.
+#[inline]
+fn plain_indices(s: &[u8], out: &mut Vec<Corner>) -> bool {
+    for token in s.split(|&b| b == b' ') {
+        // Nine digits at most, so that the value cannot overflow.
+        if !(1..=9).contains(&token.len()) {
+            return false;
+        }
+        let mut v = 0u32;
+        for &b in token {
+            let d = b.wrapping_sub(b'0');
+            if d > 9 {
+                return false;
+            }
+            v = v * 10 + u32::from(d);
+        }
+        // Index 0 is an error, which the general path reports.
+        let Some(v) = v.checked_sub(1) else {
+            return false;
+        };
+        out.push(Corner {
+            v,
+            t: NO_INDEX,
+            n: NO_INDEX,
+        });
+    }
+    !out.is_empty()
+}
+
 struct Corner {
     v: u32,
     t: u32,
@@ -521,6 +612,24 @@ fn corner(i: &[u8]) -> IResult<&[u8], RawCorner> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn plain_lines_read_as_the_general_path_reads_them() {
+        // Each pair: a line the fast path takes, and one it leaves to the
+        // general path (extra blanks, a comment, a tab) with the same meaning.
+        let fast = b"v 1 2.5 -3\nv 0.1 0 1e3\nv 1 1 1\nf 1 2 3\nf 3 2 1\n";
+        let general = b"v  1 2.5 -3\nv 0.1 0 1e3 # c\nv\t1 1 1\nf 1 2 3 \nf  3 2 1\n";
+        let a = read_obj(fast, "a.obj").unwrap();
+        let b = read_obj(general, "b.obj").unwrap();
+        assert_eq!(a.positions, b.positions);
+        assert_eq!(a.faces, b.faces);
+        assert_eq!(a.positions[1], DVec3::new(0.1, 0.0, 1000.0));
+        // Index 0 and out-of-u32 indices fall through to the general errors.
+        let e = read_obj(b"v 0 0 0\nf 0 1 1\n", "c.obj").unwrap_err();
+        assert!(e.to_string().contains("non-zero vertex index"), "{e}");
+        let big = read_obj(b"v 0 0 0\nf 1 1 9999999999\n", "d.obj").unwrap_err();
+        assert!(big.to_string().contains("below 2^32 - 1"), "{big}");
+    }
 
     #[test]
     fn corner_forms() {

@@ -14,6 +14,7 @@ use super::header::{parse_header, ElementDecl, Header};
 use super::{Encoding, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind};
 use crate::io::error::{excerpt, IoError, Location};
 use crate::io::Document;
+use crate::io::{huge, number};
 use crate::FaceList;
 
 /// Parses a whole PLY file.
@@ -131,12 +132,7 @@ impl<'a> Body<'a> {
             .iter()
             .zip(roles)
             .map(|(p, role)| match (role, p.kind) {
-                (Role::Position(a), _) => {
-                    if *a == 0 {
-                        self.positions = vec![DVec3::ZERO; count];
-                    }
-                    Sink::Position(*a)
-                }
+                (Role::Position(a), _) => Sink::Position(*a),
                 (Role::FaceIndices, _) => {
                     self.offsets.reserve(count);
                     self.indices.reserve(list_guess);
@@ -243,7 +239,8 @@ impl<'a> Body<'a> {
             .all(|p| matches!(p.kind, PropertyKind::Scalar(_)));
         if fixed && count * min_bytes <= self.remaining() {
             self.fixed_elements(decl, &mut sinks, count, min_bytes);
-        } else if !(roles == [Role::FaceIndices] && self.fast_faces(decl, count)?) {
+        } else if !(roles == [Role::FaceIndices] && self.fast_faces(decl, count)) {
+            self.zero_positions(roles, count);
             for i in 0..count {
                 self.binary_record(decl, &mut sinks, i, count)?;
             }
@@ -278,50 +275,117 @@ impl<'a> Body<'a> {
             offset += t.scalar.size();
         }
         if has_positions {
-            fill_positions(&mut self.positions, body, stride, axes, self.big);
+            self.positions = positions(body, stride, axes, self.big);
         }
         self.pos += count * stride;
     }
 
-    /// `list uchar int|uint` faces, little-endian: the common layout, read
-    /// in a tight loop. Returns false (consuming nothing) for other layouts.
-    fn fast_faces(&mut self, decl: &ElementDecl, count: usize) -> Result<bool, IoError> {
+    /// Faces that are a single `list <integer> int|uint` property (the
+    /// layout every tool writes), in a tight loop per byte order; all
+    /// triangles (or all quads) under a `uchar` count go in one bulk pass.
+    /// Returns false, consuming nothing, for any other layout and for
+    /// anything irregular (a truncated or negative count), so that the
+    /// general loop reports it.
+    fn fast_faces(&mut self, decl: &ElementDecl, count: usize) -> bool {
         let PropertyKind::List { count: c, item } = decl.properties[0].kind else {
-            return Ok(false);
+            return false;
         };
-        if self.big || c.scalar != Scalar::U8 || !matches!(item.scalar, Scalar::I32 | Scalar::U32) {
-            return Ok(false);
+        if !matches!(item.scalar, Scalar::I32 | Scalar::U32) {
+            return false;
         }
+        let uniform = c.scalar == Scalar::U8
+            && match self.bytes.get(self.pos) {
+                Some(3) => self.uniform_faces::<3>(count),
+                Some(4) => self.uniform_faces::<4>(count),
+                _ => false,
+            };
+        uniform
+            || if self.big {
+                self.face_loop::<true>(c.scalar, count)
+            } else {
+                self.face_loop::<false>(c.scalar, count)
+            }
+    }
+
+    /// `count` faces of `N` corners under a `uchar` count: one pass that
+    /// decodes every record and checks that each count byte is `N`.
+    fn uniform_faces<const N: usize>(&mut self, count: usize) -> bool {
+        let record = 1 + 4 * N;
+        let corners_before = self.indices.len() as u64;
+        let fits = count.checked_mul(record).filter(|&n| n <= self.remaining());
+        let corners_fit = corners_before + (N * count) as u64 <= u64::from(u32::MAX);
+        let (Some(len), true) = (fits, corners_fit) else {
+            return false;
+        };
+        let body = &self.bytes[self.pos..self.pos + len];
+        let decoded = match (N, self.big) {
+            (3, false) => uniform_records::<3, 13, false>(body).map(Vec::into_flattened),
+            (3, true) => uniform_records::<3, 13, true>(body).map(Vec::into_flattened),
+            (4, false) => uniform_records::<4, 17, false>(body).map(Vec::into_flattened),
+            (4, true) => uniform_records::<4, 17, true>(body).map(Vec::into_flattened),
+            _ => None,
+        };
+        let Some(corners) = decoded else {
+            return false;
+        };
+        let base = corners_before as u32;
+        if self.offsets.len() == 1 {
+            self.offsets = huge::vec_with_capacity(count + 1);
+            self.offsets.push(0);
+        }
+        self.offsets
+            .extend((1..=count as u32).map(|k| base + N as u32 * k));
+        if self.indices.is_empty() {
+            self.indices = corners;
+        } else {
+            self.indices.extend_from_slice(&corners);
+        }
+        self.pos += len;
+        true
+    }
+
+    /// Faces of any sizes, counts of any integer type, one byte order.
+    fn face_loop<const BIG: bool>(&mut self, c: Scalar, count: usize) -> bool {
         let bytes = self.bytes;
+        let size = c.size();
         let mut pos = self.pos;
-        let word = |b: &[u8]| u32::from_le_bytes([b[0], b[1], b[2], b[3]]);
         let (faces_before, corners_before) = (self.offsets.len(), self.indices.len());
         for _ in 0..count {
-            let n = bytes.get(pos).copied().map(usize::from);
-            let end = n.map(|n| pos + 1 + 4 * n).filter(|&e| e <= bytes.len());
+            let n = bytes
+                .get(pos..pos + size)
+                .map(|b| raw_i64(c, b, BIG))
+                .and_then(|n| usize::try_from(n).ok());
+            let end = n.map(|n| pos + size + 4 * n).filter(|&e| e <= bytes.len());
             let (Some(n), Some(end)) = (n, end) else {
-                // Truncated: undo, and let the general loop report where.
+                // Irregular: undo, and let the general loop report where.
                 self.offsets.truncate(faces_before);
                 self.indices.truncate(corners_before);
-                return Ok(false);
+                return false;
             };
-            let corners = &bytes[pos + 1..end];
+            let corners = &bytes[pos + size..end];
             if n == 3 {
                 self.indices.extend_from_slice(&[
-                    word(&corners[0..]),
-                    word(&corners[4..]),
-                    word(&corners[8..]),
+                    word(&corners[0..4], BIG),
+                    word(&corners[4..8], BIG),
+                    word(&corners[8..12], BIG),
                 ]);
             } else {
                 corners
                     .chunks_exact(4)
-                    .for_each(|b| self.indices.push(word(b)));
+                    .for_each(|b| self.indices.push(word(b, BIG)));
             }
             self.offsets.push(self.indices.len() as u32);
             pos = end;
         }
         self.pos = pos;
-        Ok(true)
+        true
+    }
+
+    /// Positions for the per-record loops, which assign them by index.
+    fn zero_positions(&mut self, roles: &[Role], count: usize) {
+        if roles.contains(&Role::Position(0)) {
+            self.positions = vec![DVec3::ZERO; count];
+        }
     }
 
     fn take(&mut self, n: usize, what: impl FnOnce() -> String) -> Result<&'a [u8], IoError> {
@@ -411,26 +475,70 @@ impl<'a> Body<'a> {
     }
 }
 
-fn fill_positions(
-    positions: &mut [DVec3],
+/// `R`-byte records of a `uchar` count and `N` 4-byte indices, decoded if
+/// every count is `N`.
+fn uniform_records<const N: usize, const R: usize, const BIG: bool>(
     body: &[u8],
-    stride: usize,
-    axes: [(usize, Scalar); 3],
-    big: bool,
-) {
-    let f32_at =
-        |r: &[u8], o: usize| f32::from_le_bytes([r[o], r[o + 1], r[o + 2], r[o + 3]]) as f64;
+) -> Option<Vec<[u32; N]>> {
+    let (records, _) = body.as_chunks::<R>();
+    let mut faces = huge::vec_with_capacity(records.len());
+    // Blocks small enough to stay in cache between the check and the decode.
+    for block in records.chunks(4096) {
+        if !block.iter().all(|r| usize::from(r[0]) == N) {
+            return None;
+        }
+        faces.extend(block.iter().map(|r| {
+            std::array::from_fn(|k| {
+                let b = [r[1 + 4 * k], r[2 + 4 * k], r[3 + 4 * k], r[4 + 4 * k]];
+                if BIG {
+                    u32::from_be_bytes(b)
+                } else {
+                    u32::from_le_bytes(b)
+                }
+            })
+        }));
+    }
+    Some(faces)
+}
+
+/// The positions of `stride`-byte records whose x, y, z sit at `axes`.
+fn positions(body: &[u8], stride: usize, axes: [(usize, Scalar); 3], big: bool) -> Vec<DVec3> {
     let records = body.chunks_exact(stride);
-    if !big && axes.iter().all(|a| a.1 == Scalar::F32) {
+    let mut out = huge::vec_with_capacity(records.len());
+    let f32_xyz = [(0, Scalar::F32), (4, Scalar::F32), (8, Scalar::F32)];
+    if stride == 12 && axes == f32_xyz {
+        // `float x y z` and nothing else: the most common layout of all.
+        let f = move |b: &[u8; 12], o: usize| {
+            let w = [b[o], b[o + 1], b[o + 2], b[o + 3]];
+            f64::from(if big {
+                f32::from_be_bytes(w)
+            } else {
+                f32::from_le_bytes(w)
+            })
+        };
+        let (xyz, _) = body.as_chunks::<12>();
+        out.extend(xyz.iter().map(|b| DVec3::new(f(b, 0), f(b, 4), f(b, 8))));
+    } else if axes.iter().all(|a| a.1 == Scalar::F32) {
         let [(ox, _), (oy, _), (oz, _)] = axes;
-        for (p, r) in positions.iter_mut().zip(records) {
-            *p = DVec3::new(f32_at(r, ox), f32_at(r, oy), f32_at(r, oz));
-        }
+        let f32_at = |r: &[u8], o: usize| f64::from(f32::from_bits(word(&r[o..o + 4], big)));
+        out.extend(records.map(|r| DVec3::new(f32_at(r, ox), f32_at(r, oy), f32_at(r, oz))));
     } else {
-        for (p, r) in positions.iter_mut().zip(records) {
+        out.extend(records.map(|r| {
             let get = |(o, s): (usize, Scalar)| raw_f64(s, &r[o..o + s.size()], big);
-            *p = DVec3::new(get(axes[0]), get(axes[1]), get(axes[2]));
-        }
+            DVec3::new(get(axes[0]), get(axes[1]), get(axes[2]))
+        }));
+    }
+    out
+}
+
+/// A 4-byte word in the file's byte order.
+#[inline(always)]
+fn word(b: &[u8], big: bool) -> u32 {
+    let a = [b[0], b[1], b[2], b[3]];
+    if big {
+        u32::from_be_bytes(a)
+    } else {
+        u32::from_le_bytes(a)
     }
 }
 
@@ -511,6 +619,7 @@ impl Body<'_> {
         // Each value takes at least one digit and one separator.
         let count = self.check_count(decl, 2 * decl.properties.len())?;
         let mut sinks = self.sinks(decl, roles, count);
+        self.zero_positions(roles, count);
         // Records without properties are empty; there is nothing to read.
         let records = if decl.properties.is_empty() { 0 } else { count };
         for i in 0..records {
@@ -540,13 +649,13 @@ impl Body<'_> {
                 Ok(())
             }
             (PropertyKind::List { count, item }, sink) => {
-                let n = self.ascii_number(count, &|| format!("the list length of {}", what()))?;
-                if n < 0.0 {
+                let n = self.ascii_int(count, &|| format!("the list length of {}", what()))?;
+                let Ok(n) = usize::try_from(n) else {
                     return Err(
                         self.syntax_here(format!("a non-negative list length for {}", what()))
                     );
-                }
-                self.ascii_list(n as usize, item, sink, what)
+                };
+                self.ascii_list(n, item, sink, what)
             }
             _ => unreachable!("sinks are made from the declared kinds"),
         }
@@ -562,8 +671,8 @@ impl Body<'_> {
         match sink {
             Sink::Faces => {
                 for _ in 0..n {
-                    let v = self.ascii_number(item, what)?;
-                    self.indices.push(v as i64 as u32);
+                    let v = self.ascii_int(item, what)?;
+                    self.indices.push(v as u32);
                 }
                 self.offsets.push(self.indices.len() as u32);
             }
@@ -627,29 +736,61 @@ impl Body<'_> {
     }
 
     /// A value of type `t` as f64 (exact for every PLY type), parsed in place.
+    #[inline]
     fn ascii_number(&mut self, t: TypeName, what: &dyn Fn() -> String) -> Result<f64, IoError> {
         self.skip_spaces();
-        let rest = &self.bytes[self.pos..];
-        let parsed = match t.scalar {
-            Scalar::F32 => fast_float2::parse_partial::<f32, _>(rest)
-                .ok()
-                .map(|(x, n)| (f64::from(x), n)),
-            Scalar::F64 => fast_float2::parse_partial::<f64, _>(rest).ok(),
-            s => {
-                let (lo, hi) = s.int_range();
-                int_prefix(rest)
-                    .filter(|(x, _)| (lo..=hi).contains(x))
-                    .map(|(x, n)| (x as f64, n))
-            }
-        };
-        match parsed {
-            Some((x, n)) if n > 0 && rest.get(n).is_none_or(u8::is_ascii_whitespace) => {
+        match number_token(&self.bytes[self.pos..], t.scalar) {
+            Some((x, n)) => {
                 self.pos += n;
                 Ok(x)
             }
-            _ => Err(self.syntax_here(expected_value(t, what))),
+            None => Err(self.value_error(t, what)),
         }
     }
+
+    /// An integer of type `t` (a count or a face index), parsed in place.
+    #[inline]
+    fn ascii_int(&mut self, t: TypeName, what: &dyn Fn() -> String) -> Result<i64, IoError> {
+        self.skip_spaces();
+        match int_token(&self.bytes[self.pos..], t.scalar) {
+            Some((x, n)) => {
+                self.pos += n;
+                Ok(x)
+            }
+            None => Err(self.value_error(t, what)),
+        }
+    }
+
+    // Out of line, so that the per-value paths stay small enough to inline.
+    #[cold]
+    #[inline(never)]
+    fn value_error(&self, t: TypeName, what: &dyn Fn() -> String) -> IoError {
+        self.syntax_here(expected_value(t, what))
+    }
+}
+
+/// A number of type `s` at the start of `b` that ends at a blank or at the
+/// end of the file: its value as f64 and its length.
+#[inline]
+fn number_token(b: &[u8], s: Scalar) -> Option<(f64, usize)> {
+    let (x, n) = match s {
+        Scalar::F32 => number::parse_partial::<f32>(b).map(|(x, n)| (f64::from(x), n))?,
+        Scalar::F64 => number::parse_partial::<f64>(b)?,
+        s => return int_token(b, s).map(|(x, n)| (x as f64, n)),
+    };
+    (n > 0 && ends_token(b, n)).then_some((x, n))
+}
+
+/// An integer within the range of `s` at the start of `b`, ending at a
+/// blank or at the end of the file: its value and length.
+#[inline]
+fn int_token(b: &[u8], s: Scalar) -> Option<(i64, usize)> {
+    let (lo, hi) = s.int_range();
+    int_prefix(b).filter(|&(x, n)| (lo..=hi).contains(&x) && ends_token(b, n))
+}
+
+fn ends_token(b: &[u8], n: usize) -> bool {
+    b.get(n).is_none_or(u8::is_ascii_whitespace)
 }
 
 fn expected_value(t: TypeName, what: &dyn Fn() -> String) -> String {
@@ -663,25 +804,106 @@ fn expected_value(t: TypeName, what: &dyn Fn() -> String) -> String {
 
 /// A decimal integer with optional sign at the start of `s`, and its
 /// length; None when there are no digits or more than 18.
+#[inline]
 fn int_prefix(s: &[u8]) -> Option<(i64, usize)> {
     let (neg, sign) = match s.first() {
         Some(b'-') => (true, 1),
         Some(b'+') => (false, 1),
         _ => (false, 0),
     };
-    let digits = s[sign..].iter().take_while(|b| b.is_ascii_digit()).count();
-    if digits == 0 || digits > 18 {
+    let mut x = 0i64;
+    let mut end = sign;
+    // One pass: digits are accumulated as they are found.
+    while let Some(d) = s.get(end).map(|b| b.wrapping_sub(b'0')).filter(|&d| d <= 9) {
+        if end - sign == 18 {
+            return None;
+        }
+        x = x * 10 + i64::from(d);
+        end += 1;
+    }
+    if end == sign {
         return None;
     }
-    let x = s[sign..sign + digits]
-        .iter()
-        .fold(0i64, |x, &d| x * 10 + i64::from(d - b'0'));
-    Some((if neg { -x } else { x }, sign + digits))
+    Some((if neg { -x } else { x }, end))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `float x y z` vertices and `list uchar int` faces in binary.
+    fn binary_ply(big: bool, positions: &[[f32; 3]], faces: &[Vec<u32>]) -> Vec<u8> {
+        let order = if big { "big" } else { "little" };
+        let mut b = format!(
+            "ply\nformat binary_{order}_endian 1.0\nelement vertex {}\nproperty float x\n\
+             property float y\nproperty float z\nelement face {}\n\
+             property list uchar int vertex_indices\nend_header\n",
+            positions.len(),
+            faces.len()
+        )
+        .into_bytes();
+        let word = |x: u32| {
+            if big {
+                x.to_be_bytes()
+            } else {
+                x.to_le_bytes()
+            }
+        };
+        for p in positions {
+            p.iter().for_each(|c| b.extend(word(c.to_bits())));
+        }
+        for f in faces {
+            b.push(f.len() as u8);
+            f.iter().for_each(|&v| b.extend(word(v)));
+        }
+        b
+    }
+
+    #[test]
+    fn bulk_and_per_face_paths_read_the_same_faces() {
+        let positions = [[1.5, -2.0, 0.25], [0.0, 1e-7, -0.0], [3.0, 4.0, 5.0]];
+        // More than one bulk block of triangles, then quads, then a
+        // quad-only body: each takes a different path.
+        let tri = |i: u32| vec![i % 3, (i + 1) % 3, (i + 2) % 3];
+        let mixed: Vec<Vec<u32>> = (0..5000).map(tri).chain([vec![0, 1, 2, 0]]).collect();
+        let cases = [
+            (0..5000).map(tri).collect::<Vec<_>>(),
+            mixed,
+            vec![vec![0, 1, 2, 1]; 3],
+            vec![vec![2, 1, 0], vec![0, 1], vec![]],
+        ];
+        for big in [false, true] {
+            for faces in &cases {
+                let doc = read_ply(&binary_ply(big, &positions, faces), "t.ply").unwrap();
+                let read: Vec<Vec<u32>> = doc.faces.iter().map(<[u32]>::to_vec).collect();
+                assert_eq!(&read, faces, "big-endian: {big}");
+                let expect: Vec<DVec3> = positions
+                    .iter()
+                    .map(|p| DVec3::from_array(p.map(f64::from)))
+                    .collect();
+                assert_eq!(doc.positions, expect);
+            }
+        }
+    }
+
+    #[test]
+    fn truncated_triangles_are_reported_where_they_end() {
+        let faces = vec![vec![0, 1, 2]; 3];
+        for big in [false, true] {
+            let mut b = binary_ply(big, &[[0.0; 3]; 3], &faces);
+            b.truncate(b.len() - 2);
+            let e = read_ply(&b, "t.ply").unwrap_err().to_string();
+            // The error is at the list values, after the count byte.
+            let at = b.len() - 10;
+            assert_eq!(
+                e,
+                format!(
+                    "t.ply: byte {at}: expected 3 list values of property `vertex_indices` \
+                     of face 2 (of 3), found the end of the file"
+                )
+            );
+        }
+    }
 
     #[test]
     fn int_prefix_reads_signs_and_stops_at_the_first_non_digit() {
