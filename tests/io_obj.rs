@@ -331,3 +331,29 @@ fn tobj_reads_our_output_of_every_fixture() {
         }
     }
 }
+
+#[test]
+fn faces_without_corners_are_named_as_dropped_and_an_empty_mesh_reads_back() {
+    let mut faces = chimesh::FaceList::with_capacity(3, 6);
+    faces.push(&[0, 1, 2]);
+    faces.push(&[]);
+    faces.push(&[2, 1, 0]);
+    let doc = Document {
+        positions: vec![DVec3::ZERO, DVec3::X, DVec3::Y],
+        faces,
+        ..Document::default()
+    };
+    let (bytes, report) = io::to_bytes(&doc, Format::Obj).unwrap();
+    assert_eq!(
+        report.dropped,
+        ["1 faces without corners (an OBJ face needs at least one vertex)"]
+    );
+    let back = io::read_bytes(&bytes, "t.obj", Some(Format::Obj)).unwrap();
+    let read: Vec<&[u32]> = back.faces.iter().collect();
+    assert_eq!(read, [&[0, 1, 2][..], &[2, 1, 0][..]]);
+
+    let (bytes, report) = io::to_bytes(&Document::default(), Format::Obj).unwrap();
+    assert_eq!((bytes.as_slice(), report.dropped.len()), (&b"\n"[..], 0));
+    let back = io::read_bytes(&bytes, "empty.obj", Some(Format::Obj)).unwrap();
+    assert_eq!(back, Document::default());
+}

@@ -253,9 +253,8 @@ proptest! {
     #[test]
     fn random_meshes_round_trip_through_obj(doc in document()) {
         let plain = Document { positions: doc.positions.clone(), faces: doc.faces.clone(), comments: doc.comments.clone(), ..Document::default() };
-        // OBJ text has no infinities, and an empty file is an error by design.
+        // OBJ text has no infinities; an empty mesh is written as a blank line.
         prop_assume!(plain.positions.iter().all(|p| p.is_finite()));
-        prop_assume!(!plain.positions.is_empty() || !plain.comments.is_empty());
         let (bytes, _) = io::to_bytes(&plain, Format::Obj).unwrap();
         let back = io::read_bytes(&bytes, "random.obj", Some(Format::Obj)).unwrap();
         prop_assert!(same(&back, &plain), "{}", String::from_utf8_lossy(&bytes));

@@ -82,12 +82,17 @@ fn plain_decimal<T: Float>(s: &[u8]) -> Option<(T, usize)> {
 }
 
 /// Appends the decimal digits from `s[i..]` to `w` (wrapping: callers
-/// reject more than 19 digits); returns where they end.
+/// reject more than 19 digits); returns where they end. Up to eight digits
+/// are read at once where eight bytes remain.
 #[inline]
-fn digits(s: &[u8], mut i: usize, w: &mut u64) -> usize {
-    while let Some(d) = s.get(i..i + 8).and_then(eight_digits) {
-        *w = w.wrapping_mul(100_000_000).wrapping_add(d);
-        i += 8;
+pub(crate) fn digits(s: &[u8], mut i: usize, w: &mut u64) -> usize {
+    while let Some(chunk) = s.get(i..i + 8) {
+        let (value, n) = swar_digits(chunk);
+        *w = w.wrapping_mul(POW10_INT[n]).wrapping_add(value);
+        i += n;
+        if n < 8 {
+            return i;
+        }
     }
     while let Some(d) = digit(s, i) {
         *w = w.wrapping_mul(10).wrapping_add(d);
@@ -96,21 +101,40 @@ fn digits(s: &[u8], mut i: usize, w: &mut u64) -> usize {
     i
 }
 
-/// The value of eight ASCII digits, or `None` if any byte is not a digit
-/// (SWAR: all eight at once, as in fast-float).
+const POW10_INT: [u64; 9] = [
+    1,
+    10,
+    100,
+    1_000,
+    10_000,
+    100_000,
+    1_000_000,
+    10_000_000,
+    100_000_000,
+];
+
+/// The leading decimal digits of an 8-byte chunk: their value and count
+/// (SWAR, all bytes at once, as fast-float and simdjson do).
 #[inline]
-fn eight_digits(b: &[u8]) -> Option<u64> {
-    let v = u64::from_le_bytes(b.try_into().ok()?);
-    let all_digits = (v & 0xF0F0_F0F0_F0F0_F0F0) == 0x3030_3030_3030_3030
-        && (v.wrapping_add(0x0606_0606_0606_0606) & 0xF0F0_F0F0_F0F0_F0F0) == 0x3030_3030_3030_3030;
-    if !all_digits {
-        return None;
+fn swar_digits(chunk: &[u8]) -> (u64, usize) {
+    let mut bytes = [0; 8];
+    bytes.copy_from_slice(chunk);
+    let v = u64::from_le_bytes(bytes);
+    // A byte's high bit is set here iff it is not '0'..='9' (carries and
+    // borrows only run from a non-digit to later bytes, never earlier).
+    let non_digit =
+        (v | v.wrapping_add(0x4646_4646_4646_4646) | v.wrapping_sub(0x3030_3030_3030_3030))
+            & 0x8080_8080_8080_8080;
+    let n = (non_digit.trailing_zeros() / 8) as usize;
+    if n == 0 {
+        return (0, 0);
     }
-    let v = v - 0x3030_3030_3030_3030;
-    let v = (v * 10) + (v >> 8);
-    let lo = (v & 0x0000_00FF_0000_00FF).wrapping_mul(100 + (1_000_000 << 32));
-    let hi = ((v >> 16) & 0x0000_00FF_0000_00FF).wrapping_mul(1 + (10_000 << 32));
-    Some(lo.wrapping_add(hi) >> 32)
+    // The digits moved to the top bytes; the zero bytes below are leading zeros.
+    let d = v.wrapping_sub(0x3030_3030_3030_3030) << (8 * (8 - n));
+    let d = d.wrapping_mul(10).wrapping_add(d >> 8);
+    let lo = (d & 0x0000_00FF_0000_00FF).wrapping_mul(100 + (1_000_000 << 32));
+    let hi = ((d >> 16) & 0x0000_00FF_0000_00FF).wrapping_mul(1 + (10_000 << 32));
+    (lo.wrapping_add(hi) >> 32, n)
 }
 
 #[inline]
@@ -132,14 +156,37 @@ mod tests {
     }
 
     #[test]
-    fn eight_digits_at_once() {
-        assert_eq!(eight_digits(b"12345678"), Some(12_345_678));
-        assert_eq!(eight_digits(b"00000009"), Some(9));
-        assert_eq!(eight_digits(b"99999999"), Some(99_999_999));
-        assert_eq!(eight_digits(b"1234567."), None);
-        assert_eq!(eight_digits(b"1234:678"), None);
-        assert_eq!(eight_digits(b"/2345678"), None);
-        assert_eq!(eight_digits(b"1234"), None);
+    fn digits_eight_at_a_time_and_one_by_one() {
+        assert_eq!(swar_digits(b"12345678"), (12_345_678, 8));
+        assert_eq!(swar_digits(b"00000009"), (9, 8));
+        assert_eq!(swar_digits(b"1234567."), (1_234_567, 7));
+        assert_eq!(swar_digits(b"12 45678"), (12, 2));
+        assert_eq!(swar_digits(b"/2345678"), (0, 0));
+        assert_eq!(swar_digits(b"9:\xff\x00abcd"), (9, 1));
+        assert_eq!(swar_digits(b"\xb9\x30\x30\x30\x30\x30\x30\x30"), (0, 0));
+        for text in [
+            "0",
+            "7",
+            "123",
+            "98765432",
+            "123456789",
+            "12345678901234567",
+            "42 1",
+        ] {
+            let mut w = 0;
+            let end = digits(text.as_bytes(), 0, &mut w);
+            let expect: String = text.chars().take_while(char::is_ascii_digit).collect();
+            assert_eq!((w, end), (expect.parse().unwrap(), expect.len()), "{text}");
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn swar_agrees_with_a_byte_loop(bytes in proptest::collection::vec(any::<u8>(), 8)) {
+            let n = bytes.iter().take_while(|b| b.is_ascii_digit()).count();
+            let v = bytes[..n].iter().fold(0u64, |v, &b| v * 10 + u64::from(b - b'0'));
+            prop_assert_eq!(swar_digits(&bytes), (v, n));
+        }
     }
 
     #[test]

@@ -548,20 +548,13 @@ fn plain_fields<const N: usize>(
 #[inline]
 fn plain_indices(s: &[u8], out: &mut Vec<Corner>) -> bool {
     for token in s.split(|&b| b == b' ') {
-        // Nine digits at most, so that the value cannot overflow.
-        if !(1..=9).contains(&token.len()) {
+        let mut v = 0u64;
+        // Nine digits at most, so that the index fits in u32 below NO_INDEX.
+        if !(1..=9).contains(&token.len()) || number::digits(token, 0, &mut v) != token.len() {
             return false;
         }
-        let mut v = 0u32;
-        for &b in token {
-            let d = b.wrapping_sub(b'0');
-            if d > 9 {
-                return false;
-            }
-            v = v * 10 + u32::from(d);
-        }
         // Index 0 is an error, which the general path reports.
-        let Some(v) = v.checked_sub(1) else {
+        let Some(v) = (v as u32).checked_sub(1) else {
             return false;
         };
         out.push(Corner {

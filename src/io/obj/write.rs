@@ -3,11 +3,11 @@
 //! then the statements kept verbatim. Floats are shortest-round-trip.
 
 use super::{ObjData, ObjState, NO_INDEX};
-use crate::io::Document;
+use crate::io::{huge, Document};
 
 pub(crate) fn write_obj(doc: &Document, obj: &ObjData) -> Vec<u8> {
     let mut w = Writer {
-        out: Vec::with_capacity(doc.positions.len() * 40 + doc.faces.n_corners() * 10),
+        out: huge::vec_with_capacity(doc.positions.len() * 40 + doc.faces.n_corners() * 10),
     };
     for c in &doc.comments {
         w.line(&["#", &c.replace(['\n', '\r'], " ")]);
@@ -35,6 +35,11 @@ pub(crate) fn write_obj(doc: &Document, obj: &ObjData) -> Vec<u8> {
     }
     for s in &obj.other {
         w.line(&[s]);
+    }
+    if w.out.is_empty() {
+        // An empty mesh: one blank line, because an empty file is refused
+        // as a bad input (most often a failed or truncated write).
+        w.end();
     }
     w.out
 }
@@ -99,7 +104,8 @@ impl Writer {
     fn faces(&mut self, doc: &Document, obj: &ObjData) {
         let mut state = ObjState::default();
         let at = |refs: &[u32], k: usize| refs.get(k).copied().unwrap_or(NO_INDEX);
-        for (f, face) in doc.faces.iter().enumerate() {
+        // A face without corners has no OBJ form (`to_bytes` names them as dropped).
+        for (f, face) in doc.faces.iter().enumerate().filter(|(_, c)| !c.is_empty()) {
             self.state(&mut state, obj, obj.face_states.get(f));
             self.keyword(b"f");
             let first = doc.faces.offsets()[f] as usize;

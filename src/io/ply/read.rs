@@ -7,6 +7,8 @@
 //! is allocated for an element, its declared count is checked against the
 //! bytes left, so a tiny file declaring billions of elements is an error.
 
+mod plain;
+
 use glam::DVec3;
 
 use super::column::{Column, Scalar, TypeName};
@@ -622,8 +624,15 @@ impl Body<'_> {
         self.zero_positions(roles, count);
         // Records without properties are empty; there is nothing to read.
         let records = if decl.properties.is_empty() { 0 } else { count };
+        let shape = plain::Shape::of(decl, roles);
         for i in 0..records {
             self.skip_blank_lines();
+            if shape
+                .as_ref()
+                .is_some_and(|s| self.plain_record(s, &mut sinks, i))
+            {
+                continue;
+            }
             for (p, sink) in decl.properties.iter().zip(sinks.iter_mut()) {
                 let what = || format!("property `{}` of {} {i} (of {count})", p.name, decl.name);
                 self.ascii_property(p.kind, sink, i, &what)?;
@@ -811,19 +820,12 @@ fn int_prefix(s: &[u8]) -> Option<(i64, usize)> {
         Some(b'+') => (false, 1),
         _ => (false, 0),
     };
-    let mut x = 0i64;
-    let mut end = sign;
-    // One pass: digits are accumulated as they are found.
-    while let Some(d) = s.get(end).map(|b| b.wrapping_sub(b'0')).filter(|&d| d <= 9) {
-        if end - sign == 18 {
-            return None;
-        }
-        x = x * 10 + i64::from(d);
-        end += 1;
-    }
-    if end == sign {
+    let mut x = 0u64;
+    let end = number::digits(s, sign, &mut x);
+    if end == sign || end - sign > 18 {
         return None;
     }
+    let x = x as i64;
     Some((if neg { -x } else { x }, end))
 }
 

@@ -7,6 +7,7 @@ use std::borrow::Cow;
 use super::column::{each_column, Column, Scalar, TypeName};
 use super::{Encoding, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind};
 use crate::io::error::IoError;
+use crate::io::huge;
 use crate::io::Document;
 
 /// Serialises `doc` with the (complete) element table `table`.
@@ -28,8 +29,9 @@ pub(crate) fn write_ply(
             message,
         })?;
     }
-    let mut out = header(doc, table, &counts, encoding).into_bytes();
-    out.reserve(estimate_body(doc));
+    let header = header(doc, table, &counts, encoding);
+    let mut out = huge::vec_with_capacity(header.len() + estimate_body(doc));
+    out.extend_from_slice(header.as_bytes());
     for (e, &n) in table.elements.iter().zip(&counts) {
         match encoding {
             Encoding::Ascii => Ascii { out: &mut out }.element(doc, e, n),
@@ -333,6 +335,15 @@ macro_rules! encode {
     };
 }
 
+/// A 4-byte word in the byte order `BIG`.
+fn word<const BIG: bool>(x: u32) -> [u8; 4] {
+    if BIG {
+        x.to_be_bytes()
+    } else {
+        x.to_le_bytes()
+    }
+}
+
 impl<const BIG: bool> Encoder for Binary<'_, BIG> {
     fn column(&mut self, c: &Column, i: usize) {
         each_column!(c, v => encode!(self.out, v[i], BIG))
@@ -366,9 +377,21 @@ impl<const BIG: bool> Encoder for Binary<'_, BIG> {
             [(PropertyData::Position(0), PropertyKind::Scalar(a)), (PropertyData::Position(1), PropertyKind::Scalar(b)), (PropertyData::Position(2), PropertyKind::Scalar(c))]
                 if scalar(*a) == scalar(*b) && scalar(*b) == scalar(*c) && a.scalar.is_float() =>
             {
-                for p in &doc.positions {
-                    for x in p.to_array() {
-                        self.number(a.scalar, x);
+                if a.scalar == Scalar::F32 {
+                    // One 12-byte write per vertex rather than three.
+                    for p in &doc.positions {
+                        let mut record = [0; 12];
+                        for (k, c) in p.to_array().into_iter().enumerate() {
+                            record[4 * k..4 * k + 4]
+                                .copy_from_slice(&word::<BIG>((c as f32).to_bits()));
+                        }
+                        self.out.extend_from_slice(&record);
+                    }
+                } else {
+                    for p in &doc.positions {
+                        for x in p.to_array() {
+                            self.number(a.scalar, x);
+                        }
                     }
                 }
                 true
@@ -378,8 +401,17 @@ impl<const BIG: bool> Encoder for Binary<'_, BIG> {
                     && matches!(item.scalar, Scalar::I32 | Scalar::U32) =>
             {
                 for face in doc.faces.iter() {
-                    self.out.push(face.len() as u8);
-                    face.iter().for_each(|&v| encode!(self.out, v, BIG));
+                    if let [a, b, c] = *face {
+                        // One 13-byte write per triangle.
+                        let mut record = [3; 13];
+                        for (k, v) in [a, b, c].into_iter().enumerate() {
+                            record[1 + 4 * k..5 + 4 * k].copy_from_slice(&word::<BIG>(v));
+                        }
+                        self.out.extend_from_slice(&record);
+                    } else {
+                        self.out.push(face.len() as u8);
+                        face.iter().for_each(|&v| encode!(self.out, v, BIG));
+                    }
                 }
                 true
             }

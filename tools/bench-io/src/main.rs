@@ -26,14 +26,16 @@ fn cpu_time() -> Duration {
     Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
 }
 
-/// Median wall time and median CPU time of RUNS calls.
 #[derive(Clone, Copy)]
 struct Timing {
     wall: Duration,
     cpu: Duration,
 }
 
+/// Median timing of RUNS calls after one untimed warm-up call (the first
+/// call of each kind pays one-off costs: the page cache, the allocator).
 fn median(mut f: impl FnMut()) -> Timing {
+    f();
     let mut wall = Vec::with_capacity(RUNS);
     let mut cpu = Vec::with_capacity(RUNS);
     for _ in 0..RUNS {
@@ -171,6 +173,94 @@ fn ply_rs_write(path: &Path, encoding: ply_rs_bw::ply::Encoding) -> Timing {
     })
 }
 
+/// A reader in another process (`PROGRAM.. FILE RUNS` printing
+/// "FACES CPU_S WALL_S"): OpenMesh or pymeshlab building their own mesh.
+struct External {
+    name: &'static str,
+    command: Vec<String>,
+}
+
+const EXTERNAL_RUNS: usize = 3;
+
+/// The external readers named by the environment (tools/bench-io/run sets
+/// them when OpenMesh and tools/.venv are installed).
+fn external_readers() -> Vec<External> {
+    let mut peers = Vec::new();
+    if let Ok(bin) = std::env::var("BENCH_IO_OPENMESH") {
+        peers.push(External {
+            name: "OpenMesh",
+            command: vec![bin],
+        });
+    }
+    if let (Ok(python), Ok(script)) = (
+        std::env::var("BENCH_IO_PYTHON"),
+        std::env::var("BENCH_IO_PYMESHLAB"),
+    ) {
+        peers.push(External {
+            name: "pymeshlab",
+            command: vec![python, script],
+        });
+    }
+    peers
+}
+
+/// Faces read and the median timing, or why the peer could not read `path`.
+fn external_read(peer: &External, path: &Path) -> Result<(usize, Timing), String> {
+    let out = std::process::Command::new(&peer.command[0])
+        .args(&peer.command[1..])
+        .arg(path)
+        .arg(EXTERNAL_RUNS.to_string())
+        .output()
+        .map_err(|e| e.to_string())?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    let fields: Vec<f64> = text
+        .split_whitespace()
+        .filter_map(|w| w.parse().ok())
+        .collect();
+    match (out.status.success(), fields.as_slice()) {
+        (true, [faces, cpu, wall]) => Ok((
+            *faces as usize,
+            Timing {
+                wall: Duration::from_secs_f64(*wall),
+                cpu: Duration::from_secs_f64(*cpu),
+            },
+        )),
+        _ => Err(String::from_utf8_lossy(&out.stderr).trim().to_string()),
+    }
+}
+
+/// One line per reader that builds a mesh from `label`'s file of `bytes`.
+fn print_mesh_reads(
+    label: &str,
+    bytes: usize,
+    faces: usize,
+    ours: Timing,
+    peers: &[External],
+    path: &Path,
+) {
+    let per_s = |t: Duration| faces as f64 / 1e6 / t.as_secs_f64();
+    let line = |who: &str, t: Timing, ratio: String| {
+        println!(
+            "  {who:<24} {:>6.0} MB/s {:>7.2} M faces/s (CPU; wall {:.2}) {ratio}",
+            mbps(bytes, t.cpu),
+            per_s(t.cpu),
+            per_s(t.wall)
+        )
+    };
+    println!("{label}:");
+    line("chimesh -> half-edge", ours, String::new());
+    for peer in peers {
+        match external_read(peer, path) {
+            Ok((n, t)) if n == faces => {
+                let ratio = t.cpu.as_secs_f64() / ours.cpu.as_secs_f64();
+                line(peer.name, t, format!("chimesh is {ratio:.1}x faster"));
+            }
+            Ok((n, _)) => println!("  {:<24} read {n} faces, not {faces}", peer.name),
+            Err(e) => println!("  {:<24} failed: {e}", peer.name),
+        }
+    }
+}
+
 /// `bench-io --probe FILE N`: reads FILE N times (for a profiler).
 fn probe(path: &Path, n: usize) {
     for _ in 0..n {
@@ -221,6 +311,8 @@ fn main() {
         (Format::Obj, "torus.obj", None),
     ];
     let mut rows = Vec::new();
+    let peers = external_readers();
+    let mut mesh_reads = Vec::new();
     for (format, name, ply_rs_encoding) in encodings {
         let path = dir.join(name);
         let (bytes, _) = io::to_bytes(&doc, format).unwrap();
@@ -284,10 +376,17 @@ fn main() {
             ours: write,
             peer: write_peer,
         });
-        let per_s = |t: Duration| mesh_faces as f64 / 1e6 / t.as_secs_f64();
-        let (wall, cpu) = (per_s(to_mesh.wall), per_s(to_mesh.cpu));
-        println!("{label}: read into the half-edge mesh at {wall:.1} M faces/s (CPU time: {cpu:.1} M faces/s)");
+        mesh_reads.push((label, n, mesh_faces, to_mesh, path));
     }
-    println!();
     print(&rows);
+    println!(
+        "\nReading into a mesh: chimesh's and OpenMesh's half-edge structures, MeshLab's \
+         face-vertex mesh (peers: medians of {EXTERNAL_RUNS} runs in their own process)"
+    );
+    if peers.is_empty() {
+        println!("  (OpenMesh and pymeshlab not found: see tools/bench-io/run)");
+    }
+    for (label, bytes, faces, t, path) in mesh_reads {
+        print_mesh_reads(label, bytes, faces, t, &peers, &path);
+    }
 }
