@@ -157,7 +157,7 @@ fn ply_rs_read(path: &Path) {
     let parser = ply_rs_bw::parser::Parser::<ply_rs_bw::ply::DefaultElement>::new();
     let mut f = std::io::BufReader::new(std::fs::File::open(path).unwrap());
     let ply = parser.read_ply(&mut f).unwrap();
-    assert!(ply.payload["face"].len() > 0);
+    assert!(!ply.payload["face"].is_empty());
 }
 
 fn ply_rs_write(path: &Path, encoding: ply_rs_bw::ply::Encoding) -> Timing {
@@ -275,7 +275,20 @@ fn probe(path: &Path, n: usize) {
     }
 }
 
+/// Every large allocation fresh from the kernel, as in a `chimesh convert`
+/// run. Otherwise glibc raises its mmap threshold after the first frees and
+/// later runs reuse warm heap memory: encodings measured later would read
+/// ~2x faster than the first one for that reason alone.
+fn cold_allocations() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only sets an allocator parameter, before any threads exist.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 1 << 20);
+    }
+}
+
 fn main() {
+    cold_allocations();
     let args: Vec<String> = std::env::args().collect();
     if args.len() == 4 && args[1] == "--probe" {
         return probe(Path::new(&args[2]), args[3].parse().unwrap());
@@ -288,7 +301,8 @@ fn main() {
     std::fs::create_dir_all(&dir).unwrap();
     let doc = torus(1000, 1000);
     println!(
-        "torus: {} vertices, {} triangles; medians of {RUNS} runs from the page cache\n",
+        "torus: {} vertices, {} triangles; medians of {RUNS} runs from the page cache, \
+         every output in fresh memory\n",
         doc.positions.len(),
         doc.faces.len()
     );
