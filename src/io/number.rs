@@ -84,7 +84,7 @@ fn plain_decimal<T: Float>(s: &[u8]) -> Option<(T, usize)> {
 /// Appends the decimal digits from `s[i..]` to `w` (wrapping: callers
 /// reject more than 19 digits); returns where they end. Up to eight digits
 /// are read at once where eight bytes remain.
-#[inline]
+#[inline(always)]
 pub(crate) fn digits(s: &[u8], mut i: usize, w: &mut u64) -> usize {
     while let Some(chunk) = s.get(i..i + 8) {
         let (value, n) = swar_digits(chunk);
@@ -115,7 +115,7 @@ const POW10_INT: [u64; 9] = [
 
 /// The leading decimal digits of an 8-byte chunk: their value and count
 /// (SWAR, all bytes at once, as fast-float and simdjson do).
-#[inline]
+#[inline(always)]
 fn swar_digits(chunk: &[u8]) -> (u64, usize) {
     let mut bytes = [0; 8];
     bytes.copy_from_slice(chunk);

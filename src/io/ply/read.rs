@@ -780,7 +780,7 @@ impl Body<'_> {
 
 /// A number of type `s` at the start of `b` that ends at a blank or at the
 /// end of the file: its value as f64 and its length.
-#[inline]
+#[inline(always)]
 fn number_token(b: &[u8], s: Scalar) -> Option<(f64, usize)> {
     let (x, n) = match s {
         Scalar::F32 => number::parse_partial::<f32>(b).map(|(x, n)| (f64::from(x), n))?,
@@ -792,7 +792,7 @@ fn number_token(b: &[u8], s: Scalar) -> Option<(f64, usize)> {
 
 /// An integer within the range of `s` at the start of `b`, ending at a
 /// blank or at the end of the file: its value and length.
-#[inline]
+#[inline(always)]
 fn int_token(b: &[u8], s: Scalar) -> Option<(i64, usize)> {
     let (lo, hi) = s.int_range();
     int_prefix(b).filter(|&(x, n)| (lo..=hi).contains(&x) && ends_token(b, n))
@@ -813,7 +813,7 @@ fn expected_value(t: TypeName, what: &dyn Fn() -> String) -> String {
 
 /// A decimal integer with optional sign at the start of `s`, and its
 /// length; None when there are no digits or more than 18.
-#[inline]
+#[inline(always)]
 fn int_prefix(s: &[u8]) -> Option<(i64, usize)> {
     let (neg, sign) = match s.first() {
         Some(b'-') => (true, 1),
