@@ -327,11 +327,18 @@ fn main() {
     let mut rows = Vec::new();
     let peers = external_readers();
     let mut mesh_reads = Vec::new();
-    for (format, name, ply_rs_encoding) in encodings {
-        let path = dir.join(name);
+    // All files written and flushed before anything is timed, so that no
+    // measurement shares the machine with the write-back of a fresh file.
+    let mut sizes = Vec::new();
+    for &(format, name, _) in &encodings {
         let (bytes, _) = io::to_bytes(&doc, format).unwrap();
-        std::fs::write(&path, &bytes).unwrap();
-        let n = bytes.len();
+        let mut f = std::fs::File::create(dir.join(name)).unwrap();
+        std::io::Write::write_all(&mut f, &bytes).unwrap();
+        f.sync_all().unwrap();
+        sizes.push(bytes.len());
+    }
+    for ((format, name, ply_rs_encoding), n) in encodings.into_iter().zip(sizes) {
+        let path = dir.join(name);
         let write = median(|| {
             std::hint::black_box(io::to_bytes(&doc, format).unwrap());
         });
