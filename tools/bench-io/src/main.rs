@@ -26,14 +26,16 @@ fn cpu_time() -> Duration {
     Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
 }
 
-/// Median wall time and median CPU time of RUNS calls.
 #[derive(Clone, Copy)]
 struct Timing {
     wall: Duration,
     cpu: Duration,
 }
 
+/// Median timing of RUNS calls after one untimed warm-up call (the first
+/// call of each kind pays one-off costs: the page cache, the allocator).
 fn median(mut f: impl FnMut()) -> Timing {
+    f();
     let mut wall = Vec::with_capacity(RUNS);
     let mut cpu = Vec::with_capacity(RUNS);
     for _ in 0..RUNS {
@@ -155,7 +157,7 @@ fn ply_rs_read(path: &Path) {
     let parser = ply_rs_bw::parser::Parser::<ply_rs_bw::ply::DefaultElement>::new();
     let mut f = std::io::BufReader::new(std::fs::File::open(path).unwrap());
     let ply = parser.read_ply(&mut f).unwrap();
-    assert!(ply.payload["face"].len() > 0);
+    assert!(!ply.payload["face"].is_empty());
 }
 
 fn ply_rs_write(path: &Path, encoding: ply_rs_bw::ply::Encoding) -> Timing {
@@ -169,6 +171,94 @@ fn ply_rs_write(path: &Path, encoding: ply_rs_bw::ply::Encoding) -> Timing {
         writer.write_ply(&mut out, &mut ply).unwrap();
         std::hint::black_box(out);
     })
+}
+
+/// A reader in another process (`PROGRAM.. FILE RUNS` printing
+/// "FACES CPU_S WALL_S"): OpenMesh or pymeshlab building their own mesh.
+struct External {
+    name: &'static str,
+    command: Vec<String>,
+}
+
+const EXTERNAL_RUNS: usize = 3;
+
+/// The external readers named by the environment (tools/bench-io/run sets
+/// them when OpenMesh and tools/.venv are installed).
+fn external_readers() -> Vec<External> {
+    let mut peers = Vec::new();
+    if let Ok(bin) = std::env::var("BENCH_IO_OPENMESH") {
+        peers.push(External {
+            name: "OpenMesh",
+            command: vec![bin],
+        });
+    }
+    if let (Ok(python), Ok(script)) = (
+        std::env::var("BENCH_IO_PYTHON"),
+        std::env::var("BENCH_IO_PYMESHLAB"),
+    ) {
+        peers.push(External {
+            name: "pymeshlab",
+            command: vec![python, script],
+        });
+    }
+    peers
+}
+
+/// Faces read and the median timing, or why the peer could not read `path`.
+fn external_read(peer: &External, path: &Path) -> Result<(usize, Timing), String> {
+    let out = std::process::Command::new(&peer.command[0])
+        .args(&peer.command[1..])
+        .arg(path)
+        .arg(EXTERNAL_RUNS.to_string())
+        .output()
+        .map_err(|e| e.to_string())?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    let fields: Vec<f64> = text
+        .split_whitespace()
+        .filter_map(|w| w.parse().ok())
+        .collect();
+    match (out.status.success(), fields.as_slice()) {
+        (true, [faces, cpu, wall]) => Ok((
+            *faces as usize,
+            Timing {
+                wall: Duration::from_secs_f64(*wall),
+                cpu: Duration::from_secs_f64(*cpu),
+            },
+        )),
+        _ => Err(String::from_utf8_lossy(&out.stderr).trim().to_string()),
+    }
+}
+
+/// One line per reader that builds a mesh from `label`'s file of `bytes`.
+fn print_mesh_reads(
+    label: &str,
+    bytes: usize,
+    faces: usize,
+    ours: Timing,
+    peers: &[External],
+    path: &Path,
+) {
+    let per_s = |t: Duration| faces as f64 / 1e6 / t.as_secs_f64();
+    let line = |who: &str, t: Timing, ratio: String| {
+        println!(
+            "  {who:<24} {:>6.0} MB/s {:>7.2} M faces/s (CPU; wall {:.2}) {ratio}",
+            mbps(bytes, t.cpu),
+            per_s(t.cpu),
+            per_s(t.wall)
+        )
+    };
+    println!("{label}:");
+    line("chimesh -> half-edge", ours, String::new());
+    for peer in peers {
+        match external_read(peer, path) {
+            Ok((n, t)) if n == faces => {
+                let ratio = t.cpu.as_secs_f64() / ours.cpu.as_secs_f64();
+                line(peer.name, t, format!("chimesh is {ratio:.1}x faster"));
+            }
+            Ok((n, _)) => println!("  {:<24} read {n} faces, not {faces}", peer.name),
+            Err(e) => println!("  {:<24} failed: {e}", peer.name),
+        }
+    }
 }
 
 /// `bench-io --probe FILE N`: reads FILE N times (for a profiler).
@@ -185,7 +275,20 @@ fn probe(path: &Path, n: usize) {
     }
 }
 
+/// Every large allocation fresh from the kernel, as in a `chimesh convert`
+/// run. Otherwise glibc raises its mmap threshold after the first frees and
+/// later runs reuse warm heap memory: encodings measured later would read
+/// ~2x faster than the first one for that reason alone.
+fn cold_allocations() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only sets an allocator parameter, before any threads exist.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 1 << 20);
+    }
+}
+
 fn main() {
+    cold_allocations();
     let args: Vec<String> = std::env::args().collect();
     if args.len() == 4 && args[1] == "--probe" {
         return probe(Path::new(&args[2]), args[3].parse().unwrap());
@@ -198,7 +301,8 @@ fn main() {
     std::fs::create_dir_all(&dir).unwrap();
     let doc = torus(1000, 1000);
     println!(
-        "torus: {} vertices, {} triangles; medians of {RUNS} runs from the page cache\n",
+        "torus: {} vertices, {} triangles; medians of {RUNS} runs from the page cache, \
+         every output in fresh memory\n",
         doc.positions.len(),
         doc.faces.len()
     );
@@ -221,11 +325,20 @@ fn main() {
         (Format::Obj, "torus.obj", None),
     ];
     let mut rows = Vec::new();
-    for (format, name, ply_rs_encoding) in encodings {
-        let path = dir.join(name);
+    let peers = external_readers();
+    let mut mesh_reads = Vec::new();
+    // All files written and flushed before anything is timed, so that no
+    // measurement shares the machine with the write-back of a fresh file.
+    let mut sizes = Vec::new();
+    for &(format, name, _) in &encodings {
         let (bytes, _) = io::to_bytes(&doc, format).unwrap();
-        std::fs::write(&path, &bytes).unwrap();
-        let n = bytes.len();
+        let mut f = std::fs::File::create(dir.join(name)).unwrap();
+        std::io::Write::write_all(&mut f, &bytes).unwrap();
+        f.sync_all().unwrap();
+        sizes.push(bytes.len());
+    }
+    for ((format, name, ply_rs_encoding), n) in encodings.into_iter().zip(sizes) {
+        let path = dir.join(name);
         let write = median(|| {
             std::hint::black_box(io::to_bytes(&doc, format).unwrap());
         });
@@ -284,10 +397,17 @@ fn main() {
             ours: write,
             peer: write_peer,
         });
-        let per_s = |t: Duration| mesh_faces as f64 / 1e6 / t.as_secs_f64();
-        let (wall, cpu) = (per_s(to_mesh.wall), per_s(to_mesh.cpu));
-        println!("{label}: read into the half-edge mesh at {wall:.1} M faces/s (CPU time: {cpu:.1} M faces/s)");
+        mesh_reads.push((label, n, mesh_faces, to_mesh, path));
     }
-    println!();
     print(&rows);
+    println!(
+        "\nReading into a mesh: chimesh's and OpenMesh's half-edge structures, MeshLab's \
+         face-vertex mesh (peers: medians of {EXTERNAL_RUNS} runs in their own process)"
+    );
+    if peers.is_empty() {
+        println!("  (OpenMesh and pymeshlab not found: see tools/bench-io/run)");
+    }
+    for (label, bytes, faces, t, path) in mesh_reads {
+        print_mesh_reads(label, bytes, faces, t, &peers, &path);
+    }
 }

@@ -1,0 +1,258 @@
+//! Decimal numbers in text bodies (ascii PLY, OBJ).
+//!
+//! Nearly every number a mesh tool writes is a plain decimal (`-0.8763067`,
+//! `12.5`) with at most 19 digits. For those, [`parse_partial`] computes the
+//! value directly: the digits as an integer `w` below 2^53 and `d` digits
+//! after the point give `w / 10^d`, one correctly rounded division of exact
+//! operands (Clinger's fast path). Everything else (exponents, `inf`, `nan`,
+//! long mantissas) goes to fast-float2, so results are always correctly
+//! rounded; the fast path only skips fast-float2's general machinery, which
+//! dominated reading ascii files.
+//!
+//! For `f32` the division is done in f64 and rounded again to f32. That
+//! double rounding is exact whenever `d <= 11`: an f32 rounding boundary
+//! (25 significant bits) then differs from any such decimal by more than
+//! 2^-50 relative unless they are equal, so the f64 quotient never lands on
+//! the wrong side of (or on) a boundary.
+
+/// Powers of ten exactly representable in f64.
+const POW10: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
+
+/// A float type the text readers parse.
+pub(crate) trait Float: fast_float2::FastFloat + Copy {
+    /// Most digits after the point for which the fast path is exact.
+    const MAX_FRACTION_DIGITS: usize;
+    fn from_quotient(q: f64) -> Self;
+}
+
+impl Float for f64 {
+    const MAX_FRACTION_DIGITS: usize = 22;
+    fn from_quotient(q: f64) -> f64 {
+        q
+    }
+}
+
+impl Float for f32 {
+    const MAX_FRACTION_DIGITS: usize = 11;
+    fn from_quotient(q: f64) -> f32 {
+        q as f32
+    }
+}
+
+/// The number at the start of `s` and its length in bytes, exactly as
+/// `fast_float2::parse_partial` gives them; `None` where it gives an error.
+#[inline]
+pub(crate) fn parse_partial<T: Float>(s: &[u8]) -> Option<(T, usize)> {
+    plain_decimal::<T>(s).or_else(|| fast_float2::parse_partial::<T, _>(s).ok())
+}
+
+/// `[-]digits[.digits]` not followed by an exponent, with at most 19
+/// digits, an integer part and a fraction part of at least one digit each
+/// or no point at all; `None` for anything else (left to fast-float2).
+#[inline]
+fn plain_decimal<T: Float>(s: &[u8]) -> Option<(T, usize)> {
+    let neg = s.first() == Some(&b'-');
+    let mut i = usize::from(neg);
+    let mut w = 0u64;
+    let int_start = i;
+    i = digits(s, i, &mut w);
+    let int_digits = i - int_start;
+    let mut fraction = 0;
+    if s.get(i) == Some(&b'.') {
+        let start = i + 1;
+        i = digits(s, start, &mut w);
+        fraction = i - start;
+        if fraction == 0 {
+            return None;
+        }
+    }
+    let exact = int_digits > 0
+        && int_digits + fraction <= 19
+        && fraction <= T::MAX_FRACTION_DIGITS
+        && w < 1 << 53
+        && !matches!(s.get(i), Some(b'e' | b'E'));
+    if !exact {
+        return None;
+    }
+    let q = w as f64 / POW10[fraction];
+    Some((T::from_quotient(if neg { -q } else { q }), i))
+}
+
+/// Appends the decimal digits from `s[i..]` to `w` (wrapping: callers
+/// reject more than 19 digits); returns where they end. Up to eight digits
+/// are read at once where eight bytes remain.
+#[inline(always)]
+pub(crate) fn digits(s: &[u8], mut i: usize, w: &mut u64) -> usize {
+    while let Some(chunk) = s.get(i..i + 8) {
+        let (value, n) = swar_digits(chunk);
+        *w = w.wrapping_mul(POW10_INT[n]).wrapping_add(value);
+        i += n;
+        if n < 8 {
+            return i;
+        }
+    }
+    while let Some(d) = digit(s, i) {
+        *w = w.wrapping_mul(10).wrapping_add(d);
+        i += 1;
+    }
+    i
+}
+
+const POW10_INT: [u64; 9] = [
+    1,
+    10,
+    100,
+    1_000,
+    10_000,
+    100_000,
+    1_000_000,
+    10_000_000,
+    100_000_000,
+];
+
+/// The leading decimal digits of an 8-byte chunk: their value and count
+/// (SWAR, all bytes at once, as fast-float and simdjson do).
+#[inline(always)]
+fn swar_digits(chunk: &[u8]) -> (u64, usize) {
+    let mut bytes = [0; 8];
+    bytes.copy_from_slice(chunk);
+    let v = u64::from_le_bytes(bytes);
+    // A byte's high bit is set here iff it is not '0'..='9' (carries and
+    // borrows only run from a non-digit to later bytes, never earlier).
+    let non_digit =
+        (v | v.wrapping_add(0x4646_4646_4646_4646) | v.wrapping_sub(0x3030_3030_3030_3030))
+            & 0x8080_8080_8080_8080;
+    let n = (non_digit.trailing_zeros() / 8) as usize;
+    if n == 0 {
+        return (0, 0);
+    }
+    // The digits moved to the top bytes; the zero bytes below are leading zeros.
+    let d = v.wrapping_sub(0x3030_3030_3030_3030) << (8 * (8 - n));
+    let d = d.wrapping_mul(10).wrapping_add(d >> 8);
+    let lo = (d & 0x0000_00FF_0000_00FF).wrapping_mul(100 + (1_000_000 << 32));
+    let hi = ((d >> 16) & 0x0000_00FF_0000_00FF).wrapping_mul(1 + (10_000 << 32));
+    (lo.wrapping_add(hi) >> 32, n)
+}
+
+#[inline]
+fn digit(s: &[u8], i: usize) -> Option<u64> {
+    let d = s.get(i)?.wrapping_sub(b'0');
+    (d <= 9).then_some(u64::from(d))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn same<T: Float + PartialEq + std::fmt::Debug>(s: &str) {
+        let ours = parse_partial::<T>(s.as_bytes());
+        let theirs = fast_float2::parse_partial::<T, _>(s.as_bytes()).ok();
+        // Compare bits through Debug, which prints -0.0 and NaN distinctly enough here.
+        assert_eq!(format!("{ours:?}"), format!("{theirs:?}"), "{s:?}");
+    }
+
+    #[test]
+    fn digits_eight_at_a_time_and_one_by_one() {
+        assert_eq!(swar_digits(b"12345678"), (12_345_678, 8));
+        assert_eq!(swar_digits(b"00000009"), (9, 8));
+        assert_eq!(swar_digits(b"1234567."), (1_234_567, 7));
+        assert_eq!(swar_digits(b"12 45678"), (12, 2));
+        assert_eq!(swar_digits(b"/2345678"), (0, 0));
+        assert_eq!(swar_digits(b"9:\xff\x00abcd"), (9, 1));
+        assert_eq!(swar_digits(b"\xb9\x30\x30\x30\x30\x30\x30\x30"), (0, 0));
+        for text in [
+            "0",
+            "7",
+            "123",
+            "98765432",
+            "123456789",
+            "12345678901234567",
+            "42 1",
+        ] {
+            let mut w = 0;
+            let end = digits(text.as_bytes(), 0, &mut w);
+            let expect: String = text.chars().take_while(char::is_ascii_digit).collect();
+            assert_eq!((w, end), (expect.parse().unwrap(), expect.len()), "{text}");
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn swar_agrees_with_a_byte_loop(bytes in proptest::collection::vec(any::<u8>(), 8)) {
+            let n = bytes.iter().take_while(|b| b.is_ascii_digit()).count();
+            let v = bytes[..n].iter().fold(0u64, |v, &b| v * 10 + u64::from(b - b'0'));
+            prop_assert_eq!(swar_digits(&bytes), (v, n));
+        }
+    }
+
+    #[test]
+    fn agrees_with_fast_float_on_edge_forms() {
+        for s in [
+            "0",
+            "-0",
+            "-0.0",
+            "1.",
+            ".5",
+            "-.5",
+            "+1.5",
+            "1e5",
+            "1.5E-3",
+            "inf",
+            "-nan",
+            "",
+            "-",
+            "12.5 x",
+            "3/4",
+            "9007199254740993",
+            "9007199254740992.0",
+            "0.10000000000000000555",
+            "1234567890123456789",
+            "12345678901234567890",
+            "0.000000000001",
+            "0.00000000001",
+            "16777217",
+            "3.4028235e38",
+            "1.0x",
+        ] {
+            same::<f32>(s);
+            same::<f64>(s);
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn f32_shortest_strings_read_back_exactly(bits in any::<u32>()) {
+            let x = f32::from_bits(bits);
+            let text = ryu::Buffer::new().format(x).to_string();
+            same::<f32>(&text);
+            same::<f64>(&text);
+        }
+
+        #[test]
+        fn f64_shortest_strings_read_back_exactly(bits in any::<u64>()) {
+            let text = ryu::Buffer::new().format(f64::from_bits(bits)).to_string();
+            same::<f64>(&text);
+            same::<f32>(&text);
+        }
+
+        #[test]
+        fn plain_decimals_agree(
+            neg in any::<bool>(),
+            int in "[0-9]{0,12}",
+            frac in proptest::option::of("[0-9]{0,14}"),
+            tail in "[ \n/e.x]?",
+        ) {
+            let s = format!(
+                "{}{int}{}{tail}",
+                if neg { "-" } else { "" },
+                frac.map(|f| format!(".{f}")).unwrap_or_default()
+            );
+            same::<f32>(&s);
+            same::<f64>(&s);
+        }
+    }
+}
