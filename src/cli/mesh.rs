@@ -178,7 +178,8 @@ fn write_frames(dir: &std::path::Path, out: &MeshOutput, every: usize) -> Result
     };
     let boundary = out.boundary_vertex_ids();
     let steps: Vec<(StepKind, usize)> = out.steps.iter().map(|s| (s.kind, s.f as usize)).collect();
-    let replay = render::replay_frames(&out.mesh, &boundary, &steps, every).map_err(frame_error)?;
+    let replay =
+        render::replay_frames(out.stepped_mesh(), &boundary, &steps, every).map_err(frame_error)?;
     std::fs::create_dir_all(dir).map_err(|e| CliError::Message {
         message: format!("{}: cannot create the frames directory: {e}", dir.display()),
         code: 2,
@@ -217,6 +218,7 @@ fn summary_json(args: &Args, out: &MeshOutput) -> String {
         "quality": out.quality,
         "quality_before_smoothing": out.quality_raw,
         "smoothing_moves": out.smoothing_moves,
+        "cleanup": { "flips": out.cleanup_flips, "insertions": out.cleanup_insertions },
         "min_angle_histogram": out.quality.min_angle_histogram,
     });
     let mut s = serde_json::to_string_pretty(&v).unwrap_or_default();
@@ -246,7 +248,8 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
     let mut s = format!(
         "domain     {} (h = {})\n\
          triangles  {}, vertices {}, χ = {}\n\
-         steps      close {}, advance-two {}, advance-one {}, split {}, merge {}, finish {}\n",
+         steps      close {}, advance-two {}, advance-one {}, split {}, merge {}, finish {}\n\
+         cleanup    {} flips, {} point insertions\n",
         args.domain,
         args.h,
         q.triangles,
@@ -257,7 +260,9 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
         c.advance_one,
         c.split,
         c.merge,
-        c.finish
+        c.finish,
+        out.cleanup_flips,
+        out.cleanup_insertions
     );
     if args.smooth > 0 {
         s.push_str("before smoothing:\n");

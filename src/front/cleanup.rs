@@ -8,19 +8,31 @@
 //! it only ever touches the neighbourhood of a thin triangle, so it costs
 //! O(bad triangles), not O(N).
 
+mod insert;
+
 use glam::DVec2;
 
 use crate::geom;
 use crate::mesh::{FaceId, HalfEdgeId, Mesh};
 
-/// Triangles with a smaller angle than this (degrees) get a flip attempt.
+/// Triangles with a smaller angle than this (degrees) get a repair attempt.
 pub const THIN_DEGREES: f64 = 30.0;
 
-/// Flips diagonals around every triangle thinner than [`THIN_DEGREES`] while
-/// a flip raises the smallest angle of its pair; returns the flips made.
-/// Each flip raises the sorted angle vector of the mesh, so this ends; the
-/// work bound is a second guard.
-pub fn flip_thin_triangles(mesh: &mut Mesh) -> usize {
+/// What [`clean_thin_triangles`] did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct CleanupCounts {
+    /// Diagonal flips.
+    pub flips: usize,
+    /// Steiner points inserted (face split plus Lawson flips).
+    pub insertions: usize,
+}
+
+/// Repairs every triangle thinner than [`THIN_DEGREES`]: flips the side
+/// whose flip raises the pair's smallest angle most, and where no flip
+/// helps, inserts Steiner points (see the `insert` module). Each step raises the
+/// smallest angle of the triangles it replaces, so this ends; the work
+/// bound is a second guard. Boundary edges and vertices are never touched.
+pub fn clean_thin_triangles(mesh: &mut Mesh) -> CleanupCounts {
     let cos_thin = THIN_DEGREES.to_radians().cos();
     let thin = |mesh: &Mesh, f: FaceId| {
         let [a, b, c] = corners(mesh, mesh.face_halfedge(f));
@@ -29,7 +41,7 @@ pub fn flip_thin_triangles(mesh: &mut Mesh) -> usize {
     let mut work: Vec<FaceId> = mesh.faces().filter(|&f| thin(mesh, f)).collect();
     work.reverse();
     let mut budget = 16 * work.len() + 64;
-    let mut flips = 0;
+    let mut counts = CleanupCounts::default();
     while let Some(f) = work.pop() {
         if budget == 0 {
             break;
@@ -38,18 +50,22 @@ pub fn flip_thin_triangles(mesh: &mut Mesh) -> usize {
         if !thin(mesh, f) {
             continue;
         }
-        let Some(h) = best_flip(mesh, f) else {
-            continue;
-        };
-        let other = mesh.face(mesh.twin(h));
-        if mesh.flip_edge(h).is_err() {
-            continue;
+        if let Some(h) = best_flip(mesh, f) {
+            let other = mesh.face(mesh.twin(h));
+            if mesh.flip_edge(h).is_ok() {
+                counts.flips += 1;
+                work.extend(other);
+                work.push(f);
+            }
+        } else if let Some(made) = insert::insert_points(mesh, f) {
+            counts.insertions += made.len();
+            for v in made {
+                let star: Vec<FaceId> = mesh.outgoing(v).filter_map(|h| mesh.face(h)).collect();
+                work.extend(star.into_iter().rev());
+            }
         }
-        flips += 1;
-        work.extend(other);
-        work.push(f);
     }
-    flips
+    counts
 }
 
 /// The side of triangle `f` whose flip raises the pair's smallest angle the
@@ -105,12 +121,12 @@ mod tests {
         let pts = p.map(|(x, y)| DVec3::new(x, y, 0.0)).to_vec();
         let mut m = Mesh::from_triangles(pts, &[[0, 1, 2], [0, 2, 3]]).unwrap();
         // Along the long diagonal each triangle has ~5.7° angles; across, ~11.4°.
-        assert_eq!(flip_thin_triangles(&mut m), 1);
+        assert_eq!(clean_thin_triangles(&mut m).flips, 1);
         assert!(m.validate().is_ok());
         let v = |i| crate::mesh::VertexId::new(i);
         assert!(m.find_halfedge(v(1), v(3)).is_some() || m.find_halfedge(v(3), v(1)).is_some());
         // Nothing left to improve: a second pass flips nothing.
-        assert_eq!(flip_thin_triangles(&mut m), 0);
+        assert_eq!(clean_thin_triangles(&mut m).flips, 0);
     }
 
     #[test]
@@ -120,7 +136,67 @@ mod tests {
         let pts = p.map(|(x, y)| DVec3::new(x, y, 0.0)).to_vec();
         let mut m = Mesh::from_triangles(pts, &[[0, 1, 2], [0, 2, 3]]).unwrap();
         let before = m.clone();
-        assert_eq!(flip_thin_triangles(&mut m), 0);
+        assert_eq!(clean_thin_triangles(&mut m).flips, 0);
         assert_eq!(m, before);
+    }
+
+    fn boundary_edges(m: &Mesh) -> Vec<(usize, usize)> {
+        let mut e: Vec<(usize, usize)> = m
+            .boundary_loops()
+            .iter()
+            .flat_map(|l| l.halfedges.clone())
+            .map(|h| (m.origin(h).index(), m.dest(h).index()))
+            .collect();
+        e.sort_unstable();
+        e
+    }
+
+    fn worst_angle(m: &Mesh) -> f64 {
+        m.faces()
+            .map(|f| {
+                let [a, b, c] = corners(m, m.face_halfedge(f));
+                assert!(geom::orient2d(a, b, c) > 0.0, "face {f} not anticlockwise");
+                geom::triangle_min_angle(a, b, c).to_degrees()
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    #[test]
+    fn insertions_repair_what_flips_cannot_and_keep_the_boundary() {
+        use crate::front::{mesh_polygon, Domain, MeshOptions};
+        let opts = MeshOptions {
+            flip_cleanup: false,
+            ..MeshOptions::new(0.05)
+        };
+        let raw = mesh_polygon(&Domain::lshape(), &opts).unwrap().mesh;
+        let mut m = raw.clone();
+        let counts = clean_thin_triangles(&mut m);
+        assert!(counts.insertions > 0, "{counts:?}");
+        assert!(m.validate().is_ok(), "{:?}", m.validate());
+        // Each insertion: +1 V, +3 E, +2 F; flips change nothing.
+        let k = counts.insertions;
+        assert_eq!(m.n_vertices(), raw.n_vertices() + k);
+        assert_eq!(m.n_edges(), raw.n_edges() + 3 * k);
+        assert_eq!(m.n_faces(), raw.n_faces() + 2 * k);
+        assert_eq!(m.euler_characteristic(), raw.euler_characteristic());
+        // No vertex moved; the boundary is the same edges.
+        assert_eq!(&m.positions()[..raw.n_vertices()], raw.positions());
+        assert_eq!(boundary_edges(&m), boundary_edges(&raw));
+        let area = |m: &Mesh| -> f64 {
+            m.faces()
+                .map(|f| {
+                    let [a, b, c] = corners(m, m.face_halfedge(f));
+                    geom::triangle_area(a, b, c)
+                })
+                .sum()
+        };
+        assert!((area(&m) - area(&raw)).abs() < 1e-12);
+        let (before, after) = (worst_angle(&raw), worst_angle(&m));
+        assert!(before < THIN_DEGREES && after >= THIN_DEGREES, "{before}° → {after}°");
+        // Deterministic, and a second pass finds nothing to do.
+        let mut again = raw.clone();
+        assert_eq!(clean_thin_triangles(&mut again), counts);
+        assert_eq!(again, m);
+        assert_eq!(clean_thin_triangles(&mut m), CleanupCounts::default());
     }
 }

@@ -22,7 +22,7 @@ mod quality;
 mod smooth;
 mod step;
 
-pub use cleanup::{flip_thin_triangles, THIN_DEGREES};
+pub use cleanup::{clean_thin_triangles, CleanupCounts, THIN_DEGREES};
 pub use discretize::{discretize, parts};
 pub use domain::{Domain, DomainError, SegmentRef};
 pub use quality::QualityReport;
@@ -69,8 +69,9 @@ pub struct MeshOptions {
     /// Keep the step log in the output.
     pub record_steps: bool,
     pub thresholds: CaseThresholds,
-    /// After the front closes, flip diagonals around triangles thinner
-    /// than [`THIN_DEGREES`] (see [`flip_thin_triangles`]). On by default;
+    /// After the front closes, repair triangles thinner than
+    /// [`THIN_DEGREES`] by flips and point insertions (see
+    /// [`clean_thin_triangles`]). On by default;
     /// off gives the front's own triangles.
     pub flip_cleanup: bool,
 }
@@ -107,9 +108,21 @@ pub struct MeshOutput {
     pub smoothing_moves: usize,
     /// Cleanup flips made (see [`MeshOptions::flip_cleanup`]).
     pub cleanup_flips: usize,
+    /// Cleanup point insertions made (see [`MeshOptions::flip_cleanup`]).
+    pub cleanup_insertions: usize,
+    /// The mesh as the front closed it, when the step log was kept and the
+    /// cleanup then changed the mesh: the log describes this one (see
+    /// [`MeshOutput::stepped_mesh`]).
+    pub front_mesh: Option<Mesh>,
 }
 
 impl MeshOutput {
+    /// The mesh the step log describes, face by face in step order: the
+    /// front's own, before the cleanup flipped and split faces.
+    pub fn stepped_mesh(&self) -> &Mesh {
+        self.front_mesh.as_ref().unwrap_or(&self.mesh)
+    }
+
     /// The vertex ids of each boundary loop: the mesher numbers the
     /// discretized boundary first, loop by loop, in [`MeshOutput::boundary`] order.
     pub fn boundary_vertex_ids(&self) -> Vec<Vec<crate::mesh::VertexId>> {
@@ -202,11 +215,15 @@ pub fn mesh_polygon_with_progress(
             ),
         });
     }
-    let cleanup_flips = if opts.flip_cleanup {
-        flip_thin_triangles(&mut mesh)
+    let mut front_mesh = (opts.record_steps && opts.flip_cleanup).then(|| mesh.clone());
+    let cleanup = if opts.flip_cleanup {
+        clean_thin_triangles(&mut mesh)
     } else {
-        0
+        CleanupCounts::default()
     };
+    if cleanup == CleanupCounts::default() {
+        front_mesh = None;
+    }
     let quality_raw = QualityReport::measure(&mesh, h);
     let smoothing_moves = if opts.smooth > 0 {
         smooth(&mut mesh, opts.smooth)
@@ -226,6 +243,8 @@ pub fn mesh_polygon_with_progress(
         quality,
         boundary,
         smoothing_moves,
-        cleanup_flips,
+        cleanup_flips: cleanup.flips,
+        cleanup_insertions: cleanup.insertions,
+        front_mesh,
     })
 }

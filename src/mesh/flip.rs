@@ -78,7 +78,7 @@ impl Mesh {
         Ok(())
     }
 
-    fn link_cycle(&mut self, cycle: [HalfEdgeId; 3], face: u32) {
+    pub(super) fn link_cycle(&mut self, cycle: [HalfEdgeId; 3], face: u32) {
         for i in 0..3 {
             let (x, y) = (cycle[i], cycle[(i + 1) % 3]);
             self.halfedges[x.index()].next = y.raw();

@@ -63,6 +63,7 @@ mod ids;
 mod incremental;
 mod link;
 mod problems;
+mod split;
 mod traverse;
 mod validate;
 
@@ -76,6 +77,7 @@ pub use flip::FlipError;
 pub use ids::{EdgeId, FaceId, HalfEdgeId, VertexId};
 pub use incremental::AddFaceError;
 pub use problems::{DuplicateFace, MeshProblems};
+pub use split::SplitError;
 pub use traverse::{BoundaryLoop, FaceHalfEdges, Outgoing};
 pub use validate::{InvariantViolation, ValidationReport};
 
