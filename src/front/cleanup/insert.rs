@@ -8,7 +8,7 @@
 
 use glam::DVec2;
 
-use super::corners;
+use super::{corners, THIN_DEGREES};
 use crate::geom;
 use crate::mesh::{FaceId, HalfEdgeId, Mesh, VertexId};
 
@@ -56,8 +56,8 @@ struct Verdict {
 
 /// Tries Steiner points for thin triangle `f`: candidates for `f` first;
 /// if none helps, each of them followed by a second point for the worst
-/// triangle it made. Applies the best that helps (largest smallest angle,
-/// ties to the first tried) and returns the new vertices.
+/// triangle it made. Applies the best that helps (see [`Rank`]; ties to
+/// the first tried) and returns the new vertices.
 pub(super) fn insert_points(mesh: &mut Mesh, f: FaceId) -> Option<Vec<VertexId>> {
     let patch = gather(mesh, f)?;
     let mut old = triangles(&patch.local);
@@ -67,12 +67,13 @@ pub(super) fn insert_points(mesh: &mut Mesh, f: FaceId) -> Option<Vec<VertexId>>
         mesh: patch.local.clone(),
         ops: Vec::new(),
     };
-    let mut best: Option<(f64, Vec<Op>)> = None;
+    let mut best: Option<(Rank, Vec<Op>)> = None;
+    let n_old = patch.verts.len();
     let mut firsts = Vec::new();
     for p in candidates(corners_of(&start.mesh, thin)) {
         if let Some(t) = insert(&start, p) {
             if let Some(v) = judge(&old, thin, &t.mesh) {
-                consider(&mut best, &t, &v);
+                consider(&mut best, &t, &v, n_old);
                 firsts.push((t, v.worst));
             }
         }
@@ -82,7 +83,7 @@ pub(super) fn insert_points(mesh: &mut Mesh, f: FaceId) -> Option<Vec<VertexId>>
             for p in candidates(corners_of(&t.mesh, *worst)) {
                 if let Some(t2) = insert(t, p) {
                     if let Some(v) = judge(&old, thin, &t2.mesh) {
-                        consider(&mut best, &t2, &v);
+                        consider(&mut best, &t2, &v, n_old);
                     }
                 }
             }
@@ -92,10 +93,31 @@ pub(super) fn insert_points(mesh: &mut Mesh, f: FaceId) -> Option<Vec<VertexId>>
     replay(mesh, &patch, &ops)
 }
 
-/// Keeps `t` if it helps more than the best so far.
-fn consider(best: &mut Option<(f64, Vec<Op>)>, t: &Trial, v: &Verdict) {
-    if v.improved && best.as_ref().is_none_or(|(s, _)| v.score > *s) {
-        *best = Some((v.score, t.ops.clone()));
+/// How good a helpful trial is, compared in field order (larger is better):
+/// whether it clears [`THIN_DEGREES`], whether its new vertices all have
+/// five neighbours or more (a four-valent vertex has right angles round it,
+/// and even smoothing leaves its star near 41°), then its smallest angle.
+#[derive(Clone, Copy, Debug, PartialEq, PartialOrd)]
+struct Rank {
+    clears: bool,
+    regular: bool,
+    score: f64,
+}
+
+/// Keeps `t` if it helps more than the best so far (ties: the first).
+fn consider(best: &mut Option<(Rank, Vec<Op>)>, t: &Trial, v: &Verdict, n_old: usize) {
+    if !v.improved {
+        return;
+    }
+    let regular =
+        (n_old..t.mesh.n_vertices()).all(|i| t.mesh.outgoing(VertexId::new(i)).count() >= 5);
+    let rank = Rank {
+        clears: v.score >= THIN_DEGREES.to_radians(),
+        regular,
+        score: v.score,
+    };
+    if best.as_ref().is_none_or(|(r, _)| rank > *r) {
+        *best = Some((rank, t.ops.clone()));
     }
 }
 
