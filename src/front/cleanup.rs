@@ -192,7 +192,10 @@ mod tests {
         };
         assert!((area(&m) - area(&raw)).abs() < 1e-12);
         let (before, after) = (worst_angle(&raw), worst_angle(&m));
-        assert!(before < THIN_DEGREES && after >= THIN_DEGREES, "{before}° → {after}°");
+        assert!(
+            before < THIN_DEGREES && after >= THIN_DEGREES,
+            "{before}° → {after}°"
+        );
         // Deterministic, and a second pass finds nothing to do.
         let mut again = raw.clone();
         assert_eq!(clean_thin_triangles(&mut again), counts);

@@ -55,7 +55,8 @@ struct Verdict {
 }
 
 /// Tries Steiner points for thin triangle `f`: candidates for `f` first;
-/// if none helps, each of them followed by a second point for the worst
+/// unless one of them clears [`THIN_DEGREES`] with regular valences (see
+/// [`Rank`]), each of them followed by a second point for the worst
 /// triangle it made. Applies the best that helps (see [`Rank`]; ties to
 /// the first tried) and returns the new vertices.
 pub(super) fn insert_points(mesh: &mut Mesh, f: FaceId) -> Option<Vec<VertexId>> {
@@ -78,7 +79,7 @@ pub(super) fn insert_points(mesh: &mut Mesh, f: FaceId) -> Option<Vec<VertexId>>
             }
         }
     }
-    if best.is_none() {
+    if best.as_ref().is_none_or(|(r, _)| !(r.clears && r.regular)) {
         for (t, worst) in &firsts {
             for p in candidates(corners_of(&t.mesh, *worst)) {
                 if let Some(t2) = insert(t, p) {
