@@ -79,19 +79,52 @@ pub fn same_direction(s: DVec2, p1: DVec2, q1: DVec2) -> bool {
 /// points seen from `v`. A sector of zero or full turn (`from` and `to` in
 /// the same direction) contains nothing, which makes callers reject it.
 pub fn in_sector(v: DVec2, from: DVec2, to: DVec2, d: DVec2) -> bool {
-    let turn = sign(v, from, to);
-    let a = sign(v, from, d);
-    let b = sign(v, d, to);
-    match turn {
-        1 => a >= 0 && b >= 0 && !(a == 0 && b == 0),
-        // Reflex: inside unless strictly inside the convex complement.
-        -1 => d != v && !(sign(v, to, d) > 0 && sign(v, d, from) > 0),
-        _ => {
-            if (from - v).dot(to - v) > 0.0 {
-                false
-            } else {
-                // A straight sector: the closed left half-plane of `from`.
-                a > 0 || (a == 0 && (d - v).dot(from - v) != 0.0)
+    Sector::new(v, from, to).contains(d)
+}
+
+/// The closed sector of [`in_sector`], with its turn computed once for
+/// several directions.
+#[derive(Clone, Copy, Debug)]
+pub struct Sector {
+    v: DVec2,
+    from: DVec2,
+    to: DVec2,
+    turn: i8,
+}
+
+impl Sector {
+    pub fn new(v: DVec2, from: DVec2, to: DVec2) -> Sector {
+        Sector {
+            v,
+            from,
+            to,
+            turn: sign(v, from, to),
+        }
+    }
+
+    /// A zero-turn sector (`from` and `to` in the same direction): it
+    /// contains nothing. Any other sector contains its two bounding rays.
+    pub fn is_empty(&self) -> bool {
+        self.turn == 0 && (self.from - self.v).dot(self.to - self.v) > 0.0
+    }
+
+    pub fn contains(&self, d: DVec2) -> bool {
+        let Sector { v, from, to, turn } = *self;
+        match turn {
+            1 => {
+                let (a, b) = (sign(v, from, d), sign(v, d, to));
+                a >= 0 && b >= 0 && !(a == 0 && b == 0)
+            }
+            // Reflex: inside unless strictly inside the convex complement.
+            -1 => d != v && !(sign(v, to, d) > 0 && sign(v, d, from) > 0),
+            _ => {
+                if self.is_empty() {
+                    false
+                } else {
+                    // A straight sector: the closed left half-plane of `from`.
+                    let a = sign(v, from, d);
+                    a > 0 || (a == 0 && (d - v).dot(from - v) != 0.0)
+                }
             }
         }
     }
@@ -106,6 +139,37 @@ pub fn sweep_angle(v: DVec2, from: DVec2, to: DVec2) -> f64 {
         ang + std::f64::consts::TAU
     } else {
         ang
+    }
+}
+
+/// A monotone stand-in for [`sweep_angle`], in [0, 4) for [0, 2π): the
+/// "diamond angle" of `v→to` measured from `v→from`. It orders and
+/// compares angles (against [`pseudo_angle`] of a threshold) with one
+/// division and no atan2.
+#[inline]
+pub fn sweep_pseudo(v: DVec2, from: DVec2, to: DVec2) -> f64 {
+    let (a, b) = (from - v, to - v);
+    diamond(a.dot(b), a.perp_dot(b))
+}
+
+/// The [`sweep_pseudo`] value of the angle `radians` (in [0, 2π)).
+pub fn pseudo_angle(radians: f64) -> f64 {
+    diamond(radians.cos(), radians.sin())
+}
+
+/// Diamond angle of the direction (x, y): 0, 1, 2, 3 on the axes,
+/// monotone in between.
+#[inline]
+fn diamond(x: f64, y: f64) -> f64 {
+    let l1 = x.abs() + y.abs();
+    if l1 == 0.0 {
+        return 0.0;
+    }
+    match (y >= 0.0, x >= 0.0) {
+        (true, true) => y / l1,
+        (true, false) => 1.0 - x / l1,
+        (false, false) => 2.0 - y / l1,
+        (false, true) => 3.0 + x / l1,
     }
 }
 
@@ -144,28 +208,62 @@ pub fn min_angle_at_least(a: DVec2, b: DVec2, c: DVec2, cos_theta: f64) -> bool 
 /// The smallest interior angle (radians) of the triangle `a, b, c`.
 #[inline]
 pub fn triangle_min_angle(a: DVec2, b: DVec2, c: DVec2) -> f64 {
-    angle_facing(a, b, c, f64::min)
+    AngleTerms::of(a, b, c).min_angle()
 }
 
 /// The largest interior angle (radians) of the triangle `a, b, c`.
 #[inline]
 pub fn triangle_max_angle(a: DVec2, b: DVec2, c: DVec2) -> f64 {
-    angle_facing(a, b, c, f64::max)
+    AngleTerms::of(a, b, c).max_angle()
 }
 
-/// The angle facing the side that `pick` selects by squared length (the
-/// shortest side faces the smallest angle, the longest the largest), from
-/// tan A = 2|cross| / (b² + c² − a²): one atan2, accurate for slivers.
-#[inline]
-fn angle_facing(a: DVec2, b: DVec2, c: DVec2, pick: fn(f64, f64) -> f64) -> f64 {
-    let (la, lb, lc) = (
-        b.distance_squared(c),
-        c.distance_squared(a),
-        a.distance_squared(b),
-    );
-    let side = pick(pick(la, lb), lc);
-    let twice_area = (b - a).perp_dot(c - a).abs();
-    (2.0 * twice_area).atan2(la + lb + lc - 2.0 * side)
+/// The smallest and largest angle of a triangle as atan2 arguments: the
+/// smallest faces the shortest side a, and tan A = 2|cross| / (b² + c² − a²)
+/// (likewise the largest and the longest side). One atan2 per angle, exact
+/// for slivers; `cot_*` order angles with no atan2 at all.
+#[derive(Clone, Copy, Debug)]
+pub struct AngleTerms {
+    /// 2·|cross| = 4·area.
+    pub y: f64,
+    /// b² + c² − a² for the shortest side a.
+    pub x_min: f64,
+    /// The same for the longest side.
+    pub x_max: f64,
+}
+
+impl AngleTerms {
+    #[inline]
+    pub fn of(a: DVec2, b: DVec2, c: DVec2) -> AngleTerms {
+        let (la, lb, lc) = (
+            b.distance_squared(c),
+            c.distance_squared(a),
+            a.distance_squared(b),
+        );
+        let sum = la + lb + lc;
+        AngleTerms {
+            y: 2.0 * (b - a).perp_dot(c - a).abs(),
+            x_min: sum - 2.0 * la.min(lb).min(lc),
+            x_max: sum - 2.0 * la.max(lb).max(lc),
+        }
+    }
+    #[inline]
+    pub fn min_angle(&self) -> f64 {
+        self.y.atan2(self.x_min)
+    }
+    #[inline]
+    pub fn max_angle(&self) -> f64 {
+        self.y.atan2(self.x_max)
+    }
+    /// cot of the smallest angle (decreasing in it; +∞ for a flat triangle).
+    #[inline]
+    pub fn cot_min(&self) -> f64 {
+        self.x_min / self.y
+    }
+    /// cot of the largest angle.
+    #[inline]
+    pub fn cot_max(&self) -> f64 {
+        self.x_max / self.y
+    }
 }
 
 /// Interior angles (radians) of the triangle `a, b, c`.

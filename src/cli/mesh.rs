@@ -43,6 +43,11 @@ pub struct Args {
     /// Check the Euler identity after every step (slow: O(front) per step).
     #[arg(long)]
     pub audit: bool,
+    /// Keep the front's own triangles: no cleanup flips or point insertions
+    /// around thin triangles after the front closes (implied by --frames, which replays
+    /// the front's steps).
+    #[arg(long)]
+    pub no_flips: bool,
 }
 
 /// Progress bars only for runs this large, and only on a terminal.
@@ -64,6 +69,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         smooth: args.smooth,
         audit: args.audit,
         record_steps: args.steps.is_some() || args.frames.is_some(),
+        flip_cleanup: !(args.no_flips || args.frames.is_some()),
         ..MeshOptions::new(args.h)
     };
     let out = mesh_with_progress(&domain, &opts)?;
@@ -178,8 +184,7 @@ fn write_frames(dir: &std::path::Path, out: &MeshOutput, every: usize) -> Result
     };
     let boundary = out.boundary_vertex_ids();
     let steps: Vec<(StepKind, usize)> = out.steps.iter().map(|s| (s.kind, s.f as usize)).collect();
-    let replay =
-        render::replay_frames(out.stepped_mesh(), &boundary, &steps, every).map_err(frame_error)?;
+    let replay = render::replay_frames(&out.mesh, &boundary, &steps, every).map_err(frame_error)?;
     std::fs::create_dir_all(dir).map_err(|e| CliError::Message {
         message: format!("{}: cannot create the frames directory: {e}", dir.display()),
         code: 2,
@@ -218,7 +223,8 @@ fn summary_json(args: &Args, out: &MeshOutput) -> String {
         "quality": out.quality,
         "quality_before_smoothing": out.quality_raw,
         "smoothing_moves": out.smoothing_moves,
-        "cleanup": { "flips": out.cleanup_flips, "insertions": out.cleanup_insertions },
+        "cleanup_flips": out.cleanup_flips,
+        "cleanup_insertions": out.cleanup_insertions,
         "min_angle_histogram": out.quality.min_angle_histogram,
     });
     let mut s = serde_json::to_string_pretty(&v).unwrap_or_default();
@@ -248,8 +254,7 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
     let mut s = format!(
         "domain     {} (h = {})\n\
          triangles  {}, vertices {}, χ = {}\n\
-         steps      close {}, advance-two {}, advance-one {}, split {}, merge {}, finish {}\n\
-         cleanup    {} flips, {} point insertions\n",
+         steps      close {}, advance-two {}, advance-one {}, split {}, merge {}, finish {}\n",
         args.domain,
         args.h,
         q.triangles,
@@ -260,10 +265,14 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
         c.advance_one,
         c.split,
         c.merge,
-        c.finish,
-        out.cleanup_flips,
-        out.cleanup_insertions
+        c.finish
     );
+    s.push_str(&format!(
+        "cleanup    {} flips, {} point insertions around triangles below {}°\n",
+        out.cleanup_flips,
+        out.cleanup_insertions,
+        front::THIN_DEGREES
+    ));
     if args.smooth > 0 {
         s.push_str("before smoothing:\n");
         s.push_str(&quality_lines(&out.quality_raw));

@@ -2,14 +2,12 @@
 //! the front angles, check the candidate triangle exactly against the
 //! nearby front, and add it to the mesh with `add_face_in_gaps`.
 
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
-
 use glam::{DVec2, DVec3};
 
 use super::audit::Auditor;
 use super::grid::Grid;
 use super::loops::{Front, NONE};
+use super::queue::EdgeQueue;
 use super::step::{StepCounts, StepKind, StepRecord};
 use super::{MeshError, MeshOptions};
 use crate::geom;
@@ -73,19 +71,22 @@ struct Tri {
 pub(crate) struct Mesher<'o> {
     pub mesh: Mesh,
     pub front: Front,
-    heap: BinaryHeap<Reverse<u64>>,
+    queue: EdgeQueue,
     h: f64,
     opts: &'o MeshOptions,
     pub steps: Vec<StepRecord>,
     pub counts: StepCounts,
     auditor: Option<Auditor>,
-    /// Scratch buffers reused across steps.
-    near: Vec<u32>,
+    /// Scratch buffer for candidate apexes, reused across steps.
     cands: Vec<(f64, u32, u32)>,
     /// Expected triangle count, for reservations and the step bound.
     estimate: usize,
+    /// Front edges made by the current step, queued when it ends.
+    pending: Vec<u32>,
     /// Puts h mid-bin in the queue key (see `push`).
     key_scale: f64,
+    /// The case thresholds as [`geom::sweep_pseudo`] values.
+    case_pseudo: (f64, f64),
 }
 
 impl<'o> Mesher<'o> {
@@ -99,10 +100,18 @@ impl<'o> Mesher<'o> {
             (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
             |(lo, hi), &p| (lo.min(p), hi.max(p)),
         );
-        let mut front = Front::new(Grid::new(lo, hi, opts.h), opts.h);
+        // Cells of 2h: a step's queries (reach about 1.1h round a point)
+        // then touch about four cells; smaller cells cost more cell visits
+        // than they save in edges looked at (measured at 0.7h–4h).
+        let mut front = Front::new(Grid::new(lo, hi, 2.0 * opts.h), opts.h);
+        // About 1.5 front edges are made per triangle (advance-two makes three for two).
         front.pts.reserve(estimate / 2 + 16);
-        front.edges.reserve(estimate + 16);
+        front.edges.reserve(3 * estimate / 2 + 16);
         let mut mesh = Mesh::new();
+        // Near-equilateral triangles: V ≈ F/2, E ≈ 3F/2; 5% slack.
+        let n_boundary: usize = boundary.iter().map(Vec::len).sum();
+        let faces = estimate + estimate / 20;
+        mesh.reserve(faces / 2 + n_boundary, 3 * faces / 2 + n_boundary, faces);
         for l in boundary {
             let first = mesh.n_vertices() as u32;
             for &p in l {
@@ -116,16 +125,20 @@ impl<'o> Mesher<'o> {
         let mut m = Mesher {
             mesh,
             front,
-            heap: BinaryHeap::with_capacity(1024),
+            queue: EdgeQueue::default(),
             h: opts.h,
             opts,
             steps: Vec::new(),
             counts: StepCounts::default(),
             auditor,
-            near: Vec::new(),
             cands: Vec::new(),
             estimate,
+            pending: Vec::new(),
             key_scale: 1.118 / opts.h,
+            case_pseudo: (
+                geom::pseudo_angle(opts.thresholds.close_max.to_radians()),
+                geom::pseudo_angle(opts.thresholds.two_max.to_radians()),
+            ),
         };
         for e in 0..m.front.edges.len() as u32 {
             m.push(e);
@@ -137,7 +150,8 @@ impl<'o> Mesher<'o> {
     /// mantissa bits, scaled so that h sits mid-bin), stretched by (1 + failures)
     /// so an edge that failed waits until the front nearby has moved (but
     /// not until the end, where a deferred gap could only be closed badly);
-    /// then the failure count (to spot stale entries), then age. Coarse bins
+    /// then the failure count (to spot stale entries), then age (FIFO within
+    /// a bucket, see [`EdgeQueue`]). Coarse bins
     /// matter: with fine ones the ±10% spread of a layer's edge lengths
     /// decides the order, the front roughens, and colliding ripples split it
     /// into thousands of small loops (37k splits at 10⁶ triangles, mean q
@@ -148,8 +162,7 @@ impl<'o> Mesher<'o> {
         let fails = self.front.e(e).fails;
         let len = self.front.len(e) * (1.0 + fails as f64);
         let len_key = ((len * self.key_scale) as f32).to_bits() >> 21;
-        let key = (len_key as u64) << 40 | (fails as u64) << 32 | e as u64;
-        self.heap.push(Reverse(key));
+        self.queue.push(len_key << 8 | fails as u32, e);
     }
 
     /// Steps until the front is empty. An edge that keeps failing is parked
@@ -161,7 +174,7 @@ impl<'o> Mesher<'o> {
         let step_limit = 8 * self.estimate + 10_000;
         let (mut n_steps, mut parked, mut progressed) = (0usize, Vec::new(), false);
         loop {
-            let Some(Reverse(key)) = self.heap.pop() else {
+            let Some((key, e)) = self.queue.pop() else {
                 parked.retain(|&e| self.front.e(e).alive);
                 if parked.is_empty() {
                     break;
@@ -177,8 +190,7 @@ impl<'o> Mesher<'o> {
                 }
                 continue;
             };
-            let e = (key & 0xffff_ffff) as u32;
-            let fails = (key >> 32) as u8;
+            let fails = (key & 0xff) as u8;
             let ed = self.front.e(e);
             if !ed.alive || ed.fails != fails {
                 continue;
@@ -188,7 +200,18 @@ impl<'o> Mesher<'o> {
                 return Err(MeshError::StepLimit { steps: step_limit });
             }
             let before = self.counts_now();
-            match self.step(e)? {
+            let outcome = self.step(e)?;
+            // Queued only now: an edge made and consumed within the step
+            // (advance-two's middle edge) never reaches the queue.
+            let mut pending = std::mem::take(&mut self.pending);
+            for &new in &pending {
+                if self.front.e(new).alive {
+                    self.push(new);
+                }
+            }
+            pending.clear();
+            self.pending = pending;
+            match outcome {
                 Some(kind) => {
                     progressed = true;
                     self.record(kind, before)?;
@@ -272,9 +295,10 @@ impl<'o> Mesher<'o> {
         let (pe, ne) = (f.prev(e), f.next(e));
         let (z, a, b, c) = (f.origin(pe), f.origin(e), f.dest(e), f.dest(ne));
         let (pz, pa, pb, pc) = (f.pos(z), f.pos(a), f.pos(b), f.pos(c));
-        let ang_a = geom::sweep_angle(pa, pb, pz);
-        let ang_b = geom::sweep_angle(pb, pc, pa);
-        let th = &self.opts.thresholds;
+        // Pseudo-angles (monotone in the angle, no atan2) pick the case.
+        let ang_a = geom::sweep_pseudo(pa, pb, pz);
+        let ang_b = geom::sweep_pseudo(pb, pc, pa);
+        let (close_max, two_max) = self.case_pseudo;
         let fails = f.e(e).fails;
         let acc = Accept::for_fails(fails);
         // Ends in order of smaller front angle (ties: the end at b).
@@ -284,7 +308,7 @@ impl<'o> Mesher<'o> {
             [(false, ang_a), (true, ang_b)]
         };
         for &(at_b, ang) in &ends {
-            if ang <= th.close_max.to_radians() {
+            if ang <= close_max {
                 // Close at b: apex c, whose corner is left by next(ne); at a: apex z, left by pe.
                 let v_out = if at_b { self.front.next(ne) } else { pe };
                 if let Some(k) = self.try_apex(e, v_out, acc)? {
@@ -293,8 +317,8 @@ impl<'o> Mesher<'o> {
             }
         }
         let (at_b, ang) = ends[0];
-        if ang > th.close_max.to_radians() && ang <= th.two_max.to_radians() {
-            if let Some(k) = self.try_advance_two(e, at_b, ang, acc)? {
+        if ang > close_max && ang <= two_max {
+            if let Some(k) = self.try_advance_two(e, at_b, acc)? {
                 return Ok(Some(k));
             }
         }
@@ -331,21 +355,28 @@ impl<'o> Mesher<'o> {
         &mut self,
         e: u32,
         at_b: bool,
-        ang: f64,
         acc: Accept,
     ) -> Result<Option<StepKind>, MeshError> {
         let f = &self.front;
         let (pe, ne) = (f.prev(e), f.next(e));
-        let (v, from_edge, other) = if at_b {
-            (f.dest(e), ne, f.len(e))
+        // The corner at v lies between the edges `leaving` and `arriving`.
+        let (v, leaving, arriving) = if at_b {
+            (f.dest(e), ne, e)
         } else {
-            (f.origin(e), e, f.len(pe))
+            (f.origin(e), e, pe)
         };
         let pv = f.pos(v);
-        let from_dir = (f.pos(f.dest(from_edge)) - pv).normalize();
-        let s = self.size_for(0.5 * (f.len(from_edge) + other));
-        let half = 0.5 * ang;
-        let dir = DVec2::new(half.cos(), half.sin()).rotate(from_dir);
+        let out_dir = (f.pos(f.dest(leaving)) - pv).normalize();
+        let in_dir = (f.pos(f.origin(arriving)) - pv).normalize();
+        let s = self.size_for(0.5 * (f.len(leaving) + f.len(arriving)));
+        // The corner is at most straight, so the unit sum is its bisector,
+        // or (straight: the paper's 180° threshold) the left normal.
+        let sum = out_dir + in_dir;
+        let dir = if sum.length_squared() > 1e-18 {
+            sum.normalize()
+        } else {
+            out_dir.perp()
+        };
         let p = pv + dir * s;
         if !self.is_clean(p, s, [f.origin(e), f.dest(e)]) {
             return Ok(None);
@@ -376,22 +407,15 @@ impl<'o> Mesher<'o> {
 
     /// No front vertex within 0.6·s of `p` and no front edge within 0.35·s
     /// (the ends of the current edge excepted): `p` would make no short edge.
-    fn is_clean(&mut self, p: DVec2, s: f64, skip: [u32; 2]) -> bool {
+    fn is_clean(&self, p: DVec2, s: f64, skip: [u32; 2]) -> bool {
         let (rv, re) = (0.6 * s, 0.35 * s);
         let reach = DVec2::splat(rv.max(re) + self.front.reach());
-        self.near.clear();
-        let near = &mut self.near;
-        self.front
-            .grid
-            .for_each_in_box(p - reach, p + reach, |i| near.push(i));
         let f = &self.front;
-        self.near.iter().all(|&i| {
+        !f.grid.any_in_box(p - reach, p + reach, |i| {
             let o = f.origin(i);
             let q = f.pos(o);
-            if !skip.contains(&o) && q.distance_squared(p) < rv * rv {
-                return false;
-            }
-            segment_distance_sq(p, q, f.pos(f.dest(i))) >= re * re
+            (!skip.contains(&o) && q.distance_squared(p) < rv * rv)
+                || segment_distance_sq(p, q, f.pos(f.dest(i))) < re * re
         })
     }
 
@@ -526,18 +550,23 @@ impl<'o> Mesher<'o> {
     /// The exact admissibility test: anticlockwise with positive area, each
     /// existing corner inside its front corner, no new side meeting a front
     /// edge other than at a shared vertex, no front vertex inside.
-    fn valid(&mut self, t: &Tri, acc: Accept) -> bool {
+    fn valid(&self, t: &Tri, acc: Accept) -> bool {
         let [p0, p1, p2] = t.p;
         if geom::orient2d(p0, p1, p2) <= 0.0 {
             return false;
         }
         let f = &self.front;
         for i in 0..3 {
-            if let Some(c) = t.corner[i] {
-                let (x, from, to) = (t.p[i], f.pos(f.dest(c.out)), f.pos(f.origin(c.inc)));
-                if !geom::in_sector(x, from, to, t.p[(i + 1) % 3])
-                    || !geom::in_sector(x, from, to, t.p[(i + 2) % 3])
-                {
+            let Some(c) = t.corner[i] else { continue };
+            let (from_v, to_v) = (f.dest(c.out), f.origin(c.inc));
+            let sector = geom::Sector::new(t.p[i], f.pos(from_v), f.pos(to_v));
+            if sector.is_empty() {
+                return false;
+            }
+            for j in [(i + 1) % 3, (i + 2) % 3] {
+                // A side along the corner's own front edge is on its boundary ray.
+                let on_ray = t.v[j] == from_v || t.v[j] == to_v;
+                if !on_ray && !sector.contains(t.p[j]) {
                     return false;
                 }
             }
@@ -551,39 +580,31 @@ impl<'o> Mesher<'o> {
         let new_sides: [bool; 3] = [!existing(0), !existing(1), !existing(2)];
         let lo = p0.min(p1).min(p2) - DVec2::splat(f.reach());
         let hi = p0.max(p1).max(p2) + DVec2::splat(f.reach());
-        self.near.clear();
-        let near = &mut self.near;
-        f.grid.for_each_in_box(lo, hi, |i| near.push(i));
         let (tlo, thi) = (p0.min(p1).min(p2), p0.max(p1).max(p2));
-        for &g in &self.near {
+        let blocked = f.grid.any_in_box(lo, hi, |g| {
             let (x, y) = (f.origin(g), f.dest(g));
             let (px, py) = (f.pos(x), f.pos(y));
             // Neither a crossing nor a vertex inside is possible off the triangle's box.
             let (elo, ehi) = (px.min(py), px.max(py));
             if ehi.x < tlo.x || ehi.y < tlo.y || elo.x > thi.x || elo.y > thi.y {
-                continue;
+                return false;
             }
-            for (i, &is_new) in new_sides.iter().enumerate() {
-                if is_new
+            let crosses = (0..3).any(|i| {
+                new_sides[i]
                     && conflicts(
                         (t.v[i], t.p[i]),
                         (t.v[(i + 1) % 3], t.p[(i + 1) % 3]),
                         (x, px),
                         (y, py),
                     )
-                {
-                    return false;
-                }
-            }
-            if !t.v.contains(&x)
-                && geom::orient2d(p0, p1, px) > 0.0
-                && geom::orient2d(p1, p2, px) > 0.0
-                && geom::orient2d(p2, p0, px) > 0.0
-            {
-                return false;
-            }
-        }
-        true
+            });
+            crosses
+                || (!t.v.contains(&x)
+                    && geom::orient2d(p0, p1, px) > 0.0
+                    && geom::orient2d(p1, p2, px) > 0.0
+                    && geom::orient2d(p2, p0, px) > 0.0)
+        });
+        !blocked
     }
 
     /// Shape and leftover-front-angle criteria (see [`Accept`]).
@@ -667,7 +688,7 @@ impl<'o> Mesher<'o> {
         fr.link(before, new);
         fr.link(new, after);
         fr.loop_len[lp as usize] -= 1;
-        self.push(new);
+        self.pending.push(new);
         StepKind::Close
     }
 
@@ -724,8 +745,8 @@ impl<'o> Mesher<'o> {
                 fr.loop_len[gone as usize] = 0;
                 StepKind::Merge
             };
-            self.push(av);
-            self.push(vb);
+            self.pending.push(av);
+            self.pending.push(vb);
             kind
         };
         Ok(kind)
@@ -753,8 +774,8 @@ impl<'o> Mesher<'o> {
         fr.link(av, vb);
         fr.link(vb, ne);
         fr.loop_len[lp as usize] += 1;
-        self.push(av);
-        self.push(vb);
+        self.pending.push(av);
+        self.pending.push(vb);
         Ok(StepKind::AdvanceOne)
     }
 
