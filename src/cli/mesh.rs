@@ -43,8 +43,8 @@ pub struct Args {
     /// Check the Euler identity after every step (slow: O(front) per step).
     #[arg(long)]
     pub audit: bool,
-    /// Keep the front's own triangles: no cleanup flips around thin
-    /// triangles after the front closes (implied by --frames, which replays
+    /// Keep the front's own triangles: no cleanup flips or point insertions
+    /// around thin triangles after the front closes (implied by --frames, which replays
     /// the front's steps).
     #[arg(long)]
     pub no_flips: bool,
@@ -224,6 +224,7 @@ fn summary_json(args: &Args, out: &MeshOutput) -> String {
         "quality_before_smoothing": out.quality_raw,
         "smoothing_moves": out.smoothing_moves,
         "cleanup_flips": out.cleanup_flips,
+        "cleanup_insertions": out.cleanup_insertions,
         "min_angle_histogram": out.quality.min_angle_histogram,
     });
     let mut s = serde_json::to_string_pretty(&v).unwrap_or_default();
@@ -267,8 +268,9 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
         c.finish
     );
     s.push_str(&format!(
-        "cleanup    {} flips around triangles below {}°\n",
+        "cleanup    {} flips, {} point insertions around triangles below {}°\n",
         out.cleanup_flips,
+        out.cleanup_insertions,
         front::THIN_DEGREES
     ));
     if args.smooth > 0 {
