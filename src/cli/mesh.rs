@@ -47,7 +47,7 @@ pub struct Args {
     /// around thin triangles after the front closes (implied by --frames, which replays
     /// the front's steps).
     #[arg(long)]
-    pub no_flips: bool,
+    pub no_cleanup: bool,
 }
 
 /// Progress bars only for runs this large, and only on a terminal.
@@ -69,7 +69,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         smooth: args.smooth,
         audit: args.audit,
         record_steps: args.steps.is_some() || args.frames.is_some(),
-        flip_cleanup: !(args.no_flips || args.frames.is_some()),
+        cleanup: !(args.no_cleanup || args.frames.is_some()),
         ..MeshOptions::new(args.h)
     };
     let out = mesh_with_progress(&domain, &opts)?;

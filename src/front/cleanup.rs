@@ -165,7 +165,7 @@ mod tests {
     fn insertions_repair_what_flips_cannot_and_keep_the_boundary() {
         use crate::front::{mesh_polygon, Domain, MeshOptions};
         let opts = MeshOptions {
-            flip_cleanup: false,
+            cleanup: false,
             ..MeshOptions::new(0.05)
         };
         let raw = mesh_polygon(&Domain::lshape(), &opts).unwrap().mesh;

@@ -74,7 +74,7 @@ pub struct MeshOptions {
     /// [`THIN_DEGREES`] by flips and point insertions (see
     /// [`clean_thin_triangles`]). On by default;
     /// off gives the front's own triangles.
-    pub flip_cleanup: bool,
+    pub cleanup: bool,
 }
 
 impl MeshOptions {
@@ -85,7 +85,7 @@ impl MeshOptions {
             audit: false,
             record_steps: false,
             thresholds: CaseThresholds::QUALITY,
-            flip_cleanup: true,
+            cleanup: true,
         }
     }
 }
@@ -107,9 +107,9 @@ pub struct MeshOutput {
     pub boundary: Vec<Vec<glam::DVec2>>,
     /// Smoothing moves accepted.
     pub smoothing_moves: usize,
-    /// Cleanup flips made (see [`MeshOptions::flip_cleanup`]).
+    /// Cleanup flips made (see [`MeshOptions::cleanup`]).
     pub cleanup_flips: usize,
-    /// Cleanup point insertions made (see [`MeshOptions::flip_cleanup`]).
+    /// Cleanup point insertions made (see [`MeshOptions::cleanup`]).
     pub cleanup_insertions: usize,
     /// The mesh as the front closed it, when the step log was kept and the
     /// cleanup then changed the mesh: the log describes this one (see
@@ -216,8 +216,8 @@ pub fn mesh_polygon_with_progress(
             ),
         });
     }
-    let mut front_mesh = (opts.record_steps && opts.flip_cleanup).then(|| mesh.clone());
-    let cleanup = if opts.flip_cleanup {
+    let mut front_mesh = (opts.record_steps && opts.cleanup).then(|| mesh.clone());
+    let cleanup = if opts.cleanup {
         clean_thin_triangles(&mut mesh)
     } else {
         CleanupCounts::default()
