@@ -119,13 +119,19 @@ impl Mesh {
         let mut next_cache: SmallVec<[(HalfEdgeId, HalfEdgeId); 18]> = SmallVec::new();
         self.relink_patches(vertices, sides, &mut next_cache)?;
 
-        let inner: Corners<HalfEdgeId> = (0..n)
-            .map(|i| sides[i].unwrap_or_else(|| self.new_edge(vertices[i], vertices[(i + 1) % n])))
-            .collect();
+        let mut inner: Corners<HalfEdgeId> = SmallVec::with_capacity(n);
+        for (i, side) in sides.iter().enumerate() {
+            let h = match *side {
+                Some(h) => h,
+                None => self.new_edge(vertices[i], vertices[(i + 1) % n]),
+            };
+            inner.push(h);
+        }
         let face = FaceId::new(self.face_start.len());
         self.face_start.push(inner[0].raw());
 
-        let mut needs_adjust: Corners<bool> = smallvec::smallvec![false; n];
+        // Vertices whose anchor the new face covers (usually none).
+        let mut needs_adjust: Corners<VertexId> = SmallVec::new();
         for i in 0..n {
             let ii = (i + 1) % n;
             let v = vertices[ii];
@@ -159,7 +165,9 @@ impl Mesh {
                 }
                 next_cache.push((inner_prev, inner_next));
             } else {
-                needs_adjust[ii] = self.vertex_out[v.index()] == inner_next.raw();
+                if self.vertex_out[v.index()] == inner_next.raw() {
+                    needs_adjust.push(v);
+                }
             }
             self.halfedges[inner_prev.index()].face = face.raw();
         }
@@ -167,12 +175,8 @@ impl Mesh {
             self.halfedges[a.index()].next = b.raw();
             self.halfedges[b.index()].prev = a.raw();
         }
-        for (i, _) in needs_adjust
-            .iter()
-            .enumerate()
-            .filter(|(_, &adjust)| adjust)
-        {
-            self.adjust_anchor(vertices[i]);
+        for v in needs_adjust {
+            self.adjust_anchor(v);
         }
         Ok(face)
     }
