@@ -85,6 +85,7 @@ impl Mesh {
         sides: &[Option<HalfEdgeId>],
     ) -> Result<FaceId, AddFaceError> {
         let n = vertices.len();
+        debug_assert_eq!(sides.len(), n, "one side per corner");
         self.check_new_face(vertices, gaps)?;
         for (i, side) in sides.iter().enumerate() {
             let (a, b) = (vertices[i], vertices[(i + 1) % n]);
