@@ -395,6 +395,61 @@ mod tests {
     }
 
     #[test]
+    fn pseudo_angles_order_like_angles() {
+        let o = v(0.0, 0.0);
+        let mut last = -1.0;
+        for k in 0..720 {
+            let t = k as f64 * std::f64::consts::PI / 360.0;
+            let to = v(t.cos(), t.sin());
+            let p = sweep_pseudo(o, v(1.0, 0.0), to);
+            assert!(p > last, "not increasing at {k}");
+            assert!((p - pseudo_angle(sweep_angle(o, v(1.0, 0.0), to))).abs() < 1e-12);
+            last = p;
+        }
+        assert_eq!(pseudo_angle(std::f64::consts::FRAC_PI_2), 1.0);
+    }
+
+    #[test]
+    fn smallest_and_largest_angles_match_the_three_angles() {
+        for (a, b, c) in [
+            (v(0.0, 0.0), v(1.0, 0.0), v(0.0, 1.0)),
+            (v(0.0, 0.0), v(1.0, 0.0), v(0.5, 1e-9)),
+            (v(0.3, -2.0), v(1.0, 5.0), v(-4.0, 0.25)),
+        ] {
+            let all = triangle_angles(a, b, c);
+            let (lo, hi) = (
+                all[0].min(all[1]).min(all[2]),
+                all[0].max(all[1]).max(all[2]),
+            );
+            assert!((triangle_min_angle(a, b, c) - lo).abs() < 1e-12);
+            assert!((triangle_max_angle(a, b, c) - hi).abs() < 1e-12);
+            // The law-of-cosines test is for thresholds like 30°: it cannot
+            // resolve a sliver's 10⁻⁷° angle, only tell it is below 1°.
+            let cos = |deg: f64| deg.to_radians().cos();
+            let margin = if lo.to_degrees() > 1.0 { 1e-6 } else { 1.0 };
+            if lo.to_degrees() > margin {
+                assert!(min_angle_at_least(a, b, c, cos(lo.to_degrees() - margin)));
+            }
+            assert!(!min_angle_at_least(a, b, c, cos(lo.to_degrees() + margin)));
+        }
+    }
+
+    #[test]
+    fn a_sector_holds_its_own_rays_unless_it_is_empty() {
+        let o = v(0.0, 0.0);
+        for (from, to) in [
+            (v(1.0, 0.0), v(0.0, 1.0)),
+            (v(1.0, 0.0), v(-1.0, 0.0)),
+            (v(0.0, 1.0), v(1.0, 0.0)),
+        ] {
+            let s = Sector::new(o, from, to);
+            assert!(!s.is_empty() && s.contains(from) && s.contains(to));
+        }
+        let empty = Sector::new(o, v(1.0, 0.0), v(2.0, 0.0));
+        assert!(empty.is_empty() && !empty.contains(v(1.0, 0.0)));
+    }
+
+    #[test]
     fn angles_and_quality() {
         let s3 = 3f64.sqrt();
         let q = triangle_quality(v(0.0, 0.0), v(1.0, 0.0), v(0.5, s3 / 2.0));
