@@ -50,10 +50,25 @@ fn on_collinear_segment(a: DVec2, b: DVec2, c: DVec2) -> bool {
 /// True when the closed segments `p0p1` and `q0q1` share at least one point
 /// (exact).
 pub fn segments_intersect(p0: DVec2, p1: DVec2, q0: DVec2, q1: DVec2) -> bool {
+    // Disjoint boxes, or both ends of one segment strictly on one side of
+    // the other's line, settle it early (both tests are exact).
+    if p0.x.max(p1.x) < q0.x.min(q1.x)
+        || q0.x.max(q1.x) < p0.x.min(p1.x)
+        || p0.y.max(p1.y) < q0.y.min(q1.y)
+        || q0.y.max(q1.y) < p0.y.min(p1.y)
+    {
+        return false;
+    }
     let d1 = sign(q0, q1, p0);
     let d2 = sign(q0, q1, p1);
+    if d1 * d2 > 0 {
+        return false;
+    }
     let d3 = sign(p0, p1, q0);
     let d4 = sign(p0, p1, q1);
+    if d3 * d4 > 0 {
+        return false;
+    }
     if d1 * d2 < 0 && d3 * d4 < 0 {
         return true;
     }

@@ -599,8 +599,10 @@ impl<'o> Mesher<'o> {
                         (y, py),
                     )
             });
+            let in_box = px.cmpge(tlo).all() && px.cmple(thi).all();
             crosses
-                || (!t.v.contains(&x)
+                || (in_box
+                    && !t.v.contains(&x)
                     && geom::orient2d(p0, p1, px) > 0.0
                     && geom::orient2d(p1, p2, px) > 0.0
                     && geom::orient2d(p2, p0, px) > 0.0)
