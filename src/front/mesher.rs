@@ -1,6 +1,7 @@
 //! The main loop: pick the shortest front edge, choose the paper's case from
 //! the front angles, check the candidate triangle exactly against the
-//! nearby front, and add it to the mesh with `add_face_in_gaps`.
+//! nearby front, and add it to the mesh with `add_face_with_sides` (the incremental
+//! `add_face`, given the sides the front already knows).
 
 use glam::{DVec2, DVec3};
 
