@@ -269,15 +269,28 @@ impl AngleTerms {
     pub fn max_angle(&self) -> f64 {
         self.y.atan2(self.x_max)
     }
-    /// cot of the smallest angle (decreasing in it; +∞ for a flat triangle).
+    /// cot of the smallest angle: decreasing in the angle, ±∞ for a flat
+    /// triangle (at 0 and π), so comparisons never meet a NaN.
     #[inline]
     pub fn cot_min(&self) -> f64 {
-        self.x_min / self.y
+        cot(self.x_min, self.y)
     }
-    /// cot of the largest angle.
+    /// cot of the largest angle (as [`AngleTerms::cot_min`]).
     #[inline]
     pub fn cot_max(&self) -> f64 {
-        self.x_max / self.y
+        cot(self.x_max, self.y)
+    }
+}
+
+/// cot of the angle atan2(y, x) for y ≥ 0, ±∞ at 0 and π.
+#[inline]
+fn cot(x: f64, y: f64) -> f64 {
+    if y > 0.0 {
+        x / y
+    } else if x < 0.0 {
+        f64::NEG_INFINITY
+    } else {
+        f64::INFINITY
     }
 }
 

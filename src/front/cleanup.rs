@@ -10,8 +10,7 @@
 
 mod insert;
 
-use glam::DVec2;
-
+use super::quality::triangle_corners;
 use crate::geom;
 use crate::mesh::{FaceId, HalfEdgeId, Mesh};
 
@@ -35,7 +34,7 @@ pub struct CleanupCounts {
 pub fn clean_thin_triangles(mesh: &mut Mesh) -> CleanupCounts {
     let cos_thin = THIN_DEGREES.to_radians().cos();
     let thin = |mesh: &Mesh, f: FaceId| {
-        let [a, b, c] = corners(mesh, mesh.face_halfedge(f));
+        let [a, b, c] = triangle_corners(mesh, f);
         !geom::min_angle_at_least(a, b, c, cos_thin)
     };
     let mut work: Vec<FaceId> = mesh.faces().filter(|&f| thin(mesh, f)).collect();
@@ -102,12 +101,6 @@ fn flip_gain(mesh: &Mesh, h: HalfEdgeId) -> Option<f64> {
     (after > before + 1e-9).then_some(after - before)
 }
 
-fn corners(mesh: &Mesh, h: HalfEdgeId) -> [DVec2; 3] {
-    let p = |x: HalfEdgeId| mesh.position(mesh.origin(x)).truncate();
-    let n = mesh.next(h);
-    [p(h), p(n), p(mesh.next(n))]
-}
-
 #[cfg(test)]
 mod tests {
     use glam::DVec3;
@@ -154,7 +147,7 @@ mod tests {
     fn worst_angle(m: &Mesh) -> f64 {
         m.faces()
             .map(|f| {
-                let [a, b, c] = corners(m, m.face_halfedge(f));
+                let [a, b, c] = triangle_corners(m, f);
                 assert!(geom::orient2d(a, b, c) > 0.0, "face {f} not anticlockwise");
                 geom::triangle_min_angle(a, b, c).to_degrees()
             })
@@ -185,7 +178,7 @@ mod tests {
         let area = |m: &Mesh| -> f64 {
             m.faces()
                 .map(|f| {
-                    let [a, b, c] = corners(m, m.face_halfedge(f));
+                    let [a, b, c] = triangle_corners(m, f);
                     geom::triangle_area(a, b, c)
                 })
                 .sum()

@@ -580,9 +580,9 @@ impl<'o> Mesher<'o> {
         // at v[i] leaves along it.
         let existing = |i: usize| t.corner[i].is_some_and(|c| f.dest(c.out) == t.v[(i + 1) % 3]);
         let new_sides: [bool; 3] = [!existing(0), !existing(1), !existing(2)];
-        let lo = p0.min(p1).min(p2) - DVec2::splat(f.reach());
-        let hi = p0.max(p1).max(p2) + DVec2::splat(f.reach());
         let (tlo, thi) = (p0.min(p1).min(p2), p0.max(p1).max(p2));
+        let reach = DVec2::splat(f.reach());
+        let (lo, hi) = (tlo - reach, thi + reach);
         let blocked = f.grid.any_in_box(lo, hi, |g| {
             let (x, y) = (f.origin(g), f.dest(g));
             let (px, py) = (f.pos(x), f.pos(y));

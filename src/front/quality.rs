@@ -4,7 +4,7 @@ use glam::DVec2;
 use serde::Serialize;
 
 use crate::geom::{self, AngleTerms};
-use crate::mesh::{HalfEdgeId, Mesh};
+use crate::mesh::{FaceId, HalfEdgeId, Mesh};
 use crate::render::Histogram;
 
 /// Shape and size statistics; angles in degrees.
@@ -32,9 +32,11 @@ pub struct QualityReport {
     pub min_angle_histogram: Histogram,
 }
 
-/// The corners of the triangle whose first side is `h`.
-fn corners(mesh: &Mesh, h: HalfEdgeId) -> [DVec2; 3] {
+/// The corners of triangle `f` in the plane, from its first vertex (the
+/// mesher's faces are all triangles).
+pub(crate) fn triangle_corners(mesh: &Mesh, f: FaceId) -> [DVec2; 3] {
     let p = |x: HalfEdgeId| mesh.position(mesh.origin(x)).truncate();
+    let h = mesh.face_halfedge(f);
     let n = mesh.next(h);
     [p(h), p(n), p(mesh.next(n))]
 }
@@ -54,9 +56,9 @@ impl QualityReport {
         // Above 55.001° a triangle is in the 55–60° bin however its angle rounds.
         let cot_top = 1.0 / 55.001f64.to_radians().tan();
         for f in mesh.faces() {
-            let [a, b, c] = corners(mesh, mesh.face_halfedge(f));
+            let [a, b, c] = triangle_corners(mesh, f);
             let t = AngleTerms::of(a, b, c);
-            let (cot_min, cot_max) = (cot(t.x_min, t.y), cot(t.x_max, t.y));
+            let (cot_min, cot_max) = (t.cot_min(), t.cot_max());
             if smallest.is_none_or(|(s, _)| cot_min > s) {
                 smallest = Some((cot_min, t));
             }
@@ -110,18 +112,6 @@ impl QualityReport {
 
 /// The histogram bin of 55–60°, where a triangle's smallest angle can be at most.
 const TOP_BIN: usize = 11;
-
-/// cot of the angle atan2(y, x) for y ≥ 0: decreasing in the angle, ±∞ at
-/// 0 and π (a flat triangle), so comparisons never meet a NaN.
-fn cot(x: f64, y: f64) -> f64 {
-    if y > 0.0 {
-        x / y
-    } else if x < 0.0 {
-        f64::NEG_INFINITY
-    } else {
-        f64::INFINITY
-    }
-}
 
 /// The nearest-rank percentile (deterministic; reorders `xs`).
 fn percentile(xs: &mut [f64], p: f64) -> f64 {

@@ -9,6 +9,7 @@
 
 use glam::DVec2;
 
+use super::quality::triangle_corners;
 use crate::geom;
 use crate::mesh::{Mesh, VertexId};
 
@@ -60,10 +61,12 @@ fn polish(mesh: &mut Mesh, star: &mut Vec<(VertexId, VertexId)>) -> usize {
     let cos_polish = POLISH_DEGREES.to_radians().cos();
     let mut targets: Vec<VertexId> = Vec::new();
     for f in mesh.faces() {
-        let vs: Vec<VertexId> = mesh.face_vertices(f).collect();
-        let p = |i: usize| mesh.position(vs[i]).truncate();
-        if vs.len() == 3 && !geom::min_angle_at_least(p(0), p(1), p(2), cos_polish) {
-            targets.extend(vs.iter().filter(|&&v| !mesh.is_boundary_vertex(v)));
+        let [a, b, c] = triangle_corners(mesh, f);
+        if !geom::min_angle_at_least(a, b, c, cos_polish) {
+            targets.extend(
+                mesh.face_vertices(f)
+                    .filter(|&v| !mesh.is_boundary_vertex(v)),
+            );
         }
     }
     targets.sort();

@@ -8,7 +8,8 @@
 
 use glam::DVec2;
 
-use super::{corners, THIN_DEGREES};
+use super::THIN_DEGREES;
+use crate::front::quality::triangle_corners;
 use crate::geom;
 use crate::mesh::{FaceId, HalfEdgeId, Mesh, VertexId};
 
@@ -232,7 +233,7 @@ fn circumcentre([a, b, c]: [DVec2; 3]) -> Option<DVec2> {
 /// interior (outside the patch, or on an edge) or the flips run long.
 fn insert(t: &Trial, p: DVec2) -> Option<Trial> {
     let inside = |g: FaceId| {
-        let [a, b, c] = corners(&t.mesh, t.mesh.face_halfedge(g));
+        let [a, b, c] = triangle_corners(&t.mesh, g);
         geom::orient2d(a, b, p) > 0.0
             && geom::orient2d(b, c, p) > 0.0
             && geom::orient2d(c, a, p) > 0.0
