@@ -14,14 +14,14 @@ fn run(domain: &str, h: f64) -> MeshOutput {
         &d,
         &MeshOptions {
             record_steps: true,
+            // The step log describes the front's own triangles (as `--frames`).
+            cleanup: false,
             ..MeshOptions::new(h)
         },
     )
     .unwrap()
 }
 
-/// The boundary loops as vertex ids: the mesher numbers the discretized
-/// boundary first, loop by loop, in loop order.
 fn steps(out: &MeshOutput) -> Vec<(StepKind, usize)> {
     out.steps.iter().map(|s| (s.kind, s.f as usize)).collect()
 }
@@ -66,10 +66,9 @@ fn replayed_frames_follow_the_run() {
         let boundary = out.boundary_vertex_ids();
         let steps = steps(&out);
         let n_boundary: usize = boundary.iter().map(Vec::len).sum();
-        // The step log describes the front's mesh, before the cleanup.
-        let final_svg = render::planar_svg(out.stepped_mesh(), &PlanarStyle::default());
+        let final_svg = render::planar_svg(&out.mesh, &PlanarStyle::default());
         for every in [1, 7, 1000] {
-            let replay = replay_frames(out.stepped_mesh(), &boundary, &steps, every).unwrap();
+            let replay = replay_frames(&out.mesh, &boundary, &steps, every).unwrap();
             assert_eq!(
                 replay.len(),
                 steps.len().div_ceil(every) + 1,
@@ -118,31 +117,28 @@ fn replay_is_deterministic_and_checks_its_input() {
     let out = run("square", 0.25);
     let boundary = out.boundary_vertex_ids();
     let steps = steps(&out);
-    let a: Vec<String> = replay_frames(out.stepped_mesh(), &boundary, &steps, 3)
+    let a: Vec<String> = replay_frames(&out.mesh, &boundary, &steps, 3)
         .unwrap()
         .map(|f| f.unwrap().svg)
         .collect();
-    let b: Vec<String> = replay_frames(out.stepped_mesh(), &boundary, &steps, 3)
+    let b: Vec<String> = replay_frames(&out.mesh, &boundary, &steps, 3)
         .unwrap()
         .map(|f| f.unwrap().svg)
         .collect();
     assert_eq!(a, b);
-    assert!(replay_frames(out.stepped_mesh(), &boundary, &steps, 0).is_err());
+    assert!(replay_frames(&out.mesh, &boundary, &steps, 0).is_err());
     assert!(
-        replay_frames(out.stepped_mesh(), &boundary, &steps[..steps.len() - 1], 3).is_err(),
+        replay_frames(&out.mesh, &boundary, &steps[..steps.len() - 1], 3).is_err(),
         "log short of the mesh"
     );
     let mut shuffled = steps.clone();
     shuffled.swap(0, steps.len() - 1);
     assert!(
-        replay_frames(out.stepped_mesh(), &boundary, &shuffled, 3).is_err(),
+        replay_frames(&out.mesh, &boundary, &shuffled, 3).is_err(),
         "face counts go down"
     );
-    let bad = vec![vec![
-        VertexId::new(0),
-        VertexId::new(out.stepped_mesh().n_vertices()),
-    ]];
-    assert!(replay_frames(out.stepped_mesh(), &bad, &steps, 3).is_err());
+    let bad = vec![vec![VertexId::new(0), VertexId::new(out.mesh.n_vertices())]];
+    assert!(replay_frames(&out.mesh, &bad, &steps, 3).is_err());
 }
 
 /// Every partial mesh of a real run (pinched vertices included, where a
@@ -151,7 +147,7 @@ fn replay_is_deterministic_and_checks_its_input() {
 #[test]
 fn free_loop_front_of_every_partial_mesh_is_closed() {
     let out = run("square", 0.2);
-    let mesh = out.stepped_mesh();
+    let mesh = &out.mesh;
     let all: Vec<[u32; 3]> = mesh
         .faces()
         .map(|f| {

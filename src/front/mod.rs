@@ -67,7 +67,8 @@ pub struct MeshOptions {
     pub smooth: u32,
     /// Run the Euler audit after every step (O(front) each; for tests).
     pub audit: bool,
-    /// Keep the step log in the output.
+    /// Keep the step log in the output. It describes the front's own
+    /// triangles: replay it with `cleanup` off (as `--frames` does).
     pub record_steps: bool,
     pub thresholds: CaseThresholds,
     /// After the front closes, repair triangles thinner than
@@ -111,19 +112,9 @@ pub struct MeshOutput {
     pub cleanup_flips: usize,
     /// Cleanup point insertions made (see [`MeshOptions::cleanup`]).
     pub cleanup_insertions: usize,
-    /// The mesh as the front closed it, when the step log was kept and the
-    /// cleanup then changed the mesh: the log describes this one (see
-    /// [`MeshOutput::stepped_mesh`]).
-    pub front_mesh: Option<Mesh>,
 }
 
 impl MeshOutput {
-    /// The mesh the step log describes, face by face in step order: the
-    /// front's own, before the cleanup flipped and split faces.
-    pub fn stepped_mesh(&self) -> &Mesh {
-        self.front_mesh.as_ref().unwrap_or(&self.mesh)
-    }
-
     /// The vertex ids of each boundary loop: the mesher numbers the
     /// discretized boundary first, loop by loop, in [`MeshOutput::boundary`] order.
     pub fn boundary_vertex_ids(&self) -> Vec<Vec<crate::mesh::VertexId>> {
@@ -216,15 +207,11 @@ pub fn mesh_polygon_with_progress(
             ),
         });
     }
-    let mut front_mesh = (opts.record_steps && opts.cleanup).then(|| mesh.clone());
     let cleanup = if opts.cleanup {
         clean_thin_triangles(&mut mesh)
     } else {
         CleanupCounts::default()
     };
-    if cleanup == CleanupCounts::default() {
-        front_mesh = None;
-    }
     let quality_raw = QualityReport::measure(&mesh, h);
     let smoothing_moves = if opts.smooth > 0 {
         smooth(&mut mesh, opts.smooth)
@@ -246,6 +233,5 @@ pub fn mesh_polygon_with_progress(
         smoothing_moves,
         cleanup_flips: cleanup.flips,
         cleanup_insertions: cleanup.insertions,
-        front_mesh,
     })
 }
