@@ -13,6 +13,7 @@
 pub mod canon;
 pub mod front;
 pub mod geom;
+mod huge;
 pub mod io;
 pub mod mesh;
 pub mod render;

@@ -16,7 +16,6 @@ mod atomic;
 mod bridge;
 mod document;
 mod error;
-mod huge;
 mod number;
 pub mod obj;
 pub mod ply;

@@ -2,11 +2,17 @@
 //! their smaller vertex (a counting sort), each bucket sorted by the larger
 //! vertex, so edge ids come out in (min, max) order — deterministic and
 //! independent of hashing.
+//!
+//! Building a 2-million-triangle mesh fills ~200 MB of fresh memory, so the
+//! large arrays sit on huge pages (4 KiB page faults cost more than the
+//! build itself), the buckets are filled without zeroing them first, and
+//! the pairing pass reads only the buckets, never the face records it writes.
 
 use glam::DVec3;
 
 use super::ids::NONE;
 use super::{FaceList, HalfEdgeRecord, Mesh, CUT, FLIPPED};
+use crate::huge;
 
 /// Why a face list cannot become a mesh.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -38,18 +44,19 @@ impl Mesh {
     pub fn from_faces(positions: Vec<DVec3>, faces: &FaceList) -> Result<Mesh, BuildError> {
         check_sizes(positions.len(), faces)?;
         let mut mesh = Mesh {
-            vertex_out: vec![NONE; positions.len()],
+            vertex_out: huge_filled(positions.len(), NONE),
             positions,
-            halfedges: Vec::with_capacity(faces.n_corners() + faces.n_corners() / 8),
+            halfedges: huge::vec_with_capacity(faces.n_corners() + faces.n_corners() / 8),
             face_start: Vec::with_capacity(faces.len()),
-            edge_rep: Vec::with_capacity(faces.n_corners() / 2 + 1),
+            edge_rep: huge::vec_with_capacity(faces.n_corners() / 2 + 1),
             ..Mesh::default()
         };
-        mesh.push_face_sides(faces);
-        let buckets = SideBuckets::new(faces, mesh.positions.len());
-        mesh.pair_sides(&buckets);
+        let mut buckets = SideBuckets::new(mesh.positions.len());
+        mesh.push_face_sides(faces, &mut buckets);
+        buckets.fill(faces);
+        mesh.pair_sides(&mut buckets);
         mesh.link_free_halfedges(faces.n_corners());
-        mesh.set_anchors(faces.n_corners());
+        mesh.anchor_free_halfedges(faces.n_corners());
         Ok(mesh)
     }
 
@@ -61,8 +68,11 @@ impl Mesh {
         Self::from_faces(positions, &FaceList::from_triangles(triangles))
     }
 
-    /// Lays out the face sides, each face's cycle in order.
-    fn push_face_sides(&mut self, faces: &FaceList) {
+    /// Lays out the face sides, each face's cycle in order, and anchors
+    /// every vertex at its first side ([`Mesh::anchor_free_halfedges`]
+    /// moves the anchors of boundary vertices), counting the sides of each
+    /// bucket on the way.
+    fn push_face_sides(&mut self, faces: &FaceList, buckets: &mut SideBuckets) {
         for (f, face) in faces.iter().enumerate() {
             let start = self.halfedges.len() as u32;
             let d = face.len() as u32;
@@ -71,6 +81,11 @@ impl Mesh {
                 let j = j as u32;
                 let next = if j + 1 == d { 0 } else { j + 1 };
                 let prev = if j == 0 { d - 1 } else { j - 1 };
+                buckets.count(v.min(face[next as usize]));
+                let anchor = &mut self.vertex_out[v as usize];
+                if *anchor == NONE {
+                    *anchor = start + j;
+                }
                 self.halfedges.push(HalfEdgeRecord {
                     origin: v,
                     next: start + next,
@@ -86,20 +101,22 @@ impl Mesh {
 
     /// Creates the edges: twins for edges with two sides, free half-edges for
     /// lone sides and for every side of a non-manifold edge.
-    fn pair_sides(&mut self, buckets: &SideBuckets) {
+    fn pair_sides(&mut self, buckets: &mut SideBuckets) {
         for lo in 0..buckets.n_buckets() {
-            for group in buckets.bucket(lo).chunk_by(|a, b| a.hi == b.hi) {
+            let bucket = buckets.bucket(lo);
+            insertion_sort(bucket);
+            for group in bucket.chunk_by(|a, b| a.hi == b.hi) {
                 let edge = self.edge_rep.len() as u32;
-                self.edge_rep.push(group[0].side);
+                self.edge_rep.push(group[0].id());
                 match *group {
-                    [lone] => self.attach_free(lone.side, edge, 0),
-                    [a, b] => self.join_twins(a.side, b.side, edge, a.hi == lo as u32),
+                    [lone] => self.attach_free(lone.id(), edge, 0),
+                    [a, b] => self.join_twins(a, b, edge, a.hi == lo as u32),
                     _ => {
                         for s in group {
-                            self.attach_free(s.side, edge, CUT);
+                            self.attach_free(s.id(), edge, CUT);
                         }
                         self.non_manifold
-                            .insert(edge, group.iter().map(|s| s.side).collect());
+                            .insert(edge, group.iter().map(|s| s.id()).collect());
                     }
                 }
             }
@@ -108,10 +125,9 @@ impl Mesh {
 
     /// Twins two sides; they are flipped when both leave the same vertex
     /// (a self-loop runs both ways at once and is never flipped).
-    fn join_twins(&mut self, a: u32, b: u32, edge: u32, loop_edge: bool) {
-        let flipped =
-            !loop_edge && self.halfedges[a as usize].origin == self.halfedges[b as usize].origin;
-        for (x, y) in [(a, b), (b, a)] {
+    fn join_twins(&mut self, a: Side, b: Side, edge: u32, loop_edge: bool) {
+        let flipped = !loop_edge && a.leaves_hi() == b.leaves_hi();
+        for (x, y) in [(a.id(), b.id()), (b.id(), a.id())] {
             let rec = &mut self.halfedges[x as usize];
             rec.twin = y;
             rec.edge = edge;
@@ -138,69 +154,103 @@ impl Mesh {
         rec.edge = edge;
     }
 
-    /// Anchors: the first free half-edge leaving each vertex, else its first side.
-    fn set_anchors(&mut self, n_sides: usize) {
-        for h in (n_sides..self.halfedges.len()).chain(0..n_sides) {
-            let slot = &mut self.vertex_out[self.halfedges[h].origin as usize];
-            if *slot == NONE {
-                *slot = h as u32;
-            }
+    /// Boundary vertices are anchored at their first free half-edge.
+    fn anchor_free_halfedges(&mut self, n_sides: usize) {
+        // Backwards, so the first free half-edge leaving a vertex is written last.
+        for h in (n_sides..self.halfedges.len()).rev() {
+            self.vertex_out[self.halfedges[h].origin as usize] = h as u32;
         }
     }
 }
 
-/// A face side filed under its smaller vertex: the larger vertex and the side id.
+/// A face side filed under its smaller vertex: the larger vertex, and the
+/// side id with one bit for its direction.
 #[derive(Clone, Copy)]
 struct Side {
     hi: u32,
-    side: u32,
+    /// `side << 1 | 1` when the side leaves the larger vertex: sorting by
+    /// the tag sorts by side id, and pairing reads no face records.
+    tag: u32,
+}
+
+impl Side {
+    fn id(self) -> u32 {
+        self.tag >> 1
+    }
+    fn leaves_hi(self) -> bool {
+        self.tag & 1 == 1
+    }
 }
 
 /// Face sides grouped by their smaller vertex (a counting sort), each group
 /// sorted by the larger vertex and then by side id. Sorting and grouping
 /// then read memory in order: no indirection through a key array.
 struct SideBuckets {
+    /// First counts (bucket lo's at lo + 2), then the fill cursors (lo + 1),
+    /// then the starts (lo), shifting down one slot at each stage.
     start: Vec<u32>,
     sides: Vec<Side>,
 }
 
 impl SideBuckets {
-    fn new(faces: &FaceList, n_vertices: usize) -> Self {
-        let mut start = vec![0u32; n_vertices + 1];
-        for_each_side(faces, |_, lo, _| start[lo as usize + 1] += 1);
-        for i in 1..start.len() {
-            start[i] += start[i - 1];
+    fn new(n_vertices: usize) -> Self {
+        Self {
+            start: huge_filled(n_vertices + 2, 0),
+            sides: Vec::new(),
         }
-        let mut fill = start.clone();
-        let mut sides = vec![Side { hi: 0, side: 0 }; faces.n_corners()];
-        for_each_side(faces, |side, lo, hi| {
-            let slot = &mut fill[lo as usize];
-            sides[*slot as usize] = Side { hi, side };
-            *slot += 1;
+    }
+
+    #[inline]
+    fn count(&mut self, lo: u32) {
+        self.start[lo as usize + 2] += 1;
+    }
+
+    /// Files every side of `faces` in its bucket (after [`Self::count`]ed).
+    fn fill(&mut self, faces: &FaceList) {
+        for i in 2..self.start.len() {
+            self.start[i] += self.start[i - 1];
+        }
+        // Bucket lo is filled from start[lo + 1] upward, which then ends
+        // where bucket lo + 1 begins: the cursors become the starts.
+        let mut sides = huge::vec_with_capacity(faces.n_corners());
+        let slots = &mut sides.spare_capacity_mut()[..faces.n_corners()];
+        for_each_side(faces, |tag, lo, hi| {
+            let cursor = &mut self.start[lo as usize + 1];
+            slots[*cursor as usize].write(Side { hi, tag });
+            *cursor += 1;
         });
-        for w in start.windows(2) {
-            insertion_sort(&mut sides[w[0] as usize..w[1] as usize]);
-        }
-        Self { start, sides }
+        // SAFETY: the counts sum to n_corners and each side was written to
+        // its own slot below its bucket's end, so every slot is initialised.
+        unsafe { sides.set_len(faces.n_corners()) };
+        self.start.pop();
+        self.sides = sides;
     }
 
     fn n_buckets(&self) -> usize {
         self.start.len() - 1
     }
 
-    fn bucket(&self, lo: usize) -> &[Side] {
-        &self.sides[self.start[lo] as usize..self.start[lo + 1] as usize]
+    fn bucket(&mut self, lo: usize) -> &mut [Side] {
+        &mut self.sides[self.start[lo] as usize..self.start[lo + 1] as usize]
     }
 }
 
-/// Calls `visit(side id, smaller vertex, larger vertex)` for every face side,
-/// in side-id order (side j of a face runs from its corner j to j + 1).
+/// A vector of `n` copies of `value`, on huge pages when it is large.
+fn huge_filled(n: usize, value: u32) -> Vec<u32> {
+    let mut v = huge::vec_with_capacity(n);
+    v.resize(n, value);
+    v
+}
+
+/// Calls `visit(tag, smaller vertex, larger vertex)` for every face side,
+/// in side-id order (side j of a face runs from its corner j to j + 1; the
+/// tag is [`Side::tag`]).
 fn for_each_side(faces: &FaceList, mut visit: impl FnMut(u32, u32, u32)) {
     let mut side = 0u32;
     for face in faces.iter() {
         for (j, &a) in face.iter().enumerate() {
             let b = face[if j + 1 == face.len() { 0 } else { j + 1 }];
-            visit(side, a.min(b), a.max(b));
+            visit(side << 1 | u32::from(a > b), a.min(b), a.max(b));
             side += 1;
         }
     }
@@ -208,7 +258,7 @@ fn for_each_side(faces: &FaceList, mut visit: impl FnMut(u32, u32, u32)) {
 
 /// By (larger vertex, side id); buckets average six sides.
 fn insertion_sort(bucket: &mut [Side]) {
-    let key = |s: &Side| (u64::from(s.hi) << 32) | u64::from(s.side);
+    let key = |s: &Side| (u64::from(s.hi) << 32) | u64::from(s.tag);
     if bucket.len() > 32 {
         bucket.sort_unstable_by_key(key);
         return;
@@ -225,7 +275,8 @@ fn insertion_sort(bucket: &mut [Side]) {
 }
 
 fn check_sizes(vertices: usize, faces: &FaceList) -> Result<(), BuildError> {
-    // Face sides plus at most as many free half-edges must fit below u32::MAX.
+    // Face sides plus at most as many free half-edges must fit below
+    // u32::MAX; so does `Side::tag`, a side id shifted by one bit.
     if vertices >= NONE as usize {
         return Err(BuildError::TooLarge {
             what: "the vertex count",

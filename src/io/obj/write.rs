@@ -3,7 +3,8 @@
 //! then the statements kept verbatim. Floats are shortest-round-trip.
 
 use super::{ObjData, ObjState, NO_INDEX};
-use crate::io::{huge, Document};
+use crate::huge;
+use crate::io::Document;
 
 pub(crate) fn write_obj(doc: &Document, obj: &ObjData) -> Vec<u8> {
     let mut w = Writer {

@@ -14,9 +14,10 @@ use glam::DVec3;
 use super::column::{Column, Scalar, TypeName};
 use super::header::{parse_header, ElementDecl, Header};
 use super::{Encoding, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind};
+use crate::huge;
 use crate::io::error::{excerpt, IoError, Location};
+use crate::io::number;
 use crate::io::Document;
-use crate::io::{huge, number};
 use crate::FaceList;
 
 /// Parses a whole PLY file.

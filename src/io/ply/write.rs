@@ -6,8 +6,8 @@ use std::borrow::Cow;
 
 use super::column::{each_column, Column, Scalar, TypeName};
 use super::{Encoding, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind};
+use crate::huge;
 use crate::io::error::IoError;
-use crate::io::huge;
 use crate::io::Document;
 
 /// Serialises `doc` with the (complete) element table `table`.

@@ -261,16 +261,22 @@ fn print_mesh_reads(
     }
 }
 
-/// `bench-io --probe FILE N`: reads FILE N times (for a profiler).
-fn probe(path: &Path, n: usize) {
+/// `bench-io --probe FILE N`: reads FILE N times (for a profiler);
+/// `--probe-mesh FILE N` also builds the half-edge mesh each time.
+fn probe(path: &Path, n: usize, mesh: bool) {
     for _ in 0..n {
         let t = Instant::now();
         let d = io::read(path).unwrap();
+        let read = t.elapsed();
+        let faces = d.faces.len();
+        if mesh {
+            std::hint::black_box(Mesh::from_faces(d.positions, &d.faces).unwrap());
+        }
         let bytes = std::fs::metadata(path).unwrap().len() as usize;
         println!(
-            "{} faces, {:.0} MB/s",
-            d.faces.len(),
-            mbps(bytes, t.elapsed())
+            "{faces} faces, read {:.0} MB/s, total {:.1} ms",
+            mbps(bytes, read),
+            t.elapsed().as_secs_f64() * 1e3
         );
     }
 }
@@ -290,8 +296,12 @@ fn cold_allocations() {
 fn main() {
     cold_allocations();
     let args: Vec<String> = std::env::args().collect();
-    if args.len() == 4 && args[1] == "--probe" {
-        return probe(Path::new(&args[2]), args[3].parse().unwrap());
+    if args.len() == 4 && (args[1] == "--probe" || args[1] == "--probe-mesh") {
+        return probe(
+            Path::new(&args[2]),
+            args[3].parse().unwrap(),
+            args[1] == "--probe-mesh",
+        );
     }
     let dir = PathBuf::from(
         std::env::args()
