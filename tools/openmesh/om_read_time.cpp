@@ -1,6 +1,10 @@
 // Times OpenMesh reading a mesh file into its half-edge PolyMesh, for
-// tools/bench-io: `om_read_time FILE RUNS` prints "FACES CPU_S WALL_S",
-// the medians over RUNS reads of process CPU time and wall time.
+// tools/bench-io: `om_read_time FILE RUNS fresh|warm` prints
+// "FACES CPU_S WALL_S", the medians over RUNS reads (after one untimed
+// read) of process CPU time and wall time. The allocator is set up as
+// bench-io's `Memory` does for chimesh: `fresh` gives every allocation of
+// 1 MiB or more its own mmap and hands free memory back before each read;
+// `warm` serves everything from a heap that is never given back.
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <algorithm>
@@ -8,6 +12,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <cstring>
+#include <malloc.h>
 #include <vector>
 
 typedef OpenMesh::PolyMesh_ArrayKernelT<> PolyMesh;
@@ -24,11 +30,19 @@ static double median(std::vector<double> v) {
 }
 
 int main(int argc, char** argv) {
-  if (argc != 3) return 2;
+  if (argc != 4) return 2;
   int runs = std::atoi(argv[2]);
+  bool fresh = std::strcmp(argv[3], "fresh") == 0;
+  if (fresh) {
+    mallopt(M_MMAP_THRESHOLD, 1 << 20);
+  } else {
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, 0x7fffffff);
+  }
   std::vector<double> cpu, wall;
   size_t faces = 0;
-  for (int i = 0; i < runs; ++i) {
+  for (int i = 0; i <= runs; ++i) {
+    if (fresh) malloc_trim(0);
     double c = cpu_seconds();
     auto w = std::chrono::steady_clock::now();
     {
@@ -39,6 +53,7 @@ int main(int argc, char** argv) {
       }
       faces = mesh.n_faces();
     }  // the mesh is freed inside the timing, as chimesh's is
+    if (i == 0) continue;  // untimed, as bench-io's first call
     cpu.push_back(cpu_seconds() - c);
     wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - w).count());
   }

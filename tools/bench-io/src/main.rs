@@ -28,28 +28,76 @@ fn cpu_time() -> Duration {
 
 #[derive(Clone, Copy)]
 struct Timing {
-    wall: Duration,
     cpu: Duration,
 }
 
+/// Where a timed call's memory comes from. A `chimesh convert` process
+/// gets every large buffer fresh from the kernel, which zeroes it page by
+/// page; a long-running pipeline reading file after file reuses memory its
+/// heap already holds. For these readers the two differ by up to 2x (the
+/// zeroing is a third of a binary read), so both are measured, each on
+/// purpose. Left to itself glibc drifts between them as its thresholds
+/// adapt: after ply-rs-bw's millions of small allocations, the encodings
+/// timed later silently ran warm and read ~1.6x faster than the first.
+#[derive(Clone, Copy, PartialEq)]
+enum Memory {
+    Fresh,
+    Warm,
+}
+
+impl Memory {
+    fn set(self) {
+        #[cfg(all(target_os = "linux", target_env = "gnu"))]
+        // SAFETY: mallopt and malloc_trim only tune the allocator; the
+        // benchmark is single-threaded.
+        unsafe {
+            match self {
+                // Every allocation of 1 MiB or more is its own mmap.
+                Memory::Fresh => {
+                    libc::mallopt(libc::M_MMAP_MAX, 1 << 16);
+                    libc::mallopt(libc::M_MMAP_THRESHOLD, 1 << 20);
+                    libc::mallopt(libc::M_TRIM_THRESHOLD, 128 << 10);
+                }
+                // Everything from the heap, which is never given back.
+                Memory::Warm => {
+                    libc::mallopt(libc::M_MMAP_MAX, 0);
+                    libc::mallopt(libc::M_TRIM_THRESHOLD, i32::MAX);
+                }
+            }
+            libc::malloc_trim(0);
+        }
+    }
+
+    /// Before each timed call: hand free heap memory back to the kernel.
+    fn prepare(self) {
+        #[cfg(all(target_os = "linux", target_env = "gnu"))]
+        if self == Memory::Fresh {
+            // SAFETY: as in `set`.
+            unsafe { libc::malloc_trim(0) };
+        }
+    }
+}
+
 /// Median timing of RUNS calls after one untimed warm-up call (the first
-/// call of each kind pays one-off costs: the page cache, the allocator).
-fn median(mut f: impl FnMut()) -> Timing {
+/// call of each kind pays one-off costs: the page cache, and in `Warm`
+/// memory the heap's growth).
+fn median(memory: Memory, mut f: impl FnMut()) -> Timing {
+    memory.set();
     f();
-    let mut wall = Vec::with_capacity(RUNS);
     let mut cpu = Vec::with_capacity(RUNS);
     for _ in 0..RUNS {
-        let (t, c) = (Instant::now(), cpu_time());
+        memory.prepare();
+        let c = cpu_time();
         f();
-        wall.push(t.elapsed());
         cpu.push(cpu_time() - c);
     }
-    wall.sort();
     cpu.sort();
-    Timing {
-        wall: wall[RUNS / 2],
-        cpu: cpu[RUNS / 2],
-    }
+    Timing { cpu: cpu[RUNS / 2] }
+}
+
+/// `median` in both memory conditions.
+fn both(mut f: impl FnMut()) -> [Timing; 2] {
+    [median(Memory::Fresh, &mut f), median(Memory::Warm, &mut f)]
 }
 
 fn mbps(bytes: usize, t: Duration) -> f64 {
@@ -122,31 +170,35 @@ fn torus(n: u32, m: u32) -> Document {
 struct Row {
     what: String,
     bytes: usize,
-    ours: Timing,
+    /// Fresh, warm.
+    ours: [Timing; 2],
     peer: Option<(&'static str, Timing)>,
 }
 
 fn print(rows: &[Row]) {
-    println!("MB/s as wall / CPU time; the ratio is peer CPU time over chimesh CPU time\n");
     println!(
-        "{:<34} {:>7} {:>14} {:>24} {:>7}",
-        "operation", "MB", "chimesh MB/s", "peer MB/s", "ratio"
+        "MB per CPU-second, chimesh in fresh and in warm memory, peers in warm memory (their \
+         best case);\nthe ratio is peer CPU time over chimesh's fresh-memory CPU time (the \
+         conservative pair)\n"
     );
-    let rate = |bytes, t: Timing| format!("{:.0} / {:.0}", mbps(bytes, t.wall), mbps(bytes, t.cpu));
+    println!(
+        "{:<34} {:>7} {:>7} {:>7} {:>20} {:>7}",
+        "operation", "MB", "fresh", "warm", "peer", "ratio"
+    );
     for r in rows {
         let (peer, ratio) = match r.peer {
             Some((name, t)) => (
-                format!("{} {name}", rate(r.bytes, t)),
-                format!("{:.1}x", t.cpu.as_secs_f64() / r.ours.cpu.as_secs_f64()),
+                format!("{:.0} {name}", mbps(r.bytes, t.cpu)),
+                format!("{:.1}x", t.cpu.as_secs_f64() / r.ours[0].cpu.as_secs_f64()),
             ),
             None => ("-".into(), "-".into()),
         };
-        let mb = r.bytes as f64 / 1e6;
         println!(
-            "{:<34} {:>7.1} {:>14} {:>24} {:>7}",
+            "{:<34} {:>7.1} {:>7.0} {:>7.0} {:>20} {:>7}",
             r.what,
-            mb,
-            rate(r.bytes, r.ours),
+            r.bytes as f64 / 1e6,
+            mbps(r.bytes, r.ours[0].cpu),
+            mbps(r.bytes, r.ours[1].cpu),
             peer,
             ratio
         );
@@ -166,15 +218,16 @@ fn ply_rs_write(path: &Path, encoding: ply_rs_bw::ply::Encoding) -> Timing {
     let mut ply = parser.read_ply(&mut f).unwrap();
     ply.header.encoding = encoding;
     let writer = ply_rs_bw::writer::Writer::new();
-    median(|| {
+    median(Memory::Warm, || {
         let mut out = Vec::new();
         writer.write_ply(&mut out, &mut ply).unwrap();
         std::hint::black_box(out);
     })
 }
 
-/// A reader in another process (`PROGRAM.. FILE RUNS` printing
-/// "FACES CPU_S WALL_S"): OpenMesh or pymeshlab building their own mesh.
+/// A reader in another process (`PROGRAM.. FILE RUNS fresh|warm` printing
+/// "FACES CPU_S WALL_S", with its allocator set up as [`Memory`] says):
+/// OpenMesh or pymeshlab building their own mesh.
 struct External {
     name: &'static str,
     command: Vec<String>,
@@ -205,11 +258,16 @@ fn external_readers() -> Vec<External> {
 }
 
 /// Faces read and the median timing, or why the peer could not read `path`.
-fn external_read(peer: &External, path: &Path) -> Result<(usize, Timing), String> {
+fn external_read(peer: &External, path: &Path, memory: Memory) -> Result<(usize, Timing), String> {
+    let mode = match memory {
+        Memory::Fresh => "fresh",
+        Memory::Warm => "warm",
+    };
     let out = std::process::Command::new(&peer.command[0])
         .args(&peer.command[1..])
         .arg(path)
         .arg(EXTERNAL_RUNS.to_string())
+        .arg(mode)
         .output()
         .map_err(|e| e.to_string())?;
     let text = String::from_utf8_lossy(&out.stdout);
@@ -218,10 +276,9 @@ fn external_read(peer: &External, path: &Path) -> Result<(usize, Timing), String
         .filter_map(|w| w.parse().ok())
         .collect();
     match (out.status.success(), fields.as_slice()) {
-        (true, [faces, cpu, wall]) => Ok((
+        (true, [faces, cpu, _wall]) => Ok((
             *faces as usize,
             Timing {
-                wall: Duration::from_secs_f64(*wall),
                 cpu: Duration::from_secs_f64(*cpu),
             },
         )),
@@ -229,40 +286,37 @@ fn external_read(peer: &External, path: &Path) -> Result<(usize, Timing), String
     }
 }
 
-/// One line per reader that builds a mesh from `label`'s file of `bytes`.
-fn print_mesh_reads(
-    label: &str,
-    bytes: usize,
-    faces: usize,
-    ours: Timing,
-    peers: &[External],
-    path: &Path,
-) {
-    let per_s = |t: Duration| faces as f64 / 1e6 / t.as_secs_f64();
-    let line = |who: &str, t: Timing, ratio: String| {
-        println!(
-            "  {who:<24} {:>6.0} MB/s {:>7.2} M faces/s (CPU; wall {:.2}) {ratio}",
-            mbps(bytes, t.cpu),
-            per_s(t.cpu),
-            per_s(t.wall)
-        )
-    };
+/// One line per reader that builds a mesh from `label`'s file of `bytes`:
+/// faces per CPU-second in fresh and in warm memory.
+fn print_mesh_reads(label: &str, faces: usize, ours: [Timing; 2], peers: &[External], path: &Path) {
+    let per_s = |t: Timing| faces as f64 / 1e6 / t.cpu.as_secs_f64();
     println!("{label}:");
-    line("chimesh -> half-edge", ours, String::new());
+    println!(
+        "  {:<22} {:>6.2} / {:>6.2} M faces/s",
+        "chimesh -> half-edge",
+        per_s(ours[0]),
+        per_s(ours[1])
+    );
     for peer in peers {
-        match external_read(peer, path) {
-            Ok((n, t)) if n == faces => {
-                let ratio = t.cpu.as_secs_f64() / ours.cpu.as_secs_f64();
-                line(peer.name, t, format!("chimesh is {ratio:.1}x faster"));
-            }
-            Ok((n, _)) => println!("  {:<24} read {n} faces, not {faces}", peer.name),
-            Err(e) => println!("  {:<24} failed: {e}", peer.name),
+        let runs = [Memory::Fresh, Memory::Warm].map(|m| external_read(peer, path, m));
+        match runs {
+            [Ok((n, fresh)), Ok((_, warm))] if n == faces => println!(
+                "  {:<22} {:>6.2} / {:>6.2} M faces/s   chimesh is {:.1}x / {:.1}x faster",
+                peer.name,
+                per_s(fresh),
+                per_s(warm),
+                per_s(ours[0]) / per_s(fresh),
+                per_s(ours[1]) / per_s(warm)
+            ),
+            [Ok((n, _)), Ok(_)] => println!("  {:<22} read {n} faces, not {faces}", peer.name),
+            [Err(e), _] | [Ok(_), Err(e)] => println!("  {:<22} failed: {e}", peer.name),
         }
     }
 }
 
 /// `bench-io --probe FILE N`: reads FILE N times (for a profiler);
-/// `--probe-mesh FILE N` also builds the half-edge mesh each time.
+/// `--probe-mesh FILE N` also builds the half-edge mesh each time; a last
+/// argument `warm` runs them in warm memory.
 fn probe(path: &Path, n: usize, mesh: bool) {
     for _ in 0..n {
         let t = Instant::now();
@@ -281,22 +335,13 @@ fn probe(path: &Path, n: usize, mesh: bool) {
     }
 }
 
-/// Every large allocation fresh from the kernel, as in a `chimesh convert`
-/// run. Otherwise glibc raises its mmap threshold after the first frees and
-/// later runs reuse warm heap memory: encodings measured later would read
-/// ~2x faster than the first one for that reason alone.
-fn cold_allocations() {
-    #[cfg(all(target_os = "linux", target_env = "gnu"))]
-    // SAFETY: mallopt only sets an allocator parameter, before any threads exist.
-    unsafe {
-        libc::mallopt(libc::M_MMAP_THRESHOLD, 1 << 20);
-    }
-}
-
 fn main() {
-    cold_allocations();
+    Memory::Fresh.set();
     let args: Vec<String> = std::env::args().collect();
-    if args.len() == 4 && (args[1] == "--probe" || args[1] == "--probe-mesh") {
+    if args.len() >= 4 && (args[1] == "--probe" || args[1] == "--probe-mesh") {
+        if args.get(4).map(String::as_str) == Some("warm") {
+            Memory::Warm.set();
+        }
         return probe(
             Path::new(&args[2]),
             args[3].parse().unwrap(),
@@ -312,7 +357,7 @@ fn main() {
     let doc = torus(1000, 1000);
     println!(
         "torus: {} vertices, {} triangles; medians of {RUNS} runs from the page cache, \
-         every output in fresh memory\n",
+         warm-up call untimed\n",
         doc.positions.len(),
         doc.faces.len()
     );
@@ -349,25 +394,25 @@ fn main() {
     }
     for ((format, name, ply_rs_encoding), n) in encodings.into_iter().zip(sizes) {
         let path = dir.join(name);
-        let write = median(|| {
+        let write = both(|| {
             std::hint::black_box(io::to_bytes(&doc, format).unwrap());
         });
-        let raw = median(|| {
+        let raw = both(|| {
             std::hint::black_box(std::fs::read(&path).unwrap());
         });
-        let read = median(|| {
+        let read = both(|| {
             let d = io::read(&path).unwrap();
             assert_eq!(d.faces.len(), doc.faces.len());
         });
         let mut mesh_faces = 0;
-        let to_mesh = median(|| {
+        let to_mesh = both(|| {
             let d = io::read(&path).unwrap();
             let mesh = Mesh::from_faces(d.positions, &d.faces).unwrap();
             mesh_faces = mesh.n_faces();
         });
         let (read_peer, write_peer) = match ply_rs_encoding {
             Some(e) => (
-                ("ply-rs-bw", median(|| ply_rs_read(&path))),
+                ("ply-rs-bw", median(Memory::Warm, || ply_rs_read(&path))),
                 Some(("ply-rs-bw", ply_rs_write(&path, e))),
             ),
             None => {
@@ -376,7 +421,7 @@ fn main() {
                     single_index: false,
                     ..Default::default()
                 };
-                let tobj_read = median(|| {
+                let tobj_read = median(Memory::Warm, || {
                     let _ = std::hint::black_box(tobj::load_obj(&path, &options).unwrap());
                 });
                 (("tobj", tobj_read), None)
@@ -407,17 +452,18 @@ fn main() {
             ours: write,
             peer: write_peer,
         });
-        mesh_reads.push((label, n, mesh_faces, to_mesh, path));
+        mesh_reads.push((label, mesh_faces, to_mesh, path));
     }
     print(&rows);
     println!(
-        "\nReading into a mesh: chimesh's and OpenMesh's half-edge structures, MeshLab's \
-         face-vertex mesh (peers: medians of {EXTERNAL_RUNS} runs in their own process)"
+        "\nReading into a mesh, per CPU-second, fresh / warm memory: chimesh's and OpenMesh's \
+         half-edge structures, MeshLab's face-vertex mesh (peers: medians of {EXTERNAL_RUNS} \
+         runs in their own process)"
     );
     if peers.is_empty() {
         println!("  (OpenMesh and pymeshlab not found: see tools/bench-io/run)");
     }
-    for (label, bytes, faces, t, path) in mesh_reads {
-        print_mesh_reads(label, bytes, faces, t, &peers, &path);
+    for (label, faces, t, path) in mesh_reads {
+        print_mesh_reads(label, faces, t, &peers, &path);
     }
 }
