@@ -74,29 +74,39 @@ impl Mesh {
     /// bucket on the way.
     fn push_face_sides(&mut self, faces: &FaceList, buckets: &mut SideBuckets) {
         for (f, face) in faces.iter().enumerate() {
-            let start = self.halfedges.len() as u32;
-            let d = face.len() as u32;
-            self.face_start.push(start);
-            for (j, &v) in face.iter().enumerate() {
-                let j = j as u32;
-                let next = if j + 1 == d { 0 } else { j + 1 };
-                let prev = if j == 0 { d - 1 } else { j - 1 };
-                buckets.count(v.min(face[next as usize]));
-                let anchor = &mut self.vertex_out[v as usize];
-                if *anchor == NONE {
-                    *anchor = start + j;
-                }
-                self.halfedges.push(HalfEdgeRecord {
-                    origin: v,
-                    next: start + next,
-                    prev: start + prev,
-                    twin: NONE,
-                    face: f as u32,
-                    edge: NONE,
-                });
+            // Fixed sizes let the compiler unroll the corner loop.
+            match *face {
+                [a, b, c] => self.push_face_corners(f, &[a, b, c], buckets),
+                [a, b, c, d] => self.push_face_corners(f, &[a, b, c, d], buckets),
+                _ => self.push_face_corners(f, face, buckets),
             }
         }
         self.flags = vec![0; self.halfedges.len()];
+    }
+
+    #[inline(always)]
+    fn push_face_corners(&mut self, f: usize, face: &[u32], buckets: &mut SideBuckets) {
+        let start = self.halfedges.len() as u32;
+        let d = face.len() as u32;
+        self.face_start.push(start);
+        for (j, &v) in face.iter().enumerate() {
+            let j = j as u32;
+            let next = if j + 1 == d { 0 } else { j + 1 };
+            let prev = if j == 0 { d - 1 } else { j - 1 };
+            buckets.count(v.min(face[next as usize]));
+            let anchor = &mut self.vertex_out[v as usize];
+            if *anchor == NONE {
+                *anchor = start + j;
+            }
+            self.halfedges.push(HalfEdgeRecord {
+                origin: v,
+                next: start + next,
+                prev: start + prev,
+                twin: NONE,
+                face: f as u32,
+                edge: NONE,
+            });
+        }
     }
 
     /// Creates the edges: twins for edges with two sides, free half-edges for
@@ -248,11 +258,21 @@ fn huge_filled(n: usize, value: u32) -> Vec<u32> {
 fn for_each_side(faces: &FaceList, mut visit: impl FnMut(u32, u32, u32)) {
     let mut side = 0u32;
     for face in faces.iter() {
-        for (j, &a) in face.iter().enumerate() {
-            let b = face[if j + 1 == face.len() { 0 } else { j + 1 }];
-            visit(side << 1 | u32::from(a > b), a.min(b), a.max(b));
-            side += 1;
+        // Fixed sizes let the compiler unroll the corner loop.
+        match *face {
+            [a, b, c] => face_sides(&[a, b, c], &mut side, &mut visit),
+            [a, b, c, d] => face_sides(&[a, b, c, d], &mut side, &mut visit),
+            _ => face_sides(face, &mut side, &mut visit),
         }
+    }
+}
+
+#[inline(always)]
+fn face_sides(face: &[u32], side: &mut u32, visit: &mut impl FnMut(u32, u32, u32)) {
+    for (j, &a) in face.iter().enumerate() {
+        let b = face[if j + 1 == face.len() { 0 } else { j + 1 }];
+        visit(*side << 1 | u32::from(a > b), a.min(b), a.max(b));
+        *side += 1;
     }
 }
 
