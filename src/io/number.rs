@@ -44,15 +44,26 @@ impl Float for f32 {
 
 /// The number at the start of `s` and its length in bytes, exactly as
 /// `fast_float2::parse_partial` gives them; `None` where it gives an error.
-#[inline]
+#[inline(always)]
 pub(crate) fn parse_partial<T: Float>(s: &[u8]) -> Option<(T, usize)> {
-    plain_decimal::<T>(s).or_else(|| fast_float2::parse_partial::<T, _>(s).ok())
+    // Inlined into the readers' loops, the fast path returns its value in
+    // registers; as a call (or through `Option::or_else`) it cost a third
+    // of an ascii read.
+    match plain_decimal::<T>(s) {
+        Some(parsed) => Some(parsed),
+        None => general::<T>(s),
+    }
+}
+
+#[inline(never)]
+fn general<T: Float>(s: &[u8]) -> Option<(T, usize)> {
+    fast_float2::parse_partial::<T, _>(s).ok()
 }
 
 /// `[-]digits[.digits]` not followed by an exponent, with at most 19
 /// digits, an integer part and a fraction part of at least one digit each
 /// or no point at all; `None` for anything else (left to fast-float2).
-#[inline]
+#[inline(always)]
 fn plain_decimal<T: Float>(s: &[u8]) -> Option<(T, usize)> {
     let neg = s.first() == Some(&b'-');
     let mut i = usize::from(neg);
