@@ -14,6 +14,13 @@
 //! (25 significant bits) then differs from any such decimal by more than
 //! 2^-50 relative unless they are equal, so the f64 quotient never lands on
 //! the wrong side of (or on) a boundary.
+//!
+//! Mantissas of 2^53 up to 19 digits (the f64 shortest-round-trip forms of
+//! f32 values that OBJ writers print, `2.9999802112579346`) and fractions
+//! too long for the division go to [`long_quotient`]: one 64×64-bit
+//! product with a truncated reciprocal of 5^d, whose error bound decides
+//! the rounding for all but about one value in 500; those few, like
+//! everything else unusual, go to fast-float2.
 
 /// Powers of ten exactly representable in f64.
 const POW10: [f64; 23] = [
@@ -25,11 +32,14 @@ const POW10: [f64; 23] = [
 pub(crate) trait Float: fast_float2::FastFloat + Copy {
     /// Most digits after the point for which the fast path is exact.
     const MAX_FRACTION_DIGITS: usize;
+    /// Significant bits, the implicit one included.
+    const MANTISSA_BITS: u32;
     fn from_quotient(q: f64) -> Self;
 }
 
 impl Float for f64 {
     const MAX_FRACTION_DIGITS: usize = 22;
+    const MANTISSA_BITS: u32 = 53;
     fn from_quotient(q: f64) -> f64 {
         q
     }
@@ -37,6 +47,7 @@ impl Float for f64 {
 
 impl Float for f32 {
     const MAX_FRACTION_DIGITS: usize = 11;
+    const MANTISSA_BITS: u32 = 24;
     fn from_quotient(q: f64) -> f32 {
         q as f32
     }
@@ -62,7 +73,8 @@ fn general<T: Float>(s: &[u8]) -> Option<(T, usize)> {
 
 /// `[-]digits[.digits]` not followed by an exponent, with at most 19
 /// digits, an integer part and a fraction part of at least one digit each
-/// or no point at all; `None` for anything else (left to fast-float2).
+/// or no point at all; `None` for anything else (left to fast-float2),
+/// and for the rare long mantissa [`long_quotient`] cannot round.
 #[inline(always)]
 fn plain_decimal<T: Float>(s: &[u8]) -> Option<(T, usize)> {
     let neg = s.first() == Some(&b'-');
@@ -80,16 +92,78 @@ fn plain_decimal<T: Float>(s: &[u8]) -> Option<(T, usize)> {
             return None;
         }
     }
-    let exact = int_digits > 0
-        && int_digits + fraction <= 19
-        && fraction <= T::MAX_FRACTION_DIGITS
-        && w < 1 << 53
-        && !matches!(s.get(i), Some(b'e' | b'E'));
-    if !exact {
+    let plain =
+        int_digits > 0 && int_digits + fraction <= 19 && !matches!(s.get(i), Some(b'e' | b'E'));
+    if !plain {
         return None;
     }
-    let q = w as f64 / POW10[fraction];
+    let q = if fraction <= T::MAX_FRACTION_DIGITS && w < 1 << 53 {
+        w as f64 / POW10[fraction]
+    } else {
+        long_quotient::<T>(w, fraction)?
+    };
     Some((T::from_quotient(if neg { -q } else { q }), i))
+}
+
+/// For each `d` in `0..=27`: `(r, j)` with `r = floor(2^j / 5^d)` in
+/// `[2^63, 2^64)` (5^27 is the largest power of five below 2^63).
+const RECIPROCALS: [(u64, u32); 28] = reciprocals();
+
+const fn reciprocals() -> [(u64, u32); 28] {
+    let mut out = [(0, 0); 28];
+    let mut d = 0;
+    let mut five_d: u128 = 1;
+    while d < 28 {
+        let mut j = 0;
+        while (1u128 << j) / five_d < 1 << 63 {
+            j += 1;
+        }
+        // The first such j: the quotient is at most twice the previous one
+        // plus one, so below 2^64.
+        out[d] = (((1u128 << j) / five_d) as u64, j);
+        five_d *= 5;
+        d += 1;
+    }
+    out
+}
+
+/// `w / 10^d` correctly rounded to `T` (returned as the f64 holding that
+/// value exactly) for `1 <= w < 2^64` and `d <= 27`; `None` where the
+/// truncated reciprocal leaves the rounding undecided.
+///
+/// With `m = w·2^l` normalised to `[2^63, 2^64)`, the exact value is
+/// `t·2^-(j+d+l)` where `t = m·2^j/5^d`. The product `p = m·r` (a 128-bit
+/// integer of 127 or 128 bits) satisfies `p <= t < p + m <= p + 2^64`,
+/// because `r` is `2^j/5^d` truncated by less than one. So when the
+/// interval `[low, low + 2^64)`, `low` being the bits of `p` below the
+/// mantissa, lies wholly below the halfway point, `t` rounds down to the
+/// same mantissa as `p`; when it lies wholly above the halfway point
+/// and below the next mantissa, `t` rounds up. Otherwise (including every
+/// exact tie) the answer is `None`.
+#[inline(always)]
+fn long_quotient<T: Float>(w: u64, d: usize) -> Option<f64> {
+    let (r, j) = *RECIPROCALS.get(d)?;
+    if w == 0 {
+        return None;
+    }
+    let l = w.leading_zeros();
+    let p = u128::from(w << l) * u128::from(r);
+    let below = 128 - p.leading_zeros() - T::MANTISSA_BITS;
+    let low = p & ((1u128 << below) - 1);
+    let half = 1u128 << (below - 1);
+    let error = 1u128 << 64;
+    let up = if low + error <= half {
+        false
+    } else if low > half && low + error <= 2 * half {
+        true
+    } else {
+        return None;
+    };
+    // At most 2^MANTISSA_BITS: exact in f64, as is the scaling below (the
+    // value lies between 10^-27 and 2^64, far inside the normal range).
+    let mantissa = (p >> below) as u64 + u64::from(up);
+    let exponent = below as i32 - (j + d as u32 + l) as i32;
+    Some(mantissa as f64 * f64::from_bits(((1023 + exponent) as u64) << 52))
 }
 
 /// Appends the decimal digits from `s[i..]` to `w` (wrapping: callers
@@ -201,6 +275,28 @@ mod tests {
     }
 
     #[test]
+    fn reciprocals_are_truncated_powers_of_five() {
+        for (d, &(r, j)) in RECIPROCALS.iter().enumerate() {
+            let five = 5u128.pow(d as u32);
+            assert!(r >= 1 << 63, "{d}");
+            assert_eq!(u128::from(r), (1u128 << j) / five, "{d}");
+        }
+    }
+
+    #[test]
+    fn long_quotient_declines_exact_ties() {
+        // 2^53 + 1 and 2^53 + 3 lie halfway between two f64s; 2^24 + 1 and
+        // its multiples by powers of ten between two f32s.
+        assert_eq!(long_quotient::<f64>(9_007_199_254_740_993, 0), None);
+        assert_eq!(long_quotient::<f64>(90_071_992_547_409_950, 1), None);
+        assert_eq!(long_quotient::<f32>(16_777_217_000_000_000, 9), None);
+        assert_eq!(
+            long_quotient::<f64>(9_007_199_254_740_994, 0),
+            Some(9007199254740994.0)
+        );
+    }
+
+    #[test]
     fn agrees_with_fast_float_on_edge_forms() {
         for s in [
             "0",
@@ -228,6 +324,19 @@ mod tests {
             "16777217",
             "3.4028235e38",
             "1.0x",
+            // Long mantissas: ties (2^53 + 1, 2^24 + 1 for f32) and near-ties.
+            "9007199254740993.0",
+            "9007199254740995",
+            "90071992547409930",
+            "16777217.000000000",
+            "16777217.000000001",
+            "16777216.999999999",
+            "2.9999802112579346",
+            "-0.006283144000917673",
+            "1844674407370955161",
+            "9999999999999999999",
+            "0.000000000000000001",
+            "0.9999999999999999999",
         ] {
             same::<f32>(s);
             same::<f64>(s);
@@ -248,6 +357,45 @@ mod tests {
             let text = ryu::Buffer::new().format(f64::from_bits(bits)).to_string();
             same::<f64>(&text);
             same::<f32>(&text);
+        }
+
+        #[test]
+        fn f32_values_printed_as_f64_read_back_exactly(bits in any::<u32>()) {
+            // What OBJ writers print for f32 data: 16–17 significant digits.
+            let text = ryu::Buffer::new().format(f64::from(f32::from_bits(bits))).to_string();
+            same::<f64>(&text);
+            same::<f32>(&text);
+        }
+
+        #[test]
+        fn long_mantissas_agree(
+            neg in any::<bool>(),
+            digits in "[1-9][0-9]{15,18}",
+            point in 0usize..=19,
+            tail in "[ \n/e.x]?",
+        ) {
+            let point = point.min(digits.len() - 1);
+            let (int, frac) = digits.split_at(digits.len() - point);
+            let sep = if frac.is_empty() { "" } else { "." };
+            let s = format!("{}{int}{sep}{frac}{tail}", if neg { "-" } else { "" });
+            same::<f32>(&s);
+            same::<f64>(&s);
+        }
+
+        #[test]
+        fn long_quotient_rounds_as_fast_float_or_declines(
+            w in (1u64 << 53)..=u64::MAX,
+            d in 0usize..=27,
+        ) {
+            let text = format!("{w}e-{d}");
+            let f64_exact = fast_float2::parse::<f64, _>(&text).unwrap();
+            let f32_exact = fast_float2::parse::<f32, _>(&text).unwrap();
+            if let Some(q) = long_quotient::<f64>(w, d) {
+                prop_assert_eq!(q.to_bits(), f64_exact.to_bits(), "{}", text);
+            }
+            if let Some(q) = long_quotient::<f32>(w, d) {
+                prop_assert_eq!((q as f32).to_bits(), f32_exact.to_bits(), "{}", text);
+            }
         }
 
         #[test]

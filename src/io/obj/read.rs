@@ -60,11 +60,17 @@ pub(crate) fn read_obj(bytes: &[u8], file: &str) -> Result<Document, IoError> {
         pos: 0,
         number: 0,
     };
-    while let Some((number, line)) = lines.next() {
-        r.line = number;
-        if !r.plain_statement(&line) {
-            r.statement(&line)?;
+    loop {
+        if let Some(end) = r.plain_line(bytes, lines.pos) {
+            lines.pos = end;
+            lines.number += 1;
+            continue;
         }
+        let Some((number, line)) = lines.next() else {
+            break;
+        };
+        r.line = number;
+        r.statement(&line)?;
     }
     r.finish()
 }
@@ -225,34 +231,68 @@ impl Reader<'_> {
     }
 
     /// The two statements that make up nearly every file, `v x y z` and
-    /// `f a b c …` with plain positive indices, single-space separated and
-    /// without comments, read in a tight loop. Returns false, having changed
-    /// nothing, for any other line: [`Reader::statement`] reads it (and
-    /// reports what is wrong with it).
-    fn plain_statement(&mut self, line: &[u8]) -> bool {
-        match line {
-            [b'v', b' ', rest @ ..] => {
-                let mut v = [0.0; 3];
-                let n = plain_fields(rest, &mut v, |t| {
-                    number::parse_partial::<f64>(t).filter(|&(_, len)| len == t.len())
-                });
-                n == Some(3) && {
-                    self.add_vertex(v, 3);
-                    true
-                }
-            }
-            [b'f', b' ', rest @ ..] => {
-                let mut corners = std::mem::take(&mut self.corner_buf);
-                corners.clear();
-                let ok = plain_indices(rest, &mut corners);
-                if ok {
-                    self.add_face(&corners);
-                }
-                self.corner_buf = corners;
-                ok
-            }
-            _ => false,
+    /// `f a b c …` with plain positive indices, single-space separated,
+    /// without comments, read straight from the file bytes at `pos` (the
+    /// start of a line). Returns where the next line starts, or `None`,
+    /// having changed nothing, for any other line: [`Reader::statement`]
+    /// reads it (and reports what is wrong with it).
+    #[inline]
+    fn plain_line(&mut self, b: &[u8], pos: usize) -> Option<usize> {
+        match b.get(pos..pos + 2)? {
+            b"v " => self.plain_vertex(b, pos + 2),
+            b"f " => self.plain_face(b, pos + 2),
+            _ => None,
         }
+    }
+
+    #[inline]
+    fn plain_vertex(&mut self, b: &[u8], mut i: usize) -> Option<usize> {
+        let mut v = [0.0; 3];
+        for (k, x) in v.iter_mut().enumerate() {
+            if k > 0 {
+                i = (b.get(i) == Some(&b' ')).then_some(i + 1)?;
+            }
+            let (value, n) = number::parse_partial::<f64>(&b[i..])?;
+            *x = value;
+            i += n;
+        }
+        let next = line_end(b, i)?;
+        self.add_vertex(v, 3);
+        Some(next)
+    }
+
+    #[inline]
+    fn plain_face(&mut self, b: &[u8], mut i: usize) -> Option<usize> {
+        let before = self.face_indices.len();
+        let next = loop {
+            let mut v = 0u64;
+            let end = number::digits(b, i, &mut v);
+            // Nine digits at most, so that the index fits in u32 below
+            // NO_INDEX; index 0 is an error, which the general path reports.
+            if !(1..=9).contains(&(end - i)) || v == 0 {
+                break None;
+            }
+            self.face_indices.push(v as u32 - 1);
+            i = end;
+            match b.get(i) {
+                Some(b' ') => i += 1,
+                _ => break line_end(b, i),
+            }
+        };
+        if next.is_none() {
+            self.face_indices.truncate(before);
+            return None;
+        }
+        // As add_face does for corners without texture coordinates or normals.
+        let added = self.face_indices.len() - before;
+        let obj = &mut self.doc.obj;
+        for refs in [&mut obj.corner_texcoords, &mut obj.corner_normals] {
+            if !refs.is_empty() {
+                refs.resize(refs.len() + added, NO_INDEX);
+            }
+        }
+        self.end_face();
+        next
     }
 
     fn vertex(&mut self, rest: &[u8]) -> Result<(), IoError> {
@@ -382,6 +422,11 @@ impl Reader<'_> {
                 obj.corner_normals.push(c.n);
             }
         }
+        self.end_face();
+    }
+
+    /// Closes the face whose corners were just pushed.
+    fn end_face(&mut self) {
         self.face_offsets.push(self.face_indices.len() as u32);
         if !self.state_ids.is_empty() {
             let id = self.state_id();
@@ -526,44 +571,16 @@ fn backfill<T: Clone>(v: &mut Vec<T>, k: usize, fill: T) -> &mut Vec<T> {
     v
 }
 
-/// Up to `N` values parsed by `value` from `s`, tokens separated by single
-/// spaces; `None` unless that is all `s` holds.
+/// Where the line ending at `i` (at LF, CRLF, a last CR or the end of the
+/// file, as [`LogicalLines`] ends lines) is followed by the next one.
 #[inline]
-fn plain_fields<const N: usize>(
-    s: &[u8],
-    out: &mut [f64; N],
-    value: impl Fn(&[u8]) -> Option<(f64, usize)>,
-) -> Option<usize> {
-    let mut n = 0;
-    for token in s.split(|&b| b == b' ') {
-        let (x, _) = value(token)?;
-        *out.get_mut(n)? = x;
-        n += 1;
+fn line_end(b: &[u8], i: usize) -> Option<usize> {
+    match b.get(i..) {
+        Some([b'\n', ..]) | Some([b'\r']) => Some(i + 1),
+        Some([b'\r', b'\n', ..]) => Some(i + 2),
+        Some([]) => Some(i),
+        _ => None,
     }
-    Some(n)
-}
-
-/// Plain positive vertex indices separated by single spaces, as corners
-/// without texture coordinates or normals; false for anything else.
-#[inline]
-fn plain_indices(s: &[u8], out: &mut Vec<Corner>) -> bool {
-    for token in s.split(|&b| b == b' ') {
-        let mut v = 0u64;
-        // Nine digits at most, so that the index fits in u32 below NO_INDEX.
-        if !(1..=9).contains(&token.len()) || number::digits(token, 0, &mut v) != token.len() {
-            return false;
-        }
-        // Index 0 is an error, which the general path reports.
-        let Some(v) = (v as u32).checked_sub(1) else {
-            return false;
-        };
-        out.push(Corner {
-            v,
-            t: NO_INDEX,
-            n: NO_INDEX,
-        });
-    }
-    !out.is_empty()
 }
 
 struct Corner {

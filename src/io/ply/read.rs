@@ -626,13 +626,15 @@ impl Body<'_> {
         // Records without properties are empty; there is nothing to read.
         let records = if decl.properties.is_empty() { 0 } else { count };
         let shape = plain::Shape::of(decl, roles);
-        for i in 0..records {
+        let mut i = 0;
+        while i < records {
             self.skip_blank_lines();
-            if shape
-                .as_ref()
-                .is_some_and(|s| self.plain_record(s, &mut sinks, i))
-            {
-                continue;
+            if let Some(s) = &shape {
+                let read = self.plain_records(s, &mut sinks, i, records);
+                if read > 0 {
+                    i += read;
+                    continue;
+                }
             }
             for (p, sink) in decl.properties.iter().zip(sinks.iter_mut()) {
                 let what = || format!("property `{}` of {} {i} (of {count})", p.name, decl.name);
@@ -641,6 +643,7 @@ impl Body<'_> {
             self.end_of_line(&|| {
                 format!("{} {i} ({} properties)", decl.name, decl.properties.len())
             })?;
+            i += 1;
         }
         Ok(Self::finish_element(decl, count, sinks))
     }

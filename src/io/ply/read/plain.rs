@@ -6,8 +6,15 @@
 //! a short line) makes [`Body::plain_record`] consume nothing and return
 //! false, and the general path reads the record, or reports what is wrong
 //! with it in its usual words.
+//!
+//! The two commonest elements, `float x y z` vertices and faces of
+//! single-digit counts with `int` or `uint` indices, are read a whole run
+//! of LF-ended records at a time, with nothing decided per record; the run
+//! stops at the first record it does not take (ending otherwise, a blank
+//! line, a long count) and leaves that one to the per-record paths.
 
 use super::{int_token, number_token, Body, Role, Sink};
+use crate::io::number;
 use crate::io::ply::column::Scalar;
 use crate::io::ply::header::ElementDecl;
 use crate::io::ply::PropertyKind;
@@ -62,6 +69,116 @@ fn separator(b: &[u8], pos: &mut usize) -> bool {
 }
 
 impl Body<'_> {
+    /// Reads records from `i` (the cursor at its first value) while they
+    /// are plain, up to `records`; returns how many it read (0 having
+    /// consumed nothing).
+    pub(super) fn plain_records(
+        &mut self,
+        shape: &Shape,
+        sinks: &mut [Sink],
+        i: usize,
+        records: usize,
+    ) -> usize {
+        let run = match (shape, &*sinks) {
+            (Shape::Scalars(types), [Sink::Position(x), Sink::Position(y), Sink::Position(z)])
+                if types.iter().all(|t| t.is_float()) =>
+            {
+                self.position_run(types, [*x, *y, *z], i, records)
+            }
+            (
+                Shape::FaceIndices {
+                    item: Scalar::I32 | Scalar::U32,
+                    ..
+                },
+                _,
+            ) => self.face_run(i, records),
+            _ => 0,
+        };
+        if run > 0 {
+            run
+        } else {
+            usize::from(self.plain_record(shape, sinks, i))
+        }
+    }
+
+    /// Records `i..records` of three floats that are the x, y, z of the
+    /// positions, as long as they are plain and end in LF.
+    fn position_run(
+        &mut self,
+        types: &[Scalar],
+        axes: [usize; 3],
+        mut i: usize,
+        records: usize,
+    ) -> usize {
+        let b = self.bytes;
+        let start = i;
+        let records = records.min(self.positions.len());
+        'records: while i < records {
+            let mut pos = self.pos;
+            let mut v = [0.0; 3];
+            for (k, (x, &s)) in v.iter_mut().zip(types).enumerate() {
+                let Some((value, n)) = number_token(&b[pos..], s) else {
+                    break 'records;
+                };
+                *x = value;
+                pos += n;
+                if b.get(pos) != Some(if k < 2 { &b' ' } else { &b'\n' }) {
+                    break 'records;
+                }
+                pos += 1;
+            }
+            for (a, x) in axes.into_iter().zip(v) {
+                self.positions[i][a] = x;
+            }
+            self.pos = pos;
+            self.line += 1;
+            i += 1;
+        }
+        i - start
+    }
+
+    /// Records `i..records` of a face element holding only its index list
+    /// (of `int` or `uint`), as long as each is a single-digit count and
+    /// that many indices of at most nine digits, single-space separated
+    /// and ending in LF: every such index fits either type.
+    fn face_run(&mut self, i: usize, records: usize) -> usize {
+        let b = self.bytes;
+        let mut read = 0;
+        'records: while i + read < records {
+            let Some(n) = b.get(self.pos).map(|c| c.wrapping_sub(b'0')) else {
+                break;
+            };
+            if n > 9 {
+                break;
+            }
+            let before = self.indices.len();
+            let mut pos = self.pos + 1;
+            for _ in 0..n {
+                let mut v = 0;
+                let end = (b.get(pos) == Some(&b' ')).then(|| number::digits(b, pos + 1, &mut v));
+                match end {
+                    Some(end) if (1..=9).contains(&(end - pos - 1)) => {
+                        self.indices.push(v as u32);
+                        pos = end;
+                    }
+                    _ => {
+                        self.indices.truncate(before);
+                        break 'records;
+                    }
+                }
+            }
+            if b.get(pos) != Some(&b'\n') {
+                self.indices.truncate(before);
+                break;
+            }
+            self.offsets.push(self.indices.len() as u32);
+            self.pos = pos + 1;
+            self.line += 1;
+            read += 1;
+        }
+        read
+    }
+
     /// Reads record `i` (the cursor at its first value) if it is plain;
     /// returns false, having consumed and stored nothing, otherwise.
     pub(super) fn plain_record(&mut self, shape: &Shape, sinks: &mut [Sink], i: usize) -> bool {
