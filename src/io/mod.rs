@@ -19,6 +19,7 @@ mod error;
 mod number;
 pub mod obj;
 pub mod ply;
+mod quick;
 mod source;
 mod triangulate;
 

@@ -60,7 +60,7 @@ pub(crate) fn parse_partial<T: Float>(s: &[u8]) -> Option<(T, usize)> {
     // Inlined into the readers' loops, the fast path returns its value in
     // registers; as a call (or through `Option::or_else`) it cost a third
     // of an ascii read.
-    match plain_decimal::<T>(s) {
+    match plain_decimal::<T>(s).filter(|_| super::quick::enabled()) {
         Some(parsed) => Some(parsed),
         None => general::<T>(s),
     }

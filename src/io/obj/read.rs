@@ -12,7 +12,7 @@ use nom::{IResult, Parser};
 
 use super::{ObjState, TexCoord, NO_INDEX};
 use crate::io::error::{excerpt, IoError, Location};
-use crate::io::{number, Document};
+use crate::io::{number, quick, Document};
 use crate::FaceList;
 
 /// Statements we keep verbatim without interpreting them.
@@ -61,7 +61,10 @@ pub(crate) fn read_obj(bytes: &[u8], file: &str) -> Result<Document, IoError> {
         number: 0,
     };
     loop {
-        if let Some(end) = r.plain_line(bytes, lines.pos) {
+        let plain = quick::enabled()
+            .then(|| r.plain_line(bytes, lines.pos))
+            .flatten();
+        if let Some(end) = plain {
             lines.pos = end;
             lines.number += 1;
             continue;

@@ -16,8 +16,8 @@ use super::header::{parse_header, ElementDecl, Header};
 use super::{Encoding, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind};
 use crate::huge;
 use crate::io::error::{excerpt, IoError, Location};
-use crate::io::number;
 use crate::io::Document;
+use crate::io::{number, quick};
 use crate::FaceList;
 
 /// Parses a whole PLY file.
@@ -625,7 +625,9 @@ impl Body<'_> {
         self.zero_positions(roles, count);
         // Records without properties are empty; there is nothing to read.
         let records = if decl.properties.is_empty() { 0 } else { count };
-        let shape = plain::Shape::of(decl, roles);
+        let shape = quick::enabled()
+            .then(|| plain::Shape::of(decl, roles))
+            .flatten();
         let mut i = 0;
         while i < records {
             self.skip_blank_lines();
