@@ -81,7 +81,14 @@ fn plain_decimal<T: Float>(s: &[u8]) -> Option<(T, usize)> {
     let mut i = usize::from(neg);
     let mut w = 0u64;
     let int_start = i;
-    i = digits(s, i, &mut w);
+    // Most coordinates have a one-digit integer part: no 8-byte read for it.
+    match (digit(s, i), s.get(i + 1)) {
+        (Some(d), Some(b'.')) => {
+            w = d;
+            i += 1;
+        }
+        _ => i = digits(s, i, &mut w),
+    }
     let int_digits = i - int_start;
     let mut fraction = 0;
     if s.get(i) == Some(&b'.') {
@@ -186,6 +193,23 @@ pub(crate) fn digits(s: &[u8], mut i: usize, w: &mut u64) -> usize {
     i
 }
 
+/// The 1 to 9 decimal digits at `s[i..]` (a face index) as a number and
+/// where they end; `None` for no digits or more than nine.
+#[inline(always)]
+pub(crate) fn short_uint(s: &[u8], i: usize) -> Option<(u32, usize)> {
+    if let Some(chunk) = s.get(i..i + 8) {
+        // One 8-byte read settles all but the nine-digit case.
+        match swar_digits(chunk) {
+            (_, 0) => return None,
+            (v, n) if n < 8 => return Some((v as u32, i + n)),
+            _ => {}
+        }
+    }
+    let mut w = 0;
+    let end = digits(s, i, &mut w);
+    (1..=9).contains(&(end - i)).then_some((w as u32, end))
+}
+
 const POW10_INT: [u64; 9] = [
     1,
     10,
@@ -266,6 +290,17 @@ mod tests {
     }
 
     proptest! {
+        #[test]
+        fn short_uint_reads_one_to_nine_digits(text in "[0-9]{0,12}[ \n/x]?[0-9]{0,8}") {
+            let b = text.as_bytes();
+            let n = b.iter().take_while(|b| b.is_ascii_digit()).count();
+            let expect = (1..=9).contains(&n).then(|| (text[..n].parse().unwrap(), n));
+            prop_assert_eq!(short_uint(b, 0), expect);
+            // And from an offset, as the readers call it.
+            let shifted = format!("f {text}");
+            prop_assert_eq!(short_uint(shifted.as_bytes(), 2), expect.map(|(v, e)| (v, e + 2)));
+        }
+
         #[test]
         fn swar_agrees_with_a_byte_loop(bytes in proptest::collection::vec(any::<u8>(), 8)) {
             let n = bytes.iter().take_while(|b| b.is_ascii_digit()).count();

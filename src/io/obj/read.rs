@@ -268,14 +268,12 @@ impl Reader<'_> {
     fn plain_face(&mut self, b: &[u8], mut i: usize) -> Option<usize> {
         let before = self.face_indices.len();
         let next = loop {
-            let mut v = 0u64;
-            let end = number::digits(b, i, &mut v);
             // Nine digits at most, so that the index fits in u32 below
             // NO_INDEX; index 0 is an error, which the general path reports.
-            if !(1..=9).contains(&(end - i)) || v == 0 {
+            let Some((v, end)) = number::short_uint(b, i).filter(|&(v, _)| v > 0) else {
                 break None;
-            }
-            self.face_indices.push(v as u32 - 1);
+            };
+            self.face_indices.push(v - 1);
             i = end;
             match b.get(i) {
                 Some(b' ') => i += 1,

@@ -154,14 +154,15 @@ impl Body<'_> {
             let before = self.indices.len();
             let mut pos = self.pos + 1;
             for _ in 0..n {
-                let mut v = 0;
-                let end = (b.get(pos) == Some(&b' ')).then(|| number::digits(b, pos + 1, &mut v));
-                match end {
-                    Some(end) if (1..=9).contains(&(end - pos - 1)) => {
-                        self.indices.push(v as u32);
+                let index = (b.get(pos) == Some(&b' '))
+                    .then(|| number::short_uint(b, pos + 1))
+                    .flatten();
+                match index {
+                    Some((v, end)) => {
+                        self.indices.push(v);
                         pos = end;
                     }
-                    _ => {
+                    None => {
                         self.indices.truncate(before);
                         break 'records;
                     }
