@@ -19,8 +19,9 @@
 //! f32 values that OBJ writers print, `2.9999802112579346`) and fractions
 //! too long for the division go to [`long_quotient`]: one 64×64-bit
 //! product with a truncated reciprocal of 5^d, whose error bound decides
-//! the rounding for all but about one value in 500; those few, like
-//! everything else unusual, go to fast-float2.
+//! the rounding for all but at most about one value in 500 (none of the
+//! 3 million in the benchmark's torus); those few, like everything else
+//! unusual, go to fast-float2.
 
 /// Powers of ten exactly representable in f64.
 const POW10: [f64; 23] = [
@@ -141,12 +142,15 @@ const fn reciprocals() -> [(u64, u32); 28] {
 /// With `m = w·2^l` normalised to `[2^63, 2^64)`, the exact value is
 /// `t·2^-(j+d+l)` where `t = m·2^j/5^d`. The product `p = m·r` (a 128-bit
 /// integer of 127 or 128 bits) satisfies `p <= t < p + m <= p + 2^64`,
-/// because `r` is `2^j/5^d` truncated by less than one. So when the
-/// interval `[low, low + 2^64)`, `low` being the bits of `p` below the
-/// mantissa, lies wholly below the halfway point, `t` rounds down to the
-/// same mantissa as `p`; when it lies wholly above the halfway point
-/// and below the next mantissa, `t` rounds up. Otherwise (including every
-/// exact tie) the answer is `None`.
+/// because `r` is `2^j/5^d` truncated by less than one. Write
+/// `p = M·2^s + low` with `M` the top `MANTISSA_BITS` bits and
+/// `h = 2^(s-1) >= 2^73` the halfway point. If `low + 2^64 <= h`, then `t`
+/// lies strictly below `M·2^s + h` and rounds down to `M·2^s`. If
+/// `low > h`, then either `t < (M+1)·2^s` and `t` lies strictly beyond the
+/// halfway point, or `t` lies within 2^64 above `(M+1)·2^s`, far less
+/// than half the spacing there; both round to `(M+1)·2^s`. Only
+/// `low <= h < low + 2^64` is undecided (every exact tie among them):
+/// `None`, a window of 2^-9 of the values or less.
 #[inline(always)]
 fn long_quotient<T: Float>(w: u64, d: usize) -> Option<f64> {
     let (r, j) = *RECIPROCALS.get(d)?;
@@ -161,7 +165,7 @@ fn long_quotient<T: Float>(w: u64, d: usize) -> Option<f64> {
     let error = 1u128 << 64;
     let up = if low + error <= half {
         false
-    } else if low > half && low + error <= 2 * half {
+    } else if low > half {
         true
     } else {
         return None;
@@ -415,6 +419,21 @@ mod tests {
             let s = format!("{}{int}{sep}{frac}{tail}", if neg { "-" } else { "" });
             same::<f32>(&s);
             same::<f64>(&s);
+        }
+
+        #[test]
+        fn decimals_hugging_floats_and_midpoints_agree(
+            bits in 1e-3f64.to_bits()..1e4f64.to_bits(),
+            precision in 10usize..=18,
+        ) {
+            // Within a hair of an f64 (either side: the carry case) ...
+            let x = f64::from_bits(bits);
+            same::<f64>(&format!("{x:.precision$}"));
+            // ... and of an f32 midpoint (exact in f64): near-ties for f32.
+            let y = x as f32;
+            let mid = (f64::from(y) + f64::from(f32::from_bits(y.to_bits() + 1))) / 2.0;
+            same::<f32>(&format!("{mid:.precision$}"));
+            same::<f64>(&format!("{mid:.precision$}"));
         }
 
         #[test]
