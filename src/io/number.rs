@@ -186,7 +186,8 @@ pub(crate) fn digits(s: &[u8], mut i: usize, w: &mut u64) -> usize {
         let (value, n) = swar_digits(chunk);
         *w = w.wrapping_mul(POW10_INT[n]).wrapping_add(value);
         i += n;
-        if n < 8 {
+        // A byte test settles where 16 digits end, without another read.
+        if n < 8 || digit(s, i).is_none() {
             return i;
         }
     }
@@ -303,6 +304,19 @@ mod tests {
             // And from an offset, as the readers call it.
             let shifted = format!("f {text}");
             prop_assert_eq!(short_uint(shifted.as_bytes(), 2), expect.map(|(v, e)| (v, e + 2)));
+        }
+
+        #[test]
+        fn digits_agree_with_a_byte_loop(text in "[0-9]{0,19}[ \n.x]?[0-9]{0,9}", at in 0usize..3) {
+            let b = text.as_bytes();
+            let at = at.min(b.len());
+            let n = b[at..].iter().take_while(|b| b.is_ascii_digit()).count();
+            // Wrapping, as digits() does past 19 digits.
+            let v = b[at..at + n]
+                .iter()
+                .fold(0u64, |v, &d| v.wrapping_mul(10).wrapping_add(u64::from(d - b'0')));
+            let mut w = 0;
+            prop_assert_eq!((digits(b, at, &mut w), w), (at + n, v));
         }
 
         #[test]

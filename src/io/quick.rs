@@ -151,7 +151,28 @@ mod tests {
         (body, line_end()).prop_map(|(b, end)| format!("{b}{end}"))
     }
 
+    #[test]
+    fn a_run_leaves_the_cursor_where_the_general_path_does() {
+        // The face element's size check counts the bytes after the last
+        // vertex record, its LF included: 3 bytes hold 2 one-value records.
+        let header = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n\
+                      property float y\nproperty float z\nelement face 2\n\
+                      property list uchar int vertex_indices\nend_header\n";
+        for body in [
+            "1 2 3\n4 5 6\n3\n",
+            "1 2 3\n4 5 6\n0\n0",
+            "0 0 0\n1 1 1\n0\n0\n",
+        ] {
+            agree(read_ply, format!("{header}{body}").as_bytes());
+        }
+        let faces = format!("{header}0 0 0\n1 1 1\n3 0 1 1\n0\n");
+        let ends = format!("{}x", faces.replace("element face 2", "element face 1"));
+        agree(read_ply, ends.as_bytes());
+    }
+
     proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2048))]
+
         #[test]
         fn obj_quick_and_general_paths_agree(
             lines in prop::collection::vec(obj_line(), 1..12),

@@ -102,7 +102,8 @@ impl Body<'_> {
     }
 
     /// Records `i..records` of three floats that are the x, y, z of the
-    /// positions, as long as they are plain and end in LF.
+    /// positions, as long as they are plain and end in LF (left under the
+    /// cursor, as after [`Body::plain_record`]).
     fn position_run(
         &mut self,
         types: &[Scalar],
@@ -114,7 +115,7 @@ impl Body<'_> {
         let start = i;
         let records = records.min(self.positions.len());
         'records: while i < records {
-            let mut pos = self.pos;
+            let mut pos = self.pos + usize::from(i > start);
             let mut v = [0.0; 3];
             for (k, (x, &s)) in v.iter_mut().zip(types).enumerate() {
                 let Some((value, n)) = number_token(&b[pos..], s) else {
@@ -122,19 +123,30 @@ impl Body<'_> {
                 };
                 *x = value;
                 pos += n;
-                if b.get(pos) != Some(if k < 2 { &b' ' } else { &b'\n' }) {
+                let after = if k < 2 { b' ' } else { b'\n' };
+                if b.get(pos) != Some(&after) {
                     break 'records;
                 }
-                pos += 1;
+                // The LF stays for the next record (or for whatever follows).
+                pos += usize::from(k < 2);
             }
             for (a, x) in axes.into_iter().zip(v) {
                 self.positions[i][a] = x;
             }
-            self.pos = pos;
-            self.line += 1;
+            self.step_to(pos, i > start);
             i += 1;
         }
         i - start
+    }
+
+    /// Moves the cursor to the LF ending the record just read: where
+    /// [`Body::plain_record`] leaves it, so that whatever follows the run
+    /// (the next element's size check above all) sees the same cursor.
+    /// `over_lf`: the record followed an earlier one's LF, which the run
+    /// stepped over and now counts.
+    fn step_to(&mut self, lf: usize, over_lf: bool) {
+        self.pos = lf;
+        self.line += usize::from(over_lf);
     }
 
     /// Records `i..records` of a face element holding only its index list
@@ -145,14 +157,15 @@ impl Body<'_> {
         let b = self.bytes;
         let mut read = 0;
         'records: while i + read < records {
-            let Some(n) = b.get(self.pos).map(|c| c.wrapping_sub(b'0')) else {
+            let start = self.pos + usize::from(read > 0);
+            let Some(n) = b.get(start).map(|c| c.wrapping_sub(b'0')) else {
                 break;
             };
             if n > 9 {
                 break;
             }
             let before = self.indices.len();
-            let mut pos = self.pos + 1;
+            let mut pos = start + 1;
             for _ in 0..n {
                 let index = (b.get(pos) == Some(&b' '))
                     .then(|| number::short_uint(b, pos + 1))
@@ -173,8 +186,7 @@ impl Body<'_> {
                 break;
             }
             self.offsets.push(self.indices.len() as u32);
-            self.pos = pos + 1;
-            self.line += 1;
+            self.step_to(pos, read > 0);
             read += 1;
         }
         read
