@@ -4,9 +4,9 @@
 //! `12.5`) with at most 19 digits. For those, [`parse_partial`] computes the
 //! value directly: the digits as an integer `w` below 2^53 and `d` digits
 //! after the point give `w / 10^d`, one correctly rounded division of exact
-//! operands (Clinger's fast path). Everything else (exponents, `inf`, `nan`,
-//! long mantissas) goes to fast-float2, so results are always correctly
-//! rounded; the fast path only skips fast-float2's general machinery, which
+//! operands (Clinger's fast path). Exponents, `inf`, `nan` and more than
+//! 19 digits go to fast-float2, so results are always correctly rounded;
+//! the fast paths only skip fast-float2's general machinery, which
 //! dominated reading ascii files.
 //!
 //! For `f32` the division is done in f64 and rounded again to f32. That
@@ -19,9 +19,9 @@
 //! f32 values that OBJ writers print, `2.9999802112579346`) and fractions
 //! too long for the division go to [`long_quotient`]: one 64×64-bit
 //! product with a truncated reciprocal of 5^d, whose error bound decides
-//! the rounding for all but at most about one value in 500 (none of the
-//! 3 million in the benchmark's torus); those few, like everything else
-//! unusual, go to fast-float2.
+//! the rounding for all but about one value in a thousand or fewer (none
+//! of the 3 million in the benchmark's torus); those few go to fast-float2
+//! too.
 
 /// Powers of ten exactly representable in f64.
 const POW10: [f64; 23] = [
@@ -150,7 +150,8 @@ const fn reciprocals() -> [(u64, u32); 28] {
 /// halfway point, or `t` lies within 2^64 above `(M+1)·2^s`, far less
 /// than half the spacing there; both round to `(M+1)·2^s`. Only
 /// `low <= h < low + 2^64` is undecided (every exact tie among them):
-/// `None`, a window of 2^-9 of the values or less.
+/// `None`, for a window of at most 2^-10 of the range of `low` (2^-39 for
+/// f32).
 #[inline(always)]
 fn long_quotient<T: Float>(w: u64, d: usize) -> Option<f64> {
     let (r, j) = *RECIPROCALS.get(d)?;

@@ -1,5 +1,7 @@
 //! The OBJ reader: one logical line at a time (`\` joins lines), numbers
-//! by fast-float2, face corners by nom.
+//! by [`number`] (fast-float2 behind it), face corners by nom. Plain `v`
+//! and `f` lines, nearly all of any file, are read straight from the bytes
+//! first ([`Reader::plain_line`]); anything else takes the general path.
 
 use std::borrow::Cow;
 use std::collections::BTreeMap;
