@@ -16,8 +16,8 @@ use super::header::{parse_header, ElementDecl, Header};
 use super::{Encoding, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind};
 use crate::huge;
 use crate::io::error::{excerpt, IoError, Location};
-use crate::io::number;
 use crate::io::Document;
+use crate::io::{number, quick};
 use crate::FaceList;
 
 /// Parses a whole PLY file.
@@ -625,14 +625,18 @@ impl Body<'_> {
         self.zero_positions(roles, count);
         // Records without properties are empty; there is nothing to read.
         let records = if decl.properties.is_empty() { 0 } else { count };
-        let shape = plain::Shape::of(decl, roles);
-        for i in 0..records {
+        let shape = quick::enabled()
+            .then(|| plain::Shape::of(decl, roles))
+            .flatten();
+        let mut i = 0;
+        while i < records {
             self.skip_blank_lines();
-            if shape
-                .as_ref()
-                .is_some_and(|s| self.plain_record(s, &mut sinks, i))
-            {
-                continue;
+            if let Some(s) = &shape {
+                let read = self.plain_records(s, &mut sinks, i, records);
+                if read > 0 {
+                    i += read;
+                    continue;
+                }
             }
             for (p, sink) in decl.properties.iter().zip(sinks.iter_mut()) {
                 let what = || format!("property `{}` of {} {i} (of {count})", p.name, decl.name);
@@ -641,6 +645,7 @@ impl Body<'_> {
             self.end_of_line(&|| {
                 format!("{} {i} ({} properties)", decl.name, decl.properties.len())
             })?;
+            i += 1;
         }
         Ok(Self::finish_element(decl, count, sinks))
     }
