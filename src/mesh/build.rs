@@ -52,7 +52,7 @@ impl Mesh {
             ..Mesh::default()
         };
         let mut buckets = SideBuckets::new(mesh.positions.len());
-        mesh.push_face_sides(faces, &mut buckets);
+        mesh.push_face_sides(faces, &mut buckets)?;
         buckets.fill(faces);
         mesh.pair_sides(&mut buckets);
         mesh.link_free_halfedges(faces.n_corners());
@@ -72,32 +72,55 @@ impl Mesh {
     /// every vertex at its first side ([`Mesh::anchor_free_halfedges`]
     /// moves the anchors of boundary vertices), counting the sides of each
     /// bucket on the way.
-    fn push_face_sides(&mut self, faces: &FaceList, buckets: &mut SideBuckets) {
+    ///
+    /// # Errors
+    /// The first face with no vertex or an index out of range.
+    fn push_face_sides(
+        &mut self,
+        faces: &FaceList,
+        buckets: &mut SideBuckets,
+    ) -> Result<(), BuildError> {
         for (f, face) in faces.iter().enumerate() {
             // Fixed sizes let the compiler unroll the corner loop.
             match *face {
-                [a, b, c] => self.push_face_corners(f, &[a, b, c], buckets),
-                [a, b, c, d] => self.push_face_corners(f, &[a, b, c, d], buckets),
-                _ => self.push_face_corners(f, face, buckets),
+                [a, b, c] => self.push_face_corners(f, &[a, b, c], buckets)?,
+                [a, b, c, d] => self.push_face_corners(f, &[a, b, c, d], buckets)?,
+                [] => return Err(BuildError::EmptyFace { face: f }),
+                _ => self.push_face_corners(f, face, buckets)?,
             }
         }
         self.flags = vec![0; self.halfedges.len()];
+        Ok(())
     }
 
     #[inline(always)]
-    fn push_face_corners(&mut self, f: usize, face: &[u32], buckets: &mut SideBuckets) {
+    fn push_face_corners(
+        &mut self,
+        f: usize,
+        face: &[u32],
+        buckets: &mut SideBuckets,
+    ) -> Result<(), BuildError> {
         let start = self.halfedges.len() as u32;
         let d = face.len() as u32;
         self.face_start.push(start);
         for (j, &v) in face.iter().enumerate() {
+            let vertices = self.vertex_out.len();
+            let Some(anchor) = self.vertex_out.get_mut(v as usize) else {
+                return Err(BuildError::IndexOutOfRange {
+                    face: f,
+                    corner: j,
+                    index: v,
+                    vertices,
+                });
+            };
             let j = j as u32;
-            let next = if j + 1 == d { 0 } else { j + 1 };
-            let prev = if j == 0 { d - 1 } else { j - 1 };
-            buckets.count(v.min(face[next as usize]));
-            let anchor = &mut self.vertex_out[v as usize];
             if *anchor == NONE {
                 *anchor = start + j;
             }
+            let next = if j + 1 == d { 0 } else { j + 1 };
+            let prev = if j == 0 { d - 1 } else { j - 1 };
+            // In range: `v` is, and the smaller of two vertices is at most `v`.
+            buckets.count(v.min(face[next as usize]));
             self.halfedges.push(HalfEdgeRecord {
                 origin: v,
                 next: start + next,
@@ -107,6 +130,7 @@ impl Mesh {
                 edge: NONE,
             });
         }
+        Ok(())
     }
 
     /// Creates the edges: twins for edges with two sides, free half-edges for
@@ -115,12 +139,12 @@ impl Mesh {
         for lo in 0..buckets.n_buckets() {
             let bucket = buckets.bucket(lo);
             insertion_sort(bucket);
-            for group in bucket.chunk_by(|a, b| a.hi == b.hi) {
+            for group in bucket.chunk_by(|a, b| a.hi() == b.hi()) {
                 let edge = self.edge_rep.len() as u32;
                 self.edge_rep.push(group[0].id());
                 match *group {
                     [lone] => self.attach_free(lone.id(), edge, 0),
-                    [a, b] => self.join_twins(a, b, edge, a.hi == lo as u32),
+                    [a, b] => self.join_twins(a, b, edge, a.hi() == lo as u32),
                     _ => {
                         for s in group {
                             self.attach_free(s.id(), edge, CUT);
@@ -173,22 +197,26 @@ impl Mesh {
     }
 }
 
-/// A face side filed under its smaller vertex: the larger vertex, and the
-/// side id with one bit for its direction.
-#[derive(Clone, Copy)]
-struct Side {
-    hi: u32,
-    /// `side << 1 | 1` when the side leaves the larger vertex: sorting by
-    /// the tag sorts by side id, and pairing reads no face records.
-    tag: u32,
-}
+/// A face side filed under its smaller vertex: the larger vertex in the
+/// high half, and in the low half the *tag*, the side id with one bit for
+/// its direction (`side << 1 | 1` when it leaves the larger vertex). One
+/// integer compare orders sides by (larger vertex, side id), and pairing
+/// reads no face records.
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+struct Side(u64);
 
 impl Side {
+    fn new(hi: u32, tag: u32) -> Self {
+        Side(u64::from(hi) << 32 | u64::from(tag))
+    }
+    fn hi(self) -> u32 {
+        (self.0 >> 32) as u32
+    }
     fn id(self) -> u32 {
-        self.tag >> 1
+        self.0 as u32 >> 1
     }
     fn leaves_hi(self) -> bool {
-        self.tag & 1 == 1
+        self.0 & 1 == 1
     }
 }
 
@@ -226,7 +254,7 @@ impl SideBuckets {
         let slots = &mut sides.spare_capacity_mut()[..faces.n_corners()];
         for_each_side(faces, |tag, lo, hi| {
             let cursor = &mut self.start[lo as usize + 1];
-            slots[*cursor as usize].write(Side { hi, tag });
+            slots[*cursor as usize].write(Side::new(hi, tag));
             *cursor += 1;
         });
         // SAFETY: the counts sum to n_corners and each side was written to
@@ -254,7 +282,7 @@ fn huge_filled(n: usize, value: u32) -> Vec<u32> {
 
 /// Calls `visit(tag, smaller vertex, larger vertex)` for every face side,
 /// in side-id order (side j of a face runs from its corner j to j + 1; the
-/// tag is [`Side::tag`]).
+/// tag is [`Side`]'s).
 fn for_each_side(faces: &FaceList, mut visit: impl FnMut(u32, u32, u32)) {
     let mut side = 0u32;
     for face in faces.iter() {
@@ -278,15 +306,14 @@ fn face_sides(face: &[u32], side: &mut u32, visit: &mut impl FnMut(u32, u32, u32
 
 /// By (larger vertex, side id); buckets average six sides.
 fn insertion_sort(bucket: &mut [Side]) {
-    let key = |s: &Side| (u64::from(s.hi) << 32) | u64::from(s.tag);
     if bucket.len() > 32 {
-        bucket.sort_unstable_by_key(key);
+        bucket.sort_unstable();
         return;
     }
     for i in 1..bucket.len() {
         let s = bucket[i];
         let mut j = i;
-        while j > 0 && key(&bucket[j - 1]) > key(&s) {
+        while j > 0 && bucket[j - 1] > s {
             bucket[j] = bucket[j - 1];
             j -= 1;
         }
@@ -296,7 +323,7 @@ fn insertion_sort(bucket: &mut [Side]) {
 
 fn check_sizes(vertices: usize, faces: &FaceList) -> Result<(), BuildError> {
     // Face sides plus at most as many free half-edges must fit below
-    // u32::MAX; so does `Side::tag`, a side id shifted by one bit.
+    // u32::MAX; so does a `Side`'s tag, a side id shifted by one bit.
     if vertices >= NONE as usize {
         return Err(BuildError::TooLarge {
             what: "the vertex count",
@@ -306,23 +333,6 @@ fn check_sizes(vertices: usize, faces: &FaceList) -> Result<(), BuildError> {
         return Err(BuildError::TooLarge {
             what: "twice the corner count",
         });
-    }
-    for (f, face) in faces.iter().enumerate() {
-        if face.is_empty() {
-            return Err(BuildError::EmptyFace { face: f });
-        }
-        if let Some((corner, &index)) = face
-            .iter()
-            .enumerate()
-            .find(|(_, &i)| i as usize >= vertices)
-        {
-            return Err(BuildError::IndexOutOfRange {
-                face: f,
-                corner,
-                index,
-                vertices,
-            });
-        }
     }
     Ok(())
 }

@@ -168,6 +168,22 @@ fn bad_indices_are_errors() {
         Mesh::from_faces(vec![], &empty).unwrap_err(),
         BuildError::EmptyFace { face: 0 }
     );
+    // The first bad face in order is the one reported, whatever its degree.
+    let faces = FaceList::from_parts(vec![0, 3, 8, 8], vec![0, 1, 2, 0, 1, 2, 9, 3]).unwrap();
+    assert_eq!(
+        Mesh::from_faces(vec![DVec3::ZERO; 4], &faces).unwrap_err(),
+        BuildError::IndexOutOfRange {
+            face: 1,
+            corner: 3,
+            index: 9,
+            vertices: 4
+        }
+    );
+    let faces = FaceList::from_parts(vec![0, 0, 2], vec![0, 7]).unwrap();
+    assert_eq!(
+        Mesh::from_faces(vec![DVec3::ZERO; 4], &faces).unwrap_err(),
+        BuildError::EmptyFace { face: 0 }
+    );
 }
 
 fn grid_positions(n: u32, m: u32) -> Vec<DVec3> {
