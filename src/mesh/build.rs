@@ -47,7 +47,7 @@ impl Mesh {
             vertex_out: huge_filled(positions.len(), NONE),
             positions,
             halfedges: huge::vec_with_capacity(faces.n_corners() + faces.n_corners() / 8),
-            face_start: Vec::with_capacity(faces.len()),
+            face_start: huge::vec_with_capacity(faces.len()),
             edge_rep: huge::vec_with_capacity(faces.n_corners() / 2 + 1),
             ..Mesh::default()
         };
