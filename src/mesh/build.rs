@@ -250,6 +250,8 @@ impl SideBuckets {
         }
         // Bucket lo is filled from start[lo + 1] upward, which then ends
         // where bucket lo + 1 begins: the cursors become the starts.
+        #[cfg(debug_assertions)]
+        let begins = self.start.clone();
         let mut sides = huge::vec_with_capacity(faces.n_corners());
         let slots = &mut sides.spare_capacity_mut()[..faces.n_corners()];
         for_each_side(faces, |tag, lo, hi| {
@@ -257,8 +259,12 @@ impl SideBuckets {
             slots[*cursor as usize].write(Side::new(hi, tag));
             *cursor += 1;
         });
-        // SAFETY: the counts sum to n_corners and each side was written to
-        // its own slot below its bucket's end, so every slot is initialised.
+        // What the SAFETY argument rests on: each bucket got exactly the
+        // sides counted for it, so it ends where the next begins.
+        #[cfg(debug_assertions)]
+        debug_assert!((1..self.start.len() - 1).all(|k| self.start[k] == begins[k + 1]));
+        // SAFETY: the counts sum to n_corners and every bucket's sides went
+        // to its own slots, one each, so every slot is initialised.
         unsafe { sides.set_len(faces.n_corners()) };
         self.start.pop();
         self.sides = sides;
