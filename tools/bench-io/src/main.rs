@@ -1,6 +1,9 @@
 //! Reads and writes a 2-million-triangle torus in every encoding with
-//! chimesh, tobj (OBJ) and ply-rs-bw (PLY), printing medians in MB/s and the
-//! ratios. Files go to the directory given as the first argument.
+//! chimesh, tobj (OBJ) and ply-rs-bw (PLY), printing medians in MB per
+//! CPU-second, chimesh's in both [`Memory`] conditions, and the ratios.
+//! Files go to the directory given as the first argument. For profilers:
+//! `--probe FILE N [warm]` reads FILE N times, `--probe-mesh FILE N [warm]`
+//! also builds the half-edge mesh, each printing its times.
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
