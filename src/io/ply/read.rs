@@ -490,16 +490,11 @@ fn uniform_records<const N: usize, const R: usize, const BIG: bool>(
         if !block.iter().all(|r| usize::from(r[0]) == N) {
             return None;
         }
-        faces.extend(block.iter().map(|r| {
-            std::array::from_fn(|k| {
-                let b = [r[1 + 4 * k], r[2 + 4 * k], r[3 + 4 * k], r[4 + 4 * k]];
-                if BIG {
-                    u32::from_be_bytes(b)
-                } else {
-                    u32::from_le_bytes(b)
-                }
-            })
-        }));
+        faces.extend(
+            block
+                .iter()
+                .map(|r| std::array::from_fn(|k| word(&r[1 + 4 * k..5 + 4 * k], BIG))),
+        );
     }
     Some(faces)
 }
@@ -511,20 +506,16 @@ fn positions(body: &[u8], stride: usize, axes: [(usize, Scalar); 3], big: bool) 
     let f32_xyz = [(0, Scalar::F32), (4, Scalar::F32), (8, Scalar::F32)];
     if stride == 12 && axes == f32_xyz {
         // `float x y z` and nothing else: the most common layout of all.
-        let f = move |b: &[u8; 12], o: usize| {
-            let w = [b[o], b[o + 1], b[o + 2], b[o + 3]];
-            f64::from(if big {
-                f32::from_be_bytes(w)
-            } else {
-                f32::from_le_bytes(w)
-            })
-        };
         let (xyz, _) = body.as_chunks::<12>();
-        out.extend(xyz.iter().map(|b| DVec3::new(f(b, 0), f(b, 4), f(b, 8))));
+        out.extend(
+            xyz.iter()
+                .map(|b| DVec3::new(f32_at(b, 0, big), f32_at(b, 4, big), f32_at(b, 8, big))),
+        );
     } else if axes.iter().all(|a| a.1 == Scalar::F32) {
         let [(ox, _), (oy, _), (oz, _)] = axes;
-        let f32_at = |r: &[u8], o: usize| f64::from(f32::from_bits(word(&r[o..o + 4], big)));
-        out.extend(records.map(|r| DVec3::new(f32_at(r, ox), f32_at(r, oy), f32_at(r, oz))));
+        out.extend(
+            records.map(|r| DVec3::new(f32_at(r, ox, big), f32_at(r, oy, big), f32_at(r, oz, big))),
+        );
     } else {
         out.extend(records.map(|r| {
             let get = |(o, s): (usize, Scalar)| raw_f64(s, &r[o..o + s.size()], big);
@@ -532,6 +523,12 @@ fn positions(body: &[u8], stride: usize, axes: [(usize, Scalar); 3], big: bool) 
         }));
     }
     out
+}
+
+/// The `float` at byte `o` of a record, as f64.
+#[inline(always)]
+fn f32_at(r: &[u8], o: usize, big: bool) -> f64 {
+    f64::from(f32::from_bits(word(&r[o..o + 4], big)))
 }
 
 /// A 4-byte word in the file's byte order.
@@ -753,21 +750,25 @@ impl Body<'_> {
     /// A value of type `t` as f64 (exact for every PLY type), parsed in place.
     #[inline]
     fn ascii_number(&mut self, t: TypeName, what: &dyn Fn() -> String) -> Result<f64, IoError> {
-        self.skip_spaces();
-        match number_token(&self.bytes[self.pos..], t.scalar) {
-            Some((x, n)) => {
-                self.pos += n;
-                Ok(x)
-            }
-            None => Err(self.value_error(t, what)),
-        }
+        self.ascii_token(t, what, number_token)
     }
 
     /// An integer of type `t` (a count or a face index), parsed in place.
     #[inline]
     fn ascii_int(&mut self, t: TypeName, what: &dyn Fn() -> String) -> Result<i64, IoError> {
+        self.ascii_token(t, what, int_token)
+    }
+
+    /// The token `parse` reads after any spaces, the cursor moved past it.
+    #[inline(always)]
+    fn ascii_token<T>(
+        &mut self,
+        t: TypeName,
+        what: &dyn Fn() -> String,
+        parse: impl Fn(&[u8], Scalar) -> Option<(T, usize)>,
+    ) -> Result<T, IoError> {
         self.skip_spaces();
-        match int_token(&self.bytes[self.pos..], t.scalar) {
+        match parse(&self.bytes[self.pos..], t.scalar) {
             Some((x, n)) => {
                 self.pos += n;
                 Ok(x)
