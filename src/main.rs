@@ -13,14 +13,15 @@ fn main() -> ExitCode {
     match cli::run(args) {
         Ok(code) => code,
         Err(err) => {
-            eprintln!("chimesh: {err}");
+            cli::stderr_line(format_args!("chimesh: {err}"));
             ExitCode::from(err.exit_code())
         }
     }
 }
 
-/// Rust ignores SIGPIPE, so `println!` into a closed pipe (`chimesh check f |
-/// head -1`) would panic. A command-line filter should just stop, as C tools do.
+/// Rust ignores SIGPIPE, so a write into a closed pipe (`chimesh check f |
+/// head -1`) would fail with EPIPE and be reported as an error. A command-line
+/// filter should just stop, as C tools do.
 fn restore_sigpipe() {
     #[cfg(unix)]
     // SAFETY: called first thing in main, before any thread exists.

@@ -4,7 +4,7 @@ use std::process::ExitCode;
 use chimesh::canon;
 use chimesh::io;
 
-use super::CliError;
+use super::{CliError, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -17,6 +17,8 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
     let doc = io::read(&args.file)?;
-    print!("{}", canon::document_text(&doc, args.precision));
+    let mut out = Stdout::lock();
+    out.write_str(&canon::document_text(&doc, args.precision))?;
+    out.finish()?;
     Ok(ExitCode::SUCCESS)
 }

@@ -6,7 +6,7 @@ use chimesh::io;
 use chimesh::mesh::MeshProblems;
 use chimesh::Mesh;
 
-use super::CliError;
+use super::{warn, CliError, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -20,43 +20,55 @@ const FIRST: usize = 5;
 /// Exit 0 when clean, 1 when problems were found, 2 when the file is unreadable.
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
     let doc = io::read(&args.file)?;
-    for w in &doc.warnings {
-        eprintln!("chimesh: warning: {w}");
-    }
+    doc.warnings.iter().for_each(warn);
+    let mut out = Stdout::lock();
+    let code = report(&mut out, &args, &doc)?;
+    out.finish()?;
+    Ok(code)
+}
+
+/// Prints the counts and the first problem found at the lowest level that has one:
+/// corners out of range, then the mesh build, then invariants, then defects.
+fn report(out: &mut Stdout, args: &Args, doc: &io::Document) -> Result<ExitCode, CliError> {
     let name = args.file.display();
-    println!(
+    writeln!(
+        out,
         "{name}: {} vertices, {} faces, {} corners",
         doc.positions.len(),
         doc.faces.len(),
         doc.faces.n_corners()
-    );
+    )?;
     let bad = doc.out_of_range_corners();
     if !bad.is_empty() {
         let ids = bad
             .iter()
             .map(|b| format!("f{} corner {} -> v{}", b.face, b.corner, b.index));
-        println!(
+        writeln!(
+            out,
             "out-of-range indices: {} (vertices are v0..v{}) {}",
             bad.len(),
             doc.positions.len() as i64 - 1,
             first(ids)
-        );
+        )?;
         return Ok(ExitCode::from(1));
     }
     let mesh = match doc.to_mesh() {
         Ok(m) => m,
         Err(e) => {
-            println!("cannot build the mesh: {e}");
+            writeln!(out, "cannot build the mesh: {e}")?;
             return Ok(ExitCode::from(1));
         }
     };
     let report = mesh.validate();
     if !report.is_ok() {
-        println!("half-edge invariants broken (a chimesh bug, please report):\n{report}");
+        writeln!(
+            out,
+            "half-edge invariants broken (a chimesh bug, please report):\n{report}"
+        )?;
         return Ok(ExitCode::from(1));
     }
     let problems = mesh.problems();
-    print_problems(&mesh, &problems);
+    print_problems(out, &mesh, &problems)?;
     Ok(ExitCode::from(if problems.is_clean() { 0 } else { 1 }))
 }
 
@@ -70,46 +82,50 @@ fn first<T: Display>(items: impl ExactSizeIterator<Item = T>) -> String {
     }
 }
 
-fn print_problems(mesh: &Mesh, p: &MeshProblems) {
-    let line =
-        |what: &str, n: usize, ids: String| println!("{}", format!("{what}: {n} {ids}").trim_end());
-    line(
-        "degenerate faces",
-        p.degenerate_faces.len(),
-        first(p.degenerate_faces.iter()),
-    );
+fn print_problems(out: &mut Stdout, mesh: &Mesh, p: &MeshProblems) -> Result<(), CliError> {
     let dups = p
         .duplicate_faces
         .iter()
         .map(|d| format!("{} = {}", d.face, d.same_as));
-    line("duplicate faces", p.duplicate_faces.len(), first(dups));
     let edges = |es: &[chimesh::EdgeId]| {
         first(es.iter().map(|&e| {
             let (a, b) = mesh.edge_vertices(e);
             format!("{e} {a}-{b}")
         }))
     };
-    line(
-        "non-manifold edges",
-        p.non_manifold_edges.len(),
-        edges(&p.non_manifold_edges),
-    );
-    line(
-        "non-manifold vertices",
-        p.non_manifold_vertices.len(),
-        first(p.non_manifold_vertices.iter()),
-    );
-    line(
-        "unreferenced vertices",
-        p.unreferenced_vertices.len(),
-        first(p.unreferenced_vertices.iter()),
-    );
-    line(
-        "inconsistently oriented edges",
-        p.inconsistently_oriented_edges.len(),
-        edges(&p.inconsistently_oriented_edges),
-    );
-    if p.is_clean() {
-        println!("no problems found");
+    let rows = [
+        (
+            "degenerate faces",
+            p.degenerate_faces.len(),
+            first(p.degenerate_faces.iter()),
+        ),
+        ("duplicate faces", p.duplicate_faces.len(), first(dups)),
+        (
+            "non-manifold edges",
+            p.non_manifold_edges.len(),
+            edges(&p.non_manifold_edges),
+        ),
+        (
+            "non-manifold vertices",
+            p.non_manifold_vertices.len(),
+            first(p.non_manifold_vertices.iter()),
+        ),
+        (
+            "unreferenced vertices",
+            p.unreferenced_vertices.len(),
+            first(p.unreferenced_vertices.iter()),
+        ),
+        (
+            "inconsistently oriented edges",
+            p.inconsistently_oriented_edges.len(),
+            edges(&p.inconsistently_oriented_edges),
+        ),
+    ];
+    for (what, n, ids) in rows {
+        writeln!(out, "{}", format!("{what}: {n} {ids}").trim_end())?;
     }
+    if p.is_clean() {
+        writeln!(out, "no problems found")?;
+    }
+    Ok(())
 }

@@ -3,7 +3,7 @@ use std::process::ExitCode;
 
 use chimesh::io::{self, Format};
 
-use super::CliError;
+use super::{stderr_line, warn, CliError};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -38,9 +38,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         })?,
     };
     let mut doc = io::read(&args.input)?;
-    for w in &doc.warnings {
-        eprintln!("chimesh: warning: {w}");
-    }
+    doc.warnings.iter().for_each(warn);
     let bad = doc.out_of_range_corners();
     if let Some(b) = bad.first() {
         return Err(refuse(format!(
@@ -59,7 +57,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     }
     let report = io::write(&args.output, &doc, format)?;
     if !report.dropped.is_empty() {
-        eprintln!("dropped: {}", report.dropped.join(", "));
+        stderr_line(format_args!("dropped: {}", report.dropped.join(", ")));
     }
     Ok(ExitCode::SUCCESS)
 }

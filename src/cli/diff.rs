@@ -4,7 +4,7 @@ use std::process::ExitCode;
 use chimesh::canon::{self, DiffOptions, DiffReport, MeshTable};
 use chimesh::io;
 
-use super::CliError;
+use super::{CliError, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -36,84 +36,89 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
             ..DiffOptions::default()
         },
     );
+    let mut out = Stdout::lock();
     if args.json {
         let text = serde_json::to_string_pretty(&report).map_err(|e| CliError::Message {
             message: e.to_string(),
             code: 2,
         })?;
-        println!("{text}");
+        writeln!(out, "{text}")?;
     } else {
-        print_report(&args, &report);
+        print_report(&mut out, &args, &report)?;
     }
+    out.finish()?;
     Ok(ExitCode::from(if report.same { 0 } else { 1 }))
 }
 
-fn print_report(args: &Args, r: &DiffReport) {
+fn print_report(out: &mut Stdout, args: &Args, r: &DiffReport) -> Result<(), CliError> {
     let (a, b) = (args.a.display(), args.b.display());
     if r.same {
-        println!(
+        writeln!(
+            out,
             "same mesh: {} vertices, {} faces",
             r.vertices[0], r.faces[0]
-        );
-        return;
+        )?;
+        return Ok(());
     }
-    println!("A = {a}\nB = {b}");
+    writeln!(out, "A = {a}\nB = {b}")?;
     if r.vertices[0] != r.vertices[1] || r.faces[0] != r.faces[1] {
-        println!(
+        writeln!(
+            out,
             "counts differ: A has {} vertices and {} faces, B has {} and {}",
             r.vertices[0], r.faces[0], r.vertices[1], r.faces[1]
-        );
+        )?;
     }
     for (side, n, list) in [
         ("A", r.unmatched_vertices[0], &r.unmatched_vertices_a),
         ("B", r.unmatched_vertices[1], &r.unmatched_vertices_b),
     ] {
         if n > 0 {
-            println!("{n} vertices of {side} have no match within {}:", args.tol);
+            writeln!(
+                out,
+                "{n} vertices of {side} have no match within {}:",
+                args.tol
+            )?;
             for v in list {
-                println!(
+                writeln!(
+                    out,
                     "  {side} vertex {} at ({}, {}, {})",
                     v.index, v.position[0], v.position[1], v.position[2]
-                );
+                )?;
             }
         }
     }
-    let faces = |label: &str, n: usize, list: &[Vec<u32>]| {
-        if n > 0 {
-            println!("{n} {label}:");
-            for f in list {
-                println!(
-                    "  {}",
-                    f.iter()
-                        .map(|v| v.to_string())
-                        .collect::<Vec<_>>()
-                        .join(" ")
-                );
-            }
+    let face_lists: [(&str, usize, &[Vec<u32>]); 3] = [
+        (
+            "faces only in A (A's canonical vertex numbers)",
+            r.faces_only_in_a_count,
+            &r.faces_only_in_a,
+        ),
+        (
+            "faces only in B (B's canonical vertex numbers)",
+            r.faces_only_in_b_count,
+            &r.faces_only_in_b,
+        ),
+        (
+            "faces of A flipped in B",
+            r.flipped_faces_count,
+            &r.flipped_faces,
+        ),
+    ];
+    for (label, n, list) in face_lists.into_iter().filter(|&(_, n, _)| n > 0) {
+        writeln!(out, "{n} {label}:")?;
+        for f in list {
+            let ids: Vec<String> = f.iter().map(|v| v.to_string()).collect();
+            writeln!(out, "  {}", ids.join(" "))?;
         }
-    };
-    faces(
-        "faces only in A (A's canonical vertex numbers)",
-        r.faces_only_in_a_count,
-        &r.faces_only_in_a,
-    );
-    faces(
-        "faces only in B (B's canonical vertex numbers)",
-        r.faces_only_in_b_count,
-        &r.faces_only_in_b,
-    );
-    faces(
-        "faces of A flipped in B",
-        r.flipped_faces_count,
-        &r.flipped_faces,
-    );
+    }
     for p in &r.properties_only_in_a {
-        println!("only in A: {p}");
+        writeln!(out, "only in A: {p}")?;
     }
     for p in &r.properties_only_in_b {
-        println!("only in B: {p}");
+        writeln!(out, "only in B: {p}")?;
     }
     for p in &r.property_differences {
-        println!("{p}");
+        writeln!(out, "{p}")?;
     }
+    Ok(())
 }

@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use chimesh::io;
 use chimesh::topology::{self, HomologyMethod, TopologyReport};
 
-use super::CliError;
+use super::{warn, CliError, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -20,30 +20,27 @@ pub struct Args {
 /// Exit 0 with the report, 2 when the file cannot be read or built.
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
     let doc = io::read(&args.file)?;
-    for w in &doc.warnings {
-        eprintln!("chimesh: warning: {w}");
-    }
+    doc.warnings.iter().for_each(warn);
     let mesh = doc.to_mesh().map_err(|e| CliError::Message {
         message: format!("{}: cannot build the mesh: {e}", args.file.display()),
         code: 2,
     })?;
     let report = topology::report(&mesh);
+    let mut out = Stdout::lock();
     if args.json {
         let text = serde_json::to_string(&report).map_err(|e| CliError::Message {
             message: format!("cannot encode the report as JSON: {e}"),
             code: 2,
         })?;
-        println!("{text}");
+        writeln!(out, "{text}")?;
     } else {
-        print!("{}", table(&args.file.display().to_string(), &report));
+        out.write_str(&table(&args.file.display().to_string(), &report))?;
         if mesh.n_faces() > 0 {
-            println!("min angle per face, 5° bins:");
-            print!(
-                "{}",
-                chimesh::render::min_angle_histogram(&mesh).to_text(40)
-            );
+            writeln!(out, "min angle per face, 5° bins:")?;
+            out.write_str(&chimesh::render::min_angle_histogram(&mesh).to_text(40))?;
         }
     }
+    out.finish()?;
     Ok(ExitCode::SUCCESS)
 }
 

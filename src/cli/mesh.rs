@@ -1,7 +1,7 @@
 //! `chimesh mesh`: mesh a domain, print the quality summary, write the step
 //! log and output files.
 
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -9,7 +9,7 @@ use chimesh::front::{self, Domain, MeshOptions, MeshOutput, QualityReport, StepK
 use chimesh::io::{self, Format};
 use chimesh::render::{self, PlanarStyle};
 
-use super::CliError;
+use super::{CliError, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -80,14 +80,14 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     if let Some(dir) = &args.frames {
         write_frames(dir, &out, args.every)?;
     }
-    let mut stdout = std::io::stdout().lock();
     let text = if args.json {
         summary_json(&args, &out)
     } else {
         summary_text(&args, &out)
     };
-    // A closed pipe is not an error worth reporting.
-    let _ = stdout.write_all(text.as_bytes());
+    let mut stdout = Stdout::lock();
+    stdout.write_str(&text)?;
+    stdout.finish()?;
     Ok(ExitCode::SUCCESS)
 }
 

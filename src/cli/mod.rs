@@ -7,8 +7,11 @@ mod convert;
 mod diff;
 mod info;
 mod mesh;
+mod output;
 mod surface;
 mod view;
+
+pub use output::{stderr_line, warn, Stdout};
 
 use std::process::ExitCode;
 
@@ -48,13 +51,16 @@ enum Command {
 pub enum CliError {
     #[error(transparent)]
     Io(#[from] chimesh::io::IoError),
+    /// Standard output refused a write: the result is lost, so it is an error.
+    #[error("cannot write to standard output: {0}")]
+    Stdout(#[source] std::io::Error),
     /// A failure explained in words, with its exit code.
     #[error("{message}")]
     Message { message: String, code: u8 },
 }
 
 impl CliError {
-    /// 2 for unreadable input; a message's own code.
+    /// 2 for unreadable input or unwritable output; a message's own code.
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::Message { code, .. } => *code,

@@ -5,7 +5,7 @@ use chimesh::io::{self, Document, Format};
 use chimesh::render::{gluing_svg, view3d_svg, GluingDiagram, ViewStyle};
 use chimesh::surface::{self, Surface, SurfaceKind, SurfaceOptions, DEFAULT_H};
 
-use super::CliError;
+use super::{CliError, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -69,7 +69,8 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         },
     )
     .map_err(|e| refuse(e.to_string()))?;
-    print_summary(&built, args.h);
+    let mut out = Stdout::lock();
+    print_summary(&mut out, &built, args.h)?;
     let mut doc = Document::from_mesh(&built.mesh);
     doc.comments.push(format!(
         "chimesh surface {kind} --h {}{}: {} segments per side",
@@ -84,8 +85,9 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
             }
             Output::Svg => io::write_atomic(path, svg(&built, args.flat)?.as_bytes())?,
         }
-        println!("wrote {}", path.display());
+        writeln!(out, "wrote {}", path.display())?;
     }
+    out.finish()?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -111,32 +113,39 @@ fn svg(s: &Surface, flat: bool) -> Result<String, CliError> {
     gluing_svg(&square, &diagram).map_err(|e| refuse(e.to_string()))
 }
 
-fn print_summary(s: &Surface, h: f64) {
+fn print_summary(out: &mut Stdout, s: &Surface, h: f64) -> Result<(), CliError> {
     let m = &s.mesh;
     let seams = m
         .edges()
         .filter(|&e| m.edge_face_count(e) == 2 && m.is_twin_flipped(m.edge_halfedge(e)))
         .count();
-    println!(
+    writeln!(
+        out,
         "{} from the unit square: h = {h}, {} segments per side ({})",
         s.kind.title(),
         s.n,
         surface::default_mesher().name()
-    );
-    println!(
+    )?;
+    writeln!(
+        out,
         "vertices {}  edges {}  faces {}  χ = {}  boundary loops {}",
         m.n_vertices(),
         m.n_edges(),
         m.n_faces(),
         m.euler_characteristic(),
         m.boundary_loops().len()
-    );
-    println!("orientation-reversing seam edges (flipped twins): {seams}");
+    )?;
+    writeln!(
+        out,
+        "orientation-reversing seam edges (flipped twins): {seams}"
+    )?;
     let c = &s.corners;
     if c.flips + c.splits + c.fold_splits > 0 {
-        println!(
+        writeln!(
+            out,
             "corner treatment: {} edge flips, {} corner splits, {} fold splits",
             c.flips, c.splits, c.fold_splits
-        );
+        )?;
     }
+    Ok(())
 }

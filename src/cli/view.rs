@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use chimesh::io;
 use chimesh::render::{self, PlanarStyle, Projection, ViewStyle};
 
-use super::CliError;
+use super::{warn, CliError, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -55,9 +55,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         ));
     }
     let doc = io::read(&args.file)?;
-    for w in &doc.warnings {
-        eprintln!("chimesh: warning: {w}");
-    }
+    doc.warnings.iter().for_each(warn);
     let mesh = doc
         .to_mesh()
         .map_err(|e| refuse(format!("{}: {e}", args.file.display())))?;
@@ -67,11 +65,11 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         .map(|n| n.to_string_lossy().into_owned());
     let svg = if args.flat {
         if args.label && mesh.n_faces() > render::planar::LABEL_FACE_LIMIT {
-            eprintln!(
-                "chimesh: warning: {} faces: labels are drawn only up to {}",
+            warn(format_args!(
+                "{} faces: labels are drawn only up to {}",
                 mesh.n_faces(),
                 render::planar::LABEL_FACE_LIMIT
-            );
+            ));
         }
         render::planar_svg(
             &mesh,
@@ -96,6 +94,13 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         render::view3d_svg(&mesh, &style)
     };
     io::write_atomic(&args.output, svg.as_bytes())?;
-    println!("wrote {} ({} faces)", args.output.display(), mesh.n_faces());
+    let mut out = Stdout::lock();
+    writeln!(
+        out,
+        "wrote {} ({} faces)",
+        args.output.display(),
+        mesh.n_faces()
+    )?;
+    out.finish()?;
     Ok(ExitCode::SUCCESS)
 }
