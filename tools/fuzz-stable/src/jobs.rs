@@ -78,6 +78,15 @@ pub fn jobs_for(mutant: &Path, seed: &Path, out: &Path) -> Vec<Job> {
     jobs
 }
 
+/// `check` on the file a `convert` job wrote.
+pub fn reread_job(convert: &Job) -> Option<Job> {
+    if !COMMANDS[convert.command].starts_with("convert") {
+        return None;
+    }
+    let (_, output) = convert.writes.as_ref()?;
+    Some(job("check", &[Path::new("check"), output]))
+}
+
 /// A failure: `kind` groups runs of the same bug, `detail` says what happened.
 pub struct Failure {
     pub kind: String,

@@ -288,13 +288,19 @@ impl Session {
             run = exec::run(bin, &job.args, &self.config.limits, limit, &stderr)?;
         }
         self.runs += 1;
-        let left = take_files(job)?;
-        let failure = jobs::judge(job, &run, &left).map(|mut f| {
+        let left = list_files(job)?;
+        let mut failure = jobs::judge(job, &run, &left).map(|mut f| {
             if run.ending == Ending::TimedOut {
                 f.detail = format!("no exit within {limit:?}, twice");
             }
             f
         });
+        if failure.is_none() && run.ending == Ending::Exit(0) {
+            failure = self.reread(job)?;
+        }
+        for f in &left {
+            std::fs::remove_file(f)?;
+        }
         let stats = &mut self.stats[job.command];
         if failure.is_some() {
             stats.failures += 1;
@@ -303,6 +309,37 @@ impl Session {
             stats.record(&run);
         }
         Ok(failure)
+    }
+
+    /// A file `convert` wrote must read back: `check` on it may find
+    /// problems (exit 1) but must not refuse it (exit 2) or fail otherwise.
+    fn reread(&mut self, job: &Job) -> std::io::Result<Option<Failure>> {
+        let Some(check) = jobs::reread_job(job) else {
+            return Ok(None);
+        };
+        let limit = self.stats[check.command].limit();
+        let stderr = self.work.join("stderr");
+        let run = exec::run(
+            &self.config.bin,
+            &check.args,
+            &self.config.limits,
+            limit,
+            &stderr,
+        )?;
+        self.runs += 1;
+        let failure = jobs::judge(&check, &run, &[]).or_else(|| {
+            (run.ending == Ending::Exit(2)).then(|| Failure {
+                kind: "check: refuses it".into(),
+                detail: run.stderr.lines().next().unwrap_or("").to_string(),
+            })
+        });
+        Ok(failure.map(|f| Failure {
+            kind: format!(
+                "{}: its output, read back by {}",
+                COMMANDS[job.command], f.kind
+            ),
+            detail: f.detail,
+        }))
     }
 
     /// Saves the first mutant of each kind of failure with its description.
@@ -382,8 +419,8 @@ impl Session {
     }
 }
 
-/// The files a job left in its output directory, which is emptied for the next job.
-fn take_files(job: &Job) -> std::io::Result<Vec<PathBuf>> {
+/// The files a job left in its output directory.
+fn list_files(job: &Job) -> std::io::Result<Vec<PathBuf>> {
     let Some((dir, _)) = &job.writes else {
         return Ok(Vec::new());
     };
@@ -391,8 +428,5 @@ fn take_files(job: &Job) -> std::io::Result<Vec<PathBuf>> {
         .filter_map(|e| e.ok().map(|e| e.path()))
         .collect();
     files.sort();
-    for f in &files {
-        std::fs::remove_file(f)?;
-    }
     Ok(files)
 }

@@ -36,16 +36,18 @@ pub fn mutate(seed: &[u8], others: &[&[u8]], rng: &mut Rng) -> Mutant {
 /// One mutation, chosen by weight; a structural one that finds nothing to
 /// edit (no header in an OBJ) falls back to a bit flip.
 fn mutate_once(b: &mut Vec<u8>, others: &[&[u8]], rng: &mut Rng) -> String {
-    let structural = match rng.below(16) {
+    let structural = match rng.below(20) {
         0..=2 => edit_number(b, rng),
         3 => swap_format(b, rng),
         4 => edit_type(b, rng),
         5 => duplicate_line(b, rng),
         6 => delete_line(b, rng),
-        7 => splice(b, others, rng),
-        8 => Some(truncate(b, rng)),
-        9 | 10 => Some(insert_byte(b, rng)),
-        11 | 12 => Some(delete_bytes(b, rng)),
+        7 => copy_line(b, rng),
+        8 => stretch_face(b, rng),
+        9 | 10 => splice(b, others, rng),
+        11 => Some(truncate(b, rng)),
+        12 | 13 => Some(insert_byte(b, rng)),
+        14 | 15 => Some(delete_bytes(b, rng)),
         _ => None,
     };
     structural.unwrap_or_else(|| flip_bit(b, rng))
@@ -77,8 +79,7 @@ fn insert_byte(b: &mut Vec<u8>, rng: &mut Rng) -> String {
 
 fn delete_bytes(b: &mut Vec<u8>, rng: &mut Rng) -> String {
     let at = rng.below(b.len());
-    let most = if rng.one_in(4) { 64 } else { 2 };
-    let len = (1 + rng.below(most)).min(b.len() - at.min(b.len()));
+    let len = rng.count(2, 64, 4).min(b.len() - at.min(b.len()));
     b.drain(at..at + len);
     format!("delete {len} bytes at {at}")
 }
@@ -125,10 +126,12 @@ fn lines(b: &[u8]) -> Vec<(usize, usize)> {
     out
 }
 
+/// Repeats a line: a few times, or (one time in eight) thousands of times,
+/// where anything quadratic in the number of equal elements shows.
 fn duplicate_line(b: &mut Vec<u8>, rng: &mut Rng) -> Option<String> {
     let ls = lines(b);
     let &(s, e) = ls.get(rng.below(ls.len()))?;
-    let copies = 1 + rng.below(3);
+    let copies = rng.count(3, 3000, 8);
     let mut line = b[s..e].to_vec();
     line.push(b'\n');
     let at = (e + 1).min(b.len());
@@ -142,6 +145,50 @@ fn delete_line(b: &mut Vec<u8>, rng: &mut Rng) -> Option<String> {
     let &(s, e) = ls.get(rng.below(ls.len()))?;
     b.drain(s..(e + 1).min(b.len()));
     Some(format!("delete the line at byte {s}"))
+}
+
+/// Copies a line to the start of another: a face among the vertices, a
+/// vertex among the faces, a header line into the body.
+fn copy_line(b: &mut Vec<u8>, rng: &mut Rng) -> Option<String> {
+    let ls = lines(b);
+    let &(s, e) = ls.get(rng.below(ls.len()))?;
+    let &(to, _) = ls.get(rng.below(ls.len()))?;
+    let mut line = b[s..e].to_vec();
+    line.push(b'\n');
+    b.splice(to..to, line);
+    Some(format!("copy the line at byte {s} to byte {to}"))
+}
+
+/// Repeats the corner list of a face k times: `f 1 2 3` becomes
+/// `f 1 2 3 1 2 3 …`, and an ascii PLY `3 0 1 2` becomes `3k 0 1 2 0 1 2 …`.
+/// Periodic faces of many corners are where canonical rotation can go
+/// quadratic.
+fn stretch_face(b: &mut Vec<u8>, rng: &mut Rng) -> Option<String> {
+    let faces: Vec<(usize, usize)> = lines(b)
+        .into_iter()
+        .filter(|&(s, e)| b[s..e].starts_with(b"f ") || ply_list_line(&b[s..e]).is_some())
+        .collect();
+    let &(s, e) = faces.get(rng.below(faces.len()))?;
+    let k = 1 + rng.count(8, 10_000, 4);
+    let line = String::from_utf8_lossy(&b[s..e]).into_owned();
+    let words: Vec<&str> = line.split_whitespace().collect();
+    let (head, corners) = match ply_list_line(&b[s..e]) {
+        Some(n) => ((n * k).to_string(), &words[1..]),
+        None => ("f".to_string(), &words[1..]),
+    };
+    let body = corners.join(" ");
+    let stretched = format!("{head}{}", format!(" {body}").repeat(k));
+    b.splice(s..e, stretched.into_bytes());
+    Some(format!("stretch the face at byte {s} {k} times"))
+}
+
+/// `n` when a line is `n i1 … in` with n ≥ 3 integers (an ascii PLY face).
+fn ply_list_line(line: &[u8]) -> Option<usize> {
+    let text = std::str::from_utf8(line).ok()?;
+    let words: Vec<&str> = text.split_whitespace().collect();
+    let n: usize = words.first()?.parse().ok()?;
+    let all_ints = words.iter().all(|w| w.parse::<i64>().is_ok());
+    (n >= 3 && words.len() == n + 1 && all_ints).then_some(n)
 }
 
 /// Lines that start with `prefix`, as byte ranges.
@@ -251,7 +298,7 @@ fn edit_number(b: &mut Vec<u8>, rng: &mut Rng) -> Option<String> {
     Some(format!("number {}", replace(b, span, with.as_bytes())))
 }
 
-/// Off-by-one and sign changes, type boundaries, and tokens that are not
+/// Off-by-one and sign changes, another small index, type boundaries, and tokens that are not
 /// integers at all. No mid-sized magnitudes (hundreds to tens of
 /// thousands): in a .poly coordinate they ask the mesher for a legitimately
 /// huge mesh, which is slow by right, not by bug.
@@ -273,11 +320,14 @@ fn new_number(old: i128, rng: &mut Rng) -> String {
         "-0",
         "",
     ];
-    match rng.below(6) {
+    match rng.below(8) {
         0 => old.saturating_add(1).to_string(),
         1 => old.saturating_sub(1).to_string(),
         2 => old.saturating_neg().to_string(),
         3 => old.saturating_mul(2).to_string(),
+        // Another index of the same file, most likely: new topology
+        // (pinches, duplicates, degenerate faces) that still reads.
+        4 | 5 => rng.below(old.clamp(4, 64) as usize + 1).to_string(),
         _ => rng.pick(FIXED).to_string(),
     }
 }

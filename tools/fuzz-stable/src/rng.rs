@@ -33,6 +33,13 @@ impl Rng {
         self.below(n) == 0
     }
 
+    /// In `1..=few`, or one time in `rarely` in `1..=many`: mostly small
+    /// edits, now and then a large one.
+    pub fn count(&mut self, few: usize, many: usize, rarely: usize) -> usize {
+        let most = if self.one_in(rarely) { many } else { few };
+        1 + self.below(most)
+    }
+
     pub fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
         &items[self.below(items.len())]
     }
