@@ -3,19 +3,35 @@
 
 mod cli;
 
+use std::io::Write;
 use std::process::ExitCode;
 
 use clap::Parser;
 
 fn main() -> ExitCode {
     restore_sigpipe();
-    let args = cli::Cli::parse();
-    match cli::run(args) {
+    let outcome = match cli::Cli::try_parse() {
+        Ok(args) => cli::run(args),
+        Err(e) => clap_outcome(&e),
+    };
+    match outcome {
         Ok(code) => code,
         Err(err) => {
             cli::stderr_line(format_args!("chimesh: {err}"));
             ExitCode::from(err.exit_code())
         }
+    }
+}
+
+/// `--help`, `--version` and usage errors, printed as clap's own `exit`
+/// prints them, except that a help or version text lost on a failing stdout
+/// is an error like any other command's lost output.
+fn clap_outcome(e: &clap::Error) -> Result<ExitCode, cli::CliError> {
+    let printed = e.print().and_then(|()| std::io::stdout().flush());
+    match printed {
+        Err(err) if !e.use_stderr() => Err(cli::CliError::Stdout(err)),
+        // A usage error that cannot be shown still exits 2.
+        _ => Ok(ExitCode::from(e.exit_code() as u8)),
     }
 }
 

@@ -42,9 +42,12 @@ fn assert_no_panic(args: &[&str], out: &Output) {
     );
 }
 
-/// Every command that prints a result, with arguments that succeed.
+/// Every command that prints a result, with arguments that succeed, and
+/// the help and version texts.
 fn printing_commands(svg: &str) -> Vec<Vec<String>> {
-    let cmds: [&[&str]; 11] = [
+    let cmds: [&[&str]; 13] = [
+        &["--version"],
+        &["mesh", "--help"],
         &["mesh", "square", "--h", "0.25"],
         &["mesh", "square", "--h", "0.25", "--json"],
         &["surface", "torus", "--h", "0.25"],
@@ -53,8 +56,16 @@ fn printing_commands(svg: &str) -> Vec<Vec<String>> {
         &["check", "fixtures/topology/torus.ply"],
         &["check", "fixtures/topology/defect-book.obj"],
         &["canon", "fixtures/topology/torus.ply"],
-        &["diff", "fixtures/topology/torus.ply", "fixtures/topology/torus.ply"],
-        &["diff", "fixtures/topology/torus.ply", "fixtures/topology/klein.ply"],
+        &[
+            "diff",
+            "fixtures/topology/torus.ply",
+            "fixtures/topology/torus.ply",
+        ],
+        &[
+            "diff",
+            "fixtures/topology/torus.ply",
+            "fixtures/topology/klein.ply",
+        ],
         &["view", "fixtures/topology/torus.ply", "-o", svg],
     ];
     cmds.iter()
@@ -102,10 +113,16 @@ fn convert_needs_no_stdout() {
 #[test]
 fn a_full_stderr_changes_no_exit_code() {
     let cases: [(&[&str], i32); 4] = [
-        (&["check", "fixtures/io/polygons-lines-groups-materials.obj"], 0),
+        (
+            &["check", "fixtures/io/polygons-lines-groups-materials.obj"],
+            0,
+        ),
         (&["check", "fixtures/io/err-garbage.ply"], 2),
         (&["canon", "no-such-file.ply"], 2),
-        (&["diff", "fixtures/topology/torus.ply", "--tol", "-1", "x"], 2),
+        (
+            &["diff", "fixtures/topology/torus.ply", "--tol", "-1", "x"],
+            2,
+        ),
     ];
     for (args, code) in cases {
         let out = run_with(args, Stdio::null(), full());
