@@ -15,8 +15,10 @@ pub const COMMANDS: &[&str] = &[
     "convert-ply-be",
     "convert-obj",
     "canon",
+    "canon-p1",
     "diff-self",
     "diff-seed",
+    "diff-tol",
     "view",
     "mesh",
 ];
@@ -54,8 +56,14 @@ pub fn jobs_for(mutant: &Path, seed: &Path, out: &Path) -> Vec<Job> {
         job("info", &[p("info"), mutant]),
         job("info-json", &[p("info"), p("--json"), mutant]),
         job("canon", &[p("canon"), mutant]),
+        // One significant digit: most vertices tie on the sort key, and the
+        // exact and neighbour tie-breaks do the work.
+        job("canon-p1", &[p("canon"), p("--precision"), p("1"), mutant]),
         job("diff-self", &[p("diff"), mutant, mutant]),
         job("diff-seed", &[p("diff"), mutant, seed]),
+        // A tolerance as large as the fixtures: every vertex is a candidate
+        // match of every other.
+        job("diff-tol", &[p("diff"), p("--tol"), p("10"), mutant, seed]),
     ];
     for (to, name) in [
         ("ply", "c.ply"),

@@ -229,7 +229,7 @@ impl Session {
     /// Makes mutant `index` and runs every job on it.
     fn one_mutant(&mut self, index: u64) -> std::io::Result<()> {
         let (m, seed) = self.make(index);
-        let ext = seed.extension().unwrap_or_default().to_string_lossy();
+        let ext = mutant_extension(&seed, &mut Rng::for_mutant(!self.config.seed, index));
         let file = self.work.join(format!("mutant.{ext}"));
         std::fs::write(&file, &m.bytes)?;
         let origin = format!(
@@ -416,6 +416,17 @@ impl Session {
         for (kind, f) in &self.found {
             println!("  {kind}: {} runs, e.g. {}", f.runs, f.saved.display());
         }
+    }
+}
+
+/// The seed's extension, or one time in sixteen the other mesh format's:
+/// what a reader does with the wrong format.
+fn mutant_extension(seed: &Path, rng: &mut Rng) -> String {
+    let ext = seed.extension().unwrap_or_default().to_string_lossy();
+    match &*ext {
+        "ply" if rng.one_in(16) => "obj".into(),
+        "obj" if rng.one_in(16) => "ply".into(),
+        _ => ext.into_owned(),
     }
 }
 
