@@ -118,6 +118,12 @@ fn load_seeds(root: &Path) -> std::io::Result<Vec<Seed>> {
     Ok(seeds)
 }
 
+impl Seed {
+    fn is_domain(&self) -> bool {
+        self.path.extension().is_some_and(|e| e == "poly")
+    }
+}
+
 /// Per command: how runs ended, and their durations for the median.
 #[derive(Default)]
 struct CommandStats {
@@ -265,14 +271,19 @@ impl Session {
         )
     }
 
-    /// A seed, three times in four one that reads without error: mutating a
-    /// file that is refused anyway mostly tests the same early check again.
+    /// A seed: a domain one time in four (there are few, and a mutant of
+    /// one costs a single run), a mesh file otherwise; within either, three
+    /// times in four one that reads without error: mutating a file that is
+    /// refused anyway mostly tests the same early check again.
     fn pick_seed(&self, rng: &mut Rng) -> &Seed {
-        let valid: Vec<&Seed> = self.seeds.iter().filter(|s| !s.refused).collect();
-        if !valid.is_empty() && !rng.one_in(4) {
-            return valid[rng.below(valid.len())];
+        let domain = rng.one_in(4);
+        let valid = !rng.one_in(4);
+        let fits = |s: &&Seed| s.is_domain() == domain && (!valid || !s.refused);
+        let pool: Vec<&Seed> = self.seeds.iter().filter(fits).collect();
+        if pool.is_empty() {
+            return &self.seeds[rng.below(self.seeds.len())];
         }
-        &self.seeds[rng.below(self.seeds.len())]
+        pool[rng.below(pool.len())]
     }
 
     /// Runs a job (twice when it timed out: a busy machine must not pass
