@@ -15,16 +15,27 @@ fn canon_or_error(path: &Path) -> String {
     }
 }
 
+/// The fuzzer's finds (fixtures/fuzz/) are mutated garbage whose canonical
+/// text says little, and the pending ones are slow or wrong by definition;
+/// tests/fault_cli.rs runs every command on them instead.
+fn is_fuzz_find(path: &Path) -> bool {
+    path.starts_with(concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/fuzz"))
+}
+
 #[test]
 fn canon_of_every_ply_fixture() {
     insta::glob!("../fixtures", "**/*.ply", |path| {
-        insta::assert_snapshot!(canon_or_error(path));
+        if !is_fuzz_find(path) {
+            insta::assert_snapshot!(canon_or_error(path));
+        }
     });
 }
 
 #[test]
 fn canon_of_every_obj_fixture() {
     insta::glob!("../fixtures", "**/*.obj", |path| {
-        insta::assert_snapshot!(canon_or_error(path));
+        if !is_fuzz_find(path) {
+            insta::assert_snapshot!(canon_or_error(path));
+        }
     });
 }
