@@ -44,7 +44,8 @@ fn mutate_once(b: &mut Vec<u8>, others: &[&[u8]], rng: &mut Rng) -> String {
         6 => delete_line(b, rng),
         7 => copy_line(b, rng),
         8 => stretch_face(b, rng),
-        9 | 10 => splice(b, others, rng),
+        9 => splice(b, others, rng),
+        10 => Some(overwrite_word(b, rng)),
         11 => Some(truncate(b, rng)),
         12 | 13 => Some(insert_byte(b, rng)),
         14 | 15 => Some(delete_bytes(b, rng)),
@@ -65,6 +66,34 @@ fn flip_bit(b: &mut [u8], rng: &mut Rng) -> String {
 
 /// Bytes that change the meaning of text formats, and a few binary extremes.
 const INTERESTING_BYTES: &[u8] = b"\n\r \t-+.0159eE#/\\\0\xff\x80";
+
+/// Binary words a body field could hold at its limits: zero, all ones, the
+/// signed extremes, and float NaN and infinity, little- and big-endian.
+const WORDS: &[&[u8]] = &[
+    &[0, 0, 0, 0],
+    &[0xff, 0xff, 0xff, 0xff],
+    &[0xff, 0xff, 0xff, 0x7f],
+    &[0x7f, 0xff, 0xff, 0xff],
+    &[0, 0, 0, 0x80],
+    &[0x80, 0, 0, 0],
+    &[0, 0, 0xc0, 0x7f],
+    &[0x7f, 0xc0, 0, 0],
+    &[0, 0, 0x80, 0x7f],
+    &[0x7f, 0x80, 0, 0],
+    &[0xff],
+    &[0x80],
+    &[0xff, 0xff],
+];
+
+/// Overwrites bytes with such a word: a binary PLY's list count, index or
+/// coordinate at an extreme (a bit flip seldom gets there).
+fn overwrite_word(b: &mut Vec<u8>, rng: &mut Rng) -> String {
+    let word = *rng.pick(WORDS);
+    let at = rng.below(b.len() + 1);
+    let end = (at + word.len()).min(b.len());
+    b.splice(at..end, word.iter().copied());
+    format!("overwrite with {word:02x?} at {at}")
+}
 
 fn insert_byte(b: &mut Vec<u8>, rng: &mut Rng) -> String {
     let at = rng.below(b.len() + 1);
