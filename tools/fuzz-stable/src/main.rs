@@ -1,9 +1,10 @@
 //! fuzz-stable: mutates the fixtures and runs every chimesh command that
 //! takes a file on each mutant, under time and memory limits. A panic, a
 //! signal, an exit code outside {0, 1, 2}, a hang (past 10× the command's
-//! median, at least a second), a file that differs from itself, or output
-//! left behind by a failed write is a failure: the mutant is saved with a
-//! one-line description, and the exit code is 1.
+//! median, at least a second, seen twice), a file that differs from itself,
+//! a converted file that chimesh refuses to read back, or output left behind
+//! by a failed write is a failure: the first mutant of each kind is saved
+//! with a one-line description, and the exit code is 1.
 //!
 //! Usage: fuzz-stable --root REPO [--bin CHIMESH] [--seconds 60] [--seed 1]
 //!        [--out DIR] [--mutants N] [--only I] [--mem-mib 2048]
@@ -60,7 +61,9 @@ fn parse_args() -> Result<Config, String> {
             .map(PathBuf::from)
             .unwrap_or_else(|| root.join("fuzz-out")),
         seconds: num("seconds", "60")?,
-        seed: num("seed", "1")? as u64,
+        seed: int("seed")
+            .map_err(|e| format!("--seed: {e}"))?
+            .unwrap_or(1),
         mutants: int("mutants").map_err(|e| format!("--mutants: {e}"))?,
         only: int("only").map_err(|e| format!("--only: {e}"))?,
         limits: Limits {
