@@ -168,3 +168,81 @@ fn check_an_unreadable_file_exits_2() {
     );
     insta::assert_snapshot!("missing", outcome(&chimesh(&["check", "no-such-file.ply"])));
 }
+
+/// Writes `bytes` as `name` in a fresh directory and runs chimesh there.
+fn chimesh_on(name: &str, bytes: &[u8], args: &[&str]) -> (tempfile::TempDir, Output) {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join(name), bytes).unwrap();
+    let out = common::chimesh_in(dir.path(), args);
+    (dir, out)
+}
+
+/// Vertices 0..3 and faces (0 1 2) and (0 1 9), in ascii or little-endian binary.
+fn ply_with_bad_face(binary: bool) -> Vec<u8> {
+    let format = if binary {
+        "binary_little_endian"
+    } else {
+        "ascii"
+    };
+    let mut b = format!(
+        "ply\nformat {format} 1.0\nelement vertex 3\nproperty float x\nproperty float y\n\
+         property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n"
+    )
+    .into_bytes();
+    let faces: [[i32; 3]; 2] = [[0, 1, 2], [0, 1, 9]];
+    if binary {
+        (0..9).for_each(|i| b.extend((i as f32).to_le_bytes()));
+        for f in faces {
+            b.push(3);
+            f.iter().for_each(|v| b.extend(v.to_le_bytes()));
+        }
+    } else {
+        b.extend(b"0 0 0\n\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 9\n");
+    }
+    b
+}
+
+#[test]
+fn an_out_of_range_index_is_placed_at_its_line_or_byte() {
+    let cases: [(&str, Vec<u8>, &str); 3] = [
+        (
+            "a.ply",
+            ply_with_bad_face(false),
+            "a.ply: line 15: face 1 corner 2",
+        ),
+        // Header 169 bytes, 36 of positions, one 13-byte face.
+        (
+            "b.ply",
+            ply_with_bad_face(true),
+            "b.ply: byte 218: face 1 corner 2",
+        ),
+        (
+            "c.obj",
+            b"v 0 0 0\nv 1 0 0\n# c\nv 0 1 0\nf 1 2 3\n\nf 1 2 \\\n 10\n".to_vec(),
+            "c.obj: line 7: face 1 corner 2",
+        ),
+    ];
+    for (name, bytes, expected) in cases {
+        let (dir, out) = chimesh_on(name, &bytes, &["convert", name, "out.obj"]);
+        assert_eq!(out.status.code(), Some(2), "{}", outcome(&out));
+        assert!(text(&out.stderr).contains(expected), "{}", outcome(&out));
+        assert!(!dir.path().join("out.obj").exists());
+        let check = common::chimesh_in(dir.path(), &["check", name]);
+        let place = expected.split(": face").next().unwrap().replace(": ", " ");
+        assert!(text(&check.stdout).contains(&place), "{}", outcome(&check));
+    }
+}
+
+#[test]
+fn a_face_without_vertices_is_placed_at_its_line() {
+    let ply = b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n\
+                property float z\nelement face 2\nproperty list uchar int vertex_indices\n\
+                end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n";
+    let (_dir, out) = chimesh_on("e.ply", ply, &["info", "e.ply"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("e.ply: line 14: face 1 has no vertices"),
+        "{}",
+        outcome(&out)
+    );
+}

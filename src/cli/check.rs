@@ -35,8 +35,11 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         let ids = bad
             .iter()
             .map(|b| format!("f{} corner {} -> v{}", b.face, b.corner, b.index));
+        let place = io::face_location(&args.file, bad[0].face)
+            .map(|at| format!(", the first at {name} {at}"))
+            .unwrap_or_default();
         println!(
-            "out-of-range indices: {} (vertices are v0..v{}) {}",
+            "out-of-range indices: {} (vertices are v0..v{}) {}{place}",
             bad.len(),
             doc.positions.len() as i64 - 1,
             first(ids)
@@ -46,7 +49,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     let mesh = match doc.to_mesh() {
         Ok(m) => m,
         Err(e) => {
-            println!("cannot build the mesh: {e}");
+            println!("cannot build the mesh: {}", io::placed(&args.file, e));
             return Ok(ExitCode::from(1));
         }
     };

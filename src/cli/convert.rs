@@ -43,19 +43,14 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     }
     let bad = doc.out_of_range_corners();
     if let Some(b) = bad.first() {
+        let error = io::placed(&args.input, b.error(doc.positions.len()));
         return Err(refuse(format!(
-            "{}: face {} corner {} refers to vertex {}, but there are only {} vertices ({} such corners); nothing written",
-            args.input.display(),
-            b.face,
-            b.corner,
-            b.index,
-            doc.positions.len(),
+            "{error} ({} such corners); nothing written",
             bad.len()
         )));
     }
     if args.triangulate {
-        doc =
-            io::triangulate(&doc).map_err(|e| refuse(format!("{}: {e}", args.input.display())))?;
+        doc = io::triangulate(&doc).map_err(|e| io::placed(&args.input, e))?;
     }
     let report = io::write(&args.output, &doc, format)?;
     if !report.dropped.is_empty() {

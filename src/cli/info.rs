@@ -23,10 +23,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     for w in &doc.warnings {
         eprintln!("chimesh: warning: {w}");
     }
-    let mesh = doc.to_mesh().map_err(|e| CliError::Message {
-        message: format!("{}: cannot build the mesh: {e}", args.file.display()),
-        code: 2,
-    })?;
+    let mesh = doc.to_mesh().map_err(|e| io::placed(&args.file, e))?;
     let report = topology::report(&mesh);
     if args.json {
         let text = serde_json::to_string(&report).map_err(|e| CliError::Message {

@@ -58,9 +58,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     for w in &doc.warnings {
         eprintln!("chimesh: warning: {w}");
     }
-    let mesh = doc
-        .to_mesh()
-        .map_err(|e| refuse(format!("{}: {e}", args.file.display())))?;
+    let mesh = doc.to_mesh().map_err(|e| io::placed(&args.file, e))?;
     let title = args
         .file
         .file_name()

@@ -16,6 +16,18 @@ pub struct BadCorner {
     pub index: u32,
 }
 
+impl BadCorner {
+    /// The error building a mesh of `vertices` vertices would give for this corner.
+    pub fn error(self, vertices: usize) -> BuildError {
+        BuildError::IndexOutOfRange {
+            face: self.face,
+            corner: self.corner,
+            index: self.index,
+            vertices,
+        }
+    }
+}
+
 /// A mesh file's contents. Positions alone define connectivity; the PLY
 /// table and the OBJ data keep the rest so that writing back loses nothing.
 #[derive(Clone, Debug, Default, PartialEq)]

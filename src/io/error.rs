@@ -19,8 +19,15 @@ impl fmt::Display for Location {
     }
 }
 
+/// `"line 3: "`, `"byte 40: "`, or nothing when the place is unknown (a
+/// stream that cannot be read again, a document built in memory).
+fn place(at: &Option<Location>) -> String {
+    at.map(|a| format!("{a}: ")).unwrap_or_default()
+}
+
 /// Why a mesh file could not be read or written.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum IoError {
     #[error("{file}: cannot read: {source}")]
     Read {
@@ -44,18 +51,32 @@ pub enum IoError {
         found: String,
     },
     #[error(
-        "{file}: the header declares {count} `{element}` elements of at least {min_bytes} bytes each, \
-         but only {available} bytes follow"
+        "{file}: byte {at}: the header declares {count} `{element}` elements of at least \
+         {min_bytes} bytes each, but only {available} bytes follow"
     )]
     TooManyElements {
         file: String,
+        /// Where the element's data would start.
+        at: usize,
         element: String,
         count: u64,
         min_bytes: usize,
         available: usize,
     },
-    #[error("{file}: {message}")]
-    Invalid { file: String, message: String },
+    #[error("{file}: {}{message}", place(.at))]
+    Invalid {
+        file: String,
+        at: Option<Location>,
+        message: String,
+    },
+    /// The file parsed, but its faces do not make a mesh; `at` is where the
+    /// face the error names sits in the file.
+    #[error("{file}: {}{source}", place(.at))]
+    Build {
+        file: String,
+        at: Option<Location>,
+        source: crate::mesh::BuildError,
+    },
     #[error("cannot write {file} as {format}: {message}")]
     Unrepresentable {
         file: String,

@@ -16,6 +16,7 @@ mod atomic;
 mod bridge;
 mod document;
 mod error;
+mod locate;
 mod number;
 pub mod obj;
 pub mod ply;
@@ -28,6 +29,7 @@ use std::path::Path;
 pub use atomic::write_atomic;
 pub use document::{BadCorner, Document};
 pub use error::{IoError, Location};
+pub use locate::{face_location, locate_face, placed};
 pub use triangulate::triangulate;
 
 /// A file encoding chimesh reads and writes.
@@ -130,15 +132,19 @@ pub fn read_bytes(
             file: name.to_string(),
         });
     }
-    let looks_ply = bytes.starts_with(b"ply\n") || bytes.starts_with(b"ply\r\n");
     match format_hint {
         Some(f) if f.is_ply() => ply::read_ply(bytes, name),
         Some(_) => obj::read_obj(bytes, name),
-        None if looks_ply => ply::read_ply(bytes, name),
+        None if looks_ply(bytes) => ply::read_ply(bytes, name),
         None => Err(IoError::UnknownFormat {
             file: name.to_string(),
         }),
     }
+}
+
+/// Whether `bytes` start with PLY's magic line.
+fn looks_ply(bytes: &[u8]) -> bool {
+    bytes.starts_with(b"ply\n") || bytes.starts_with(b"ply\r\n")
 }
 
 /// Serialises `doc` in `format`, deterministically.

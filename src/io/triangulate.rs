@@ -18,12 +18,7 @@ use crate::FaceList;
 /// (its shape is then unknown).
 pub fn triangulate(doc: &Document) -> Result<Document, BuildError> {
     if let Some(bad) = doc.out_of_range_corners().first() {
-        return Err(BuildError::IndexOutOfRange {
-            face: bad.face,
-            corner: bad.corner,
-            index: bad.index,
-            vertices: doc.positions.len(),
-        });
+        return Err(bad.error(doc.positions.len()));
     }
     let mut faces = FaceList::with_capacity(doc.faces.len(), doc.faces.n_corners());
     let mut source_face = Vec::new();

@@ -10,7 +10,7 @@ use glam::DVec3;
 
 use crate::FaceList;
 
-pub(crate) use read::read_obj;
+pub(crate) use read::{locate_statement, read_obj};
 pub(crate) use write::write_obj;
 
 /// "No index" in the per-corner and per-point index arrays.

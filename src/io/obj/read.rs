@@ -77,7 +77,7 @@ pub(crate) fn read_obj(bytes: &[u8], file: &str) -> Result<Document, IoError> {
         r.line = number;
         r.statement(&line)?;
     }
-    r.finish()
+    r.finish(bytes)
 }
 
 #[derive(Default)]
@@ -136,6 +136,53 @@ impl<'a> LogicalLines<'a> {
     }
 }
 
+/// A logical line taken apart: a comment, or a statement.
+enum Parts<'a> {
+    /// The text after `#`.
+    Comment(&'a [u8]),
+    /// The keyword, its trimmed arguments, and the whole trimmed statement,
+    /// a trailing `# comment` cut off.
+    Statement {
+        keyword: &'a [u8],
+        rest: &'a [u8],
+        line: &'a [u8],
+    },
+}
+
+fn parts(line: &[u8]) -> Parts<'_> {
+    let start = line
+        .iter()
+        .position(|&b| !is_blank(b))
+        .unwrap_or(line.len());
+    if let Some(text) = line[start..].strip_prefix(b"#") {
+        return Parts::Comment(text);
+    }
+    let line = trim(memchr::memchr(b'#', line).map_or(line, |i| &line[..i]));
+    let split = line.iter().position(|&b| is_blank(b)).unwrap_or(line.len());
+    Parts::Statement {
+        keyword: &line[..split],
+        rest: trim(&line[split..]),
+        line,
+    }
+}
+
+/// The line of the `n`-th (from 0) statement with `keyword` (`f`: face `n`,
+/// `l`: polyline `n`), found by reading the file again: only error paths
+/// ask, so the reader keeps no line per face.
+pub(crate) fn locate_statement(bytes: &[u8], keyword: &[u8], n: usize) -> Option<Location> {
+    let mut lines = LogicalLines {
+        bytes,
+        pos: 0,
+        number: 0,
+    };
+    std::iter::from_fn(|| lines.next())
+        .filter(
+            |(_, line)| matches!(parts(line), Parts::Statement { keyword: k, .. } if k == keyword),
+        )
+        .nth(n)
+        .map(|(number, _)| Location::Line(number))
+}
+
 fn is_blank(b: u8) -> bool {
     b == b' ' || b == b'\t' || b == b'\r' || b == 0x0c
 }
@@ -167,20 +214,20 @@ impl Reader<'_> {
     }
 
     fn statement(&mut self, line: &[u8]) -> Result<(), IoError> {
-        let start = line
-            .iter()
-            .position(|&b| !is_blank(b))
-            .unwrap_or(line.len());
-        if let Some(text) = line[start..].strip_prefix(b"#") {
-            let text = text.strip_prefix(b" ").unwrap_or(text);
-            self.doc
-                .comments
-                .push(String::from_utf8_lossy(text).into_owned());
-            return Ok(());
-        }
-        let line = trim(memchr::memchr(b'#', line).map_or(line, |i| &line[..i]));
-        let split = line.iter().position(|&b| is_blank(b)).unwrap_or(line.len());
-        let (keyword, rest) = (&line[..split], trim(&line[split..]));
+        let (keyword, rest, line) = match parts(line) {
+            Parts::Comment(text) => {
+                let text = text.strip_prefix(b" ").unwrap_or(text);
+                self.doc
+                    .comments
+                    .push(String::from_utf8_lossy(text).into_owned());
+                return Ok(());
+            }
+            Parts::Statement {
+                keyword,
+                rest,
+                line,
+            } => (keyword, rest, line),
+        };
         match keyword {
             b"" => Ok(()),
             b"v" => self.vertex(rest),
@@ -502,56 +549,58 @@ impl Reader<'_> {
         id
     }
 
-    fn finish(mut self) -> Result<Document, IoError> {
+    fn finish(mut self, bytes: &[u8]) -> Result<Document, IoError> {
         self.doc.faces =
             FaceList::from_parts(self.face_offsets, self.face_indices).map_err(|_| {
                 IoError::Invalid {
                     file: self.file.to_string(),
+                    at: None,
                     message: "more face corners than chimesh's u32 indices can address".into(),
                 }
             })?;
         let obj = &self.doc.obj;
-        let bad = |refs: &[u32], count: usize| {
-            refs.iter()
-                .position(|&i| i != NO_INDEX && i as usize >= count)
-        };
         let checks = [
             (
-                bad(&obj.corner_texcoords, obj.texcoords.len()),
-                "texture coordinate",
+                &obj.corner_texcoords,
                 obj.texcoords.len(),
+                "texture coordinate",
                 &self.doc.faces,
+                "face",
+                &b"f"[..],
             ),
             (
-                bad(&obj.corner_normals, obj.normals.len()),
-                "normal",
+                &obj.corner_normals,
                 obj.normals.len(),
+                "normal",
                 &self.doc.faces,
+                "face",
+                b"f",
             ),
             (
-                bad(&obj.line_texcoords, obj.texcoords.len()),
-                "texture coordinate",
+                &obj.line_texcoords,
                 obj.texcoords.len(),
+                "texture coordinate",
                 &obj.lines,
+                "line",
+                b"l",
             ),
         ];
-        for (k, (hit, what, count, list)) in checks.into_iter().enumerate() {
-            if let Some(corner) = hit {
-                let owner = if k == 2 { "line" } else { "face" };
-                let item = list.offsets().partition_point(|&o| o as usize <= corner) - 1;
-                return Err(IoError::Invalid {
-                    file: self.file.to_string(),
-                    message: format!(
-                        "{owner} {item} refers to {what} {} but the file defines only {count}",
-                        [
-                            &obj.corner_texcoords,
-                            &obj.corner_normals,
-                            &obj.line_texcoords
-                        ][k][corner] as u64
-                            + 1
-                    ),
-                });
-            }
+        for (refs, count, what, list, owner, keyword) in checks {
+            let Some(corner) = refs
+                .iter()
+                .position(|&i| i != NO_INDEX && i as usize >= count)
+            else {
+                continue;
+            };
+            let item = list.offsets().partition_point(|&o| o as usize <= corner) - 1;
+            return Err(IoError::Invalid {
+                file: self.file.to_string(),
+                at: locate_statement(bytes, keyword, item),
+                message: format!(
+                    "{owner} {item} refers to {what} {} but the file defines only {count}",
+                    u64::from(refs[corner]) + 1
+                ),
+            });
         }
         Ok(self.doc)
     }
@@ -642,6 +691,19 @@ mod tests {
         assert!(e.to_string().contains("non-zero vertex index"), "{e}");
         let big = read_obj(b"v 0 0 0\nf 1 1 9999999999\n", "d.obj").unwrap_err();
         assert!(big.to_string().contains("below 2^32 - 1"), "{big}");
+    }
+
+    #[test]
+    fn statements_are_located_by_their_first_line() {
+        let b = b"v 0 0 0\n# f 1 1 1\nf 1 \\\n 1 1\n  f 1 1 1 # x\nl 1 1\nvt 0\nl 1/2 1\n";
+        assert_eq!(locate_statement(b, b"f", 0), Some(Location::Line(3)));
+        assert_eq!(locate_statement(b, b"f", 1), Some(Location::Line(5)));
+        assert_eq!(locate_statement(b, b"f", 2), None);
+        let e = read_obj(b, "l.obj").unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "l.obj: line 8: line 1 refers to texture coordinate 2 but the file defines only 1"
+        );
     }
 
     #[test]

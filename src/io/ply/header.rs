@@ -20,6 +20,8 @@ pub(crate) struct PropertyDecl {
 #[derive(Debug)]
 pub(crate) struct ElementDecl {
     pub name: String,
+    /// The header line declaring it, for errors about the declaration.
+    pub line: usize,
     pub count: u64,
     pub properties: Vec<PropertyDecl>,
 }
@@ -89,6 +91,7 @@ pub(crate) fn parse_header(bytes: &[u8], file: &str) -> Result<Header, IoError> 
             Statement::ObjInfo(c) => obj_info.push(c.to_string()),
             Statement::Element(name, count) => elements.push(ElementDecl {
                 name: name.to_string(),
+                line: n,
                 count,
                 properties: Vec::new(),
             }),

@@ -7,10 +7,12 @@
 
 mod column;
 mod header;
+mod locate;
 mod read;
 mod write;
 
 pub use column::{Column, Scalar, TypeName};
+pub(crate) use locate::locate_face;
 pub(crate) use read::read_ply;
 pub(crate) use write::{complete_table, write_ply};
 

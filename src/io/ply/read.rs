@@ -67,6 +67,7 @@ fn roles(header: &Header, k: usize, file: &str) -> Result<Vec<Role>, IoError> {
                 .position(|p| p.name == name && matches!(p.kind, PropertyKind::Scalar(_)));
             let p = p.ok_or_else(|| IoError::Invalid {
                 file: file.to_string(),
+                at: Some(Location::Line(decl.line)),
                 message: format!("element `vertex` has no scalar property `{name}`"),
             })?;
             roles[p] = Role::Position(axis);
@@ -119,6 +120,7 @@ impl<'a> Body<'a> {
         if !fits || decl.count > u32::MAX as u64 {
             return Err(IoError::TooManyElements {
                 file: self.file.to_string(),
+                at: self.pos,
                 element: decl.name.clone(),
                 count: decl.count,
                 min_bytes,
@@ -195,6 +197,7 @@ impl<'a> Body<'a> {
         let faces =
             FaceList::from_parts(self.offsets, self.indices).map_err(|_| IoError::Invalid {
                 file: self.file.to_string(),
+                at: None,
                 message: "more face corners than chimesh's u32 indices can address".into(),
             })?;
         Ok(Document {
@@ -216,6 +219,7 @@ impl<'a> Body<'a> {
 fn list_offset_overflow(file: &str) -> IoError {
     IoError::Invalid {
         file: file.to_string(),
+        at: None,
         message: "a list property holds more than 2^32 - 1 values".into(),
     }
 }
@@ -599,7 +603,7 @@ fn raw_f64(s: Scalar, b: &[u8], big: bool) -> f64 {
     }
 }
 
-fn raw_i64(s: Scalar, b: &[u8], big: bool) -> i64 {
+pub(super) fn raw_i64(s: Scalar, b: &[u8], big: bool) -> i64 {
     match s {
         Scalar::I8 => decode!(i8, b, big) as i64,
         Scalar::U8 => decode!(u8, b, big) as i64,
