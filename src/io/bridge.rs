@@ -47,6 +47,12 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>) {
             obj.states.len() - 1
         ));
     }
+    if let Some(first) = obj.trailing.first() {
+        dropped.push(format!(
+            "{} OBJ statements after the last face or line (`{first}`, …)",
+            obj.trailing.len()
+        ));
+    }
     for m in &obj.mtllibs {
         dropped.push(format!("material library `{m}`"));
     }

@@ -63,6 +63,10 @@ pub struct ObjData {
     pub mtllibs: Vec<String>,
     /// Other recognised OBJ statements (free-form geometry and the like), verbatim.
     pub other: Vec<String>,
+    /// `o`, `g`, `s` and `usemtl` statements after the last `f` or `l`,
+    /// verbatim: they set a state no face or line has, and the writer puts
+    /// them after its last face or line.
+    pub trailing: Vec<String>,
 }
 
 impl ObjData {
@@ -80,5 +84,6 @@ impl ObjData {
             && self.line_states.is_empty()
             && self.mtllibs.is_empty()
             && self.other.is_empty()
+            && self.trailing.is_empty()
     }
 }

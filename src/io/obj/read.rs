@@ -91,6 +91,11 @@ struct Reader<'a> {
     state_ids: BTreeMap<ObjState, u32>,
     /// Reused by every face so that reading allocates nothing per face.
     corner_buf: Vec<Corner>,
+    /// The state statements since the last face or line, and the number of
+    /// faces and lines before them; at the end of the file they become
+    /// `ObjData::trailing`. Faces do not clear this (they cost nothing
+    /// extra); the next state statement does, seeing that the counts moved.
+    pending_states: ((usize, usize), Vec<String>),
 }
 
 /// Physical lines joined where one ends in `\`, with the first line's number.
@@ -529,7 +534,15 @@ impl Reader<'_> {
             self.doc.obj.face_states = vec![0; self.face_offsets.len() - 1];
             self.doc.obj.line_states = vec![0; self.doc.obj.lines.len()];
         }
-        let value = Some(self.text(rest)?);
+        let text = self.text(rest)?;
+        let counts = self.element_counts();
+        let (since, pending) = &mut self.pending_states;
+        if *since != counts {
+            *since = counts;
+            pending.clear();
+        }
+        pending.push(format!("{} {text}", String::from_utf8_lossy(keyword)));
+        let value = Some(text);
         match keyword {
             b"o" => self.state.object = value,
             b"g" => self.state.group = value,
@@ -537,6 +550,11 @@ impl Reader<'_> {
             _ => self.state.material = value,
         }
         Ok(())
+    }
+
+    /// How many faces and lines were read so far.
+    fn element_counts(&self) -> (usize, usize) {
+        (self.face_offsets.len() - 1, self.doc.obj.lines.len())
     }
 
     fn state_id(&mut self) -> u32 {
@@ -550,6 +568,9 @@ impl Reader<'_> {
     }
 
     fn finish(mut self, bytes: &[u8]) -> Result<Document, IoError> {
+        if self.pending_states.0 == self.element_counts() {
+            self.doc.obj.trailing = std::mem::take(&mut self.pending_states.1);
+        }
         self.doc.faces =
             FaceList::from_parts(self.face_offsets, self.face_indices).map_err(|_| {
                 IoError::Invalid {

@@ -34,7 +34,7 @@ pub(crate) fn write_obj(doc: &Document, obj: &ObjData) -> Vec<u8> {
         p.iter().for_each(|&v| w.corner(v, NO_INDEX, NO_INDEX));
         w.end();
     }
-    for s in &obj.other {
+    for s in obj.other.iter().chain(&obj.trailing) {
         w.line(&[s]);
     }
     if w.out.is_empty() {
