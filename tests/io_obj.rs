@@ -371,3 +371,66 @@ fn statements_after_the_last_face_are_kept_or_named() {
         "{dropped}"
     );
 }
+
+/// A triangle over three vertices, with one texture coordinate and one
+/// normal for every corner.
+fn triangle_with_extras() -> Document {
+    let mut faces = chimesh::FaceList::new();
+    faces.push(&[0, 1, 2]);
+    let mut doc = Document {
+        positions: vec![DVec3::ZERO, DVec3::X, DVec3::Y],
+        faces,
+        ..Document::default()
+    };
+    doc.obj.texcoords = vec![TexCoord {
+        uvw: [0.5, 0.5, 0.0],
+        dims: 2,
+    }];
+    doc.obj.normals = vec![DVec3::Z];
+    doc.obj.corner_texcoords = vec![0; 3];
+    doc.obj.corner_normals = vec![0; 3];
+    doc
+}
+
+#[test]
+fn inconsistent_documents_are_refused_by_every_writer_and_nothing_is_written() {
+    type Spoil = fn(&mut Document);
+    let cases: [(Spoil, &str); 5] = [
+        (
+            |d| d.obj.corner_normals[2] = 1,
+            "face 0 corner 2 refers to normal 1, but there are only 1 normals",
+        ),
+        (
+            |d| d.obj.corner_texcoords[1] = 4,
+            "face 0 corner 1 refers to texture coordinate 4, but there are only 1 texture coordinates",
+        ),
+        (
+            |d| d.positions.truncate(2),
+            "face 0 corner 2 refers to vertex 2, but there are only 2 vertices",
+        ),
+        (
+            |d| d.obj.corner_normals.truncate(2),
+            "obj corner normals has 2 entries for 3 face corners",
+        ),
+        (
+            |d| d.obj.texcoords[0].dims = 7,
+            "texture coordinate 0 has 7 coordinates (1 to 3 allowed)",
+        ),
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    assert!(triangle_with_extras().check().is_ok());
+    for (spoil, expected) in cases {
+        let mut doc = triangle_with_extras();
+        spoil(&mut doc);
+        for format in [Format::Obj, Format::PlyAscii, Format::PlyBinaryLe] {
+            let path = dir.path().join(format!("out.{}", format.name()));
+            let err = io::write(&path, &doc, format).unwrap_err().to_string();
+            let name = path.display();
+            assert_eq!(
+                err,
+                format!("cannot write {name}: inconsistent document: {expected}")
+            );
+            assert!(!path.exists(), "{name}");
+        }
+    }
+}

@@ -322,6 +322,12 @@ fn every_bad_file_has_a_clear_error() {
 fn every_fixture_round_trips_bit_exactly_in_every_encoding() {
     for name in GOOD {
         let doc = read(name);
+        if !doc.out_of_range_corners().is_empty() {
+            // The readers keep such faces for `check` to report; writers refuse them.
+            let err = io::to_bytes(&doc, Format::PlyBinaryLe).unwrap_err();
+            assert!(matches!(err, IoError::Inconsistent { .. }), "{name}: {err}");
+            continue;
+        }
         for format in [Format::PlyAscii, Format::PlyBinaryLe, Format::PlyBinaryBe] {
             let (bytes, report) = io::to_bytes(&doc, format).unwrap();
             assert!(report.dropped.is_empty(), "{name}: {:?}", report.dropped);
@@ -469,6 +475,9 @@ fn ply_rs_bw_reads_our_binary_output_of_every_fixture() {
     let parser = ply_rs_bw::parser::Parser::<ply_rs_bw::ply::DefaultElement>::new();
     for name in GOOD {
         let ours = read(name);
+        if !ours.out_of_range_corners().is_empty() {
+            continue; // not writable (see the round-trip test above)
+        }
         for format in [Format::PlyAscii, Format::PlyBinaryLe, Format::PlyBinaryBe] {
             let (bytes, _) = io::to_bytes(&ours, format).unwrap();
             let Ok(theirs) = parser.read_ply(&mut &bytes[..]) else {
@@ -486,5 +495,29 @@ fn ply_rs_bw_reads_our_binary_output_of_every_fixture() {
             let n_faces = theirs.payload.get("face").map_or(0, Vec::len);
             assert_eq!(n_faces, ours.faces.len(), "{name} {format:?}");
         }
+    }
+}
+
+#[test]
+fn a_column_of_the_wrong_length_is_refused_by_every_writer() {
+    let mut doc = read("cube-quads-colors.ply");
+    let vertex = doc.ply.element_mut("vertex").unwrap();
+    let quality = vertex.properties.iter_mut().find(|p| p.name == "quality");
+    let Some(PropertyData::Scalar(Column::F32(values))) = quality.map(|p| &mut p.data) else {
+        panic!("cube-quads-colors.ply has a float quality");
+    };
+    values.pop();
+    let dir = tempfile::tempdir().unwrap();
+    for format in [Format::Obj, Format::PlyAscii, Format::PlyBinaryBe] {
+        let path = dir.path().join(format!("out.{}", format.name()));
+        let err = io::write(&path, &doc, format).unwrap_err().to_string();
+        assert_eq!(
+            err,
+            format!(
+                "cannot write {}: inconsistent document: vertex property `quality` has 7 values for 8 vertices",
+                path.display()
+            )
+        );
+        assert!(!path.exists());
     }
 }

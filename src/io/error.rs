@@ -77,6 +77,12 @@ pub enum IoError {
         at: Option<Location>,
         source: crate::mesh::BuildError,
     },
+    /// The document's parts disagree (see `Document::check`).
+    #[error("cannot write {file}: inconsistent document: {source}")]
+    Inconsistent {
+        file: String,
+        source: super::DocumentError,
+    },
     #[error("cannot write {file} as {format}: {message}")]
     Unrepresentable {
         file: String,

@@ -23,6 +23,7 @@ pub mod ply;
 mod quick;
 mod source;
 mod triangulate;
+mod validate;
 
 use std::path::Path;
 
@@ -31,6 +32,7 @@ pub use document::{BadCorner, Document};
 pub use error::{IoError, Location};
 pub use locate::{face_location, locate_face, placed};
 pub use triangulate::triangulate;
+pub use validate::{DocumentError, Referent};
 
 /// A file encoding chimesh reads and writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -150,8 +152,10 @@ fn looks_ply(bytes: &[u8]) -> bool {
 /// Serialises `doc` in `format`, deterministically.
 ///
 /// # Errors
-/// [`IoError::Unrepresentable`] when a value does not fit its declared type
-/// (a 300-gon under a `uchar` list count) or columns disagree in length.
+/// [`IoError::Inconsistent`] when [`Document::check`] fails (every writer
+/// checks first, so nothing is written); [`IoError::Unrepresentable`] when a
+/// value does not fit its declared PLY type (a 300-gon under a `uchar` list
+/// count).
 pub fn to_bytes(doc: &Document, format: Format) -> Result<(Vec<u8>, WriteReport), IoError> {
     to_bytes_named(doc, format, "<memory>")
 }
@@ -161,6 +165,10 @@ fn to_bytes_named(
     format: Format,
     name: &str,
 ) -> Result<(Vec<u8>, WriteReport), IoError> {
+    doc.check().map_err(|source| IoError::Inconsistent {
+        file: name.to_string(),
+        source,
+    })?;
     let encoding = match format {
         Format::PlyAscii => ply::Encoding::Ascii,
         Format::PlyBinaryLe => ply::Encoding::BinaryLe,

@@ -8,7 +8,7 @@ use super::column::{each_column, Column, Scalar, TypeName};
 use super::{Encoding, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind};
 use crate::huge;
 use crate::io::error::IoError;
-use crate::io::Document;
+use crate::io::{validate, Document};
 
 /// Serialises `doc` with the (complete) element table `table`.
 pub(crate) fn write_ply(
@@ -22,8 +22,14 @@ pub(crate) fn write_ply(
         .iter()
         .map(|e| record_count(doc, e))
         .collect::<Vec<_>>();
-    for (e, &n) in table.elements.iter().zip(&counts) {
-        check_element(doc, e, n).map_err(|message| IoError::Unrepresentable {
+    for e in &table.elements {
+        // The completed table may hold elements `doc.check()` did not see
+        // (a position-less `vertex` element merged into the default one).
+        validate::check_element(doc, e).map_err(|source| IoError::Inconsistent {
+            file: file.to_string(),
+            source,
+        })?;
+        check_element(doc, e).map_err(|message| IoError::Unrepresentable {
             file: file.to_string(),
             format: "PLY",
             message,
@@ -117,26 +123,14 @@ fn record_count(doc: &Document, e: &PlyElement) -> usize {
     }
 }
 
-/// Every column has one entry per record and every value fits its declared type.
-fn check_element(doc: &Document, e: &PlyElement, n: usize) -> Result<(), String> {
+/// Every list length and face index fits its declared type. (That columns
+/// and lists match their element and declaration, `Document::check` has
+/// made sure before any writer runs.)
+fn check_element(doc: &Document, e: &PlyElement) -> Result<(), String> {
     for p in &e.properties {
         let what = || format!("{} property `{}`", e.name, p.name);
         match (&p.data, p.kind) {
-            (PropertyData::Scalar(c), _) if c.len() != n => {
-                return Err(format!(
-                    "{} has {} values for {n} elements",
-                    what(),
-                    c.len()
-                ))
-            }
             (PropertyData::List { offsets, .. }, PropertyKind::List { count, .. }) => {
-                if offsets.len() != n + 1 {
-                    return Err(format!(
-                        "{} has {} lists for {n} elements",
-                        what(),
-                        offsets.len().saturating_sub(1)
-                    ));
-                }
                 check_lengths(
                     offsets.windows(2).map(|w| (w[1] - w[0]) as usize),
                     count,
@@ -158,13 +152,7 @@ fn check_element(doc: &Document, e: &PlyElement, n: usize) -> Result<(), String>
                     ));
                 }
             }
-            (PropertyData::Scalar(_) | PropertyData::Position(_), PropertyKind::Scalar(_)) => {}
-            _ => {
-                return Err(format!(
-                    "{}: its data does not match its declared kind",
-                    what()
-                ))
-            }
+            _ => {}
         }
     }
     Ok(())

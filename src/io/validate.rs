@@ -1,0 +1,347 @@
+//! [`Document::check`]: whether a document's parts agree with each other —
+//! every index within what it indexes, every per-vertex, per-corner and
+//! per-element array as long as what it runs parallel to. Every writer
+//! calls it first, so that chimesh never writes a file its own reader
+//! refuses (or one that misreads silently elsewhere); `canon` can call it
+//! before trusting a document built in memory.
+
+use super::obj::{ObjData, NO_INDEX};
+use super::ply::{PlyElement, PropertyData, PropertyKind};
+use super::Document;
+use crate::FaceList;
+
+/// What an index refers to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Referent {
+    Vertex,
+    TexCoord,
+    Normal,
+}
+
+impl Referent {
+    fn singular(self) -> &'static str {
+        match self {
+            Referent::Vertex => "vertex",
+            Referent::TexCoord => "texture coordinate",
+            Referent::Normal => "normal",
+        }
+    }
+
+    fn plural(self) -> &'static str {
+        match self {
+            Referent::Vertex => "vertices",
+            Referent::TexCoord => "texture coordinates",
+            Referent::Normal => "normals",
+        }
+    }
+}
+
+/// The first inconsistency [`Document::check`] finds. Items and corners
+/// count from 0, as everywhere in the library.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum DocumentError {
+    /// Corner `corner` of face, line or point statement `item` (`owner`)
+    /// refers past the end of what it indexes.
+    #[error(
+        "{owner} {item} corner {corner} refers to {} {index}, but there are only {count} {}",
+        .what.singular(),
+        .what.plural()
+    )]
+    Reference {
+        owner: &'static str,
+        item: usize,
+        corner: usize,
+        what: Referent,
+        index: u32,
+        count: usize,
+    },
+    #[error("{owner} {item} has state {index}, but there are only {count} states")]
+    State {
+        owner: &'static str,
+        item: usize,
+        index: u32,
+        count: usize,
+    },
+    /// An array that runs parallel to others has the wrong length.
+    #[error("{what} has {len} entries for {expected} {of}")]
+    Length {
+        what: String,
+        len: usize,
+        expected: usize,
+        of: &'static str,
+    },
+    #[error("texture coordinate {index} has {dims} coordinates (1 to 3 allowed)")]
+    TexCoordDims { index: usize, dims: u8 },
+    /// A PLY property whose data disagrees with its element or its declaration.
+    #[error("{element} property `{property}` {problem}")]
+    Ply {
+        element: String,
+        property: String,
+        problem: String,
+    },
+}
+
+impl Document {
+    /// Checks that the document's parts agree: face, line and point corners
+    /// name existing vertices; OBJ texture-coordinate, normal and state
+    /// indices exist; per-vertex and per-corner OBJ arrays and PLY columns
+    /// have one entry per vertex, corner or element; PLY lists and
+    /// declarations match their data. A document read from a file passes
+    /// unless it has an out-of-range face index (which the readers keep,
+    /// so that `check` can report it). Linear in the document's size.
+    ///
+    /// # Errors
+    /// The first [`DocumentError`] found.
+    pub fn check(&self) -> Result<(), DocumentError> {
+        let n = self.positions.len();
+        references(
+            "face",
+            &self.faces,
+            self.faces.indices(),
+            Referent::Vertex,
+            n,
+        )?;
+        check_obj(&self.obj, &self.faces, n)?;
+        self.ply
+            .elements
+            .iter()
+            .try_for_each(|e| check_element(self, e))
+    }
+}
+
+fn check_obj(obj: &ObjData, faces: &FaceList, n: usize) -> Result<(), DocumentError> {
+    let corners = faces.n_corners();
+    let parallel: [(&str, usize, usize, &'static str); 7] = [
+        ("obj vertex weights", obj.weights.len(), n, "vertices"),
+        ("obj vertex colours", obj.colors.len(), n, "vertices"),
+        (
+            "obj corner texture coordinates",
+            obj.corner_texcoords.len(),
+            corners,
+            "face corners",
+        ),
+        (
+            "obj corner normals",
+            obj.corner_normals.len(),
+            corners,
+            "face corners",
+        ),
+        (
+            "obj line texture coordinates",
+            obj.line_texcoords.len(),
+            obj.lines.n_corners(),
+            "line points",
+        ),
+        (
+            "obj face states",
+            obj.face_states.len(),
+            faces.len(),
+            "faces",
+        ),
+        (
+            "obj line states",
+            obj.line_states.len(),
+            obj.lines.len(),
+            "lines",
+        ),
+    ];
+    for (what, len, expected, of) in parallel {
+        if len != 0 && len != expected {
+            return Err(DocumentError::Length {
+                what: what.into(),
+                len,
+                expected,
+                of,
+            });
+        }
+    }
+    if let Some((index, t)) = obj
+        .texcoords
+        .iter()
+        .enumerate()
+        .find(|(_, t)| !(1..=3).contains(&t.dims))
+    {
+        return Err(DocumentError::TexCoordDims {
+            index,
+            dims: t.dims,
+        });
+    }
+    let (t, v) = (Referent::TexCoord, Referent::Vertex);
+    references("face", faces, &obj.corner_texcoords, t, obj.texcoords.len())?;
+    references(
+        "face",
+        faces,
+        &obj.corner_normals,
+        Referent::Normal,
+        obj.normals.len(),
+    )?;
+    references("line", &obj.lines, obj.lines.indices(), v, n)?;
+    references(
+        "line",
+        &obj.lines,
+        &obj.line_texcoords,
+        t,
+        obj.texcoords.len(),
+    )?;
+    references("point", &obj.points, obj.points.indices(), v, n)?;
+    states("face", &obj.face_states, obj.states.len())?;
+    states("line", &obj.line_states, obj.states.len())
+}
+
+/// The first of `refs` (one per corner of `list`) that is `count` or more.
+/// Texture-coordinate and normal references may be [`NO_INDEX`] (none);
+/// vertex references may not (a PLY index -1 reads as `NO_INDEX`).
+fn references(
+    owner: &'static str,
+    list: &FaceList,
+    refs: &[u32],
+    what: Referent,
+    count: usize,
+) -> Result<(), DocumentError> {
+    let optional = what != Referent::Vertex;
+    let bad = |r: u32| r as usize >= count && !(optional && r == NO_INDEX);
+    // Writers call this on every write: a branch-free pass over millions of
+    // corners first (it vectorises), the search only when something is wrong.
+    if !refs.iter().fold(false, |any, &r| any | bad(r)) {
+        return Ok(());
+    }
+    let Some(at) = refs.iter().position(|&r| bad(r)) else {
+        return Ok(());
+    };
+    let item = list.offsets().partition_point(|&o| o as usize <= at) - 1;
+    Err(DocumentError::Reference {
+        owner,
+        item,
+        corner: at - list.offsets()[item] as usize,
+        what,
+        index: refs[at],
+        count,
+    })
+}
+
+fn states(owner: &'static str, ids: &[u32], count: usize) -> Result<(), DocumentError> {
+    match ids.iter().position(|&s| s as usize >= count) {
+        Some(item) => Err(DocumentError::State {
+            owner,
+            item,
+            index: ids[item],
+            count,
+        }),
+        None => Ok(()),
+    }
+}
+
+/// Every column has one entry per record, every list's offsets run from 0
+/// to its values' end without going back, and data matches its declared kind.
+pub(crate) fn check_element(doc: &Document, e: &PlyElement) -> Result<(), DocumentError> {
+    let (n, of) = if e.holds_positions() {
+        (doc.positions.len(), "vertices")
+    } else if e.holds_faces() {
+        (doc.faces.len(), "faces")
+    } else {
+        (e.count, "elements")
+    };
+    for p in &e.properties {
+        let problem = match (&p.data, p.kind) {
+            (PropertyData::Scalar(c), PropertyKind::Scalar(_)) if c.len() != n => {
+                Some(format!("has {} values for {n} {of}", c.len()))
+            }
+            (PropertyData::Position(a), PropertyKind::Scalar(_)) if *a > 2 => {
+                Some(format!("is position axis {a} (0, 1 or 2 allowed)"))
+            }
+            (PropertyData::List { offsets, values }, PropertyKind::List { .. }) => {
+                list_problem(offsets, values.len(), n, of)
+            }
+            (PropertyData::Scalar(_) | PropertyData::Position(_), PropertyKind::Scalar(_))
+            | (PropertyData::FaceIndices, PropertyKind::List { .. }) => None,
+            _ => Some("holds data that does not match its declared kind".into()),
+        };
+        if let Some(problem) = problem {
+            return Err(DocumentError::Ply {
+                element: e.name.clone(),
+                property: p.name.clone(),
+                problem,
+            });
+        }
+    }
+    Ok(())
+}
+
+fn list_problem(offsets: &[u32], values: usize, n: usize, of: &str) -> Option<String> {
+    if offsets.len() != n + 1 {
+        return Some(format!(
+            "has {} lists for {n} {of}",
+            offsets.len().saturating_sub(1)
+        ));
+    }
+    let ordered = offsets.first() == Some(&0) && offsets.windows(2).all(|w| w[0] <= w[1]);
+    if !ordered || offsets.last().map(|&o| o as usize) != Some(values) {
+        return Some(format!(
+            "has list offsets that do not run from 0 to its {values} values in order"
+        ));
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::io::ply::{Column, PlyProperty, Scalar, TypeName};
+    use glam::DVec3;
+
+    fn triangle() -> Document {
+        let mut faces = FaceList::new();
+        faces.push(&[0, 1, 2]);
+        Document {
+            positions: vec![DVec3::ZERO, DVec3::X, DVec3::Y],
+            faces,
+            ..Document::default()
+        }
+    }
+
+    #[test]
+    fn lines_points_and_states_are_checked() {
+        let mut d = triangle();
+        d.obj.lines.push(&[0, 3]);
+        assert_eq!(
+            d.check().unwrap_err().to_string(),
+            "line 0 corner 1 refers to vertex 3, but there are only 3 vertices"
+        );
+        let mut d = triangle();
+        d.obj.face_states = vec![1];
+        d.obj.states = vec![Default::default()];
+        assert_eq!(
+            d.check().unwrap_err().to_string(),
+            "face 0 has state 1, but there are only 1 states"
+        );
+    }
+
+    #[test]
+    fn ply_lists_must_cover_their_values() {
+        let mut d = triangle();
+        d.ply.elements.push(PlyElement {
+            name: "thing".into(),
+            count: 1,
+            properties: vec![PlyProperty {
+                name: "l".into(),
+                kind: PropertyKind::List {
+                    count: TypeName::new(Scalar::U8),
+                    item: TypeName::new(Scalar::U8),
+                },
+                data: PropertyData::List {
+                    offsets: vec![0, 3],
+                    values: Column::U8(vec![1, 2]),
+                },
+            }],
+        });
+        assert_eq!(
+            d.check().unwrap_err(),
+            DocumentError::Ply {
+                element: "thing".into(),
+                property: "l".into(),
+                problem: "has list offsets that do not run from 0 to its 2 values in order".into()
+            }
+        );
+    }
+}
