@@ -246,3 +246,19 @@ fn a_face_without_vertices_is_placed_at_its_line() {
         outcome(&out)
     );
 }
+
+#[test]
+fn convert_writes_into_a_pipe_behind_dev_stdout() {
+    // `output()` gives the child a pipe for stdout: it must be written
+    // into, not replaced by a renamed temporary file.
+    let out = chimesh_ok(&["convert", "uv-seam-cube.obj", "/dev/stdout", "--to", "obj"]);
+    let obj = text(&out.stdout);
+    assert_eq!(
+        obj.lines().filter(|l| l.starts_with("f ")).count(),
+        6,
+        "{obj}"
+    );
+    let back =
+        chimesh::io::read_bytes(obj.as_bytes(), "stdout.obj", Some(chimesh::io::Format::Obj));
+    assert!(back.is_ok(), "{back:?}");
+}
