@@ -262,3 +262,15 @@ fn convert_writes_into_a_pipe_behind_dev_stdout() {
         chimesh::io::read_bytes(obj.as_bytes(), "stdout.obj", Some(chimesh::io::Format::Obj));
     assert!(back.is_ok(), "{back:?}");
 }
+
+#[test]
+fn check_dev_zero_stops_at_once_naming_what_was_expected() {
+    let start = std::time::Instant::now();
+    let out = chimesh(&["check", "/dev/zero"]);
+    assert!(start.elapsed() < std::time::Duration::from_secs(20));
+    assert_eq!(out.status.code(), Some(2), "{}", outcome(&out));
+    assert_eq!(
+        text(&out.stderr),
+        "chimesh: /dev/zero: not a PLY or OBJ file (no `ply` magic line and no .ply/.obj extension)\n"
+    );
+}

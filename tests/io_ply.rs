@@ -1,6 +1,7 @@
 //! PLY reading and writing against the hand-made fixtures in fixtures/io/
 //! (see fixtures/io/README.md), with ply-rs-bw as the differential oracle.
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use chimesh::io::ply::{Column, PropertyData, PropertyKind, Scalar, TypeName};
@@ -520,4 +521,55 @@ fn a_column_of_the_wrong_length_is_refused_by_every_writer() {
         );
         assert!(!path.exists());
     }
+}
+
+#[test]
+fn an_endless_stream_is_judged_by_its_first_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let link = |name: &str| {
+        let p = dir.path().join(name);
+        std::os::unix::fs::symlink("/dev/zero", &p).unwrap();
+        p
+    };
+    let err = io::read(Path::new("/dev/zero")).unwrap_err();
+    assert!(matches!(err, IoError::UnknownFormat { .. }), "{err}");
+    let (ply, obj) = (link("zero.ply"), link("zero.obj"));
+    assert_eq!(
+        io::read(&ply).unwrap_err().to_string(),
+        format!(
+            "{}: line 1: expected `ply` and a line end (the PLY magic line), found a NUL byte (binary data)",
+            ply.display()
+        )
+    );
+    assert_eq!(
+        io::read(&obj).unwrap_err().to_string(),
+        format!(
+            "{}: byte 0: expected OBJ text (no NUL byte in the first 1024 bytes), found a NUL byte (binary data)",
+            obj.display()
+        )
+    );
+}
+
+#[test]
+fn a_stream_that_looks_like_ply_is_read_to_its_end() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("in.ply");
+    let c = std::ffi::CString::new(fifo.as_os_str().as_encoded_bytes()).unwrap();
+    // SAFETY: `c` is a valid NUL-terminated path for the call's duration.
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+    let bytes = std::fs::read(fixture("binary-le-cube.ply")).unwrap();
+    let writer = {
+        let (fifo, bytes) = (fifo.clone(), bytes.clone());
+        std::thread::spawn(move || {
+            std::fs::OpenOptions::new()
+                .write(true)
+                .open(fifo)
+                .unwrap()
+                .write_all(&bytes)
+                .unwrap()
+        })
+    };
+    let doc = io::read(&fifo).unwrap();
+    writer.join().unwrap();
+    assert_eq!(doc, io::read_bytes(&bytes, "x", None).unwrap());
 }

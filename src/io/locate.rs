@@ -27,7 +27,7 @@ pub fn face_location(path: &Path, face: usize) -> Option<Location> {
     if !std::fs::metadata(path).ok()?.is_file() {
         return None;
     }
-    locate_face(&source::load(path).ok()?, face)
+    locate_face(&source::load(path, "", |_| Ok(())).ok()?, face)
 }
 
 /// `error`, from building the mesh of the file at `path`, as an

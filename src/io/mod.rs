@@ -95,10 +95,6 @@ pub struct WriteReport {
 /// [`IoError`] naming the file and the line or byte where reading failed.
 pub fn read(path: &Path) -> Result<Document, IoError> {
     let name = path.display().to_string();
-    let bytes = source::load(path).map_err(|source| IoError::Read {
-        file: name.clone(),
-        source,
-    })?;
     let hint = path.extension().and_then(|e| e.to_str()).and_then(|e| {
         match e.to_ascii_lowercase().as_str() {
             "ply" => Some(Format::PlyAscii),
@@ -106,6 +102,7 @@ pub fn read(path: &Path) -> Result<Document, IoError> {
             _ => None,
         }
     });
+    let bytes = source::load(path, &name, |head| sniff(head, &name, hint))?;
     let mut doc = read_bytes(&bytes, &name, hint)?;
     let dir = path.parent().unwrap_or(Path::new(""));
     for lib in &doc.obj.mtllibs {
@@ -138,6 +135,44 @@ pub fn read_bytes(
         Some(f) if f.is_ply() => ply::read_ply(bytes, name),
         Some(_) => obj::read_obj(bytes, name),
         None if looks_ply(bytes) => ply::read_ply(bytes, name),
+        None => Err(IoError::UnknownFormat {
+            file: name.to_string(),
+        }),
+    }
+}
+
+/// Refuses a stream whose first bytes cannot begin a file of the format
+/// `hint` (or, without one, PLY, the only format with a magic line), so
+/// that a device like `/dev/zero` is not read until memory runs out. OBJ is
+/// text: a NUL byte early on means binary data.
+fn sniff(head: &[u8], name: &str, hint: Option<Format>) -> Result<(), IoError> {
+    let syntax = |at, expected: &str, found: String| IoError::Syntax {
+        file: name.to_string(),
+        at,
+        expected: expected.to_string(),
+        found,
+    };
+    let nul = memchr::memchr(0, head);
+    let found = |at: usize| match nul {
+        Some(_) => "a NUL byte (binary data)".to_string(),
+        None => error::excerpt(&head[at..]),
+    };
+    match hint {
+        _ if head.is_empty() => Ok(()),
+        Some(Format::Obj) => match nul {
+            Some(at) => Err(syntax(
+                Location::Byte(at),
+                &format!("OBJ text (no NUL byte in the first {} bytes)", source::HEAD),
+                found(at),
+            )),
+            None => Ok(()),
+        },
+        _ if looks_ply(head) => Ok(()),
+        Some(_) => Err(syntax(
+            Location::Line(1),
+            "`ply` and a line end (the PLY magic line)",
+            found(0),
+        )),
         None => Err(IoError::UnknownFormat {
             file: name.to_string(),
         }),

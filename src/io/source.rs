@@ -1,5 +1,8 @@
 //! The bytes of an input file: memory-mapped when it is a large regular
-//! file, read into memory otherwise (pipes, devices, small files).
+//! file, read into memory otherwise (pipes, devices, small files). A
+//! stream has no length to check, and may never end (`/dev/zero`): its
+//! first bytes are read and judged first, and only a stream that looks
+//! like a mesh file is read on to its end.
 //!
 //! Mapping skips the kernel's copy into a fresh buffer and the page faults
 //! on that buffer, which were a third of the time of a binary PLY read.
@@ -9,11 +12,17 @@
 //! this, and reading a file that is being rewritten was never meaningful.
 
 use std::fs::File;
+use std::io::Read;
 use std::ops::Deref;
 use std::path::Path;
 
+use super::IoError;
+
 /// Files smaller than this are read: mapping them costs more than copying.
 const MAP_THRESHOLD: u64 = 1 << 20;
+
+/// How much of a stream is judged before reading on.
+pub(crate) const HEAD: usize = 1024;
 
 pub(crate) enum Source {
     Mapped(memmap2::Mmap),
@@ -30,10 +39,35 @@ impl Deref for Source {
     }
 }
 
-/// The contents of `path`.
-pub(crate) fn load(path: &Path) -> std::io::Result<Source> {
-    let mut file = File::open(path)?;
-    let meta = file.metadata()?;
+/// The contents of `path` (called `name` in errors). When it is not a
+/// regular file, `sniff` judges its first [`HEAD`] bytes (fewer if it ends
+/// sooner) before the rest is read, and its error is returned as it is.
+pub(crate) fn load(
+    path: &Path,
+    name: &str,
+    sniff: impl Fn(&[u8]) -> Result<(), IoError>,
+) -> Result<Source, IoError> {
+    let err = |source| IoError::Read {
+        file: name.to_string(),
+        source,
+    };
+    let mut file = File::open(path).map_err(err)?;
+    let meta = file.metadata().map_err(err)?;
+    if !meta.is_file() && !meta.is_dir() {
+        let mut bytes = Vec::with_capacity(HEAD);
+        (&mut file)
+            .take(HEAD as u64)
+            .read_to_end(&mut bytes)
+            .map_err(err)?;
+        sniff(&bytes)?;
+        file.read_to_end(&mut bytes).map_err(err)?;
+        return Ok(Source::Read(bytes));
+    }
+    read_file(file, &meta).map_err(err)
+}
+
+/// A regular file (or a directory, whose read fails).
+fn read_file(mut file: File, meta: &std::fs::Metadata) -> std::io::Result<Source> {
     if meta.is_file() && meta.len() >= MAP_THRESHOLD {
         // SAFETY: the map is read-only and private to this call; see the
         // module comment for the one way another process can break it.
@@ -44,7 +78,7 @@ pub(crate) fn load(path: &Path) -> std::io::Result<Source> {
         // Some file systems cannot be mapped: read them instead.
     }
     let mut bytes = Vec::with_capacity(usize::try_from(meta.len()).unwrap_or(0));
-    std::io::Read::read_to_end(&mut file, &mut bytes)?;
+    file.read_to_end(&mut bytes)?;
     Ok(Source::Read(bytes))
 }
 
@@ -60,6 +94,7 @@ mod tests {
         std::fs::write(&small, b"ply\n").unwrap();
         let big: Vec<u8> = (0..MAP_THRESHOLD as usize + 7).map(|i| i as u8).collect();
         std::fs::write(&large, &big).unwrap();
+        let load = |p: &Path| load(p, "f", |_| Ok(()));
         let s = load(&small).unwrap();
         assert!(matches!(s, Source::Read(_)));
         assert_eq!(&*s, b"ply\n");
