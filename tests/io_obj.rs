@@ -353,13 +353,13 @@ fn faces_without_corners_are_named_as_dropped_and_an_empty_mesh_reads_back() {
 
 #[test]
 fn statements_after_the_last_face_are_kept_or_named() {
-    let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\ng a\nf 1 2 3\nusemtl red\ng b\no thing\n";
+    let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\ng a\nf 1 2 3\nusemtl red\ng\no thing\n";
     let doc = io::read_bytes(text.as_bytes(), "t.obj", Some(Format::Obj)).unwrap();
     let (bytes, report) = io::to_bytes(&doc, Format::Obj).unwrap();
     assert!(report.dropped.is_empty(), "{:?}", report.dropped);
     let out = String::from_utf8(bytes).unwrap();
     assert!(
-        out.ends_with("f 1 2 3\nusemtl red\ng b\no thing\n"),
+        out.ends_with("f 1 2 3\nusemtl red\ng\no thing\n"),
         "{out}"
     );
     let back = io::read_bytes(out.as_bytes(), "back.obj", Some(Format::Obj)).unwrap();

@@ -541,7 +541,12 @@ impl Reader<'_> {
             *since = counts;
             pending.clear();
         }
-        pending.push(format!("{} {text}", String::from_utf8_lossy(keyword)));
+        let keyword_text = String::from_utf8_lossy(keyword);
+        pending.push(if text.is_empty() {
+            keyword_text.into_owned()
+        } else {
+            format!("{keyword_text} {text}")
+        });
         let value = Some(text);
         match keyword {
             b"o" => self.state.object = value,
