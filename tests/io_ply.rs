@@ -1,6 +1,7 @@
 //! PLY reading and writing against the hand-made fixtures in fixtures/io/
 //! (see fixtures/io/README.md), with ply-rs-bw as the differential oracle.
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use chimesh::io::ply::{Column, PropertyData, PropertyKind, Scalar, TypeName};
@@ -322,6 +323,12 @@ fn every_bad_file_has_a_clear_error() {
 fn every_fixture_round_trips_bit_exactly_in_every_encoding() {
     for name in GOOD {
         let doc = read(name);
+        if !doc.out_of_range_corners().is_empty() {
+            // The readers keep such faces for `check` to report; writers refuse them.
+            let err = io::to_bytes(&doc, Format::PlyBinaryLe).unwrap_err();
+            assert!(matches!(err, IoError::Inconsistent { .. }), "{name}: {err}");
+            continue;
+        }
         for format in [Format::PlyAscii, Format::PlyBinaryLe, Format::PlyBinaryBe] {
             let (bytes, report) = io::to_bytes(&doc, format).unwrap();
             assert!(report.dropped.is_empty(), "{name}: {:?}", report.dropped);
@@ -469,6 +476,9 @@ fn ply_rs_bw_reads_our_binary_output_of_every_fixture() {
     let parser = ply_rs_bw::parser::Parser::<ply_rs_bw::ply::DefaultElement>::new();
     for name in GOOD {
         let ours = read(name);
+        if !ours.out_of_range_corners().is_empty() {
+            continue; // not writable (see the round-trip test above)
+        }
         for format in [Format::PlyAscii, Format::PlyBinaryLe, Format::PlyBinaryBe] {
             let (bytes, _) = io::to_bytes(&ours, format).unwrap();
             let Ok(theirs) = parser.read_ply(&mut &bytes[..]) else {
@@ -487,4 +497,79 @@ fn ply_rs_bw_reads_our_binary_output_of_every_fixture() {
             assert_eq!(n_faces, ours.faces.len(), "{name} {format:?}");
         }
     }
+}
+
+#[test]
+fn a_column_of_the_wrong_length_is_refused_by_every_writer() {
+    let mut doc = read("cube-quads-colors.ply");
+    let vertex = doc.ply.element_mut("vertex").unwrap();
+    let quality = vertex.properties.iter_mut().find(|p| p.name == "quality");
+    let Some(PropertyData::Scalar(Column::F32(values))) = quality.map(|p| &mut p.data) else {
+        panic!("cube-quads-colors.ply has a float quality");
+    };
+    values.pop();
+    let dir = tempfile::tempdir().unwrap();
+    for format in [Format::Obj, Format::PlyAscii, Format::PlyBinaryBe] {
+        let path = dir.path().join(format!("out.{}", format.name()));
+        let err = io::write(&path, &doc, format).unwrap_err().to_string();
+        assert_eq!(
+            err,
+            format!(
+                "cannot write {}: inconsistent document: vertex property `quality` has 7 values for 8 vertices",
+                path.display()
+            )
+        );
+        assert!(!path.exists());
+    }
+}
+
+#[test]
+fn an_endless_stream_is_judged_by_its_first_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let link = |name: &str| {
+        let p = dir.path().join(name);
+        std::os::unix::fs::symlink("/dev/zero", &p).unwrap();
+        p
+    };
+    let err = io::read(Path::new("/dev/zero")).unwrap_err();
+    assert!(matches!(err, IoError::UnknownFormat { .. }), "{err}");
+    let (ply, obj) = (link("zero.ply"), link("zero.obj"));
+    assert_eq!(
+        io::read(&ply).unwrap_err().to_string(),
+        format!(
+            "{}: line 1: expected `ply` and a line end (the PLY magic line), found a NUL byte (binary data)",
+            ply.display()
+        )
+    );
+    assert_eq!(
+        io::read(&obj).unwrap_err().to_string(),
+        format!(
+            "{}: byte 0: expected OBJ text (no NUL byte in the first 1024 bytes), found a NUL byte (binary data)",
+            obj.display()
+        )
+    );
+}
+
+#[test]
+fn a_stream_that_looks_like_ply_is_read_to_its_end() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("in.ply");
+    let c = std::ffi::CString::new(fifo.as_os_str().as_encoded_bytes()).unwrap();
+    // SAFETY: `c` is a valid NUL-terminated path for the call's duration.
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+    let bytes = std::fs::read(fixture("binary-le-cube.ply")).unwrap();
+    let writer = {
+        let (fifo, bytes) = (fifo.clone(), bytes.clone());
+        std::thread::spawn(move || {
+            std::fs::OpenOptions::new()
+                .write(true)
+                .open(fifo)
+                .unwrap()
+                .write_all(&bytes)
+                .unwrap()
+        })
+    };
+    let doc = io::read(&fifo).unwrap();
+    writer.join().unwrap();
+    assert_eq!(doc, io::read_bytes(&bytes, "x", None).unwrap());
 }

@@ -43,9 +43,12 @@ fn report(out: &mut Stdout, args: &Args, doc: &io::Document) -> Result<ExitCode,
         let ids = bad
             .iter()
             .map(|b| format!("f{} corner {} -> v{}", b.face, b.corner, b.index));
+        let place = io::face_location(&args.file, bad[0].face)
+            .map(|at| format!(", the first at {name} {at}"))
+            .unwrap_or_default();
         writeln!(
             out,
-            "out-of-range indices: {} (vertices are v0..v{}) {}",
+            "out-of-range indices: {} (vertices are v0..v{}) {}{place}",
             bad.len(),
             doc.positions.len() as i64 - 1,
             first(ids)
@@ -55,7 +58,7 @@ fn report(out: &mut Stdout, args: &Args, doc: &io::Document) -> Result<ExitCode,
     let mesh = match doc.to_mesh() {
         Ok(m) => m,
         Err(e) => {
-            writeln!(out, "cannot build the mesh: {e}")?;
+            writeln!(out, "cannot build the mesh: {}", io::placed(&args.file, e))?;
             return Ok(ExitCode::from(1));
         }
     };

@@ -21,10 +21,7 @@ pub struct Args {
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
     let doc = io::read(&args.file)?;
     doc.warnings.iter().for_each(warn);
-    let mesh = doc.to_mesh().map_err(|e| CliError::Message {
-        message: format!("{}: cannot build the mesh: {e}", args.file.display()),
-        code: 2,
-    })?;
+    let mesh = doc.to_mesh().map_err(|e| io::placed(&args.file, e))?;
     let report = topology::report(&mesh);
     let mut out = Stdout::lock();
     if args.json {

@@ -56,9 +56,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     }
     let doc = io::read(&args.file)?;
     doc.warnings.iter().for_each(warn);
-    let mesh = doc
-        .to_mesh()
-        .map_err(|e| refuse(format!("{}: {e}", args.file.display())))?;
+    let mesh = doc.to_mesh().map_err(|e| io::placed(&args.file, e))?;
     let title = args
         .file
         .file_name()

@@ -16,19 +16,23 @@ mod atomic;
 mod bridge;
 mod document;
 mod error;
+mod locate;
 mod number;
 pub mod obj;
 pub mod ply;
 mod quick;
 mod source;
 mod triangulate;
+mod validate;
 
 use std::path::Path;
 
 pub use atomic::write_atomic;
 pub use document::{BadCorner, Document};
 pub use error::{IoError, Location};
+pub use locate::{face_location, locate_face, placed};
 pub use triangulate::triangulate;
+pub use validate::{DocumentError, Referent};
 
 /// A file encoding chimesh reads and writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -91,10 +95,6 @@ pub struct WriteReport {
 /// [`IoError`] naming the file and the line or byte where reading failed.
 pub fn read(path: &Path) -> Result<Document, IoError> {
     let name = path.display().to_string();
-    let bytes = source::load(path).map_err(|source| IoError::Read {
-        file: name.clone(),
-        source,
-    })?;
     let hint = path.extension().and_then(|e| e.to_str()).and_then(|e| {
         match e.to_ascii_lowercase().as_str() {
             "ply" => Some(Format::PlyAscii),
@@ -102,6 +102,7 @@ pub fn read(path: &Path) -> Result<Document, IoError> {
             _ => None,
         }
     });
+    let bytes = source::load(path, &name, |head| sniff(head, &name, hint))?;
     let mut doc = read_bytes(&bytes, &name, hint)?;
     let dir = path.parent().unwrap_or(Path::new(""));
     for lib in &doc.obj.mtllibs {
@@ -130,22 +131,66 @@ pub fn read_bytes(
             file: name.to_string(),
         });
     }
-    let looks_ply = bytes.starts_with(b"ply\n") || bytes.starts_with(b"ply\r\n");
     match format_hint {
         Some(f) if f.is_ply() => ply::read_ply(bytes, name),
         Some(_) => obj::read_obj(bytes, name),
-        None if looks_ply => ply::read_ply(bytes, name),
+        None if looks_ply(bytes) => ply::read_ply(bytes, name),
         None => Err(IoError::UnknownFormat {
             file: name.to_string(),
         }),
     }
 }
 
+/// Refuses a stream whose first bytes cannot begin a file of the format
+/// `hint` (or, without one, PLY, the only format with a magic line), so
+/// that a device like `/dev/zero` is not read until memory runs out. OBJ is
+/// text: a NUL byte early on means binary data.
+fn sniff(head: &[u8], name: &str, hint: Option<Format>) -> Result<(), IoError> {
+    let syntax = |at, expected: &str, found: String| IoError::Syntax {
+        file: name.to_string(),
+        at,
+        expected: expected.to_string(),
+        found,
+    };
+    let nul = memchr::memchr(0, head);
+    let found = |at: usize| match nul {
+        Some(_) => "a NUL byte (binary data)".to_string(),
+        None => error::excerpt(&head[at..]),
+    };
+    match hint {
+        _ if head.is_empty() => Ok(()),
+        Some(Format::Obj) => match nul {
+            Some(at) => Err(syntax(
+                Location::Byte(at),
+                &format!("OBJ text (no NUL byte in the first {} bytes)", source::HEAD),
+                found(at),
+            )),
+            None => Ok(()),
+        },
+        _ if looks_ply(head) => Ok(()),
+        Some(_) => Err(syntax(
+            Location::Line(1),
+            "`ply` and a line end (the PLY magic line)",
+            found(0),
+        )),
+        None => Err(IoError::UnknownFormat {
+            file: name.to_string(),
+        }),
+    }
+}
+
+/// Whether `bytes` start with PLY's magic line.
+fn looks_ply(bytes: &[u8]) -> bool {
+    bytes.starts_with(b"ply\n") || bytes.starts_with(b"ply\r\n")
+}
+
 /// Serialises `doc` in `format`, deterministically.
 ///
 /// # Errors
-/// [`IoError::Unrepresentable`] when a value does not fit its declared type
-/// (a 300-gon under a `uchar` list count) or columns disagree in length.
+/// [`IoError::Inconsistent`] when [`Document::check`] fails (every writer
+/// checks first, so nothing is written); [`IoError::Unrepresentable`] when a
+/// value does not fit its declared PLY type (a 300-gon under a `uchar` list
+/// count).
 pub fn to_bytes(doc: &Document, format: Format) -> Result<(Vec<u8>, WriteReport), IoError> {
     to_bytes_named(doc, format, "<memory>")
 }
@@ -155,6 +200,10 @@ fn to_bytes_named(
     format: Format,
     name: &str,
 ) -> Result<(Vec<u8>, WriteReport), IoError> {
+    doc.check().map_err(|source| IoError::Inconsistent {
+        file: name.to_string(),
+        source,
+    })?;
     let encoding = match format {
         Format::PlyAscii => ply::Encoding::Ascii,
         Format::PlyBinaryLe => ply::Encoding::BinaryLe,
