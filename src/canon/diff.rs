@@ -2,11 +2,12 @@
 //! face rotation? And if not, what differs.
 
 use std::cmp::Ordering;
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 
+use glam::DVec3;
 use serde::Serialize;
 
-use super::order::rotate_to_min;
+use super::order::{min_rotation, rotated};
 use super::{canonicalize, Column, MeshTable};
 
 /// How [`diff`] compares.
@@ -78,24 +79,16 @@ pub fn diff(a: &MeshTable, b: &MeshTable, options: &DiffOptions) -> DiffReport {
         &cb.vertex_columns,
         &matching,
     );
+    let face_partner: Vec<Option<u32>> = face_match.iter().map(|m| m.map(|m| m.face)).collect();
     compare_columns(
         &mut report,
         "face",
         &ca.face_columns,
         &cb.face_columns,
-        &face_match,
+        &face_partner,
     );
-    compare_corners(&mut report, &ca, &cb, &matching, &face_match);
-    for note in ca.notes.iter().filter(|n| !cb.notes.contains(n)) {
-        report
-            .property_differences
-            .push(format!("only in A: {note}"));
-    }
-    for note in cb.notes.iter().filter(|n| !ca.notes.contains(n)) {
-        report
-            .property_differences
-            .push(format!("only in B: {note}"));
-    }
+    compare_corners(&mut report, &ca, &cb, &face_match);
+    compare_notes(&mut report, &ca.notes, &cb.notes);
     report.same = report.unmatched_vertices == [0, 0]
         && report.faces_only_in_a_count == 0
         && report.faces_only_in_b_count == 0
@@ -106,39 +99,42 @@ pub fn diff(a: &MeshTable, b: &MeshTable, options: &DiffOptions) -> DiffReport {
     report
 }
 
-/// `partner[i]` = the vertex of B matched to vertex `i` of A.
+/// `partner[i]` = the vertex of B matched to vertex `i` of A: bit-equal
+/// positions first (a file always matches itself, NaN and all), then, with
+/// a tolerance, the nearest unmatched finite one within it.
 fn match_vertices(a: &MeshTable, b: &MeshTable, options: &DiffOptions) -> Vec<Option<u32>> {
+    let mut partner = match_exact(&a.positions, &b.positions);
     if options.tol > 0.0 {
-        return match_within(a, b, options.tol);
+        match_within(&mut partner, &a.positions, &b.positions, options.tol);
     }
-    // Both lists are sorted by the same key, and equal positions have equal
-    // keys: a merge pairs them.
-    let key = |p: glam::DVec3| p.to_array();
-    let cmp = |x: [f64; 3], y: [f64; 3]| {
-        x[0].total_cmp(&y[0])
-            .then(x[1].total_cmp(&y[1]))
-            .then(x[2].total_cmp(&y[2]))
-    };
-    let mut order_b: Vec<u32> = (0..b.positions.len() as u32).collect();
-    order_b.sort_by(|&i, &j| {
-        cmp(key(b.positions[i as usize]), key(b.positions[j as usize])).then(i.cmp(&j))
-    });
-    let mut order_a: Vec<u32> = (0..a.positions.len() as u32).collect();
-    order_a.sort_by(|&i, &j| {
-        cmp(key(a.positions[i as usize]), key(a.positions[j as usize])).then(i.cmp(&j))
-    });
-    let mut partner = vec![None; a.positions.len()];
+    partner
+}
+
+fn cmp_bits(x: DVec3, y: DVec3) -> Ordering {
+    x.x.total_cmp(&y.x)
+        .then(x.y.total_cmp(&y.y))
+        .then(x.z.total_cmp(&y.z))
+}
+
+/// Indices of `p` sorted by position, ties by index.
+fn sorted_by_position(p: &[DVec3]) -> Vec<u32> {
+    let mut order: Vec<u32> = (0..p.len() as u32).collect();
+    order.sort_by(|&i, &j| cmp_bits(p[i as usize], p[j as usize]).then(i.cmp(&j)));
+    order
+}
+
+/// A merge of the two position orders pairs bit-equal positions.
+fn match_exact(a: &[DVec3], b: &[DVec3]) -> Vec<Option<u32>> {
+    let (order_a, order_b) = (sorted_by_position(a), sorted_by_position(b));
+    let mut partner = vec![None; a.len()];
     let (mut i, mut j) = (0, 0);
     while i < order_a.len() && j < order_b.len() {
-        let (pa, pb) = (
-            key(a.positions[order_a[i] as usize]),
-            key(b.positions[order_b[j] as usize]),
-        );
-        match cmp(pa, pb) {
+        let (va, vb) = (order_a[i], order_b[j]);
+        match cmp_bits(a[va as usize], b[vb as usize]) {
             Ordering::Less => i += 1,
             Ordering::Greater => j += 1,
             Ordering::Equal => {
-                partner[order_a[i] as usize] = Some(order_b[j]);
+                partner[va as usize] = Some(vb);
                 i += 1;
                 j += 1;
             }
@@ -147,44 +143,65 @@ fn match_vertices(a: &MeshTable, b: &MeshTable, options: &DiffOptions) -> Vec<Op
     partner
 }
 
-/// Nearest unmatched vertex of B within `tol`, A's vertices in canonical order.
-fn match_within(a: &MeshTable, b: &MeshTable, tol: f64) -> Vec<Option<u32>> {
-    let cell = |p: glam::DVec3| {
-        (
-            (p.x / tol).floor() as i64,
-            (p.y / tol).floor() as i64,
-            (p.z / tol).floor() as i64,
-        )
-    };
-    // Lookups only: nothing iterates this map into output.
-    let mut grid: HashMap<(i64, i64, i64), Vec<u32>> = HashMap::new();
-    for (j, &p) in b.positions.iter().enumerate() {
-        grid.entry(cell(p)).or_default().push(j as u32);
-    }
-    let mut taken = vec![false; b.positions.len()];
-    a.positions
+/// Side of the cubic cells that bucket positions for a tolerance match:
+/// `tol`, but never so small that the cell index of the data's largest
+/// coordinate leaves ±2⁵⁰ — below that the cells would be finer than the
+/// data's own spacing (about 2⁻⁵² of its extent) and the index would
+/// overflow (`--tol 1e-13` near 10⁶).
+fn cell_size(tol: f64, positions: [&[DVec3]; 2]) -> f64 {
+    let extent = positions
         .iter()
-        .map(|&p| {
-            let (cx, cy, cz) = cell(p);
-            let mut best: Option<(f64, u32)> = None;
-            for dx in -1..=1 {
-                for dy in -1..=1 {
-                    for dz in -1..=1 {
-                        for &j in grid.get(&(cx + dx, cy + dy, cz + dz)).into_iter().flatten() {
-                            let d = p.distance(b.positions[j as usize]);
-                            let better = best.is_none_or(|(bd, bj)| d < bd || (d == bd && j < bj));
-                            if !taken[j as usize] && d <= tol && better {
-                                best = Some((d, j));
-                            }
-                        }
-                    }
+        .flat_map(|p| p.iter())
+        .filter(|p| p.is_finite())
+        .map(|p| p.abs().max_element())
+        .fold(0.0, f64::max);
+    tol.max(extent * f64::powi(2.0, -50))
+}
+
+/// The cell of a finite position; within ±2⁵⁰ by [`cell_size`].
+fn cell_of(p: DVec3, size: f64) -> [i64; 3] {
+    (p / size).floor().to_array().map(|c| c as i64)
+}
+
+/// Unmatched vertices of A, in canonical order, take the nearest unmatched
+/// finite vertex of B within `tol` (ties by index). B's vertices sit in a
+/// list sorted by cell, searched by bisection: no hash map, no overflow.
+fn match_within(partner: &mut [Option<u32>], a: &[DVec3], b: &[DVec3], tol: f64) {
+    let mut taken = vec![false; b.len()];
+    for j in partner.iter().flatten() {
+        taken[*j as usize] = true;
+    }
+    let size = cell_size(tol, [a, b]);
+    let mut cells: Vec<([i64; 3], u32)> = (0..b.len() as u32)
+        .filter(|&j| !taken[j as usize] && b[j as usize].is_finite())
+        .map(|j| (cell_of(b[j as usize], size), j))
+        .collect();
+    cells.sort_unstable();
+    for (i, &p) in a.iter().enumerate() {
+        if partner[i].is_some() || !p.is_finite() {
+            continue;
+        }
+        let c = cell_of(p, size);
+        let mut best: Option<(f64, u32)> = None;
+        for key in neighbour_cells(c) {
+            let start = cells.partition_point(|(k, _)| *k < key);
+            for &(_, j) in cells[start..].iter().take_while(|(k, _)| *k == key) {
+                let d = p.distance(b[j as usize]);
+                let better = best.is_none_or(|(bd, bj)| d < bd || (d == bd && j < bj));
+                if !taken[j as usize] && d <= tol && better {
+                    best = Some((d, j));
                 }
             }
-            let (_, j) = best?;
+        }
+        if let Some((_, j)) = best {
             taken[j as usize] = true;
-            Some(j)
-        })
-        .collect()
+            partner[i] = Some(j);
+        }
+    }
+}
+
+fn neighbour_cells(c: [i64; 3]) -> impl Iterator<Item = [i64; 3]> {
+    (0..27).map(move |k| [c[0] + k / 9 - 1, c[1] + (k / 3) % 3 - 1, c[2] + k % 3 - 1])
 }
 
 fn report_unmatched_vertices(
@@ -216,6 +233,92 @@ fn report_unmatched_vertices(
     report.unmatched_vertices_b = listed(b, &lonely_b);
 }
 
+/// A face of B matched to a face of A, and where A's corner 0 lands in it.
+#[derive(Clone, Copy, Debug)]
+struct FaceMatch {
+    face: u32,
+    offset: u32,
+}
+
+/// B's faces, rotated to their minimum and sorted, each group of equal
+/// faces handed out front to back, so that matching n identical faces is
+/// n log n and not n².
+struct FaceIndex {
+    /// (rotated face, face of B, its rotation)
+    faces: Vec<(Vec<u32>, u32, u32)>,
+    /// At the start of each group: the first face not handed out.
+    next_free: Vec<u32>,
+}
+
+impl FaceIndex {
+    fn new(b: &MeshTable) -> Self {
+        let mut faces: Vec<(Vec<u32>, u32, u32)> = b
+            .faces
+            .iter()
+            .enumerate()
+            .map(|(j, f)| {
+                let shift = min_rotation(f);
+                (rotated(f, shift), j as u32, shift as u32)
+            })
+            .collect();
+        faces.sort_unstable();
+        let next_free = (0..faces.len() as u32).collect();
+        Self { faces, next_free }
+    }
+
+    /// The next unmatched face of B equal to `face` up to rotation, with
+    /// the alignment of `face`'s corner 0.
+    fn take(&mut self, face: &[u32]) -> Option<FaceMatch> {
+        let shift = min_rotation(face);
+        let key = rotated(face, shift);
+        let start = self.faces.partition_point(|(f, ..)| *f < key);
+        let k = *self.next_free.get(start)? as usize;
+        let (_, j, b_shift) = self.faces.get(k).filter(|(f, ..)| *f == key)?;
+        self.next_free[start] += 1;
+        let n = face.len().max(1);
+        Some(FaceMatch {
+            face: *j,
+            offset: ((*b_shift as usize + n - shift % n) % n) as u32,
+        })
+    }
+
+    /// Faces never handed out, in sorted order.
+    fn unmatched(&self) -> Vec<&[u32]> {
+        let mut out = Vec::new();
+        let mut start = 0;
+        while start < self.faces.len() {
+            let group = &self.faces[start].0;
+            let end = start
+                + self.faces[start..]
+                    .iter()
+                    .take_while(|(f, ..)| f == group)
+                    .count();
+            let rest = &self.faces[self.next_free[start] as usize..end];
+            out.extend(rest.iter().map(|(f, ..)| f.as_slice()));
+            start = end;
+        }
+        out
+    }
+}
+
+/// A's vertex `v` as a vertex of B. An index past A's last vertex is
+/// printed as itself by `canon`, so it stands for the same index past B's
+/// last vertex: a file with a bad index still equals itself.
+fn vertex_in_b(partner: &[Option<u32>], n_b: usize, v: u32) -> Option<u32> {
+    match partner.get(v as usize) {
+        Some(p) => *p,
+        None => (v as usize >= n_b).then_some(v),
+    }
+}
+
+/// Counts a face of one side only (or flipped) and lists the first few.
+fn tally(count: &mut usize, list: &mut Vec<Vec<u32>>, face: &[u32], max: usize) {
+    *count += 1;
+    if list.len() < max {
+        list.push(face.to_vec());
+    }
+}
+
 /// Matches faces through the vertex matching; returns, per face of A, the
 /// matched face of B.
 fn compare_faces(
@@ -224,42 +327,18 @@ fn compare_faces(
     b: &MeshTable,
     partner: &[Option<u32>],
     max: usize,
-) -> Vec<Option<u32>> {
-    // B's faces, rotated to their minimum, sorted, with their index.
-    let mut b_faces: Vec<(Vec<u32>, u32)> = b
-        .faces
-        .iter()
-        .enumerate()
-        .map(|(j, f)| (rotate_to_min(f), j as u32))
-        .collect();
-    b_faces.sort();
-    let mut used = vec![false; b_faces.len()];
-    let take = |face: &[u32], used: &mut Vec<bool>| -> Option<u32> {
-        let start = b_faces.partition_point(|(f, _)| f.as_slice() < face);
-        (start..b_faces.len())
-            .take_while(|&k| b_faces[k].0 == face)
-            .find(|&k| !used[k])
-            .map(|k| {
-                used[k] = true;
-                b_faces[k].1
-            })
-    };
+) -> Vec<Option<FaceMatch>> {
+    let mut index = FaceIndex::new(b);
+    let n_b = b.positions.len();
     let mapped: Vec<Option<Vec<u32>>> = a
         .faces
         .iter()
-        .map(|f| {
-            f.iter()
-                .map(|&v| partner.get(v as usize).copied().flatten())
-                .collect::<Option<Vec<u32>>>()
-        })
+        .map(|f| f.iter().map(|&v| vertex_in_b(partner, n_b, v)).collect())
         .collect();
     let mut face_match = vec![None; a.faces.len()];
     let mut leftover = Vec::new();
     for (i, m) in mapped.iter().enumerate() {
-        match m
-            .as_deref()
-            .and_then(|f| take(&rotate_to_min(f), &mut used))
-        {
+        match m.as_deref().and_then(|f| index.take(f)) {
             Some(j) => face_match[i] = Some(j),
             None => leftover.push(i),
         }
@@ -267,31 +346,73 @@ fn compare_faces(
     for i in leftover {
         let reversed = mapped[i]
             .as_ref()
-            .map(|f| rotate_to_min(&f.iter().rev().copied().collect::<Vec<u32>>()));
-        if reversed.and_then(|r| take(&r, &mut used)).is_some() {
-            report.flipped_faces_count += 1;
-            if report.flipped_faces.len() < max {
-                report.flipped_faces.push(a.faces.face(i).to_vec());
-            }
+            .map(|f| f.iter().rev().copied().collect::<Vec<u32>>());
+        let face = a.faces.face(i);
+        if reversed.and_then(|r| index.take(&r)).is_some() {
+            tally(
+                &mut report.flipped_faces_count,
+                &mut report.flipped_faces,
+                face,
+                max,
+            );
         } else {
-            report.faces_only_in_a_count += 1;
-            if report.faces_only_in_a.len() < max {
-                report.faces_only_in_a.push(a.faces.face(i).to_vec());
-            }
+            tally(
+                &mut report.faces_only_in_a_count,
+                &mut report.faces_only_in_a,
+                face,
+                max,
+            );
         }
     }
-    for (face, _) in b_faces
-        .iter()
-        .zip(&used)
-        .filter(|(_, &u)| !u)
-        .map(|(f, _)| f)
-    {
-        report.faces_only_in_b_count += 1;
-        if report.faces_only_in_b.len() < max {
-            report.faces_only_in_b.push(face.clone());
-        }
+    for face in index.unmatched() {
+        tally(
+            &mut report.faces_only_in_b_count,
+            &mut report.faces_only_in_b,
+            face,
+            max,
+        );
     }
     face_match
+}
+/// Pairs each column of `a` with the column of `b` of the same name and
+/// the same rank among columns of that name (a file may repeat a name).
+fn pair_columns<'c>(a: &'c [Column], b: &'c [Column]) -> Vec<(&'c Column, Option<&'c Column>)> {
+    let mut by_name: BTreeMap<&str, std::collections::VecDeque<&Column>> = BTreeMap::new();
+    for c in b {
+        by_name.entry(c.name.as_str()).or_default().push_back(c);
+    }
+    a.iter()
+        .map(|c| {
+            (
+                c,
+                by_name.get_mut(c.name.as_str()).and_then(|q| q.pop_front()),
+            )
+        })
+        .collect()
+}
+
+/// The items of `items` left over once each is paired with an equal-keyed
+/// item of `other` (as multisets), in `items`' order.
+fn left_over<'x, T>(items: &'x [T], other: &[T], key: impl Fn(&T) -> &str) -> Vec<&'x T> {
+    let mut count: BTreeMap<&str, usize> = BTreeMap::new();
+    for x in other {
+        *count.entry(key(x)).or_default() += 1;
+    }
+    items
+        .iter()
+        .filter(|x| match count.get_mut(key(x)) {
+            Some(k) if *k > 0 => {
+                *k -= 1;
+                false
+            }
+            _ => true,
+        })
+        .collect()
+}
+
+/// Columns of `b` that [`pair_columns`] left unpaired, in `b`'s order.
+fn unpaired<'c>(a: &[Column], b: &'c [Column]) -> Vec<&'c Column> {
+    left_over(b, a, |c| c.name.as_str())
 }
 
 fn compare_columns(
@@ -302,8 +423,8 @@ fn compare_columns(
     partner: &[Option<u32>],
 ) {
     let describe = |c: &Column| format!("{element} property `{}` ({})", c.name, c.type_name);
-    for ca in a {
-        match b.iter().find(|cb| cb.name == ca.name) {
+    for (ca, cb) in pair_columns(a, b) {
+        match cb {
             None => report.properties_only_in_a.push(describe(ca)),
             Some(cb) if cb.type_name != ca.type_name => report.property_differences.push(format!(
                 "{element} property `{}`: type {} vs {}",
@@ -328,7 +449,7 @@ fn compare_columns(
             }
         }
     }
-    for cb in b.iter().filter(|cb| !a.iter().any(|ca| ca.name == cb.name)) {
+    for cb in unpaired(a, b) {
         report.properties_only_in_b.push(describe(cb));
     }
 }
@@ -339,37 +460,28 @@ fn compare_corners(
     report: &mut DiffReport,
     a: &MeshTable,
     b: &MeshTable,
-    partner: &[Option<u32>],
-    face_match: &[Option<u32>],
+    face_match: &[Option<FaceMatch>],
 ) {
-    let range =
-        |t: &MeshTable, f: usize| t.faces.offsets()[f] as usize..t.faces.offsets()[f + 1] as usize;
-    for ca in &a.corner_columns {
-        let Some(cb) = b.corner_columns.iter().find(|c| c.name == ca.name) else {
-            report
-                .properties_only_in_a
-                .push(format!("corner property `{}` ({})", ca.name, ca.type_name));
+    let start = |t: &MeshTable, f: usize| t.faces.offsets()[f] as usize;
+    let describe = |c: &Column| format!("corner property `{}` ({})", c.name, c.type_name);
+    for (ca, cb) in pair_columns(&a.corner_columns, &b.corner_columns) {
+        let Some(cb) = cb else {
+            report.properties_only_in_a.push(describe(ca));
             continue;
         };
         let mut differing = 0usize;
         let mut first = None;
-        for (i, j) in face_match
+        for (i, m) in face_match
             .iter()
             .enumerate()
-            .filter_map(|(i, j)| j.map(|j| (i, j as usize)))
+            .filter_map(|(i, m)| m.map(|m| (i, m)))
         {
-            let (fa, fb) = (a.faces.face(i), b.faces.face(j));
-            let Some(start) = partner.get(fa[0] as usize).copied().flatten() else {
-                continue;
-            };
-            let Some(shift) = fb.iter().position(|&v| v == start) else {
-                continue;
-            };
-            let (ra, rb) = (range(a, i), range(b, j));
-            for k in 0..fa.len() {
+            let n = a.faces.face(i).len();
+            let (ra, rb) = (start(a, i), start(b, m.face as usize));
+            for k in 0..n {
                 let (va, vb) = (
-                    &ca.values[ra.start + k],
-                    &cb.values[rb.start + (shift + k) % fb.len()],
+                    &ca.values[ra + k],
+                    &cb.values[rb + (k + m.offset as usize) % n],
                 );
                 if va != vb {
                     differing += 1;
@@ -383,13 +495,18 @@ fn compare_corners(
                 .push(format!("corner property `{}`: {differing} values differ, first at face {i} corner {k}: {va} vs {vb}", ca.name));
         }
     }
-    for cb in b
-        .corner_columns
-        .iter()
-        .filter(|cb| !a.corner_columns.iter().any(|ca| ca.name == cb.name))
-    {
-        report
-            .properties_only_in_b
-            .push(format!("corner property `{}` ({})", cb.name, cb.type_name));
+    for cb in unpaired(&a.corner_columns, &b.corner_columns) {
+        report.properties_only_in_b.push(describe(cb));
+    }
+}
+
+/// Notes on one side only, as multisets.
+fn compare_notes(report: &mut DiffReport, a: &[String], b: &[String]) {
+    for (side, items, other) in [("A", a, b), ("B", b, a)] {
+        for note in left_over(items, other, String::as_str) {
+            report
+                .property_differences
+                .push(format!("only in {side}: {note}"));
+        }
     }
 }

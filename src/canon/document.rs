@@ -134,12 +134,14 @@ fn add_obj_columns(table: &mut MeshTable, obj: &ObjData) {
             float_text(v[2])
         )
     };
+    let n = table.positions.len();
     if obj.colors.iter().any(Option::is_some) {
         let values = obj
             .colors
             .iter()
             .map(|c| c.map_or_else(|| "-".to_string(), triple))
             .collect();
+        let values = padded(values, n, "-");
         table.vertex_columns.push(Column {
             name: "color".into(),
             type_name: "obj rgb".into(),
@@ -148,6 +150,7 @@ fn add_obj_columns(table: &mut MeshTable, obj: &ObjData) {
     }
     if obj.weights.iter().any(|&w| w != 1.0) {
         let values = obj.weights.iter().map(|&w| float_text(w)).collect();
+        let values = padded(values, n, "1");
         table.vertex_columns.push(Column {
             name: "w".into(),
             type_name: "obj weight".into(),
@@ -227,6 +230,17 @@ fn add_obj_columns(table: &mut MeshTable, obj: &ObjData) {
             .notes
             .push(format!("{} obj polylines (l)", obj.lines.len()));
     }
+}
+
+/// `values` filled up to `n` with what a missing value means: the OBJ
+/// reader keeps colours and weights as long as the positions, but a
+/// document built through the library need not (`canonicalize` notes any
+/// other mismatch).
+fn padded(mut values: Vec<String>, n: usize, fill: &str) -> Vec<String> {
+    if values.len() < n {
+        values.resize(n, fill.to_string());
+    }
+    values
 }
 
 fn lookup<T>(index: u32, items: &[T], text: impl Fn(&T) -> String) -> String {

@@ -183,3 +183,213 @@ proptest! {
         prop_assert!(diff(&t, &s, &DiffOptions::default()).same);
     }
 }
+
+/// A cylinder of `k` columns and `rows` rows cut open along a seam: the
+/// last column repeats the first one's positions bit for bit, so each seam
+/// vertex has an exact duplicate that only its neighbours tell apart. Then
+/// two polygons of `m1` and `m2` corners all at one point.
+fn seam_and_coincident(k: usize, rows: usize, m1: usize, m2: usize) -> MeshTable {
+    let mut positions = Vec::new();
+    for i in 0..=k {
+        let angle = std::f64::consts::TAU * (i % k) as f64 / k as f64;
+        for j in 0..rows {
+            positions.push(DVec3::new(angle.cos(), angle.sin(), j as f64));
+        }
+    }
+    let id = |i: usize, j: usize| (i * rows + j) as u32;
+    let mut faces = FaceList::new();
+    for i in 0..k {
+        for j in 0..rows - 1 {
+            faces.push(&[id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)]);
+        }
+    }
+    for m in [m1, m2] {
+        let first = positions.len() as u32;
+        positions.extend(std::iter::repeat_n(DVec3::splat(5.0), m));
+        faces.push(&(first..first + m as u32).collect::<Vec<_>>());
+    }
+    MeshTable {
+        positions,
+        faces,
+        ..MeshTable::default()
+    }
+}
+
+fn arb_duplicates() -> impl Strategy<Value = (MeshTable, Vec<u32>, Vec<usize>, Vec<usize>)> {
+    (3usize..6, 2usize..4, 3usize..7, 3usize..7).prop_flat_map(|(k, rows, m1, m2)| {
+        let t = seam_and_coincident(k, rows, m1, m2);
+        let (nv, nf) = (t.positions.len(), t.faces.len());
+        (
+            Just(t),
+            Just((0..nv as u32).collect::<Vec<_>>()).prop_shuffle(),
+            Just((0..nf).collect::<Vec<_>>()).prop_shuffle(),
+            prop::collection::vec(0usize..8, nf),
+        )
+    })
+}
+
+proptest! {
+    #[test]
+    fn exact_duplicates_never_change_the_text((t, perm, face_perm, rot) in arb_duplicates()) {
+        let s = shuffled(&t, &perm, &face_perm, &rot);
+        prop_assert_eq!(text(&s), text(&t));
+        prop_assert!(diff(&t, &s, &DiffOptions::default()).same);
+    }
+}
+
+#[test]
+fn coincident_polygon_is_numbered_around_its_loop() {
+    let t = seam_and_coincident(3, 2, 5, 4);
+    let c = canonicalize(&t, DEFAULT_PRECISION);
+    let faces: Vec<&[u32]> = c.table.faces.iter().collect();
+    assert!(faces.contains(&&[12, 13, 14, 15, 16][..]), "{faces:?}");
+    assert!(faces.contains(&&[8, 9, 10, 11][..]), "{faces:?}");
+}
+
+/// A periodic face of 90k corners: canon and diff in linear time.
+#[test]
+fn periodic_face_is_canonical_in_linear_time() {
+    let mut faces = FaceList::new();
+    faces.push(&(0..90_000u32).map(|k| k % 3).collect::<Vec<_>>());
+    let t = MeshTable {
+        positions: vec![DVec3::ZERO, DVec3::Y, DVec3::X],
+        faces,
+        ..MeshTable::default()
+    };
+    assert!(text(&t).ends_with(&format!("{}\n", "0 1 2 ".repeat(30_000).trim_end())));
+    assert!(diff(&t, &t, &DiffOptions::default()).same);
+}
+
+/// 200k copies of one triangle: matching them is n log n (it was a scan of
+/// the used copies for each face, 2·10¹⁰ steps).
+#[test]
+fn identical_faces_diff_in_n_log_n() {
+    let mut faces = FaceList::new();
+    for _ in 0..200_000 {
+        faces.push(&[0, 1, 2]);
+    }
+    let t = MeshTable {
+        positions: vec![DVec3::ZERO, DVec3::X, DVec3::Y],
+        faces,
+        ..MeshTable::default()
+    };
+    let mut fewer = t.clone();
+    fewer.faces = FaceList::new();
+    for _ in 0..199_999 {
+        fewer.faces.push(&[1, 2, 0]);
+    }
+    assert!(diff(&t, &t, &DiffOptions::default()).same);
+    let r = diff(&t, &fewer, &DiffOptions::default());
+    assert_eq!((r.faces_only_in_a_count, r.faces_only_in_b_count), (1, 0));
+}
+
+/// A grid of points near 10⁶, and the same one ulp further in x.
+fn far_grid(n: usize) -> (MeshTable, MeshTable) {
+    let positions: Vec<DVec3> = (0..n * n)
+        .map(|k| {
+            DVec3::new(
+                1e6 + (k % n) as f64 * 1e-3,
+                1e6 + (k / n) as f64 * 1e-3,
+                1e6,
+            )
+        })
+        .collect();
+    let nudged = positions
+        .iter()
+        .map(|p| DVec3::new(f64::from_bits(p.x.to_bits() + 1), p.y, p.z))
+        .collect();
+    let a = MeshTable {
+        positions,
+        ..MeshTable::default()
+    };
+    let b = MeshTable {
+        positions: nudged,
+        ..a.clone()
+    };
+    (a, b)
+}
+
+/// `--tol 1e-13` near 10⁶: the cell index was 10¹⁹, saturated, and
+/// overflowed at the neighbour cell (every point in one cell in release).
+#[test]
+fn tiny_tolerance_far_from_the_origin_neither_overflows_nor_crowds() {
+    let (a, b) = far_grid(150);
+    let tight = DiffOptions {
+        tol: 1e-13,
+        ..DiffOptions::default()
+    };
+    // One ulp of 10⁶ is 1.2e-10: farther than the tolerance.
+    let r = diff(&a, &b, &tight);
+    assert_eq!(r.unmatched_vertices, [150 * 150; 2]);
+    assert!(diff(&a, &a, &tight).same);
+    let loose = DiffOptions {
+        tol: 1e-9,
+        ..DiffOptions::default()
+    };
+    assert!(diff(&a, &b, &loose).same);
+}
+
+/// An out-of-range index, NaN positions, a repeated property name: a
+/// table still equals itself.
+#[test]
+fn a_table_with_bad_data_equals_itself() {
+    let mut t = cube();
+    t.faces.push(&[0, 7, 8]);
+    t.positions.push(DVec3::NAN);
+    t.faces.push(&[0, 9, 12]);
+    let mut repeated = t.vertex_columns[0].clone();
+    repeated.values.iter_mut().for_each(|v| v.push('!'));
+    t.vertex_columns.push(repeated);
+    t.vertex_columns[0].values.push("9".into());
+    t.vertex_columns[1].values.push("9!".into());
+    t.corner_columns[0]
+        .values
+        .extend(["a", "b", "c", "d", "e", "f"].map(String::from));
+    for tol in [0.0, 1e-9] {
+        let r = diff(
+            &t,
+            &t,
+            &DiffOptions {
+                tol,
+                ..DiffOptions::default()
+            },
+        );
+        assert!(r.same, "{r:?}");
+    }
+}
+
+/// Colour and weight columns shorter than the positions (a document built
+/// through the library) are filled, not a panic.
+#[test]
+fn short_obj_colours_and_weights_are_filled() {
+    let mut doc = crate::io::Document {
+        positions: vec![DVec3::ZERO, DVec3::X, DVec3::Y],
+        ..crate::io::Document::default()
+    };
+    doc.faces.push(&[0, 1, 2]);
+    doc.obj.colors = vec![None, Some([1.0, 0.0, 0.0])];
+    doc.obj.weights = vec![0.5];
+    let text = document_text(&doc, DEFAULT_PRECISION);
+    assert!(text.contains("\n0 0 0 | - 0.5\n"), "{text}");
+    assert!(text.contains("\n0 1 0 | - 1\n"), "{text}");
+    assert!(text.contains("\n1 0 0 | 1 0 0 1\n"), "{text}");
+}
+
+/// A table whose columns hold too few or too many values: padded and
+/// trimmed, with a note.
+#[test]
+fn mismatched_columns_are_fitted_with_a_note() {
+    let mut t = cube();
+    t.vertex_columns[0].values.truncate(3);
+    t.corner_columns[0].values.push("extra".into());
+    let out = text(&t);
+    assert!(
+        out.contains("note: vertex property red had 3 values for 8 elements"),
+        "{out}"
+    );
+    assert!(
+        out.contains("note: corner property vt had 25 values for 24 elements"),
+        "{out}"
+    );
+    assert!(!out.contains("extra"), "{out}");
+}
