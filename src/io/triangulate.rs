@@ -1,5 +1,6 @@
-//! `--triangulate`: convex polygons become fans, the rest are ear-clipped
-//! in the plane of their Newell normal. Per-face data (PLY face properties,
+//! `--triangulate`: polygons that fan from their first corner become fans,
+//! the rest are ear-clipped in the plane of their Newell normal, with the
+//! reflex corners in a grid so that each ear test looks only nearby. Per-face data (PLY face properties,
 //! OBJ states) follows each face's triangles and per-corner data (OBJ `vt`
 //! and `vn`, PLY `texcoord` lists) follows the corners.
 
@@ -7,6 +8,7 @@ use glam::{DVec2, DVec3};
 
 use super::ply::{PlyElement, PropertyData};
 use super::Document;
+use crate::geom;
 use crate::mesh::BuildError;
 use crate::FaceList;
 
@@ -31,21 +33,21 @@ pub fn triangulate(doc: &Document) -> Result<Document, BuildError> {
     for (f, face) in doc.faces.iter().enumerate() {
         let first = doc.faces.offsets()[f] as usize;
         let pieces = if face.len() <= 3 {
-            vec![(0..face.len()).collect()]
+            vec![(0..face.len() as u32).collect()]
         } else {
             split_polygon(doc, face)
         };
         for piece in pieces {
-            faces.push(&piece.iter().map(|&k: &usize| face[k]).collect::<Vec<_>>());
+            faces.push(&piece.iter().map(|&k| face[k as usize]).collect::<Vec<_>>());
             source_face.push(f);
-            source_corner.extend(piece.iter().map(|&k| first + k));
+            source_corner.extend(piece.iter().map(|&k| first + k as usize));
         }
     }
     let mut out = doc.clone();
     out.faces = faces;
     remap_obj(&mut out, &source_face, &source_corner);
     if let Some(e) = out.ply.elements.iter_mut().find(|e| e.holds_faces()) {
-        remap_face_element(e, &doc.faces, &source_face, &source_corner);
+        remap_face_element(e, [&doc.faces, &out.faces], &source_face, &source_corner);
     }
     Ok(out)
 }
@@ -69,7 +71,7 @@ fn remap_obj(doc: &mut Document, source_face: &[usize], source_corner: &[usize])
 /// repeated per triangle.
 fn remap_face_element(
     e: &mut PlyElement,
-    old: &FaceList,
+    [old, new]: [&FaceList; 2],
     source_face: &[usize],
     source_corner: &[usize],
 ) {
@@ -84,7 +86,7 @@ fn remap_face_element(
                     .zip(offsets.windows(2))
                     .all(|(f, l)| l[1] - l[0] == 2 * (f[1] - f[0]));
                 let (new_offsets, picks) = if per_corner {
-                    corner_pairs(old, offsets, source_corner)
+                    corner_pairs([old, new], offsets, source_corner)
                 } else {
                     repeated_lists(offsets, source_face)
                 };
@@ -96,17 +98,18 @@ fn remap_face_element(
     }
 }
 
-/// Offsets and value picks of per-corner pairs for the new corners.
+/// Offsets and value picks of per-corner pairs for the new corners, face
+/// by face of `new` (kept faces of one or two corners included).
 fn corner_pairs(
-    old: &FaceList,
+    [old, new]: [&FaceList; 2],
     offsets: &[u32],
     source_corner: &[usize],
 ) -> (Vec<u32>, Vec<usize>) {
     let mut picks = Vec::with_capacity(2 * source_corner.len());
     let mut new_offsets = vec![0u32];
     let face_of = |c: usize| old.offsets().partition_point(|&o| o as usize <= c) - 1;
-    for tri in source_corner.chunks(3) {
-        for &c in tri {
+    for w in new.offsets().windows(2) {
+        for &c in &source_corner[w[0] as usize..w[1] as usize] {
             let f = face_of(c);
             let k = c - old.offsets()[f] as usize;
             let at = offsets[f] as usize + 2 * k;
@@ -128,16 +131,26 @@ fn repeated_lists(offsets: &[u32], source_face: &[usize]) -> (Vec<u32>, Vec<usiz
 }
 
 /// Local corner triples covering the polygon.
-fn split_polygon(doc: &Document, face: &[u32]) -> Vec<Vec<usize>> {
+fn split_polygon(doc: &Document, face: &[u32]) -> Vec<Vec<u32>> {
     let pts = project(face.iter().map(|&v| doc.positions[v as usize]).collect());
-    let fan = |n: usize| (1..n - 1).map(|k| vec![0, k, k + 1]).collect();
+    let n = pts.len() as u32;
+    let fan = || (1..n - 1).map(|k| vec![0, k, k + 1]).collect();
     let area2: f64 = (0..pts.len())
         .map(|i| pts[i].perp_dot(pts[(i + 1) % pts.len()]))
         .sum();
-    if area2 == 0.0 || is_convex(&pts, area2.signum()) {
-        return fan(pts.len());
+    // A polygon with no area or no finite shape has no better split.
+    if !(area2 != 0.0 && pts.iter().all(|p| p.is_finite())) {
+        return fan();
     }
-    ear_clip(&pts, area2.signum())
+    let sign = area2.signum();
+    if fans_from_first(&pts, sign) {
+        return fan();
+    }
+    EarClip::new(&pts, sign)
+        .run()
+        .into_iter()
+        .map(|t| t.to_vec())
+        .collect()
 }
 
 /// The polygon in the plane across its Newell normal's largest axis.
@@ -160,41 +173,278 @@ fn project(p: Vec<DVec3>) -> Vec<DVec2> {
         .collect()
 }
 
-fn turn(a: DVec2, b: DVec2, c: DVec2) -> f64 {
-    (b - a).perp_dot(c - b)
+/// Exact turn of a→b→c, positive when it goes the polygon's way.
+fn turn(a: DVec2, b: DVec2, c: DVec2, sign: f64) -> f64 {
+    geom::orient2d(a, b, c) * sign
 }
 
-fn is_convex(pts: &[DVec2], sign: f64) -> bool {
-    let n = pts.len();
-    (0..n).all(|i| turn(pts[i], pts[(i + 1) % n], pts[(i + 2) % n]) * sign >= 0.0)
+/// Whether the fan from corner 0 is a triangulation: every fan triangle
+/// turns the polygon's way (exactly). Then the triangles' winding numbers
+/// add up to the polygon's, which is at most 1 for a simple polygon, so
+/// no two overlap. Every convex polygon passes, in one linear pass.
+fn fans_from_first(pts: &[DVec2], sign: f64) -> bool {
+    pts[1..]
+        .windows(2)
+        .all(|w| turn(pts[0], w[0], w[1], sign) > 0.0)
 }
 
-fn inside(p: DVec2, a: DVec2, b: DVec2, c: DVec2, sign: f64) -> bool {
-    [turn(a, b, p), turn(b, c, p), turn(c, a, p)]
-        .iter()
-        .all(|&t| t * sign >= 0.0)
+/// How demanding an ear test is. A pass around the polygon that finds no
+/// ear relaxes it one step, never back, so each relaxation costs one pass
+/// at most: a simple polygon always has a strict ear, and the weaker
+/// steps only give a self-intersecting one a cover that ends.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Demand {
+    /// A strict left turn with no non-convex corner in or on the triangle.
+    Strict,
+    /// A straight corner too (a zero-area triangle).
+    Flat,
+    /// Any left turn, whatever lies inside.
+    LeftTurn,
+    /// Any corner.
+    Any,
 }
 
-/// O(n²) ear clipping; where no ear is found (a self-intersecting polygon)
-/// the remaining corner with the smallest index is clipped so the loop ends.
-fn ear_clip(pts: &[DVec2], sign: f64) -> Vec<Vec<usize>> {
-    let mut left: Vec<usize> = (0..pts.len()).collect();
-    let mut out = Vec::with_capacity(pts.len() - 2);
-    while left.len() > 3 {
-        let m = left.len();
-        let is_ear = |i: usize| {
-            let (a, b, c) = (left[(i + m - 1) % m], left[i], left[(i + 1) % m]);
-            turn(pts[a], pts[b], pts[c]) * sign > 0.0
-                && left.iter().all(|&q| {
-                    q == a || q == b || q == c || !inside(pts[q], pts[a], pts[b], pts[c], sign)
-                })
-        };
-        let i = (0..m).find(|&i| is_ear(i)).unwrap_or(0);
-        out.push(vec![left[(i + m - 1) % m], left[i], left[(i + 1) % m]]);
-        left.remove(i);
+impl Demand {
+    fn relaxed(self) -> Self {
+        match self {
+            Demand::Strict => Demand::Flat,
+            Demand::Flat => Demand::LeftTurn,
+            Demand::LeftTurn | Demand::Any => Demand::Any,
+        }
     }
-    out.push(left);
-    out
+}
+
+/// Ear clipping over a doubly linked ring of corners.
+struct EarClip<'p> {
+    pts: &'p [DVec2],
+    sign: f64,
+    prev: Vec<u32>,
+    next: Vec<u32>,
+    reflex: ReflexGrid,
+}
+
+impl<'p> EarClip<'p> {
+    fn new(pts: &'p [DVec2], sign: f64) -> Self {
+        let n = pts.len() as u32;
+        let prev = (0..n).map(|i| (i + n - 1) % n).collect();
+        let next = (0..n).map(|i| (i + 1) % n).collect();
+        let mut clip = EarClip {
+            pts,
+            sign,
+            prev,
+            next,
+            reflex: ReflexGrid::default(),
+        };
+        let reflex: Vec<u32> = (0..n).filter(|&i| clip.is_reflex(i)).collect();
+        clip.reflex = ReflexGrid::new(pts, n as usize, reflex);
+        clip
+    }
+
+    fn corner_turn(&self, b: u32) -> f64 {
+        let (a, c) = (self.prev[b as usize], self.next[b as usize]);
+        turn(
+            self.pts[a as usize],
+            self.pts[b as usize],
+            self.pts[c as usize],
+            self.sign,
+        )
+    }
+
+    /// Not strictly convex: the corners that can block an ear.
+    fn is_reflex(&self, b: u32) -> bool {
+        self.corner_turn(b) <= 0.0
+    }
+
+    fn is_ear(&self, b: u32, demand: Demand) -> bool {
+        let t = self.corner_turn(b);
+        match demand {
+            Demand::Strict => t > 0.0 && !self.blocked(b),
+            Demand::Flat => t >= 0.0 && !self.blocked(b),
+            Demand::LeftTurn => t > 0.0,
+            Demand::Any => true,
+        }
+    }
+
+    /// Whether a non-convex corner lies in or on the triangle at `b`
+    /// (corners at one of its vertices' positions excepted: a polygon may
+    /// touch itself there).
+    fn blocked(&self, b: u32) -> bool {
+        let (a, c) = (self.prev[b as usize], self.next[b as usize]);
+        let tri = [a, b, c].map(|i| self.pts[i as usize]);
+        let (lo, hi) = (
+            tri[0].min(tri[1]).min(tri[2]),
+            tri[0].max(tri[1]).max(tri[2]),
+        );
+        self.reflex.any_in(lo, hi, |q| {
+            let p = self.pts[q as usize];
+            !tri.contains(&p)
+                && turn(tri[0], tri[1], p, self.sign) >= 0.0
+                && turn(tri[1], tri[2], p, self.sign) >= 0.0
+                && turn(tri[2], tri[0], p, self.sign) >= 0.0
+        })
+    }
+
+    /// Cuts off the ear at `b`; its neighbours may stop being reflex.
+    fn cut(&mut self, b: u32) -> [u32; 3] {
+        let (a, c) = (self.prev[b as usize], self.next[b as usize]);
+        self.next[a as usize] = c;
+        self.prev[c as usize] = a;
+        self.reflex.remove(b);
+        for v in [a, c] {
+            if self.is_reflex(v) {
+                self.reflex.insert(self.pts, v);
+            } else {
+                self.reflex.remove(v);
+            }
+        }
+        self.reflex.tidy(self.pts);
+        [a, b, c]
+    }
+
+    /// Earcut's walk: after a cut, go on two corners further (fewer
+    /// slivers); a whole pass without an ear relaxes the demand.
+    fn run(mut self) -> Vec<[u32; 3]> {
+        let n = self.pts.len();
+        let mut out = Vec::with_capacity(n - 2);
+        let (mut ear, mut stop) = (0u32, 0u32);
+        let mut demand = Demand::Strict;
+        while out.len() + 3 < n {
+            if self.is_ear(ear, demand) {
+                let next = self.next[ear as usize];
+                out.push(self.cut(ear));
+                ear = self.next[next as usize];
+                stop = ear;
+                continue;
+            }
+            ear = self.next[ear as usize];
+            if ear == stop {
+                demand = demand.relaxed();
+            }
+        }
+        // The last three from their smallest corner, as before the grid.
+        let mut last = [self.prev[ear as usize], ear, self.next[ear as usize]];
+        let first = (0..3).min_by_key(|&k| last[k]).unwrap_or(0);
+        last.rotate_left(first);
+        out.push(last);
+        out
+    }
+}
+
+/// The reflex corners in a uniform grid over their bounding box, about
+/// one corner per cell. Corners that stop being reflex are only flagged;
+/// the grid is rebuilt when stale entries outnumber the live ones, so its
+/// cost stays linear in the corners it ever held.
+#[derive(Default)]
+struct ReflexGrid {
+    lo: DVec2,
+    /// Cells per unit length along each axis.
+    scale: DVec2,
+    side: usize,
+    cells: Vec<Vec<u32>>,
+    live: Vec<bool>,
+    n_live: usize,
+    n_entries: usize,
+}
+
+impl ReflexGrid {
+    fn new(pts: &[DVec2], n: usize, reflex: Vec<u32>) -> Self {
+        let mut grid = ReflexGrid {
+            live: vec![false; n],
+            ..ReflexGrid::default()
+        };
+        for &v in &reflex {
+            grid.live[v as usize] = true;
+        }
+        grid.build(pts, reflex);
+        grid
+    }
+
+    fn build(&mut self, pts: &[DVec2], reflex: Vec<u32>) {
+        let (lo, hi) = reflex.iter().fold(
+            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+            |(lo, hi), &v| (lo.min(pts[v as usize]), hi.max(pts[v as usize])),
+        );
+        self.side = (reflex.len() as f64).sqrt().ceil().max(1.0) as usize;
+        self.lo = lo;
+        let extent = hi - lo;
+        // A flat extent puts everything in one row or column.
+        self.scale = DVec2::new(
+            if extent.x > 0.0 {
+                self.side as f64 / extent.x
+            } else {
+                0.0
+            },
+            if extent.y > 0.0 {
+                self.side as f64 / extent.y
+            } else {
+                0.0
+            },
+        );
+        self.cells = vec![Vec::new(); self.side * self.side];
+        self.n_live = reflex.len();
+        self.n_entries = 0;
+        for v in reflex {
+            let (x, y) = self.cell(pts[v as usize]);
+            self.cells[y * self.side + x].push(v);
+            self.n_entries += 1;
+        }
+    }
+
+    fn cell(&self, p: DVec2) -> (usize, usize) {
+        let c = ((p - self.lo) * self.scale).floor();
+        let clamp = |x: f64| x.clamp(0.0, (self.side - 1) as f64) as usize;
+        (clamp(c.x), clamp(c.y))
+    }
+
+    fn remove(&mut self, v: u32) {
+        if std::mem::replace(&mut self.live[v as usize], false) {
+            self.n_live -= 1;
+        }
+    }
+
+    fn insert(&mut self, pts: &[DVec2], v: u32) {
+        if std::mem::replace(&mut self.live[v as usize], true) {
+            return;
+        }
+        self.n_live += 1;
+        let (x, y) = self.cell(pts[v as usize]);
+        self.cells[y * self.side + x].push(v);
+        self.n_entries += 1;
+    }
+
+    /// Rebuilds over the live corners once stale entries outnumber them:
+    /// each rebuild costs the entries it drops, and shrinks the grid to fit.
+    fn tidy(&mut self, pts: &[DVec2]) {
+        if self.n_entries <= 2 * self.n_live + 64 {
+            return;
+        }
+        let mut live: Vec<u32> = self
+            .cells
+            .iter()
+            .flatten()
+            .copied()
+            .filter(|&q| self.live[q as usize])
+            .collect();
+        // A corner flagged off and on again has two entries.
+        live.sort_unstable();
+        live.dedup();
+        self.build(pts, live);
+    }
+
+    /// Whether a live corner in the cells over `lo..=hi` passes `test`.
+    fn any_in(&self, lo: DVec2, hi: DVec2, test: impl Fn(u32) -> bool) -> bool {
+        if self.n_live == 0 {
+            return false;
+        }
+        let (x0, y0) = self.cell(lo);
+        let (x1, y1) = self.cell(hi);
+        (y0..=y1).any(|y| {
+            self.cells[y * self.side + x0..=y * self.side + x1]
+                .iter()
+                .flatten()
+                .any(|&q| self.live[q as usize] && test(q))
+        })
+    }
 }
 
 #[cfg(test)]
@@ -248,6 +498,119 @@ mod tests {
                 (p[1] - p[0]).cross(p[2] - p[0]).z > 0.0,
                 "{f:?} is inverted"
             );
+        }
+    }
+
+    fn shoelace(points: &[[f64; 2]]) -> f64 {
+        let n = points.len();
+        (0..n)
+            .map(|i| {
+                let (p, q) = (points[i], points[(i + 1) % n]);
+                p[0] * q[1] - p[1] * q[0]
+            })
+            .sum::<f64>()
+            / 2.0
+    }
+
+    /// n − 2 triangles, each turning anticlockwise (exactly), their areas
+    /// summing to the polygon's: for a triangulation built by cutting the
+    /// polygon that means no two overlap (their winding numbers add up to
+    /// the polygon's, which is 1 inside).
+    fn assert_triangulates(points: &[[f64; 2]]) {
+        let t = triangulate(&doc(points)).unwrap();
+        assert_eq!(t.faces.len(), points.len() - 2);
+        for f in t.faces.iter() {
+            let p: Vec<DVec2> = f
+                .iter()
+                .map(|&v| t.positions[v as usize].truncate())
+                .collect();
+            assert!(
+                geom::orient2d(p[0], p[1], p[2]) > 0.0,
+                "{f:?} is not anticlockwise"
+            );
+        }
+        let want = shoelace(points);
+        assert!(
+            (area(&t) - want).abs() <= 1e-9 * want.abs(),
+            "{} vs {want}",
+            area(&t)
+        );
+    }
+
+    /// A star-shaped polygon around the origin: one corner per angle step,
+    /// each at its own radius (a tiny LCG keeps the test deterministic).
+    fn star(n: usize, seed: u64, lo: f64) -> Vec<[f64; 2]> {
+        let mut state = seed;
+        (0..n)
+            .map(|k| {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                let r = lo + (1.0 - lo) * (state >> 11) as f64 / (1u64 << 53) as f64;
+                let a = std::f64::consts::TAU * k as f64 / n as f64;
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect()
+    }
+
+    #[test]
+    fn convex_100k_gon_is_one_fan() {
+        let n = 100_000;
+        let circle: Vec<[f64; 2]> = star(n, 1, 1.0);
+        let t = triangulate(&doc(&circle)).unwrap();
+        assert_eq!(t.faces.len(), n - 2);
+        assert!(t.faces.iter().all(|f| f[0] == 0));
+    }
+
+    /// The same 10⁵-gon through float32, as most files carry it: the
+    /// rounding dents about half its corners, so it no longer fans and was
+    /// ear-clipped in O(n²) tests of O(n) each.
+    #[test]
+    fn float32_rounded_100k_gon_is_cut_in_near_linear_time() {
+        let rounded: Vec<[f64; 2]> = star(100_000, 1, 1.0)
+            .iter()
+            .map(|p| p.map(|x| x as f32 as f64))
+            .collect();
+        let t = triangulate(&doc(&rounded)).unwrap();
+        assert_eq!(t.faces.len(), rounded.len() - 2);
+        let want = shoelace(&rounded);
+        assert!((area(&t) - want).abs() <= 1e-9 * want);
+    }
+
+    #[test]
+    fn star_of_100k_corners_is_cut_in_near_linear_time() {
+        assert_triangulates(&star(100_000, 7, 0.3));
+    }
+
+    #[test]
+    fn self_intersecting_and_degenerate_polygons_still_give_n_minus_2() {
+        let bowtie = [[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0], [0.5, 2.0]];
+        let pentagram: Vec<[f64; 2]> = (0..5)
+            .map(|k| {
+                let a = std::f64::consts::TAU * (2 * k) as f64 / 5.0;
+                [a.cos(), a.sin()]
+            })
+            .collect();
+        let repeated = [
+            [0.0, 0.0],
+            [1.0, 0.0],
+            [1.0, 0.0],
+            [1.0, 1.0],
+            [0.0, 1.0],
+            [0.0, 1.0],
+        ];
+        let nan = [[0.0, 0.0], [1.0, 0.0], [f64::NAN, 1.0], [0.0, 1.0]];
+        let spike = [[0.0, 0.0], [2.0, 0.0], [1.0, 0.0], [3.0, 0.0], [1.0, 1.0]];
+        for p in [&bowtie[..], &pentagram, &repeated, &nan, &spike] {
+            let t = triangulate(&doc(p)).unwrap();
+            assert_eq!(t.faces.len(), p.len() - 2, "{p:?}");
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn star_polygons_triangulate(n in 4usize..80, seed in 0u64..1_000_000, lo in 0.05f64..0.95) {
+            assert_triangulates(&star(n, seed, lo));
         }
     }
 
