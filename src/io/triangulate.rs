@@ -271,11 +271,7 @@ impl<'p> EarClip<'p> {
     fn blocked(&self, b: u32) -> bool {
         let (a, c) = (self.prev[b as usize], self.next[b as usize]);
         let tri = [a, b, c].map(|i| self.pts[i as usize]);
-        let (lo, hi) = (
-            tri[0].min(tri[1]).min(tri[2]),
-            tri[0].max(tri[1]).max(tri[2]),
-        );
-        self.reflex.any_in(lo, hi, |q| {
+        self.reflex.any_in(tri, |q| {
             let p = self.pts[q as usize];
             !tri.contains(&p)
                 && turn(tri[0], tri[1], p, self.sign) >= 0.0
@@ -431,19 +427,68 @@ impl ReflexGrid {
         self.build(pts, live);
     }
 
-    /// Whether a live corner in the cells over `lo..=hi` passes `test`.
-    fn any_in(&self, lo: DVec2, hi: DVec2, test: impl Fn(u32) -> bool) -> bool {
+    /// Whether a live corner in the cells under triangle `tri` passes
+    /// `test`. Row by row, only the cells the triangle spans in that row (a
+    /// cell of margin for rounding): a long thin diagonal triangle touches
+    /// far fewer cells than its bounding box.
+    fn any_in(&self, tri: [DVec2; 3], test: impl Fn(u32) -> bool) -> bool {
         if self.n_live == 0 {
             return false;
         }
-        let (x0, y0) = self.cell(lo);
-        let (x1, y1) = self.cell(hi);
+        let (lo, hi) = (
+            tri[0].min(tri[1]).min(tri[2]),
+            tri[0].max(tri[1]).max(tri[2]),
+        );
+        let (_, y0) = self.cell(lo);
+        let (_, y1) = self.cell(hi);
         (y0..=y1).any(|y| {
+            let Some((x_lo, x_hi)) = self.row_span(tri, y) else {
+                return false;
+            };
+            let (x0, x1) = (
+                self.cell(DVec2::new(x_lo, lo.y)).0.saturating_sub(1),
+                (self.cell(DVec2::new(x_hi, lo.y)).0 + 1).min(self.side - 1),
+            );
             self.cells[y * self.side + x0..=y * self.side + x1]
                 .iter()
                 .flatten()
                 .any(|&q| self.live[q as usize] && test(q))
         })
+    }
+
+    /// The x-range of `tri` within cell row `y` (unbounded above the first
+    /// and below the last row, where positions are clamped).
+    fn row_span(&self, tri: [DVec2; 3], y: usize) -> Option<(f64, f64)> {
+        // A quarter row more on each side: a corner's row comes from a
+        // rounded product, the band's edges from a rounded quotient.
+        let (mut b0, mut b1) = (f64::NEG_INFINITY, f64::INFINITY);
+        if self.scale.y > 0.0 {
+            if y > 0 {
+                b0 = self.lo.y + (y as f64 - 0.25) / self.scale.y;
+            }
+            if y + 1 < self.side {
+                b1 = self.lo.y + (y as f64 + 1.25) / self.scale.y;
+            }
+        }
+        let mut span: Option<(f64, f64)> = None;
+        let mut take = |x: f64| {
+            span = Some(span.map_or((x, x), |(l, h)| (l.min(x), h.max(x))));
+        };
+        for (p, q) in [(tri[0], tri[1]), (tri[1], tri[2]), (tri[2], tri[0])] {
+            let (ylo, yhi) = (p.y.min(q.y).max(b0), p.y.max(q.y).min(b1));
+            if ylo > yhi {
+                continue;
+            }
+            if p.y == q.y {
+                take(p.x);
+                take(q.x);
+                continue;
+            }
+            for t in [ylo, yhi] {
+                take(p.x + (t - p.y) * (q.x - p.x) / (q.y - p.y));
+            }
+        }
+        span
     }
 }
 
