@@ -1,5 +1,7 @@
 //! `--triangulate`: polygons that fan from their first corner become fans,
-//! the rest are ear-clipped in the plane of their Newell normal, with the
+//! the rest are split into monotone pieces by a sweep (O(n log n),
+//! `monotone.rs`) in the plane of their Newell normal; polygons the sweep
+//! refuses (repeated points, spikes, crossings) are ear-clipped, with the
 //! reflex corners in a grid so that each ear test looks only nearby. Per-face data (PLY face properties,
 //! OBJ states) follows each face's triangles and per-corner data (OBJ `vt`
 //! and `vn`, PLY `texcoord` lists) follows the corners.
@@ -11,6 +13,8 @@ use super::Document;
 use crate::geom;
 use crate::mesh::BuildError;
 use crate::FaceList;
+
+mod monotone;
 
 /// A copy of `doc` with every face of more than three corners split into
 /// triangles; faces of one to three corners are kept as they are.
@@ -145,6 +149,16 @@ fn split_polygon(doc: &Document, face: &[u32]) -> Vec<Vec<u32>> {
     let sign = area2.signum();
     if fans_from_first(&pts, sign) {
         return fan();
+    }
+    // The sweep wants the polygon anticlockwise: mirror a clockwise one
+    // (exactly), which leaves its triangles clockwise, as the polygon was.
+    let ccw: Vec<DVec2> = if sign > 0.0 {
+        pts.clone()
+    } else {
+        pts.iter().map(|p| DVec2::new(p.x, -p.y)).collect()
+    };
+    if let Some(triangles) = monotone::triangulate(&ccw) {
+        return triangles.into_iter().map(|t| t.to_vec()).collect();
     }
     EarClip::new(&pts, sign)
         .run()
@@ -622,9 +636,43 @@ mod tests {
         assert!((area(&t) - want).abs() <= 1e-9 * want);
     }
 
+    fn points(p: &[[f64; 2]]) -> Vec<DVec2> {
+        p.iter().map(|&[x, y]| DVec2::new(x, y)).collect()
+    }
+
+    /// Random radii make long thin spikes, which cost an ear test ~√n grid
+    /// cells: the sweep takes it instead, in O(n log n).
     #[test]
-    fn star_of_100k_corners_is_cut_in_near_linear_time() {
-        assert_triangulates(&star(100_000, 7, 0.3));
+    fn star_of_100k_corners_is_cut_in_n_log_n() {
+        let s = star(100_000, 7, 0.3);
+        assert!(monotone::triangulate(&points(&s)).is_some());
+        assert_triangulates(&s);
+    }
+
+    #[test]
+    fn clockwise_polygons_keep_their_winding() {
+        let mut l = vec![
+            [0.0, 0.0],
+            [2.0, 0.0],
+            [2.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [0.0, 2.0],
+        ];
+        l.reverse();
+        let t = triangulate(&doc(&l)).unwrap();
+        assert_eq!(t.faces.len(), 4);
+        assert!((area(&t) + 3.0).abs() < 1e-12);
+        for f in t.faces.iter() {
+            let p: Vec<DVec2> = f
+                .iter()
+                .map(|&v| t.positions[v as usize].truncate())
+                .collect();
+            assert!(
+                geom::orient2d(p[0], p[1], p[2]) < 0.0,
+                "{f:?} is not clockwise"
+            );
+        }
     }
 
     #[test]
@@ -653,6 +701,11 @@ mod tests {
     }
 
     proptest::proptest! {
+        #[test]
+        fn the_sweep_takes_every_star_polygon(n in 4usize..80, seed in 0u64..1_000_000, lo in 0.05f64..0.95) {
+            proptest::prop_assert!(monotone::triangulate(&points(&star(n, seed, lo))).is_some());
+        }
+
         #[test]
         fn star_polygons_triangulate(n in 4usize..80, seed in 0u64..1_000_000, lo in 0.05f64..0.95) {
             assert_triangulates(&star(n, seed, lo));
