@@ -649,6 +649,19 @@ mod tests {
         assert_triangulates(&s);
     }
 
+    /// Teeth along the top: equal heights everywhere (ties broken by x)
+    /// and a merge corner in every valley.
+    #[test]
+    fn the_sweep_takes_a_comb_of_equal_heights() {
+        let k = 500;
+        let mut comb = vec![[0.0, 0.0], [2.0 * k as f64, 0.0], [2.0 * k as f64, 2.0]];
+        for i in (0..k).rev() {
+            comb.extend([[2.0 * i as f64 + 1.0, 1.0], [2.0 * i as f64, 2.0]]);
+        }
+        assert!(monotone::triangulate(&points(&comb)).is_some());
+        assert_triangulates(&comb);
+    }
+
     #[test]
     fn clockwise_polygons_keep_their_winding() {
         let mut l = vec![

@@ -55,6 +55,15 @@ enum Kind {
 
 const NIL: u32 = u32::MAX;
 
+#[derive(Clone, Copy, Default)]
+struct Node {
+    edge: u32,
+    left: u32,
+    right: u32,
+    top: DVec2,
+    bottom: DVec2,
+}
+
 /// The sweep line's edges (each `i` is the edge from corner `i` down to
 /// `i + 1`, with the polygon's interior on its right), left to right, in
 /// a treap; each with its helper corner.
@@ -63,8 +72,11 @@ struct Sweep<'p> {
     n: usize,
     kind: Vec<Kind>,
     helper: Vec<u32>,
-    left: Vec<u32>,
-    right: Vec<u32>,
+    /// Treap nodes, each with its edge and the edge's ends: one cache line
+    /// per node visited instead of four.
+    nodes: Vec<Node>,
+    /// The node holding each edge on the sweep line.
+    node_of: Vec<u32>,
     root: u32,
     diagonals: Vec<[u32; 2]>,
     failed: bool,
@@ -78,8 +90,8 @@ impl<'p> Sweep<'p> {
             n,
             kind: Vec::new(),
             helper: vec![NIL; n],
-            left: vec![NIL; n],
-            right: vec![NIL; n],
+            nodes: vec![Node::default(); n],
+            node_of: vec![NIL; n],
             root: NIL,
             diagonals: Vec::new(),
             failed: false,
@@ -150,8 +162,7 @@ impl<'p> Sweep<'p> {
             }
             Kind::RegularLeft => {
                 self.fix_up(v, e_prev);
-                self.remove(e_prev, v);
-                self.insert(v);
+                self.replace(e_prev, v);
             }
             Kind::RegularRight => self.fix_left(v),
         }
@@ -177,8 +188,8 @@ impl<'p> Sweep<'p> {
 
     /// Whether `v` lies strictly to the right of edge `e`.
     fn right_of(&self, e: u32, v: u32) -> bool {
-        let (p, q) = (self.pts[e as usize], self.pts[self.next(e) as usize]);
-        orient2d(p, q, self.pts[v as usize]) > 0.0
+        let node = &self.nodes[e as usize];
+        orient2d(node.top, node.bottom, self.pts[v as usize]) > 0.0
     }
 
     /// The edge directly left of `v` on the sweep line.
@@ -186,31 +197,55 @@ impl<'p> Sweep<'p> {
         let (mut t, mut found) = (self.root, None);
         while t != NIL {
             if self.right_of(t, v) {
-                found = Some(t);
-                t = self.right[t as usize];
+                found = Some(self.nodes[t as usize].edge);
+                t = self.nodes[t as usize].right;
             } else {
-                t = self.left[t as usize];
+                t = self.nodes[t as usize].left;
             }
         }
         found
     }
 
-    /// Inserts the edge starting at `v` (its upper corner is `v` itself).
+    /// Inserts the edge starting at `v` (its upper corner is `v` itself),
+    /// in node `v`.
     fn insert(&mut self, v: u32) {
-        self.helper[v as usize] = v;
+        self.place(v, v);
         let (l, r) = self.split(self.root, v);
         let l = self.merge(l, v);
         self.root = self.merge(l, r);
+    }
+
+    /// Node `t` holds the edge starting at `v`, with `v` as its helper.
+    fn place(&mut self, t: u32, v: u32) {
+        self.helper[v as usize] = v;
+        let (top, bottom) = (self.pts[v as usize], self.pts[self.next(v) as usize]);
+        let node = &mut self.nodes[t as usize];
+        (node.edge, node.top, node.bottom) = (v, top, bottom);
+        if t == v {
+            (node.left, node.right) = (NIL, NIL);
+        }
+        self.node_of[v as usize] = t;
+    }
+
+    /// At a regular corner `v` with the interior on its right the edge
+    /// ending at `v` hands its place on the sweep line to the one starting
+    /// there: no search.
+    fn replace(&mut self, e: u32, v: u32) {
+        match std::mem::replace(&mut self.node_of[e as usize], NIL) {
+            NIL => self.failed = true,
+            t => self.place(t, v),
+        }
     }
 
     /// Removes edge `e`, which ends at `v`: the first edge not left of `v`.
     fn remove(&mut self, e: u32, v: u32) {
         let (l, r) = self.split(self.root, v);
         let (first, rest) = self.split_first(r);
-        if first != e {
+        if first == NIL || self.nodes[first as usize].edge != e {
             self.failed = true;
             return;
         }
+        self.node_of[e as usize] = NIL;
         self.root = self.merge(l, rest);
     }
 
@@ -220,12 +255,12 @@ impl<'p> Sweep<'p> {
             return (NIL, NIL);
         }
         if self.right_of(t, v) {
-            let (l, r) = self.split(self.right[t as usize], v);
-            self.right[t as usize] = l;
+            let (l, r) = self.split(self.nodes[t as usize].right, v);
+            self.nodes[t as usize].right = l;
             (t, r)
         } else {
-            let (l, r) = self.split(self.left[t as usize], v);
-            self.left[t as usize] = r;
+            let (l, r) = self.split(self.nodes[t as usize].left, v);
+            self.nodes[t as usize].left = r;
             (l, t)
         }
     }
@@ -234,13 +269,13 @@ impl<'p> Sweep<'p> {
         if t == NIL {
             return (NIL, NIL);
         }
-        if self.left[t as usize] == NIL {
-            let rest = self.right[t as usize];
-            self.right[t as usize] = NIL;
+        if self.nodes[t as usize].left == NIL {
+            let rest = self.nodes[t as usize].right;
+            self.nodes[t as usize].right = NIL;
             return (t, rest);
         }
-        let (first, rest) = self.split_first(self.left[t as usize]);
-        self.left[t as usize] = rest;
+        let (first, rest) = self.split_first(self.nodes[t as usize].left);
+        self.nodes[t as usize].left = rest;
         (first, t)
     }
 
@@ -249,12 +284,12 @@ impl<'p> Sweep<'p> {
             return a.min(b);
         }
         if priority(a) > priority(b) {
-            let r = self.merge(self.right[a as usize], b);
-            self.right[a as usize] = r;
+            let r = self.merge(self.nodes[a as usize].right, b);
+            self.nodes[a as usize].right = r;
             a
         } else {
-            let l = self.merge(a, self.left[b as usize]);
-            self.left[b as usize] = l;
+            let l = self.merge(a, self.nodes[b as usize].left);
+            self.nodes[b as usize].left = l;
             b
         }
     }
@@ -276,21 +311,37 @@ fn pieces(pts: &[DVec2], diagonals: &[[u32; 2]]) -> Option<Vec<Vec<u32>>> {
     for &[a, b] in diagonals {
         ends.extend([[a, b], [b, a]]);
     }
-    // Each corner's outgoing half-edges (and its incoming sides' reverses,
-    // which bound the outside), anticlockwise by direction.
-    let mut out: Vec<Vec<(u32, u32)>> = vec![Vec::new(); n];
-    for (h, &[a, b]) in ends.iter().enumerate() {
-        out[a as usize].push((b, h as u32));
+    // Each corner's outgoing half-edges (and its incoming side's reverse,
+    // which bounds the outside), anticlockwise by direction, in one array.
+    let mut start = vec![0u32; n + 1];
+    for &[a, _] in &ends {
+        start[a as usize + 1] += 2;
     }
-    for i in 0..n as u32 {
-        out[((i + 1) % n as u32) as usize].push((i, NIL));
+    for v in 0..n {
+        start[v + 1] += start[v];
+    }
+    let mut fill: Vec<u32> = start.clone();
+    let mut flat = vec![(0u32, NIL); 2 * ends.len()];
+    let mut put = |v: u32, item: (u32, u32)| {
+        flat[fill[v as usize] as usize] = item;
+        fill[v as usize] += 1;
+    };
+    for (h, &[a, b]) in ends.iter().enumerate() {
+        put(a, (b, h as u32));
+        // Every half-edge's reverse: diagonals list both ways already, so
+        // only sides add theirs (outside, NIL).
+        if h < n {
+            put(b, (a, NIL));
+        }
     }
     // A corner meets a handful of diagonals at most (each corner is the
     // helper of at most two edges), so lists are short and searched.
-    for (v, list) in out.iter_mut().enumerate() {
+    for v in 0..n {
         let o = pts[v];
+        let list = &mut flat[start[v] as usize..fill[v] as usize];
         list.sort_by(|x, y| by_angle(o, pts[x.0 as usize], pts[y.0 as usize]));
     }
+    let out = |v: u32| &flat[start[v as usize] as usize..fill[v as usize] as usize];
     let mut seen = vec![false; ends.len()];
     let mut faces = Vec::new();
     for start in 0..ends.len() {
@@ -308,7 +359,7 @@ fn pieces(pts: &[DVec2], diagonals: &[[u32; 2]]) -> Option<Vec<Vec<u32>>> {
             face.push(a);
             // Next along the face on the left: the outgoing half-edge at b
             // just clockwise of the way back to a.
-            let list = &out[b as usize];
+            let list = out(b);
             let back = list.iter().position(|&(w, _)| w == a)?;
             let (_, next) = list[(back + list.len() - 1) % list.len()];
             if next == NIL {
