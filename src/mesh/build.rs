@@ -142,6 +142,7 @@ impl Mesh {
             for group in bucket.chunk_by(|a, b| a.hi() == b.hi()) {
                 let edge = self.edge_rep.len() as u32;
                 self.edge_rep.push(group[0].id());
+                self.twisted |= group[0].hi() == lo as u32;
                 match *group {
                     [lone] => self.attach_free(lone.id(), edge, 0),
                     [a, b] => self.join_twins(a, b, edge, a.hi() == lo as u32),
@@ -161,6 +162,7 @@ impl Mesh {
     /// (a self-loop runs both ways at once and is never flipped).
     fn join_twins(&mut self, a: Side, b: Side, edge: u32, loop_edge: bool) {
         let flipped = !loop_edge && a.leaves_hi() == b.leaves_hi();
+        self.twisted |= flipped;
         for (x, y) in [(a.id(), b.id()), (b.id(), a.id())] {
             let rec = &mut self.halfedges[x as usize];
             rec.twin = y;
@@ -188,11 +190,23 @@ impl Mesh {
         rec.edge = edge;
     }
 
-    /// Boundary vertices are anchored at their first free half-edge.
+    /// Boundary vertices are anchored at their first free half-edge, and
+    /// where cuts exist at their first true boundary one if any (invariant 7).
     fn anchor_free_halfedges(&mut self, n_sides: usize) {
         // Backwards, so the first free half-edge leaving a vertex is written last.
         for h in (n_sides..self.halfedges.len()).rev() {
-            self.vertex_out[self.halfedges[h].origin as usize] = h as u32;
+            let anchor = &mut self.vertex_out[self.halfedges[h].origin as usize];
+            // Already moved to a free half-edge: the vertex has a second gap.
+            self.pinched |= *anchor as usize >= n_sides && *anchor != NONE;
+            *anchor = h as u32;
+        }
+        if self.non_manifold.is_empty() {
+            return;
+        }
+        for h in (n_sides..self.halfedges.len()).rev() {
+            if self.flags[h] & CUT == 0 {
+                self.vertex_out[self.halfedges[h].origin as usize] = h as u32;
+            }
         }
     }
 }

@@ -19,6 +19,7 @@ type Corners<T> = SmallVec<[T; 6]>;
 /// ([`Mesh::from_faces`]) accepts all of these configurations; `add_face`
 /// keeps the mesh an oriented manifold with boundary.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum AddFaceError {
     #[error("a face needs at least 3 vertices, got {0}")]
     TooFewVertices(usize),
@@ -30,6 +31,17 @@ pub enum AddFaceError {
     ComplexVertex(VertexId),
     #[error("edge {0}-{1} already has a face on the side the new face needs")]
     ComplexEdge(VertexId, VertexId),
+    /// The side runs along a non-manifold edge, which is stored cut open:
+    /// its free half-edges are cuts, not boundary, and a face there would
+    /// be one more side the edge does not list.
+    #[error(
+        "edge {0}-{1} is non-manifold (cut open): a face cannot be added along it incrementally"
+    )]
+    NonManifoldEdge(VertexId, VertexId),
+    /// Round the vertex some twin is flipped or some edge is a self-loop:
+    /// the re-linking assumes an oriented neighbourhood without loops.
+    #[error("the faces round vertex {0} are glued orientation-reversingly or along a self-loop: add_face cannot re-link there")]
+    TwistedVertex(VertexId),
     #[error("the faces around vertex {0} cannot be re-linked to fit the new face")]
     PatchRelinkFailed(VertexId),
     #[error("gap hint {hint} for vertex {vertex} is not a boundary half-edge leaving it")]
@@ -64,8 +76,8 @@ impl Mesh {
         for i in 0..n {
             let (a, b) = (vertices[i], vertices[(i + 1) % n]);
             let found = self.find_halfedge(a, b);
-            if found.is_some_and(|h| self.face(h).is_some()) {
-                return Err(AddFaceError::ComplexEdge(a, b));
+            if let Some(h) = found {
+                self.check_free_side(h, a, b)?;
             }
             sides.push(found);
         }
@@ -89,23 +101,44 @@ impl Mesh {
         self.check_new_face(vertices, gaps)?;
         for (i, side) in sides.iter().enumerate() {
             let (a, b) = (vertices[i], vertices[(i + 1) % n]);
-            let fits = match *side {
+            match *side {
                 Some(h) => {
-                    h.index() < self.n_halfedges()
-                        && self.face(h).is_none()
-                        && self.origin(h) == a
-                        && self.dest(h) == b
+                    let runs_a_to_b =
+                        h.index() < self.n_halfedges() && self.origin(h) == a && self.dest(h) == b;
+                    if !runs_a_to_b {
+                        return Err(AddFaceError::ComplexEdge(a, b));
+                    }
+                    self.check_free_side(h, a, b)?;
                 }
-                None => {
-                    debug_assert!(self.find_halfedge(a, b).is_none());
-                    true
-                }
-            };
-            if !fits {
-                return Err(AddFaceError::ComplexEdge(a, b));
+                None => debug_assert!(self.find_halfedge(a, b).is_none()),
             }
         }
         self.add_face_on_sides(vertices, gaps, sides)
+    }
+
+    /// Whether some corner round `v` has a flipped side or a self-loop.
+    fn is_twisted_at(&self, v: VertexId) -> bool {
+        self.outgoing(v).any(|h| {
+            let p = self.prev(h);
+            self.is_twin_flipped(h)
+                || self.is_twin_flipped(p)
+                || self.dest(h) == v
+                || self.origin(p) == v
+        })
+    }
+
+    /// An existing half-edge `a → b` the new face would take as its side:
+    /// it must be free, and a true boundary — a cut stands for one face side
+    /// of a non-manifold edge, which lists its sides and keeps one free cut
+    /// per side, so giving it a face would break invariant 6.
+    fn check_free_side(&self, h: HalfEdgeId, a: VertexId, b: VertexId) -> Result<(), AddFaceError> {
+        if self.is_non_manifold_edge(self.edge(h)) {
+            return Err(AddFaceError::NonManifoldEdge(a, b));
+        }
+        if self.face(h).is_some() {
+            return Err(AddFaceError::ComplexEdge(a, b));
+        }
+        Ok(())
     }
 
     /// The shared second half of face insertion, once each side's existing
@@ -118,7 +151,17 @@ impl Mesh {
     ) -> Result<FaceId, AddFaceError> {
         let n = vertices.len();
         let mut next_cache: SmallVec<[(HalfEdgeId, HalfEdgeId); 18]> = SmallVec::new();
-        self.relink_patches(vertices, sides, &mut next_cache)?;
+        let spare = self.relink_patches(vertices, sides, &mut next_cache)?;
+        // Only a mesh with cuts or bulk-built pinches can leave a corner
+        // anchored where the circulator alone cannot fix it.
+        let old_anchors: Corners<u32> = if self.non_manifold.is_empty() && !self.pinched {
+            SmallVec::new()
+        } else {
+            vertices
+                .iter()
+                .map(|v| self.vertex_out[v.index()])
+                .collect()
+        };
 
         let mut inner: Corners<HalfEdgeId> = SmallVec::with_capacity(n);
         for (i, side) in sides.iter().enumerate() {
@@ -167,7 +210,13 @@ impl Mesh {
                 next_cache.push((inner_prev, inner_next));
             } else {
                 if self.vertex_out[v.index()] == inner_next.raw() {
-                    needs_adjust.push(v);
+                    // Where a patch moved, the gap it moved into stays open
+                    // (and may lie in a fan the circulator could not reach
+                    // once this corner closes its own fan round `v`).
+                    match spare[ii] {
+                        Some(gap) => self.vertex_out[v.index()] = gap.raw(),
+                        None => needs_adjust.push(v),
+                    }
                 }
             }
             self.halfedges[inner_prev.index()].face = face.raw();
@@ -178,6 +227,9 @@ impl Mesh {
         }
         for v in needs_adjust {
             self.adjust_anchor(v);
+        }
+        for (&v, &old) in vertices.iter().zip(&old_anchors) {
+            self.settle_anchor(v, old);
         }
         Ok(face)
     }
@@ -197,8 +249,16 @@ impl Mesh {
             if vertices[..i].contains(&v) {
                 return Err(AddFaceError::RepeatedVertex(v));
             }
-            if !self.is_boundary_vertex(v) {
+            // A gap of either kind takes a corner: one between cuts leaves
+            // the new face touching the non-manifold part at a vertex only.
+            if self
+                .vertex_halfedge(v)
+                .is_some_and(|h| self.face(h).is_some())
+            {
                 return Err(AddFaceError::ComplexVertex(v));
+            }
+            if self.twisted && self.is_twisted_at(v) {
+                return Err(AddFaceError::TwistedVertex(v));
             }
             if let Some(Some(hint)) = gaps.get(i) {
                 let ok = hint.index() < self.n_halfedges()
@@ -217,13 +277,16 @@ impl Mesh {
 
     /// Where two consecutive sides already exist but are not consecutive on
     /// their boundary loop, moves the patch between them to another gap.
+    /// Returns, per corner, the free half-edge leaving it that ends that
+    /// other gap (it stays free).
     fn relink_patches(
         &self,
         vertices: &[VertexId],
         sides: &[Option<HalfEdgeId>],
         next_cache: &mut SmallVec<[(HalfEdgeId, HalfEdgeId); 18]>,
-    ) -> Result<(), AddFaceError> {
+    ) -> Result<Corners<Option<HalfEdgeId>>, AddFaceError> {
         let n = vertices.len();
+        let mut spare: Corners<Option<HalfEdgeId>> = SmallVec::from_elem(None, n);
         for i in 0..n {
             let ii = (i + 1) % n;
             let (Some(inner_prev), Some(inner_next)) = (sides[i], sides[ii]) else {
@@ -253,8 +316,9 @@ impl Mesh {
             next_cache.push((boundary_prev, patch_start));
             next_cache.push((patch_end, boundary_next));
             next_cache.push((inner_prev, inner_next));
+            spare[ii] = Some(boundary_next);
         }
-        Ok(())
+        Ok(spare)
     }
 
     /// A new edge a–b: returns the half-edge a → b; its twin b → a is free.
@@ -278,10 +342,52 @@ impl Mesh {
         HalfEdgeId(h)
     }
 
-    /// Points `v`'s anchor at a boundary half-edge leaving it, if there is one.
+    /// Points `v`'s anchor at a free half-edge leaving it, a true boundary
+    /// one if there is one (invariant 7), when its circulator finds any.
     fn adjust_anchor(&mut self, v: VertexId) {
-        if let Some(h) = self.outgoing(v).find(|&h| self.face(h).is_none()) {
+        let mut best = None;
+        for h in self.outgoing(v).filter(|&h| self.face(h).is_none()) {
+            if self.is_boundary(h) {
+                best = Some(h);
+                break;
+            }
+            best = best.or(Some(h));
+        }
+        if let Some(h) = best {
             self.vertex_out[v.index()] = h.raw();
+        }
+    }
+
+    /// Invariant 7 at corner `v` of a face just added (anchored at `old`
+    /// before), on a mesh with cuts or bulk-built pinches: the anchor must
+    /// be free if any half-edge leaving `v` is, and a true boundary one if
+    /// any is. The old anchor, if still such, is kept; else the circulator
+    /// looks; else, where `v` may have fans it cannot reach, the whole mesh.
+    fn settle_anchor(&mut self, v: VertexId, old: u32) {
+        let Some(anchor) = self.vertex_halfedge(v) else {
+            return;
+        };
+        if self.is_boundary(anchor) {
+            return;
+        }
+        let old = HalfEdgeId::from_raw(old).filter(|&h| self.is_boundary(h) && self.origin(h) == v);
+        if let Some(h) = old {
+            self.vertex_out[v.index()] = h.raw();
+            return;
+        }
+        self.adjust_anchor(v);
+        let anchor = HalfEdgeId(self.vertex_out[v.index()]);
+        if self.pinched && !self.is_boundary(anchor) {
+            // Rare (a fan closed at a vertex pinched in the input) and O(H).
+            let leaving = |h: &HalfEdgeId| self.origin(*h) == v && self.face(*h).is_none();
+            let best = self
+                .halfedges()
+                .filter(leaving)
+                .find(|&h| self.is_boundary(h))
+                .or_else(|| self.halfedges().find(leaving));
+            if let Some(h) = best {
+                self.vertex_out[v.index()] = h.raw();
+            }
         }
     }
 }

@@ -105,6 +105,7 @@ impl Mesh {
             self.halfedges[h].origin = self.halfedges[twin].origin;
             self.flags[h] ^= FLIPPED;
             self.flags[twin] ^= FLIPPED;
+            self.twisted = true;
         }
     }
 }

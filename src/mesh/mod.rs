@@ -53,7 +53,8 @@
 //!    or *non-manifold* (k ≥ 3 face sides, each paired with its own cut
 //!    half-edge, all recorded under the edge id).
 //! 7. A vertex's anchor half-edge leaves that vertex; it is a free half-edge
-//!    whenever the vertex lies on one, and none exactly when no half-edge
+//!    whenever the vertex lies on one — a true boundary one (not a cut)
+//!    whenever one leaves the vertex — and none exactly when no half-edge
 //!    leaves the vertex (an isolated vertex).
 
 mod build;
@@ -123,6 +124,16 @@ pub struct Mesh {
     edge_rep: Vec<u32>,
     /// Face sides of each non-manifold edge, in input order.
     non_manifold: BTreeMap<u32, Vec<u32>>,
+    /// Some twin pair is flipped or some edge is a self-loop (set by the
+    /// bulk builder, never cleared): `add_face`, whose re-linking assumes
+    /// an oriented mesh without loops, then checks each corner's
+    /// neighbourhood first. Oriented meshes skip that walk.
+    twisted: bool,
+    /// Some vertex has several gaps, each closed by its own fan (set by
+    /// the bulk builder, never cleared): a circulator sees one fan only, so
+    /// when `add_face` closes the fan it sees, it looks for the vertex's
+    /// other free half-edges in the whole mesh (invariant 7).
+    pinched: bool,
 }
 
 impl Mesh {
@@ -253,10 +264,13 @@ impl Mesh {
     pub fn is_isolated(&self, v: VertexId) -> bool {
         self.vertex_out[v.index()] == NONE
     }
-    /// True when `v` is isolated or lies on a free half-edge.
+    /// True when `v` is isolated or lies on the true boundary of the
+    /// complex (a free half-edge that is not a cut leaves it). A vertex whose
+    /// only free half-edges are cuts of non-manifold edges is not: the
+    /// complex has no boundary there. O(1): invariant 7 anchors `v` at a
+    /// true boundary half-edge whenever one leaves it.
     pub fn is_boundary_vertex(&self, v: VertexId) -> bool {
-        self.vertex_halfedge(v)
-            .is_none_or(|h| self.face(h).is_none())
+        self.vertex_halfedge(v).is_none_or(|h| self.is_boundary(h))
     }
     /// True when the edge has three or more faces.
     pub fn is_non_manifold_edge(&self, e: EdgeId) -> bool {

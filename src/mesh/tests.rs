@@ -342,3 +342,85 @@ proptest! {
         }
     }
 }
+
+/// The book's spine 0–1 is cut open: each page's side has its own free cut
+/// half-edge. A face along one of them would give a cut half-edge a face
+/// while the spine still lists it as free.
+#[test]
+fn add_face_refuses_a_side_along_a_cut_halfedge() {
+    let mut mesh = fixtures::book().build();
+    let v5 = mesh.add_vertex(DVec3::new(0., -1., 0.));
+    let before = mesh.clone();
+    let (v0, v1) = (VertexId::new(0), VertexId::new(1));
+    assert_eq!(
+        mesh.add_face(&[v1, v0, v5]),
+        Err(AddFaceError::NonManifoldEdge(v1, v0))
+    );
+    assert_eq!(mesh, before, "a refused face must leave the mesh unchanged");
+    assert_valid(&mesh);
+}
+
+/// Two closed fans round vertex 0 share the edge 0–1 (four faces on it, so
+/// it is cut): vertex 0's only free half-edges are cuts, and it lies on no
+/// boundary of the complex; vertex 1 does (edge 1–2 has one face).
+#[test]
+fn a_vertex_whose_only_free_halfedges_are_cuts_is_not_boundary() {
+    let tris = [
+        [0, 1, 2],
+        [0, 2, 3],
+        [0, 3, 1],
+        [0, 1, 4],
+        [0, 4, 5],
+        [0, 5, 1],
+    ];
+    let mesh = Mesh::from_triangles(vec![DVec3::ZERO; 6], &tris).unwrap();
+    assert_valid(&mesh);
+    let e01 = mesh
+        .find_halfedge(VertexId::new(0), VertexId::new(1))
+        .unwrap();
+    assert!(mesh.is_non_manifold_edge(mesh.edge(e01)));
+    assert!(!mesh.is_boundary_vertex(VertexId::new(0)));
+    for v in 1..6 {
+        assert!(mesh.is_boundary_vertex(VertexId::new(v)), "v{v}");
+    }
+}
+
+/// A bulk-built mesh (any small face list, non-manifold ones included)
+/// grown by random `add_face` calls.
+fn arb_grown() -> impl Strategy<Value = (usize, Vec<Vec<u32>>, Vec<Vec<u32>>)> {
+    (3usize..10).prop_flat_map(|nv| {
+        let face = prop::collection::vec(0..nv as u32, 3..5);
+        (
+            Just(nv),
+            prop::collection::vec(face.clone(), 0..12),
+            prop::collection::vec(face, 1..12),
+        )
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    /// Every `add_face` on a bulk-built mesh either keeps it valid or is
+    /// refused and leaves it exactly as it was.
+    #[test]
+    fn add_face_after_bulk_build_keeps_the_mesh_valid((nv, bulk, added) in arb_grown()) {
+        let mut faces = FaceList::new();
+        for f in &bulk {
+            faces.push(f);
+        }
+        let mut mesh = Mesh::from_faces(vec![DVec3::ZERO; nv], &faces).unwrap();
+        for f in &added {
+            let ids: Vec<VertexId> = f.iter().map(|&v| VertexId::new(v as usize)).collect();
+            let before = mesh.clone();
+            match mesh.add_face(&ids) {
+                Ok(_) => {
+                    let report = mesh.validate();
+                    prop_assert!(report.is_ok(), "after adding {:?}: {}", f, report);
+                    prop_assert_eq!(mesh.n_faces(), before.n_faces() + 1);
+                }
+                Err(_) => prop_assert!(mesh == before, "refusing {:?} changed the mesh", f),
+            }
+        }
+    }
+}

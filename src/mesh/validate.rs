@@ -218,9 +218,11 @@ impl Mesh {
     fn check_anchors(&self, c: &mut Collector) {
         let mut leaves_free = vec![false; self.positions.len()];
         let mut leaves_any = vec![false; self.positions.len()];
-        for r in &self.halfedges {
+        let mut leaves_boundary = vec![false; self.positions.len()];
+        for (h, r) in self.halfedges.iter().enumerate() {
             leaves_any[r.origin as usize] = true;
             leaves_free[r.origin as usize] |= r.face == NONE;
+            leaves_boundary[r.origin as usize] |= r.face == NONE && self.flags[h] & CUT == 0;
         }
         for (v, &h) in self.vertex_out.iter().enumerate() {
             if h == NONE {
@@ -236,6 +238,11 @@ impl Mesh {
             c.check(!leaves_free[v] || r.face == NONE, 7, || {
                 format!("v{v} is on the boundary but its anchor h{h} is a face side")
             });
+            c.check(
+                !leaves_boundary[v] || self.flags[h as usize] & CUT == 0,
+                7,
+                || format!("v{v} is on the true boundary but its anchor h{h} is a cut"),
+            );
         }
     }
 }
