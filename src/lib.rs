@@ -15,6 +15,7 @@ pub mod front;
 pub mod geom;
 mod huge;
 pub mod io;
+pub mod memory;
 pub mod mesh;
 pub mod render;
 pub mod surface;
