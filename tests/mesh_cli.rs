@@ -3,6 +3,8 @@
 mod common;
 use common::{chimesh, chimesh_ok, stderr};
 
+use std::process::{Command, Output};
+
 #[test]
 fn same_input_same_bytes() {
     let dir = tempfile::tempdir().unwrap();
@@ -129,4 +131,129 @@ fn svg_and_frames_outputs() {
         frames.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(2));
+}
+
+/// `chimesh args` with its address space limited to `bytes` (`ulimit -v`).
+fn chimesh_under_rlimit_as(args: &[&str], bytes: u64) -> Output {
+    use std::os::unix::process::CommandExt;
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_chimesh"));
+    cmd.args(args).current_dir(env!("CARGO_MANIFEST_DIR"));
+    // SAFETY: setrlimit is async-signal-safe; nothing else runs in the child.
+    unsafe {
+        cmd.pre_exec(move || {
+            let lim = libc::rlimit {
+                rlim_cur: bytes,
+                rlim_max: bytes,
+            };
+            if libc::setrlimit(libc::RLIMIT_AS, &lim) == 0 {
+                Ok(())
+            } else {
+                Err(std::io::Error::last_os_error())
+            }
+        });
+    }
+    cmd.output().expect("run chimesh")
+}
+
+/// `--h 0.0001` on the square used to reserve 9.7 GB up front and abort
+/// under a 4 GB limit: the job is estimated first and refused, exit 2.
+#[test]
+fn a_job_larger_than_memory_is_refused_before_it_starts() {
+    let o = chimesh_under_rlimit_as(&["mesh", "square", "--h", "0.0001"], 4 << 30);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("would need about") && err.contains("available memory"),
+        "{err}"
+    );
+    // A budget given on the command line makes the refusal deterministic.
+    let o = chimesh(&["mesh", "square", "--h", "0.0001", "--max-memory", "1G"]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("h = 0.0001 (2.309e8 triangles) would need about 43.0 GiB of memory, more than the 1.0 GiB of the --max-memory budget"),
+        "{err}"
+    );
+    // So small that no machine has the memory.
+    let o = chimesh(&["mesh", "square", "--h", "1e-7"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("of memory"), "{}", stderr(&o));
+    // The budget can be raised above what is detected, and a job that fits runs.
+    chimesh_ok(&["mesh", "square", "--h", "0.1", "--max-memory", "64M"]);
+    let o = chimesh(&["mesh", "square", "--max-memory", "lots"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn sizes_that_make_no_mesh_are_refused() {
+    for (h, needle) in [
+        ("nan", "h must be a positive finite number, got NaN"),
+        ("inf", "h must be a positive finite number, got inf"),
+        ("0", "h must be a positive finite number, got 0"),
+        ("-0.5", "h must be a positive finite number"),
+        (
+            "2",
+            "h = 2 is larger than the domain itself (bounding-box diagonal 1.414",
+        ),
+    ] {
+        let o = chimesh(&["mesh", "square", &format!("--h={h}")]);
+        assert_eq!(o.status.code(), Some(2), "--h {h}: {}", stderr(&o));
+        assert!(stderr(&o).contains(needle), "--h {h}: {}", stderr(&o));
+    }
+}
+
+/// Coordinates near 10³⁰⁰ (lengths overflow) and near 10⁻³⁰⁰ with
+/// h = 10⁻³²⁰ used to loop in the discretization or ask for 10¹⁵ bytes.
+#[test]
+fn extreme_coordinates_are_meshed_or_refused_never_aborted() {
+    let fx = |name: &str| format!("{}/fixtures/front/{name}", env!("CARGO_MANIFEST_DIR"));
+    for (name, h, needle) in [
+        (
+            "huge.poly",
+            "0.05",
+            "h = 0.05 is too fine for coordinates as large as 4e300",
+        ),
+        (
+            "tiny.poly",
+            "1e-320",
+            "h = 1e-320 is too fine for coordinates as large as 4e-300",
+        ),
+        ("tiny.poly", "1e-302", "triangles) would need about"),
+    ] {
+        let o = chimesh(&["mesh", &fx(name), "--h", h, "--max-memory", "16M"]);
+        assert_eq!(o.status.code(), Some(2), "{name}: {}", stderr(&o));
+        assert!(stderr(&o).contains(needle), "{name}: {}", stderr(&o));
+    }
+    let o = chimesh_ok(&["mesh", &fx("huge.poly"), "--h", "5e299", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["quality"]["euler_characteristic"], 0);
+}
+
+/// A circle of many short segments (far below the default h) needs about
+/// five triangles per segment to grade up to h. The step budget used to
+/// come from the area alone (33216 steps here) and the run ended in exit 1
+/// naming no edge; the budget now counts the graded layers. (The 10⁵-gon
+/// of issue #13 finishes too, but takes minutes in a debug build; see
+/// `tools/gen-circle-poly.py`.)
+#[test]
+fn a_finely_divided_circle_finishes() {
+    let n = 30_000;
+    let mut text = format!("{n} 2 0 0\n");
+    for i in 0..n {
+        let t = std::f64::consts::TAU * i as f64 / n as f64;
+        text.push_str(&format!("{i} {} {}\n", t.cos(), t.sin()));
+    }
+    text.push_str(&format!("{n} 0\n"));
+    for i in 0..n {
+        text.push_str(&format!("{i} {i} {}\n", (i + 1) % n));
+    }
+    text.push_str("0\n");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("circle.poly");
+    std::fs::write(&path, text).unwrap();
+    let o = chimesh_ok(&["mesh", path.to_str().unwrap(), "--no-cleanup", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let triangles = v["quality"]["triangles"].as_u64().unwrap();
+    assert!(triangles > 3 * n as u64, "{triangles}");
+    assert_eq!(v["quality"]["euler_characteristic"], 1);
 }

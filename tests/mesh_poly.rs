@@ -68,3 +68,63 @@ fn bad_poly_files_are_named_errors() {
         "{missing}"
     );
 }
+
+/// `huge.poly` and `tiny.poly` are `square_hole.poly` at 10³⁰⁰ and 10⁻³⁰⁰:
+/// their segment lengths overflow (or their products underflow) in their
+/// own frame. They mesh exactly as their unit-size copy does, scaled.
+#[test]
+fn extreme_coordinates_mesh_as_their_unit_size_copy() {
+    for (name, h) in [("huge.poly", 5e299), ("tiny.poly", 5e-301)] {
+        let d = Domain::read_poly(&fixture(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        // 2^k brings the largest coordinate (4·10^±300) into [1, 2).
+        let k = -(d.outer[2].x.log2().floor() as i32);
+        let scale = |x: f64| x * 2f64.powi(k / 2) * 2f64.powi(k - k / 2);
+        let unit = Domain {
+            outer: d.outer.iter().map(|p| p.map(scale)).collect(),
+            holes: d
+                .holes
+                .iter()
+                .map(|l| l.iter().map(|p| p.map(scale)).collect())
+                .collect(),
+        };
+        let opts = |h: f64| MeshOptions {
+            audit: true,
+            ..MeshOptions::new(h)
+        };
+        let out = mesh_polygon(&d, &opts(h)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let reference = mesh_polygon(&unit, &opts(scale(h))).unwrap();
+        mesh_support::check_triangulation(&unit, &reference);
+        assert_eq!(
+            out.mesh.to_face_list(),
+            reference.mesh.to_face_list(),
+            "{name}"
+        );
+        for (p, q) in out.mesh.positions().iter().zip(reference.mesh.positions()) {
+            assert_eq!(p.truncate().map(scale), q.truncate(), "{name}");
+        }
+        // The input vertices are kept bit for bit.
+        for v in &d.outer {
+            assert!(
+                out.mesh.positions().iter().any(|p| p.truncate() == *v),
+                "{name}: {v} moved"
+            );
+        }
+    }
+}
+
+/// At a size the extreme domains cannot be meshed at, they are refused
+/// with a reason, never looped on or aborted.
+#[test]
+fn extreme_coordinates_at_an_impossible_size_are_refused() {
+    for (name, h, needle) in [
+        ("huge.poly", 0.05, "too fine"),
+        ("huge.poly", 1e290, "would need about"),
+        ("tiny.poly", 1e-320, "too fine"),
+        ("tiny.poly", 4e-309, "would need about"),
+    ] {
+        let d = Domain::read_poly(&fixture(name)).unwrap();
+        let err = mesh_polygon(&d, &MeshOptions::new(h)).unwrap_err();
+        assert!(err.is_bad_input(), "{name}: {err}");
+        assert!(err.to_string().contains(needle), "{name} at {h}: {err}");
+    }
+}

@@ -209,3 +209,20 @@ fn chimesh_info_classifies_every_written_surface() {
         assert_eq!(r["orientable"], kind.is_orientable(), "{kind}");
     }
 }
+
+/// `chimesh surface` meshes the square too: a job whose estimate exceeds
+/// the memory budget is refused before meshing, exit 2.
+#[test]
+fn a_surface_larger_than_memory_is_refused_before_it_starts() {
+    let o = chimesh(&["surface", "torus", "--h", "0.001", "--max-memory", "64M"]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("h = 0.001 (2.309e6 triangles) would need about")
+            && err.contains("more than the 64.0 MiB of the --max-memory budget"),
+        "{err}"
+    );
+    assert!(o.stdout.is_empty(), "nothing is meshed or printed first");
+    let o = chimesh(&["surface", "torus", "--h", "0.1", "--max-memory", "64M"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+}

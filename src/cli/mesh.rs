@@ -9,7 +9,7 @@ use chimesh::front::{self, Domain, MeshOptions, MeshOutput, QualityReport, StepK
 use chimesh::io::{self, Format};
 use chimesh::render::{self, PlanarStyle};
 
-use super::CliError;
+use super::{CliError, MemoryBudget};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -48,6 +48,11 @@ pub struct Args {
     /// the front's steps).
     #[arg(long)]
     pub no_cleanup: bool,
+    /// Memory the job may use: `auto` (what this machine has available:
+    /// MemAvailable, the cgroup limit, ulimit -v) or a byte count such as
+    /// 4G. A job whose estimate exceeds it is refused before it starts.
+    #[arg(long, value_name = "BYTES|auto", default_value = "auto", value_parser = super::parse_memory_budget)]
+    pub max_memory: MemoryBudget,
 }
 
 /// Progress bars only for runs this large, and only on a terminal.
@@ -65,14 +70,33 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         message: e.to_string(),
         code: 2,
     })?;
+    let budget = args.max_memory.resolve();
     let opts = MeshOptions {
+        memory_budget: budget.as_ref().map(|b| b.0),
         smooth: args.smooth,
         audit: args.audit,
         record_steps: args.steps.is_some() || args.frames.is_some(),
         cleanup: !(args.no_cleanup || args.frames.is_some()),
         ..MeshOptions::new(args.h)
     };
-    let out = mesh_with_progress(&domain, &opts)?;
+    let out = mesh_with_progress(&domain, &opts).map_err(|e| match (e, &budget) {
+        (MeshMessage::OverMemory { triangles, needed }, Some((bytes, source))) => {
+            CliError::Message {
+                message: super::over_memory(
+                    &format!("h = {} ({triangles:.3e} triangles)", front::num(args.h)),
+                    needed,
+                    *bytes,
+                    source,
+                ),
+                code: 2,
+            }
+        }
+        (MeshMessage::OverMemory { .. }, None) => CliError::Message {
+            message: "internal error: a memory refusal without a budget".into(),
+            code: 1,
+        },
+        (MeshMessage::Other(e), _) => e,
+    })?;
     if let Some(path) = &args.steps {
         io::write_atomic(path, &steps_jsonl(&out))?;
     }
@@ -91,7 +115,14 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn mesh_with_progress(domain: &Domain, opts: &MeshOptions) -> Result<MeshOutput, CliError> {
+/// A mesher failure as the binary reports it; a memory refusal is
+/// worded by the caller, which knows where the budget came from.
+enum MeshMessage {
+    OverMemory { triangles: f64, needed: f64 },
+    Other(CliError),
+}
+
+fn mesh_with_progress(domain: &Domain, opts: &MeshOptions) -> Result<MeshOutput, MeshMessage> {
     let estimate = front::estimate_triangles(domain, opts.h);
     let bar = (estimate > PROGRESS_MIN_TRIANGLES && std::io::stderr().is_terminal()).then(|| {
         let bar = indicatif::ProgressBar::new(estimate as u64);
@@ -112,16 +143,15 @@ fn mesh_with_progress(domain: &Domain, opts: &MeshOptions) -> Result<MeshOutput,
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    result.map_err(|e| {
-        // A bad size is bad input; a mesher that could not finish is a problem found.
-        let code = match e {
-            front::MeshError::BadSize(_) | front::MeshError::TooLarge { .. } => 2,
-            _ => 1,
-        };
-        CliError::Message {
+    result.map_err(|e| match e {
+        front::MeshError::OverMemory {
+            triangles, needed, ..
+        } => MeshMessage::OverMemory { triangles, needed },
+        // Bad input is exit 2; a mesher that could not finish is a problem found.
+        e => MeshMessage::Other(CliError::Message {
             message: e.to_string(),
-            code,
-        }
+            code: if e.is_bad_input() { 2 } else { 1 },
+        }),
     })
 }
 

@@ -63,6 +63,72 @@ impl CliError {
     }
 }
 
+/// `--max-memory`: how much memory a job may use before it is refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MemoryBudget {
+    /// What the machine has available now ([`chimesh::memory::available`]).
+    Auto,
+    /// A byte count given on the command line.
+    Bytes(u64),
+}
+
+impl MemoryBudget {
+    /// The budget in bytes and where it came from, for the refusal message;
+    /// `None` when `auto` finds no limit to read (not Linux).
+    fn resolve(self) -> Option<(u64, String)> {
+        match self {
+            MemoryBudget::Bytes(b) => Some((b, "the --max-memory budget".into())),
+            MemoryBudget::Auto => chimesh::memory::available()
+                .map(|a| (a.bytes, format!("available memory ({})", a.limited_by))),
+        }
+    }
+
+    /// Refuses a job whose estimate `needed` bytes exceeds the budget.
+    fn check(self, what: &str, needed: f64) -> Result<(), CliError> {
+        match self.resolve() {
+            Some((budget, source)) if needed > budget as f64 => Err(CliError::Message {
+                message: over_memory(what, needed, budget, &source),
+                code: 2,
+            }),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// The refusal: the estimate, the budget and the way out.
+fn over_memory(what: &str, needed: f64, budget: u64, source: &str) -> String {
+    format!(
+        "{what} would need about {} of memory, more than the {} of {source}; \
+         use a larger --h, or --max-memory BYTES to set the budget yourself",
+        chimesh::memory::human(needed),
+        chimesh::memory::human(budget as f64),
+    )
+}
+
+/// Parses `auto` or a byte count with an optional binary suffix
+/// (`K`, `M`, `G`, `T`, optionally followed by `iB` or `B`).
+fn parse_memory_budget(s: &str) -> Result<MemoryBudget, String> {
+    if s.eq_ignore_ascii_case("auto") {
+        return Ok(MemoryBudget::Auto);
+    }
+    let digits = s.trim_end_matches(|c: char| c.is_ascii_alphabetic());
+    let suffix = s[digits.len()..].to_ascii_uppercase();
+    let shift = match suffix.trim_end_matches("IB").trim_end_matches('B') {
+        "" => 0,
+        "K" => 10,
+        "M" => 20,
+        "G" => 30,
+        "T" => 40,
+        _ => return Err(format!("unknown size suffix `{suffix}` (use K, M, G or T)")),
+    };
+    let n: u64 = digits
+        .parse()
+        .map_err(|_| format!("expected `auto` or a byte count such as 4G, got `{s}`"))?;
+    n.checked_mul(1 << shift)
+        .map(MemoryBudget::Bytes)
+        .ok_or_else(|| format!("{s} bytes is more than 2^64"))
+}
+
 pub fn run(cli: Cli) -> Result<ExitCode, CliError> {
     match cli.command {
         Command::Mesh(a) => mesh::run(a),
@@ -73,5 +139,25 @@ pub fn run(cli: Cli) -> Result<ExitCode, CliError> {
         Command::Canon(a) => canon::run(a),
         Command::Diff(a) => diff::run(a),
         Command::View(a) => view::run(a),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn memory_budgets_parse() {
+        assert_eq!(parse_memory_budget("auto"), Ok(MemoryBudget::Auto));
+        assert_eq!(parse_memory_budget("1000"), Ok(MemoryBudget::Bytes(1000)));
+        assert_eq!(parse_memory_budget("4G"), Ok(MemoryBudget::Bytes(4 << 30)));
+        assert_eq!(
+            parse_memory_budget("512MiB"),
+            Ok(MemoryBudget::Bytes(512 << 20))
+        );
+        assert_eq!(parse_memory_budget("2kb"), Ok(MemoryBudget::Bytes(2048)));
+        assert!(parse_memory_budget("4X").is_err());
+        assert!(parse_memory_budget("-1").is_err());
+        assert!(parse_memory_budget("99999999999T").is_err());
     }
 }

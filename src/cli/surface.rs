@@ -5,7 +5,7 @@ use chimesh::io::{self, Document, Format};
 use chimesh::render::{gluing_svg, view3d_svg, GluingDiagram, ViewStyle};
 use chimesh::surface::{self, Surface, SurfaceKind, SurfaceOptions, DEFAULT_H};
 
-use super::CliError;
+use super::{CliError, MemoryBudget};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -21,6 +21,10 @@ pub struct Args {
     /// with --flat, the gluing diagram of the meshed square).
     #[arg(short = 'o', long = "output")]
     pub outputs: Vec<PathBuf>,
+    /// Memory the job may use: `auto` (what this machine has available) or
+    /// a byte count such as 4G; a larger estimate is refused before meshing.
+    #[arg(long, value_name = "BYTES|auto", default_value = "auto", value_parser = super::parse_memory_budget)]
+    pub max_memory: MemoryBudget,
 }
 
 /// What one `-o` path gets.
@@ -61,6 +65,10 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         .iter()
         .map(|path| output_kind(path).map(|o| (path, o)))
         .collect::<Result<Vec<_>, _>>()?;
+    if let Some(estimate) = surface::estimate_job(args.h) {
+        let what = format!("h = {} ({:.3e} triangles)", args.h, estimate.triangles);
+        args.max_memory.check(&what, estimate.bytes)?;
+    }
     let built = surface::build(
         kind,
         &SurfaceOptions {

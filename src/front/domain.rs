@@ -7,6 +7,7 @@ use std::path::Path;
 
 use glam::DVec2;
 
+use super::frame::Frame;
 use crate::geom;
 
 /// A validated polygonal domain.
@@ -38,6 +39,7 @@ impl fmt::Display for SegmentRef {
 
 /// Why a domain was refused.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum DomainError {
     #[error("unknown built-in domain `{0}` (expected square, lshape, annulus or key, or a path to a .poly file)")]
     UnknownBuiltin(String),
@@ -82,6 +84,8 @@ pub enum DomainError {
     HolePointOutside { index: usize, x: f64, y: f64 },
     #[error("the inner loop through ({x}, {y}) contains no hole point (internal boundaries are not supported)")]
     HoleWithoutPoint { x: f64, y: f64 },
+    #[error("the coordinates span too many orders of magnitude to be tested exactly (largest {max:e}): scaled to unit size, the smallest would lose bits")]
+    CoordinateRange { max: f64 },
     #[error("a {what} must be a positive finite number, got {value}")]
     BadParameter { what: &'static str, value: f64 },
     /// A geometric error in a file's boundary, with the file named.
@@ -255,17 +259,37 @@ fn p(x: f64, y: f64) -> DVec2 {
     DVec2::new(x, y)
 }
 
-/// Outer anticlockwise, holes clockwise.
+/// Outer anticlockwise, holes clockwise. The signs are read in the unit
+/// frame, where areas cannot overflow (loops that passed
+/// [`check_and_classify`] scale exactly).
 pub(super) fn normalise(mut outer: Vec<DVec2>, mut holes: Vec<Vec<DVec2>>) -> Domain {
-    if geom::polygon_area(&outer) < 0.0 {
+    let frame = Frame::for_points(outer.iter().chain(holes.iter().flatten()).copied());
+    let signed_area = |l: &[DVec2]| frame.unit_loop(l).map_or(0.0, |u| geom::polygon_area(&u));
+    if signed_area(&outer) < 0.0 {
         outer.reverse();
     }
     for h in &mut holes {
-        if geom::polygon_area(h) > 0.0 {
+        if signed_area(h) > 0.0 {
             h.reverse();
         }
     }
     Domain { outer, holes }
+}
+
+/// `loops` in the unit frame ([`Frame`]), where the exact predicates hold
+/// for coordinates of any magnitude (at 10³⁰⁰ their products overflow).
+pub(super) fn unit_loops(
+    loops: &[Vec<DVec2>],
+    extra: &[DVec2],
+) -> Result<(Frame, Vec<Vec<DVec2>>), DomainError> {
+    let frame = Frame::for_points(loops.iter().flatten().chain(extra).copied());
+    let max = || frame.unscale(1.0);
+    let unit = loops
+        .iter()
+        .map(|l| frame.unit_loop(l))
+        .collect::<Option<Vec<_>>>()
+        .ok_or_else(|| DomainError::CoordinateRange { max: max() })?;
+    Ok((frame, unit))
 }
 
 /// Validates loops (long enough, no zero-length, crossing or overlapping
@@ -275,7 +299,12 @@ pub(super) fn check_and_classify(
     loops: Vec<Vec<DVec2>>,
     refs: &[Vec<SegmentRef>],
 ) -> Result<(Vec<DVec2>, Vec<Vec<DVec2>>), DomainError> {
-    let outer_index = classify(&loops, refs)?;
+    // Non-finite coordinates are named by `classify`; only finite ones scale.
+    let outer_index = if loops.iter().flatten().all(|p| p.is_finite()) {
+        classify(&unit_loops(&loops, &[])?.1, refs)?
+    } else {
+        classify(&loops, refs)?
+    };
     let mut outer = Vec::new();
     let mut holes = Vec::new();
     for (i, l) in loops.into_iter().enumerate() {

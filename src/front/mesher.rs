@@ -3,6 +3,8 @@
 //! nearby front, and add it to the mesh with `add_face_with_sides` (the incremental
 //! `add_face`, given the sides the front already knows).
 
+use std::cell::Cell;
+
 use glam::{DVec2, DVec3};
 
 use super::audit::Auditor;
@@ -61,6 +63,56 @@ impl Accept {
     }
 }
 
+/// Why candidate triangles were refused, counted for the message that
+/// names a stuck edge. Cells, so the exact test can stay `&self`.
+#[derive(Default)]
+struct Refusals {
+    /// Clockwise or flat.
+    inverted: Cell<u32>,
+    /// Outside the front corner at one of its existing vertices.
+    outside_corner: Cell<u32>,
+    /// Below the shape or leftover-front-angle limits ([`Accept`]).
+    shape: Cell<u32>,
+    /// Crossing a front edge or enclosing a front vertex.
+    blocked: Cell<u32>,
+}
+
+impl Refusals {
+    fn count(c: &Cell<u32>) {
+        c.set(c.get() + 1);
+    }
+
+    fn reset(&self) {
+        for c in [
+            &self.inverted,
+            &self.outside_corner,
+            &self.shape,
+            &self.blocked,
+        ] {
+            c.set(0);
+        }
+    }
+
+    /// Why every candidate failed, in words.
+    fn reason(&self) -> String {
+        let (i, o, s, b) = (
+            self.inverted.get(),
+            self.outside_corner.get(),
+            self.shape.get(),
+            self.blocked.get(),
+        );
+        if i + o + s + b == 0 {
+            return "no candidate triangle could be formed (no clean new point and no front vertex in reach)".into();
+        }
+        format!(
+            "with the shape limits relaxed, every one of its {} candidate triangles was refused: \
+             {b} crossed the front or enclosed a front vertex, {o} did not fit a front corner, \
+             {i} were inverted or flat, {s} were too badly shaped",
+            i + o + s + b
+        )
+    }
+}
+
 /// A triangle proposal: vertex ids (NONE for the new point), positions, and
 /// for existing vertices the front corner the triangle must fit in.
 struct Tri {
@@ -88,6 +140,7 @@ pub(crate) struct Mesher<'o> {
     key_scale: f64,
     /// The case thresholds as [`geom::sweep_pseudo`] values.
     case_pseudo: (f64, f64),
+    refusals: Refusals,
 }
 
 impl<'o> Mesher<'o> {
@@ -141,6 +194,7 @@ impl<'o> Mesher<'o> {
                 geom::pseudo_angle(opts.thresholds.close_max.to_radians()),
                 geom::pseudo_angle(opts.thresholds.two_max.to_radians()),
             ),
+            refusals: Refusals::default(),
         };
         for e in 0..m.front.edges.len() as u32 {
             m.push(e);
@@ -173,6 +227,8 @@ impl<'o> Mesher<'o> {
     /// all succeeds ends in [`MeshError::Stuck`] naming the first of them. Each
     /// round needs a successful step, so this always terminates.
     pub(crate) fn run(&mut self, progress: &mut dyn FnMut(usize)) -> Result<(), MeshError> {
+        // The estimate counts the graded layers along short boundary parts
+        // too, so the budget follows the real job, not the area alone.
         let step_limit = 8 * self.estimate + 10_000;
         let (mut n_steps, mut parked, mut progressed) = (0usize, Vec::new(), false);
         loop {
@@ -182,7 +238,7 @@ impl<'o> Mesher<'o> {
                     break;
                 }
                 if !progressed {
-                    return Err(self.stuck(parked[0]));
+                    return Err(self.stuck(parked[0])?);
                 }
                 progressed = false;
                 for e in parked.drain(..) {
@@ -199,7 +255,7 @@ impl<'o> Mesher<'o> {
             }
             n_steps += 1;
             if n_steps > step_limit {
-                return Err(MeshError::StepLimit { steps: step_limit });
+                return Err(self.step_limit(step_limit, e));
             }
             let before = self.counts_now();
             let outcome = self.step(e)?;
@@ -237,19 +293,56 @@ impl<'o> Mesher<'o> {
         Ok(())
     }
 
-    fn stuck(&self, e: u32) -> MeshError {
-        let (a, b) = (
-            self.front.pos(self.front.origin(e)),
-            self.front.pos(self.front.dest(e)),
-        );
-        MeshError::Stuck {
+    /// The error for edge `e`, on which a whole round failed: its last
+    /// attempt is run again (the mesh has not changed since, so it fails
+    /// the same way) counting why each candidate was refused.
+    fn stuck(&mut self, e: u32) -> Result<MeshError, MeshError> {
+        self.refusals.reset();
+        if self.step(e)?.is_some() {
+            return Err(MeshError::Internal(format!(
+                "front edge {e} failed a whole round, then succeeded unchanged"
+            )));
+        }
+        let [a, b] = self.edge_ends(e);
+        Ok(MeshError::Stuck {
             x0: a.x,
             y0: a.y,
             x1: b.x,
             y1: b.y,
             attempts: self.front.e(e).fails as u32 + 1,
             front_edges: self.front.alive,
+            reason: self.refusals.reason(),
+        })
+    }
+
+    /// The error when the step budget `steps` ran out while `current` was
+    /// next: names the live front edge that failed most (ties: the oldest).
+    fn step_limit(&self, steps: usize, current: u32) -> MeshError {
+        let worst = (0..self.front.edges.len() as u32)
+            .filter(|&e| self.front.e(e).alive)
+            .fold(current, |w, e| {
+                if self.front.e(e).fails > self.front.e(w).fails {
+                    e
+                } else {
+                    w
+                }
+            });
+        let [a, b] = self.edge_ends(worst);
+        MeshError::StepLimit {
+            steps,
+            triangles: self.estimate as f64,
+            front_edges: self.front.alive,
+            x0: a.x,
+            y0: a.y,
+            x1: b.x,
+            y1: b.y,
+            fails: self.front.e(worst).fails as u32,
         }
+    }
+
+    fn edge_ends(&self, e: u32) -> [DVec2; 2] {
+        let f = &self.front;
+        [f.pos(f.origin(e)), f.pos(f.dest(e))]
     }
 
     fn counts_now(&self) -> (usize, usize, usize) {
@@ -554,8 +647,13 @@ impl<'o> Mesher<'o> {
     /// edge other than at a shared vertex, no front vertex inside.
     fn valid(&self, t: &Tri, acc: Accept) -> bool {
         let [p0, p1, p2] = t.p;
+        let refused = |c: &Cell<u32>| {
+            Refusals::count(c);
+            false
+        };
+        let r = &self.refusals;
         if geom::orient2d(p0, p1, p2) <= 0.0 {
-            return false;
+            return refused(&r.inverted);
         }
         let f = &self.front;
         for i in 0..3 {
@@ -563,18 +661,18 @@ impl<'o> Mesher<'o> {
             let (from_v, to_v) = (f.dest(c.out), f.origin(c.inc));
             let sector = geom::Sector::new(t.p[i], f.pos(from_v), f.pos(to_v));
             if sector.is_empty() {
-                return false;
+                return refused(&r.outside_corner);
             }
             for j in [(i + 1) % 3, (i + 2) % 3] {
                 // A side along the corner's own front edge is on its boundary ray.
                 let on_ray = t.v[j] == from_v || t.v[j] == to_v;
                 if !on_ray && !sector.contains(t.p[j]) {
-                    return false;
+                    return refused(&r.outside_corner);
                 }
             }
         }
         if !self.admits(t, acc) {
-            return false;
+            return refused(&r.shape);
         }
         // Side i runs v[i]→v[i+1]; it already is a front edge when the corner
         // at v[i] leaves along it.
@@ -608,7 +706,10 @@ impl<'o> Mesher<'o> {
                     && geom::orient2d(p1, p2, px) > 0.0
                     && geom::orient2d(p2, p0, px) > 0.0)
         });
-        !blocked
+        if blocked {
+            return refused(&r.blocked);
+        }
+        true
     }
 
     /// Shape and leftover-front-angle criteria (see [`Accept`]).
@@ -814,5 +915,43 @@ fn conflicts(s0: (u32, DVec2), s1: (u32, DVec2), x: (u32, DVec2), y: (u32, DVec2
             geom::same_direction(y.1, other, x.1)
         }
         (false, false) => geom::segments_intersect(s0.1, s1.1, x.1, y.1),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::front::{discretize, Domain};
+
+    /// With a budget far too small for the job, the error names the budget,
+    /// the front left and an edge by its coordinates.
+    #[test]
+    fn an_exhausted_step_budget_names_an_edge() {
+        let (d, opts) = (Domain::square(1.0), MeshOptions::new(0.005));
+        let boundary = discretize(&d, opts.h);
+        // Estimate 0: a budget of 10 000 steps for a job of ~46 000 triangles.
+        let mut m = Mesher::new(&boundary, &opts, 1, 0);
+        let err = m.run(&mut |_| {}).unwrap_err();
+        let MeshError::StepLimit {
+            steps,
+            front_edges,
+            x0,
+            y0,
+            x1,
+            y1,
+            ..
+        } = err
+        else {
+            panic!("{err}");
+        };
+        assert_eq!(steps, 10_000);
+        assert!(front_edges > 0);
+        let inside = |x: f64| (0.0..=1.0).contains(&x);
+        assert!([x0, y0, x1, y1].into_iter().all(inside), "{err}");
+        let text = err.to_string();
+        assert!(
+            text.contains("step budget of 10000") && text.contains(&format!("({x0}, {y0})")),
+            "{text}"
+        );
     }
 }

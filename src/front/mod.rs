@@ -14,6 +14,7 @@ mod audit;
 mod cleanup;
 mod discretize;
 mod domain;
+mod frame;
 mod grid;
 mod loops;
 mod mesher;
@@ -30,6 +31,7 @@ pub use quality::QualityReport;
 pub use smooth::smooth;
 pub use step::{StepCounts, StepKind, StepRecord};
 
+use crate::geom;
 use crate::mesh::Mesh;
 
 /// Front angles (degrees) that pick the paper's three cases. The paper
@@ -76,6 +78,10 @@ pub struct MeshOptions {
     /// [`clean_thin_triangles`]). On by default;
     /// off gives the front's own triangles.
     pub cleanup: bool,
+    /// Refuse ([`MeshError::OverMemory`]) a job whose [`estimate_job`]
+    /// bytes exceed this, before anything is allocated; `None`: no check
+    /// (the binary passes [`crate::memory::available`] unless told otherwise).
+    pub memory_budget: Option<u64>,
 }
 
 impl MeshOptions {
@@ -87,6 +93,7 @@ impl MeshOptions {
             record_steps: false,
             thresholds: CaseThresholds::QUALITY,
             cleanup: true,
+            memory_budget: None,
         }
     }
 }
@@ -132,14 +139,29 @@ impl MeshOutput {
     }
 }
 
-/// Why meshing failed.
+/// Why meshing failed. Coordinates are in the domain's own frame.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum MeshError {
     #[error("h must be a positive finite number, got {0}")]
     BadSize(f64),
-    #[error("h = {h} would need about {estimate} triangles (limit {limit})")]
+    #[error("h = {} is larger than the domain itself (bounding-box diagonal {s}): use h ≤ {s}", num(*h), s = num(*size))]
+    SizeAboveDomain { h: f64, size: f64 },
+    #[error("h = {} is too fine for coordinates as large as {}: points h apart would be closer than 2^-40 of their magnitude, where doubles cannot place them reliably", num(*h), num(*magnitude))]
+    SizeBelowPrecision { h: f64, magnitude: f64 },
+    #[error("the domain's coordinates span too many orders of magnitude to scale exactly (largest {max:e}); a domain is meshed scaled to unit size")]
+    CoordinateRange { max: f64 },
+    #[error("h = {} would need about {estimate:.3e} triangles (limit {limit})", num(*h))]
     TooLarge { h: f64, estimate: f64, limit: u64 },
-    #[error("the front got stuck at the edge ({x0}, {y0})–({x1}, {y1}) after {attempts} attempts ({front_edges} front edges left)")]
+    #[error("h = {} would need about {triangles:.3e} triangles and {} of memory; the budget is {}",
+        num(*h), crate::memory::human(*needed), crate::memory::human(*budget as f64))]
+    OverMemory {
+        h: f64,
+        triangles: f64,
+        needed: f64,
+        budget: u64,
+    },
+    #[error("the front got stuck at the edge ({}, {})–({}, {}) after {attempts} attempts ({front_edges} front edges left): {reason}", num(*x0), num(*y0), num(*x1), num(*y1))]
     Stuck {
         x0: f64,
         y0: f64,
@@ -147,26 +169,160 @@ pub enum MeshError {
         y1: f64,
         attempts: u32,
         front_edges: usize,
+        reason: String,
     },
-    #[error("the mesher did not finish within {steps} steps")]
-    StepLimit { steps: usize },
+    #[error("the mesher used up its step budget of {steps} (sized for about {triangles:.0} triangles) with {front_edges} front edges left; the edge that failed most, ({}, {})–({}, {}), failed {fails} times", num(*x0), num(*y0), num(*x1), num(*y1))]
+    StepLimit {
+        steps: usize,
+        triangles: f64,
+        front_edges: usize,
+        x0: f64,
+        y0: f64,
+        x1: f64,
+        y1: f64,
+        fails: u32,
+    },
     #[error("Euler audit failed at step {step}: {message}")]
     AuditFailed { step: u64, message: String },
     #[error("internal mesher error (a bug): {0}")]
     Internal(String),
 }
 
+impl MeshError {
+    /// Whether the input was refused (exit 2 in the binary) rather than the
+    /// mesher failing on it (exit 1).
+    pub fn is_bad_input(&self) -> bool {
+        matches!(
+            self,
+            MeshError::BadSize(_)
+                | MeshError::SizeAboveDomain { .. }
+                | MeshError::SizeBelowPrecision { .. }
+                | MeshError::CoordinateRange { .. }
+                | MeshError::TooLarge { .. }
+                | MeshError::OverMemory { .. }
+        )
+    }
+
+    /// The error with its coordinates taken back from the unit frame.
+    fn unscaled(self, frame: frame::Frame) -> MeshError {
+        let u = |x: f64| frame.unscale(x);
+        match self {
+            MeshError::Stuck {
+                x0,
+                y0,
+                x1,
+                y1,
+                attempts,
+                front_edges,
+                reason,
+            } => MeshError::Stuck {
+                x0: u(x0),
+                y0: u(y0),
+                x1: u(x1),
+                y1: u(y1),
+                attempts,
+                front_edges,
+                reason,
+            },
+            MeshError::StepLimit {
+                steps,
+                triangles,
+                front_edges,
+                x0,
+                y0,
+                x1,
+                y1,
+                fails,
+            } => MeshError::StepLimit {
+                steps,
+                triangles,
+                front_edges,
+                x0: u(x0),
+                y0: u(y0),
+                x1: u(x1),
+                y1: u(y1),
+                fails,
+            },
+            other => other,
+        }
+    }
+}
+
+/// A number for a message: plain decimals in the everyday range, the
+/// exponent form outside it (10³⁰⁰ would otherwise print 301 digits).
+pub fn num(x: f64) -> String {
+    if x == 0.0 || (1e-5..1e16).contains(&x.abs()) || !x.is_finite() {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 /// Triangle budget: handles are u32 and each triangle needs ~3 half-edges.
 const MAX_TRIANGLES: u64 = 1 << 30;
+
+/// Peak bytes of a `chimesh mesh` process per triangle, measured at 10⁶
+/// triangles with an output file (README: 184 B without one).
+const BYTES_PER_TRIANGLE: f64 = 200.0;
+/// Peak bytes per discretized boundary vertex beyond its triangles: the
+/// input loop, the discretized loop, its front edges and grid entries.
+const BYTES_PER_BOUNDARY_VERTEX: f64 = 120.0;
+/// The process before any job: binary, allocator, argument parsing.
+const FIXED_BYTES: f64 = 8e6;
+/// Triangles per boundary part far shorter than h: the layers that grade
+/// from the part's length up to h (×1.5 per layer, see the mesher's
+/// `size_for`), measured on a circle of 10⁵ parts at h = 0.05.
+const GRADED_TRIANGLES_PER_PART: f64 = 5.0;
+
+/// What a job at size h will take, from the domain alone (nothing is
+/// allocated): the memory check and the mesher's step budget derive from it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JobEstimate {
+    /// The area in equilateral triangles of side h, plus the graded layers
+    /// along boundary parts shorter than h.
+    pub triangles: f64,
+    /// Vertices of the discretized boundary.
+    pub boundary_vertices: f64,
+    /// Peak bytes of the `chimesh mesh` process.
+    pub bytes: f64,
+}
+
+/// [`JobEstimate`] of meshing `domain` at size `h` (f64 throughout, so an
+/// absurd h gives an absurd but finite-or-infinite figure, never an overflow).
+pub fn estimate_job(domain: &Domain, h: f64) -> JobEstimate {
+    let frame = frame::Frame::for_domain(domain);
+    let hu = frame.scale(h);
+    let scaled = |p: glam::DVec2| glam::DVec2::new(frame.scale(p.x), frame.scale(p.y));
+    let area = domain
+        .loops()
+        .map(|l| geom::polygon_area(&l.iter().map(|&p| scaled(p)).collect::<Vec<_>>()))
+        .sum::<f64>();
+    let (mut boundary, mut graded) = (0.0, 0.0);
+    for l in domain.loops() {
+        for i in 0..l.len() {
+            let len = scaled(l[i]).distance(scaled(l[(i + 1) % l.len()]));
+            let parts = (len / hu).ceil().max(1.0);
+            boundary += parts;
+            // Parts near h need no grading; far shorter ones a full set of layers.
+            graded += parts * (1.0 - len / parts / hu).max(0.0) * GRADED_TRIANGLES_PER_PART;
+        }
+    }
+    let triangles = area / (3f64.sqrt() / 4.0 * hu * hu) + graded;
+    JobEstimate {
+        triangles,
+        boundary_vertices: boundary,
+        bytes: FIXED_BYTES + BYTES_PER_TRIANGLE * triangles + BYTES_PER_BOUNDARY_VERTEX * boundary,
+    }
+}
 
 /// Meshes `domain` at target size `opts.h`.
 pub fn mesh_polygon(domain: &Domain, opts: &MeshOptions) -> Result<MeshOutput, MeshError> {
     mesh_polygon_with_progress(domain, opts, &mut |_| {})
 }
 
-/// Expected triangle count at size `h` (equilateral triangles of side h).
+/// Expected triangle count at size `h` ([`JobEstimate::triangles`]).
 pub fn estimate_triangles(domain: &Domain, h: f64) -> f64 {
-    domain.area() / (3f64.sqrt() / 4.0 * h * h)
+    estimate_job(domain, h).triangles
 }
 
 /// [`mesh_polygon`], calling `progress(triangles so far)` now and then.
@@ -179,20 +335,86 @@ pub fn mesh_polygon_with_progress(
     if !(h.is_finite() && h > 0.0) {
         return Err(MeshError::BadSize(h));
     }
-    let estimate = estimate_triangles(domain, h);
-    if estimate > MAX_TRIANGLES as f64 {
+    let frame = frame::Frame::for_domain(domain);
+    let unit = frame
+        .unit_domain(domain)
+        .ok_or_else(|| MeshError::CoordinateRange {
+            max: frame.unscale(1.0),
+        })?;
+    let unit_opts = MeshOptions {
+        h: frame.scale(h),
+        ..opts.clone()
+    };
+    let estimate = check_job(domain, &unit, h, &unit_opts)?;
+    let mut out =
+        mesh_unit(&unit, &unit_opts, estimate, progress).map_err(|e| e.unscaled(frame))?;
+    for p in out.mesh.positions_mut() {
+        *p = glam::DVec3::new(frame.unscale(p.x), frame.unscale(p.y), 0.0);
+    }
+    for p in out.boundary.iter_mut().flatten() {
+        *p = frame.unscale_point(*p);
+    }
+    Ok(out)
+}
+
+/// Refuses what cannot or should not be meshed, before anything is
+/// allocated: `unit` is `domain` in the unit frame, `opts.h` scaled with it.
+fn check_job(
+    domain: &Domain,
+    unit: &Domain,
+    h: f64,
+    opts: &MeshOptions,
+) -> Result<JobEstimate, MeshError> {
+    let (lo, hi) = unit.loops().flatten().fold(
+        (glam::DVec2::INFINITY, glam::DVec2::NEG_INFINITY),
+        |(lo, hi), &p| (lo.min(p), hi.max(p)),
+    );
+    let diagonal = lo.distance(hi);
+    if opts.h > diagonal {
+        let size = frame::Frame::for_domain(domain).unscale(diagonal);
+        return Err(MeshError::SizeAboveDomain { h, size });
+    }
+    // In the unit frame the largest coordinate is in [1, 2).
+    let magnitude = lo.abs().max(hi.abs()).max_element();
+    if opts.h < magnitude * 2f64.powi(-40) {
+        let magnitude = frame::Frame::for_domain(domain).unscale(magnitude);
+        return Err(MeshError::SizeBelowPrecision { h, magnitude });
+    }
+    let estimate = estimate_job(unit, opts.h);
+    if let Some(budget) = opts.memory_budget {
+        if estimate.bytes > budget as f64 {
+            return Err(MeshError::OverMemory {
+                h,
+                triangles: estimate.triangles,
+                needed: estimate.bytes,
+                budget,
+            });
+        }
+    }
+    if estimate.triangles.is_nan() || estimate.triangles > MAX_TRIANGLES as f64 {
         return Err(MeshError::TooLarge {
             h,
-            estimate,
+            estimate: estimate.triangles,
             limit: MAX_TRIANGLES,
         });
     }
+    Ok(estimate)
+}
+
+/// The whole job on a domain in the unit frame.
+fn mesh_unit(
+    domain: &Domain,
+    opts: &MeshOptions,
+    estimate: JobEstimate,
+    progress: &mut dyn FnMut(usize),
+) -> Result<MeshOutput, MeshError> {
+    let h = opts.h;
     let boundary = discretize(domain, h);
     let mut m = mesher::Mesher::new(
         &boundary,
         opts,
         domain.euler_characteristic(),
-        estimate as usize,
+        estimate.triangles as usize,
     );
     m.run(progress)?;
     m.finish_audit()?;

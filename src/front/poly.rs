@@ -14,7 +14,7 @@
 
 use glam::DVec2;
 
-use super::domain::{check_and_classify, normalise, Domain, DomainError, SegmentRef};
+use super::domain::{check_and_classify, normalise, unit_loops, Domain, DomainError, SegmentRef};
 use crate::geom;
 
 struct Lines<'a> {
@@ -269,9 +269,18 @@ fn trace_loops(
     Ok((loops, refs))
 }
 
+/// Each hole point lies in a hole and each hole holds one; tested in the
+/// unit frame (holes and points scaled together), as the loops were.
 fn check_hole_points(holes: &[Vec<DVec2>], points: &[(usize, DVec2)]) -> Result<(), DomainError> {
-    for &(index, q) in points {
-        if !holes.iter().any(|h| geom::point_in_polygon(q, h)) {
+    let originals: Vec<DVec2> = points.iter().map(|&(_, q)| q).collect();
+    let (frame, holes_u) = unit_loops(holes, &originals)?;
+    let points_u = frame
+        .unit_loop(&originals)
+        .ok_or(DomainError::CoordinateRange {
+            max: frame.unscale(1.0),
+        })?;
+    for (&(index, q), &qu) in points.iter().zip(&points_u) {
+        if !holes_u.iter().any(|h| geom::point_in_polygon(qu, h)) {
             return Err(DomainError::HolePointOutside {
                 index,
                 x: q.x,
@@ -279,8 +288,8 @@ fn check_hole_points(holes: &[Vec<DVec2>], points: &[(usize, DVec2)]) -> Result<
             });
         }
     }
-    for h in holes {
-        if !points.iter().any(|&(_, q)| geom::point_in_polygon(q, h)) {
+    for (h, hu) in holes.iter().zip(&holes_u) {
+        if !points_u.iter().any(|&qu| geom::point_in_polygon(qu, hu)) {
             return Err(DomainError::HoleWithoutPoint {
                 x: h[0].x,
                 y: h[0].y,

@@ -157,6 +157,28 @@ pub fn default_mesher() -> &'static dyn SquareMesher {
     &FrontMesher { smooth: 0 }
 }
 
+/// Peak bytes of a `chimesh surface` process per triangle of the square
+/// mesh (meshing, gluing, the quotient and its output are not all alive at
+/// once): measured 211 at 0.58M triangles (sphere, h = 0.002) and 178 at
+/// 2.3M (torus, h = 0.001), with 8 MB fixed.
+const BYTES_PER_TRIANGLE: f64 = 230.0;
+const FIXED_BYTES: f64 = 8e6;
+
+/// What building a surface at `h` will take, before anything is
+/// allocated: the square mesh's triangles and the process's peak bytes
+/// ([`build`] itself does not check memory). `None` for an `h` [`build`]
+/// refuses anyway.
+pub fn estimate_job(h: f64) -> Option<crate::front::JobEstimate> {
+    if !(h.is_finite() && h >= MIN_H) {
+        return None;
+    }
+    let n = square::segments_for(h).max(1);
+    let square = crate::front::Domain::square(1.0);
+    let mut e = crate::front::estimate_job(&square, square::front_h(n));
+    e.bytes = FIXED_BYTES + BYTES_PER_TRIANGLE * e.triangles;
+    Some(e)
+}
+
 /// Builds `kind` with the default mesher.
 ///
 /// # Errors

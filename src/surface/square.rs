@@ -106,7 +106,7 @@ impl SquareMesher for FrontMesher {
 
     fn mesh_square(&self, n: u32) -> Result<SquareMesh, SurfaceError> {
         use crate::front::{mesh_polygon, Domain, MeshOptions};
-        let mut options = MeshOptions::new((1.0 + 1e-9) / f64::from(n.max(1)));
+        let mut options = MeshOptions::new(front_h(n));
         options.smooth = self.smooth;
         let out =
             mesh_polygon(&Domain::square(1.0), &options).map_err(|e| SurfaceError::Mesher {
@@ -133,6 +133,12 @@ impl SquareMesher for FrontMesher {
             triangles,
         })
     }
+}
+
+/// The `h` that makes the front mesher split each side into `n` parts:
+/// a hair above `1/n`, so the ceiling cannot round up to `n + 1`.
+pub(crate) fn front_h(n: u32) -> f64 {
+    (1.0 + 1e-9) / f64::from(n.max(1))
 }
 
 /// Segments per side for a target edge length `h`: `ceil(1/h)`, robust to
