@@ -171,7 +171,7 @@ fn a_job_larger_than_memory_is_refused_before_it_starts() {
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(
-        err.contains("h = 0.0001 (2.309e8 triangles) would need about 43.0 GiB of memory, more than the 1.0 GiB of the --max-memory budget"),
+        err.contains("h = 0.0001 (2.309e8 triangles) would need about 43.1 GiB of memory, more than the 1.0 GiB of the --max-memory budget"),
         "{err}"
     );
     // So small that no machine has the memory.

@@ -65,9 +65,17 @@ impl Grid {
         )
     }
 
-    /// Room for items with ids below `n` without regrowing.
+    /// Room for items with ids below `n` without regrowing, if it can be had
+    /// (a hint, as [`crate::mesh::Mesh::reserve`]).
     pub(crate) fn reserve(&mut self, n: usize) {
-        self.nodes.reserve(n.saturating_sub(self.nodes.len()));
+        let _ = self.nodes.try_reserve(n.saturating_sub(self.nodes.len()));
+    }
+
+    /// Bytes of the cell heads for a grid [`Grid::new`] would make.
+    pub(crate) fn head_bytes(lo: DVec2, hi: DVec2, cell: f64) -> f64 {
+        let ext = (hi - lo).max(DVec2::splat(f64::MIN_POSITIVE));
+        let cells = (ext.x / cell).ceil() * (ext.y / cell).ceil();
+        4.0 * cells.min(MAX_CELLS)
     }
 
     pub(crate) fn insert(&mut self, item: u32, p: DVec2) {

@@ -154,13 +154,11 @@ impl<'o> Mesher<'o> {
             (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
             |(lo, hi), &p| (lo.min(p), hi.max(p)),
         );
-        // Cells of 2h: a step's queries (reach about 1.1h round a point)
-        // then touch about four cells; smaller cells cost more cell visits
-        // than they save in edges looked at (measured at 0.7h–4h).
-        let mut front = Front::new(Grid::new(lo, hi, 2.0 * opts.h), opts.h);
+        let mut front = Front::new(Grid::new(lo, hi, grid_cell(opts.h)), opts.h);
         // About 1.5 front edges are made per triangle (advance-two makes three for two).
-        front.pts.reserve(estimate / 2 + 16);
-        front.edges.reserve(3 * estimate / 2 + 16);
+        // Hints, as `Mesh::reserve`: skipped when they cannot be had.
+        let _ = front.pts.try_reserve(estimate / 2 + 16);
+        let _ = front.edges.try_reserve(3 * estimate / 2 + 16);
         front.grid.reserve(3 * estimate / 2 + 16);
         let mut mesh = Mesh::new();
         // Near-equilateral triangles: V ≈ F/2, E ≈ 3F/2; 5% slack.
@@ -890,6 +888,14 @@ impl<'o> Mesher<'o> {
         }
         Ok(())
     }
+}
+
+/// The front grid's cell size at target size `h`. Cells of 2h: a step's
+/// queries (reach about 1.1h round a point) then touch about four cells;
+/// smaller cells cost more cell visits than they save in edges looked at
+/// (measured at 0.7h–4h).
+pub(crate) fn grid_cell(h: f64) -> f64 {
+    2.0 * h
 }
 
 /// Squared distance from `p` to the segment `ab`.

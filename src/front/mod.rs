@@ -308,10 +308,20 @@ pub fn estimate_job(domain: &Domain, h: f64) -> JobEstimate {
         }
     }
     let triangles = area / (3f64.sqrt() / 4.0 * hu * hu) + graded;
+    // The grid's cells cover the bounding box, not the domain: a thin
+    // diagonal domain has far more cells than triangles.
+    let (lo, hi) = domain.loops().flatten().fold(
+        (glam::DVec2::INFINITY, glam::DVec2::NEG_INFINITY),
+        |(lo, hi), &p| (lo.min(scaled(p)), hi.max(scaled(p))),
+    );
+    let grid = grid::Grid::head_bytes(lo, hi, mesher::grid_cell(hu));
     JobEstimate {
         triangles,
         boundary_vertices: boundary,
-        bytes: FIXED_BYTES + BYTES_PER_TRIANGLE * triangles + BYTES_PER_BOUNDARY_VERTEX * boundary,
+        bytes: FIXED_BYTES
+            + BYTES_PER_TRIANGLE * triangles
+            + BYTES_PER_BOUNDARY_VERTEX * boundary
+            + grid,
     }
 }
 

@@ -144,14 +144,17 @@ impl Mesh {
 
     /// Makes room for about this many more vertices, edges and faces, so a
     /// mesh grown face by face (the mesher) does not copy its arrays as
-    /// they double. Untouched reserved pages cost no memory.
+    /// they double. Untouched reserved pages cost no memory, but they do
+    /// count against an address-space limit (`ulimit -v`), so this is a
+    /// hint: what cannot be reserved is skipped, never an abort.
     pub fn reserve(&mut self, vertices: usize, edges: usize, faces: usize) {
-        self.positions.reserve(vertices);
-        self.vertex_out.reserve(vertices);
-        self.halfedges.reserve(2 * edges);
-        self.flags.reserve(2 * edges);
-        self.edge_rep.reserve(edges);
-        self.face_start.reserve(faces);
+        // The results are ignored on purpose: the arrays grow as needed.
+        let _ = self.positions.try_reserve(vertices);
+        let _ = self.vertex_out.try_reserve(vertices);
+        let _ = self.halfedges.try_reserve(edges.saturating_mul(2));
+        let _ = self.flags.try_reserve(edges.saturating_mul(2));
+        let _ = self.edge_rep.try_reserve(edges);
+        let _ = self.face_start.try_reserve(faces);
     }
 
     /// Adds an isolated vertex.
