@@ -32,6 +32,12 @@ fn good_poly_files_mesh() {
             )
             .unwrap();
             mesh_support::check_triangulation(&d, &out);
+            // Meshed in a unit frame (factor 1/4 here), reported in its own.
+            assert!(
+                (out.quality.area - area).abs() < 1e-9 * area,
+                "{name}: {}",
+                out.quality.area
+            );
         }
     }
 }

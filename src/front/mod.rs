@@ -355,7 +355,7 @@ pub fn mesh_polygon_with_progress(
         h: frame.scale(h),
         ..opts.clone()
     };
-    let estimate = check_job(domain, &unit, h, &unit_opts)?;
+    let estimate = check_job(frame, &unit, h, &unit_opts)?;
     let mut out =
         mesh_unit(&unit, &unit_opts, estimate, progress).map_err(|e| e.unscaled(frame))?;
     for p in out.mesh.positions_mut() {
@@ -364,13 +364,17 @@ pub fn mesh_polygon_with_progress(
     for p in out.boundary.iter_mut().flatten() {
         *p = frame.unscale_point(*p);
     }
+    // Areas scale by the square of the factor; angles and edge/h not at all.
+    for q in [&mut out.quality, &mut out.quality_raw] {
+        q.area = frame.unscale(frame.unscale(q.area));
+    }
     Ok(out)
 }
 
 /// Refuses what cannot or should not be meshed, before anything is
-/// allocated: `unit` is `domain` in the unit frame, `opts.h` scaled with it.
+/// allocated: `unit` is the domain in `frame`, `opts.h` scaled with it.
 fn check_job(
-    domain: &Domain,
+    frame: frame::Frame,
     unit: &Domain,
     h: f64,
     opts: &MeshOptions,
@@ -381,13 +385,13 @@ fn check_job(
     );
     let diagonal = lo.distance(hi);
     if opts.h > diagonal {
-        let size = frame::Frame::for_domain(domain).unscale(diagonal);
+        let size = frame.unscale(diagonal);
         return Err(MeshError::SizeAboveDomain { h, size });
     }
     // In the unit frame the largest coordinate is in [1, 2).
     let magnitude = lo.abs().max(hi.abs()).max_element();
     if opts.h < magnitude * 2f64.powi(-40) {
-        let magnitude = frame::Frame::for_domain(domain).unscale(magnitude);
+        let magnitude = frame.unscale(magnitude);
         return Err(MeshError::SizeBelowPrecision { h, magnitude });
     }
     let estimate = estimate_job(unit, opts.h);
