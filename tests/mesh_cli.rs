@@ -227,6 +227,8 @@ fn extreme_coordinates_are_meshed_or_refused_never_aborted() {
     let o = chimesh_ok(&["mesh", &fx("huge.poly"), "--h", "5e299", "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["quality"]["euler_characteristic"], 0);
+    let o = chimesh_ok(&["mesh", &fx("huge.poly"), "--h", "5e299"]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("(h = 5e299)"));
 }
 
 /// A circle of many short segments (far below the default h) needs about

@@ -195,7 +195,7 @@ fn write_outputs(args: &Args, out: &MeshOutput, formats: &[Output]) -> Result<()
             Output::Svg => {
                 let style = PlanarStyle {
                     labels: args.label,
-                    title: Some(format!("{} (h = {})", args.domain, args.h)),
+                    title: Some(format!("{} (h = {})", args.domain, front::num(args.h))),
                     ..PlanarStyle::default()
                 };
                 io::write_atomic(path, render::planar_svg(&out.mesh, &style).as_bytes())?;
@@ -286,7 +286,7 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
          triangles  {}, vertices {}, χ = {}\n\
          steps      close {}, advance-two {}, advance-one {}, split {}, merge {}, finish {}\n",
         args.domain,
-        args.h,
+        front::num(args.h),
         q.triangles,
         q.vertices,
         q.euler_characteristic,
