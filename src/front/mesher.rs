@@ -929,6 +929,30 @@ mod tests {
     use super::*;
     use crate::front::{discretize, Domain};
 
+    /// A stuck edge's message says how its candidates were refused.
+    #[test]
+    fn refusals_read_as_a_reason() {
+        let r = Refusals::default();
+        assert!(r
+            .reason()
+            .starts_with("no candidate triangle could be formed"));
+        Refusals::count(&r.blocked);
+        Refusals::count(&r.blocked);
+        Refusals::count(&r.inverted);
+        let text = r.reason();
+        assert!(
+            text.contains("every one of its 3 candidate triangles was refused"),
+            "{text}"
+        );
+        assert!(
+            text.contains("2 crossed the front or enclosed a front vertex"),
+            "{text}"
+        );
+        assert!(text.contains("1 were inverted or flat"), "{text}");
+        r.reset();
+        assert!(r.reason().starts_with("no candidate"));
+    }
+
     /// With a budget far too small for the job, the error names the budget,
     /// the front left and an edge by its coordinates.
     #[test]
