@@ -358,10 +358,7 @@ fn statements_after_the_last_face_are_kept_or_named() {
     let (bytes, report) = io::to_bytes(&doc, Format::Obj).unwrap();
     assert!(report.dropped.is_empty(), "{:?}", report.dropped);
     let out = String::from_utf8(bytes).unwrap();
-    assert!(
-        out.ends_with("f 1 2 3\nusemtl red\ng\no thing\n"),
-        "{out}"
-    );
+    assert!(out.ends_with("f 1 2 3\nusemtl red\ng\no thing\n"), "{out}");
     let back = io::read_bytes(out.as_bytes(), "back.obj", Some(Format::Obj)).unwrap();
     assert_eq!(back, doc);
     let (_, report) = io::to_bytes(&doc, Format::PlyBinaryLe).unwrap();
