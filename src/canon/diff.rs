@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 use glam::DVec3;
 use serde::Serialize;
 
+use super::nearest::NearestFree;
 use super::order::{min_rotation, rotated};
 use super::{canonicalize, Column, MeshTable};
 
@@ -143,65 +144,20 @@ fn match_exact(a: &[DVec3], b: &[DVec3]) -> Vec<Option<u32>> {
     partner
 }
 
-/// Side of the cubic cells that bucket positions for a tolerance match:
-/// `tol`, but never so small that the cell index of the data's largest
-/// coordinate leaves ±2⁵⁰ — below that the cells would be finer than the
-/// data's own spacing (about 2⁻⁵² of its extent) and the index would
-/// overflow (`--tol 1e-13` near 10⁶).
-fn cell_size(tol: f64, positions: [&[DVec3]; 2]) -> f64 {
-    let extent = positions
-        .iter()
-        .flat_map(|p| p.iter())
-        .filter(|p| p.is_finite())
-        .map(|p| p.abs().max_element())
-        .fold(0.0, f64::max);
-    tol.max(extent * f64::powi(2.0, -50))
-}
-
-/// The cell of a finite position; within ±2⁵⁰ by [`cell_size`].
-fn cell_of(p: DVec3, size: f64) -> [i64; 3] {
-    (p / size).floor().to_array().map(|c| c as i64)
-}
-
 /// Unmatched vertices of A, in canonical order, take the nearest unmatched
-/// finite vertex of B within `tol` (ties by index). B's vertices sit in a
-/// list sorted by cell, searched by bisection: no hash map, no overflow.
+/// finite vertex of B within `tol` (ties by index), found in a k-d tree of
+/// B's free vertices: near-linear whatever the tolerance, no overflow.
 fn match_within(partner: &mut [Option<u32>], a: &[DVec3], b: &[DVec3], tol: f64) {
     let mut taken = vec![false; b.len()];
     for j in partner.iter().flatten() {
         taken[*j as usize] = true;
     }
-    let size = cell_size(tol, [a, b]);
-    let mut cells: Vec<([i64; 3], u32)> = (0..b.len() as u32)
-        .filter(|&j| !taken[j as usize] && b[j as usize].is_finite())
-        .map(|j| (cell_of(b[j as usize], size), j))
-        .collect();
-    cells.sort_unstable();
+    let mut free = NearestFree::new(b, |j| !taken[j as usize] && b[j as usize].is_finite());
     for (i, &p) in a.iter().enumerate() {
-        if partner[i].is_some() || !p.is_finite() {
-            continue;
-        }
-        let c = cell_of(p, size);
-        let mut best: Option<(f64, u32)> = None;
-        for key in neighbour_cells(c) {
-            let start = cells.partition_point(|(k, _)| *k < key);
-            for &(_, j) in cells[start..].iter().take_while(|(k, _)| *k == key) {
-                let d = p.distance(b[j as usize]);
-                let better = best.is_none_or(|(bd, bj)| d < bd || (d == bd && j < bj));
-                if !taken[j as usize] && d <= tol && better {
-                    best = Some((d, j));
-                }
-            }
-        }
-        if let Some((_, j)) = best {
-            taken[j as usize] = true;
-            partner[i] = Some(j);
+        if partner[i].is_none() && p.is_finite() {
+            partner[i] = free.take_nearest(p, tol);
         }
     }
-}
-
-fn neighbour_cells(c: [i64; 3]) -> impl Iterator<Item = [i64; 3]> {
-    (0..27).map(move |k| [c[0] + k / 9 - 1, c[1] + (k / 3) % 3 - 1, c[2] + k % 3 - 1])
 }
 
 fn report_unmatched_vertices(

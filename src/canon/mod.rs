@@ -16,6 +16,7 @@
 
 mod diff;
 mod document;
+mod nearest;
 mod order;
 mod text;
 

@@ -329,6 +329,20 @@ fn tiny_tolerance_far_from_the_origin_neither_overflows_nor_crowds() {
     assert!(diff(&a, &b, &loose).same);
 }
 
+/// A tolerance far larger than the point spacing put every vertex in one
+/// crowded cell, and each match scanned it: 6·10⁴ vertices took minutes.
+#[test]
+fn a_tolerance_wider_than_the_mesh_matches_in_near_linear_time() {
+    let (a, b) = far_grid(250);
+    let wide = DiffOptions {
+        tol: 1e9,
+        ..DiffOptions::default()
+    };
+    let r = diff(&a, &b, &wide);
+    assert_eq!(r.unmatched_vertices, [0, 0]);
+    assert!(r.same);
+}
+
 /// An out-of-range index, NaN positions, a repeated property name: a
 /// table still equals itself.
 #[test]
