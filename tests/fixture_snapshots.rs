@@ -39,3 +39,14 @@ fn canon_of_every_obj_fixture() {
         }
     });
 }
+
+/// gzip fixtures (`*.ply.gz`, `*.obj.gz`): the same canonical text as the
+/// plain file they wrap, or the gzip error.
+#[test]
+fn canon_of_every_gzip_fixture() {
+    insta::glob!("../fixtures", "**/*.gz", |path| {
+        if !is_fuzz_find(path) {
+            insta::assert_snapshot!(canon_or_error(path));
+        }
+    });
+}

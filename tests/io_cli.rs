@@ -274,3 +274,163 @@ fn check_dev_zero_stops_at_once_naming_what_was_expected() {
         "chimesh: /dev/zero: not a PLY or OBJ file (no `ply` magic line and no .ply/.obj extension)\n"
     );
 }
+
+// ------------------------------------------------------- streams and gzip
+
+/// Runs chimesh in the fixture directory with `input` written into a pipe
+/// on its standard input, and its output read from pipes.
+fn chimesh_piped(args: &[&str], input: &[u8]) -> Output {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_chimesh"))
+        .args(args)
+        .current_dir(fixture(""))
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("run chimesh");
+    let mut stdin = child.stdin.take().unwrap();
+    let input = input.to_vec();
+    // A command that refuses early closes the pipe: that write may fail.
+    let writer = std::thread::spawn(move || drop(stdin.write_all(&input)));
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    out
+}
+
+fn fixture_bytes(name: &str) -> Vec<u8> {
+    std::fs::read(fixture(name)).unwrap()
+}
+
+#[test]
+fn check_info_and_canon_read_standard_input_and_name_it() {
+    for name in [
+        "openmesh-cube-quads.ply",
+        "binary-le-cube.ply",
+        "uv-seam-cube.obj",
+        "gzip-binary-le-cube.ply.gz",
+        "gzip-uv-seam-cube.obj.gz",
+    ] {
+        let bytes = fixture_bytes(name);
+        let out = chimesh_piped(&["check", "-"], &bytes);
+        assert_eq!(out.status.code(), Some(0), "{name}: {}", outcome(&out));
+        assert!(
+            text(&out.stdout).starts_with("<stdin>: 8 vertices"),
+            "{name}"
+        );
+        let out = chimesh_piped(&["info", "-"], &bytes);
+        assert!(text(&out.stdout).starts_with("file  "), "{}", outcome(&out));
+        assert!(text(&out.stdout)
+            .lines()
+            .next()
+            .unwrap()
+            .ends_with(" <stdin>"));
+        let piped = chimesh_piped(&["canon", "-"], &bytes);
+        assert_eq!(piped.status.code(), Some(0), "{name}: {}", outcome(&piped));
+        let named = chimesh_ok(&["canon", name]);
+        assert_eq!(text(&piped.stdout), text(&named.stdout), "{name}");
+    }
+}
+
+#[test]
+fn from_names_the_format_of_standard_input() {
+    let obj = fixture_bytes("uv-seam-cube.obj");
+    let out = chimesh_piped(&["canon", "-", "--from", "obj"], &obj);
+    assert_eq!(out.status.code(), Some(0), "{}", outcome(&out));
+    let out = chimesh_piped(&["check", "-", "--from", "ply"], &obj);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).starts_with("chimesh: <stdin>: line 1: expected `ply`"),
+        "{}",
+        outcome(&out)
+    );
+    let out = chimesh_piped(&["check", "-", "--from", "stl"], &obj);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("expected ply or obj"),
+        "{}",
+        outcome(&out)
+    );
+    let out = chimesh_piped(&["check", "-"], b"\x00\x01\x02 binary");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).starts_with("chimesh: <stdin>: not a PLY or OBJ file"));
+}
+
+#[test]
+fn convert_pipes_in_and_out() {
+    let obj = fixture_bytes("uv-seam-cube.obj");
+    let out = chimesh_piped(&["convert", "-", "-", "--to", "ply"], &obj);
+    assert_eq!(out.status.code(), Some(0), "{}", outcome(&out));
+    assert!(out.stdout.starts_with(b"ply\nformat ascii 1.0\n"));
+    // What came out goes back in and holds the same mesh.
+    let dir = tempfile::tempdir().unwrap();
+    let back = temp_out(&dir, "back.obj");
+    let again = chimesh_piped(&["convert", "-", &back, "--from", "ply"], &out.stdout);
+    assert_eq!(again.status.code(), Some(0), "{}", outcome(&again));
+    chimesh_ok(&["diff", "uv-seam-cube.obj", &back]);
+    let gz = chimesh_piped(&["convert", "-", "-", "--to", "ply-le.gz"], &obj);
+    assert!(gz.stdout.starts_with(&[0x1f, 0x8b]), "{}", outcome(&gz));
+    let check = chimesh_piped(&["check", "-"], &gz.stdout);
+    assert_eq!(check.status.code(), Some(0), "{}", outcome(&check));
+}
+
+#[test]
+fn convert_to_standard_output_needs_to() {
+    let out = chimesh(&["convert", "uv-seam-cube.obj", "-"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(
+        text(&out.stderr),
+        "chimesh: writing to standard output (`-`) needs --to FORMAT\n"
+    );
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn gz_files_are_written_and_read_by_every_command() {
+    let dir = tempfile::tempdir().unwrap();
+    let gz = temp_out(&dir, "b.ply.gz");
+    chimesh_ok(&["convert", "cube-quads-colors.ply", &gz]);
+    let bytes = std::fs::read(&gz).unwrap();
+    assert!(bytes.starts_with(&[0x1f, 0x8b]));
+    chimesh_ok(&["convert", "cube-quads-colors.ply", &gz]);
+    assert_eq!(std::fs::read(&gz).unwrap(), bytes, "the same bytes twice");
+    let out = chimesh(&["diff", "cube-quads-colors.ply", &gz]);
+    assert_eq!(out.status.code(), Some(0), "{}", outcome(&out));
+    chimesh_ok(&["check", &gz]);
+    chimesh_ok(&["info", &gz]);
+    chimesh_ok(&["canon", &gz]);
+    let svg = temp_out(&dir, "b.svg");
+    chimesh_ok(&["view", &gz, "-o", &svg]);
+    let obj = temp_out(&dir, "c.obj.gz");
+    chimesh_ok(&["convert", "uv-seam-cube.obj", &obj]);
+    chimesh_ok(&["diff", "uv-seam-cube.obj", &obj]);
+}
+
+#[test]
+fn diff_takes_standard_input_on_one_side_only() {
+    let ply = fixture_bytes("openmesh-cube-quads.ply");
+    let out = chimesh_piped(&["diff", "-", "openmesh-cube-quads.ply"], &ply);
+    assert_eq!(out.status.code(), Some(0), "{}", outcome(&out));
+    let out = chimesh_piped(&["diff", "-", "-"], &ply);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("only one side"),
+        "{}",
+        outcome(&out)
+    );
+}
+
+#[test]
+fn a_truncated_gz_is_an_error_naming_the_file_and_the_byte() {
+    let out = chimesh(&["check", "err-truncated-gzip.ply.gz"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(
+        text(&out.stderr),
+        "chimesh: err-truncated-gzip.ply.gz: byte 136 of the gzip data: corrupt or truncated: \
+         incomplete deflate stream\n"
+    );
+    let out = chimesh_piped(&["canon", "-"], &fixture_bytes("err-truncated-gzip.ply.gz"));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).starts_with("chimesh: <stdin>: byte 136 of the gzip data"));
+}

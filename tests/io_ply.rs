@@ -404,7 +404,10 @@ fn formats_from_paths_and_names() {
 fn sniffing_without_an_extension() {
     let bytes = std::fs::read(fixture("binary-le-cube.ply")).unwrap();
     assert_cube(&io::read_bytes(&bytes, "noext", None).unwrap());
-    let err = io::read_bytes(b"v 0 0 0\n", "noext", None).unwrap_err();
+    // Text without a `ply` magic line is OBJ; binary data is neither.
+    let doc = io::read_bytes(b"v 0 0 0\n", "noext", None).unwrap();
+    assert_eq!(doc.positions.len(), 1);
+    let err = io::read_bytes(b"\x00binary", "noext", None).unwrap_err();
     assert!(matches!(err, IoError::UnknownFormat { .. }));
 }
 

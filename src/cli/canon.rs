@@ -1,22 +1,23 @@
-use std::path::PathBuf;
 use std::process::ExitCode;
 
 use chimesh::canon;
-use chimesh::io;
+use chimesh::io::Input;
 
-use super::{CliError, Stdout};
+use super::{CliError, FromArg, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// A PLY or OBJ file.
-    pub file: PathBuf,
+    /// A PLY or OBJ file (optionally .gz), or `-` for standard input.
+    pub file: Input,
+    #[command(flatten)]
+    pub from: FromArg,
     /// Significant digits of the vertex sort key (positions are printed exactly).
     #[arg(long, default_value_t = canon::DEFAULT_PRECISION, value_parser = clap::value_parser!(u32).range(1..=17))]
     pub precision: u32,
 }
 
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
-    let doc = io::read(&args.file)?;
+    let doc = args.from.read(&args.file)?;
     let mut out = Stdout::lock();
     out.write_str(&canon::document_text(&doc, args.precision))?;
     out.finish()?;

@@ -1,17 +1,18 @@
 use std::fmt::Display;
-use std::path::PathBuf;
 use std::process::ExitCode;
 
-use chimesh::io;
+use chimesh::io::{self, Input};
 use chimesh::mesh::MeshProblems;
 use chimesh::Mesh;
 
-use super::{warn, CliError, Stdout};
+use super::{warn, CliError, FromArg, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// A PLY or OBJ file.
-    pub file: PathBuf,
+    /// A PLY or OBJ file (optionally .gz), or `-` for standard input.
+    pub file: Input,
+    #[command(flatten)]
+    pub from: FromArg,
 }
 
 /// How many ids of each problem are listed.
@@ -19,7 +20,7 @@ const FIRST: usize = 5;
 
 /// Exit 0 when clean, 1 when problems were found, 2 when the file is unreadable.
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
-    let doc = io::read(&args.file)?;
+    let doc = args.from.read(&args.file)?;
     doc.warnings.iter().for_each(warn);
     let mut out = Stdout::lock();
     let code = report(&mut out, &args, &doc)?;
@@ -30,7 +31,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
 /// Prints the counts and the first problem found at the lowest level that has one:
 /// corners out of range, then the mesh build, then invariants, then defects.
 fn report(out: &mut Stdout, args: &Args, doc: &io::Document) -> Result<ExitCode, CliError> {
-    let name = args.file.display();
+    let name = &args.file;
     writeln!(
         out,
         "{name}: {} vertices, {} faces, {} corners",

@@ -1,19 +1,23 @@
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use chimesh::io::{self, Format};
+use chimesh::io::{self, Compression, Document, Format, Input};
 
-use super::{stderr_line, warn, CliError};
+use super::{stderr_line, warn, CliError, FromArg, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Input file (.ply or .obj).
-    pub input: PathBuf,
-    /// Output file; `.ply` is written as binary little-endian unless `--to` says otherwise.
+    /// Input file (.ply or .obj, optionally .gz), or `-` for standard input.
+    pub input: Input,
+    /// Output file, or `-` for standard output; `.ply` is written as binary
+    /// little-endian unless `--to` says otherwise, `.gz` is gzipped.
     pub output: PathBuf,
-    /// ply (ascii), ply-le, ply-be or obj; default from the extension.
+    /// ply (ascii), ply-le, ply-be or obj, each optionally with `.gz`
+    /// (`ply.gz`); default from the extension.
     #[arg(long)]
     pub to: Option<String>,
+    #[command(flatten)]
+    pub from: FromArg,
     /// Split polygons into triangles (fans for convex ones, ear clipping otherwise).
     #[arg(long)]
     pub triangulate: bool,
@@ -23,21 +27,51 @@ fn refuse(message: String) -> CliError {
     CliError::Message { message, code: 2 }
 }
 
-pub fn run(args: Args) -> Result<ExitCode, CliError> {
-    let format = match &args.to {
-        Some(name) => Format::from_name(name).ok_or_else(|| {
-            refuse(format!(
-                "unknown --to `{name}`: expected ply, ply-le, ply-be or obj"
-            ))
-        })?,
-        None => Format::from_path(&args.output).ok_or_else(|| {
-            refuse(format!(
-                "{}: cannot tell the output format: use a .ply or .obj name, or --to",
-                args.output.display()
-            ))
-        })?,
+/// Whether an output argument means standard output.
+fn is_stdout(output: &Path) -> bool {
+    output == Path::new("-")
+}
+
+/// The output's format and compression: `--to` first (a `.gz` suffix on it
+/// or on the name compresses), else the name; standard output has no name.
+fn target(args: &Args) -> Result<(Format, Compression), CliError> {
+    let named = if is_stdout(&args.output) {
+        Compression::None
+    } else {
+        Compression::from_path(&args.output)
     };
-    let mut doc = io::read(&args.input)?;
+    match &args.to {
+        Some(name) => {
+            let (base, compression) = match name.strip_suffix(".gz") {
+                Some(base) => (base, Compression::Gzip),
+                None => (name.as_str(), named),
+            };
+            let format = Format::from_name(base).ok_or_else(|| {
+                refuse(format!(
+                    "unknown --to `{name}`: expected ply, ply-le, ply-be or obj, \
+                     optionally followed by .gz"
+                ))
+            })?;
+            Ok((format, compression))
+        }
+        None if is_stdout(&args.output) => Err(refuse(
+            "writing to standard output (`-`) needs --to FORMAT".to_string(),
+        )),
+        None => Format::from_path(&args.output)
+            .map(|f| (f, named))
+            .ok_or_else(|| {
+                refuse(format!(
+                    "{}: cannot tell the output format: use a .ply or .obj name \
+                     (optionally .gz), or --to",
+                    args.output.display()
+                ))
+            }),
+    }
+}
+
+pub fn run(args: Args) -> Result<ExitCode, CliError> {
+    let (format, compression) = target(&args)?;
+    let mut doc = args.from.read(&args.input)?;
     doc.warnings.iter().for_each(warn);
     let bad = doc.out_of_range_corners();
     if let Some(b) = bad.first() {
@@ -50,9 +84,27 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     if args.triangulate {
         doc = io::triangulate(&doc).map_err(|e| io::placed(&args.input, e))?;
     }
-    let report = io::write(&args.output, &doc, format)?;
+    let report = write(&args.output, &doc, format, compression)?;
     if !report.dropped.is_empty() {
         stderr_line(format_args!("dropped: {}", report.dropped.join(", ")));
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// To a file atomically, or to standard output through [`Stdout`], so that
+/// a failed write there exits 2 too.
+fn write(
+    output: &Path,
+    doc: &Document,
+    format: Format,
+    compression: Compression,
+) -> Result<io::WriteReport, CliError> {
+    if !is_stdout(output) {
+        return Ok(io::write_with(output, doc, format, compression)?);
+    }
+    let (bytes, report) = io::encode(doc, format, compression, "<stdout>")?;
+    let mut out = Stdout::lock();
+    out.write_bytes(&bytes)?;
+    out.finish()?;
+    Ok(report)
 }

@@ -1,15 +1,19 @@
-use std::path::PathBuf;
 use std::process::ExitCode;
 
 use chimesh::canon::{self, DiffOptions, DiffReport, MeshTable};
-use chimesh::io;
+use chimesh::io::{self, Input};
 
 use super::{CliError, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    pub a: PathBuf,
-    pub b: PathBuf,
+    /// A PLY or OBJ file (optionally .gz), or `-` for standard input.
+    pub a: Input,
+    /// Another; at most one of the two can be `-`.
+    pub b: Input,
+    /// The format of the `-` side when its bytes should not decide: ply or obj.
+    #[arg(long, value_name = "FORMAT", value_parser = super::parse_from)]
+    pub from: Option<chimesh::io::Format>,
     /// Largest distance at which two vertices count as the same (0: bit-equal).
     #[arg(long, default_value_t = 0.0)]
     pub tol: f64,
@@ -26,8 +30,18 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
             code: 2,
         });
     }
-    let a = MeshTable::from_document(&io::read(&args.a)?);
-    let b = MeshTable::from_document(&io::read(&args.b)?);
+    if args.a == Input::Stdin && args.b == Input::Stdin {
+        return Err(CliError::Message {
+            message: "standard input (`-`) can be only one side of a diff".to_string(),
+            code: 2,
+        });
+    }
+    // Files are read as their names say; `--from` is for the nameless side.
+    let read = |input: &Input| {
+        let from = args.from.filter(|_| *input == Input::Stdin);
+        io::read_input(input, from).map(|doc| MeshTable::from_document(&doc))
+    };
+    let (a, b) = (read(&args.a)?, read(&args.b)?);
     let report = canon::diff(
         &a,
         &b,
@@ -51,7 +65,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
 }
 
 fn print_report(out: &mut Stdout, args: &Args, r: &DiffReport) -> Result<(), CliError> {
-    let (a, b) = (args.a.display(), args.b.display());
+    let (a, b) = (&args.a, &args.b);
     if r.same {
         writeln!(
             out,

@@ -1,17 +1,18 @@
 //! `chimesh info FILE [--json]`: the topology report of a PLY or OBJ file.
 
-use std::path::PathBuf;
 use std::process::ExitCode;
 
-use chimesh::io;
+use chimesh::io::{self, Input};
 use chimesh::topology::{self, HomologyMethod, TopologyReport};
 
-use super::{warn, CliError, Stdout};
+use super::{warn, CliError, FromArg, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// A PLY or OBJ file.
-    pub file: PathBuf,
+    /// A PLY or OBJ file (optionally .gz), or `-` for standard input.
+    pub file: Input,
+    #[command(flatten)]
+    pub from: FromArg,
     /// One JSON object on one line instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -19,7 +20,7 @@ pub struct Args {
 
 /// Exit 0 with the report, 2 when the file cannot be read or built.
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
-    let doc = io::read(&args.file)?;
+    let doc = args.from.read(&args.file)?;
     doc.warnings.iter().for_each(warn);
     let mesh = doc.to_mesh().map_err(|e| io::placed(&args.file, e))?;
     let report = topology::report(&mesh);
@@ -31,7 +32,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         })?;
         writeln!(out, "{text}")?;
     } else {
-        out.write_str(&table(&args.file.display().to_string(), &report))?;
+        out.write_str(&table(&args.file.to_string(), &report))?;
         if mesh.n_faces() > 0 {
             writeln!(out, "min angle per face, 5° bins:")?;
             out.write_str(&chimesh::render::min_angle_histogram(&mesh).to_text(40))?;

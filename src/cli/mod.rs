@@ -15,6 +15,8 @@ pub use output::{stderr_line, warn, Stdout};
 
 use std::process::ExitCode;
 
+use chimesh::io::{self, Document, Format, Input};
+
 use clap::{Parser, Subcommand};
 
 /// chimesh — half-edge topology engine: advancing-front mesher, glued
@@ -67,6 +69,28 @@ impl CliError {
             _ => 2,
         }
     }
+}
+
+/// `--from`: the input's format when its name does not say, as for
+/// standard input. Flattened into every command that reads a mesh.
+#[derive(clap::Args, Debug)]
+pub struct FromArg {
+    /// Input format when the name does not say (`-` is standard input): ply or
+    /// obj; without it the first bytes decide. gzip is recognised by its bytes.
+    #[arg(long, value_name = "FORMAT", value_parser = parse_from)]
+    pub from: Option<Format>,
+}
+
+impl FromArg {
+    /// Reads `input` in the `--from` format, if one was given.
+    pub fn read(&self, input: &Input) -> Result<Document, CliError> {
+        Ok(io::read_input(input, self.from)?)
+    }
+}
+
+/// Any name `--to` takes: `ply` means "PLY", whichever encoding the header says.
+fn parse_from(s: &str) -> Result<Format, String> {
+    Format::from_name(s).ok_or_else(|| format!("expected ply or obj, got `{s}`"))
 }
 
 /// `--max-memory`: how much memory a job may use before it is refused.

@@ -35,6 +35,11 @@ impl Stdout {
             .map_err(CliError::Stdout)
     }
 
+    /// Raw bytes, such as a mesh file written to `-`.
+    pub fn write_bytes(&mut self, bytes: &[u8]) -> Result<(), CliError> {
+        self.inner.write_all(bytes).map_err(CliError::Stdout)
+    }
+
     /// Flushes; a command is done only once this succeeded.
     pub fn finish(mut self) -> Result<(), CliError> {
         self.inner.flush().map_err(CliError::Stdout)

@@ -3,15 +3,17 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use chimesh::io;
+use chimesh::io::{self, Input};
 use chimesh::render::{self, PlanarStyle, Projection, ViewStyle};
 
-use super::{warn, CliError, Stdout};
+use super::{warn, CliError, FromArg, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// A PLY or OBJ file.
-    pub file: PathBuf,
+    /// A PLY or OBJ file (optionally .gz), or `-` for standard input.
+    pub file: Input,
+    #[command(flatten)]
+    pub from: FromArg,
     /// The SVG to write.
     #[arg(short = 'o', long = "output")]
     pub output: PathBuf,
@@ -54,12 +56,13 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
             "--label needs --flat (labels are drawn on the planar picture)".into(),
         ));
     }
-    let doc = io::read(&args.file)?;
+    let doc = args.from.read(&args.file)?;
     doc.warnings.iter().for_each(warn);
     let mesh = doc.to_mesh().map_err(|e| io::placed(&args.file, e))?;
     let title = args
         .file
-        .file_name()
+        .path()
+        .and_then(|p| p.file_name())
         .map(|n| n.to_string_lossy().into_owned());
     let svg = if args.flat {
         if args.label && mesh.n_faces() > render::planar::LABEL_FACE_LIMIT {

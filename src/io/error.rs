@@ -43,6 +43,19 @@ pub enum IoError {
     Empty { file: String },
     #[error("{file}: not a PLY or OBJ file (no `ply` magic line and no .ply/.obj extension)")]
     UnknownFormat { file: String },
+    /// The gzip data is corrupt or ends early; `at` is how far into the
+    /// compressed bytes the decoder had read.
+    #[error("{file}: byte {at} of the gzip data: corrupt or truncated: {source}")]
+    Gzip {
+        file: String,
+        at: usize,
+        source: std::io::Error,
+    },
+    #[error(
+        "{file}: the gzip data decompress to more than {limit} bytes, half of the memory \
+         available"
+    )]
+    TooLarge { file: String, limit: u64 },
     #[error("{file}: {at}: expected {expected}, found {found}")]
     Syntax {
         file: String,

@@ -4,10 +4,8 @@
 //! writer's check — scans the file again for the face it names. Only error
 //! paths do this.
 
-use std::path::Path;
-
 use super::error::{IoError, Location};
-use super::{obj, ply, source};
+use super::{obj, ply, Input};
 use crate::mesh::BuildError;
 
 /// The line (ascii PLY, OBJ) or byte offset (binary PLY) where face `face`
@@ -20,27 +18,28 @@ pub fn locate_face(bytes: &[u8], face: usize) -> Option<Location> {
     }
 }
 
-/// [`locate_face`] in the file at `path`, read again. `None` when it is not
-/// a regular file: a pipe or device cannot be read twice (and opening a
-/// FIFO again would wait for a new writer).
-pub fn face_location(path: &Path, face: usize) -> Option<Location> {
-    if !std::fs::metadata(path).ok()?.is_file() {
+/// [`locate_face`] in the file `input`, read again (and decompressed again
+/// if it is gzip: the place is in the decompressed text). `None` when it is
+/// not a regular file: standard input, a pipe or a device cannot be read
+/// twice (and opening a FIFO again would wait for a new writer).
+pub fn face_location(input: &Input, face: usize) -> Option<Location> {
+    if !std::fs::metadata(input.path()?).ok()?.is_file() {
         return None;
     }
-    locate_face(&source::load(path, "", |_| Ok(())).ok()?, face)
+    locate_face(&super::load(input, "", None).ok()?, face)
 }
 
-/// `error`, from building the mesh of the file at `path`, as an
+/// `error`, from building the mesh of the file `input`, as an
 /// [`IoError::Build`] that says where in the file its face is.
-pub fn placed(path: &Path, error: BuildError) -> IoError {
+pub fn placed(input: &Input, error: BuildError) -> IoError {
     let at = match error {
         BuildError::IndexOutOfRange { face, .. } | BuildError::EmptyFace { face } => {
-            face_location(path, face)
+            face_location(input, face)
         }
         _ => None,
     };
     IoError::Build {
-        file: path.display().to_string(),
+        file: input.to_string(),
         at,
         source: error,
     }

@@ -8,6 +8,10 @@
 //! between the formats maps normals, colours and texture coordinates and
 //! names whatever the target cannot carry in [`WriteReport::dropped`].
 //!
+//! Any of them may be gzipped ([`Compression`]): `scan.ply.gz` is read and
+//! written through gzip, and gzip data is recognised by its magic bytes
+//! whatever the name.
+//!
 //! Writing to a `.ply` path defaults to binary little-endian: it is exact,
 //! compact and the fastest to read back; ask for [`Format::PlyAscii`] (the
 //! CLI's `--to ply`) to get text.
@@ -16,6 +20,7 @@ mod atomic;
 mod bridge;
 mod document;
 mod error;
+mod gzip;
 mod locate;
 mod number;
 pub mod obj;
@@ -30,7 +35,9 @@ use std::path::Path;
 pub use atomic::write_atomic;
 pub use document::{BadCorner, Document};
 pub use error::{IoError, Location};
+pub use gzip::Compression;
 pub use locate::{face_location, locate_face, placed};
+pub use source::Input;
 pub use triangulate::triangulate;
 pub use validate::{DocumentError, Referent};
 
@@ -45,14 +52,20 @@ pub enum Format {
 
 impl Format {
     /// The format for *writing* to `path`: `.ply` → binary little-endian,
-    /// `.obj` → OBJ (case-insensitive); `None` for anything else.
+    /// `.obj` → OBJ (case-insensitive, under a `.gz` too); `None` for
+    /// anything else.
     pub fn from_path(path: &Path) -> Option<Format> {
-        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
-        match ext.as_str() {
+        match inner_extension(path)?.as_str() {
             "ply" => Some(Format::PlyBinaryLe),
             "obj" => Some(Format::Obj),
             _ => None,
         }
+    }
+
+    /// The format for *reading* `path`: any PLY (the header says which
+    /// encoding) or OBJ, from the extension under a `.gz`.
+    fn hint_from_path(path: &Path) -> Option<Format> {
+        Format::from_path(path).map(|f| if f.is_ply() { Format::PlyAscii } else { f })
     }
 
     /// `ply` (ascii), `ply-le`, `ply-be` or `obj`.
@@ -80,6 +93,15 @@ impl Format {
     }
 }
 
+/// `path`'s extension in lower case, or the one before it when it is `.gz`.
+fn inner_extension(path: &Path) -> Option<String> {
+    let inner = match Compression::from_path(path) {
+        Compression::Gzip => Path::new(path.file_stem()?),
+        Compression::None => path,
+    };
+    Some(inner.extension()?.to_str()?.to_ascii_lowercase())
+}
+
 /// What a write could not carry into the target format, by name
 /// (e.g. "vertex property `quality` (float)"); empty when nothing was lost.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -87,24 +109,31 @@ pub struct WriteReport {
     pub dropped: Vec<String>,
 }
 
-/// Reads a PLY or OBJ file: the format from the extension, else from the
-/// `ply` magic line. For OBJ, a `mtllib` file missing next to `path` becomes
-/// a warning in [`Document::warnings`].
+/// Reads a PLY or OBJ file, gzipped or not: the format from the extension
+/// (under a `.gz`), else sniffed from the bytes (see [`read_bytes`]). For
+/// OBJ, a `mtllib` file missing next to `path` becomes a warning in
+/// [`Document::warnings`].
 ///
 /// # Errors
 /// [`IoError`] naming the file and the line or byte where reading failed.
 pub fn read(path: &Path) -> Result<Document, IoError> {
-    let name = path.display().to_string();
-    let hint = path.extension().and_then(|e| e.to_str()).and_then(|e| {
-        match e.to_ascii_lowercase().as_str() {
-            "ply" => Some(Format::PlyAscii),
-            "obj" => Some(Format::Obj),
-            _ => None,
-        }
-    });
-    let bytes = source::load(path, &name, |head| sniff(head, &name, hint))?;
+    read_input(&Input::from(path), None)
+}
+
+/// [`read`] from a file or standard input; `from` (any PLY or OBJ) overrides
+/// what the name says. Standard input has no name: without `from` its
+/// bytes decide.
+///
+/// # Errors
+/// As [`read`]; a gzip stream that is corrupt, truncated or decompresses
+/// past half the available memory is an error too.
+pub fn read_input(input: &Input, from: Option<Format>) -> Result<Document, IoError> {
+    let name = input.to_string();
+    let hint = from.or_else(|| input.path().and_then(Format::hint_from_path));
+    let bytes = load(input, &name, hint)?;
     let mut doc = read_bytes(&bytes, &name, hint)?;
-    let dir = path.parent().unwrap_or(Path::new(""));
+    // Standard input's libraries are looked for where a relative path starts.
+    let dir = input.path().and_then(Path::parent).unwrap_or(Path::new(""));
     for lib in &doc.obj.mtllibs {
         if !dir.join(lib).is_file() {
             doc.warnings.push(format!(
@@ -115,9 +144,28 @@ pub fn read(path: &Path) -> Result<Document, IoError> {
     Ok(doc)
 }
 
+/// The bytes of `input`, decompressed if they are gzip, each stream judged
+/// by its first bytes (see [`sniff`]) before it is read on.
+fn load(input: &Input, name: &str, hint: Option<Format>) -> Result<source::Source, IoError> {
+    // gzip's own bytes say nothing of the format: the decompressed head is
+    // judged instead.
+    let sniff_raw = |head: &[u8]| {
+        if gzip::is_gzip(head) {
+            Ok(())
+        } else {
+            sniff(head, name, hint)
+        }
+    };
+    let (raw, named) = match input {
+        Input::Stdin => (source::stdin(name, sniff_raw)?, Compression::None),
+        Input::File(p) => (source::load(p, name, sniff_raw)?, Compression::from_path(p)),
+    };
+    gzip::decoded(raw, name, named, |head| sniff(head, name, hint))
+}
+
 /// Reads `bytes` as the file called `name` (used in messages). Any PLY hint
-/// means "PLY" (the header says which encoding); without a hint the `ply`
-/// magic line decides.
+/// means "PLY" (the header says which encoding); without a hint the bytes
+/// decide: the `ply` magic line means PLY, text (no NUL byte early on) OBJ.
 ///
 /// # Errors
 /// [`IoError`] naming `name` and the line or byte where reading failed.
@@ -134,17 +182,32 @@ pub fn read_bytes(
     match format_hint {
         Some(f) if f.is_ply() => ply::read_ply(bytes, name),
         Some(_) => obj::read_obj(bytes, name),
-        None if looks_ply(bytes) => ply::read_ply(bytes, name),
-        None => Err(IoError::UnknownFormat {
-            file: name.to_string(),
-        }),
+        None => match detect(bytes) {
+            Some(f) => read_bytes(bytes, name, Some(f)),
+            None => Err(IoError::UnknownFormat {
+                file: name.to_string(),
+            }),
+        },
+    }
+}
+
+/// The format `bytes` look like: PLY by its magic line, OBJ when the first
+/// [`source::HEAD`] bytes are text; `None` for binary data.
+fn detect(bytes: &[u8]) -> Option<Format> {
+    let head = &bytes[..bytes.len().min(source::HEAD)];
+    if looks_ply(head) {
+        Some(Format::PlyAscii)
+    } else if memchr::memchr(0, head).is_none() {
+        Some(Format::Obj)
+    } else {
+        None
     }
 }
 
 /// Refuses a stream whose first bytes cannot begin a file of the format
-/// `hint` (or, without one, PLY, the only format with a magic line), so
-/// that a device like `/dev/zero` is not read until memory runs out. OBJ is
-/// text: a NUL byte early on means binary data.
+/// `hint` (or, without one, of either format), so that a device like
+/// `/dev/zero` is not read until memory runs out. OBJ is text: a NUL byte
+/// early on means binary data.
 fn sniff(head: &[u8], name: &str, hint: Option<Format>) -> Result<(), IoError> {
     let syntax = |at, expected: &str, found: String| IoError::Syntax {
         file: name.to_string(),
@@ -173,6 +236,7 @@ fn sniff(head: &[u8], name: &str, hint: Option<Format>) -> Result<(), IoError> {
             "`ply` and a line end (the PLY magic line)",
             found(0),
         )),
+        None if detect(head).is_some() => Ok(()),
         None => Err(IoError::UnknownFormat {
             file: name.to_string(),
         }),
@@ -226,12 +290,147 @@ fn to_bytes_named(
     ))
 }
 
-/// Writes `doc` to `path` in `format` via [`write_atomic`].
+/// [`to_bytes`], then compressed as `compression` says; `name` is the
+/// destination's name in errors.
+///
+/// # Errors
+/// As [`to_bytes`].
+pub fn encode(
+    doc: &Document,
+    format: Format,
+    compression: Compression,
+    name: &str,
+) -> Result<(Vec<u8>, WriteReport), IoError> {
+    let (bytes, report) = to_bytes_named(doc, format, name)?;
+    let bytes = match compression {
+        Compression::None => bytes,
+        Compression::Gzip => gzip::compress(&bytes, name)?,
+    };
+    Ok((bytes, report))
+}
+
+/// Writes `doc` to `path` in `format` via [`write_atomic`], gzipped when
+/// the name ends in `.gz`.
 ///
 /// # Errors
 /// As [`to_bytes`], and [`IoError::Write`] when the file cannot be written.
 pub fn write(path: &Path, doc: &Document, format: Format) -> Result<WriteReport, IoError> {
-    let (bytes, report) = to_bytes_named(doc, format, &path.display().to_string())?;
+    write_with(path, doc, format, Compression::from_path(path))
+}
+
+/// [`write`] with the compression given rather than taken from the name.
+///
+/// # Errors
+/// As [`write`].
+pub fn write_with(
+    path: &Path,
+    doc: &Document,
+    format: Format,
+    compression: Compression,
+) -> Result<WriteReport, IoError> {
+    let (bytes, report) = encode(doc, format, compression, &path.display().to_string())?;
     write_atomic(path, &bytes)?;
     Ok(report)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::PathBuf;
+
+    fn fixture(name: &str) -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("fixtures/io")
+            .join(name)
+    }
+
+    /// Every format through `.gz` and back gives the document read from
+    /// the plain file, and writing twice gives equal bytes.
+    #[test]
+    fn gzip_round_trips_each_format_deterministically() {
+        let dir = tempfile::tempdir().unwrap();
+        let doc = read(&fixture("cube-quads-colors.ply")).unwrap();
+        let obj = read(&fixture("uv-seam-cube.obj")).unwrap();
+        let cases = [
+            (&doc, "a.ply.gz", Format::PlyAscii),
+            (&doc, "b.ply.gz", Format::PlyBinaryLe),
+            (&doc, "c.ply.gz", Format::PlyBinaryBe),
+            (&obj, "d.obj.gz", Format::Obj),
+        ];
+        for (doc, name, format) in cases {
+            let path = dir.path().join(name);
+            write(&path, doc, format).unwrap();
+            let bytes = std::fs::read(&path).unwrap();
+            assert!(gzip::is_gzip(&bytes), "{name} is gzip");
+            write(&path, doc, format).unwrap();
+            assert_eq!(std::fs::read(&path).unwrap(), bytes, "{name} deterministic");
+            let (plain, _) = to_bytes(doc, format).unwrap();
+            let back = read(&path).unwrap();
+            assert_eq!(back.faces, read_bytes(&plain, name, None).unwrap().faces);
+            assert_eq!(back.positions, doc.positions, "{name}");
+        }
+    }
+
+    #[test]
+    fn gzip_is_found_by_its_magic_and_the_format_by_the_inner_bytes() {
+        let dir = tempfile::tempdir().unwrap();
+        let doc = read(&fixture("uv-seam-cube.obj")).unwrap();
+        for (name, format) in [
+            ("noext-ply", Format::PlyBinaryLe),
+            ("noext-obj", Format::Obj),
+        ] {
+            let path = dir.path().join(name);
+            write_with(&path, &doc, format, Compression::Gzip).unwrap();
+            let back = read(&path).unwrap();
+            assert_eq!(back.positions, doc.positions, "{name}");
+            assert_eq!(back.faces, doc.faces, "{name}");
+        }
+        // A gzip file under a plain `.ply` name is still decompressed.
+        let path = dir.path().join("really-gzip.ply");
+        write_with(&path, &doc, Format::PlyAscii, Compression::Gzip).unwrap();
+        assert_eq!(read(&path).unwrap().faces, doc.faces);
+    }
+
+    #[test]
+    fn a_truncated_gzip_file_is_an_error_naming_it_and_the_byte() {
+        let dir = tempfile::tempdir().unwrap();
+        let doc = read(&fixture("cube-quads-colors.ply")).unwrap();
+        let path = dir.path().join("cut.ply.gz");
+        write(&path, &doc, Format::PlyAscii).unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        std::fs::write(&path, &bytes[..bytes.len() / 2]).unwrap();
+        let err = read(&path).unwrap_err().to_string();
+        let expected = format!(
+            "{}: byte {} of the gzip data",
+            path.display(),
+            bytes.len() / 2
+        );
+        assert!(err.starts_with(&expected), "{err}");
+    }
+
+    #[test]
+    fn inner_extensions_decide_the_format_under_gz() {
+        assert_eq!(
+            Format::from_path(Path::new("s.PLY.gz")),
+            Some(Format::PlyBinaryLe)
+        );
+        assert_eq!(Format::from_path(Path::new("s.obj.GZ")), Some(Format::Obj));
+        assert_eq!(Format::from_path(Path::new("s.gz")), None);
+        assert_eq!(
+            Compression::from_path(Path::new("s.ply.gz")),
+            Compression::Gzip
+        );
+        assert_eq!(
+            Compression::from_path(Path::new("s.ply")),
+            Compression::None
+        );
+    }
+
+    #[test]
+    fn text_without_a_name_is_obj_and_binary_data_unknown() {
+        let doc = read_bytes(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "-", None).unwrap();
+        assert_eq!(doc.faces.len(), 1);
+        let err = read_bytes(b"\x00\x01garbage", "-", None).unwrap_err();
+        assert!(matches!(err, IoError::UnknownFormat { .. }), "{err}");
+    }
 }

@@ -11,10 +11,12 @@
 //! every mesh reader that maps its input (ripgrep, most PLY loaders) accepts
 //! this, and reading a file that is being rewritten was never meaningful.
 
+use std::ffi::OsString;
+use std::fmt;
 use std::fs::File;
 use std::io::Read;
 use std::ops::Deref;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use super::IoError;
 
@@ -39,6 +41,80 @@ impl Deref for Source {
     }
 }
 
+/// Where a mesh is read from: a file, or standard input (`-` on the
+/// command line, `<stdin>` in messages).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Input {
+    Stdin,
+    File(PathBuf),
+}
+
+impl Input {
+    /// The file's path; `None` for standard input.
+    pub fn path(&self) -> Option<&Path> {
+        match self {
+            Input::Stdin => None,
+            Input::File(p) => Some(p),
+        }
+    }
+}
+
+/// `-` is standard input, as for most Unix tools; `./-` names a file.
+impl From<OsString> for Input {
+    fn from(arg: OsString) -> Input {
+        if arg == "-" {
+            Input::Stdin
+        } else {
+            Input::File(arg.into())
+        }
+    }
+}
+
+impl From<&Path> for Input {
+    fn from(path: &Path) -> Input {
+        Input::File(path.to_path_buf())
+    }
+}
+
+impl fmt::Display for Input {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Input::Stdin => f.write_str("<stdin>"),
+            Input::File(p) => write!(f, "{}", p.display()),
+        }
+    }
+}
+
+/// All of standard input (called `name` in errors), read, never mapped:
+/// even a redirected regular file is consumed as a stream, from where the
+/// shell left its offset. `sniff` judges the first [`HEAD`] bytes first.
+pub(crate) fn stdin(
+    name: &str,
+    sniff: impl Fn(&[u8]) -> Result<(), IoError>,
+) -> Result<Source, IoError> {
+    read_stream(std::io::stdin().lock(), name, sniff)
+}
+
+/// A stream's first [`HEAD`] bytes, judged by `sniff`, then the rest.
+fn read_stream(
+    mut stream: impl Read,
+    name: &str,
+    sniff: impl Fn(&[u8]) -> Result<(), IoError>,
+) -> Result<Source, IoError> {
+    let err = |source| IoError::Read {
+        file: name.to_string(),
+        source,
+    };
+    let mut bytes = Vec::with_capacity(HEAD);
+    (&mut stream)
+        .take(HEAD as u64)
+        .read_to_end(&mut bytes)
+        .map_err(err)?;
+    sniff(&bytes)?;
+    stream.read_to_end(&mut bytes).map_err(err)?;
+    Ok(Source::Read(bytes))
+}
+
 /// The contents of `path` (called `name` in errors). When it is not a
 /// regular file, `sniff` judges its first [`HEAD`] bytes (fewer if it ends
 /// sooner) before the rest is read, and its error is returned as it is.
@@ -51,17 +127,10 @@ pub(crate) fn load(
         file: name.to_string(),
         source,
     };
-    let mut file = File::open(path).map_err(err)?;
+    let file = File::open(path).map_err(err)?;
     let meta = file.metadata().map_err(err)?;
     if !meta.is_file() && !meta.is_dir() {
-        let mut bytes = Vec::with_capacity(HEAD);
-        (&mut file)
-            .take(HEAD as u64)
-            .read_to_end(&mut bytes)
-            .map_err(err)?;
-        sniff(&bytes)?;
-        file.read_to_end(&mut bytes).map_err(err)?;
-        return Ok(Source::Read(bytes));
+        return read_stream(file, name, sniff);
     }
     read_file(file, &meta).map_err(err)
 }
@@ -102,5 +171,13 @@ mod tests {
         assert!(matches!(l, Source::Mapped(_)));
         assert_eq!(&*l, &big[..]);
         assert!(load(dir.path()).is_err(), "a directory is not a mesh file");
+    }
+
+    #[test]
+    fn a_dash_is_stdin_and_is_named_so() {
+        assert_eq!(Input::from(OsString::from("-")), Input::Stdin);
+        assert_eq!(Input::Stdin.to_string(), "<stdin>");
+        let file = Input::from(OsString::from("./-"));
+        assert_eq!(file.path(), Some(Path::new("./-")));
     }
 }
