@@ -377,6 +377,10 @@ fn convert_pipes_in_and_out() {
 
 #[test]
 fn convert_to_standard_output_needs_to() {
+    let out = chimesh_piped(&["convert", "-", "-", "--to", "obj.gz"], b"");
+    assert_eq!(out.status.code(), Some(2), "an empty stdin is an error");
+    assert_eq!(text(&out.stderr), "chimesh: <stdin>: the file is empty\n");
+    assert!(out.stdout.is_empty());
     let out = chimesh(&["convert", "uv-seam-cube.obj", "-"]);
     assert_eq!(out.status.code(), Some(2));
     assert_eq!(
@@ -433,4 +437,62 @@ fn a_truncated_gz_is_an_error_naming_the_file_and_the_byte() {
     let out = chimesh_piped(&["canon", "-"], &fixture_bytes("err-truncated-gzip.ply.gz"));
     assert_eq!(out.status.code(), Some(2));
     assert!(text(&out.stderr).starts_with("chimesh: <stdin>: byte 136 of the gzip data"));
+}
+
+/// The fixture written as `name` (a `.gz` one) into `dir` by the library.
+fn gzip_copy(dir: &tempfile::TempDir, name: &str, fixture_name: &str) -> String {
+    let out = temp_out(dir, name);
+    let doc = chimesh::io::read(&fixture(fixture_name)).unwrap();
+    let format = chimesh::io::Format::from_path(Path::new(name)).unwrap();
+    chimesh::io::write(Path::new(&out), &doc, format).unwrap();
+    out
+}
+
+#[test]
+fn a_bad_index_in_a_gz_file_is_placed_in_the_decompressed_text() {
+    let dir = tempfile::tempdir().unwrap();
+    let gz = temp_out(&dir, "bad.ply.gz");
+    // The writers refuse a bad index, so the fixture's own text is gzipped.
+    let mut gzipped = Vec::new();
+    {
+        use std::io::Write;
+        let mut e = flate2::write::GzEncoder::new(&mut gzipped, flate2::Compression::default());
+        e.write_all(&fixture_bytes("index-out-of-range.ply"))
+            .unwrap();
+        e.finish().unwrap();
+    }
+    std::fs::write(&gz, &gzipped).unwrap();
+    let out = chimesh(&["check", &gz]);
+    assert_eq!(out.status.code(), Some(1), "{}", outcome(&out));
+    assert!(
+        text(&out.stdout).contains(&format!("the first at {gz} line 19")),
+        "{}",
+        outcome(&out)
+    );
+    // Standard input cannot be read again: the count, without a place.
+    let out = chimesh_piped(&["check", "-"], &gzipped);
+    assert!(
+        text(&out.stdout).contains("(f1 corner 2 -> v8)\n"),
+        "{}",
+        outcome(&out)
+    );
+}
+
+#[test]
+fn the_material_library_of_an_obj_gz_is_looked_for_beside_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let gz = gzip_copy(&dir, "scene.obj.gz", "polygons-lines-groups-materials.obj");
+    let out = chimesh(&["check", &gz]);
+    assert!(
+        text(&out.stderr).contains("material library `missing.mtl` not found"),
+        "{}",
+        outcome(&out)
+    );
+    std::fs::write(dir.path().join("missing.mtl"), b"newmtl red\n").unwrap();
+    let out = chimesh(&["check", &gz]);
+    assert!(
+        !text(&out.stderr).contains("material library"),
+        "{}",
+        outcome(&out)
+    );
 }
