@@ -412,6 +412,21 @@ fn gz_files_are_written_and_read_by_every_command() {
 }
 
 #[test]
+fn view_draws_standard_input_onto_standard_output() {
+    let out = chimesh_piped(
+        &["view", "-", "-o", "-"],
+        &fixture_bytes("gzip-uv-seam-cube.obj.gz"),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", outcome(&out));
+    assert!(text(&out.stdout).starts_with("<svg") || text(&out.stdout).starts_with("<?xml"));
+    assert!(
+        text(&out.stdout).trim_end().ends_with("</svg>"),
+        "{}",
+        outcome(&out)
+    );
+}
+
+#[test]
 fn diff_takes_standard_input_on_one_side_only() {
     let ply = fixture_bytes("openmesh-cube-quads.ply");
     let out = chimesh_piped(&["diff", "-", "openmesh-cube-quads.ply"], &ply);

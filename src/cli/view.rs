@@ -1,6 +1,6 @@
 //! `chimesh view FILE -o out.svg`: a picture of any mesh file — a 3D view
 //! by default, the x, y plane coloured by triangle quality with `--flat`.
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use chimesh::io::{self, Input};
@@ -14,7 +14,7 @@ pub struct Args {
     pub file: Input,
     #[command(flatten)]
     pub from: FromArg,
-    /// The SVG to write.
+    /// The SVG to write, or `-` for standard output.
     #[arg(short = 'o', long = "output")]
     pub output: PathBuf,
     /// Draw every face's edges (3D view).
@@ -40,11 +40,13 @@ fn refuse(message: String) -> CliError {
 }
 
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
-    let is_svg = args
-        .output
-        .extension()
-        .and_then(|e| e.to_str())
-        .is_some_and(|e| e.eq_ignore_ascii_case("svg"));
+    let to_stdout = args.output == Path::new("-");
+    let is_svg = to_stdout
+        || args
+            .output
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case("svg"));
     if !is_svg {
         return Err(refuse(format!(
             "{}: `chimesh view` writes SVG: give an output name ending in .svg",
@@ -94,8 +96,14 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         };
         render::view3d_svg(&mesh, &style)
     };
-    io::write_atomic(&args.output, svg.as_bytes())?;
     let mut out = Stdout::lock();
+    if to_stdout {
+        // The picture is the output: no "wrote" line inside the SVG stream.
+        out.write_str(&svg)?;
+        out.finish()?;
+        return Ok(ExitCode::SUCCESS);
+    }
+    io::write_atomic(&args.output, svg.as_bytes())?;
     writeln!(
         out,
         "wrote {} ({} faces)",
