@@ -1,18 +1,20 @@
 //! `chimesh view FILE -o out.svg`: a picture of any mesh file — a 3D view
 //! by default, the x, y plane coloured by triangle quality with `--flat`.
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use chimesh::io;
+use chimesh::io::{self, Input};
 use chimesh::render::{self, PlanarStyle, Projection, ViewStyle};
 
-use super::{warn, CliError, Stdout};
+use super::{warn, CliError, FromArg, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// A PLY or OBJ file.
-    pub file: PathBuf,
-    /// The SVG to write.
+    /// A PLY or OBJ file (optionally .gz), or `-` for standard input.
+    pub file: Input,
+    #[command(flatten)]
+    pub from: FromArg,
+    /// The SVG to write, or `-` for standard output.
     #[arg(short = 'o', long = "output")]
     pub output: PathBuf,
     /// Draw every face's edges (3D view).
@@ -38,11 +40,13 @@ fn refuse(message: String) -> CliError {
 }
 
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
-    let is_svg = args
-        .output
-        .extension()
-        .and_then(|e| e.to_str())
-        .is_some_and(|e| e.eq_ignore_ascii_case("svg"));
+    let to_stdout = args.output == Path::new("-");
+    let is_svg = to_stdout
+        || args
+            .output
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case("svg"));
     if !is_svg {
         return Err(refuse(format!(
             "{}: `chimesh view` writes SVG: give an output name ending in .svg",
@@ -54,12 +58,13 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
             "--label needs --flat (labels are drawn on the planar picture)".into(),
         ));
     }
-    let doc = io::read(&args.file)?;
+    let doc = args.from.read(&args.file)?;
     doc.warnings.iter().for_each(warn);
     let mesh = doc.to_mesh().map_err(|e| io::placed(&args.file, e))?;
     let title = args
         .file
-        .file_name()
+        .path()
+        .and_then(|p| p.file_name())
         .map(|n| n.to_string_lossy().into_owned());
     let svg = if args.flat {
         if args.label && mesh.n_faces() > render::planar::LABEL_FACE_LIMIT {
@@ -91,8 +96,14 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         };
         render::view3d_svg(&mesh, &style)
     };
-    io::write_atomic(&args.output, svg.as_bytes())?;
     let mut out = Stdout::lock();
+    if to_stdout {
+        // The picture is the output: no "wrote" line inside the SVG stream.
+        out.write_str(&svg)?;
+        out.finish()?;
+        return Ok(ExitCode::SUCCESS);
+    }
+    io::write_atomic(&args.output, svg.as_bytes())?;
     writeln!(
         out,
         "wrote {} ({} faces)",
