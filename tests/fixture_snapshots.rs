@@ -6,13 +6,21 @@ use std::path::Path;
 
 use chimesh::{canon, io};
 
-/// Errors name the file; keep that name relative so snapshots do not
-/// depend on where the checkout lives.
+/// Errors and warnings name the file; keep that name relative so snapshots
+/// do not depend on where the checkout lives.
 fn canon_or_error(path: &Path) -> String {
-    match io::read(path) {
-        Ok(doc) => canon::document_text(&doc, canon::DEFAULT_PRECISION),
-        Err(e) => format!("error: {e}\n").replace(concat!(env!("CARGO_MANIFEST_DIR"), "/"), ""),
-    }
+    let text = match io::read(path) {
+        Ok(doc) => {
+            let warnings: String = doc
+                .warnings
+                .iter()
+                .map(|w| format!("warning: {w}\n"))
+                .collect();
+            canon::document_text(&doc, canon::DEFAULT_PRECISION) + &warnings
+        }
+        Err(e) => format!("error: {e}\n"),
+    };
+    text.replace(concat!(env!("CARGO_MANIFEST_DIR"), "/"), "")
 }
 
 /// The fuzzer's finds (fixtures/fuzz/) are mutated garbage whose canonical

@@ -104,7 +104,8 @@ fn polygons_lines_groups_and_materials_survive() {
     assert_eq!(doc.obj.line_states, [2, 2]);
     assert_eq!(doc.warnings.len(), 1);
     assert!(doc.warnings[0]
-        .ends_with("material library `missing.mtl` not found; material names are kept"));
+        .to_string()
+        .ends_with("1 material library not found; material names are kept (`missing.mtl`)"));
     let (bytes, _) = io::to_bytes(&doc, Format::Obj).unwrap();
     insta::assert_snapshot!(String::from_utf8(bytes).unwrap());
 }
@@ -175,7 +176,9 @@ fn every_bad_file_has_a_clear_error() {
     insta::glob!("../fixtures/io", "err-*.obj", |path| {
         let name = path.file_name().unwrap().to_str().unwrap();
         let bytes = std::fs::read(path).unwrap();
-        let err = io::read_bytes(&bytes, name, Some(Format::Obj)).unwrap_err();
+        // Strict: the quirks among them are refused as they were before quirks were read.
+        let strict = io::ReadOptions::default().strict(true);
+        let err = io::read_bytes_with(&bytes, name, Some(Format::Obj), &strict).unwrap_err();
         insta::assert_snapshot!(err.to_string());
     });
 }

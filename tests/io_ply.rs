@@ -314,7 +314,9 @@ fn every_bad_file_has_a_clear_error() {
     insta::glob!("../fixtures/io", "err-*.ply", |path| {
         let name = path.file_name().unwrap().to_str().unwrap();
         let bytes = std::fs::read(path).unwrap();
-        let err = io::read_bytes(&bytes, name, Some(Format::PlyAscii)).unwrap_err();
+        // Strict: the quirks among them are refused as they were before quirks were read.
+        let strict = io::ReadOptions::default().strict(true);
+        let err = io::read_bytes_with(&bytes, name, Some(Format::PlyAscii), &strict).unwrap_err();
         insta::assert_snapshot!(err.to_string());
     });
 }

@@ -2,9 +2,8 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use chimesh::canon;
-use chimesh::io;
 
-use super::{CliError, Stdout};
+use super::{read_input, CliError, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -13,10 +12,13 @@ pub struct Args {
     /// Significant digits of the vertex sort key (positions are printed exactly).
     #[arg(long, default_value_t = canon::DEFAULT_PRECISION, value_parser = clap::value_parser!(u32).range(1..=17))]
     pub precision: u32,
+    /// Refuse the file over any quirk the reader would otherwise read past with a warning.
+    #[arg(long)]
+    pub strict: bool,
 }
 
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
-    let doc = io::read(&args.file)?;
+    let doc = read_input(&args.file, args.strict)?;
     let mut out = Stdout::lock();
     out.write_str(&canon::document_text(&doc, args.precision))?;
     out.finish()?;

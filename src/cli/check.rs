@@ -6,12 +6,15 @@ use chimesh::io;
 use chimesh::mesh::MeshProblems;
 use chimesh::Mesh;
 
-use super::{warn, CliError, Stdout};
+use super::{read_input, CliError, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// A PLY or OBJ file.
     pub file: PathBuf,
+    /// Refuse the file over any quirk the reader would otherwise read past with a warning.
+    #[arg(long)]
+    pub strict: bool,
 }
 
 /// How many ids of each problem are listed.
@@ -19,8 +22,7 @@ const FIRST: usize = 5;
 
 /// Exit 0 when clean, 1 when problems were found, 2 when the file is unreadable.
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
-    let doc = io::read(&args.file)?;
-    doc.warnings.iter().for_each(warn);
+    let doc = read_input(&args.file, args.strict)?;
     let mut out = Stdout::lock();
     let code = report(&mut out, &args, &doc)?;
     out.finish()?;

@@ -3,7 +3,7 @@ use std::process::ExitCode;
 
 use chimesh::io::{self, Format};
 
-use super::{stderr_line, warn, CliError};
+use super::{read_input, stderr_line, CliError};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -17,6 +17,9 @@ pub struct Args {
     /// Split polygons into triangles (fans for convex ones, ear clipping otherwise).
     #[arg(long)]
     pub triangulate: bool,
+    /// Refuse the file over any quirk the reader would otherwise read past with a warning.
+    #[arg(long)]
+    pub strict: bool,
 }
 
 fn refuse(message: String) -> CliError {
@@ -37,8 +40,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
             ))
         })?,
     };
-    let mut doc = io::read(&args.input)?;
-    doc.warnings.iter().for_each(warn);
+    let mut doc = read_input(&args.input, args.strict)?;
     let bad = doc.out_of_range_corners();
     if let Some(b) = bad.first() {
         let error = io::placed(&args.input, b.error(doc.positions.len()));

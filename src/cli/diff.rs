@@ -2,9 +2,8 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use chimesh::canon::{self, DiffOptions, DiffReport, MeshTable};
-use chimesh::io;
 
-use super::{CliError, Stdout};
+use super::{json_with_warnings, read_input, CliError, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -16,6 +15,9 @@ pub struct Args {
     /// One JSON object instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Refuse the file over any quirk the reader would otherwise read past with a warning.
+    #[arg(long)]
+    pub strict: bool,
 }
 
 /// Exit 0 when the files hold the same mesh, 1 when they differ, 2 when one is unreadable.
@@ -26,8 +28,10 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
             code: 2,
         });
     }
-    let a = MeshTable::from_document(&io::read(&args.a)?);
-    let b = MeshTable::from_document(&io::read(&args.b)?);
+    let doc_a = read_input(&args.a, args.strict)?;
+    let doc_b = read_input(&args.b, args.strict)?;
+    let a = MeshTable::from_document(&doc_a);
+    let b = MeshTable::from_document(&doc_b);
     let report = canon::diff(
         &a,
         &b,
@@ -38,7 +42,9 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     );
     let mut out = Stdout::lock();
     if args.json {
-        let text = serde_json::to_string_pretty(&report).map_err(|e| CliError::Message {
+        let warnings: Vec<_> = doc_a.warnings.iter().chain(&doc_b.warnings).collect();
+        let value = json_with_warnings(&report, &warnings);
+        let text = serde_json::to_string_pretty(&value).map_err(|e| CliError::Message {
             message: e.to_string(),
             code: 2,
         })?;

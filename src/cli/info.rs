@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use chimesh::io;
 use chimesh::topology::{self, HomologyMethod, TopologyReport};
 
-use super::{warn, CliError, Stdout};
+use super::{json_with_warnings, read_input, CliError, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -15,17 +15,21 @@ pub struct Args {
     /// One JSON object on one line instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Refuse the file over any quirk the reader would otherwise read past with a warning.
+    #[arg(long)]
+    pub strict: bool,
 }
 
 /// Exit 0 with the report, 2 when the file cannot be read or built.
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
-    let doc = io::read(&args.file)?;
-    doc.warnings.iter().for_each(warn);
+    let doc = read_input(&args.file, args.strict)?;
     let mesh = doc.to_mesh().map_err(|e| io::placed(&args.file, e))?;
     let report = topology::report(&mesh);
     let mut out = Stdout::lock();
     if args.json {
-        let text = serde_json::to_string(&report).map_err(|e| CliError::Message {
+        let warnings: Vec<_> = doc.warnings.iter().collect();
+        let json = json_with_warnings(&report, &warnings);
+        let text = serde_json::to_string(&json).map_err(|e| CliError::Message {
             message: format!("cannot encode the report as JSON: {e}"),
             code: 2,
         })?;

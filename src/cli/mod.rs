@@ -13,8 +13,10 @@ mod view;
 
 pub use output::{stderr_line, warn, Stdout};
 
+use std::path::Path;
 use std::process::ExitCode;
 
+use chimesh::io::{self, Document, ReadOptions, Warning};
 use clap::{Parser, Subcommand};
 
 /// chimesh — half-edge topology engine: advancing-front mesher, glued
@@ -165,5 +167,45 @@ mod tests {
         assert!(parse_memory_budget("4X").is_err());
         assert!(parse_memory_budget("-1").is_err());
         assert!(parse_memory_budget("99999999999T").is_err());
+    }
+}
+
+/// Reads `path` (refusing quirks when `strict`) and prints its warnings.
+fn read_input(path: &Path, strict: bool) -> Result<Document, CliError> {
+    let doc = io::read_with(path, &ReadOptions::default().strict(strict))?;
+    doc.warnings.iter().for_each(warn);
+    Ok(doc)
+}
+
+/// A JSON report with a `warnings` key after its own keys (in their order).
+#[derive(serde::Serialize)]
+struct WithWarnings<'a, T> {
+    #[serde(flatten)]
+    report: &'a T,
+    warnings: Vec<WarningJson<'a>>,
+}
+
+/// A warning as JSON: `kind`, `file`, `line` or `byte`, `count`, `detail`, `message`.
+#[derive(serde::Serialize)]
+struct WarningJson<'a> {
+    #[serde(flatten)]
+    warning: &'a Warning,
+    message: String,
+}
+
+/// `report` (a JSON object) with a `warnings` key listing `warnings`.
+fn json_with_warnings<'a, T: serde::Serialize>(
+    report: &'a T,
+    warnings: &[&'a Warning],
+) -> impl serde::Serialize + 'a {
+    WithWarnings {
+        report,
+        warnings: warnings
+            .iter()
+            .map(|&warning| WarningJson {
+                warning,
+                message: warning.to_string(),
+            })
+            .collect(),
     }
 }

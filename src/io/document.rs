@@ -40,9 +40,9 @@ pub struct Document {
     pub ply: PlyTable,
     /// OBJ texture coordinates, normals, per-corner indices, lines, groups, materials.
     pub obj: ObjData,
-    /// Things worth telling a user that did not stop the read (a missing
-    /// `.mtl` file, trailing bytes), each naming the file.
-    pub warnings: Vec<String>,
+    /// Quirks read past (a missing `.mtl` file, trailing bytes, unknown
+    /// OBJ statements, …), one per kind, in [`WarningKind`](super::WarningKind) order.
+    pub warnings: Vec<super::Warning>,
 }
 
 impl Document {

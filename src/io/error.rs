@@ -83,6 +83,10 @@ pub enum IoError {
         file: String,
         source: super::DocumentError,
     },
+    /// A quirk the lenient reader would have read past, refused because
+    /// the read was strict and no stricter error existed for it.
+    #[error("{0} (refused: strict reading)")]
+    Strict(Box<super::Warning>),
     #[error("cannot write {file} as {format}: {message}")]
     Unrepresentable {
         file: String,

@@ -24,6 +24,7 @@ mod quick;
 mod source;
 mod triangulate;
 mod validate;
+mod warning;
 
 use std::path::Path;
 
@@ -33,6 +34,7 @@ pub use error::{IoError, Location};
 pub use locate::{face_location, locate_face, placed};
 pub use triangulate::triangulate;
 pub use validate::{DocumentError, Referent};
+pub use warning::{ReadOptions, Warning, WarningKind, MAX_DETAIL};
 
 /// A file encoding chimesh reads and writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -74,10 +76,6 @@ impl Format {
             Format::Obj => "obj",
         }
     }
-
-    fn is_ply(self) -> bool {
-        self != Format::Obj
-    }
 }
 
 /// What a write could not carry into the target format, by name
@@ -87,13 +85,21 @@ pub struct WriteReport {
     pub dropped: Vec<String>,
 }
 
-/// Reads a PLY or OBJ file: the format from the extension, else from the
-/// `ply` magic line. For OBJ, a `mtllib` file missing next to `path` becomes
-/// a warning in [`Document::warnings`].
+/// Reads a PLY or OBJ file leniently: [`read_with`] with default options.
 ///
 /// # Errors
 /// [`IoError`] naming the file and the line or byte where reading failed.
 pub fn read(path: &Path) -> Result<Document, IoError> {
+    read_with(path, &ReadOptions::default())
+}
+
+/// Reads a PLY or OBJ file: the format from the extension, else from the
+/// `ply` magic line. Quirks become [`Document::warnings`] (for OBJ, each
+/// `mtllib` file missing next to `path` too), or errors when `options` are strict.
+///
+/// # Errors
+/// [`IoError`] naming the file and the line or byte where reading failed.
+pub fn read_with(path: &Path, options: &ReadOptions) -> Result<Document, IoError> {
     let name = path.display().to_string();
     let hint = path.extension().and_then(|e| e.to_str()).and_then(|e| {
         match e.to_ascii_lowercase().as_str() {
@@ -103,21 +109,26 @@ pub fn read(path: &Path) -> Result<Document, IoError> {
         }
     });
     let bytes = source::load(path, &name, |head| sniff(head, &name, hint))?;
-    let mut doc = read_bytes(&bytes, &name, hint)?;
+    let mut doc = read_bytes_with(&bytes, &name, hint, options)?;
     let dir = path.parent().unwrap_or(Path::new(""));
+    let mut quirks = warning::Quirks::new(&name, options);
     for lib in &doc.obj.mtllibs {
         if !dir.join(lib).is_file() {
-            doc.warnings.push(format!(
-                "{name}: material library `{lib}` not found; material names are kept"
-            ));
+            let at = obj::locate_statement(&bytes, b"mtllib", 0);
+            quirks.note(
+                WarningKind::MissingMaterialLibrary,
+                at,
+                Some(lib.as_bytes()),
+                || warning::refusal(&name, WarningKind::MissingMaterialLibrary, at, lib),
+            )?;
         }
     }
+    doc.warnings.extend(quirks.finish());
+    doc.warnings.sort_by_key(|w| w.kind);
     Ok(doc)
 }
 
-/// Reads `bytes` as the file called `name` (used in messages). Any PLY hint
-/// means "PLY" (the header says which encoding); without a hint the `ply`
-/// magic line decides.
+/// Reads `bytes` leniently: [`read_bytes_with`] with default options.
 ///
 /// # Errors
 /// [`IoError`] naming `name` and the line or byte where reading failed.
@@ -126,15 +137,85 @@ pub fn read_bytes(
     name: &str,
     format_hint: Option<Format>,
 ) -> Result<Document, IoError> {
-    if bytes.is_empty() {
-        return Err(IoError::Empty {
-            file: name.to_string(),
-        });
+    read_bytes_with(bytes, name, format_hint, &ReadOptions::default())
+}
+
+/// Reads `bytes` as the file called `name` (used in messages). Any PLY hint
+/// means "PLY" (the header says which encoding); without a hint the `ply`
+/// magic line decides. An empty OBJ is an empty mesh; an empty PLY has no
+/// magic line and is refused.
+///
+/// # Errors
+/// [`IoError`] naming `name` and the line or byte where reading failed.
+pub fn read_bytes_with(
+    bytes: &[u8],
+    name: &str,
+    format_hint: Option<Format>,
+    options: &ReadOptions,
+) -> Result<Document, IoError> {
+    let Some(bom) = utf16_bom(bytes) else {
+        return read_utf8(bytes, name, format_hint, options);
+    };
+    let mut quirks = warning::Quirks::new(name, options);
+    let at = Some(Location::Byte(0));
+    quirks.note(WarningKind::Utf16, at, None, || IoError::Syntax {
+        file: name.to_string(),
+        at: Location::Byte(0),
+        expected: "UTF-8 or ASCII text".to_string(),
+        found: format!("a UTF-16 {bom} byte order mark (the file is UTF-16)"),
+    })?;
+    let text = decode_utf16(&bytes[2..], bom == "big-endian").ok_or_else(|| IoError::Invalid {
+        file: name.to_string(),
+        at: None,
+        message: format!("the file starts with a UTF-16 {bom} byte order mark but is not UTF-16"),
+    })?;
+    let mut doc = read_utf8(text.as_bytes(), name, format_hint, options)?;
+    doc.warnings.extend(quirks.finish());
+    doc.warnings.sort_by_key(|w| w.kind);
+    Ok(doc)
+}
+
+/// `little-endian` or `big-endian` when `bytes` start with a UTF-16 byte order mark.
+fn utf16_bom(bytes: &[u8]) -> Option<&'static str> {
+    match bytes {
+        [0xFF, 0xFE, ..] => Some("little-endian"),
+        [0xFE, 0xFF, ..] => Some("big-endian"),
+        _ => None,
     }
+}
+
+/// UTF-16 code units to UTF-8; `None` for an odd length or a lone surrogate.
+fn decode_utf16(bytes: &[u8], big: bool) -> Option<String> {
+    if !bytes.len().is_multiple_of(2) {
+        return None;
+    }
+    let units = bytes.chunks_exact(2).map(|p| {
+        let pair = [p[0], p[1]];
+        if big {
+            u16::from_be_bytes(pair)
+        } else {
+            u16::from_le_bytes(pair)
+        }
+    });
+    char::decode_utf16(units)
+        .collect::<Result<String, _>>()
+        .ok()
+}
+
+/// [`read_bytes_with`] for anything but UTF-16.
+fn read_utf8(
+    bytes: &[u8],
+    name: &str,
+    format_hint: Option<Format>,
+    options: &ReadOptions,
+) -> Result<Document, IoError> {
     match format_hint {
-        Some(f) if f.is_ply() => ply::read_ply(bytes, name),
-        Some(_) => obj::read_obj(bytes, name),
-        None if looks_ply(bytes) => ply::read_ply(bytes, name),
+        Some(Format::Obj) => obj::read_obj_with(bytes, name, options),
+        _ if bytes.is_empty() => Err(IoError::Empty {
+            file: name.to_string(),
+        }),
+        Some(_) => ply::read_ply_with(bytes, name, options),
+        None if looks_ply(bytes) => ply::read_ply_with(bytes, name, options),
         None => Err(IoError::UnknownFormat {
             file: name.to_string(),
         }),
@@ -158,7 +239,8 @@ fn sniff(head: &[u8], name: &str, hint: Option<Format>) -> Result<(), IoError> {
         None => error::excerpt(&head[at..]),
     };
     match hint {
-        _ if head.is_empty() => Ok(()),
+        // Decoded (or refused, strict) once the whole file is read.
+        _ if head.is_empty() || utf16_bom(head).is_some() => Ok(()),
         Some(Format::Obj) => match nul {
             Some(at) => Err(syntax(
                 Location::Byte(at),
@@ -181,7 +263,8 @@ fn sniff(head: &[u8], name: &str, hint: Option<Format>) -> Result<(), IoError> {
 
 /// Whether `bytes` start with PLY's magic line.
 fn looks_ply(bytes: &[u8]) -> bool {
-    bytes.starts_with(b"ply\n") || bytes.starts_with(b"ply\r\n")
+    // A lone CR too: old Mac OS line ends, a quirk the header parse notes.
+    bytes.starts_with(b"ply\n") || bytes.starts_with(b"ply\r")
 }
 
 /// Serialises `doc` in `format`, deterministically.

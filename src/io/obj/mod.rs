@@ -10,7 +10,9 @@ use glam::DVec3;
 
 use crate::FaceList;
 
-pub(crate) use read::{locate_statement, read_obj};
+#[cfg(test)]
+pub(crate) use read::read_obj;
+pub(crate) use read::{locate_statement, read_obj_with};
 pub(crate) use write::write_obj;
 
 /// "No index" in the per-corner and per-point index arrays.

@@ -14,7 +14,8 @@ use nom::{IResult, Parser};
 
 use super::{ObjState, TexCoord, NO_INDEX};
 use crate::io::error::{excerpt, IoError, Location};
-use crate::io::{number, quick, Document};
+use crate::io::warning::Quirks;
+use crate::io::{number, quick, Document, ReadOptions, WarningKind};
 use crate::FaceList;
 
 /// Statements we keep verbatim without interpreting them.
@@ -47,11 +48,25 @@ const KEPT_VERBATIM: &[&[u8]] = &[
     b"stech",
 ];
 
-/// Parses a whole OBJ file.
+const STATEMENT_FORM: &str = "an OBJ statement (v, vt, vn, f, l, p, o, g, s, usemtl, mtllib, …)";
+
+/// Parses a whole OBJ file leniently.
+#[cfg(test)]
 pub(crate) fn read_obj(bytes: &[u8], file: &str) -> Result<Document, IoError> {
+    read_obj_with(bytes, file, &ReadOptions::default())
+}
+
+/// Parses a whole OBJ file; a UTF-8 byte order mark is skipped.
+pub(crate) fn read_obj_with(
+    bytes: &[u8],
+    file: &str,
+    options: &ReadOptions,
+) -> Result<Document, IoError> {
+    let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
     let mut r = Reader {
         file,
         line: 0,
+        quirks: Quirks::new(file, options),
         doc: Document::default(),
         face_offsets: vec![0],
         face_indices: Vec::new(),
@@ -84,6 +99,7 @@ pub(crate) fn read_obj(bytes: &[u8], file: &str) -> Result<Document, IoError> {
 struct Reader<'a> {
     file: &'a str,
     line: usize,
+    quirks: Quirks<'a>,
     doc: Document,
     face_offsets: Vec<u32>,
     face_indices: Vec<u32>,
@@ -210,11 +226,15 @@ fn trim(mut s: &[u8]) -> &[u8] {
 
 impl Reader<'_> {
     fn error(&self, expected: impl Into<String>, found: &[u8]) -> IoError {
+        self.error_found(expected, &excerpt(found))
+    }
+
+    fn error_found(&self, expected: impl Into<String>, found: &str) -> IoError {
         IoError::Syntax {
             file: self.file.to_string(),
             at: Location::Line(self.line),
             expected: expected.into(),
-            found: excerpt(found),
+            found: found.to_string(),
         }
     }
 
@@ -222,9 +242,8 @@ impl Reader<'_> {
         let (keyword, rest, line) = match parts(line) {
             Parts::Comment(text) => {
                 let text = text.strip_prefix(b" ").unwrap_or(text);
-                self.doc
-                    .comments
-                    .push(String::from_utf8_lossy(text).into_owned());
+                let text = self.text(text)?;
+                self.doc.comments.push(text);
                 return Ok(());
             }
             Parts::Statement {
@@ -242,23 +261,52 @@ impl Reader<'_> {
             b"l" => self.polyline(rest),
             b"p" => self.point(rest),
             b"o" | b"g" | b"s" | b"usemtl" => self.set_state(keyword, rest),
-            b"mtllib" => {
-                self.doc.obj.mtllibs.push(self.text(rest)?);
-                Ok(())
-            }
+            b"mtllib" => self.mtllib(rest),
             k if KEPT_VERBATIM.contains(&k) => {
-                self.doc.obj.other.push(self.text(line)?);
+                let text = self.text(line)?;
+                self.doc.obj.other.push(text);
                 Ok(())
             }
-            _ => Err(self.error(
-                "an OBJ statement (v, vt, vn, f, l, p, o, g, s, usemtl, mtllib, …)",
-                line,
-            )),
+            // Control bytes in a keyword mean binary data, not a statement.
+            k if k.iter().any(|&b| b < 0x20 || b == 0x7f) => Err(self.error(STATEMENT_FORM, line)),
+            // The OBJ spec: readers ignore what they do not support.
+            _ => self.quirk(WarningKind::UnknownStatement, Some(keyword), |r| {
+                r.error(STATEMENT_FORM, line)
+            }),
         }
     }
 
-    fn text(&self, s: &[u8]) -> Result<String, IoError> {
-        String::from_utf8(s.to_vec()).map_err(|_| self.error("UTF-8 text", s))
+    /// Notes a quirk at the current line; strict, `refusal` is the error.
+    fn quirk(
+        &mut self,
+        kind: WarningKind,
+        detail: Option<&[u8]>,
+        refusal: impl FnOnce(&Self) -> IoError,
+    ) -> Result<(), IoError> {
+        if self.quirks.is_strict() {
+            return Err(refusal(self));
+        }
+        let at = Some(Location::Line(self.line));
+        self.quirks.record(kind, at, 1, detail);
+        Ok(())
+    }
+
+    /// `mtllib a.mtl b.mtl`: one library per blank-separated name.
+    fn mtllib(&mut self, rest: &[u8]) -> Result<(), IoError> {
+        for name in rest.split(|&b| is_blank(b)).filter(|t| !t.is_empty()) {
+            let name = self.text(name)?;
+            self.doc.obj.mtllibs.push(name);
+        }
+        Ok(())
+    }
+
+    /// `s` as text; bytes that are not UTF-8 are read lossily (a quirk).
+    fn text(&mut self, s: &[u8]) -> Result<String, IoError> {
+        if let Ok(text) = std::str::from_utf8(s) {
+            return Ok(text.to_string());
+        }
+        self.quirk(WarningKind::NotUtf8, None, |r| r.error("UTF-8 text", s))?;
+        Ok(String::from_utf8_lossy(s).into_owned())
     }
 
     /// Up to `N` numbers; returns how many there were.
@@ -334,7 +382,8 @@ impl Reader<'_> {
                 _ => break line_end(b, i),
             }
         };
-        if next.is_none() {
+        // Fewer than three corners is a quirk the general path reports.
+        if next.is_none() || self.face_indices.len() - before < 3 {
             self.face_indices.truncate(before);
             return None;
         }
@@ -425,8 +474,16 @@ impl Reader<'_> {
         let mut out = std::mem::take(&mut self.corner_buf);
         out.clear();
         for token in rest.split(|&b| is_blank(b)).filter(|t| !t.is_empty()) {
-            let Ok((b"", (v, t, n))) = corner(token) else {
-                return Err(self.error(form, token));
+            let (v, t, n) = match corner(token) {
+                Ok((b"", c)) => c,
+                // `v/vt/` and `v//`, as some exporters write them.
+                Ok((b"/", c)) => {
+                    self.quirk(WarningKind::CornerTrailingSlash, None, |r| {
+                        r.error(form, token)
+                    })?;
+                    c
+                }
+                _ => return Err(self.error(form, token)),
             };
             let counts = (
                 self.doc.positions.len(),
@@ -443,13 +500,25 @@ impl Reader<'_> {
             });
         }
         if out.is_empty() {
-            return Err(self.error(form, rest));
+            return Err(self.error_found(form, "the end of the line"));
         }
         Ok(out)
     }
 
     fn face(&mut self, rest: &[u8]) -> Result<(), IoError> {
-        let corners = self.corners(rest, "face corners `v`, `v/vt`, `v//vn` or `v/vt/vn`")?;
+        const FORM: &str = "face corners `v`, `v/vt`, `v//vn` or `v/vt/vn`";
+        if trim(rest).is_empty() {
+            return self.quirk(WarningKind::ShortFace, None, |r| {
+                r.error_found(FORM, "the end of the line")
+            });
+        }
+        let corners = self.corners(rest, FORM)?;
+        if corners.len() < 3 {
+            self.corner_buf = corners;
+            return self.quirk(WarningKind::ShortFace, None, |r| {
+                r.error("a face of at least three corners", rest)
+            });
+        }
         self.add_face(&corners);
         self.corner_buf = corners;
         Ok(())
@@ -576,59 +645,85 @@ impl Reader<'_> {
         if self.pending_states.0 == self.element_counts() {
             self.doc.obj.trailing = std::mem::take(&mut self.pending_states.1);
         }
-        self.doc.faces =
-            FaceList::from_parts(self.face_offsets, self.face_indices).map_err(|_| {
-                IoError::Invalid {
-                    file: self.file.to_string(),
-                    at: None,
-                    message: "more face corners than chimesh's u32 indices can address".into(),
-                }
-            })?;
-        let obj = &self.doc.obj;
+        self.doc.faces = FaceList::from_parts(
+            std::mem::take(&mut self.face_offsets),
+            std::mem::take(&mut self.face_indices),
+        )
+        .map_err(|_| IoError::Invalid {
+            file: self.file.to_string(),
+            at: None,
+            message: "more face corners than chimesh's u32 indices can address".into(),
+        })?;
+        self.drop_missing_references(bytes)?;
+        self.doc.warnings = self.quirks.finish();
+        Ok(self.doc)
+    }
+}
+
+impl Reader<'_> {
+    /// Face and line references to texture coordinates or normals past the
+    /// last one the file defines become [`NO_INDEX`] (positions stand), one
+    /// quirk per reference; strict, the first is the error naming its line.
+    fn drop_missing_references(&mut self, bytes: &[u8]) -> Result<(), IoError> {
+        let (n_texcoords, n_normals) = (self.doc.obj.texcoords.len(), self.doc.obj.normals.len());
+        let obj = &mut self.doc.obj;
         let checks = [
             (
-                &obj.corner_texcoords,
-                obj.texcoords.len(),
-                "texture coordinate",
+                &mut obj.corner_texcoords,
+                n_texcoords,
+                WarningKind::MissingTexcoord,
                 &self.doc.faces,
                 "face",
                 &b"f"[..],
             ),
             (
-                &obj.corner_normals,
-                obj.normals.len(),
-                "normal",
+                &mut obj.corner_normals,
+                n_normals,
+                WarningKind::MissingNormal,
                 &self.doc.faces,
                 "face",
                 b"f",
             ),
             (
-                &obj.line_texcoords,
-                obj.texcoords.len(),
-                "texture coordinate",
+                &mut obj.line_texcoords,
+                n_texcoords,
+                WarningKind::MissingTexcoord,
                 &obj.lines,
                 "line",
                 b"l",
             ),
         ];
-        for (refs, count, what, list, owner, keyword) in checks {
-            let Some(corner) = refs
-                .iter()
-                .position(|&i| i != NO_INDEX && i as usize >= count)
-            else {
+        for (refs, count, kind, list, owner, keyword) in checks {
+            let missing = |i: &u32| *i != NO_INDEX && *i as usize >= count;
+            let Some(corner) = refs.iter().position(missing) else {
                 continue;
             };
             let item = list.offsets().partition_point(|&o| o as usize <= corner) - 1;
-            return Err(IoError::Invalid {
-                file: self.file.to_string(),
-                at: locate_statement(bytes, keyword, item),
-                message: format!(
-                    "{owner} {item} refers to {what} {} but the file defines only {count}",
-                    u64::from(refs[corner]) + 1
+            let at = locate_statement(bytes, keyword, item);
+            let dropped = refs[corner..].iter().filter(|i| missing(i)).count();
+            let what = match kind {
+                WarningKind::MissingNormal => "normal",
+                _ => "texture coordinate",
+            };
+            let refused = u64::from(refs[corner]) + 1;
+            self.quirks
+                .note_many(kind, at, dropped, None, || IoError::Invalid {
+                    file: self.file.to_string(),
+                    at,
+                    message: format!(
+                    "{owner} {item} refers to {what} {refused} but the file defines only {count}"
                 ),
-            });
+                })?;
+            refs[corner..]
+                .iter_mut()
+                .filter(|i| missing(i))
+                .for_each(|i| *i = NO_INDEX);
+            // No reference left: as if the file had given none.
+            if refs.iter().all(|&i| i == NO_INDEX) {
+                refs.clear();
+            }
         }
-        Ok(self.doc)
+        Ok(())
     }
 }
 
@@ -725,10 +820,19 @@ mod tests {
         assert_eq!(locate_statement(b, b"f", 0), Some(Location::Line(3)));
         assert_eq!(locate_statement(b, b"f", 1), Some(Location::Line(5)));
         assert_eq!(locate_statement(b, b"f", 2), None);
-        let e = read_obj(b, "l.obj").unwrap_err().to_string();
+        let strict = ReadOptions::default().strict(true);
+        let e = read_obj_with(b, "l.obj", &strict).unwrap_err().to_string();
         assert_eq!(
             e,
             "l.obj: line 8: line 1 refers to texture coordinate 2 but the file defines only 1"
+        );
+        // Lenient: the reference is dropped, the line stands.
+        let doc = read_obj(b, "l.obj").unwrap();
+        assert_eq!(doc.obj.lines.len(), 2);
+        assert!(doc.obj.line_texcoords.is_empty());
+        assert_eq!(
+            doc.warnings[0].to_string(),
+            "l.obj: line 8: dropped 1 reference to a texture coordinate the file does not define"
         );
     }
 

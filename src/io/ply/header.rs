@@ -9,7 +9,11 @@ use nom::sequence::preceded;
 use nom::{IResult, Parser};
 
 use super::{Encoding, PropertyKind, TypeName};
+use std::borrow::Cow;
+
 use crate::io::error::{excerpt, IoError, Location};
+use crate::io::warning::Quirks;
+use crate::io::WarningKind;
 
 #[derive(Debug)]
 pub(crate) struct PropertyDecl {
@@ -45,13 +49,24 @@ enum Statement<'a> {
     Element(&'a str, u64),
     Property(PropertyDecl),
     EndHeader,
+    /// A line without a keyword (Blender 2.4x writes `Created by Blender3D …`).
+    Unknown(&'a str),
 }
+
+const UNKNOWN_FORM: &str =
+    "a header line (`format`, `comment`, `obj_info`, `element`, `property` or `end_header`)";
 
 const FORMAT_FORM: &str = "`format ascii|binary_little_endian|binary_big_endian 1.0`";
 const TYPES: &str = "a PLY type (char uchar short ushort int uint float double, or int8 … float64)";
 
 /// Parses the header of `bytes`, which must start with the `ply` line.
-pub(crate) fn parse_header(bytes: &[u8], file: &str) -> Result<Header, IoError> {
+/// Quirks (leading blanks, lines without a keyword, text that is not
+/// UTF-8) go to `quirks`.
+pub(crate) fn parse_header(
+    bytes: &[u8],
+    file: &str,
+    quirks: &mut Quirks,
+) -> Result<Header, IoError> {
     let mut lines = Lines {
         bytes,
         pos: 0,
@@ -81,10 +96,19 @@ pub(crate) fn parse_header(bytes: &[u8], file: &str) -> Result<Header, IoError> 
             return Err(syntax(lines.number + 1, "`end_header`", b""));
         };
         let n = lines.number;
-        let text = std::str::from_utf8(raw).map_err(|_| syntax(n, "an ASCII header line", raw))?;
-        let parsed = statement(text)
-            .map_err(|(expected, token)| syntax(n, &expected, token.unwrap_or(text).as_bytes()));
+        let text = header_text(raw, n, file, quirks)?;
+        let parsed = statement(&text)
+            .map_err(|(expected, token)| syntax(n, &expected, token.unwrap_or(&text).as_bytes()));
         match parsed? {
+            Statement::Unknown(line) => {
+                quirks.note(
+                    WarningKind::HeaderUnknownLine,
+                    Some(Location::Line(n)),
+                    None,
+                    || syntax(n, UNKNOWN_FORM, raw),
+                )?;
+                comments.push(line.to_string());
+            }
             Statement::Format(e) if encoding.is_none() => encoding = Some(e),
             Statement::Format(_) => return Err(syntax(n, "a single `format` line", raw)),
             Statement::Comment(c) => comments.push(c.to_string()),
@@ -123,6 +147,34 @@ pub(crate) fn parse_header(bytes: &[u8], file: &str) -> Result<Header, IoError> 
         body_start: lines.pos,
         body_line: lines.number + 1,
     })
+}
+
+/// A header line as text without leading blanks; a line that is not UTF-8
+/// is read lossily. Each of those is a quirk.
+fn header_text<'a>(
+    raw: &'a [u8],
+    n: usize,
+    file: &str,
+    quirks: &mut Quirks,
+) -> Result<Cow<'a, str>, IoError> {
+    let at = Some(Location::Line(n));
+    let syntax = |expected: &str| IoError::Syntax {
+        file: file.to_string(),
+        at: Location::Line(n),
+        expected: expected.to_string(),
+        found: excerpt(raw),
+    };
+    let start = raw.iter().take_while(|&&b| b == b' ' || b == b'\t').count();
+    if start > 0 {
+        quirks.note(WarningKind::HeaderBlanks, at, None, || syntax(UNKNOWN_FORM))?;
+    }
+    let raw = &raw[start..];
+    if std::str::from_utf8(raw).is_err() {
+        quirks.note(WarningKind::NotUtf8, at, None, || {
+            syntax("an ASCII header line")
+        })?;
+    }
+    Ok(String::from_utf8_lossy(raw))
 }
 
 /// Physical lines without their LF or CRLF.
@@ -176,10 +228,7 @@ fn statement(line: &str) -> Result<Statement<'_>, Expected<'_>> {
                 .parse(line),
             "`end_header`".into(),
         ),
-        _ => {
-            let form = "a header line (`format`, `comment`, `obj_info`, `element`, `property` or `end_header`)";
-            return Err((form.into(), None));
-        }
+        _ => return Ok(Statement::Unknown(line)),
     };
     parsed.map(|(_, s)| s).map_err(|_| (form, None))
 }
@@ -248,9 +297,11 @@ fn property_line(line: &str) -> Result<Statement<'_>, Expected<'_>> {
 mod tests {
     use super::*;
     use crate::io::ply::Scalar;
+    use crate::io::ReadOptions;
 
     fn parse(text: &str) -> Result<Header, String> {
-        parse_header(text.as_bytes(), "t.ply").map_err(|e| e.to_string())
+        let mut quirks = Quirks::new("t.ply", &ReadOptions::default());
+        parse_header(text.as_bytes(), "t.ply", &mut quirks).map_err(|e| e.to_string())
     }
 
     #[test]

@@ -5,11 +5,13 @@ use super::header::{parse_header, ElementDecl};
 use super::read::raw_i64;
 use super::{Encoding, PropertyKind};
 use crate::io::error::Location;
+use crate::io::warning::Quirks;
+use crate::io::ReadOptions;
 
 /// The line (ascii) or byte (binary) where face `face` starts; `None` when
 /// the file has no such face or does not parse that far.
 pub(crate) fn locate_face(bytes: &[u8], face: usize) -> Option<Location> {
-    let header = parse_header(bytes, "").ok()?;
+    let header = parse_header(bytes, "", &mut Quirks::new("", &ReadOptions::default())).ok()?;
     let k = header.elements.iter().position(|e| e.name == "face")?;
     let (before, decl) = (&header.elements[..k], &header.elements[k]);
     if face as u64 >= decl.count {

@@ -13,7 +13,9 @@ mod write;
 
 pub use column::{Column, Scalar, TypeName};
 pub(crate) use locate::locate_face;
+#[cfg(test)]
 pub(crate) use read::read_ply;
+pub(crate) use read::read_ply_with;
 pub(crate) use write::{complete_table, write_ply};
 
 /// A property's declared type.

@@ -16,13 +16,27 @@ use super::header::{parse_header, ElementDecl, Header};
 use super::{Encoding, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind};
 use crate::huge;
 use crate::io::error::{excerpt, IoError, Location};
-use crate::io::Document;
+use crate::io::warning::{refusal, Quirks};
 use crate::io::{number, quick};
+use crate::io::{Document, ReadOptions, WarningKind};
 use crate::FaceList;
 
-/// Parses a whole PLY file.
+/// Parses a whole PLY file leniently.
+#[cfg(test)]
 pub(crate) fn read_ply(bytes: &[u8], file: &str) -> Result<Document, IoError> {
-    let header = parse_header(bytes, file)?;
+    read_ply_with(bytes, file, &ReadOptions::default())
+}
+
+/// Parses a whole PLY file.
+pub(crate) fn read_ply_with(
+    bytes: &[u8],
+    file: &str,
+    options: &ReadOptions,
+) -> Result<Document, IoError> {
+    let mut quirks = Quirks::new(file, options);
+    let converted = lone_cr_lines(bytes, file, &mut quirks)?;
+    let bytes = converted.as_deref().unwrap_or(bytes);
+    let header = parse_header(bytes, file, &mut quirks)?;
     let mut body = Body {
         bytes,
         pos: header.body_start,
@@ -41,7 +55,53 @@ pub(crate) fn read_ply(bytes: &[u8], file: &str) -> Result<Document, IoError> {
             _ => body.binary_element(decl, &roles)?,
         });
     }
-    body.finish(header, elements)
+    body.finish(header, elements, quirks)
+}
+
+/// A file whose lines end in a lone CR (`ply\rformat …`), with those CRs
+/// made LFs: in the header, and in an ascii body (a binary body is kept as
+/// it is). `None` for any other file, which is read as it is.
+fn lone_cr_lines(
+    bytes: &[u8],
+    file: &str,
+    quirks: &mut Quirks,
+) -> Result<Option<Vec<u8>>, IoError> {
+    if !bytes.starts_with(b"ply\r") || bytes.get(4) == Some(&b'\n') {
+        return Ok(None);
+    }
+    quirks.note(
+        WarningKind::HeaderCrLineEnds,
+        Some(Location::Line(1)),
+        None,
+        || IoError::Syntax {
+            file: file.to_string(),
+            at: Location::Line(1),
+            expected: "`ply` (the PLY magic line)".to_string(),
+            found: excerpt(bytes),
+        },
+    )?;
+    let whole = lone_cr_to_lf(bytes, None);
+    // The header's own parse says whether the body is text.
+    let mut lenient = Quirks::new(file, &ReadOptions::default());
+    let header = parse_header(&whole, file, &mut lenient)?;
+    if header.encoding == Encoding::Ascii {
+        return Ok(Some(whole));
+    }
+    let mut out = lone_cr_to_lf(&bytes[..header.body_start], bytes.get(header.body_start));
+    out.extend_from_slice(&bytes[header.body_start..]);
+    Ok(Some(out))
+}
+
+/// `b` with every CR that no LF follows made an LF; `after` is the byte
+/// after `b` in the file.
+fn lone_cr_to_lf(b: &[u8], after: Option<&u8>) -> Vec<u8> {
+    let mut out = b.to_vec();
+    for i in 0..out.len() {
+        if out[i] == b'\r' && out.get(i + 1).or(after) != Some(&b'\n') {
+            out[i] = b'\n';
+        }
+    }
+    out
 }
 
 /// What each declared property of an element becomes.
@@ -181,18 +241,20 @@ impl<'a> Body<'a> {
         }
     }
 
-    fn finish(self, header: Header, elements: Vec<PlyElement>) -> Result<Document, IoError> {
-        let mut warnings = Vec::new();
+    fn finish(
+        self,
+        header: Header,
+        elements: Vec<PlyElement>,
+        mut quirks: Quirks,
+    ) -> Result<Document, IoError> {
         let trailing = &self.bytes[self.pos..];
         let ignorable =
             header.encoding == Encoding::Ascii && trailing.iter().all(u8::is_ascii_whitespace);
         if !trailing.is_empty() && !ignorable {
-            warnings.push(format!(
-                "{}: {} bytes after the last element were ignored (from byte {})",
-                self.file,
-                trailing.len(),
-                self.pos
-            ));
+            let at = Some(Location::Byte(self.pos));
+            quirks.note_many(WarningKind::TrailingBytes, at, trailing.len(), None, || {
+                refusal(self.file, WarningKind::TrailingBytes, at, "")
+            })?;
         }
         let faces =
             FaceList::from_parts(self.offsets, self.indices).map_err(|_| IoError::Invalid {
@@ -208,7 +270,7 @@ impl<'a> Body<'a> {
                 elements,
                 obj_info: header.obj_info,
             },
-            warnings,
+            warnings: quirks.finish(),
             ..Document::default()
         })
     }
