@@ -274,3 +274,80 @@ fn check_dev_zero_stops_at_once_naming_what_was_expected() {
         "chimesh: /dev/zero: not a PLY or OBJ file (no `ply` magic line and no .ply/.obj extension)\n"
     );
 }
+
+#[test]
+fn quirks_warn_once_per_kind_and_strict_refuses_them_on_every_reading_command() {
+    let name = "quirk-unknown-statements.obj";
+    let warning =
+        "chimesh: warning: quirk-unknown-statements.obj: line 4: skipped 5 unknown statements (`t`, `vw`, `$`)\n";
+    let dir = tempfile::tempdir().unwrap();
+    let out = temp_out(&dir, "out.ply");
+    let commands: [&[&str]; 5] = [
+        &["check", name],
+        &["info", name],
+        &["convert", name, &out],
+        &["canon", name],
+        &["diff", name, name],
+    ];
+    for args in commands {
+        let lenient = chimesh(args);
+        assert_eq!(
+            lenient.status.code(),
+            Some(0),
+            "{args:?}: {}",
+            outcome(&lenient)
+        );
+        assert!(
+            text(&lenient.stderr).starts_with(warning),
+            "{args:?}: {}",
+            outcome(&lenient)
+        );
+        let strict = chimesh(&[args, &["--strict"]].concat());
+        assert_eq!(
+            strict.status.code(),
+            Some(2),
+            "{args:?}: {}",
+            outcome(&strict)
+        );
+        assert!(
+            text(&strict.stderr).contains("line 4: expected an OBJ statement"),
+            "{args:?}: {}",
+            outcome(&strict)
+        );
+    }
+}
+
+#[test]
+fn json_reports_list_the_warnings_after_their_own_keys() {
+    let out = chimesh_ok(&["info", "--json", "quirk-short-faces.obj"]);
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let keys: Vec<&String> = json.as_object().unwrap().keys().collect();
+    assert_eq!(keys.last().map(|k| k.as_str()), Some("warnings"));
+    assert_eq!(
+        json["warnings"],
+        serde_json::json!([{
+            "kind": "short-face",
+            "file": "quirk-short-faces.obj",
+            "line": 4,
+            "count": 2,
+            "message": "quirk-short-faces.obj: line 4: skipped 2 faces with fewer than three corners"
+        }])
+    );
+    let clean = chimesh_ok(&["info", "--json", "corner-forms.obj"]);
+    let json: serde_json::Value = serde_json::from_slice(&clean.stdout).unwrap();
+    assert_eq!(json["warnings"], serde_json::json!([]));
+    let diff = chimesh(&[
+        "diff",
+        "--json",
+        "quirk-short-faces.obj",
+        "quirk-unknown-statements.obj",
+    ]);
+    let json: serde_json::Value = serde_json::from_slice(&diff.stdout).unwrap();
+    let kinds: Vec<&str> = json["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w["kind"].as_str().unwrap())
+        .collect();
+    assert_eq!(kinds, ["short-face", "unknown-statement"]);
+}

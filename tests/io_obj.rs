@@ -434,3 +434,151 @@ fn inconsistent_documents_are_refused_by_every_writer_and_nothing_is_written() {
         }
     }
 }
+
+// ------------------------------------------------------------- quirks
+
+/// A quirky fixture read leniently (its warnings as text) and strictly (the error).
+fn lenient_and_strict(name: &str) -> (Document, Vec<String>, String) {
+    let doc = read(name);
+    let warnings = doc.warnings.iter().map(|w| w.to_string()).collect();
+    let strict = io::ReadOptions::default().strict(true);
+    let err = io::read_with(&fixture(name), &strict).expect_err(name);
+    let err = err
+        .to_string()
+        .replace(concat!(env!("CARGO_MANIFEST_DIR"), "/"), "");
+    (doc, warnings, err)
+}
+
+fn suffix(warnings: &[String]) -> Vec<&str> {
+    warnings
+        .iter()
+        .map(|w| w.rsplit("fixtures/io/").next().unwrap_or(w))
+        .collect()
+}
+
+#[test]
+fn unknown_statements_are_skipped_with_one_warning() {
+    let (doc, w, err) = lenient_and_strict("quirk-unknown-statements.obj");
+    assert_eq!(faces(&doc), [[0, 1, 2]]);
+    assert_eq!(
+        suffix(&w),
+        ["quirk-unknown-statements.obj: line 4: skipped 5 unknown statements (`t`, `vw`, `$`)"]
+    );
+    assert!(err.ends_with("line 4: expected an OBJ statement (v, vt, vn, f, l, p, o, g, s, usemtl, mtllib, …), found `t 1 2`"), "{err}");
+}
+
+#[test]
+fn corners_ending_in_a_slash_read_without_it() {
+    let (doc, w, err) = lenient_and_strict("quirk-corner-trailing-slash.obj");
+    assert_eq!(faces(&doc), [[0, 1, 2], [2, 1, 0]]);
+    assert_eq!(
+        doc.obj.corner_texcoords,
+        [0, 1, 2, NO_INDEX, NO_INDEX, NO_INDEX]
+    );
+    assert!(doc.obj.corner_normals.is_empty());
+    assert_eq!(
+        suffix(&w),
+        ["quirk-corner-trailing-slash.obj: line 7: 6 face corners ending in `/`, read without it"]
+    );
+    assert!(
+        err.ends_with(
+            "line 7: expected face corners `v`, `v/vt`, `v//vn` or `v/vt/vn`, found `1/1/`"
+        ),
+        "{err}"
+    );
+}
+
+#[test]
+fn references_to_undefined_texcoords_and_normals_are_dropped() {
+    let (doc, w, err) = lenient_and_strict("quirk-undefined-texcoord-normal.obj");
+    assert_eq!(faces(&doc), [[0, 1, 2], [0, 2, 1]]);
+    assert_eq!(
+        doc.obj.corner_texcoords,
+        [0, NO_INDEX, NO_INDEX, NO_INDEX, NO_INDEX, NO_INDEX]
+    );
+    assert!(doc.obj.corner_normals.is_empty());
+    assert_eq!(
+        suffix(&w),
+        [
+            "quirk-undefined-texcoord-normal.obj: line 5: dropped 2 references to texture coordinates the file does not define",
+            "quirk-undefined-texcoord-normal.obj: line 6: dropped 3 references to normals the file does not define",
+        ]
+    );
+    assert!(
+        err.ends_with("line 5: face 0 refers to texture coordinate 2 but the file defines only 1"),
+        "{err}"
+    );
+}
+
+#[test]
+fn faces_of_fewer_than_three_corners_are_skipped() {
+    let (doc, w, err) = lenient_and_strict("quirk-short-faces.obj");
+    assert_eq!(faces(&doc), [[0, 1, 2]]);
+    assert_eq!(
+        suffix(&w),
+        ["quirk-short-faces.obj: line 4: skipped 2 faces with fewer than three corners"]
+    );
+    // Not "the end of the file": two lines follow.
+    assert!(err.ends_with("line 4: expected face corners `v`, `v/vt`, `v//vn` or `v/vt/vn`, found the end of the line"), "{err}");
+}
+
+#[test]
+fn text_that_is_not_utf8_is_read_lossily() {
+    let (doc, w, err) = lenient_and_strict("quirk-windows-1252-name.obj");
+    assert_eq!(doc.comments, ["caf\u{fffd}"]);
+    assert_eq!(doc.obj.states[1].group.as_deref(), Some("caf\u{fffd}"));
+    assert_eq!(
+        suffix(&w),
+        ["quirk-windows-1252-name.obj: line 4: 2 lines of text that is not UTF-8, read lossily"]
+    );
+    assert!(
+        err.ends_with("line 4: expected UTF-8 text, found `caf\u{fffd}`"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_utf8_bom_is_accepted_silently_and_utf16_is_decoded() {
+    let bom = read("bom-utf8.obj");
+    assert!(bom.warnings.is_empty());
+    assert_eq!(faces(&bom), [[0, 1, 2]]);
+    for name in ["quirk-utf16-le.obj", "quirk-utf16-be.obj"] {
+        let (doc, w, err) = lenient_and_strict(name);
+        assert_eq!(doc.positions, bom.positions, "{name}");
+        assert_eq!(faces(&doc), [[0, 1, 2]]);
+        assert_eq!(
+            suffix(&w),
+            [format!(
+                "{name}: byte 0: the file is UTF-16; decoded to UTF-8"
+            )]
+        );
+        assert!(
+            err.contains("byte order mark (the file is UTF-16)"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn mtllib_names_several_files_each_missing_one_warned() {
+    let (doc, w, err) = lenient_and_strict("quirk-mtllib-three-files.obj");
+    assert_eq!(doc.obj.mtllibs, ["a.mtl", "b.mtl", "c.mtl"]);
+    assert_eq!(
+        suffix(&w),
+        ["quirk-mtllib-three-files.obj: line 1: 2 material libraries not found; material names are kept (`a.mtl`, `c.mtl`)"]
+    );
+    assert!(
+        err.ends_with("(`a.mtl`) (refused: strict reading)"),
+        "{err}"
+    );
+}
+
+#[test]
+fn an_empty_obj_is_an_empty_mesh() {
+    for bytes in [&b""[..], b"# only a comment\n\n  \n"] {
+        let strict = io::ReadOptions::default().strict(true);
+        let doc = io::read_bytes_with(bytes, "e.obj", Some(Format::Obj), &strict).unwrap();
+        assert!(doc.positions.is_empty() && doc.faces.is_empty() && doc.warnings.is_empty());
+    }
+    assert!(read("empty.obj").positions.is_empty());
+}

@@ -575,3 +575,89 @@ fn a_stream_that_looks_like_ply_is_read_to_its_end() {
     writer.join().unwrap();
     assert_eq!(doc, io::read_bytes(&bytes, "x", None).unwrap());
 }
+
+// ------------------------------------------------------------- quirks
+
+/// A quirky fixture read leniently (its warnings, the fixture path cut off)
+/// and strictly (the error).
+fn lenient_and_strict(name: &str) -> (Document, Vec<String>, String) {
+    let doc = read(name);
+    let cut = |s: String| s.replace(concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/io/"), "");
+    let warnings = doc.warnings.iter().map(|w| cut(w.to_string())).collect();
+    let strict = io::ReadOptions::default().strict(true);
+    let err = io::read_with(&fixture(name), &strict).expect_err(name);
+    (doc, warnings, cut(err.to_string()))
+}
+
+fn assert_triangle(doc: &Document) {
+    assert_eq!(doc.positions.len(), 3);
+    assert_eq!(faces(doc), [[0, 1, 2]]);
+}
+
+#[test]
+fn header_lines_ending_in_a_lone_cr_are_read() {
+    let (doc, w, err) = lenient_and_strict("quirk-cr-line-ends.ply");
+    assert_triangle(&doc);
+    assert_eq!(doc.comments, ["old Mac line ends"]);
+    assert_eq!(
+        w,
+        ["quirk-cr-line-ends.ply: line 1: lines end in a lone carriage return (old Mac OS line ends)"]
+    );
+    assert!(err.starts_with("quirk-cr-line-ends.ply: line 1: expected `ply` (the PLY magic line), found `ply\\rformat"), "{err}");
+}
+
+#[test]
+fn header_lines_with_leading_blanks_are_read() {
+    let (doc, w, err) = lenient_and_strict("quirk-header-blanks.ply");
+    assert_triangle(&doc);
+    assert_eq!(
+        w,
+        ["quirk-header-blanks.ply: line 3: 3 header lines with extra blanks or tabs"]
+    );
+    assert!(
+        err.starts_with("quirk-header-blanks.ply: line 3: expected a header line"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_header_line_without_a_keyword_is_kept_as_a_comment() {
+    let (doc, w, err) = lenient_and_strict("quirk-blender-header-line.ply");
+    assert_triangle(&doc);
+    assert_eq!(
+        doc.comments,
+        ["Created by Blender3D 249 - www.blender.org, source file: "]
+    );
+    assert_eq!(
+        w,
+        ["quirk-blender-header-line.ply: line 3: 1 header line without a keyword, kept as a comment"]
+    );
+    assert!(
+        err.starts_with("quirk-blender-header-line.ply: line 3: expected a header line"),
+        "{err}"
+    );
+}
+
+#[test]
+fn trailing_bytes_are_a_warning_or_strictly_an_error() {
+    let mut bytes = std::fs::read(fixture("binary-le-cube.ply")).unwrap();
+    bytes.extend_from_slice(b"xyz");
+    let doc = io::read_bytes(&bytes, "t.ply", Some(Format::PlyAscii)).unwrap();
+    let at = bytes.len() - 3;
+    assert_eq!(
+        doc.warnings[0].to_string(),
+        format!("t.ply: byte {at}: 3 bytes after the last element ignored")
+    );
+    let strict = io::ReadOptions::default().strict(true);
+    let err = io::read_bytes_with(&bytes, "t.ply", Some(Format::PlyAscii), &strict).unwrap_err();
+    assert!(
+        err.to_string().ends_with("(refused: strict reading)"),
+        "{err}"
+    );
+}
+
+#[test]
+fn an_empty_ply_stays_an_error() {
+    let err = io::read_bytes(b"", "e.ply", Some(Format::PlyAscii)).unwrap_err();
+    assert_eq!(err.to_string(), "e.ply: the file is empty");
+}
