@@ -45,7 +45,10 @@ fn cli_table_and_json() {
     let json = chimesh_ok(&["info", "--json", file]);
     let text = String::from_utf8(json.stdout).unwrap();
     assert_eq!(text.lines().count(), 1, "one JSON object on one line");
-    let parsed: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let mut parsed: serde_json::Value = serde_json::from_str(&text).unwrap();
+    // The report's keys, then the reader's quirks (none in this file).
+    let warnings = parsed.as_object_mut().unwrap().remove("warnings");
+    assert_eq!(warnings, Some(serde_json::json!([])));
     let expected = serde_json::to_value(report(&load(Path::new(file)))).unwrap();
     assert_eq!(parsed, expected);
     for key in [
