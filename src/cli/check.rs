@@ -5,14 +5,14 @@ use chimesh::io::{self, Input};
 use chimesh::mesh::MeshProblems;
 use chimesh::Mesh;
 
-use super::{warn, CliError, FromArg, Stdout};
+use super::{CliError, ReadArgs, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// A PLY or OBJ file (optionally .gz), or `-` for standard input.
     pub file: Input,
     #[command(flatten)]
-    pub from: FromArg,
+    pub read: ReadArgs,
 }
 
 /// How many ids of each problem are listed.
@@ -20,8 +20,7 @@ const FIRST: usize = 5;
 
 /// Exit 0 when clean, 1 when problems were found, 2 when the file is unreadable.
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
-    let doc = args.from.read(&args.file)?;
-    doc.warnings.iter().for_each(warn);
+    let doc = args.read.read(&args.file)?;
     let mut out = Stdout::lock();
     let code = report(&mut out, &args, &doc)?;
     out.finish()?;

@@ -3,7 +3,7 @@ use std::process::ExitCode;
 
 use chimesh::io::{self, Compression, Document, Format, Input};
 
-use super::{stderr_line, warn, CliError, FromArg, Stdout};
+use super::{stderr_line, CliError, ReadArgs, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -17,7 +17,7 @@ pub struct Args {
     #[arg(long)]
     pub to: Option<String>,
     #[command(flatten)]
-    pub from: FromArg,
+    pub read: ReadArgs,
     /// Split polygons into triangles (fans for convex ones, ear clipping otherwise).
     #[arg(long)]
     pub triangulate: bool,
@@ -71,8 +71,7 @@ fn target(args: &Args) -> Result<(Format, Compression), CliError> {
 
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
     let (format, compression) = target(&args)?;
-    let mut doc = args.from.read(&args.input)?;
-    doc.warnings.iter().for_each(warn);
+    let mut doc = args.read.read(&args.input)?;
     let bad = doc.out_of_range_corners();
     if let Some(b) = bad.first() {
         let error = io::placed(&args.input, b.error(doc.positions.len()));

@@ -1,9 +1,9 @@
 use std::process::ExitCode;
 
 use chimesh::canon::{self, DiffOptions, DiffReport, MeshTable};
-use chimesh::io::{self, Input};
+use chimesh::io::Input;
 
-use super::{CliError, Stdout};
+use super::{json_with_warnings, CliError, ReadArgs, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -11,9 +11,9 @@ pub struct Args {
     pub a: Input,
     /// Another; at most one of the two can be `-`.
     pub b: Input,
-    /// The format of the `-` side when its bytes should not decide: ply or obj.
-    #[arg(long, value_name = "FORMAT", value_parser = super::parse_from)]
-    pub from: Option<chimesh::io::Format>,
+    // `--from` applies to the `-` side only: files are read as their names say.
+    #[command(flatten)]
+    pub read: ReadArgs,
     /// Largest distance at which two vertices count as the same (0: bit-equal).
     #[arg(long, default_value_t = 0.0)]
     pub tol: f64,
@@ -38,10 +38,15 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     }
     // Files are read as their names say; `--from` is for the nameless side.
     let read = |input: &Input| {
-        let from = args.from.filter(|_| *input == Input::Stdin);
-        io::read_input(input, from).map(|doc| MeshTable::from_document(&doc))
+        let side = ReadArgs {
+            from: args.read.from.filter(|_| *input == Input::Stdin),
+            strict: args.read.strict,
+        };
+        side.read(input)
     };
-    let (a, b) = (read(&args.a)?, read(&args.b)?);
+    let (doc_a, doc_b) = (read(&args.a)?, read(&args.b)?);
+    let a = MeshTable::from_document(&doc_a);
+    let b = MeshTable::from_document(&doc_b);
     let report = canon::diff(
         &a,
         &b,
@@ -52,7 +57,9 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     );
     let mut out = Stdout::lock();
     if args.json {
-        let text = serde_json::to_string_pretty(&report).map_err(|e| CliError::Message {
+        let warnings: Vec<_> = doc_a.warnings.iter().chain(&doc_b.warnings).collect();
+        let value = json_with_warnings(&report, &warnings);
+        let text = serde_json::to_string_pretty(&value).map_err(|e| CliError::Message {
             message: e.to_string(),
             code: 2,
         })?;

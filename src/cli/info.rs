@@ -5,14 +5,14 @@ use std::process::ExitCode;
 use chimesh::io::{self, Input};
 use chimesh::topology::{self, HomologyMethod, TopologyReport};
 
-use super::{warn, CliError, FromArg, Stdout};
+use super::{json_with_warnings, CliError, ReadArgs, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// A PLY or OBJ file (optionally .gz), or `-` for standard input.
     pub file: Input,
     #[command(flatten)]
-    pub from: FromArg,
+    pub read: ReadArgs,
     /// One JSON object on one line instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -20,13 +20,14 @@ pub struct Args {
 
 /// Exit 0 with the report, 2 when the file cannot be read or built.
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
-    let doc = args.from.read(&args.file)?;
-    doc.warnings.iter().for_each(warn);
+    let doc = args.read.read(&args.file)?;
     let mesh = doc.to_mesh().map_err(|e| io::placed(&args.file, e))?;
     let report = topology::report(&mesh);
     let mut out = Stdout::lock();
     if args.json {
-        let text = serde_json::to_string(&report).map_err(|e| CliError::Message {
+        let warnings: Vec<_> = doc.warnings.iter().collect();
+        let json = json_with_warnings(&report, &warnings);
+        let text = serde_json::to_string(&json).map_err(|e| CliError::Message {
             message: format!("cannot encode the report as JSON: {e}"),
             code: 2,
         })?;

@@ -15,7 +15,7 @@ pub use output::{stderr_line, warn, Stdout};
 
 use std::process::ExitCode;
 
-use chimesh::io::{self, Document, Format, Input};
+use chimesh::io::{self, Document, Format, Input, ReadOptions, Warning};
 
 use clap::{Parser, Subcommand};
 
@@ -71,20 +71,27 @@ impl CliError {
     }
 }
 
-/// `--from`: the input's format when its name does not say, as for
-/// standard input. Flattened into every command that reads a mesh.
+/// How a command reads its mesh: `--from` (the input's format when its name
+/// does not say, as for standard input) and `--strict`. Flattened into every
+/// command that reads a mesh.
 #[derive(clap::Args, Debug)]
-pub struct FromArg {
+pub struct ReadArgs {
     /// Input format when the name does not say (`-` is standard input): ply or
     /// obj; without it the first bytes decide. gzip is recognised by its bytes.
     #[arg(long, value_name = "FORMAT", value_parser = parse_from)]
     pub from: Option<Format>,
+    /// Refuse the file over any quirk the reader would otherwise read past with a warning.
+    #[arg(long)]
+    pub strict: bool,
 }
 
-impl FromArg {
-    /// Reads `input` in the `--from` format, if one was given.
+impl ReadArgs {
+    /// Reads `input` as these arguments say and prints its warnings.
     pub fn read(&self, input: &Input) -> Result<Document, CliError> {
-        Ok(io::read_input(input, self.from)?)
+        let options = ReadOptions::default().strict(self.strict);
+        let doc = io::read_input(input, self.from, &options)?;
+        doc.warnings.iter().for_each(warn);
+        Ok(doc)
     }
 }
 
@@ -189,5 +196,38 @@ mod tests {
         assert!(parse_memory_budget("4X").is_err());
         assert!(parse_memory_budget("-1").is_err());
         assert!(parse_memory_budget("99999999999T").is_err());
+    }
+}
+
+/// A JSON report with a `warnings` key after its own keys (in their order).
+#[derive(serde::Serialize)]
+struct WithWarnings<'a, T> {
+    #[serde(flatten)]
+    report: &'a T,
+    warnings: Vec<WarningJson<'a>>,
+}
+
+/// A warning as JSON: `kind`, `file`, `line` or `byte`, `count`, `detail`, `message`.
+#[derive(serde::Serialize)]
+struct WarningJson<'a> {
+    #[serde(flatten)]
+    warning: &'a Warning,
+    message: String,
+}
+
+/// `report` (a JSON object) with a `warnings` key listing `warnings`.
+fn json_with_warnings<'a, T: serde::Serialize>(
+    report: &'a T,
+    warnings: &[&'a Warning],
+) -> impl serde::Serialize + 'a {
+    WithWarnings {
+        report,
+        warnings: warnings
+            .iter()
+            .map(|&warning| WarningJson {
+                warning,
+                message: warning.to_string(),
+            })
+            .collect(),
     }
 }

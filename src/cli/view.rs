@@ -6,14 +6,14 @@ use std::process::ExitCode;
 use chimesh::io::{self, Input};
 use chimesh::render::{self, PlanarStyle, Projection, ViewStyle};
 
-use super::{warn, CliError, FromArg, Stdout};
+use super::{warn, CliError, ReadArgs, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// A PLY or OBJ file (optionally .gz), or `-` for standard input.
     pub file: Input,
     #[command(flatten)]
-    pub from: FromArg,
+    pub read: ReadArgs,
     /// The SVG to write, or `-` for standard output.
     #[arg(short = 'o', long = "output")]
     pub output: PathBuf,
@@ -58,8 +58,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
             "--label needs --flat (labels are drawn on the planar picture)".into(),
         ));
     }
-    let doc = args.from.read(&args.file)?;
-    doc.warnings.iter().for_each(warn);
+    let doc = args.read.read(&args.file)?;
     let mesh = doc.to_mesh().map_err(|e| io::placed(&args.file, e))?;
     let title = args
         .file
