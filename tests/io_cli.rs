@@ -142,13 +142,53 @@ fn check_lists_problems_and_exits_1() {
         "out_of_range",
         outcome(&chimesh(&["check", "index-out-of-range.ply"]))
     );
-    insta::assert_snapshot!(
-        "unreferenced",
-        outcome(&chimesh(&["check", "point-cloud-no-faces.ply"]))
-    );
+    // A vertex no face uses is a problem in a mesh with faces.
+    let stray = b"ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n\
+                  property float z\nelement face 1\nproperty list uchar int vertex_indices\n\
+                  end_header\n0 0 0\n1 0 0\n0 1 0\n5 5 5\n3 0 1 2\n";
+    let (_dir, out) = chimesh_on("stray-vertex.ply", stray, &["check", "stray-vertex.ply"]);
+    insta::assert_snapshot!("unreferenced", outcome(&out));
     insta::assert_snapshot!(
         "inconsistent",
         outcome(&chimesh(&["check", "corner-forms.obj"]))
+    );
+}
+
+/// No faces at all is a point cloud, not a mesh of unreferenced vertices.
+#[test]
+fn check_a_point_cloud_exits_0() {
+    let out = chimesh(&["check", "point-cloud-no-faces.ply"]);
+    insta::assert_snapshot!("point_cloud", outcome(&out));
+    let info = chimesh_ok(&["info", "point-cloud-no-faces.ply"]);
+    assert!(
+        text(&info.stdout).contains("surface                 point cloud (2 vertices, no faces)"),
+        "{}",
+        outcome(&info)
+    );
+}
+
+/// Strips are faces to every command: check and info see the triangles,
+/// convert writes them as faces and says so (not under `dropped:`).
+#[test]
+fn tristrips_are_faces_to_every_command() {
+    let out = chimesh(&["check", "tristrips-binary-le.ply"]);
+    assert_eq!(out.status.code(), Some(0), "{}", outcome(&out));
+    assert!(text(&out.stdout).contains("12 vertices, 12 faces, 36 corners"));
+    let info = chimesh_ok(&["info", "tristrips-degenerate.ply"]);
+    assert!(text(&info.stdout).contains("surface                 disk"));
+    let dir = tempfile::tempdir().unwrap();
+    let out = chimesh_ok(&[
+        "convert",
+        "tristrips-and-faces.ply",
+        &temp_out(&dir, "faces.ply"),
+    ]);
+    insta::assert_snapshot!(outcome(&out));
+    let check = chimesh(&["check", "tristrips-index-out-of-range.ply"]);
+    assert_eq!(check.status.code(), Some(1));
+    assert!(
+        text(&check.stdout).contains("the first at tristrips-index-out-of-range.ply line 14"),
+        "{}",
+        outcome(&check)
     );
 }
 

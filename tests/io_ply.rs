@@ -573,3 +573,150 @@ fn a_stream_that_looks_like_ply_is_read_to_its_end() {
     writer.join().unwrap();
     assert_eq!(doc, io::read_bytes(&bytes, "x", None).unwrap());
 }
+
+/// The 12 triangles of the two strips over the 4 × 3 grid, as the decode
+/// gives them: winding alternating within each strip, all counter-clockwise.
+const GRID_STRIP_TRIANGLES: [[u32; 3]; 12] = [
+    [4, 0, 5],
+    [5, 0, 1],
+    [5, 1, 6],
+    [6, 1, 2],
+    [6, 2, 7],
+    [7, 2, 3],
+    [8, 4, 9],
+    [9, 4, 5],
+    [9, 5, 10],
+    [10, 5, 6],
+    [10, 6, 11],
+    [11, 6, 7],
+];
+
+#[test]
+fn tristrips_are_decoded_in_every_encoding_and_with_degenerate_stitches() {
+    for name in [
+        "tristrips-ascii.ply",
+        "tristrips-binary-le.ply",
+        "tristrips-binary-be.ply",
+        "tristrips-degenerate.ply",
+    ] {
+        let doc = read(name);
+        assert_eq!(
+            faces(&doc),
+            GRID_STRIP_TRIANGLES.map(|t| t.to_vec()),
+            "{name}"
+        );
+        assert!(doc.ply.element("tristrips").is_none(), "{name}");
+        let strips = doc.ply.strips.as_ref().unwrap();
+        let degenerate = if name.contains("degenerate") { 4 } else { 0 };
+        assert_eq!(
+            (strips.strips, strips.triangles, strips.degenerate),
+            (if degenerate > 0 { 1 } else { 2 }, 12, degenerate),
+            "{name}"
+        );
+        let mesh = doc.to_mesh().unwrap();
+        assert!(mesh.problems().is_clean(), "{name}");
+        let t = chimesh::topology::report(&mesh);
+        assert!(t.consistently_oriented, "{name}");
+    }
+}
+
+#[test]
+fn faces_come_before_strip_triangles_and_their_properties_are_padded() {
+    let doc = read("tristrips-and-faces.ply");
+    let f = faces(&doc);
+    assert_eq!(f.len(), 15);
+    assert_eq!(
+        f[..3],
+        [
+            vec![8, 9, 13, 12],
+            vec![9, 10, 14, 13],
+            vec![10, 11, 15, 14]
+        ]
+    );
+    assert_eq!(f[3..], GRID_STRIP_TRIANGLES.map(|t| t.to_vec()));
+    let flags = column(&doc, "face", "flags");
+    assert_eq!(
+        flags,
+        &Column::I32([1, 2, 3].into_iter().chain([0; 12]).collect())
+    );
+    let strips = doc.ply.strips.as_ref().unwrap();
+    assert_eq!(
+        (strips.first_face, strips.padded.clone()),
+        (3, vec!["flags".to_string()])
+    );
+    // The per-strip property is kept with the strips, not on a triangle.
+    assert_eq!(strips.rest.properties.len(), 1);
+    assert_eq!(strips.rest.properties[0].name, "material");
+    doc.check().unwrap();
+    assert!(doc.to_mesh().unwrap().problems().is_clean());
+}
+
+#[test]
+fn converting_strips_writes_faces_and_says_so() {
+    let doc = read("tristrips-and-faces.ply");
+    let (bytes, report) = io::to_bytes(&doc, Format::PlyAscii).unwrap();
+    assert_eq!(
+        report.converted,
+        [
+            "element tristrips (2 strips, 12 triangles) -> element face \
+          (face `flags` 0 or empty on its triangles)"
+        ]
+    );
+    assert_eq!(report.dropped, ["tristrips property `material` (uchar)"]);
+    let back = io::read_bytes(&bytes, "back.ply", Some(Format::PlyAscii)).unwrap();
+    assert_eq!(faces(&back), faces(&doc));
+    assert!(back.ply.strips.is_none() && back.ply.element("tristrips").is_none());
+    let (_, report) = io::to_bytes(&read("tristrips-binary-le.ply"), Format::Obj).unwrap();
+    assert_eq!(
+        report.converted,
+        ["element tristrips (2 strips, 12 triangles) -> `f` faces"]
+    );
+    assert!(report.dropped.is_empty(), "{:?}", report.dropped);
+}
+
+/// A strip index past the last vertex: kept like a face index, and placed
+/// at the line of its record (ascii) or the byte where its triangle's
+/// window starts (binary).
+#[test]
+fn an_out_of_range_strip_index_is_placed() {
+    let doc = read("tristrips-index-out-of-range.ply");
+    assert_eq!(
+        doc.out_of_range_corners(),
+        [BadCorner {
+            face: 2,
+            corner: 2,
+            index: 4
+        }]
+    );
+    let bytes = std::fs::read(fixture("tristrips-index-out-of-range.ply")).unwrap();
+    assert_eq!(io::locate_face(&bytes, 2), Some(io::Location::Line(14)));
+    for big in [false, true] {
+        let order = if big { "big" } else { "little" };
+        let mut b = format!(
+            "ply\nformat binary_{order}_endian 1.0\nelement vertex 3\nproperty float x\n\
+             property float y\nproperty float z\nelement tristrips 1\n\
+             property uchar before\nproperty list int int vertex_indices\nend_header\n"
+        )
+        .into_bytes();
+        let header = b.len();
+        b.resize(header + 36, 0);
+        b.push(9);
+        for v in [8i32, 0, 1, 2, -1, 0, 2, 1, 7] {
+            b.extend(if big {
+                v.to_be_bytes()
+            } else {
+                v.to_le_bytes()
+            });
+        }
+        let name = if big { "be.ply" } else { "le.ply" };
+        let doc = io::read_bytes(&b, name, Some(Format::PlyAscii)).unwrap();
+        assert_eq!(faces(&doc), [vec![0, 1, 2], vec![0, 2, 1], vec![1, 2, 7]]);
+        // Triangle 2's window starts at list position 5 (the `2` before `1 7`).
+        let at = header + 36 + 1 + 4 + 5 * 4;
+        assert_eq!(
+            io::locate_face(&b, 2),
+            Some(io::Location::Byte(at)),
+            "{name}"
+        );
+    }
+}

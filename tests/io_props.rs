@@ -183,6 +183,7 @@ fn build(
         ply: PlyTable {
             elements: vec![custom, vertex, face],
             obj_info: vec!["made by proptest".into()],
+            ..PlyTable::default()
         },
         ..Document::default()
     }

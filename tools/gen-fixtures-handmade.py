@@ -38,6 +38,52 @@ def binary_cube(endian, fmt):
     return head.encode() + body
 
 
+def grid(nx, ny):
+    """Vertices of an nx × ny grid in the z = 0 plane, row by row."""
+    return [(i, j, 0) for j in range(ny) for i in range(nx)]
+
+
+def row_strip(nx, j):
+    """The strip over grid row j: counter-clockwise triangles (v_k, v_k+1, v_k+2) even, swapped odd."""
+    return [v for i in range(nx) for v in ((j + 1) * nx + i, j * nx + i)]
+
+
+def tristrips():
+    """Triangle strips over a 4 × 3 grid (12 triangles), in every form the field writes them."""
+    v = grid(4, 3)
+    a, b = row_strip(4, 0), row_strip(4, 1)
+    restarts = a + [-1] + b
+    # Stitched without a restart: repeat A's last and B's first index. The four
+    # degenerate triangles keep the parity, so B starts on an even triangle.
+    stitched = a + [a[-1], b[0]] + b
+    strip_elem = lambda n, extra=(): [("vertex", len(v), ["float x", "float y", "float z"]),
+                                      ("tristrips", 1, ["list int int vertex_indices", *extra])]
+    vtx = "".join(f"{x} {y} {z}\n" for x, y, z in v)
+    put("tristrips-ascii.ply", ply_header("ascii", strip_elem(len(restarts)), ["two strips, a -1 restart"])
+        + vtx + f"{len(restarts)} " + " ".join(map(str, restarts)) + "\n")
+    put("tristrips-degenerate.ply", ply_header("ascii", strip_elem(len(stitched)), ["two strips stitched by degenerate triangles"])
+        + vtx + f"{len(stitched)} " + " ".join(map(str, stitched)) + "\n")
+    for e, fmt in (("<", "binary_little_endian"), (">", "binary_big_endian")):
+        body = b"".join(struct.pack(e + "3f", *p) for p in v)
+        body += struct.pack(e + "i", len(restarts)) + struct.pack(e + f"{len(restarts)}i", *restarts)
+        name = "le" if e == "<" else "be"
+        put(f"tristrips-binary-{name}.ply", ply_header(fmt, strip_elem(len(restarts)), ["two strips, a -1 restart"]).encode() + body)
+    # A 4 × 4 grid: the top row as quads in `face` (with flags), the two rows
+    # below as strips (with a per-strip property no triangle can carry).
+    v = grid(4, 4)
+    quads = [(8 + i, 9 + i, 13 + i, 12 + i) for i in range(3)]
+    put("tristrips-and-faces.ply", ply_header("ascii", [
+        ("vertex", len(v), ["float x", "float y", "float z"]),
+        ("face", len(quads), ["list uchar int vertex_indices", "int flags"]),
+        ("tristrips", 1, ["list int int vertex_indices", "uchar material"])], ["faces first, then strip triangles"])
+        + "".join(f"{x} {y} {z}\n" for x, y, z in v)
+        + "".join("4 " + " ".join(map(str, q)) + f" {k + 1}\n" for k, q in enumerate(quads))
+        + f"{len(restarts)} " + " ".join(map(str, restarts)) + " 7\n")
+    put("tristrips-index-out-of-range.ply", ply_header("ascii", [
+        ("vertex", 4, ["float x", "float y", "float z"]), ("tristrips", 1, ["list int int vertex_indices"])])
+        + "0 0 0\n1 0 0\n0 1 0\n1 1 0\n5 0 1 2 3 4\n")
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     vtx = "\n".join(f"{x} {y} {z}" for x, y, z in CUBE_V)
@@ -79,6 +125,8 @@ def main():
         + "0 0 0 0 0 1\n1 2 3 1 0 0\n")
     put("index-out-of-range.ply", ply_header("ascii", cube_elems[:1] + [("face", 2, ["list uchar int vertex_indices"])])
         + vtx + "\n3 0 1 2\n3 0 7 8\n")
+
+    tristrips()
 
     # --- PLY that must fail, each with one clear error ------------------------------------
     put("err-empty.ply", b"")

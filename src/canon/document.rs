@@ -68,6 +68,18 @@ impl MeshTable {
                 ));
             }
         }
+        // A strip's triangles are faces like any other (a file of strips
+        // equals its conversion to faces); only per-strip properties remain.
+        if let Some(rest) = doc.ply.strips.as_ref().map(|s| &s.rest) {
+            if !rest.properties.is_empty() {
+                table.notes.push(format!(
+                    "element {} ({}) with {}",
+                    rest.name,
+                    rest.count,
+                    property_names(rest)
+                ));
+            }
+        }
         add_obj_columns(&mut table, &doc.obj);
         table
     }

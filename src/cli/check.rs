@@ -29,6 +29,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
 
 /// Prints the counts and the first problem found at the lowest level that has one:
 /// corners out of range, then the mesh build, then invariants, then defects.
+/// A point cloud (vertices, no faces) is clean.
 fn report(out: &mut Stdout, args: &Args, doc: &io::Document) -> Result<ExitCode, CliError> {
     let name = args.file.display();
     writeln!(
@@ -38,6 +39,16 @@ fn report(out: &mut Stdout, args: &Args, doc: &io::Document) -> Result<ExitCode,
         doc.faces.len(),
         doc.faces.n_corners()
     )?;
+    if doc.faces.is_empty() && !doc.positions.is_empty() {
+        // Scans without connectivity are data, not a mesh whose every
+        // vertex is unreferenced.
+        writeln!(
+            out,
+            "point cloud: {} vertices, no faces",
+            doc.positions.len()
+        )?;
+        return Ok(ExitCode::SUCCESS);
+    }
     let bad = doc.out_of_range_corners();
     if !bad.is_empty() {
         let ids = bad

@@ -51,6 +51,9 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         doc = io::triangulate(&doc).map_err(|e| io::placed(&args.input, e))?;
     }
     let report = io::write(&args.output, &doc, format)?;
+    if !report.converted.is_empty() {
+        stderr_line(format_args!("converted: {}", report.converted.join(", ")));
+    }
     if !report.dropped.is_empty() {
         stderr_line(format_args!("dropped: {}", report.dropped.join(", ")));
     }

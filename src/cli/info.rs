@@ -66,7 +66,7 @@ pub fn table(file: &str, r: &TopologyReport) -> String {
         ("consistently oriented", yes_no(r.consistently_oriented)),
         ("genus", opt(r.genus.map(|g| g.to_string()))),
         ("crosscaps", opt(r.crosscaps.map(|k| k.to_string()))),
-        ("surface", opt(r.surface.as_ref().map(|s| s.join(", ")))),
+        ("surface", surface(r)),
         ("Betti numbers over Z/2", triple(r.betti_z2)),
         ("Betti numbers over Q", triple(r.betti_q)),
         ("Betti numbers over Z/3", triple(r.betti_z3)),
@@ -84,6 +84,17 @@ pub fn table(file: &str, r: &TopologyReport) -> String {
     rows.iter()
         .map(|(k, v)| format!("{k:<width$}  {v}\n"))
         .collect()
+}
+
+/// The surface names, or what a file without faces is.
+fn surface(r: &TopologyReport) -> String {
+    match &r.surface {
+        _ if r.faces == 0 && r.vertices > 0 => {
+            format!("point cloud ({} vertices, no faces)", r.vertices)
+        }
+        Some(s) => s.join(", "),
+        None => "-".to_string(),
+    }
 }
 
 fn method(m: HomologyMethod) -> &'static str {

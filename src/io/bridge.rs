@@ -96,6 +96,26 @@ pub(crate) fn obj_data(doc: &Document) -> (Cow<'_, ObjData>, Vec<String>) {
     (Cow::Owned(obj), dropped)
 }
 
+/// The `tristrips` element a reader decoded, as written to `target`
+/// (`element face`, `` `f` faces``): its triangles are faces now, which is no
+/// loss; its other per-strip properties have nowhere to go.
+pub(crate) fn strips_report(
+    doc: &Document,
+    target: &str,
+    dropped: &mut Vec<String>,
+) -> Vec<String> {
+    let Some(s) = &doc.ply.strips else {
+        return Vec::new();
+    };
+    dropped.extend(s.rest.properties.iter().map(|p| describe(&s.rest.name, p)));
+    let mut line = format!("{} -> {target}", s.describe());
+    if !s.padded.is_empty() && target == "element face" {
+        let names: Vec<String> = s.padded.iter().map(|n| format!("`{n}`")).collect();
+        line += &format!(" (face {} 0 or empty on its triangles)", names.join(", "));
+    }
+    vec![line]
+}
+
 fn describe(element: &str, p: &PlyProperty) -> String {
     let ty = match p.kind {
         PropertyKind::Scalar(t) => t.as_str().to_string(),

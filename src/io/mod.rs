@@ -82,9 +82,12 @@ impl Format {
 
 /// What a write could not carry into the target format, by name
 /// (e.g. "vertex property `quality` (float)"); empty when nothing was lost.
+/// `converted` names what was carried in another form without loss (PLY
+/// `tristrips` written as faces).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct WriteReport {
     pub dropped: Vec<String>,
+    pub converted: Vec<String>,
 }
 
 /// Reads a PLY or OBJ file: the format from the extension, else from the
@@ -216,13 +219,18 @@ fn to_bytes_named(
                     "{empty} faces without corners (an OBJ face needs at least one vertex)"
                 ));
             }
-            return Ok((obj::write_obj(doc, &obj), WriteReport { dropped }));
+            let converted = bridge::strips_report(doc, "`f` faces", &mut dropped);
+            return Ok((
+                obj::write_obj(doc, &obj),
+                WriteReport { dropped, converted },
+            ));
         }
     };
-    let (table, dropped) = bridge::ply_table(doc);
+    let (table, mut dropped) = bridge::ply_table(doc);
+    let converted = bridge::strips_report(doc, "element face", &mut dropped);
     Ok((
         ply::write_ply(doc, &table, encoding, name)?,
-        WriteReport { dropped },
+        WriteReport { dropped, converted },
     ))
 }
 

@@ -9,11 +9,13 @@ mod column;
 mod header;
 mod locate;
 mod read;
+mod strips;
 mod write;
 
 pub use column::{Column, Scalar, TypeName};
 pub(crate) use locate::locate_face;
 pub(crate) use read::read_ply;
+pub use strips::Strips;
 pub(crate) use write::{complete_table, write_ply};
 
 /// A property's declared type.
@@ -77,6 +79,8 @@ impl PlyElement {
 pub struct PlyTable {
     pub elements: Vec<PlyElement>,
     pub obj_info: Vec<String>,
+    /// The `tristrips` element, decoded into triangles of the face list.
+    pub strips: Option<Strips>,
 }
 
 impl PlyTable {
@@ -87,7 +91,7 @@ impl PlyTable {
         self.elements.iter_mut().find(|e| e.name == name)
     }
     pub fn is_empty(&self) -> bool {
-        self.elements.is_empty() && self.obj_info.is_empty()
+        self.elements.is_empty() && self.obj_info.is_empty() && self.strips.is_none()
     }
 }
 

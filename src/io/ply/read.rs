@@ -13,6 +13,7 @@ use glam::DVec3;
 
 use super::column::{Column, Scalar, TypeName};
 use super::header::{parse_header, ElementDecl, Header};
+use super::strips;
 use super::{Encoding, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind};
 use crate::huge;
 use crate::io::error::{excerpt, IoError, Location};
@@ -22,6 +23,21 @@ use crate::FaceList;
 
 /// Parses a whole PLY file.
 pub(crate) fn read_ply(bytes: &[u8], file: &str) -> Result<Document, IoError> {
+    let (body, header, elements) = read_body(bytes, file)?;
+    body.finish(header, elements)
+}
+
+/// The elements of a PLY file as stored, before strips are decoded (for
+/// finding an error's place again).
+pub(crate) fn read_elements(bytes: &[u8]) -> Option<(Vec<PlyElement>, usize)> {
+    let (body, _, elements) = read_body(bytes, "").ok()?;
+    Some((elements, body.offsets.len() - 1))
+}
+
+fn read_body<'a>(
+    bytes: &'a [u8],
+    file: &'a str,
+) -> Result<(Body<'a>, Header, Vec<PlyElement>), IoError> {
     let header = parse_header(bytes, file)?;
     let mut body = Body {
         bytes,
@@ -41,7 +57,7 @@ pub(crate) fn read_ply(bytes: &[u8], file: &str) -> Result<Document, IoError> {
             _ => body.binary_element(decl, &roles)?,
         });
     }
-    body.finish(header, elements)
+    Ok((body, header, elements))
 }
 
 /// What each declared property of an element becomes.
@@ -181,7 +197,13 @@ impl<'a> Body<'a> {
         }
     }
 
-    fn finish(self, header: Header, elements: Vec<PlyElement>) -> Result<Document, IoError> {
+    fn finish(
+        mut self,
+        header: Header,
+        mut elements: Vec<PlyElement>,
+    ) -> Result<Document, IoError> {
+        let face = elements.iter().position(PlyElement::holds_faces);
+        let strips = strips::decode(&mut elements, face, &mut self.offsets, &mut self.indices);
         let mut warnings = Vec::new();
         let trailing = &self.bytes[self.pos..];
         let ignorable =
@@ -207,6 +229,7 @@ impl<'a> Body<'a> {
             ply: PlyTable {
                 elements,
                 obj_info: header.obj_info,
+                strips,
             },
             warnings,
             ..Document::default()
