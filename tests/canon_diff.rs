@@ -150,8 +150,11 @@ proptest::proptest! {
         let _ = canon::document_text(&doc, canon::DEFAULT_PRECISION);
         let t = MeshTable::from_document(&doc);
         for tol in [0.0, 1e-9] {
-            let r = canon::diff(&t, &t, &DiffOptions { tol, ..DiffOptions::default() });
+            let options = DiffOptions { tol, ..DiffOptions::default() };
+            let r = canon::diff(&t, &t, &options);
             proptest::prop_assert!(r.same, "{text}\n{r:?}");
+            let r = canon::diff_documents(&doc, &doc, &options);
+            proptest::prop_assert!(r.same, "semantic: {text}\n{r:?}");
         }
     }
 }
@@ -186,4 +189,115 @@ fn triangulating_a_large_star_polygon_through_the_cli() {
     ]);
     let doc = io::read(&output).unwrap();
     assert_eq!(doc.faces.len(), n - 2);
+}
+
+/// Every readable fixture converted PLY → OBJ or OBJ → PLY by chimesh
+/// equals the original under `diff` wherever the conversion named nothing
+/// under `dropped:`: normals, colours and texture coordinates are compared
+/// by meaning, not by how each format stores them.
+#[test]
+fn a_conversion_that_drops_nothing_diffs_equal() {
+    let dir = tempfile::tempdir().unwrap();
+    let fixtures = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/io");
+    let mut names: Vec<_> = std::fs::read_dir(&fixtures)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .filter(|n| n.ends_with(".ply") || n.ends_with(".obj"))
+        .collect();
+    names.sort();
+    let mut compared = Vec::new();
+    for name in &names {
+        let target = if name.ends_with(".ply") { "obj" } else { "ply" };
+        let input = fixtures.join(name);
+        let output = dir.path().join(format!("{name}.{target}"));
+        let (input, output) = (input.to_str().unwrap(), output.to_str().unwrap());
+        let convert = chimesh(&["convert", input, output]);
+        if convert.status.code() != Some(0) {
+            continue;
+        }
+        if stderr(&convert).lines().any(|l| l.starts_with("dropped:")) {
+            continue;
+        }
+        let d = chimesh(&["diff", input, output]);
+        assert_eq!(
+            d.status.code(),
+            Some(0),
+            "{name} -> {target}:\n{}",
+            common::stdout(&d)
+        );
+        compared.push(name.as_str());
+    }
+    for expected in [
+        "meshlab-torus-normals.obj",
+        "openmesh-torus-normals-colors-binary.ply",
+        "binary-le-cube.ply",
+        "uv-seam-cube.obj",
+        "tristrips-ascii.ply",
+    ] {
+        assert!(
+            compared.contains(&expected),
+            "{expected} not compared: {compared:?}"
+        );
+    }
+}
+
+fn doc(name: &str, text: &str) -> io::Document {
+    io::read_bytes(text.as_bytes(), name, None)
+        .or_else(|_| io::read_bytes(text.as_bytes(), name, Some(io::Format::Obj)))
+        .unwrap()
+}
+
+const PLY_TRIANGLE: &str = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n\
+    property float y\nproperty float z\nproperty float nx\nproperty float ny\nproperty float nz\n\
+    property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float u\nproperty float v\n\
+    element face 1\nproperty list uchar int vertex_indices\nend_header\n\
+    0 0 0 0 0 1 10 20 30 0 0\n1 0 0 0 0 1 255 0 0 1 0\n0 1 0 0 0 1 0 0 255 0 1\n3 0 1 2\n";
+
+/// Another tool's OBJ of the same triangle: colours to six digits, `vn`
+/// and `vt` per corner, vertices in another order.
+const OBJ_TRIANGLE: &str = "v 1 0 0 1 0 0\nv 0 0 0 0.039216 0.078431 0.117647\n\
+    v 0 1 0 0 0 1\nvt 1 0\nvt 0 0\nvt 0 1\nvn 0 0 1\nf 2/2/1 1/1/1 3/3/1\n";
+
+#[test]
+fn normals_colours_and_texcoords_compare_across_formats() {
+    let (a, b) = (doc("a.ply", PLY_TRIANGLE), doc("b.obj", OBJ_TRIANGLE));
+    let r = canon::diff_documents(&a, &b, &DiffOptions::default());
+    assert!(r.same, "{r:?}");
+    // Off by more than a uchar step: a difference, named by meaning.
+    let off = OBJ_TRIANGLE.replace("0.039216", "0.05");
+    let r = canon::diff_documents(&a, &doc("c.obj", &off), &DiffOptions::default());
+    assert_eq!(r.property_differences.len(), 1, "{r:?}");
+    assert!(
+        r.property_differences[0].starts_with("vertex property `color`"),
+        "{r:?}"
+    );
+    // What only one side has is still reported.
+    let plain = "v 1 0 0\nv 0 0 0\nv 0 1 0\nf 2 1 3\n";
+    let r = canon::diff_documents(&a, &doc("d.obj", plain), &DiffOptions::default());
+    assert_eq!(
+        r.properties_only_in_a,
+        [
+            "vertex property `normal` (xyz)",
+            "vertex property `color` (rgb)",
+            "vertex property `texcoord` (uv)"
+        ]
+    );
+}
+
+/// A seam: OBJ texture coordinates that differ between the corners of a
+/// vertex are compared per corner with the other side's per-vertex ones
+/// spread to its corners.
+#[test]
+fn per_corner_values_are_compared_with_per_vertex_ones_corner_by_corner() {
+    let quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+    let seam =
+        format!("{quad}vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 9 9\nf 1/1 2/2 3/3\nf 1/5 3/3 4/4\n");
+    let same = format!("{quad}vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n");
+    let (a, b) = (doc("seam.obj", &seam), doc("same.obj", &same));
+    let r = canon::diff_documents(&a, &b, &DiffOptions::default());
+    assert_eq!(r.property_differences.len(), 1, "{r:?}");
+    assert!(
+        r.property_differences[0].starts_with("corner property `texcoord`: 1 values differ"),
+        "{r:?}"
+    );
 }

@@ -8,7 +8,9 @@ use glam::DVec3;
 use serde::Serialize;
 
 use super::order::{min_rotation, rotated};
+use super::semantic::{align, SemanticView};
 use super::{canonicalize, Column, MeshTable};
+use crate::io::Document;
 
 /// How [`diff`] compares.
 #[derive(Clone, Copy, Debug)]
@@ -58,6 +60,16 @@ pub struct DiffReport {
     pub properties_only_in_a: Vec<String>,
     pub properties_only_in_b: Vec<String>,
     pub property_differences: Vec<String>,
+}
+
+/// Compares two read files by what they mean: normals, colours and texture
+/// coordinates through their [`SemanticView`]s, aligned (per corner where
+/// one side is per corner, colours at the coarser resolution), everything
+/// else as `canon` prints it.
+pub fn diff_documents(a: &Document, b: &Document, options: &DiffOptions) -> DiffReport {
+    let (mut va, mut vb) = (SemanticView::of(a), SemanticView::of(b));
+    align(&mut va, &mut vb);
+    diff(&va.table, &vb.table, options)
 }
 
 /// Compares `a` and `b`; see [`DiffReport`].

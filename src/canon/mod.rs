@@ -12,16 +12,20 @@
 //! 3. per-element properties travel with their elements.
 //!
 //! [`canonical_text`] prints that form; [`diff`] matches two meshes
-//! element by element and says what differs.
+//! element by element and says what differs. [`diff_documents`] compares two
+//! read files through their [`SemanticView`]s, so that a normal, colour or
+//! texture coordinate is the same whichever format carried it.
 
 mod diff;
 mod document;
 mod order;
+mod semantic;
 mod text;
 
-pub use diff::{diff, DiffOptions, DiffReport, VertexMismatch};
+pub use diff::{diff, diff_documents, DiffOptions, DiffReport, VertexMismatch};
 pub use document::document_text;
 pub use order::{canonicalize, Canonical};
+pub use semantic::{align, Meaning, PlyNames, SemanticView, SEMANTICS};
 pub use text::canonical_text;
 
 use glam::DVec3;

@@ -1,7 +1,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use chimesh::canon::{self, DiffOptions, DiffReport, MeshTable};
+use chimesh::canon::{self, DiffOptions, DiffReport};
 use chimesh::io;
 
 use super::{CliError, Stdout};
@@ -26,9 +26,8 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
             code: 2,
         });
     }
-    let a = MeshTable::from_document(&io::read(&args.a)?);
-    let b = MeshTable::from_document(&io::read(&args.b)?);
-    let report = canon::diff(
+    let (a, b) = (io::read(&args.a)?, io::read(&args.b)?);
+    let report = canon::diff_documents(
         &a,
         &b,
         &DiffOptions {

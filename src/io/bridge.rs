@@ -138,14 +138,35 @@ fn columns<'a, const N: usize>(e: &'a PlyElement, names: [&str; N]) -> Option<[&
 
 // ------------------------------------------------------------- PLY → OBJ
 
+/// How many of `n` vertices no face corner uses: OBJ attaches `vn` and
+/// `vt` to corners, so their normals or texture coordinates cannot be carried.
+fn unused_vertices(doc: &Document) -> usize {
+    let mut used = vec![false; doc.positions.len()];
+    for &v in doc.faces.indices() {
+        if let Some(u) = used.get_mut(v as usize) {
+            *u = true;
+        }
+    }
+    used.iter().filter(|&&u| !u).count()
+}
+
 fn vertex_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mut Vec<String>) {
     let mut used: Vec<&str> = Vec::new();
+    let unused = unused_vertices(doc);
+    let mut unattached = |what: &str| {
+        if unused > 0 {
+            dropped.push(format!(
+                "{what} of {unused} vertices no face uses (OBJ keeps them per face corner)"
+            ));
+        }
+    };
     if let (Some(c), true) = (columns(e, ["nx", "ny", "nz"]), obj.normals.is_empty()) {
         obj.normals = (0..c[0].len())
             .map(|i| DVec3::new(c[0].get_f64(i), c[1].get_f64(i), c[2].get_f64(i)))
             .collect();
         obj.corner_normals = doc.faces.indices().to_vec();
         used.extend(["nx", "ny", "nz"]);
+        unattached("normals");
     }
     if let (Some(c), true) = (columns(e, ["red", "green", "blue"]), obj.colors.is_empty()) {
         let scale = |col: &Column| match col.scalar() {
@@ -169,6 +190,7 @@ fn vertex_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mu
                 .collect();
             obj.corner_texcoords = doc.faces.indices().to_vec();
             used.extend(names);
+            unattached("texture coordinates");
         }
     }
     for p in &e.properties {
@@ -337,6 +359,16 @@ fn per_vertex<T: PartialEq + Copy>(
     }
 }
 
+/// Names the vertices that get `zero` in PLY for lack of a value in OBJ.
+fn absent<T>(per: &[Option<T>], what: &str, zero: &str, dropped: &mut Vec<String>) {
+    let none = per.iter().filter(|v| v.is_none()).count();
+    if none > 0 {
+        dropped.push(format!(
+            "the absence of {what} on {none} vertices (written as {zero})"
+        ));
+    }
+}
+
 fn normals_to_ply(vertex: &mut PlyElement, doc: &Document, dropped: &mut Vec<String>) {
     let obj = &doc.obj;
     if obj.corner_normals.is_empty() {
@@ -350,6 +382,7 @@ fn normals_to_ply(vertex: &mut PlyElement, doc: &Document, dropped: &mut Vec<Str
     }
     match per_vertex(&obj.corner_normals, &obj.normals, &doc.faces, doc.positions.len()) {
         Ok(normals) => {
+            absent(&normals, "a normal", "0 0 0", dropped);
             let axis = |k: usize| normals.iter().map(move |n| n.map_or(0.0, |n| n[k]));
             let columns = (0..3).map(|k| float_column(axis(k))).collect();
             add_columns(vertex, &["nx", "ny", "nz"], columns, "`vn` normals", dropped);
@@ -377,6 +410,7 @@ fn texcoords_to_ply(table: &mut PlyTable, vi: usize, doc: &Document, dropped: &m
     let uv: Vec<[f64; 2]> = obj.texcoords.iter().map(|t| [t.uvw[0], t.uvw[1]]).collect();
     match per_vertex(&obj.corner_texcoords, &uv, &doc.faces, doc.positions.len()) {
         Ok(per) => {
+            absent(&per, "a texture coordinate", "0 0", dropped);
             let channel = |k: usize| per.iter().map(move |t| t.map_or(0.0, |t| t[k]));
             let columns = (0..2).map(|k| float_column(channel(k))).collect();
             add_columns(

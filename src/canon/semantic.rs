@@ -1,0 +1,345 @@
+//! What a document's columns *mean*, whatever format stored them: the view
+//! `diff` compares through, so that a normal carried from PLY `nx ny nz` to
+//! OBJ `vn` is the same normal. [`SEMANTICS`] is the one table of which PLY
+//! properties hold which meaning; OBJ's `vn`, `vt` and `v … r g b` map to
+//! the same three. Values are put in one representation: normals and
+//! texture coordinates as their f64 values, colours as fractions of full
+//! intensity (uchar / 255, ushort / 65535, floats as they are), compared at
+//! the resolution of the coarser side. Everything else stays the column
+//! `canon` prints. (A later format-neutral attribute layer for STL/OFF can
+//! grow from this table.)
+
+use super::text::float_text;
+use super::{Column, MeshTable};
+use crate::io::obj::{ObjData, NO_INDEX};
+use crate::io::ply::{Column as Values, PlyElement, PropertyData, Scalar};
+use crate::io::Document;
+use crate::FaceList;
+
+/// A meaning a column can have.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Meaning {
+    Normal,
+    Color,
+    Texcoord,
+}
+
+impl Meaning {
+    pub fn name(self) -> &'static str {
+        match self {
+            Meaning::Normal => "normal",
+            Meaning::Color => "color",
+            Meaning::Texcoord => "texcoord",
+        }
+    }
+}
+
+/// Where PLY stores a meaning: vertex property groups, most specific
+/// first (RGBA before RGB), and a per-corner face list.
+#[derive(Clone, Copy, Debug)]
+pub struct PlyNames {
+    pub meaning: Meaning,
+    pub vertex: &'static [&'static [&'static str]],
+    pub corner_list: Option<&'static str>,
+}
+
+/// The one table of meanings and the PLY names that hold them.
+pub const SEMANTICS: [PlyNames; 3] = [
+    PlyNames {
+        meaning: Meaning::Normal,
+        vertex: &[&["nx", "ny", "nz"]],
+        corner_list: None,
+    },
+    PlyNames {
+        meaning: Meaning::Color,
+        vertex: &[
+            &["red", "green", "blue", "alpha"],
+            &["red", "green", "blue"],
+        ],
+        corner_list: None,
+    },
+    PlyNames {
+        meaning: Meaning::Texcoord,
+        vertex: &[&["texture_u", "texture_v"], &["u", "v"], &["s", "t"]],
+        corner_list: Some("texcoord"),
+    },
+];
+
+/// A document as `diff` sees it: semantic columns in place of the stored
+/// ones they came from, and the colour resolution of each side.
+#[derive(Clone, Debug)]
+pub struct SemanticView {
+    pub table: MeshTable,
+    /// Steps per unit of the colour channels (255 for uchar), `None` for floats.
+    pub color_steps: Option<f64>,
+}
+
+impl SemanticView {
+    pub fn of(doc: &Document) -> SemanticView {
+        let mut view = SemanticView {
+            table: MeshTable::from_document(doc),
+            color_steps: None,
+        };
+        let vertex = doc.ply.elements.iter().find(|e| e.holds_positions());
+        if let Some(e) = vertex {
+            view.ply_vertex(e);
+        }
+        if let Some(e) = doc.ply.elements.iter().find(|e| e.holds_faces()) {
+            ply_corners(&mut view.table, e, &doc.faces);
+        }
+        obj_semantics(&mut view.table, &doc.obj, &doc.faces);
+        view
+    }
+
+    /// Each meaning's first complete group of scalar vertex properties
+    /// becomes one column in place of the group's own.
+    fn ply_vertex(&mut self, e: &PlyElement) {
+        for PlyNames {
+            meaning, vertex, ..
+        } in SEMANTICS
+        {
+            let found = vertex.iter().find_map(|g| scalars(e, g).map(|c| (*g, c)));
+            let Some((names, cols)) = found else { continue };
+            let scale = match meaning {
+                Meaning::Color => color_scale(cols[0].scalar()),
+                _ => 1.0,
+            };
+            if meaning == Meaning::Color && scale > 1.0 {
+                self.color_steps = Some(scale);
+            }
+            let values = (0..cols[0].len())
+                .map(|i| join(cols.iter().map(|c| c.get_f64(i) / scale)))
+                .collect();
+            let t = &mut self.table;
+            t.vertex_columns
+                .retain(|c| !names.contains(&c.name.as_str()));
+            t.vertex_columns
+                .push(semantic(meaning, names.len(), values));
+        }
+    }
+}
+
+fn color_scale(s: Scalar) -> f64 {
+    match s {
+        Scalar::F32 | Scalar::F64 => 1.0,
+        Scalar::U16 => 65535.0,
+        _ => 255.0,
+    }
+}
+
+/// The scalar columns named `names`, if the element has all of them.
+fn scalars<'a>(e: &'a PlyElement, names: &[&str]) -> Option<Vec<&'a Values>> {
+    names
+        .iter()
+        .map(|n| match e.property(n).map(|p| &p.data) {
+            Some(PropertyData::Scalar(c)) => Some(c),
+            _ => None,
+        })
+        .collect()
+}
+
+fn join(values: impl Iterator<Item = f64>) -> String {
+    values.map(float_text).collect::<Vec<_>>().join(" ")
+}
+
+/// A semantic column: its type says what it is and how many channels,
+/// never how a format stored it.
+fn semantic(meaning: Meaning, channels: usize, values: Vec<String>) -> Column {
+    let type_name = match (meaning, channels) {
+        (Meaning::Normal, _) => "xyz",
+        (Meaning::Color, 4) => "rgba",
+        (Meaning::Color, _) => "rgb",
+        (Meaning::Texcoord, _) => "uv",
+    };
+    Column {
+        name: meaning.name().into(),
+        type_name: type_name.into(),
+        values,
+    }
+}
+
+/// MeshLab's per-corner face list (u v per corner, or an empty list) as
+/// a corner column.
+fn ply_corners(table: &mut MeshTable, e: &PlyElement, faces: &FaceList) {
+    for PlyNames {
+        meaning,
+        corner_list,
+        ..
+    } in SEMANTICS
+    {
+        let Some(p) = corner_list.and_then(|name| e.property(name)) else {
+            continue;
+        };
+        let PropertyData::List { offsets, values } = &p.data else {
+            continue;
+        };
+        let fits = offsets.len() == faces.len() + 1
+            && faces.iter().zip(offsets.windows(2)).all(|(f, w)| {
+                let n = (w[1] - w[0]) as usize;
+                n == 0 || n == 2 * f.len()
+            });
+        if !fits {
+            continue;
+        }
+        let mut corner = Vec::with_capacity(faces.n_corners());
+        for (f, w) in faces.iter().zip(offsets.windows(2)) {
+            for k in 0..f.len() {
+                corner.push(if w[0] == w[1] {
+                    "-".to_string()
+                } else {
+                    let at = w[0] as usize + 2 * k;
+                    join([values.get_f64(at), values.get_f64(at + 1)].into_iter())
+                });
+            }
+        }
+        table.face_columns.retain(|c| c.name != p.name);
+        table.corner_columns.push(semantic(meaning, 2, corner));
+    }
+}
+
+/// The value text of a `vn` or `vt` by its index.
+type ValueOf<'a> = &'a dyn Fn(u32) -> Option<String>;
+
+/// OBJ colours, and `vn` / `vt` per vertex where every corner of a vertex
+/// agrees (per corner otherwise), in place of `canon`'s OBJ columns.
+fn obj_semantics(table: &mut MeshTable, obj: &ObjData, faces: &FaceList) {
+    let n = table.positions.len();
+    if obj.colors.iter().any(Option::is_some) {
+        table.vertex_columns.retain(|c| c.type_name != "obj rgb");
+        let mut values: Vec<String> = obj
+            .colors
+            .iter()
+            .map(|c| c.map_or_else(|| "-".into(), |c| join(c.into_iter())))
+            .collect();
+        values.resize(n, "-".into());
+        table
+            .vertex_columns
+            .push(semantic(Meaning::Color, 3, values));
+    }
+    let normals = |r: u32| {
+        obj.normals
+            .get(r as usize)
+            .map(|v| join(v.to_array().into_iter()))
+    };
+    let texcoords = |r: u32| {
+        obj.texcoords
+            .get(r as usize)
+            .map(|t| join(t.uvw[..2].iter().copied()))
+    };
+    let corner: [(Meaning, &str, &[u32], ValueOf<'_>); 2] = [
+        (Meaning::Normal, "obj normal", &obj.corner_normals, &normals),
+        (
+            Meaning::Texcoord,
+            "obj texcoord",
+            &obj.corner_texcoords,
+            &texcoords,
+        ),
+    ];
+    for (meaning, stored, refs, value) in corner {
+        if refs.is_empty() {
+            continue;
+        }
+        table.corner_columns.retain(|c| c.type_name != stored);
+        let values: Vec<String> = refs
+            .iter()
+            .map(|&r| match r {
+                NO_INDEX => "-".into(),
+                r => value(r).unwrap_or_else(|| format!("#{r}?")),
+            })
+            .collect();
+        let channels = if meaning == Meaning::Normal { 3 } else { 2 };
+        match per_vertex(faces, &values, n) {
+            Some(v) => table.vertex_columns.push(semantic(meaning, channels, v)),
+            None => table
+                .corner_columns
+                .push(semantic(meaning, channels, values)),
+        }
+    }
+}
+
+/// One value per vertex from per-corner values when no two corners of a
+/// vertex disagree (corners without a value, `-`, say nothing).
+fn per_vertex(faces: &FaceList, corner: &[String], n: usize) -> Option<Vec<String>> {
+    let mut out: Vec<Option<&String>> = vec![None; n];
+    for (&v, value) in faces.indices().iter().zip(corner) {
+        let slot = out.get_mut(v as usize)?;
+        match slot {
+            _ if value == "-" => {}
+            None => *slot = Some(value),
+            Some(old) if *old != value => return None,
+            Some(_) => {}
+        }
+    }
+    Some(
+        out.into_iter()
+            .map(|v| v.map_or_else(|| "-".into(), Clone::clone))
+            .collect(),
+    )
+}
+
+/// Makes two views comparable: a meaning per vertex on one side and per
+/// corner on the other is compared per corner; colours at the resolution
+/// of the coarser side (an OBJ fraction against a PLY uchar: to 1/255).
+pub fn align(a: &mut SemanticView, b: &mut SemanticView) {
+    for names in SEMANTICS {
+        let name = names.meaning.name();
+        spread_to_corners(&mut a.table, &b.table, name);
+        spread_to_corners(&mut b.table, &a.table, name);
+    }
+    let steps = match (a.color_steps, b.color_steps) {
+        (Some(x), Some(y)) => Some(x.min(y)),
+        (x, y) => x.or(y),
+    };
+    if let Some(steps) = steps {
+        quantize_colors(&mut a.table, steps);
+        quantize_colors(&mut b.table, steps);
+    }
+}
+
+/// Turns `t`'s vertex column `name` into a corner column if `other` holds
+/// `name` per corner only.
+fn spread_to_corners(t: &mut MeshTable, other: &MeshTable, name: &str) {
+    let per_corner = |x: &MeshTable| x.corner_columns.iter().any(|c| c.name == name);
+    let per_vertex = |x: &MeshTable| x.vertex_columns.iter().any(|c| c.name == name);
+    let only_per_vertex = |x: &MeshTable| per_vertex(x) && !per_corner(x);
+    let only_per_corner = |x: &MeshTable| per_corner(x) && !per_vertex(x);
+    if !only_per_vertex(t) || !only_per_corner(other) {
+        return;
+    }
+    let Some(k) = t.vertex_columns.iter().position(|c| c.name == name) else {
+        return;
+    };
+    let column = t.vertex_columns.remove(k);
+    let values = t
+        .faces
+        .indices()
+        .iter()
+        .map(|&v| {
+            column
+                .values
+                .get(v as usize)
+                .cloned()
+                .unwrap_or_else(|| "-".into())
+        })
+        .collect();
+    t.corner_columns.push(Column { values, ..column });
+}
+
+/// Colour channels as whole steps of `steps` per unit.
+fn quantize_colors(t: &mut MeshTable, steps: f64) {
+    for c in t.vertex_columns.iter_mut().filter(|c| c.name == "color") {
+        for v in &mut c.values {
+            let q: Option<Vec<String>> = v
+                .split(' ')
+                .map(|x| {
+                    x.parse::<f64>()
+                        .ok()
+                        .map(|x| float_text((x * steps).round()))
+                })
+                .collect();
+            if let Some(q) = q {
+                *v = q.join(" ");
+            }
+        }
+    }
+}
