@@ -16,6 +16,7 @@ KNOWN = [
     ("corner-forms.obj", "openmesh", "*", "OpenMesh refuses inconsistently wound faces ('complex edge') and re-adds them on duplicated vertices"),
     ("cube-quads-colors.ply", "meshlab", "*", "MeshLab takes a face property named `flags` as its own face flags (odd values mark faces deleted)"),
     ("list-counts-ushort-uint.ply", "*", "*", "OpenMesh and MeshLab reject `uint`/`ushort` list counts (chimesh accepts them)"),
+    ("tristrips-and-faces.ply", "meshlab", "*", "MeshLab takes a face property named `flags` as its own face flags (odd values mark faces deleted)"),
     ("uv-seam-cube.obj", "*", "ply*", "a UV seam on quads is written as a per-corner `texcoord` face list of 8 values; both peers expect 6 (triangles)"),
 ]
 
@@ -107,7 +108,7 @@ def compare(ref, got, tool, exact_faces):
 
 def main():
     names = sorted(n for n in os.listdir(FIXTURES)
-                   if n.endswith((".ply", ".obj")) and not n.startswith("err-") and n != "index-out-of-range.ply")
+                   if n.endswith((".ply", ".obj")) and not n.startswith("err-") and not n.endswith("index-out-of-range.ply"))
     failures, checked, excused = 0, 0, 0
     with tempfile.TemporaryDirectory() as tmp:
         for name in names:
