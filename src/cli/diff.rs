@@ -1,6 +1,6 @@
 use std::process::ExitCode;
 
-use chimesh::canon::{self, DiffOptions, DiffReport, MeshTable};
+use chimesh::canon::{self, DiffOptions, DiffReport};
 use chimesh::io::Input;
 
 use super::{json_with_warnings, CliError, ReadArgs, Stdout};
@@ -45,11 +45,9 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         side.read(input)
     };
     let (doc_a, doc_b) = (read(&args.a)?, read(&args.b)?);
-    let a = MeshTable::from_document(&doc_a);
-    let b = MeshTable::from_document(&doc_b);
-    let report = canon::diff(
-        &a,
-        &b,
+    let report = canon::diff_documents(
+        &doc_a,
+        &doc_b,
         &DiffOptions {
             tol: args.tol,
             ..DiffOptions::default()

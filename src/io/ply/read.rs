@@ -13,6 +13,7 @@ use glam::DVec3;
 
 use super::column::{Column, Scalar, TypeName};
 use super::header::{parse_header, ElementDecl, Header};
+use super::strips;
 use super::{Encoding, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind};
 use crate::huge;
 use crate::io::error::{excerpt, IoError, Location};
@@ -36,7 +37,24 @@ pub(crate) fn read_ply_with(
     let mut quirks = Quirks::new(file, options);
     let converted = lone_cr_lines(bytes, file, &mut quirks)?;
     let bytes = converted.as_deref().unwrap_or(bytes);
-    let header = parse_header(bytes, file, &mut quirks)?;
+    let (body, header, elements) = read_body(bytes, file, &mut quirks)?;
+    body.finish(header, elements, quirks)
+}
+
+/// The elements of a PLY file as stored, before strips are decoded (for
+/// finding an error's place again).
+pub(crate) fn read_elements(bytes: &[u8]) -> Option<(Vec<PlyElement>, usize)> {
+    let mut quirks = Quirks::new("", &ReadOptions::default());
+    let (body, _, elements) = read_body(bytes, "", &mut quirks).ok()?;
+    Some((elements, body.offsets.len() - 1))
+}
+
+fn read_body<'a>(
+    bytes: &'a [u8],
+    file: &'a str,
+    quirks: &mut Quirks,
+) -> Result<(Body<'a>, Header, Vec<PlyElement>), IoError> {
+    let header = parse_header(bytes, file, quirks)?;
     let mut body = Body {
         bytes,
         pos: header.body_start,
@@ -55,7 +73,7 @@ pub(crate) fn read_ply_with(
             _ => body.binary_element(decl, &roles)?,
         });
     }
-    body.finish(header, elements, quirks)
+    Ok((body, header, elements))
 }
 
 /// A file whose lines end in a lone CR (`ply\rformat …`), with those CRs
@@ -242,11 +260,13 @@ impl<'a> Body<'a> {
     }
 
     fn finish(
-        self,
+        mut self,
         header: Header,
-        elements: Vec<PlyElement>,
+        mut elements: Vec<PlyElement>,
         mut quirks: Quirks,
     ) -> Result<Document, IoError> {
+        let face = elements.iter().position(PlyElement::holds_faces);
+        let strips = strips::decode(&mut elements, face, &mut self.offsets, &mut self.indices);
         let trailing = &self.bytes[self.pos..];
         let ignorable =
             header.encoding == Encoding::Ascii && trailing.iter().all(u8::is_ascii_whitespace);
@@ -269,6 +289,7 @@ impl<'a> Body<'a> {
             ply: PlyTable {
                 elements,
                 obj_info: header.obj_info,
+                strips,
             },
             warnings: quirks.finish(),
             ..Document::default()
