@@ -431,3 +431,68 @@ fn inconsistent_documents_are_refused_by_every_writer_and_nothing_is_written() {
         }
     }
 }
+
+// ------------------------------------------------------- f32 digits in OBJ
+
+/// A binary PLY of `n = values.len() / 6` vertices: `x y z nx ny nz` of type `ty`.
+fn vertices_ply(ty: &str, values: &[f64]) -> Document {
+    let mut bytes = format!(
+        "ply\nformat binary_little_endian 1.0\nelement vertex {}\n",
+        values.len() / 6
+    );
+    for p in ["x", "y", "z", "nx", "ny", "nz"] {
+        bytes += &format!("property {ty} {p}\n");
+    }
+    let mut bytes = (bytes + "end_header\n").into_bytes();
+    for &x in values {
+        match ty {
+            "float" => bytes.extend_from_slice(&(x as f32).to_le_bytes()),
+            _ => bytes.extend_from_slice(&x.to_le_bytes()),
+        }
+    }
+    io::read_bytes(&bytes, "v.ply", None).unwrap()
+}
+
+#[test]
+fn float_data_is_written_with_f32_digits_and_double_with_f64_digits() {
+    let x = 0.382683_f32;
+    let single = vertices_ply("float", &[f64::from(x), 1.0, -0.5, 0.0, 0.0, f64::from(x)]);
+    let (obj, _) = io::to_bytes(&single, Format::Obj).unwrap();
+    assert_eq!(
+        String::from_utf8(obj).unwrap(),
+        "v 0.382683 1.0 -0.5\nvn 0.0 0.0 0.382683\n"
+    );
+    let double = vertices_ply("double", &[f64::from(x), 1.0, -0.5, 0.0, 0.0, f64::from(x)]);
+    let (obj, _) = io::to_bytes(&double, Format::Obj).unwrap();
+    assert_eq!(
+        String::from_utf8(obj).unwrap(),
+        "v 0.38268300890922546 1.0 -0.5\nvn 0.0 0.0 0.38268300890922546\n"
+    );
+}
+
+fn finite_f32() -> impl proptest::strategy::Strategy<Value = f32> {
+    use proptest::num::f32::*;
+    NORMAL | SUBNORMAL | ZERO | NEGATIVE
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 300, ..Default::default() })]
+
+    /// PLY `float` → OBJ → read: every value, rounded to f32, has the bits it started with.
+    #[test]
+    fn f32_values_survive_obj_bit_exactly(values in proptest::collection::vec(finite_f32(), 6..60)) {
+        let n = values.len() / 6 * 6;
+        let wide: Vec<f64> = values[..n].iter().map(|&x| f64::from(x)).collect();
+        let doc = vertices_ply("float", &wide);
+        let (obj, _) = io::to_bytes(&doc, Format::Obj).unwrap();
+        let back = io::read_bytes(&obj, "v.obj", Some(Format::Obj)).unwrap();
+        let read: Vec<f64> = back
+            .positions
+            .iter()
+            .zip(&back.obj.normals)
+            .flat_map(|(p, q)| p.to_array().into_iter().chain(q.to_array()))
+            .collect();
+        let bits = |v: &[f64]| v.iter().map(|&x| (x as f32).to_bits()).collect::<Vec<_>>();
+        proptest::prop_assert_eq!(bits(&read), bits(&wide), "{}", String::from_utf8_lossy(&obj));
+    }
+}

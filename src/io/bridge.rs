@@ -66,18 +66,33 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>) {
     (Cow::Owned(table), dropped)
 }
 
-/// The OBJ data to write `doc` with, and what PLY data it could not carry.
-pub(crate) fn obj_data(doc: &Document) -> (Cow<'_, ObjData>, Vec<String>) {
+/// Which OBJ arrays hold values a PLY file stored as `float`: the OBJ
+/// writer gives those the f32's shortest digits (`0.382683`, not the
+/// f64 expansion `0.38268300890922546`, nearly twice as long), which read
+/// back as f64 round to the same f32.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Single {
+    pub position: bool,
+    pub texcoord: bool,
+    pub normal: bool,
+    pub color: bool,
+}
+
+/// The OBJ data to write `doc` with, which of its arrays are f32 data, and
+/// what PLY data it could not carry.
+pub(crate) fn obj_data(doc: &Document) -> (Cow<'_, ObjData>, Single, Vec<String>) {
     if doc.ply.is_empty() {
-        return (Cow::Borrowed(&doc.obj), Vec::new());
+        return (Cow::Borrowed(&doc.obj), Single::default(), Vec::new());
     }
     let mut obj = doc.obj.clone();
+    let mut single = Single::default();
     let mut dropped = Vec::new();
     for e in &doc.ply.elements {
         if e.holds_positions() {
+            single = vertex_singles(e, &doc.obj);
             vertex_to_obj(e, doc, &mut obj, &mut dropped);
         } else if e.holds_faces() {
-            face_to_obj(e, doc, &mut obj, &mut dropped);
+            single.texcoord |= face_to_obj(e, doc, &mut obj, &mut dropped);
         } else if e.name == "edge" && obj.lines.is_empty() {
             edges_to_obj(e, &mut obj, &mut dropped);
         } else {
@@ -93,7 +108,38 @@ pub(crate) fn obj_data(doc: &Document) -> (Cow<'_, ObjData>, Vec<String>) {
     if !doc.ply.obj_info.is_empty() {
         dropped.push(format!("{} obj_info lines", doc.ply.obj_info.len()));
     }
-    (Cow::Owned(obj), dropped)
+    (Cow::Owned(obj), single, dropped)
+}
+
+/// Whether every named property of `e` is declared `float` (or, for
+/// positions, whether x, y and z are).
+fn all_f32(e: &PlyElement, names: &[&str]) -> bool {
+    names
+        .iter()
+        .all(|n| e.property(n).is_some_and(declared_f32))
+}
+
+fn declared_f32(p: &PlyProperty) -> bool {
+    matches!(p.kind, PropertyKind::Scalar(t) if t.scalar == Scalar::F32)
+}
+
+/// The [`Single`] flags of the arrays `vertex_to_obj` fills from `e`
+/// (an array the document's OBJ data already holds stays f64).
+fn vertex_singles(e: &PlyElement, obj: &ObjData) -> Single {
+    let positions = e
+        .properties
+        .iter()
+        .filter(|p| matches!(p.data, PropertyData::Position(_)));
+    Single {
+        position: positions.clone().count() == 3 && positions.clone().all(declared_f32),
+        texcoord: obj.texcoords.is_empty()
+            && TEXCOORD_NAMES
+                .iter()
+                .find(|n| columns(e, **n).is_some())
+                .is_some_and(|n| all_f32(e, n)),
+        normal: obj.normals.is_empty() && all_f32(e, &["nx", "ny", "nz"]),
+        color: obj.colors.is_empty() && all_f32(e, &["red", "green", "blue"]),
+    }
 }
 
 fn describe(element: &str, p: &PlyProperty) -> String {
@@ -158,14 +204,24 @@ fn vertex_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mu
     }
 }
 
-fn face_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mut Vec<String>) {
+/// Carries the face element's properties; true when per-corner texture
+/// coordinates came from a `float` list.
+fn face_to_obj(
+    e: &PlyElement,
+    doc: &Document,
+    obj: &mut ObjData,
+    dropped: &mut Vec<String>,
+) -> bool {
+    let mut single = false;
     for p in &e.properties {
         match &p.data {
             PropertyData::FaceIndices => {}
             PropertyData::List { offsets, values }
                 if p.name == "texcoord" && obj.corner_texcoords.is_empty() =>
             {
-                if !wedge_texcoords_to_obj(offsets, values, &doc.faces, obj) {
+                if wedge_texcoords_to_obj(offsets, values, &doc.faces, obj) {
+                    single = values.scalar() == Scalar::F32;
+                } else {
                     dropped.push(format!(
                         "{} (not two values per corner)",
                         describe(&e.name, p)
@@ -175,6 +231,7 @@ fn face_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mut 
             _ => dropped.push(describe(&e.name, p)),
         }
     }
+    single
 }
 
 /// MeshLab's per-corner `texcoord` list (u v per corner, or empty) as `vt`.

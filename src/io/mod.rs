@@ -209,14 +209,14 @@ fn to_bytes_named(
         Format::PlyBinaryLe => ply::Encoding::BinaryLe,
         Format::PlyBinaryBe => ply::Encoding::BinaryBe,
         Format::Obj => {
-            let (obj, mut dropped) = bridge::obj_data(doc);
+            let (obj, single, mut dropped) = bridge::obj_data(doc);
             let empty = doc.faces.iter().filter(|f| f.is_empty()).count();
             if empty > 0 {
                 dropped.push(format!(
                     "{empty} faces without corners (an OBJ face needs at least one vertex)"
                 ));
             }
-            return Ok((obj::write_obj(doc, &obj), WriteReport { dropped }));
+            return Ok((obj::write_obj(doc, &obj, single), WriteReport { dropped }));
         }
     };
     let (table, dropped) = bridge::ply_table(doc);

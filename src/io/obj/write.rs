@@ -4,10 +4,12 @@
 
 use super::{ObjData, ObjState, NO_INDEX};
 use crate::huge;
+use crate::io::bridge::Single;
 use crate::io::Document;
 
-pub(crate) fn write_obj(doc: &Document, obj: &ObjData) -> Vec<u8> {
+pub(crate) fn write_obj(doc: &Document, obj: &ObjData, single: Single) -> Vec<u8> {
     let mut w = Writer {
+        single,
         out: huge::vec_with_capacity(doc.positions.len() * 40 + doc.faces.n_corners() * 10),
     };
     for c in &doc.comments {
@@ -19,12 +21,16 @@ pub(crate) fn write_obj(doc: &Document, obj: &ObjData) -> Vec<u8> {
     w.vertices(doc, obj);
     for t in &obj.texcoords {
         w.keyword(b"vt");
-        t.uvw[..t.dims as usize].iter().for_each(|&x| w.float(x));
+        let f32s = w.single.texcoord;
+        t.uvw[..t.dims as usize]
+            .iter()
+            .for_each(|&x| w.float(x, f32s));
         w.end();
     }
     for n in &obj.normals {
         w.keyword(b"vn");
-        n.to_array().into_iter().for_each(|x| w.float(x));
+        let f32s = w.single.normal;
+        n.to_array().into_iter().for_each(|x| w.float(x, f32s));
         w.end();
     }
     w.faces(doc, obj);
@@ -47,6 +53,7 @@ pub(crate) fn write_obj(doc: &Document, obj: &ObjData) -> Vec<u8> {
 
 struct Writer {
     out: Vec<u8>,
+    single: Single,
 }
 
 impl Writer {
@@ -59,10 +66,17 @@ impl Writer {
         self.out.extend_from_slice(k);
     }
 
-    fn float(&mut self, x: f64) {
+    /// ` x`, shortest-round-trip: as an f32 when `f32s` says the value is
+    /// one (checked, so that a value changed in memory keeps its digits).
+    fn float(&mut self, x: f64, f32s: bool) {
         self.out.push(b' ');
-        self.out
-            .extend_from_slice(ryu::Buffer::new().format(x).as_bytes());
+        let mut buf = ryu::Buffer::new();
+        let digits = if f32s && f64::from(x as f32) == x {
+            buf.format(x as f32)
+        } else {
+            buf.format(x)
+        };
+        self.out.extend_from_slice(digits.as_bytes());
     }
 
     fn end(&mut self) {
@@ -92,10 +106,13 @@ impl Writer {
     fn vertices(&mut self, doc: &Document, obj: &ObjData) {
         for (i, p) in doc.positions.iter().enumerate() {
             self.keyword(b"v");
-            p.to_array().into_iter().for_each(|x| self.float(x));
+            let (position, color) = (self.single.position, self.single.color);
+            p.to_array()
+                .into_iter()
+                .for_each(|x| self.float(x, position));
             match (obj.colors.get(i).copied().flatten(), obj.weights.get(i)) {
-                (Some(c), _) => c.into_iter().for_each(|x| self.float(x)),
-                (None, Some(&w)) if w != 1.0 => self.float(w),
+                (Some(c), _) => c.into_iter().for_each(|x| self.float(x, color)),
+                (None, Some(&w)) if w != 1.0 => self.float(w, false),
                 _ => {}
             }
             self.end();
