@@ -573,3 +573,29 @@ fn a_stream_that_looks_like_ply_is_read_to_its_end() {
     writer.join().unwrap();
     assert_eq!(doc, io::read_bytes(&bytes, "x", None).unwrap());
 }
+
+#[test]
+fn every_face_gets_a_full_texcoord_list_when_only_some_have_uvs() {
+    // trimesh and MeshLab size a face's `texcoord` list from its degree:
+    // an empty list for a face without `vt` made them misread the file.
+    let obj = io::read(&fixture("partial-uvs-seam.obj")).unwrap();
+    let (bytes, report) = io::to_bytes(&obj, Format::PlyAscii).unwrap();
+    assert_eq!(
+        report.dropped,
+        ["the absence of `vt` on corners of 1 faces (written as texture coordinate 0 0)"]
+    );
+    let ply = io::read_bytes(&bytes, "p.ply", None).unwrap();
+    let face = ply.ply.element("face").unwrap();
+    let Some(PropertyData::List { offsets, values }) = face.property("texcoord").map(|p| &p.data)
+    else {
+        panic!("no texcoord list");
+    };
+    let lens: Vec<u32> = offsets.windows(2).map(|w| w[1] - w[0]).collect();
+    assert_eq!(lens, [6, 6, 6]);
+    assert_eq!(
+        (0..values.len())
+            .map(|i| values.get_f64(i))
+            .collect::<Vec<_>>(),
+        [0., 0., 1., 0., 1., 1., 0.5, 0.5, 1., 1., 1., 0., 0., 0., 0., 0., 0., 0.]
+    );
+}

@@ -119,6 +119,26 @@ def main():
     put("vertex-w-weights.obj", "v 0 0 0 0.5\nv 1 0 0\nv 0 1 0 2\nf 1 2 3\n")
     put("free-form-statements-kept.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvp 0.5 0.5\ncstype bezier\nf 1 2 3\n")
 
+    put("partial-uvs-seam.obj",
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0.5 0.5\n"
+        "f 1/1 2/2 3/3\nf 1/4 3/3 4/2\nf 2 5 3\n")
+    put("flat-shaded-uv-seam.obj",
+        "v 0 0 0\nv 1 0 0\nv 1 1 0.5\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0.5 1\n"
+        "vn 0 -0.4472136 0.8944272\nvn -0.4472136 0 0.8944272\n"
+        "f 1/1/1 2/2/1 3/3/1\nf 1/1/2 3/5/2 4/4/2\n")
+    put("empty-objects.obj",
+        "o before\no cube\nv 0 0 0\nv 1 0 0\nv 0 1 0\ng empty-group\ng tri\nf 1 2 3\no lamp\n")
+    put("materials-per-face.mtl",
+        "newmtl wood\nKd 0.8 0.6 0.4\nmap_Kd wood.png\n\nnewmtl stone\nmap_Kd textures/stone.png\n")
+    put("materials-per-face.obj",
+        "mtllib materials-per-face.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+        "usemtl wood\nf 1/1 2/2 3/3\nusemtl stone\nf 1/1 3/3 4/4\n")
+    put("texture-file.ply",
+        ply_header("ascii", [("vertex", 4, ["float x", "float y", "float z", "float s", "float t"]),
+                             ("face", 2, ["list uchar int vertex_indices"])],
+                   ["TextureFile checker.png"]).replace("\nelement", "\nobj_info scanned by hand\nelement", 1)
+        + "0 0 0 0 0\n1 0 0 1 0\n1 1 0 1 1\n0 1 0 0 1\n3 0 1 2\n3 0 2 3\n")
+
     # --- OBJ that must fail -------------------------------------------------------------
     put("err-zero-index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")
     put("err-relative-index-before-start.obj", "v 0 0 0\nv 1 0 0\nf -1 -2 -3\n")

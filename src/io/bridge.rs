@@ -432,7 +432,9 @@ fn texcoords_to_ply(table: &mut PlyTable, vi: usize, doc: &Document, dropped: &m
 }
 
 /// Texture seams: MeshLab's per-corner `texcoord` face list (u v per
-/// corner; empty for a face with a corner lacking `vt`).
+/// corner). Every face gets one, `0 0` where a corner has no `vt`: trimesh
+/// and MeshLab size the list from the face's degree and misread the rest
+/// of the file after an empty one.
 fn wedge_texcoords_to_ply(
     face: &mut PlyElement,
     doc: &Document,
@@ -446,23 +448,19 @@ fn wedge_texcoords_to_ply(
         return;
     }
     let refs = &doc.obj.corner_texcoords;
-    let (mut offsets, mut values) = (vec![0u32], Vec::new());
-    let mut partial = 0;
+    let (mut offsets, mut values) = (vec![0u32], Vec::with_capacity(2 * refs.len()));
+    let mut lacking = 0;
     for w in doc.faces.offsets().windows(2) {
         let corners = &refs[w[0] as usize..w[1] as usize];
-        match corners
-            .iter()
-            .map(|&r| uv.get(r as usize))
-            .collect::<Option<Vec<_>>>()
-        {
-            Some(all) => values.extend(all.into_iter().flatten()),
-            None => partial += usize::from(corners.iter().any(|&r| r != NO_INDEX)),
+        for &r in corners {
+            values.extend(uv.get(r as usize).copied().unwrap_or([0.0; 2]));
         }
+        lacking += usize::from(corners.iter().any(|&r| r as usize >= uv.len()));
         offsets.push(values.len() as u32);
     }
-    if partial > 0 {
+    if lacking > 0 {
         dropped.push(format!(
-            "`vt` of {partial} faces where only some corners have one"
+            "the absence of `vt` on corners of {lacking} faces (written as texture coordinate 0 0)"
         ));
     }
     let values = float_column(values.into_iter());
