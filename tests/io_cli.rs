@@ -274,3 +274,52 @@ fn check_dev_zero_stops_at_once_naming_what_was_expected() {
         "chimesh: /dev/zero: not a PLY or OBJ file (no `ply` magic line and no .ply/.obj extension)\n"
     );
 }
+
+#[test]
+fn split_vertices_keeps_flat_normals_and_seams_in_ply() {
+    let dir = tempfile::tempdir().unwrap();
+    let plain = temp_out(&dir, "plain.ply");
+    let out = chimesh_ok(&["convert", "flat-shaded-uv-seam.obj", &plain]);
+    assert_eq!(
+        text(&out.stderr),
+        "dropped: per-corner normals (`vn`): 2 corners disagree with another corner of their vertex, \
+         and PLY holds one normal per vertex (use --split-vertices to keep them by splitting 2 vertices)\n"
+    );
+    let split = temp_out(&dir, "split.ply");
+    let out = chimesh_ok(&[
+        "convert",
+        "flat-shaded-uv-seam.obj",
+        &split,
+        "--split-vertices",
+    ]);
+    assert_eq!(text(&out.stderr), "");
+    let obj = chimesh::io::read(&fixture("flat-shaded-uv-seam.obj")).unwrap();
+    let ply = chimesh::io::read(Path::new(&split)).unwrap();
+    // Vertices in order, each followed by its copies in first-use order.
+    let faces: Vec<Vec<u32>> = ply.faces.iter().map(<[u32]>::to_vec).collect();
+    assert_eq!(faces, [[0, 2, 3], [1, 4, 5]]);
+    assert_eq!(ply.positions.len(), 6);
+    // Every corner keeps the normal and texture coordinate it had.
+    let vertex = ply.ply.element("vertex").unwrap();
+    let col = |name: &str| match &vertex.property(name).unwrap().data {
+        chimesh::io::ply::PropertyData::Scalar(c) => c.clone(),
+        other => panic!("{other:?}"),
+    };
+    let (nx, u) = (col("nx"), col("texture_u"));
+    for (c, &v) in ply.faces.indices().iter().enumerate() {
+        let n = obj.obj.normals[obj.obj.corner_normals[c] as usize];
+        let t = obj.obj.texcoords[obj.obj.corner_texcoords[c] as usize];
+        assert_eq!(nx.get_f64(v as usize), n.x, "corner {c}");
+        assert_eq!(u.get_f64(v as usize) as f32, t.uvw[0] as f32, "corner {c}");
+        assert_eq!(
+            ply.positions[v as usize],
+            obj.positions[obj.faces.indices()[c] as usize]
+        );
+    }
+    // OBJ holds both per corner: the flag changes nothing there.
+    let a = temp_out(&dir, "a.obj");
+    let b = temp_out(&dir, "b.obj");
+    chimesh_ok(&["convert", "flat-shaded-uv-seam.obj", &a]);
+    chimesh_ok(&["convert", "flat-shaded-uv-seam.obj", &b, "--split-vertices"]);
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+}

@@ -496,3 +496,30 @@ proptest::proptest! {
         proptest::prop_assert_eq!(bits(&read), bits(&wide), "{}", String::from_utf8_lossy(&obj));
     }
 }
+
+#[test]
+fn splitting_vertices_makes_every_corner_agree_and_is_idempotent() {
+    let doc = read("uv-seam-cube.obj");
+    let n = io::vertices_to_split(&doc);
+    assert_eq!(n, 7, "all cube corners but one sit on the seam");
+    let split = io::split_vertices(&doc);
+    assert!(split.check().is_ok());
+    assert_eq!(io::vertices_to_split(&split), 0);
+    assert_eq!(io::split_vertices(&split), split);
+    let (_, report) = io::to_bytes(&split, Format::PlyBinaryLe).unwrap();
+    assert!(report.dropped.is_empty(), "{:?}", report.dropped);
+    // Corners keep their texture coordinates; positions follow their vertex.
+    for (c, (&v, &w)) in doc
+        .faces
+        .indices()
+        .iter()
+        .zip(split.faces.indices())
+        .enumerate()
+    {
+        assert_eq!(
+            doc.positions[v as usize], split.positions[w as usize],
+            "corner {c}"
+        );
+    }
+    assert_eq!(split.obj.corner_texcoords, doc.obj.corner_texcoords);
+}

@@ -17,6 +17,10 @@ pub struct Args {
     /// Split polygons into triangles (fans for convex ones, ear clipping otherwise).
     #[arg(long)]
     pub triangulate: bool,
+    /// For PLY output: copy each vertex whose corners use several normals or
+    /// texture coordinates (flat shading, UV seams), so none is dropped.
+    #[arg(long)]
+    pub split_vertices: bool,
 }
 
 fn refuse(message: String) -> CliError {
@@ -50,9 +54,24 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     if args.triangulate {
         doc = io::triangulate(&doc).map_err(|e| io::placed(&args.input, e))?;
     }
+    // OBJ holds normals and texture coordinates per corner: nothing to split.
+    let split = if format.is_ply() {
+        io::vertices_to_split(&doc)
+    } else {
+        0
+    };
+    if args.split_vertices && split > 0 {
+        doc = io::split_vertices(&doc);
+    }
     let report = io::write(&args.output, &doc, format)?;
     if !report.dropped.is_empty() {
-        stderr_line(format_args!("dropped: {}", report.dropped.join(", ")));
+        let hint = match split {
+            n if n > 0 && !args.split_vertices => {
+                format!(" (use --split-vertices to keep them by splitting {n} vertices)")
+            }
+            _ => String::new(),
+        };
+        stderr_line(format_args!("dropped: {}{hint}", report.dropped.join(", ")));
     }
     Ok(ExitCode::SUCCESS)
 }

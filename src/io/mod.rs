@@ -22,6 +22,7 @@ pub mod obj;
 pub mod ply;
 mod quick;
 mod source;
+mod split;
 mod triangulate;
 mod validate;
 
@@ -31,6 +32,7 @@ pub use atomic::write_atomic;
 pub use document::{BadCorner, Document};
 pub use error::{IoError, Location};
 pub use locate::{face_location, locate_face, placed};
+pub use split::{split_vertices, vertices_to_split};
 pub use triangulate::triangulate;
 pub use validate::{DocumentError, Referent};
 
@@ -75,7 +77,8 @@ impl Format {
         }
     }
 
-    fn is_ply(self) -> bool {
+    /// PLY (any encoding): one normal and one texture coordinate per vertex.
+    pub fn is_ply(self) -> bool {
         self != Format::Obj
     }
 }
