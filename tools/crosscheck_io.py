@@ -7,6 +7,7 @@ import tempfile
 
 import numpy as np
 import pymeshlab
+import trimesh
 
 CHIMESH, OM_DUMP, FIXTURES = sys.argv[1:4]
 FORMATS = {"ply": "ply", "ply-le": "ply", "ply-be": "ply", "obj": "obj"}
@@ -15,8 +16,9 @@ FORMATS = {"ply": "ply", "ply-le": "ply", "ply-be": "ply", "obj": "obj"}
 KNOWN = [
     ("corner-forms.obj", "openmesh", "*", "OpenMesh refuses inconsistently wound faces ('complex edge') and re-adds them on duplicated vertices"),
     ("cube-quads-colors.ply", "meshlab", "*", "MeshLab takes a face property named `flags` as its own face flags (odd values mark faces deleted)"),
-    ("list-counts-ushort-uint.ply", "*", "*", "OpenMesh and MeshLab reject `uint`/`ushort` list counts (chimesh accepts them)"),
-    ("uv-seam-cube.obj", "*", "ply*", "a UV seam on quads is written as a per-corner `texcoord` face list of 8 values; both peers expect 6 (triangles)"),
+    ("list-counts-ushort-uint.ply", "*", "*", "OpenMesh and MeshLab reject `uint`/`ushort` list counts (chimesh accepts them); trimesh reads them in ascii only"),
+    ("uv-seam-cube.obj", "*", "ply*", "a UV seam on quads is written as a per-corner `texcoord` face list of 8 values; OpenMesh and MeshLab expect 6 (triangles)"),
+    ("custom-elements.ply", "trimesh", "ply-[lb]e", "trimesh reads a binary `edge` element as a structured array it then refuses ('edges are not (n, 2)')"),
 ]
 
 
@@ -26,13 +28,17 @@ def header(path):
     return head.split(b"end_header")[0].decode(errors="replace") if head.startswith(b"ply") else ""
 
 
-def known(name, tool, fmt, out):
+def known(name, tool, fmt, out, ref):
     for n, t, f, why in KNOWN:
         if fnmatch.fnmatch(name, n) and fnmatch.fnmatch(tool, t) and fnmatch.fnmatch(fmt, f):
             return why
     h = header(out)
     if tool == "meshlab" and fmt == "ply-be" and ("double x" in h or "float64 x" in h):
         return "MeshLab misreads big-endian `double` coordinates"
+    if tool == "trimesh" and fmt in ("ply-le", "ply-be") and len({len(f) for f in ref[1]}) > 1:
+        return "trimesh's binary PLY reader takes every face's lists to be as long as the first face's"
+    if tool == "openmesh" and "list uchar float texcoord" in h:
+        return "OpenMesh 9 stops after the first face of a PLY with a per-corner `texcoord` face list (MeshLab's)"
     if tool == "openmesh" and "double nx" in h:
         return "OpenMesh cannot read `double` normals ('unsupported conversion type to integral')"
     return None
@@ -88,6 +94,35 @@ def meshlab(path):
     return m.vertex_matrix(), m.face_number()
 
 
+def trimesh_read(path):
+    # process=False keeps vertices as written (no merging, no reordering);
+    # a point cloud loads as a PointCloud, which has vertices and no faces.
+    try:
+        m = trimesh.load(path, process=False)
+        if isinstance(m, trimesh.Scene):
+            m = m.to_geometry()
+    except Exception:  # trimesh raises many types (ValueError, KeyError, IndexError, …)
+        return None
+    faces = getattr(m, "faces", None)
+    return np.asarray(m.vertices, dtype=float).reshape(-1, 3), 0 if faces is None else len(faces)
+
+
+def unique_rows(pos):
+    return np.unique(pos, axis=0) if len(pos) else pos
+
+
+def compare_trimesh(ref, got):
+    """trimesh gives each distinct (position, texture coordinate, normal)
+    corner its own vertex (its vertices carry one UV and one normal), so
+    positions are compared as sets when the counts differ."""
+    if got is None or len(got[0]) == len(ref[0]):
+        return compare(ref, got, "trimesh", False)
+    rpos, gpos = unique_rows(ref[0]), unique_rows(got[0])
+    if gpos.shape == rpos.shape and np.allclose(gpos, rpos, rtol=1e-6, atol=1e-6):
+        return compare((ref[0], ref[1]), (ref[0], got[1]), "trimesh", False)
+    return f"trimesh: {len(got[0])} vertices ({len(gpos)} distinct), expected {len(ref[0])}"
+
+
 def compare(ref, got, tool, exact_faces):
     rpos, rfaces = ref
     if got is None:
@@ -118,10 +153,11 @@ def main():
             for fmt, ext in FORMATS.items():
                 out = os.path.join(tmp, f"out-{fmt}.{ext}")
                 subprocess.run([CHIMESH, "convert", src, out, "--to", fmt], check=True, capture_output=True)
-                for tool, got, exact in (("openmesh", openmesh(out), True), ("meshlab", meshlab(out), False)):
+                for tool, problem in (("openmesh", compare(ref, openmesh(out), "openmesh", True)),
+                                      ("meshlab", compare(ref, meshlab(out), "meshlab", False)),
+                                      ("trimesh", compare_trimesh(ref, trimesh_read(out)))):
                     checked += 1
-                    problem = compare(ref, got, tool, exact)
-                    why = known(name, tool, fmt, out)
+                    why = known(name, tool, fmt, out, ref)
                     if problem and why:
                         excused += 1
                         print(f"known    {name} as {fmt}: {problem} ({why})")
