@@ -323,3 +323,29 @@ fn split_vertices_keeps_flat_normals_and_seams_in_ply() {
     chimesh_ok(&["convert", "flat-shaded-uv-seam.obj", &b, "--split-vertices"]);
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
 }
+
+#[test]
+fn a_ply_texture_file_becomes_an_obj_material_library_beside_the_obj() {
+    let dir = tempfile::tempdir().unwrap();
+    let obj = temp_out(&dir, "t.obj");
+    let out = chimesh_ok(&["convert", "texture-file.ply", &obj]);
+    let mtl = temp_out(&dir, "t.mtl");
+    assert_eq!(text(&out.stderr), format!("wrote {mtl}\n"));
+    assert_eq!(
+        std::fs::read_to_string(&mtl).unwrap(),
+        "newmtl material_0\nmap_Kd checker.png\n"
+    );
+    let written = std::fs::read_to_string(&obj).unwrap();
+    assert!(
+        written
+            .starts_with("# TextureFile checker.png\n# obj_info scanned by hand\nmtllib t.mtl\n"),
+        "{written}"
+    );
+    assert_eq!(
+        written.matches("usemtl material_0\n").count(),
+        1,
+        "{written}"
+    );
+    // Nothing else is beside it (the .mtl went through a renamed temp file).
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
+}

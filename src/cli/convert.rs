@@ -64,6 +64,9 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         doc = io::split_vertices(&doc);
     }
     let report = io::write(&args.output, &doc, format)?;
+    for file in &report.written {
+        stderr_line(format_args!("wrote {file}"));
+    }
     if !report.dropped.is_empty() {
         let hint = match split {
             n if n > 0 && !args.split_vertices => {

@@ -78,11 +78,16 @@ pub(crate) struct Single {
     pub color: bool,
 }
 
-/// The OBJ data to write `doc` with, which of its arrays are f32 data, and
-/// what PLY data it could not carry.
-pub(crate) fn obj_data(doc: &Document) -> (Cow<'_, ObjData>, Single, Vec<String>) {
-    if doc.ply.is_empty() {
-        return (Cow::Borrowed(&doc.obj), Single::default(), Vec::new());
+/// The OBJ data to write `doc` with, which of its arrays are f32 data,
+/// what PLY data it could not carry, and the text of the material library
+/// `mtl_name` (the name the OBJ's `mtllib` gives it) to write beside it,
+/// if the PLY named texture files.
+pub(crate) fn obj_data<'a>(
+    doc: &'a Document,
+    mtl_name: Option<&str>,
+) -> (Cow<'a, ObjData>, Single, Vec<String>, Option<String>) {
+    if doc.ply.is_empty() && !doc.comments.iter().any(|c| c.starts_with(TEXTURE_FILE)) {
+        return (Cow::Borrowed(&doc.obj), Single::default(), Vec::new(), None);
     }
     let mut obj = doc.obj.clone();
     let mut single = Single::default();
@@ -105,10 +110,70 @@ pub(crate) fn obj_data(doc: &Document) -> (Cow<'_, ObjData>, Single, Vec<String>
             ));
         }
     }
-    if !doc.ply.obj_info.is_empty() {
-        dropped.push(format!("{} obj_info lines", doc.ply.obj_info.len()));
+    // `obj_info` has no OBJ statement; a comment keeps it readable.
+    obj.comments
+        .extend(doc.ply.obj_info.iter().map(|i| format!("obj_info {i}")));
+    let mtl = texture_files_to_obj(doc, &mut obj, mtl_name, &mut dropped);
+    (Cow::Owned(obj), single, dropped, mtl)
+}
+
+/// MeshLab's prefix for a PLY comment naming a texture image.
+const TEXTURE_FILE: &str = "TextureFile ";
+
+/// The material name the k-th `TextureFile` becomes in OBJ.
+fn material_name(k: usize) -> String {
+    format!("material_{k}")
+}
+
+/// PLY `comment TextureFile x.png` lines (one per texture, faces choosing
+/// one by `texnumber` when there are several) as OBJ materials: `mtllib
+/// mtl_name`, `usemtl` on the faces, and the `.mtl` text to write beside
+/// the OBJ (`newmtl`, `map_Kd`). An OBJ that has its own materials keeps them.
+fn texture_files_to_obj(
+    doc: &Document,
+    obj: &mut ObjData,
+    mtl_name: Option<&str>,
+    dropped: &mut Vec<String>,
+) -> Option<String> {
+    let textures: Vec<&str> = doc
+        .comments
+        .iter()
+        .filter_map(|c| c.strip_prefix(TEXTURE_FILE))
+        .map(str::trim)
+        .collect();
+    if textures.is_empty() || !obj.mtllibs.is_empty() || !obj.states.is_empty() {
+        return None;
     }
-    (Cow::Owned(obj), single, dropped)
+    let Some(name) = mtl_name else {
+        dropped.push(format!(
+            "texture files ({}): an OBJ in memory has no place for its `.mtl`",
+            textures.join(", ")
+        ));
+        return None;
+    };
+    let texnumber = doc
+        .ply
+        .elements
+        .iter()
+        .find(|e| e.holds_faces())
+        .and_then(|e| columns(e, ["texnumber"]));
+    let choice = |f: usize| match texnumber {
+        Some([c]) if textures.len() > 1 => (c.get_f64(f).max(0.0) as usize).min(textures.len() - 1),
+        _ => 0,
+    };
+    obj.mtllibs.push(name.to_string());
+    obj.states = std::iter::once(Default::default())
+        .chain((0..textures.len()).map(|k| super::obj::ObjState {
+            material: Some(material_name(k)),
+            ..Default::default()
+        }))
+        .collect();
+    obj.face_states = (0..doc.faces.len()).map(|f| 1 + choice(f) as u32).collect();
+    let mut mtl = String::new();
+    for (k, t) in textures.iter().enumerate() {
+        mtl += &format!("newmtl {}\nmap_Kd {t}\n", material_name(k));
+    }
+    Some(mtl)
 }
 
 /// Whether every named property of `e` is declared `float` (or, for
@@ -216,6 +281,10 @@ fn face_to_obj(
     for p in &e.properties {
         match &p.data {
             PropertyData::FaceIndices => {}
+            // Carried as the faces' `usemtl` (texture_files_to_obj).
+            PropertyData::Scalar(_)
+                if p.name == "texnumber"
+                    && doc.comments.iter().any(|c| c.starts_with(TEXTURE_FILE)) => {}
             PropertyData::List { offsets, values }
                 if p.name == "texcoord" && obj.corner_texcoords.is_empty() =>
             {

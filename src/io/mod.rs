@@ -88,6 +88,8 @@ impl Format {
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct WriteReport {
     pub dropped: Vec<String>,
+    /// Files written beside the output (a generated `.mtl`), by path.
+    pub written: Vec<String>,
 }
 
 /// Reads a PLY or OBJ file: the format from the extension, else from the
@@ -195,14 +197,17 @@ fn looks_ply(bytes: &[u8]) -> bool {
 /// value does not fit its declared PLY type (a 300-gon under a `uchar` list
 /// count).
 pub fn to_bytes(doc: &Document, format: Format) -> Result<(Vec<u8>, WriteReport), IoError> {
-    to_bytes_named(doc, format, "<memory>")
+    to_bytes_named(doc, format, "<memory>", None).map(|(bytes, report, _)| (bytes, report))
 }
 
+/// The bytes of `doc` as the file `name`, its report, and the text of the
+/// material library called `mtl_name` when the OBJ needs one.
 fn to_bytes_named(
     doc: &Document,
     format: Format,
     name: &str,
-) -> Result<(Vec<u8>, WriteReport), IoError> {
+    mtl_name: Option<&str>,
+) -> Result<(Vec<u8>, WriteReport, Option<String>), IoError> {
     doc.check().map_err(|source| IoError::Inconsistent {
         file: name.to_string(),
         source,
@@ -212,29 +217,49 @@ fn to_bytes_named(
         Format::PlyBinaryLe => ply::Encoding::BinaryLe,
         Format::PlyBinaryBe => ply::Encoding::BinaryBe,
         Format::Obj => {
-            let (obj, single, mut dropped) = bridge::obj_data(doc);
+            let (obj, single, mut dropped, mtl) = bridge::obj_data(doc, mtl_name);
             let empty = doc.faces.iter().filter(|f| f.is_empty()).count();
             if empty > 0 {
                 dropped.push(format!(
                     "{empty} faces without corners (an OBJ face needs at least one vertex)"
                 ));
             }
-            return Ok((obj::write_obj(doc, &obj, single), WriteReport { dropped }));
+            let report = WriteReport {
+                dropped,
+                ..WriteReport::default()
+            };
+            return Ok((obj::write_obj(doc, &obj, single), report, mtl));
         }
     };
     let (table, dropped) = bridge::ply_table(doc);
-    Ok((
-        ply::write_ply(doc, &table, encoding, name)?,
-        WriteReport { dropped },
-    ))
+    let report = WriteReport {
+        dropped,
+        ..WriteReport::default()
+    };
+    Ok((ply::write_ply(doc, &table, encoding, name)?, report, None))
 }
 
 /// Writes `doc` to `path` in `format` via [`write_atomic`].
 ///
 /// # Errors
 /// As [`to_bytes`], and [`IoError::Write`] when the file cannot be written.
+/// An OBJ whose PLY named texture files gets `OUT.mtl` beside it (written
+/// first, so that the OBJ never names a library that is not there); a
+/// stream (a pipe, a device) has no "beside", and the textures are named
+/// under `dropped` instead.
 pub fn write(path: &Path, doc: &Document, format: Format) -> Result<WriteReport, IoError> {
-    let (bytes, report) = to_bytes_named(doc, format, &path.display().to_string())?;
+    let mtl_path =
+        Some(path.with_extension("mtl")).filter(|m| m != path && !atomic::is_stream(path));
+    let mtl_name = mtl_path
+        .as_ref()
+        .and_then(|p| p.file_name())
+        .and_then(|n| n.to_str());
+    let (bytes, mut report, mtl) =
+        to_bytes_named(doc, format, &path.display().to_string(), mtl_name)?;
+    if let (Some(text), Some(mtl_path)) = (mtl, &mtl_path) {
+        write_atomic(mtl_path, text.as_bytes())?;
+        report.written.push(mtl_path.display().to_string());
+    }
     write_atomic(path, &bytes)?;
     Ok(report)
 }

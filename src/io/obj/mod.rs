@@ -59,6 +59,9 @@ pub struct ObjData {
     pub states: Vec<ObjState>,
     pub face_states: Vec<u32>,
     pub line_states: Vec<u32>,
+    /// Comments a writer adds after the document's own (`# …` at the top):
+    /// a PLY's `obj_info` lines. The OBJ reader leaves this empty.
+    pub comments: Vec<String>,
     /// `mtllib` arguments, in order.
     pub mtllibs: Vec<String>,
     /// Other recognised OBJ statements (free-form geometry and the like), verbatim.
@@ -82,6 +85,7 @@ impl ObjData {
             && self.points.is_empty()
             && self.face_states.is_empty()
             && self.line_states.is_empty()
+            && self.comments.is_empty()
             && self.mtllibs.is_empty()
             && self.other.is_empty()
             && self.trailing.is_empty()

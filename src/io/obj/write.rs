@@ -12,7 +12,7 @@ pub(crate) fn write_obj(doc: &Document, obj: &ObjData, single: Single) -> Vec<u8
         single,
         out: huge::vec_with_capacity(doc.positions.len() * 40 + doc.faces.n_corners() * 10),
     };
-    for c in &doc.comments {
+    for c in doc.comments.iter().chain(&obj.comments) {
         w.line(&["#", &c.replace(['\n', '\r'], " ")]);
     }
     for m in &obj.mtllibs {
