@@ -599,3 +599,41 @@ fn every_face_gets_a_full_texcoord_list_when_only_some_have_uvs() {
         [0., 0., 1., 0., 1., 1., 0.5, 0.5, 1., 1., 1., 0., 0., 0., 0., 0., 0., 0.]
     );
 }
+
+#[test]
+fn obj_materials_with_images_become_texture_file_comments_and_texnumber() {
+    // io::read finds materials-per-face.mtl beside the OBJ and its map_Kd lines.
+    let obj = io::read(&fixture("materials-per-face.obj")).unwrap();
+    assert!(obj.warnings.is_empty(), "{:?}", obj.warnings);
+    let (bytes, _) = io::to_bytes(&obj, Format::PlyAscii).unwrap();
+    let ply = io::read_bytes(&bytes, "m.ply", None).unwrap();
+    assert_eq!(
+        ply.comments,
+        ["TextureFile wood.png", "TextureFile textures/stone.png"]
+    );
+    assert_eq!(column(&ply, "face", "texnumber"), &Column::I32(vec![0, 1]));
+    // And back: one material per image, chosen per face by texnumber.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("back.obj");
+    let report = io::write(&path, &ply, Format::Obj).unwrap();
+    assert_eq!(
+        report.written,
+        [dir.path().join("back.mtl").display().to_string()]
+    );
+    assert!(report.dropped.is_empty(), "{:?}", report.dropped);
+    let back = io::read(&path).unwrap();
+    assert_eq!(
+        back.obj.textures,
+        [
+            ("material_0".to_string(), "wood.png".to_string()),
+            ("material_1".to_string(), "textures/stone.png".to_string())
+        ]
+    );
+    let materials: Vec<_> = back
+        .obj
+        .face_states
+        .iter()
+        .map(|&s| back.obj.states[s as usize].material.clone().unwrap())
+        .collect();
+    assert_eq!(materials, ["material_0", "material_1"]);
+}

@@ -16,11 +16,12 @@ use crate::FaceList;
 
 const TEXCOORD_NAMES: [[&str; 2]; 3] = [["texture_u", "texture_v"], ["u", "v"], ["s", "t"]];
 
-/// The PLY table to write `doc` with, and what OBJ data it could not carry.
-pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>) {
+/// The PLY table to write `doc` with, what OBJ data it could not carry,
+/// and header comments to add (`TextureFile` lines).
+pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>, Vec<String>) {
     let table = complete_table(doc);
     if doc.obj.is_empty() {
-        return (table, Vec::new());
+        return (table, Vec::new(), Vec::new());
     }
     let mut table = table.into_owned();
     let mut dropped = Vec::new();
@@ -41,6 +42,7 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>) {
     if !obj.points.is_empty() {
         dropped.push(format!("{} `p` point statements", obj.points.len()));
     }
+    let comments = textures_to_ply(&mut table, doc);
     if obj.states.iter().any(|s| *s != Default::default()) {
         dropped.push(format!(
             "OBJ objects, groups, smoothing groups and materials ({} states)",
@@ -53,8 +55,10 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>) {
             obj.trailing.len()
         ));
     }
-    for m in &obj.mtllibs {
-        dropped.push(format!("material library `{m}`"));
+    if obj.textures.is_empty() {
+        for m in &obj.mtllibs {
+            dropped.push(format!("material library `{m}`"));
+        }
     }
     if !obj.other.is_empty() {
         dropped.push(format!(
@@ -63,7 +67,60 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>) {
             obj.other[0]
         ));
     }
-    (Cow::Owned(table), dropped)
+    (Cow::Owned(table), dropped, comments)
+}
+
+/// The `map_Kd` images of the OBJ's materials as MeshLab keeps them in PLY:
+/// one `TextureFile` comment per image, and, when faces use more than one,
+/// a face `int texnumber` (the image's place among the comments; -1 for a
+/// face whose material has no image). An image already named in a
+/// `TextureFile` comment is not repeated.
+fn textures_to_ply(table: &mut PlyTable, doc: &Document) -> Vec<String> {
+    let obj = &doc.obj;
+    let mut files: Vec<&str> = Vec::new();
+    for (_, file) in &obj.textures {
+        if !files.contains(&file.as_str()) {
+            files.push(file);
+        }
+    }
+    // Per state: the image of its material (the last definition wins, as in a viewer).
+    let image = |state: &super::obj::ObjState| -> i32 {
+        let m = state.material.as_deref();
+        obj.textures
+            .iter()
+            .rev()
+            .find(|(name, _)| Some(name.as_str()) == m)
+            .and_then(|(_, f)| files.iter().position(|g| g == f))
+            .map_or(-1, |i| i as i32)
+    };
+    let per_state: Vec<i32> = obj.states.iter().map(image).collect();
+    let texnumber: Vec<i32> = obj
+        .face_states
+        .iter()
+        .map(|&s| per_state.get(s as usize).copied().unwrap_or(-1))
+        .collect();
+    let used: std::collections::BTreeSet<i32> =
+        texnumber.iter().copied().filter(|&t| t >= 0).collect();
+    let face = table.elements.iter_mut().find(|e| e.holds_faces());
+    if let (true, Some(face)) = (used.len() > 1, face) {
+        if face.property("texnumber").is_none() {
+            face.properties.push(PlyProperty {
+                name: "texnumber".into(),
+                kind: PropertyKind::Scalar(TypeName::new(Scalar::I32)),
+                data: PropertyData::Scalar(Column::I32(texnumber)),
+            });
+        }
+    }
+    let named = |f: &str| {
+        doc.comments
+            .iter()
+            .any(|c| c.strip_prefix(TEXTURE_FILE).map(str::trim) == Some(f))
+    };
+    files
+        .into_iter()
+        .filter(|f| !named(f))
+        .map(|f| format!("{TEXTURE_FILE}{f}"))
+        .collect()
 }
 
 /// Which OBJ arrays hold values a PLY file stored as `float`: the OBJ

@@ -111,10 +111,14 @@ pub fn read(path: &Path) -> Result<Document, IoError> {
     let mut doc = read_bytes(&bytes, &name, hint)?;
     let dir = path.parent().unwrap_or(Path::new(""));
     for lib in &doc.obj.mtllibs {
-        if !dir.join(lib).is_file() {
-            doc.warnings.push(format!(
+        match std::fs::read(dir.join(lib)) {
+            Ok(text) => doc
+                .obj
+                .textures
+                .extend(obj::diffuse_maps(&String::from_utf8_lossy(&text))),
+            Err(_) => doc.warnings.push(format!(
                 "{name}: material library `{lib}` not found; material names are kept"
-            ));
+            )),
         }
     }
     Ok(doc)
@@ -231,12 +235,13 @@ fn to_bytes_named(
             return Ok((obj::write_obj(doc, &obj, single), report, mtl));
         }
     };
-    let (table, dropped) = bridge::ply_table(doc);
+    let (table, dropped, comments) = bridge::ply_table(doc);
     let report = WriteReport {
         dropped,
         ..WriteReport::default()
     };
-    Ok((ply::write_ply(doc, &table, encoding, name)?, report, None))
+    let bytes = ply::write_ply(doc, &table, &comments, encoding, name)?;
+    Ok((bytes, report, None))
 }
 
 /// Writes `doc` to `path` in `format` via [`write_atomic`].

@@ -3,6 +3,7 @@
 //! per corner, so a UV seam never changes the topology: positions alone
 //! define connectivity.
 
+mod mtl;
 mod read;
 mod write;
 
@@ -10,6 +11,7 @@ use glam::DVec3;
 
 use crate::FaceList;
 
+pub(crate) use mtl::diffuse_maps;
 pub(crate) use read::{locate_statement, read_obj};
 pub(crate) use write::write_obj;
 
@@ -64,6 +66,9 @@ pub struct ObjData {
     pub comments: Vec<String>,
     /// `mtllib` arguments, in order.
     pub mtllibs: Vec<String>,
+    /// `(material, texture image)` from the `map_Kd` lines of the `mtllib`
+    /// files found beside the OBJ (filled by `io::read`, not by the parser).
+    pub textures: Vec<(String, String)>,
     /// Other recognised OBJ statements (free-form geometry and the like), verbatim.
     pub other: Vec<String>,
     /// `o`, `g`, `s` and `usemtl` statements after the last `f` or `l`,
@@ -87,6 +92,7 @@ impl ObjData {
             && self.line_states.is_empty()
             && self.comments.is_empty()
             && self.mtllibs.is_empty()
+            && self.textures.is_empty()
             && self.other.is_empty()
             && self.trailing.is_empty()
     }
