@@ -523,3 +523,34 @@ fn splitting_vertices_makes_every_corner_agree_and_is_idempotent() {
     }
     assert_eq!(split.obj.corner_texcoords, doc.obj.corner_texcoords);
 }
+
+#[test]
+fn objects_and_groups_without_faces_survive_obj_to_obj() {
+    let doc = read("empty-objects.obj");
+    assert_eq!(
+        doc.obj.unused_states,
+        [
+            (0, "o before".to_string()),
+            (0, "g empty-group".to_string())
+        ]
+    );
+    assert_eq!(doc.obj.trailing, ["o lamp"]);
+    let (bytes, report) = io::to_bytes(&doc, Format::Obj).unwrap();
+    assert!(report.dropped.is_empty(), "{:?}", report.dropped);
+    let text = String::from_utf8(bytes.clone()).unwrap();
+    for line in ["o before", "g empty-group", "o cube", "g tri", "o lamp"] {
+        assert!(text.lines().any(|l| l == line), "{line}: {text}");
+    }
+    let mut back = io::read_bytes(&bytes, "e.obj", Some(Format::Obj)).unwrap();
+    back.warnings = doc.warnings.clone();
+    assert_eq!(back, doc);
+    let (_, report) = io::to_bytes(&doc, Format::PlyAscii).unwrap();
+    assert!(
+        report
+            .dropped
+            .iter()
+            .any(|d| d.contains("without faces (`o before`")),
+        "{:?}",
+        report.dropped
+    );
+}

@@ -49,6 +49,12 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>, Vec<
             obj.states.len() - 1
         ));
     }
+    if let Some((_, first)) = obj.unused_states.first() {
+        dropped.push(format!(
+            "{} OBJ statements naming objects, groups or materials without faces (`{first}`, …)",
+            obj.unused_states.len()
+        ));
+    }
     if let Some(first) = obj.trailing.first() {
         dropped.push(format!(
             "{} OBJ statements after the last face or line (`{first}`, …)",

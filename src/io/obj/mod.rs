@@ -71,6 +71,11 @@ pub struct ObjData {
     pub textures: Vec<(String, String)>,
     /// Other recognised OBJ statements (free-form geometry and the like), verbatim.
     pub other: Vec<String>,
+    /// `o`, `g`, `s` and `usemtl` statements replaced by another of their
+    /// kind before any face used them (an object with no faces), verbatim,
+    /// each with the number of faces before it: the writer puts them back
+    /// there.
+    pub unused_states: Vec<(u32, String)>,
     /// `o`, `g`, `s` and `usemtl` statements after the last `f` or `l`,
     /// verbatim: they set a state no face or line has, and the writer puts
     /// them after its last face or line.
@@ -94,6 +99,7 @@ impl ObjData {
             && self.mtllibs.is_empty()
             && self.textures.is_empty()
             && self.other.is_empty()
+            && self.unused_states.is_empty()
             && self.trailing.is_empty()
     }
 }

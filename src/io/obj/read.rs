@@ -542,6 +542,13 @@ impl Reader<'_> {
             pending.clear();
         }
         let keyword_text = String::from_utf8_lossy(keyword);
+        // A second statement of a kind before any face: the first named
+        // something without faces, which only its text can keep.
+        let same_kind = |p: &String| p.split(' ').next() == Some(&*keyword_text);
+        if let Some(at) = pending.iter().position(same_kind) {
+            let faces = counts.0 as u32;
+            self.doc.obj.unused_states.push((faces, pending.remove(at)));
+        }
         pending.push(if text.is_empty() {
             keyword_text.into_owned()
         } else {

@@ -123,7 +123,11 @@ impl Writer {
         let mut state = ObjState::default();
         let at = |refs: &[u32], k: usize| refs.get(k).copied().unwrap_or(NO_INDEX);
         // A face without corners has no OBJ form (`to_bytes` names them as dropped).
+        let mut unused = obj.unused_states.iter().peekable();
         for (f, face) in doc.faces.iter().enumerate().filter(|(_, c)| !c.is_empty()) {
+            while let Some((_, s)) = unused.next_if(|(at, _)| *at as usize <= f) {
+                self.line(&[s]);
+            }
             self.state(&mut state, obj, obj.face_states.get(f));
             self.keyword(b"f");
             let first = doc.faces.offsets()[f] as usize;
@@ -135,6 +139,9 @@ impl Writer {
                 );
             }
             self.end();
+        }
+        for (_, s) in unused {
+            self.line(&[s]);
         }
     }
 
