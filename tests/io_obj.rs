@@ -582,3 +582,126 @@ fn an_empty_obj_is_an_empty_mesh() {
     }
     assert!(read("empty.obj").positions.is_empty());
 }
+
+// ------------------------------------------------------- f32 digits in OBJ
+
+/// A binary PLY of `n = values.len() / 6` vertices: `x y z nx ny nz` of type `ty`.
+fn vertices_ply(ty: &str, values: &[f64]) -> Document {
+    let mut bytes = format!(
+        "ply\nformat binary_little_endian 1.0\nelement vertex {}\n",
+        values.len() / 6
+    );
+    for p in ["x", "y", "z", "nx", "ny", "nz"] {
+        bytes += &format!("property {ty} {p}\n");
+    }
+    let mut bytes = (bytes + "end_header\n").into_bytes();
+    for &x in values {
+        match ty {
+            "float" => bytes.extend_from_slice(&(x as f32).to_le_bytes()),
+            _ => bytes.extend_from_slice(&x.to_le_bytes()),
+        }
+    }
+    io::read_bytes(&bytes, "v.ply", None).unwrap()
+}
+
+#[test]
+fn float_data_is_written_with_f32_digits_and_double_with_f64_digits() {
+    let x = 0.382683_f32;
+    let single = vertices_ply("float", &[f64::from(x), 1.0, -0.5, 0.0, 0.0, f64::from(x)]);
+    let (obj, _) = io::to_bytes(&single, Format::Obj).unwrap();
+    assert_eq!(
+        String::from_utf8(obj).unwrap(),
+        "v 0.382683 1.0 -0.5\nvn 0.0 0.0 0.382683\n"
+    );
+    let double = vertices_ply("double", &[f64::from(x), 1.0, -0.5, 0.0, 0.0, f64::from(x)]);
+    let (obj, _) = io::to_bytes(&double, Format::Obj).unwrap();
+    assert_eq!(
+        String::from_utf8(obj).unwrap(),
+        "v 0.38268300890922546 1.0 -0.5\nvn 0.0 0.0 0.38268300890922546\n"
+    );
+}
+
+fn finite_f32() -> impl proptest::strategy::Strategy<Value = f32> {
+    use proptest::num::f32::*;
+    NORMAL | SUBNORMAL | ZERO | NEGATIVE
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 300, ..Default::default() })]
+
+    /// PLY `float` → OBJ → read: every value, rounded to f32, has the bits it started with.
+    #[test]
+    fn f32_values_survive_obj_bit_exactly(values in proptest::collection::vec(finite_f32(), 6..60)) {
+        let n = values.len() / 6 * 6;
+        let wide: Vec<f64> = values[..n].iter().map(|&x| f64::from(x)).collect();
+        let doc = vertices_ply("float", &wide);
+        let (obj, _) = io::to_bytes(&doc, Format::Obj).unwrap();
+        let back = io::read_bytes(&obj, "v.obj", Some(Format::Obj)).unwrap();
+        let read: Vec<f64> = back
+            .positions
+            .iter()
+            .zip(&back.obj.normals)
+            .flat_map(|(p, q)| p.to_array().into_iter().chain(q.to_array()))
+            .collect();
+        let bits = |v: &[f64]| v.iter().map(|&x| (x as f32).to_bits()).collect::<Vec<_>>();
+        proptest::prop_assert_eq!(bits(&read), bits(&wide), "{}", String::from_utf8_lossy(&obj));
+    }
+}
+
+#[test]
+fn splitting_vertices_makes_every_corner_agree_and_is_idempotent() {
+    let doc = read("uv-seam-cube.obj");
+    let n = io::vertices_to_split(&doc);
+    assert_eq!(n, 7, "all cube corners but one sit on the seam");
+    let split = io::split_vertices(&doc);
+    assert!(split.check().is_ok());
+    assert_eq!(io::vertices_to_split(&split), 0);
+    assert_eq!(io::split_vertices(&split), split);
+    let (_, report) = io::to_bytes(&split, Format::PlyBinaryLe).unwrap();
+    assert!(report.dropped.is_empty(), "{:?}", report.dropped);
+    // Corners keep their texture coordinates; positions follow their vertex.
+    for (c, (&v, &w)) in doc
+        .faces
+        .indices()
+        .iter()
+        .zip(split.faces.indices())
+        .enumerate()
+    {
+        assert_eq!(
+            doc.positions[v as usize], split.positions[w as usize],
+            "corner {c}"
+        );
+    }
+    assert_eq!(split.obj.corner_texcoords, doc.obj.corner_texcoords);
+}
+
+#[test]
+fn objects_and_groups_without_faces_survive_obj_to_obj() {
+    let doc = read("empty-objects.obj");
+    assert_eq!(
+        doc.obj.unused_states,
+        [
+            (0, "o before".to_string()),
+            (0, "g empty-group".to_string())
+        ]
+    );
+    assert_eq!(doc.obj.trailing, ["o lamp"]);
+    let (bytes, report) = io::to_bytes(&doc, Format::Obj).unwrap();
+    assert!(report.dropped.is_empty(), "{:?}", report.dropped);
+    let text = String::from_utf8(bytes.clone()).unwrap();
+    for line in ["o before", "g empty-group", "o cube", "g tri", "o lamp"] {
+        assert!(text.lines().any(|l| l == line), "{line}: {text}");
+    }
+    let mut back = io::read_bytes(&bytes, "e.obj", Some(Format::Obj)).unwrap();
+    back.warnings = doc.warnings.clone();
+    assert_eq!(back, doc);
+    let (_, report) = io::to_bytes(&doc, Format::PlyAscii).unwrap();
+    assert!(
+        report
+            .dropped
+            .iter()
+            .any(|d| d.contains("without faces (`o before`")),
+        "{:?}",
+        report.dropped
+    );
+}

@@ -16,11 +16,12 @@ use crate::FaceList;
 
 const TEXCOORD_NAMES: [[&str; 2]; 3] = [["texture_u", "texture_v"], ["u", "v"], ["s", "t"]];
 
-/// The PLY table to write `doc` with, and what OBJ data it could not carry.
-pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>) {
+/// The PLY table to write `doc` with, what OBJ data it could not carry,
+/// and header comments to add (`TextureFile` lines).
+pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>, Vec<String>) {
     let table = complete_table(doc);
     if doc.obj.is_empty() {
-        return (table, Vec::new());
+        return (table, Vec::new(), Vec::new());
     }
     let mut table = table.into_owned();
     let mut dropped = Vec::new();
@@ -41,10 +42,17 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>) {
     if !obj.points.is_empty() {
         dropped.push(format!("{} `p` point statements", obj.points.len()));
     }
+    let comments = textures_to_ply(&mut table, doc);
     if obj.states.iter().any(|s| *s != Default::default()) {
         dropped.push(format!(
             "OBJ objects, groups, smoothing groups and materials ({} states)",
             obj.states.len() - 1
+        ));
+    }
+    if let Some((_, first)) = obj.unused_states.first() {
+        dropped.push(format!(
+            "{} OBJ statements naming objects, groups or materials without faces (`{first}`, …)",
+            obj.unused_states.len()
         ));
     }
     if let Some(first) = obj.trailing.first() {
@@ -53,8 +61,10 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>) {
             obj.trailing.len()
         ));
     }
-    for m in &obj.mtllibs {
-        dropped.push(format!("material library `{m}`"));
+    if obj.textures.is_empty() {
+        for m in &obj.mtllibs {
+            dropped.push(format!("material library `{m}`"));
+        }
     }
     if !obj.other.is_empty() {
         dropped.push(format!(
@@ -63,21 +73,94 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>) {
             obj.other[0]
         ));
     }
-    (Cow::Owned(table), dropped)
+    (Cow::Owned(table), dropped, comments)
 }
 
-/// The OBJ data to write `doc` with, and what PLY data it could not carry.
-pub(crate) fn obj_data(doc: &Document) -> (Cow<'_, ObjData>, Vec<String>) {
-    if doc.ply.is_empty() {
-        return (Cow::Borrowed(&doc.obj), Vec::new());
+/// The `map_Kd` images of the OBJ's materials as MeshLab keeps them in PLY:
+/// one `TextureFile` comment per image, and, when faces use more than one,
+/// a face `int texnumber` (the image's place among the comments; -1 for a
+/// face whose material has no image). An image already named in a
+/// `TextureFile` comment is not repeated.
+fn textures_to_ply(table: &mut PlyTable, doc: &Document) -> Vec<String> {
+    let obj = &doc.obj;
+    let mut files: Vec<&str> = Vec::new();
+    for (_, file) in &obj.textures {
+        if !files.contains(&file.as_str()) {
+            files.push(file);
+        }
+    }
+    // Per state: the image of its material (the last definition wins, as in a viewer).
+    let image = |state: &super::obj::ObjState| -> i32 {
+        let m = state.material.as_deref();
+        obj.textures
+            .iter()
+            .rev()
+            .find(|(name, _)| Some(name.as_str()) == m)
+            .and_then(|(_, f)| files.iter().position(|g| g == f))
+            .map_or(-1, |i| i as i32)
+    };
+    let per_state: Vec<i32> = obj.states.iter().map(image).collect();
+    let texnumber: Vec<i32> = obj
+        .face_states
+        .iter()
+        .map(|&s| per_state.get(s as usize).copied().unwrap_or(-1))
+        .collect();
+    let used: std::collections::BTreeSet<i32> =
+        texnumber.iter().copied().filter(|&t| t >= 0).collect();
+    let face = table.elements.iter_mut().find(|e| e.holds_faces());
+    if let (true, Some(face)) = (used.len() > 1, face) {
+        if face.property("texnumber").is_none() {
+            face.properties.push(PlyProperty {
+                name: "texnumber".into(),
+                kind: PropertyKind::Scalar(TypeName::new(Scalar::I32)),
+                data: PropertyData::Scalar(Column::I32(texnumber)),
+            });
+        }
+    }
+    let named = |f: &str| {
+        doc.comments
+            .iter()
+            .any(|c| c.strip_prefix(TEXTURE_FILE).map(str::trim) == Some(f))
+    };
+    files
+        .into_iter()
+        .filter(|f| !named(f))
+        .map(|f| format!("{TEXTURE_FILE}{f}"))
+        .collect()
+}
+
+/// Which OBJ arrays hold values a PLY file stored as `float`: the OBJ
+/// writer gives those the f32's shortest digits (`0.382683`, not the
+/// f64 expansion `0.38268300890922546`, nearly twice as long), which read
+/// back as f64 round to the same f32.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Single {
+    pub position: bool,
+    pub texcoord: bool,
+    pub normal: bool,
+    pub color: bool,
+}
+
+/// The OBJ data to write `doc` with, which of its arrays are f32 data,
+/// what PLY data it could not carry, and the text of the material library
+/// `mtl_name` (the name the OBJ's `mtllib` gives it) to write beside it,
+/// if the PLY named texture files.
+pub(crate) fn obj_data<'a>(
+    doc: &'a Document,
+    mtl_name: Option<&str>,
+) -> (Cow<'a, ObjData>, Single, Vec<String>, Option<String>) {
+    if doc.ply.is_empty() && !doc.comments.iter().any(|c| c.starts_with(TEXTURE_FILE)) {
+        return (Cow::Borrowed(&doc.obj), Single::default(), Vec::new(), None);
     }
     let mut obj = doc.obj.clone();
+    let mut single = Single::default();
     let mut dropped = Vec::new();
     for e in &doc.ply.elements {
         if e.holds_positions() {
+            single = vertex_singles(e, &doc.obj);
             vertex_to_obj(e, doc, &mut obj, &mut dropped);
         } else if e.holds_faces() {
-            face_to_obj(e, doc, &mut obj, &mut dropped);
+            single.texcoord |= face_to_obj(e, doc, &mut obj, &mut dropped);
         } else if e.name == "edge" && obj.lines.is_empty() {
             edges_to_obj(e, &mut obj, &mut dropped);
         } else {
@@ -90,10 +173,101 @@ pub(crate) fn obj_data(doc: &Document) -> (Cow<'_, ObjData>, Vec<String>) {
             ));
         }
     }
-    if !doc.ply.obj_info.is_empty() {
-        dropped.push(format!("{} obj_info lines", doc.ply.obj_info.len()));
+    // `obj_info` has no OBJ statement; a comment keeps it readable.
+    obj.comments
+        .extend(doc.ply.obj_info.iter().map(|i| format!("obj_info {i}")));
+    let mtl = texture_files_to_obj(doc, &mut obj, mtl_name, &mut dropped);
+    (Cow::Owned(obj), single, dropped, mtl)
+}
+
+/// MeshLab's prefix for a PLY comment naming a texture image.
+const TEXTURE_FILE: &str = "TextureFile ";
+
+/// The material name the k-th `TextureFile` becomes in OBJ.
+fn material_name(k: usize) -> String {
+    format!("material_{k}")
+}
+
+/// PLY `comment TextureFile x.png` lines (one per texture, faces choosing
+/// one by `texnumber` when there are several) as OBJ materials: `mtllib
+/// mtl_name`, `usemtl` on the faces, and the `.mtl` text to write beside
+/// the OBJ (`newmtl`, `map_Kd`). An OBJ that has its own materials keeps them.
+fn texture_files_to_obj(
+    doc: &Document,
+    obj: &mut ObjData,
+    mtl_name: Option<&str>,
+    dropped: &mut Vec<String>,
+) -> Option<String> {
+    let textures: Vec<&str> = doc
+        .comments
+        .iter()
+        .filter_map(|c| c.strip_prefix(TEXTURE_FILE))
+        .map(str::trim)
+        .collect();
+    if textures.is_empty() || !obj.mtllibs.is_empty() || !obj.states.is_empty() {
+        return None;
     }
-    (Cow::Owned(obj), dropped)
+    let Some(name) = mtl_name else {
+        dropped.push(format!(
+            "texture files ({}): an OBJ in memory has no place for its `.mtl`",
+            textures.join(", ")
+        ));
+        return None;
+    };
+    let texnumber = doc
+        .ply
+        .elements
+        .iter()
+        .find(|e| e.holds_faces())
+        .and_then(|e| columns(e, ["texnumber"]));
+    let choice = |f: usize| match texnumber {
+        Some([c]) if textures.len() > 1 => (c.get_f64(f).max(0.0) as usize).min(textures.len() - 1),
+        _ => 0,
+    };
+    obj.mtllibs.push(name.to_string());
+    obj.states = std::iter::once(Default::default())
+        .chain((0..textures.len()).map(|k| super::obj::ObjState {
+            material: Some(material_name(k)),
+            ..Default::default()
+        }))
+        .collect();
+    obj.face_states = (0..doc.faces.len()).map(|f| 1 + choice(f) as u32).collect();
+    let mut mtl = String::new();
+    for (k, t) in textures.iter().enumerate() {
+        mtl += &format!("newmtl {}\nmap_Kd {t}\n", material_name(k));
+    }
+    Some(mtl)
+}
+
+/// Whether every named property of `e` is declared `float` (or, for
+/// positions, whether x, y and z are).
+fn all_f32(e: &PlyElement, names: &[&str]) -> bool {
+    names
+        .iter()
+        .all(|n| e.property(n).is_some_and(declared_f32))
+}
+
+fn declared_f32(p: &PlyProperty) -> bool {
+    matches!(p.kind, PropertyKind::Scalar(t) if t.scalar == Scalar::F32)
+}
+
+/// The [`Single`] flags of the arrays `vertex_to_obj` fills from `e`
+/// (an array the document's OBJ data already holds stays f64).
+fn vertex_singles(e: &PlyElement, obj: &ObjData) -> Single {
+    let positions = e
+        .properties
+        .iter()
+        .filter(|p| matches!(p.data, PropertyData::Position(_)));
+    Single {
+        position: positions.clone().count() == 3 && positions.clone().all(declared_f32),
+        texcoord: obj.texcoords.is_empty()
+            && TEXCOORD_NAMES
+                .iter()
+                .find(|n| columns(e, **n).is_some())
+                .is_some_and(|n| all_f32(e, n)),
+        normal: obj.normals.is_empty() && all_f32(e, &["nx", "ny", "nz"]),
+        color: obj.colors.is_empty() && all_f32(e, &["red", "green", "blue"]),
+    }
 }
 
 /// The `tristrips` element a reader decoded, as written to `target`
@@ -200,14 +374,28 @@ fn vertex_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mu
     }
 }
 
-fn face_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mut Vec<String>) {
+/// Carries the face element's properties; true when per-corner texture
+/// coordinates came from a `float` list.
+fn face_to_obj(
+    e: &PlyElement,
+    doc: &Document,
+    obj: &mut ObjData,
+    dropped: &mut Vec<String>,
+) -> bool {
+    let mut single = false;
     for p in &e.properties {
         match &p.data {
             PropertyData::FaceIndices => {}
+            // Carried as the faces' `usemtl` (texture_files_to_obj).
+            PropertyData::Scalar(_)
+                if p.name == "texnumber"
+                    && doc.comments.iter().any(|c| c.starts_with(TEXTURE_FILE)) => {}
             PropertyData::List { offsets, values }
                 if p.name == "texcoord" && obj.corner_texcoords.is_empty() =>
             {
-                if !wedge_texcoords_to_obj(offsets, values, &doc.faces, obj) {
+                if wedge_texcoords_to_obj(offsets, values, &doc.faces, obj) {
+                    single = values.scalar() == Scalar::F32;
+                } else {
                     dropped.push(format!(
                         "{} (not two values per corner)",
                         describe(&e.name, p)
@@ -217,6 +405,7 @@ fn face_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mut 
             _ => dropped.push(describe(&e.name, p)),
         }
     }
+    single
 }
 
 /// MeshLab's per-corner `texcoord` list (u v per corner, or empty) as `vt`.
@@ -429,7 +618,9 @@ fn texcoords_to_ply(table: &mut PlyTable, vi: usize, doc: &Document, dropped: &m
 }
 
 /// Texture seams: MeshLab's per-corner `texcoord` face list (u v per
-/// corner; empty for a face with a corner lacking `vt`).
+/// corner). Every face gets one, `0 0` where a corner has no `vt`: trimesh
+/// and MeshLab size the list from the face's degree and misread the rest
+/// of the file after an empty one.
 fn wedge_texcoords_to_ply(
     face: &mut PlyElement,
     doc: &Document,
@@ -443,23 +634,19 @@ fn wedge_texcoords_to_ply(
         return;
     }
     let refs = &doc.obj.corner_texcoords;
-    let (mut offsets, mut values) = (vec![0u32], Vec::new());
-    let mut partial = 0;
+    let (mut offsets, mut values) = (vec![0u32], Vec::with_capacity(2 * refs.len()));
+    let mut lacking = 0;
     for w in doc.faces.offsets().windows(2) {
         let corners = &refs[w[0] as usize..w[1] as usize];
-        match corners
-            .iter()
-            .map(|&r| uv.get(r as usize))
-            .collect::<Option<Vec<_>>>()
-        {
-            Some(all) => values.extend(all.into_iter().flatten()),
-            None => partial += usize::from(corners.iter().any(|&r| r != NO_INDEX)),
+        for &r in corners {
+            values.extend(uv.get(r as usize).copied().unwrap_or([0.0; 2]));
         }
+        lacking += usize::from(corners.iter().any(|&r| r as usize >= uv.len()));
         offsets.push(values.len() as u32);
     }
-    if partial > 0 {
+    if lacking > 0 {
         dropped.push(format!(
-            "`vt` of {partial} faces where only some corners have one"
+            "the absence of `vt` on corners of {lacking} faces (written as texture coordinate 0 0)"
         ));
     }
     let values = float_column(values.into_iter());

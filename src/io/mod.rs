@@ -27,6 +27,7 @@ pub mod obj;
 pub mod ply;
 mod quick;
 mod source;
+mod split;
 mod triangulate;
 mod validate;
 mod warning;
@@ -39,6 +40,7 @@ pub use error::{IoError, Location};
 pub use gzip::Compression;
 pub use locate::{face_location, locate_face, placed};
 pub use source::Input;
+pub use split::{split_vertices, vertices_to_split};
 pub use triangulate::triangulate;
 pub use validate::{DocumentError, Referent};
 pub use warning::{ReadOptions, Warning, WarningKind, MAX_DETAIL};
@@ -90,7 +92,8 @@ impl Format {
         }
     }
 
-    fn is_ply(self) -> bool {
+    /// PLY (any encoding): one normal and one texture coordinate per vertex.
+    pub fn is_ply(self) -> bool {
         self != Format::Obj
     }
 }
@@ -112,6 +115,8 @@ fn inner_extension(path: &Path) -> Option<String> {
 pub struct WriteReport {
     pub dropped: Vec<String>,
     pub converted: Vec<String>,
+    /// Files written beside the output (a generated `.mtl`), by path.
+    pub written: Vec<String>,
 }
 
 /// Reads a PLY or OBJ file leniently: [`read_with`] with default options.
@@ -151,14 +156,20 @@ pub fn read_input(
     let dir = input.path().and_then(Path::parent).unwrap_or(Path::new(""));
     let mut quirks = warning::Quirks::new(&name, options);
     for lib in &doc.obj.mtllibs {
-        if !dir.join(lib).is_file() {
-            let at = obj::locate_statement(&bytes, b"mtllib", 0);
-            quirks.note(
-                WarningKind::MissingMaterialLibrary,
-                at,
-                Some(lib.as_bytes()),
-                || warning::refusal(&name, WarningKind::MissingMaterialLibrary, at, lib),
-            )?;
+        match std::fs::read(dir.join(lib)) {
+            Ok(text) => doc
+                .obj
+                .textures
+                .extend(obj::diffuse_maps(&String::from_utf8_lossy(&text))),
+            Err(_) => {
+                let at = obj::locate_statement(&bytes, b"mtllib", 0);
+                quirks.note(
+                    WarningKind::MissingMaterialLibrary,
+                    at,
+                    Some(lib.as_bytes()),
+                    || warning::refusal(&name, WarningKind::MissingMaterialLibrary, at, lib),
+                )?;
+            }
         }
     }
     doc.warnings.extend(quirks.finish());
@@ -349,14 +360,17 @@ fn looks_ply(bytes: &[u8]) -> bool {
 /// value does not fit its declared PLY type (a 300-gon under a `uchar` list
 /// count).
 pub fn to_bytes(doc: &Document, format: Format) -> Result<(Vec<u8>, WriteReport), IoError> {
-    to_bytes_named(doc, format, "<memory>")
+    to_bytes_named(doc, format, "<memory>", None).map(|(bytes, report, _)| (bytes, report))
 }
 
+/// The bytes of `doc` as the file `name`, its report, and the text of the
+/// material library called `mtl_name` when the OBJ needs one.
 fn to_bytes_named(
     doc: &Document,
     format: Format,
     name: &str,
-) -> Result<(Vec<u8>, WriteReport), IoError> {
+    mtl_name: Option<&str>,
+) -> Result<(Vec<u8>, WriteReport, Option<String>), IoError> {
     doc.check().map_err(|source| IoError::Inconsistent {
         file: name.to_string(),
         source,
@@ -366,7 +380,7 @@ fn to_bytes_named(
         Format::PlyBinaryLe => ply::Encoding::BinaryLe,
         Format::PlyBinaryBe => ply::Encoding::BinaryBe,
         Format::Obj => {
-            let (obj, mut dropped) = bridge::obj_data(doc);
+            let (obj, single, mut dropped, mtl) = bridge::obj_data(doc, mtl_name);
             let empty = doc.faces.iter().filter(|f| f.is_empty()).count();
             if empty > 0 {
                 dropped.push(format!(
@@ -374,18 +388,23 @@ fn to_bytes_named(
                 ));
             }
             let converted = bridge::strips_report(doc, "`f` faces", &mut dropped);
-            return Ok((
-                obj::write_obj(doc, &obj),
-                WriteReport { dropped, converted },
-            ));
+            let report = WriteReport {
+                dropped,
+                converted,
+                ..WriteReport::default()
+            };
+            return Ok((obj::write_obj(doc, &obj, single), report, mtl));
         }
     };
-    let (table, mut dropped) = bridge::ply_table(doc);
+    let (table, mut dropped, comments) = bridge::ply_table(doc);
     let converted = bridge::strips_report(doc, "element face", &mut dropped);
-    Ok((
-        ply::write_ply(doc, &table, encoding, name)?,
-        WriteReport { dropped, converted },
-    ))
+    let report = WriteReport {
+        dropped,
+        converted,
+        ..WriteReport::default()
+    };
+    let bytes = ply::write_ply(doc, &table, &comments, encoding, name)?;
+    Ok((bytes, report, None))
 }
 
 /// [`to_bytes`], then compressed as `compression` says; `name` is the
@@ -399,12 +418,17 @@ pub fn encode(
     compression: Compression,
     name: &str,
 ) -> Result<(Vec<u8>, WriteReport), IoError> {
-    let (bytes, report) = to_bytes_named(doc, format, name)?;
-    let bytes = match compression {
-        Compression::None => bytes,
-        Compression::Gzip => gzip::compress(&bytes, name)?,
-    };
-    Ok((bytes, report))
+    // No file to write a material library beside: textures are named under
+    // `dropped` by the bridge.
+    let (bytes, report, _) = to_bytes_named(doc, format, name, None)?;
+    Ok((compressed(bytes, compression, name)?, report))
+}
+
+fn compressed(bytes: Vec<u8>, compression: Compression, name: &str) -> Result<Vec<u8>, IoError> {
+    match compression {
+        Compression::None => Ok(bytes),
+        Compression::Gzip => gzip::compress(&bytes, name),
+    }
 }
 
 /// Writes `doc` to `path` in `format` via [`write_atomic`], gzipped when
@@ -412,6 +436,10 @@ pub fn encode(
 ///
 /// # Errors
 /// As [`to_bytes`], and [`IoError::Write`] when the file cannot be written.
+/// An OBJ whose PLY named texture files gets `OUT.mtl` beside it (written
+/// first, so that the OBJ never names a library that is not there); a
+/// stream (a pipe, a device) has no "beside", and the textures are named
+/// under `dropped` instead.
 pub fn write(path: &Path, doc: &Document, format: Format) -> Result<WriteReport, IoError> {
     write_with(path, doc, format, Compression::from_path(path))
 }
@@ -426,7 +454,24 @@ pub fn write_with(
     format: Format,
     compression: Compression,
 ) -> Result<WriteReport, IoError> {
-    let (bytes, report) = encode(doc, format, compression, &path.display().to_string())?;
+    // `scan.obj.gz` gets `scan.mtl`: the library is plain text beside it.
+    let plain = match compression {
+        Compression::Gzip => path.with_extension(""),
+        Compression::None => path.to_path_buf(),
+    };
+    let mtl_path =
+        Some(plain.with_extension("mtl")).filter(|m| m != path && !atomic::is_stream(path));
+    let mtl_name = mtl_path
+        .as_ref()
+        .and_then(|p| p.file_name())
+        .and_then(|n| n.to_str());
+    let name = path.display().to_string();
+    let (bytes, mut report, mtl) = to_bytes_named(doc, format, &name, mtl_name)?;
+    let bytes = compressed(bytes, compression, &name)?;
+    if let (Some(text), Some(mtl_path)) = (mtl, &mtl_path) {
+        write_atomic(mtl_path, text.as_bytes())?;
+        report.written.push(mtl_path.display().to_string());
+    }
     write_atomic(path, &bytes)?;
     Ok(report)
 }

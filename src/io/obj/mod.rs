@@ -3,6 +3,7 @@
 //! per corner, so a UV seam never changes the topology: positions alone
 //! define connectivity.
 
+mod mtl;
 mod read;
 mod write;
 
@@ -10,6 +11,7 @@ use glam::DVec3;
 
 use crate::FaceList;
 
+pub(crate) use mtl::diffuse_maps;
 #[cfg(test)]
 pub(crate) use read::read_obj;
 pub(crate) use read::{locate_statement, read_obj_with};
@@ -61,10 +63,21 @@ pub struct ObjData {
     pub states: Vec<ObjState>,
     pub face_states: Vec<u32>,
     pub line_states: Vec<u32>,
+    /// Comments a writer adds after the document's own (`# …` at the top):
+    /// a PLY's `obj_info` lines. The OBJ reader leaves this empty.
+    pub comments: Vec<String>,
     /// `mtllib` arguments, in order.
     pub mtllibs: Vec<String>,
+    /// `(material, texture image)` from the `map_Kd` lines of the `mtllib`
+    /// files found beside the OBJ (filled by `io::read`, not by the parser).
+    pub textures: Vec<(String, String)>,
     /// Other recognised OBJ statements (free-form geometry and the like), verbatim.
     pub other: Vec<String>,
+    /// `o`, `g`, `s` and `usemtl` statements replaced by another of their
+    /// kind before any face used them (an object with no faces), verbatim,
+    /// each with the number of faces before it: the writer puts them back
+    /// there.
+    pub unused_states: Vec<(u32, String)>,
     /// `o`, `g`, `s` and `usemtl` statements after the last `f` or `l`,
     /// verbatim: they set a state no face or line has, and the writer puts
     /// them after its last face or line.
@@ -84,8 +97,11 @@ impl ObjData {
             && self.points.is_empty()
             && self.face_states.is_empty()
             && self.line_states.is_empty()
+            && self.comments.is_empty()
             && self.mtllibs.is_empty()
+            && self.textures.is_empty()
             && self.other.is_empty()
+            && self.unused_states.is_empty()
             && self.trailing.is_empty()
     }
 }
