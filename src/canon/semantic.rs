@@ -12,7 +12,7 @@
 use super::text::float_text;
 use super::{Column, MeshTable};
 use crate::io::obj::{ObjData, NO_INDEX};
-use crate::io::ply::{Column as Values, PlyElement, PropertyData, Scalar};
+use crate::io::ply::{Column as Values, PlyElement, PropertyData, PropertyKind, Scalar};
 use crate::io::Document;
 use crate::FaceList;
 
@@ -72,6 +72,9 @@ pub struct SemanticView {
     pub table: MeshTable,
     /// Steps per unit of the colour channels (255 for uchar), `None` for floats.
     pub color_steps: Option<f64>,
+    /// Positions declared `float` (f32) in the file: OBJ written from them
+    /// carries the f32's shortest digits, which read back as other f64s.
+    pub f32_positions: bool,
 }
 
 impl SemanticView {
@@ -79,10 +82,15 @@ impl SemanticView {
         let mut view = SemanticView {
             table: MeshTable::from_document(doc),
             color_steps: None,
+            f32_positions: false,
         };
         let vertex = doc.ply.elements.iter().find(|e| e.holds_positions());
         if let Some(e) = vertex {
             view.ply_vertex(e);
+            view.f32_positions = e.properties.iter().all(|p| {
+                !matches!(p.data, PropertyData::Position(_))
+                    || matches!(p.kind, PropertyKind::Scalar(t) if t.scalar == Scalar::F32)
+            });
         }
         if let Some(e) = doc.ply.elements.iter().find(|e| e.holds_faces()) {
             ply_corners(&mut view.table, e, &doc.faces);
@@ -108,7 +116,12 @@ impl SemanticView {
                 self.color_steps = Some(scale);
             }
             let values = (0..cols[0].len())
-                .map(|i| join(cols.iter().map(|c| c.get_f64(i) / scale)))
+                .map(|i| {
+                    join(
+                        cols.iter()
+                            .map(|c| as_written(c.get_f64(i), c.scalar()) / scale),
+                    )
+                })
                 .collect();
             let t = &mut self.table;
             t.vertex_columns
@@ -136,6 +149,16 @@ fn scalars<'a>(e: &'a PlyElement, names: &[&str]) -> Option<Vec<&'a Values>> {
             _ => None,
         })
         .collect()
+}
+
+/// A `float` value as a text format writes it: the f64 of the f32's
+/// shortest digits (an OBJ `vn` written from it reads back as exactly that).
+fn as_written(v: f64, s: Scalar) -> f64 {
+    if s != Scalar::F32 {
+        return v;
+    }
+    let mut buffer = ryu::Buffer::new();
+    buffer.format(v as f32).parse().unwrap_or(v)
 }
 
 fn join(values: impl Iterator<Item = f64>) -> String {
@@ -293,6 +316,14 @@ pub fn align(a: &mut SemanticView, b: &mut SemanticView) {
     if let Some(steps) = steps {
         quantize_colors(&mut a.table, steps);
         quantize_colors(&mut b.table, steps);
+    }
+    // Positions too are compared at the coarser side's resolution.
+    if a.f32_positions || b.f32_positions {
+        for t in [&mut a.table, &mut b.table] {
+            t.positions
+                .iter_mut()
+                .for_each(|p| *p = p.as_vec3().as_dvec3());
+        }
     }
 }
 
