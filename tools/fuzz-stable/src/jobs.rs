@@ -134,7 +134,18 @@ pub fn judge(job: &Job, run: &Run, left: &[PathBuf]) -> Option<Failure> {
     }
     let (_, output) = job.writes.as_ref()?;
     let ok = run.ending == Ending::Exit(0);
-    let stray: Vec<&PathBuf> = left.iter().filter(|f| !ok || *f != output).collect();
+    // A success may also leave the companions it names on stderr (the `.mtl`
+    // that carries an OBJ's texture links: "wrote DIR/out.mtl").
+    let announced = |f: &PathBuf| {
+        let line = format!("wrote {}", f.display());
+        run.stderr
+            .lines()
+            .any(|l| l.trim_start_matches("chimesh: ") == line)
+    };
+    let stray: Vec<&PathBuf> = left
+        .iter()
+        .filter(|f| !ok || (*f != output && !announced(f)))
+        .collect();
     if stray.is_empty() {
         return None;
     }
