@@ -19,6 +19,7 @@ KNOWN = [
     ("list-counts-ushort-uint.ply", "*", "*", "OpenMesh and MeshLab reject `uint`/`ushort` list counts (chimesh accepts them); trimesh reads them in ascii only"),
     ("tristrips-and-faces.ply", "meshlab", "*", "MeshLab takes a face property named `flags` as its own face flags (odd values mark faces deleted)"),
     ("uv-seam-cube.obj", "*", "ply*", "a UV seam on quads is written as a per-corner `texcoord` face list of 8 values; OpenMesh and MeshLab expect 6 (triangles)"),
+    ("empty.obj", "meshlab", "obj", "MeshLab refuses an OBJ with no vertices (an empty mesh, which chimesh and OpenMesh read)"),
     ("custom-elements.ply", "trimesh", "ply-[lb]e", "trimesh reads a binary `edge` element as a structured array it then refuses ('edges are not (n, 2)')"),
 ]
 
