@@ -570,25 +570,28 @@ mod tests {
     /// summing to the polygon's: for a triangulation built by cutting the
     /// polygon that means no two overlap (their winding numbers add up to
     /// the polygon's, which is 1 inside).
-    fn assert_triangulates(points: &[[f64; 2]]) {
+    /// Each triangle turns the polygon's way (anticlockwise for a positive
+    /// area, clockwise for a negative one).
+    fn assert_triangulates(points: &[[f64; 2]]) -> Document {
         let t = triangulate(&doc(points)).unwrap();
         assert_eq!(t.faces.len(), points.len() - 2);
+        let want = shoelace(points);
         for f in t.faces.iter() {
             let p: Vec<DVec2> = f
                 .iter()
                 .map(|&v| t.positions[v as usize].truncate())
                 .collect();
             assert!(
-                geom::orient2d(p[0], p[1], p[2]) > 0.0,
-                "{f:?} is not anticlockwise"
+                geom::orient2d(p[0], p[1], p[2]) * want > 0.0,
+                "{f:?} does not turn the polygon's way"
             );
         }
-        let want = shoelace(points);
         assert!(
             (area(&t) - want).abs() <= 1e-9 * want.abs(),
             "{} vs {want}",
             area(&t)
         );
+        t
     }
 
     /// A star-shaped polygon around the origin: one corner per angle step,
@@ -668,19 +671,9 @@ mod tests {
             [0.0, 2.0],
         ];
         l.reverse();
-        let t = triangulate(&doc(&l)).unwrap();
+        let t = assert_triangulates(&l);
         assert_eq!(t.faces.len(), 4);
         assert!((area(&t) + 3.0).abs() < 1e-12);
-        for f in t.faces.iter() {
-            let p: Vec<DVec2> = f
-                .iter()
-                .map(|&v| t.positions[v as usize].truncate())
-                .collect();
-            assert!(
-                geom::orient2d(p[0], p[1], p[2]) < 0.0,
-                "{f:?} is not clockwise"
-            );
-        }
     }
 
     #[test]
