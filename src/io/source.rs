@@ -95,16 +95,21 @@ pub(crate) fn stdin(
     read_stream(std::io::stdin().lock(), name, sniff)
 }
 
+/// [`IoError::Read`] of the input called `name`.
+fn read_error(name: &str) -> impl Fn(std::io::Error) -> IoError + Copy + '_ {
+    move |source| IoError::Read {
+        file: name.to_string(),
+        source,
+    }
+}
+
 /// A stream's first [`HEAD`] bytes, judged by `sniff`, then the rest.
 fn read_stream(
     mut stream: impl Read,
     name: &str,
     sniff: impl Fn(&[u8]) -> Result<(), IoError>,
 ) -> Result<Source, IoError> {
-    let err = |source| IoError::Read {
-        file: name.to_string(),
-        source,
-    };
+    let err = read_error(name);
     let mut bytes = Vec::with_capacity(HEAD);
     (&mut stream)
         .take(HEAD as u64)
@@ -123,10 +128,7 @@ pub(crate) fn load(
     name: &str,
     sniff: impl Fn(&[u8]) -> Result<(), IoError>,
 ) -> Result<Source, IoError> {
-    let err = |source| IoError::Read {
-        file: name.to_string(),
-        source,
-    };
+    let err = read_error(name);
     let file = File::open(path).map_err(err)?;
     let meta = file.metadata().map_err(err)?;
     if !meta.is_file() && !meta.is_dir() {
