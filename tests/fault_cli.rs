@@ -96,6 +96,46 @@ fn a_failed_write_to_stdout_is_reported_with_exit_2() {
     }
 }
 
+/// Runs chimesh through `sh` with the given redirections (`>&-` closes a
+/// descriptor, which `Command` cannot do).
+fn run_redirected(args: &[String], redirections: &str) -> Output {
+    Command::new("sh")
+        .arg("-c")
+        .arg(format!(r#"exec "$0" "$@" {redirections}"#))
+        .arg(env!("CARGO_BIN_EXE_chimesh"))
+        .args(args)
+        .current_dir(root())
+        .stdin(Stdio::null())
+        .output()
+        .expect("run sh")
+}
+
+/// With descriptors 1 and 2 closed, the first file chimesh opens would take
+/// descriptor 1 and anything printed would land in it. Rust's runtime opens
+/// `/dev/null` on closed standard descriptors before `main` (so `>&-` is
+/// `>/dev/null` for chimesh, as for every Rust program); this holds it to that.
+#[test]
+fn closed_standard_descriptors_never_leak_into_output_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_path = |name: &str| dir.path().join(name).display().to_string();
+    let (plain, closed) = (out_path("plain.ply"), out_path("closed.ply"));
+    // An OBJ with groups: converting it to PLY has a `dropped:` report to print.
+    let source = "fixtures/io/polygons-lines-groups-materials.obj";
+    let run = |to: &str, redirections| {
+        let args: Vec<String> = ["convert", source, to, "--to", "ply"]
+            .map(String::from)
+            .to_vec();
+        run_redirected(&args, redirections)
+    };
+    assert_eq!(run(&plain, "").status.code(), Some(0));
+    let out = run(&closed, ">&- 2>&-");
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(
+        std::fs::read(&plain).unwrap(),
+        std::fs::read(&closed).unwrap()
+    );
+}
+
 /// `convert` prints nothing on success, so a full stdout changes nothing.
 #[test]
 fn convert_needs_no_stdout() {

@@ -3,6 +3,11 @@
 //! file) becomes an error with exit code 2 instead of a panic or a lost
 //! result. Standard error is best effort: a warning that cannot be written
 //! must not stop the command, and there is nowhere left to report it.
+//!
+//! A descriptor closed at start (`chimesh info f >&-`) cannot be detected:
+//! Rust's runtime opens `/dev/null` on closed standard descriptors before
+//! `main`, so the output is discarded as with `>/dev/null`, and no file
+//! chimesh opens can take descriptor 1 (`tests/fault_cli.rs` checks that).
 
 use std::fmt;
 use std::io::{BufWriter, StdoutLock, Write};
