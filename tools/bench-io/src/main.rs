@@ -160,7 +160,7 @@ fn torus(n: u32, m: u32) -> Document {
                 }],
             },
         ],
-        obj_info: Vec::new(),
+        ..PlyTable::default()
     };
     Document {
         positions,
