@@ -2,15 +2,27 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use chimesh::io::{self, Document, Format};
-use chimesh::render::{gluing_svg, view3d_svg, GluingDiagram, ViewStyle};
-use chimesh::surface::{self, Surface, SurfaceKind, SurfaceOptions, DEFAULT_H};
+use chimesh::render::{gluing_svg, planar_svg, view3d_svg, GluingDiagram, PlanarStyle, ViewStyle};
+use chimesh::surface::{self, Surface, SurfaceKind, SurfaceOptions, Word, WordSurface, DEFAULT_H};
 
 use super::{CliError, MemoryBudget, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// disk, cylinder, mobius, torus, klein, rp2 or sphere.
-    pub kind: String,
+    /// disk, cylinder, mobius, torus, klein, rp2, sphere, genus-G,
+    /// crosscaps-K, or `connected-sum X Y` (X, Y kinds, presets or words).
+    /// Omit it with --word.
+    pub kind: Option<String>,
+    /// The two summands of `connected-sum`.
+    pub operands: Vec<String>,
+    /// A polygon word: `abAB`, `a b a^-1 b^-1`, `aaa` (lowercase forward,
+    /// uppercase, `'` or `^-1` inverse; a letter once is a free side).
+    #[arg(long, conflicts_with = "kind")]
+    pub word: Option<String>,
+    /// Cut this many boundary circles out (words and presets; a kind with
+    /// --boundary is glued from its word).
+    #[arg(long, default_value_t = 0)]
+    pub boundary: usize,
     /// Target edge length on the unit square (the square gets ceil(1/h) segments per side).
     #[arg(long, default_value_t = DEFAULT_H)]
     pub h: f64,
@@ -54,17 +66,67 @@ fn output_kind(path: &Path) -> Result<Output, CliError> {
     })
 }
 
+/// What the arguments ask for: one of the seven kinds, or a word.
+enum Request {
+    Kind(SurfaceKind),
+    Word(Word),
+}
+
+fn request(args: &Args) -> Result<Request, CliError> {
+    let word_error = |e: surface::WordError| refuse(e.to_string());
+    let word = match (&args.word, args.kind.as_deref()) {
+        (Some(w), _) => Word::parse(w).map_err(word_error)?,
+        (None, Some("connected-sum")) => {
+            let [x, y] = &args.operands[..] else {
+                return Err(refuse(format!(
+                    "connected-sum takes two surfaces (kinds, presets or words), got {}",
+                    args.operands.len()
+                )));
+            };
+            let (x, y) = (Word::from_spec(x), Word::from_spec(y));
+            x.map_err(word_error)?
+                .concat(&y.map_err(word_error)?)
+                .map_err(word_error)?
+        }
+        (None, Some(spec)) => {
+            if let (Ok(kind), 0) = (spec.parse::<SurfaceKind>(), args.boundary) {
+                return no_operands(args).map(|()| Request::Kind(kind));
+            }
+            no_operands(args)?;
+            Word::preset(spec).map_err(word_error)?
+        }
+        (None, None) => {
+            return Err(refuse(
+                "name a surface (torus, genus-2, connected-sum X Y, …) or give --word".into(),
+            ))
+        }
+    };
+    word.with_boundary(args.boundary)
+        .map(Request::Word)
+        .map_err(word_error)
+}
+
+fn no_operands(args: &Args) -> Result<(), CliError> {
+    match args.operands.first() {
+        Some(extra) => Err(refuse(format!(
+            "unexpected argument `{extra}`: only connected-sum takes two surfaces"
+        ))),
+        None => Ok(()),
+    }
+}
+
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
-    let kind: SurfaceKind = args
-        .kind
-        .parse()
-        .map_err(|e: surface::UnknownKind| refuse(e.to_string()))?;
+    let request = request(&args)?;
     // Refuse an unwritable format before doing any work.
     let outputs = args
         .outputs
         .iter()
         .map(|path| output_kind(path).map(|o| (path, o)))
         .collect::<Result<Vec<_>, _>>()?;
+    let kind = match request {
+        Request::Kind(kind) => kind,
+        Request::Word(word) => return run_word(&args, &word, &outputs),
+    };
     if let Some(estimate) = surface::estimate_job(args.h) {
         let what = format!("h = {} ({:.3e} triangles)", args.h, estimate.triangles);
         args.max_memory.check(&what, estimate.bytes)?;
@@ -86,17 +148,105 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         if args.flat { " --flat" } else { "" },
         built.n
     ));
-    for (path, output) in outputs {
+    let svg = |_: ()| svg(&built, args.flat);
+    write_outputs(&mut out, &outputs, &doc, svg)?;
+    out.finish()?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Writes each `-o` path: the document, or the SVG `svg` draws.
+fn write_outputs(
+    out: &mut Stdout,
+    outputs: &[(&PathBuf, Output)],
+    doc: &Document,
+    svg: impl Fn(()) -> Result<String, CliError>,
+) -> Result<(), CliError> {
+    for &(path, output) in outputs {
         match output {
             Output::Mesh(format) => {
-                io::write(path, &doc, format)?;
+                io::write(path, doc, format)?;
             }
-            Output::Svg => io::write_atomic(path, svg(&built, args.flat)?.as_bytes())?,
+            Output::Svg => io::write_atomic(path, svg(())?.as_bytes())?,
         }
         writeln!(out, "wrote {}", path.display())?;
     }
+    Ok(())
+}
+
+/// `surface --word W` (and the presets): the polygon glued, flat.
+fn run_word(
+    args: &Args,
+    word: &Word,
+    outputs: &[(&PathBuf, Output)],
+) -> Result<ExitCode, CliError> {
+    if let Some(estimate) = surface::estimate_word_job(word, args.h) {
+        let what = format!("h = {} ({:.3e} triangles)", args.h, estimate.triangles);
+        args.max_memory.check(&what, estimate.bytes)?;
+    }
+    let built = surface::build_word(word, args.h).map_err(|e| refuse(e.to_string()))?;
+    let mut out = Stdout::lock();
+    print_word_summary(&mut out, &built, args.h)?;
+    let mut doc = Document::from_mesh(&built.mesh);
+    doc.comments.push(format!(
+        "chimesh surface --word \"{word}\" --h {}: {} segments per polygon side",
+        args.h, built.segments
+    ));
+    let svg = |_: ()| word_svg(&built, args.flat);
+    write_outputs(&mut out, outputs, &doc, svg)?;
     out.finish()?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// The meshed polygon (with --flat) or the glued complex seen in the plane.
+fn word_svg(s: &WordSurface, flat: bool) -> Result<String, CliError> {
+    let style = PlanarStyle {
+        title: Some(format!(
+            "word {} (χ = {}), {} segments per side",
+            s.word,
+            s.mesh.euler_characteristic(),
+            s.segments
+        )),
+        ..PlanarStyle::default()
+    };
+    if flat {
+        let polygon = s.polygon_mesh().map_err(|e| refuse(e.to_string()))?;
+        return Ok(planar_svg(&polygon, &style));
+    }
+    let view = ViewStyle {
+        wireframe: true,
+        title: style.title,
+        ..ViewStyle::default()
+    };
+    Ok(view3d_svg(&s.mesh, &view))
+}
+
+fn print_word_summary(out: &mut Stdout, s: &WordSurface, h: f64) -> Result<(), CliError> {
+    let m = &s.mesh;
+    writeln!(
+        out,
+        "word {} on a regular {}-gon: h = {h}, {} segments per polygon side ({})",
+        s.word,
+        s.word.letters.len() as u32 * s.sides_per_letter,
+        s.segments,
+        surface::default_mesher().name()
+    )?;
+    writeln!(
+        out,
+        "vertices {}  edges {}  faces {}  χ = {}  boundary loops {}  non-manifold edges {}",
+        m.n_vertices(),
+        m.n_edges(),
+        m.n_faces(),
+        m.euler_characteristic(),
+        m.boundary_loops().len(),
+        m.edges().filter(|&e| m.edge_face_count(e) > 2).count()
+    )?;
+    let c = &s.repairs;
+    writeln!(
+        out,
+        "repairs: {} corner flips, {} chord and corner splits, {} doubled-edge splits; positions are the flat polygon's",
+        c.flips, c.splits, c.fold_splits
+    )?;
+    Ok(())
 }
 
 /// The 3D view of the surface, or with `flat` the gluing diagram of the square.

@@ -39,14 +39,23 @@ impl VertexClasses {
         square: &SquareMesh,
         nodes: &BoundaryNodes,
     ) -> Result<Self, SurfaceError> {
-        let mut uf = UnionFind::<u32>::new(square.points.len());
+        let mut pairs = Vec::new();
         for gluing in kind.gluings() {
             for (a, b) in gluing.node_pairs(square.n) {
-                let (va, vb) = (node(nodes, gluing, a, b)?, node(nodes, gluing, b, a)?);
-                uf.union(va, vb);
+                pairs.push((node(nodes, gluing, a, b)?, node(nodes, gluing, b, a)?));
             }
         }
-        Ok(Self::from_labels(&uf.into_labeling()))
+        Ok(Self::from_pairs(square.points.len(), pairs))
+    }
+
+    /// The classes of `n_points` vertices under the identifications `pairs`
+    /// (vertex ids, each `< n_points`): the shared core of every gluing.
+    pub fn from_pairs(n_points: usize, pairs: impl IntoIterator<Item = (u32, u32)>) -> Self {
+        let mut uf = UnionFind::<u32>::new(n_points);
+        for (a, b) in pairs {
+            uf.union(a, b);
+        }
+        Self::from_labels(&uf.into_labeling())
     }
 
     fn from_labels(root: &[u32]) -> Self {

@@ -171,7 +171,7 @@ fn corner_classes(kind: SurfaceKind, n: u32) -> Vec<Vec<Lattice>> {
 
 /// One more triangle at corner `c`: flip a lone corner triangle's diagonal,
 /// else split the edge opposite `c` in its widest triangle.
-fn add_triangle_at(square: &mut SquareMesh, c: u32, done: &mut CornerTreatment) -> bool {
+pub(super) fn add_triangle_at(square: &mut SquareMesh, c: u32, done: &mut CornerTreatment) -> bool {
     let fan = square.fan(c);
     if let [(_, [_, a, b])] = fan[..] {
         if square.flip_edge(c, a, b) {

@@ -23,16 +23,20 @@ pub mod classes;
 pub mod corners;
 pub mod embed;
 pub mod kind;
+pub mod polygon;
 pub mod quotient;
 pub mod square;
+pub mod word;
 
 use glam::{DVec2, DVec3};
 
 pub use classes::{ClassId, VertexClasses};
 pub use corners::CornerTreatment;
 pub use kind::{Gluing, Side, SurfaceKind, UnknownKind};
+pub use polygon::{build_word, estimate_word_job, WordSurface};
 pub use quotient::SimplicialDefect;
 pub use square::{FrontMesher, GridMesher, SquareMesh, SquareMesher};
+pub use word::{Letter, Word, WordError};
 
 use crate::mesh::{BuildError, Mesh};
 use square::BoundaryNodes;
@@ -42,14 +46,15 @@ pub const DEFAULT_H: f64 = 0.05;
 /// The smallest accepted `h` (1000 segments per side, 2 million triangles).
 pub const MIN_H: f64 = 1e-3;
 /// How many finer resolutions to try when naming the largest `h` that works.
-const SCAN: u32 = 64;
+pub(crate) const SCAN: u32 = 64;
 /// Above this many segments per side a defect is not coarseness (every
 /// kind glues from n = 3 on) but a square mesh the treatment cannot fix,
 /// and scanning finer meshes would only burn time.
-const COARSE_LIMIT: u32 = 64;
+pub(crate) const COARSE_LIMIT: u32 = 64;
 
 /// Why a surface cannot be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum SurfaceError {
     #[error("--h must be a finite number with {MIN_H} <= h, got {h}")]
     InvalidH { h: f64 },
@@ -69,6 +74,20 @@ pub enum SurfaceError {
         suggestion: Option<u32>,
     },
     #[error(
+        "h = {h} ({segments} segments per polygon side) is too coarse for the word `{word}`: {defect}; {advice}",
+        advice = match suggestion {
+            Some(h) => format!("the largest h that works is {h}"),
+            None => format!("no h down to {SCAN} more segments per side works either"),
+        }
+    )]
+    WordTooCoarse {
+        word: String,
+        h: f64,
+        segments: u32,
+        defect: SimplicialDefect,
+        suggestion: Option<f64>,
+    },
+    #[error(
         "the {title} glued from the square mesh with {n} segments per side is not simplicial: {defect}",
         title = kind.title()
     )]
@@ -85,8 +104,8 @@ pub enum SurfaceError {
     },
     #[error("square triangle {triangle} {reason}")]
     BadTriangle { triangle: usize, reason: String },
-    #[error("the square mesh's triangles cover an area of {area}, not 1 (overlap or gap)")]
-    AreaMismatch { area: f64 },
+    #[error("the mesh's triangles cover an area of {area}, not {expected} (overlap or gap)")]
+    AreaMismatch { area: f64, expected: f64 },
     #[error("square vertex {vertex} at ({x}, {y}) lies outside the unit square")]
     OutsideSquare { vertex: u32, x: f64, y: f64 },
     #[error("boundary vertex {vertex} at ({x}, {y}) is not at a multiple of 1/{n} along its side")]
@@ -161,8 +180,8 @@ pub fn default_mesher() -> &'static dyn SquareMesher {
 /// mesh (meshing, gluing, the quotient and its output are not all alive at
 /// once): measured 211 at 0.58M triangles (sphere, h = 0.002) and 178 at
 /// 2.3M (torus, h = 0.001), with 8 MB fixed.
-const BYTES_PER_TRIANGLE: f64 = 230.0;
-const FIXED_BYTES: f64 = 8e6;
+pub(crate) const BYTES_PER_TRIANGLE: f64 = 230.0;
+pub(crate) const FIXED_BYTES: f64 = 8e6;
 
 /// What building a surface at `h` will take, before anything is
 /// allocated: the square mesh's triangles and the process's peak bytes

@@ -66,7 +66,7 @@ pub fn simplicial_defects(
     defects
 }
 
-fn pinched_faces(square: &SquareMesh, classes: &VertexClasses) -> Vec<SimplicialDefect> {
+pub fn pinched_faces(square: &SquareMesh, classes: &VertexClasses) -> Vec<SimplicialDefect> {
     let mut out = Vec::new();
     for (face, tri) in square.triangles.iter().enumerate() {
         let c = tri.map(|v| classes.class_of(v));
@@ -88,20 +88,32 @@ fn double_edges(
     nodes: &BoundaryNodes,
     classes: &VertexClasses,
 ) -> Vec<SimplicialDefect> {
+    let vertex_pair = |[p, q]: [(u32, u32); 2]| Some([nodes.at(p)?, nodes.at(q)?]);
+    // Side conformity is checked before gluing; a missing segment simply
+    // has nothing to glue.
+    let glued = kind.gluings().iter().flat_map(|gluing| {
+        gluing
+            .segment_pairs(square.n)
+            .filter_map(move |(s, t)| Some((vertex_pair(s)?, vertex_pair(t)?)))
+    });
+    double_edges_glued(square, classes, glued)
+}
+
+/// Two square edges on one class pair that `glued` (pairs of segments,
+/// each given by its two end vertices) does not identify, one defect per
+/// class pair.
+pub fn double_edges_glued(
+    square: &SquareMesh,
+    classes: &VertexClasses,
+    glued_segments: impl IntoIterator<Item = ([u32; 2], [u32; 2])>,
+) -> Vec<SimplicialDefect> {
     let edges: Vec<(u32, u32)> = square.edges().into_iter().map(|(key, _)| key).collect();
     // Square edges glued by the side maps share a union-find root.
     let mut glued = UnionFind::<usize>::new(edges.len());
-    let lookup = |[p, q]: [(u32, u32); 2]| {
-        let (a, b) = (nodes.at(p)?, nodes.at(q)?);
-        edges.binary_search(&(a.min(b), a.max(b))).ok()
-    };
-    for gluing in kind.gluings() {
-        for (s, t) in gluing.segment_pairs(square.n) {
-            // Side conformity is checked before gluing; a missing segment
-            // simply has nothing to glue.
-            if let (Some(x), Some(y)) = (lookup(s), lookup(t)) {
-                glued.union(x, y);
-            }
+    let lookup = |[a, b]: [u32; 2]| edges.binary_search(&(a.min(b), a.max(b))).ok();
+    for (s, t) in glued_segments {
+        if let (Some(x), Some(y)) = (lookup(s), lookup(t)) {
+            glued.union(x, y);
         }
     }
     let class_pair = |e: usize| {
@@ -128,7 +140,7 @@ fn double_edges(
     out
 }
 
-fn duplicate_faces(square: &SquareMesh, classes: &VertexClasses) -> Vec<SimplicialDefect> {
+pub fn duplicate_faces(square: &SquareMesh, classes: &VertexClasses) -> Vec<SimplicialDefect> {
     let key = |f: usize| {
         let mut k = square.triangles[f].map(|v| classes.class_of(v));
         k.sort_unstable();

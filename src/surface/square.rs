@@ -113,26 +113,32 @@ impl SquareMesher for FrontMesher {
                 mesher: self.name(),
                 message: e.to_string(),
             })?;
-        let mesh = &out.mesh;
-        let points = mesh.positions().iter().map(|p| p.truncate()).collect();
-        let mut triangles = Vec::with_capacity(mesh.n_faces());
-        for f in mesh.faces() {
-            let corners: Vec<u32> = mesh.face_vertices(f).map(|v| v.index() as u32).collect();
-            let &[a, b, c] = &corners[..] else {
-                let message = format!("face {f} has {} corners, not 3", corners.len());
-                return Err(SurfaceError::Mesher {
-                    mesher: self.name(),
-                    message,
-                });
-            };
-            triangles.push([a, b, c]);
-        }
-        Ok(SquareMesh {
-            n,
-            points,
-            triangles,
-        })
+        triangulation(&out.mesh, n, self.name())
     }
+}
+
+/// A planar triangle mesh from the front as a [`SquareMesh`] with `n`
+/// segments per side (any face that is not a triangle is the mesher's error).
+pub(crate) fn triangulation(
+    mesh: &crate::Mesh,
+    n: u32,
+    mesher: &'static str,
+) -> Result<SquareMesh, SurfaceError> {
+    let points = mesh.positions().iter().map(|p| p.truncate()).collect();
+    let mut triangles = Vec::with_capacity(mesh.n_faces());
+    for f in mesh.faces() {
+        let corners: Vec<u32> = mesh.face_vertices(f).map(|v| v.index() as u32).collect();
+        let &[a, b, c] = &corners[..] else {
+            let message = format!("face {f} has {} corners, not 3", corners.len());
+            return Err(SurfaceError::Mesher { mesher, message });
+        };
+        triangles.push([a, b, c]);
+    }
+    Ok(SquareMesh {
+        n,
+        points,
+        triangles,
+    })
 }
 
 /// The `h` that makes the front mesher split each side into `n` parts:
@@ -239,6 +245,14 @@ impl SquareMesh {
     /// # Errors
     /// [`SurfaceError::BadTriangle`] or [`SurfaceError::AreaMismatch`].
     pub fn check_contract(&self) -> Result<(), SurfaceError> {
+        self.check_cover(1.0)
+    }
+
+    /// [`SquareMesh::check_contract`] for a domain of any `area`.
+    ///
+    /// # Errors
+    /// [`SurfaceError::BadTriangle`] or [`SurfaceError::AreaMismatch`].
+    pub fn check_cover(&self, expected_area: f64) -> Result<(), SurfaceError> {
         let n_points = self.points.len();
         let mut area = 0.0;
         for (t, tri) in self.triangles.iter().enumerate() {
@@ -263,8 +277,11 @@ impl SquareMesh {
             }
             area += o / 2.0;
         }
-        if (area - 1.0).abs() > 1e-9 {
-            return Err(SurfaceError::AreaMismatch { area });
+        if (area - expected_area).abs() > 1e-9 * expected_area.max(1.0) {
+            return Err(SurfaceError::AreaMismatch {
+                area,
+                expected: expected_area,
+            });
         }
         Ok(())
     }
@@ -277,20 +294,8 @@ impl SquareMesh {
     /// # Errors
     /// [`SurfaceError::NotConforming`] naming the first segment or edge at fault.
     pub fn check_sides(&self, nodes: &BoundaryNodes) -> Result<(), SurfaceError> {
-        let edges = self.edges();
-        let count = |key: (u32, u32)| {
-            edges
-                .binary_search_by_key(&key, |e| e.0)
-                .map_or(0, |i| edges[i].1)
-        };
-        let at = |v: u32| (self.points[v as usize].x, self.points[v as usize].y);
-        let not_conforming = |(a, b): (u32, u32), what: &str| SurfaceError::NotConforming {
-            from: at(a),
-            to: at(b),
-            what: what.to_string(),
-        };
         let n = self.n;
-        let mut segments = BTreeSet::new();
+        let mut segments = Vec::with_capacity(4 * n as usize);
         for side in [Side::Bottom, Side::Right, Side::Top, Side::Left] {
             for k in 0..n {
                 let (p, q) = (side.node(k, n), side.node(k + 1, n));
@@ -304,21 +309,49 @@ impl SquareMesh {
                         what: "has no node at one of its ends".into(),
                     });
                 };
-                let key = (a.min(b), a.max(b));
-                if count(key) != 1 {
-                    return Err(not_conforming(
-                        key,
-                        "is a side segment but not an edge of exactly one triangle",
-                    ));
-                }
-                segments.insert(key);
+                segments.push((a, b));
             }
+        }
+        self.check_boundary(&segments)
+    }
+
+    /// Checks that the edges with one triangle are exactly `segments` (the
+    /// domain's boundary, as vertex pairs) and that no edge has more than two.
+    ///
+    /// # Errors
+    /// [`SurfaceError::NotConforming`] naming the first segment or edge at fault.
+    pub fn check_boundary(&self, segments: &[(u32, u32)]) -> Result<(), SurfaceError> {
+        let edges = self.edges();
+        let count = |key: (u32, u32)| {
+            edges
+                .binary_search_by_key(&key, |e| e.0)
+                .map_or(0, |i| edges[i].1)
+        };
+        let at = |v: u32| {
+            let p = self.points.get(v as usize).copied().unwrap_or(DVec2::NAN);
+            (p.x, p.y)
+        };
+        let not_conforming = |(a, b): (u32, u32), what: &str| SurfaceError::NotConforming {
+            from: at(a),
+            to: at(b),
+            what: what.to_string(),
+        };
+        let mut keys = BTreeSet::new();
+        for &(a, b) in segments {
+            let key = (a.min(b), a.max(b));
+            if count(key) != 1 {
+                return Err(not_conforming(
+                    key,
+                    "is a side segment but not an edge of exactly one triangle",
+                ));
+            }
+            keys.insert(key);
         }
         for &(key, c) in &edges {
             if c > 2 {
                 return Err(not_conforming(key, "is an edge of three or more triangles"));
             }
-            if c == 1 && !segments.contains(&key) {
+            if c == 1 && !keys.contains(&key) {
                 return Err(not_conforming(
                     key,
                     "has one triangle but is not a side segment",
