@@ -49,6 +49,17 @@ fn cli_table_and_json() {
     // The report's keys, then the reader's quirks (none in this file).
     let warnings = parsed.as_object_mut().unwrap().remove("warnings");
     assert_eq!(warnings, Some(serde_json::json!([])));
+    // The paper's mesh of K: the longest edge.
+    let mesh = load(Path::new(file));
+    let longest = mesh
+        .edges()
+        .map(|e| {
+            let (a, b) = mesh.edge_vertices(e);
+            mesh.position(a).distance(mesh.position(b))
+        })
+        .fold(0.0, f64::max);
+    let diameter = parsed.as_object_mut().unwrap().remove("mesh_diameter");
+    assert_eq!(diameter, Some(serde_json::json!(longest)));
     let expected = serde_json::to_value(report(&load(Path::new(file)))).unwrap();
     assert_eq!(parsed, expected);
     for key in [

@@ -256,6 +256,7 @@ fn summary_json(args: &Args, out: &MeshOutput) -> String {
         "cleanup_flips": out.cleanup_flips,
         "cleanup_insertions": out.cleanup_insertions,
         "min_angle_histogram": out.quality.min_angle_histogram,
+        "mesh_diameter": super::info::mesh_diameter(&out.mesh),
     });
     let mut s = serde_json::to_string_pretty(&v).unwrap_or_default();
     s.push('\n');

@@ -18,12 +18,14 @@ mod classify;
 mod closed_form;
 mod components;
 mod defects;
+pub mod generators;
 pub mod homology;
 mod orientation;
 
 pub use classify::SurfaceClass;
 pub use components::Components;
 pub use defects::DefectCounts;
+pub use generators::{generators, GeneratorMethod, Generators};
 pub use homology::{AbelianGroup, Homology, HomologyOverflow};
 
 use crate::Mesh;

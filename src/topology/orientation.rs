@@ -17,6 +17,12 @@ const UNSEEN: u8 = 2;
 
 /// Per component: can its faces be oriented consistently?
 pub fn orientable_components(mesh: &Mesh, components: &Components) -> Vec<bool> {
+    face_orientation(mesh, components).1
+}
+
+/// Per face, 0 to keep its winding or 1 to reverse it (an orientation
+/// where its component has one), and per component whether it has one.
+pub fn face_orientation(mesh: &Mesh, components: &Components) -> (Vec<u8>, Vec<bool>) {
     let mut orientable = vec![true; components.count()];
     let mut colour = vec![UNSEEN; mesh.n_faces()];
     let mut queue = VecDeque::new();
@@ -44,5 +50,5 @@ pub fn orientable_components(mesh: &Mesh, components: &Components) -> Vec<bool> 
             }
         }
     }
-    orientable
+    (colour, orientable)
 }

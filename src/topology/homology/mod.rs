@@ -7,6 +7,7 @@
 //! face boundary matrix with sparse unimodular eliminations. Arithmetic is
 //! checked `i64`, redone in `i128` in the (never yet seen) case of overflow.
 
+pub(crate) mod basis;
 mod chain;
 mod group;
 mod ring;

@@ -56,6 +56,34 @@ pub(crate) fn diagonalize<R: Ring>(matrix: &SparseMatrix<R>) -> Result<Vec<R>, O
     Ok(e.diagonal)
 }
 
+/// A diagonalization with what it did to the rows: enough to name the
+/// cokernel's generators in the matrix's own row basis.
+#[derive(Clone, Debug)]
+pub(crate) struct Elimination<R> {
+    /// Each nonzero diagonal entry with the row it ended in.
+    pub pivots: Vec<(u32, R)>,
+    /// The row operations in order: `(t, q, r)` is `row[t] −= q · row[r]`.
+    pub row_ops: Vec<(u32, R, u32)>,
+    pub n_rows: usize,
+}
+
+/// [`diagonalize`], recording the pivot rows and, with `log`, every row
+/// operation (over a field the pivot rows alone name the generators).
+pub(crate) fn diagonalize_logged<R: Ring>(
+    matrix: &SparseMatrix<R>,
+    log: bool,
+) -> Result<Elimination<R>, Overflow> {
+    let mut e = Eliminator::new(matrix);
+    e.log = log.then(Vec::new);
+    e.run(true)?;
+    e.run(false)?;
+    Ok(Elimination {
+        pivots: e.pivot_rows.into_iter().zip(e.diagonal).collect(),
+        row_ops: e.log.unwrap_or_default(),
+        n_rows: matrix.rows.len(),
+    })
+}
+
 /// The rank of the matrix (meaningful over a field).
 pub(crate) fn rank<R: Ring>(matrix: &SparseMatrix<R>) -> Result<usize, Overflow> {
     diagonalize(matrix).map(|d| d.len())
@@ -71,6 +99,10 @@ struct Eliminator<R> {
     /// Live rows by length; stale keys are skipped when popped.
     queue: BinaryHeap<Reverse<(u32, u32)>>,
     diagonal: Vec<R>,
+    /// The row each diagonal entry ended in.
+    pivot_rows: Vec<u32>,
+    /// Row operations, when asked for ([`diagonalize_logged`]).
+    log: Option<Vec<(u32, R, u32)>>,
     scratch: Vec<(u32, R)>,
 }
 
@@ -91,6 +123,8 @@ impl<R: Ring> Eliminator<R> {
             col_count,
             queue: BinaryHeap::new(),
             diagonal: Vec::new(),
+            pivot_rows: Vec::new(),
+            log: None,
             scratch: Vec::new(),
         }
     }
@@ -173,6 +207,7 @@ impl<R: Ring> Eliminator<R> {
             }
             let a = self.get(r, c).expect("the pivot entry is live");
             self.diagonal.push(a);
+            self.pivot_rows.push(r);
             self.rows[r as usize].clear();
             self.row_alive[r as usize] = false;
             self.col_count[c as usize] = 0;
@@ -238,6 +273,9 @@ impl<R: Ring> Eliminator<R> {
         }
         self.scratch = std::mem::replace(&mut self.rows[t as usize], out);
         self.enqueue(t);
+        if let Some(log) = &mut self.log {
+            log.push((t, q, r));
+        }
         Ok(())
     }
 

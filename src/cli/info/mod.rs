@@ -1,11 +1,17 @@
-//! `chimesh info FILE [--json]`: the topology report of a PLY or OBJ file.
+//! `chimesh info FILE [--json] [--generators [--shortest] [-o cycles.obj|.ply]]`:
+//! the topology report of a PLY or OBJ file, and homology generators as cycles.
 
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use chimesh::io::{self, Input};
+use chimesh::topology::generators::GeneratorsJson;
 use chimesh::topology::{self, HomologyMethod, TopologyReport};
+use chimesh::Mesh;
 
 use super::{json_with_warnings, CliError, ReadArgs, Stdout};
+
+mod cycles;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -16,24 +22,79 @@ pub struct Args {
     /// One JSON object on one line instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Homology generators: a basis of H1 over Z/2 as edge cycles, generators
+    /// over Z with their orders, a fundamental class per closed component.
+    #[arg(long)]
+    pub generators: bool,
+    /// With --generators: a shortest basis over Z/2 (Erickson–Whittlesey,
+    /// edge lengths from the positions; manifold meshes up to 5000 vertices).
+    #[arg(long, requires = "generators")]
+    pub shortest: bool,
+    /// Write the Z/2 cycles as polylines: .obj (`l` lines) or .ply (an
+    /// `edge` element with a `cycle` property).
+    #[arg(short = 'o', long = "output", requires = "generators")]
+    pub outputs: Vec<PathBuf>,
+}
+
+/// `info --json`: the report, the mesh of K and, when asked, the generators.
+#[derive(serde::Serialize)]
+struct InfoJson<'a> {
+    #[serde(flatten)]
+    report: &'a TopologyReport,
+    mesh_diameter: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    generators: Option<GeneratorsJson>,
+}
+
+/// The paper's "mesh of K", the largest diameter of a simplex: the longest
+/// edge (exactly that for a triangle mesh; for a polygon face its longest
+/// side, a lower bound of its diameter). 0 without edges.
+pub(super) fn mesh_diameter(mesh: &Mesh) -> f64 {
+    mesh.edges()
+        .map(|e| {
+            let (a, b) = mesh.edge_vertices(e);
+            mesh.position(a).distance(mesh.position(b))
+        })
+        .fold(0.0, f64::max)
 }
 
 /// Exit 0 with the report, 2 when the file cannot be read or built.
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
+    let outputs = cycles::output_formats(&args.outputs)?;
     let doc = args.read.read(&args.file)?;
     let mesh = doc.to_mesh().map_err(|e| io::placed(&args.file, e))?;
     let report = topology::report(&mesh);
+    let generators = if args.generators {
+        Some(cycles::generators(&mesh, args.shortest)?)
+    } else {
+        None
+    };
     let mut out = Stdout::lock();
+    if let Some(g) = &generators {
+        for (path, format) in outputs {
+            cycles::write(path, format, &mesh, &g.z2)?;
+            super::stderr_line(format_args!("wrote {}", path.display()));
+        }
+    }
     if args.json {
         let warnings: Vec<_> = doc.warnings.iter().collect();
-        let json = json_with_warnings(&report, &warnings);
+        let info = InfoJson {
+            report: &report,
+            mesh_diameter: mesh_diameter(&mesh),
+            generators: generators.as_ref().map(|g| g.to_json(&mesh)),
+        };
+        let json = json_with_warnings(&info, &warnings);
         let text = serde_json::to_string(&json).map_err(|e| CliError::Message {
             message: format!("cannot encode the report as JSON: {e}"),
             code: 2,
         })?;
         writeln!(out, "{text}")?;
     } else {
-        out.write_str(&table(&args.file.to_string(), &report))?;
+        let diameter = mesh_diameter(&mesh);
+        out.write_str(&table(&args.file.to_string(), &report, diameter))?;
+        if let Some(g) = &generators {
+            out.write_str(&cycles::summary(&mesh, g))?;
+        }
         if mesh.n_faces() > 0 {
             writeln!(out, "min angle per face, 5° bins:")?;
             out.write_str(&chimesh::render::min_angle_histogram(&mesh).to_text(40))?;
@@ -45,7 +106,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
 
 /// The report as aligned `label  value` lines; "-" where a value does not
 /// apply (e.g. genus of a non-orientable or non-manifold mesh).
-pub fn table(file: &str, r: &TopologyReport) -> String {
+pub fn table(file: &str, r: &TopologyReport, mesh_diameter: f64) -> String {
     let yes_no = |b: bool| if b { "yes" } else { "no" }.to_string();
     let opt = |v: Option<String>| v.unwrap_or_else(|| "-".to_string());
     let triple = |b: [u64; 3]| format!("{} {} {}", b[0], b[1], b[2]);
@@ -77,6 +138,7 @@ pub fn table(file: &str, r: &TopologyReport) -> String {
             "homology computed by",
             method(r.homology_method).to_string(),
         ),
+        ("mesh diameter", mesh_diameter.to_string()),
     ];
     let width = rows
         .iter()

@@ -1,0 +1,177 @@
+//! `info --generators`: the generators computed, summarized, and written
+//! as polylines (io's public API; glue only).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use chimesh::io::ply::{
+    Column, PlyElement, PlyProperty, PropertyData, PropertyKind, Scalar, TypeName,
+};
+use chimesh::io::{self, Document, Format};
+use chimesh::topology::generators::shortest::shortest_basis;
+use chimesh::topology::{self, GeneratorMethod, Generators};
+use chimesh::{EdgeId, FaceList, Mesh};
+
+use super::CliError;
+
+fn refuse(message: String) -> CliError {
+    CliError::Message { message, code: 2 }
+}
+
+/// The format of each `-o` path, refused before any work when it is not
+/// .obj or .ply.
+pub fn output_formats(paths: &[PathBuf]) -> Result<Vec<(&PathBuf, Format)>, CliError> {
+    paths
+        .iter()
+        .map(|p| match Format::from_path(p) {
+            Some(f) => Ok((p, f)),
+            None => Err(refuse(format!(
+                "{}: cannot tell the output format: use a .obj or .ply name for the cycles",
+                p.display()
+            ))),
+        })
+        .collect()
+}
+
+/// The generators, with the Z/2 basis replaced by a shortest one when asked.
+pub fn generators(mesh: &Mesh, shortest: bool) -> Result<Generators, CliError> {
+    let mut g = topology::generators(mesh).map_err(|e| refuse(format!("generators: {e}")))?;
+    if shortest {
+        let basis = shortest_basis(mesh, &edge_lengths(mesh))
+            .map_err(|e| refuse(format!("--shortest: {e}")))?;
+        g.z2 = basis.into_iter().map(|(_, cycle)| cycle).collect();
+        g.method = GeneratorMethod::Shortest;
+    }
+    Ok(g)
+}
+
+fn edge_lengths(mesh: &Mesh) -> Vec<f64> {
+    mesh.edges().map(|e| length(mesh, e)).collect()
+}
+
+fn length(mesh: &Mesh, e: EdgeId) -> f64 {
+    let (a, b) = mesh.edge_vertices(e);
+    mesh.position(a).distance(mesh.position(b))
+}
+
+/// The table lines: counts, lengths and orders.
+pub fn summary(mesh: &Mesh, g: &Generators) -> String {
+    let lengths: Vec<String> =
+        g.z2.iter()
+            .map(|c| {
+                let total: f64 = c.iter().map(|&e| length(mesh, e)).sum();
+                format!("{} edges, length {total:.6}", c.len())
+            })
+            .collect();
+    let orders: Vec<String> = g.z.iter().map(|z| z.order.to_string()).collect();
+    let mut text = format!("generators ({:?})\n", g.method);
+    text.push_str(&format!("  H1 over Z/2: {} cycles\n", g.z2.len()));
+    for (i, l) in lengths.iter().enumerate() {
+        text.push_str(&format!("    cycle {i}: {l}\n"));
+    }
+    text.push_str(&format!(
+        "  H1 over Z: {} generators, orders [{}] (0 = free)\n",
+        g.z.len(),
+        orders.join(", ")
+    ));
+    text.push_str(&format!(
+        "  H2: {} fundamental classes ({} over Z)\n",
+        g.h2.len(),
+        g.h2.iter().filter(|h| h.oriented.is_some()).count()
+    ));
+    text
+}
+
+/// Writes the cycles: OBJ polylines (each closed walk an `l` line, first
+/// vertex repeated), or a PLY `edge` element (vertex1, vertex2, cycle).
+pub fn write(
+    path: &Path,
+    format: Format,
+    mesh: &Mesh,
+    cycles: &[Vec<EdgeId>],
+) -> Result<(), CliError> {
+    let mut doc = Document {
+        positions: mesh.positions().to_vec(),
+        ..Document::default()
+    };
+    doc.comments.push(format!(
+        "chimesh info --generators: {} cycles over Z/2",
+        cycles.len()
+    ));
+    if format.is_ply() {
+        doc.ply.elements.push(edge_element(mesh, cycles));
+    } else {
+        let mut lines = FaceList::new();
+        for cycle in cycles {
+            for walk in closed_walks(mesh, cycle) {
+                lines.push(&walk);
+            }
+        }
+        doc.obj.lines = lines;
+    }
+    io::write(path, &doc, format)?;
+    Ok(())
+}
+
+fn edge_element(mesh: &Mesh, cycles: &[Vec<EdgeId>]) -> PlyElement {
+    let (mut v1, mut v2, mut which) = (Vec::new(), Vec::new(), Vec::new());
+    for (k, cycle) in cycles.iter().enumerate() {
+        for &e in cycle {
+            let (a, b) = mesh.edge_vertices(e);
+            v1.push(a.min(b).index() as i32);
+            v2.push(a.max(b).index() as i32);
+            which.push(k as i32);
+        }
+    }
+    let int = |name: &str, values: Vec<i32>| PlyProperty {
+        name: name.into(),
+        kind: PropertyKind::Scalar(TypeName::new(Scalar::I32)),
+        data: PropertyData::Scalar(Column::I32(values)),
+    };
+    PlyElement {
+        name: "edge".into(),
+        count: which.len(),
+        properties: vec![int("vertex1", v1), int("vertex2", v2), int("cycle", which)],
+    }
+}
+
+/// The cycle's edges as closed walks (every vertex of a Z/2 cycle has even
+/// degree, so a walk that cannot go on is back at its start).
+fn closed_walks(mesh: &Mesh, cycle: &[EdgeId]) -> Vec<Vec<u32>> {
+    let ends: Vec<(u32, u32)> = cycle
+        .iter()
+        .map(|&e| {
+            let (a, b) = mesh.edge_vertices(e);
+            (a.index() as u32, b.index() as u32)
+        })
+        .collect();
+    let mut incident: BTreeMap<u32, Vec<usize>> = BTreeMap::new();
+    for (i, &(a, b)) in ends.iter().enumerate() {
+        incident.entry(a).or_default().push(i);
+        incident.entry(b).or_default().push(i);
+    }
+    let mut used = vec![false; ends.len()];
+    let mut walks = Vec::new();
+    for first in 0..ends.len() {
+        if used[first] {
+            continue;
+        }
+        let start = ends[first].0.min(ends[first].1);
+        let (mut at, mut edge) = (start, Some(first));
+        let mut walk = vec![start];
+        while let Some(i) = edge {
+            used[i] = true;
+            at = if ends[i].0 == at {
+                ends[i].1
+            } else {
+                ends[i].0
+            };
+            walk.push(at);
+            edge = incident
+                .get(&at)
+                .and_then(|list| list.iter().copied().find(|&j| !used[j]));
+        }
+        walks.push(walk);
+    }
+    walks
+}

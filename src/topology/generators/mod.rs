@@ -1,0 +1,264 @@
+//! Homology generators as cycles on the mesh (issue 18): a basis of
+//! H₁(·; Z/2) as edge cycles, generators of H₁(·; Z) with their orders, and
+//! a fundamental class per closed surface component.
+//!
+//! Manifold meshes go through tree–cotree ([`tree_cotree`], O(n α(n))); on
+//! an orientable surface the same cycles, oriented, are a basis over Z too.
+//! Non-orientable surfaces get their integer generators, and every other
+//! complex both, from the exact path's elimination with its row operations
+//! recorded ([`crate::topology::homology::basis`]). Like the rest of the
+//! report this never reads positions; [`shortest`] takes edge lengths.
+
+mod forest;
+pub mod shortest;
+mod tree_cotree;
+
+use crate::{EdgeId, FaceId, Mesh};
+
+use super::components::{spanning_forest, Components};
+use super::defects::DefectCounts;
+use super::homology::basis::exact_basis;
+use super::orientation::face_orientation;
+use super::HomologyOverflow;
+use forest::{ChainBuilder, RootedForest};
+
+/// How the generators were found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
+pub enum GeneratorMethod {
+    /// Tree–cotree over Z/2 (and Z on orientable surfaces).
+    TreeCotree,
+    /// Tree–cotree over Z/2, the exact elimination over Z (non-orientable).
+    TreeCotreeAndExact,
+    /// The exact elimination of the boundary matrix, for both.
+    Exact,
+    /// Erickson–Whittlesey's greedy shortest basis over Z/2.
+    Shortest,
+}
+
+/// A generator of H₁(·; Z): an integer 1-cycle and the order of its class
+/// (0 for a free generator).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct IntegerGenerator {
+    pub order: u128,
+    /// Coefficients on edges directed from the smaller vertex id to the larger.
+    pub chain: Vec<(EdgeId, i64)>,
+}
+
+/// The fundamental class of a closed surface component.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FundamentalClass {
+    pub component: usize,
+    /// Over Z/2: every face of the component.
+    pub faces: Vec<FaceId>,
+    /// Over Z, when the component is orientable: each face with +1 where
+    /// its winding agrees with one orientation, −1 where it does not.
+    pub oriented: Option<Vec<(FaceId, i64)>>,
+}
+
+/// Generators of H₁ over Z/2 and Z, and of H₂ where a fundamental class exists.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Generators {
+    pub method: GeneratorMethod,
+    /// A basis of H₁(·; Z/2): each an edge set with even degree at every vertex.
+    pub z2: Vec<Vec<EdgeId>>,
+    /// Free generators first, then torsion by ascending order.
+    pub z: Vec<IntegerGenerator>,
+    pub h2: Vec<FundamentalClass>,
+}
+
+/// The generators of `mesh`'s complex.
+///
+/// # Errors
+/// [`HomologyOverflow`] when the integer elimination leaves `i64`.
+pub fn generators(mesh: &Mesh) -> Result<Generators, HomologyOverflow> {
+    let components = Components::of(mesh);
+    let (colour, orientable) = face_orientation(mesh, &components);
+    if !is_manifold(mesh) {
+        let (z2, z) = exact_generators(mesh)?;
+        return Ok(Generators {
+            method: GeneratorMethod::Exact,
+            z2,
+            z,
+            h2: Vec::new(),
+        });
+    }
+    let (forest, leftover) = tree_cotree::tree_cotree(mesh, &components);
+    let mut builder = ChainBuilder::new(mesh.n_edges());
+    let mut cycles = Vec::with_capacity(leftover.len());
+    for &e in &leftover {
+        forest.add_fundamental_cycle(mesh, e, 1, &mut builder)?;
+        cycles.push(builder.take());
+    }
+    let z2 = cycles.iter().map(|c| edges_of(c)).collect();
+    let (z, method) = if orientable.iter().all(|&o| o) {
+        let z = cycles
+            .into_iter()
+            .map(|chain| IntegerGenerator { order: 0, chain })
+            .collect();
+        (z, GeneratorMethod::TreeCotree)
+    } else {
+        (
+            exact_generators(mesh)?.1,
+            GeneratorMethod::TreeCotreeAndExact,
+        )
+    };
+    Ok(Generators {
+        method,
+        z2,
+        z,
+        h2: fundamental_classes(mesh, &components, &colour, &orientable),
+    })
+}
+
+/// The report's notion: no singular edge or vertex, no degenerate or
+/// duplicate face, no isolated vertex.
+pub(crate) fn is_manifold(mesh: &Mesh) -> bool {
+    let d = DefectCounts::of(mesh);
+    d.non_manifold_edges == 0
+        && d.non_manifold_vertices == 0
+        && d.degenerate_faces == 0
+        && d.duplicate_faces == 0
+        && d.isolated_vertices == 0
+}
+
+/// Both bases from the exact elimination, as cycles on the mesh.
+fn exact_generators(
+    mesh: &Mesh,
+) -> Result<(Vec<Vec<EdgeId>>, Vec<IntegerGenerator>), HomologyOverflow> {
+    let in_forest = spanning_forest(mesh);
+    let basis = exact_basis(mesh, &in_forest)?;
+    let forest = RootedForest::bfs(mesh, |e| in_forest[e.index()]);
+    let mut builder = ChainBuilder::new(mesh.n_edges());
+    let mut z2 = Vec::with_capacity(basis.z2.len());
+    for e in basis.z2 {
+        forest.add_fundamental_cycle(mesh, e, 1, &mut builder)?;
+        z2.push(edges_of(&builder.take()));
+    }
+    let mut z = Vec::with_capacity(basis.z.len());
+    for (order, terms) in basis.z {
+        for (e, c) in terms {
+            forest.add_fundamental_cycle(mesh, e, c, &mut builder)?;
+        }
+        z.push(IntegerGenerator {
+            order,
+            chain: builder.take(),
+        });
+    }
+    z.sort_by_key(|g| g.order);
+    Ok((z2, z))
+}
+
+/// The edges with odd coefficient: the chain mod 2.
+fn edges_of(chain: &[(EdgeId, i64)]) -> Vec<EdgeId> {
+    chain
+        .iter()
+        .filter(|(_, c)| c % 2 != 0)
+        .map(|&(e, _)| e)
+        .collect()
+}
+
+/// One class per closed component (no free edge) with faces.
+fn fundamental_classes(
+    mesh: &Mesh,
+    components: &Components,
+    colour: &[u8],
+    orientable: &[bool],
+) -> Vec<FundamentalClass> {
+    let component_of = |f: FaceId| components.of_vertex(mesh.origin(mesh.face_halfedge(f)));
+    let mut bordered = vec![false; components.count()];
+    for h in mesh.halfedges().filter(|&h| mesh.is_boundary(h)) {
+        bordered[components.of_vertex(mesh.origin(h))] = true;
+    }
+    let mut faces: Vec<Vec<FaceId>> = vec![Vec::new(); components.count()];
+    for f in mesh.faces() {
+        faces[component_of(f)].push(f);
+    }
+    faces
+        .into_iter()
+        .enumerate()
+        .filter(|(c, f)| !bordered[*c] && !f.is_empty())
+        .map(|(component, faces)| FundamentalClass {
+            component,
+            oriented: orientable[component].then(|| {
+                faces
+                    .iter()
+                    .map(|&f| (f, if colour[f.index()] == 0 { 1 } else { -1 }))
+                    .collect()
+            }),
+            faces,
+        })
+        .collect()
+}
+
+/// The JSON form of issue 18: vertex ids of the file.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct GeneratorsJson {
+    pub method: GeneratorMethod,
+    /// Each cycle as its edges `[u, v]`, u < v.
+    pub z2: Vec<Vec<[u32; 2]>>,
+    pub z: Vec<IntegerJson>,
+    pub h2: Vec<FundamentalJson>,
+}
+
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct IntegerJson {
+    pub order: u128,
+    /// `[u, v, c]`: coefficient c on the edge oriented u → v.
+    pub edges: Vec<(u32, u32, i64)>,
+}
+
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct FundamentalJson {
+    pub component: usize,
+    pub z2: Vec<u32>,
+    /// `[face, sign]`, or null on a non-orientable component.
+    pub z: Option<Vec<(u32, i64)>>,
+}
+
+impl Generators {
+    pub fn to_json(&self, mesh: &Mesh) -> GeneratorsJson {
+        let ends = |e: EdgeId| {
+            let (a, b) = mesh.edge_vertices(e);
+            [a.min(b).index() as u32, a.max(b).index() as u32]
+        };
+        GeneratorsJson {
+            method: self.method,
+            z2: self
+                .z2
+                .iter()
+                .map(|c| c.iter().map(|&e| ends(e)).collect())
+                .collect(),
+            z: self
+                .z
+                .iter()
+                .map(|g| IntegerJson {
+                    order: g.order,
+                    edges: g
+                        .chain
+                        .iter()
+                        .map(|&(e, c)| {
+                            let [u, v] = ends(e);
+                            (u, v, c)
+                        })
+                        .collect(),
+                })
+                .collect(),
+            h2: self
+                .h2
+                .iter()
+                .map(|h| FundamentalJson {
+                    component: h.component,
+                    z2: h.faces.iter().map(|f| f.index() as u32).collect(),
+                    z: h.oriented
+                        .as_ref()
+                        .map(|o| o.iter().map(|&(f, s)| (f.index() as u32, s)).collect()),
+                })
+                .collect(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;
