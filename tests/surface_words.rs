@@ -4,10 +4,11 @@
 //! word's cellular chain complex: one vertex per corner class, one edge per
 //! name, one face whose boundary is the word).
 
+mod common;
 mod topology_support;
 
 use chimesh::surface::{build_word, SurfaceError, Word, WordSurface};
-use chimesh::topology::report;
+use chimesh::topology::{generators, report};
 use proptest::prelude::*;
 use topology_support::Classes;
 
@@ -169,6 +170,10 @@ fn check(sides: &[(u8, bool)]) -> Result<(), TestCaseError> {
     } else {
         prop_assert!(r.non_manifold_edges > 0, "{}", word);
     }
+    let g = generators(&glued.mesh).unwrap();
+    if let Err(e) = topology_support::cycles::check_generators(&glued.mesh, &r, &g) {
+        return Err(TestCaseError::fail(format!("{word}: {e}")));
+    }
     Ok(())
 }
 
@@ -236,4 +241,45 @@ fn too_coarse_names_a_working_h() {
         panic!("h = 0.9 is too coarse for the torus word");
     };
     assert!(build_word(&w, h).is_ok());
+}
+
+/// The JSON of `info --generators` for a fixed set of words, through the
+/// CLI (each at the coarsest h its gluing accepts, so the files stay small).
+#[test]
+fn generator_json_snapshots() {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, text) in [
+        ("pseudo-projective-aaa", "aaa"),
+        ("rp2-aa", "aa"),
+        ("torus-abAB", "abAB"),
+        ("klein-abaB", "abaB"),
+        ("sphere-aA", "aA"),
+        ("mobius-xaya", "xaya"),
+    ] {
+        let word = Word::parse(text).unwrap();
+        let h = match build_word(&word, 1.0) {
+            Ok(_) => 1.0,
+            Err(SurfaceError::WordTooCoarse {
+                suggestion: Some(h),
+                ..
+            }) => h,
+            Err(e) => panic!("{text}: {e}"),
+        };
+        let ply = dir.path().join(format!("{name}.ply"));
+        let (h, ply) = (h.to_string(), ply.to_str().unwrap().to_string());
+        common::chimesh_ok(&["surface", "--word", text, "--h", &h, "-o", &ply]);
+        let out = common::chimesh_ok(&["info", "--json", "--generators", &ply]);
+        let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let keep = [
+            "euler_characteristic",
+            "homology_z",
+            "betti_z2",
+            "generators",
+        ];
+        let picked: serde_json::Map<String, serde_json::Value> = keep
+            .iter()
+            .map(|k| (k.to_string(), json[*k].clone()))
+            .collect();
+        insta::assert_json_snapshot!(name, picked);
+    }
 }

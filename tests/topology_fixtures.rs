@@ -7,6 +7,7 @@ use std::path::Path;
 use chimesh::topology::{report, report_exact, HomologyMethod, TopologyReport};
 
 mod common;
+mod topology_support;
 use common::{chimesh, chimesh_ok, stderr};
 
 fn load(path: &Path) -> chimesh::Mesh {
@@ -94,4 +95,14 @@ fn cli_unreadable_input_exits_2() {
     let out = chimesh(&["info", "fixtures/topology/no-such-file.obj"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("no-such-file.obj"));
+}
+
+#[test]
+fn fixture_generators_are_independent_cycles_of_the_right_orders() {
+    insta::glob!("../fixtures/topology", "*.{obj,ply}", |path| {
+        let mesh = load(path);
+        let g = chimesh::topology::generators(&mesh).unwrap();
+        topology_support::cycles::check_generators(&mesh, &report(&mesh), &g)
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    });
 }

@@ -210,3 +210,5 @@ impl PolygonWord {
         quotient(&mut classes, &tris)
     }
 }
+
+pub mod cycles;
