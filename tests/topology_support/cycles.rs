@@ -11,7 +11,8 @@ fn rank(mut vectors: Vec<Vec<u64>>, p: u64) -> usize {
     };
     let mut rank = 0;
     for col in 0..len {
-        let Some(pivot) = (rank..vectors.len()).find(|&i| vectors[i][col] % p != 0) else {
+        let Some(pivot) = (rank..vectors.len()).find(|&i| !vectors[i][col].is_multiple_of(p))
+        else {
             continue;
         };
         vectors.swap(rank, pivot);
@@ -125,7 +126,7 @@ pub fn check_generators(mesh: &Mesh, r: &TopologyReport, g: &Generators) -> Resu
     // the others are boundaries there.
     for p in [2u64, 3] {
         let (keep, vanish): (Vec<usize>, Vec<usize>) =
-            (0..z.len()).partition(|&i| g.z[i].order == 0 || g.z[i].order % u128::from(p) == 0);
+            (0..z.len()).partition(|&i| g.z[i].order.is_multiple_of(u128::from(p)));
         let kept: Vec<Vec<i64>> = keep.iter().map(|&i| z[i].clone()).collect();
         if rank_mod_boundaries(&boundaries, &kept, p) != kept.len() {
             return Err(format!("integer generators dependent over GF({p})"));
