@@ -283,3 +283,64 @@ fn generator_json_snapshots() {
         insta::assert_json_snapshot!(name, picked);
     }
 }
+
+#[test]
+fn cli_presets_cycles_and_refusals() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+    let (ply, obj_cycles, ply_cycles) = (path("g2.ply"), path("c.obj"), path("c.ply"));
+    let out = common::chimesh_ok(&["surface", "genus-2", "--h", "0.1", "-o", &ply]);
+    assert!(String::from_utf8_lossy(&out.stdout).contains("χ = -2"));
+    common::chimesh_ok(&[
+        "info",
+        &ply,
+        "--generators",
+        "-o",
+        &obj_cycles,
+        "-o",
+        &ply_cycles,
+    ]);
+    let obj = chimesh::io::read(std::path::Path::new(&obj_cycles)).unwrap();
+    assert!(
+        obj.obj.lines.len() >= 4,
+        "one closed walk or more per cycle"
+    );
+    assert!(obj
+        .obj
+        .lines
+        .iter()
+        .all(|l| l.len() >= 4 && l.first() == l.last()));
+    let doc = chimesh::io::read(std::path::Path::new(&ply_cycles)).unwrap();
+    let edge = doc.ply.element("edge").expect("an edge element");
+    let cycle = edge.property("cycle").expect("a cycle property");
+    let chimesh::io::ply::PropertyData::Scalar(column) = &cycle.data else {
+        panic!("cycle is a scalar property");
+    };
+    let max = (0..column.len())
+        .map(|i| column.get_f64(i))
+        .fold(0.0, f64::max);
+    assert_eq!(max, 3.0, "four cycles numbered 0..3");
+
+    for (args, message) in [
+        (vec!["surface", "--word", "ab+"], "byte 2 of the word `ab+`"),
+        (
+            vec!["surface", "connected-sum", "torus"],
+            "connected-sum takes two surfaces",
+        ),
+        (vec!["surface", "genus-x"], "unknown surface `genus-x`"),
+        (
+            vec!["surface", "torus", "extra"],
+            "only connected-sum takes two surfaces",
+        ),
+    ] {
+        let out = common::chimesh(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(
+            common::stderr(&out).contains(message),
+            "{args:?}: {}",
+            common::stderr(&out)
+        );
+    }
+    let out = common::chimesh(&["info", &ply, "--shortest"]);
+    assert_eq!(out.status.code(), Some(2), "--shortest needs --generators");
+}
