@@ -53,17 +53,19 @@ pub(crate) fn exact_basis(mesh: &Mesh, in_forest: &[bool]) -> Result<ExactBasis,
             .filter(|(_, d)| d.unsigned_abs() > 1)
             .map(|&(r, d)| (u128::from(d.unsigned_abs()), r)),
     );
+    let rows: Vec<u32> = wanted.iter().map(|w| w.1).collect();
+    let pulled = pull_back(&over_z.row_ops, over_z.n_rows, &rows)?;
     let z = wanted
-        .into_iter()
-        .map(|(order, k)| {
-            let terms = pull_back(&over_z.row_ops, over_z.n_rows, k)?;
+        .iter()
+        .zip(pulled)
+        .map(|(&(order, _), terms)| {
             let terms = terms
                 .into_iter()
                 .map(|(r, c)| (row_edge[r as usize], c))
                 .collect();
-            Ok((order, terms))
+            (order, terms)
         })
-        .collect::<Result<_, HomologyOverflow>>()?;
+        .collect();
     Ok(ExactBasis { z2, z })
 }
 
@@ -74,28 +76,71 @@ fn non_pivot_rows(n: usize, pivots: impl Iterator<Item = u32>) -> impl Iterator<
     (0..n as u32).filter(move |&r| !is_pivot[r as usize])
 }
 
-/// `R⁻¹·e_k` as (row, coefficient) pairs, rows ascending.
+/// `R⁻¹·e_k` for each `k` of `wanted`, as (row, coefficient) pairs, rows
+/// ascending. All at once, in one pass over the log: per row, the wanted
+/// vectors it has a coefficient in, so the pass costs the log's length plus
+/// the entries it moves, not the log once per generator.
 fn pull_back(
     ops: &[(u32, i64, u32)],
     n_rows: usize,
-    k: u32,
-) -> Result<Vec<(u32, i64)>, HomologyOverflow> {
-    let mut x = vec![0i64; n_rows];
-    x[k as usize] = 1;
+    wanted: &[u32],
+) -> Result<Vec<Vec<(u32, i64)>>, HomologyOverflow> {
+    // x[row] = (generator, coefficient) pairs, generators ascending.
+    let mut x: Vec<Vec<(u32, i64)>> = vec![Vec::new(); n_rows];
+    for (g, &k) in wanted.iter().enumerate() {
+        x[k as usize].push((g as u32, 1));
+    }
     for &(t, q, r) in ops.iter().rev() {
-        let add = x[r as usize];
-        if add != 0 {
-            let v = q
-                .checked_mul(add)
-                .and_then(|p| x[t as usize].checked_add(p));
-            x[t as usize] = v.ok_or(HomologyOverflow)?;
+        if x[r as usize].is_empty() || t == r {
+            continue;
+        }
+        let source = x[r as usize].clone();
+        let target = std::mem::take(&mut x[t as usize]);
+        x[t as usize] = merge(target, &source, q)?;
+    }
+    let mut out = vec![Vec::new(); wanted.len()];
+    for (row, terms) in x.into_iter().enumerate() {
+        for (g, c) in terms {
+            out[g as usize].push((row as u32, c));
         }
     }
-    Ok(x.iter()
-        .enumerate()
-        .filter(|(_, &c)| c != 0)
-        .map(|(r, &c)| (r as u32, c))
-        .collect())
+    Ok(out)
+}
+
+/// `target + q·source`, both sorted by generator, zeros dropped.
+fn merge(
+    target: Vec<(u32, i64)>,
+    source: &[(u32, i64)],
+    q: i64,
+) -> Result<Vec<(u32, i64)>, HomologyOverflow> {
+    let mut out = Vec::with_capacity(target.len() + source.len());
+    let (mut i, mut j) = (0, 0);
+    while i < target.len() || j < source.len() {
+        let (tg, sg) = (
+            target.get(i).map_or(u32::MAX, |e| e.0),
+            source.get(j).map_or(u32::MAX, |e| e.0),
+        );
+        let scaled = |c: i64| q.checked_mul(c).ok_or(HomologyOverflow);
+        let (g, c) = if tg < sg {
+            i += 1;
+            target[i - 1]
+        } else if sg < tg {
+            j += 1;
+            (sg, scaled(source[j - 1].1)?)
+        } else {
+            let v = target[i]
+                .1
+                .checked_add(scaled(source[j].1)?)
+                .ok_or(HomologyOverflow)?;
+            i += 1;
+            j += 1;
+            (tg, v)
+        };
+        if c != 0 {
+            out.push((g, c));
+        }
+    }
+    Ok(out)
 }
 
 #[cfg(test)]
@@ -111,7 +156,7 @@ mod tests {
         };
         let e = sparse::diagonalize_logged(&m, true).unwrap();
         assert_eq!(e.pivots, vec![(0, 2)]);
-        assert_eq!(pull_back(&e.row_ops, 1, 0).unwrap(), vec![(0, 1)]);
+        assert_eq!(pull_back(&e.row_ops, 1, &[0]).unwrap(), vec![vec![(0, 1)]]);
     }
 
     #[test]
@@ -125,7 +170,7 @@ mod tests {
         let e = sparse::diagonalize_logged(&m, true).unwrap();
         let free: Vec<u32> = non_pivot_rows(2, e.pivots.iter().map(|p| p.0)).collect();
         assert_eq!(free.len(), 1);
-        let x = pull_back(&e.row_ops, 2, free[0]).unwrap();
+        let x = pull_back(&e.row_ops, 2, &free).unwrap().remove(0);
         // The generator must be outside the image: not a multiple of (1, 1).
         let coefficient = |r: u32| x.iter().find(|t| t.0 == r).map_or(0, |t| t.1);
         assert_ne!(coefficient(0), coefficient(1), "{x:?}");
