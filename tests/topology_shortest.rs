@@ -24,16 +24,20 @@ fn cycle_length(mesh: &Mesh, cycle: &[chimesh::EdgeId]) -> f64 {
     cycle.iter().map(|e| l[e.index()]).sum()
 }
 
-#[test]
-fn the_torus_basis_is_a_meridian_and_the_inner_equator() {
-    let built = surface::build(
-        SurfaceKind::Torus,
+fn embedded(kind: SurfaceKind) -> surface::Surface {
+    surface::build(
+        kind,
         &SurfaceOptions {
             h: 0.1,
             flat: false,
         },
     )
-    .unwrap();
+    .unwrap()
+}
+
+#[test]
+fn the_torus_basis_is_a_meridian_and_the_inner_equator() {
+    let built = embedded(SurfaceKind::Torus);
     let mesh = &built.mesh;
     let basis = shortest_basis(mesh, &lengths(mesh)).unwrap();
     assert_eq!(basis.len(), 2);
@@ -71,14 +75,7 @@ fn non_orientable_and_bordered_surfaces_get_bases_too() {
         SurfaceKind::Mobius,
         SurfaceKind::Cylinder,
     ] {
-        let built = surface::build(
-            kind,
-            &SurfaceOptions {
-                h: 0.1,
-                flat: false,
-            },
-        )
-        .unwrap();
+        let built = embedded(kind);
         let mesh = &built.mesh;
         let basis = shortest_basis(mesh, &lengths(mesh)).unwrap();
         let mut g = generators(mesh).unwrap();
@@ -90,14 +87,7 @@ fn non_orientable_and_bordered_surfaces_get_bases_too() {
 
 #[test]
 fn refusals() {
-    let built = surface::build(
-        SurfaceKind::Torus,
-        &SurfaceOptions {
-            h: 0.1,
-            flat: false,
-        },
-    )
-    .unwrap();
+    let built = embedded(SurfaceKind::Torus);
     let mut l = lengths(&built.mesh);
     l[3] = f64::NAN;
     assert!(matches!(

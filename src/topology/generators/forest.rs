@@ -12,25 +12,23 @@ use super::super::HomologyOverflow;
 
 const ROOT: u32 = u32::MAX;
 
-/// Parent pointers of a breadth-first forest over chosen edges.
+/// A breadth-first forest over an adjacency ([`Adjacency`]): per node its
+/// parent, the link to it, and its depth.
 #[derive(Clone, Debug)]
-pub(crate) struct RootedForest {
-    /// Per vertex: the edge to its parent, or [`ROOT`].
-    parent_edge: Vec<u32>,
+pub(crate) struct Rooted {
     parent: Vec<u32>,
+    /// Per node: the link (an edge id) to its parent, or [`ROOT`].
+    parent_edge: Vec<u32>,
     depth: Vec<u32>,
 }
 
-impl RootedForest {
-    /// Breadth-first search from each vertex not yet reached (in id order)
-    /// along the edges `keep` accepts; with every edge kept it is a BFS
-    /// spanning forest, with a forest's edges it is that forest, rooted.
-    pub fn bfs(mesh: &Mesh, keep: impl Fn(EdgeId) -> bool) -> Self {
-        let n = mesh.n_vertices();
-        let (offsets, around) = adjacency(mesh, &keep);
-        let mut forest = Self {
-            parent_edge: vec![ROOT; n],
+impl Rooted {
+    /// Breadth-first search from each node not yet reached, in id order.
+    pub fn bfs(adjacency: &Adjacency) -> Self {
+        let n = adjacency.offsets.len() - 1;
+        let mut me = Self {
             parent: vec![ROOT; n],
+            parent_edge: vec![ROOT; n],
             depth: vec![0; n],
         };
         let mut seen = vec![false; n];
@@ -42,27 +40,113 @@ impl RootedForest {
             seen[root] = true;
             queue.push_back(root as u32);
             while let Some(v) = queue.pop_front() {
-                let range = offsets[v as usize] as usize..offsets[v as usize + 1] as usize;
-                for &(w, e) in &around[range] {
+                for &(w, e) in adjacency.of(v) {
                     if !seen[w as usize] {
                         seen[w as usize] = true;
-                        forest.parent[w as usize] = v;
-                        forest.parent_edge[w as usize] = e;
-                        forest.depth[w as usize] = forest.depth[v as usize] + 1;
+                        me.parent[w as usize] = v;
+                        me.parent_edge[w as usize] = e;
+                        me.depth[w as usize] = me.depth[v as usize] + 1;
                         queue.push_back(w);
                     }
                 }
             }
         }
-        forest
+        me
+    }
+
+    /// Walks the tree path between `a` and `b`, calling `step(child,
+    /// parent, link, on_a_side)` for each link, deeper end first.
+    pub fn walk(&self, mut a: u32, mut b: u32, mut step: impl FnMut(u32, u32, u32, bool)) {
+        while a != b {
+            if self.depth[a as usize] >= self.depth[b as usize] {
+                let p = self.parent[a as usize];
+                step(a, p, self.parent_edge[a as usize], true);
+                a = p;
+            } else {
+                let p = self.parent[b as usize];
+                step(b, p, self.parent_edge[b as usize], false);
+                b = p;
+            }
+        }
+    }
+
+    /// The links of the forest.
+    pub fn links(&self) -> impl Iterator<Item = u32> + '_ {
+        self.parent_edge.iter().copied().filter(|&e| e != ROOT)
+    }
+}
+
+/// Undirected links between nodes in compressed rows: node `v`'s
+/// (neighbour, link id) pairs in the order the links were given.
+#[derive(Clone, Debug)]
+pub(crate) struct Adjacency {
+    offsets: Vec<u32>,
+    around: Vec<(u32, u32)>,
+}
+
+impl Adjacency {
+    /// `links` yields (a, b, link id); a loop (a = b) is listed once per end.
+    pub fn new(n: usize, links: impl Iterator<Item = (u32, u32, u32)> + Clone) -> Self {
+        let mut offsets = vec![0u32; n + 1];
+        for (a, b, _) in links.clone() {
+            offsets[a as usize + 1] += 1;
+            offsets[b as usize + 1] += 1;
+        }
+        for i in 1..=n {
+            offsets[i] += offsets[i - 1];
+        }
+        let mut fill = offsets.clone();
+        let mut around = vec![(0u32, 0u32); offsets[n] as usize];
+        for (a, b, e) in links {
+            for (from, to) in [(a, b), (b, a)] {
+                around[fill[from as usize] as usize] = (to, e);
+                fill[from as usize] += 1;
+            }
+        }
+        Self { offsets, around }
+    }
+
+    /// The mesh's edges that `keep` accepts, between vertices.
+    pub fn of_mesh(mesh: &Mesh, keep: impl Fn(EdgeId) -> bool) -> Self {
+        let kept: Vec<(u32, u32, u32)> = mesh
+            .edges()
+            .filter(|&e| keep(e))
+            .map(|e| {
+                let (a, b) = mesh.edge_vertices(e);
+                (a.raw(), b.raw(), e.raw())
+            })
+            .collect();
+        Self::new(mesh.n_vertices(), kept.into_iter())
+    }
+
+    pub fn of(&self, v: u32) -> &[(u32, u32)] {
+        &self.around[self.offsets[v as usize] as usize..self.offsets[v as usize + 1] as usize]
+    }
+
+    pub fn n_nodes(&self) -> usize {
+        self.offsets.len() - 1
+    }
+}
+
+/// A breadth-first spanning forest of the 1-skeleton over chosen edges.
+#[derive(Clone, Debug)]
+pub(crate) struct RootedForest {
+    tree: Rooted,
+}
+
+impl RootedForest {
+    /// With every edge kept it is a BFS spanning forest; with a forest's
+    /// edges it is that forest, rooted at each component's smallest vertex.
+    pub fn bfs(mesh: &Mesh, keep: impl Fn(EdgeId) -> bool) -> Self {
+        Self {
+            tree: Rooted::bfs(&Adjacency::of_mesh(mesh, keep)),
+        }
     }
 
     /// Per edge: whether it is a forest edge.
     pub fn in_forest(&self, n_edges: usize) -> Vec<bool> {
         let mut flags = vec![false; n_edges];
-        for &e in self.parent_edge.iter().filter(|&&e| e != ROOT) {
-            flags[e as usize] = true;
-        }
+        self.tree.links().for_each(|e| flags[e as usize] = true);
         flags
     }
 
@@ -76,27 +160,22 @@ impl RootedForest {
         chain: &mut ChainBuilder,
     ) -> Result<(), HomologyOverflow> {
         let (a, b) = mesh.edge_vertices(e);
-        let (lo, hi) = (a.min(b), a.max(b));
+        let (lo, hi): (VertexId, VertexId) = (a.min(b), a.max(b));
         chain.add(e, coefficient)?;
-        // Walk from hi up and from lo up until they meet: hi's side is
-        // traversed child → parent, lo's side parent → child.
-        let (mut x, mut y) = (hi.raw(), lo.raw());
-        while x != y {
-            if self.depth[x as usize] >= self.depth[y as usize] {
-                let p = self.parent[x as usize];
-                chain.add(self.edge_to_parent(x), coefficient * direction(x, p))?;
-                x = p;
-            } else {
-                let p = self.parent[y as usize];
-                chain.add(self.edge_to_parent(y), coefficient * direction(p, y))?;
-                y = p;
-            }
-        }
-        Ok(())
-    }
-
-    fn edge_to_parent(&self, v: u32) -> EdgeId {
-        EdgeId::new(self.parent_edge[v as usize] as usize)
+        // hi's side is walked child → parent, lo's side parent → child.
+        let mut result = Ok(());
+        self.tree
+            .walk(hi.raw(), lo.raw(), |child, parent, link, from_hi| {
+                let sign = if from_hi {
+                    direction(child, parent)
+                } else {
+                    direction(parent, child)
+                };
+                if result.is_ok() {
+                    result = chain.add(EdgeId::new(link as usize), coefficient * sign);
+                }
+            });
+        result
     }
 }
 
@@ -107,36 +186,6 @@ fn direction(from: u32, to: u32) -> i64 {
     } else {
         -1
     }
-}
-
-/// Each vertex's (neighbour, edge) pairs along kept edges, in edge order.
-fn adjacency(mesh: &Mesh, keep: &impl Fn(EdgeId) -> bool) -> (Vec<u32>, Vec<(u32, u32)>) {
-    let n = mesh.n_vertices();
-    let mut offsets = vec![0u32; n + 1];
-    let kept: Vec<(VertexId, VertexId, EdgeId)> = mesh
-        .edges()
-        .filter(|&e| keep(e))
-        .map(|e| {
-            let (a, b) = mesh.edge_vertices(e);
-            (a, b, e)
-        })
-        .collect();
-    for &(a, b, _) in &kept {
-        offsets[a.index() + 1] += 1;
-        offsets[b.index() + 1] += 1;
-    }
-    for i in 1..=n {
-        offsets[i] += offsets[i - 1];
-    }
-    let mut fill = offsets.clone();
-    let mut around = vec![(0u32, 0u32); offsets[n] as usize];
-    for &(a, b, e) in &kept {
-        for (from, to) in [(a, b), (b, a)] {
-            around[fill[from.index()] as usize] = (to.raw(), e.raw());
-            fill[from.index()] += 1;
-        }
-    }
-    (offsets, around)
 }
 
 /// An integer 1-chain being summed: coefficients per edge, dense, with the

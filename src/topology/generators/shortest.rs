@@ -19,12 +19,12 @@
 //! refused above [`MAX_VERTICES`] vertices.
 
 use std::cmp::Ordering;
-use std::collections::{BinaryHeap, VecDeque};
+use std::collections::BinaryHeap;
 
 use crate::{EdgeId, Mesh};
 
 use super::super::components::Components;
-use super::forest::RootedForest;
+use super::forest::{Adjacency, Rooted, RootedForest};
 use super::tree_cotree::tree_cotree;
 
 /// The largest mesh `--shortest` takes (a few seconds here).
@@ -137,9 +137,7 @@ impl Cocycles {
 /// The cotree, rooted: dual nodes are faces, then one outside node per component.
 struct DualTree {
     n_faces: usize,
-    parent: Vec<u32>,
-    parent_edge: Vec<u32>,
-    depth: Vec<u32>,
+    tree: Rooted,
     /// Per vertex: its component, which names a free side's outside node.
     vertex_component: Vec<u32>,
 }
@@ -151,87 +149,62 @@ impl DualTree {
         forest: &RootedForest,
         leftover: &[EdgeId],
     ) -> Self {
-        let in_tree = forest.in_forest(mesh.n_edges());
-        let mut skip = in_tree;
+        let mut skip = forest.in_forest(mesh.n_edges());
         leftover.iter().for_each(|e| skip[e.index()] = true);
+        let vertex_component: Vec<u32> = mesh
+            .vertices()
+            .map(|v| components.of_vertex(v) as u32)
+            .collect();
         let n_faces = mesh.n_faces();
+        let links: Vec<(u32, u32, u32)> = mesh
+            .edges()
+            .filter(|e| !skip[e.index()])
+            .map(|e| {
+                let (a, b) = dual_ends(mesh, n_faces, &vertex_component, e);
+                (a, b, e.index() as u32)
+            })
+            .collect();
         let n = n_faces + components.count();
-        let mut around: Vec<Vec<(u32, u32)>> = vec![Vec::new(); n];
-        let mut me = Self {
+        Self {
             n_faces,
-            parent: vec![u32::MAX; n],
-            parent_edge: vec![u32::MAX; n],
-            depth: vec![0; n],
-            vertex_component: mesh
-                .vertices()
-                .map(|v| components.of_vertex(v) as u32)
-                .collect(),
-        };
-        for e in mesh.edges().filter(|e| !skip[e.index()]) {
-            let (a, b) = me.ends(mesh, e);
-            around[a as usize].push((b, e.index() as u32));
-            around[b as usize].push((a, e.index() as u32));
+            tree: Rooted::bfs(&Adjacency::new(n, links.into_iter())),
+            vertex_component,
         }
-        let mut seen = vec![false; n];
-        let mut queue = VecDeque::new();
-        for root in 0..n {
-            if seen[root] {
-                continue;
-            }
-            seen[root] = true;
-            queue.push_back(root as u32);
-            while let Some(v) = queue.pop_front() {
-                for &(w, e) in &around[v as usize] {
-                    if !seen[w as usize] {
-                        seen[w as usize] = true;
-                        me.parent[w as usize] = v;
-                        me.parent_edge[w as usize] = e;
-                        me.depth[w as usize] = me.depth[v as usize] + 1;
-                        queue.push_back(w);
-                    }
-                }
-            }
-        }
-        me
     }
 
-    /// The dual nodes on either side of `e`.
     fn ends(&self, mesh: &Mesh, e: EdgeId) -> (u32, u32) {
-        let h = mesh.edge_halfedge(e);
-        let node = |h| match mesh.face(h) {
-            Some(f) => f.index() as u32,
-            None => self.n_faces as u32 + self.vertex_component[mesh.origin(h).index()],
-        };
-        (node(h), node(mesh.twin(h)))
+        dual_ends(mesh, self.n_faces, &self.vertex_component, e)
     }
 
     /// The primal edges crossed by the cotree path between two dual nodes.
-    fn path(&self, mut a: u32, mut b: u32) -> Vec<EdgeId> {
+    fn path(&self, a: u32, b: u32) -> Vec<EdgeId> {
         let mut out = Vec::new();
-        while a != b {
-            if self.depth[a as usize] >= self.depth[b as usize] {
-                out.push(EdgeId::new(self.parent_edge[a as usize] as usize));
-                a = self.parent[a as usize];
-            } else {
-                out.push(EdgeId::new(self.parent_edge[b as usize] as usize));
-                b = self.parent[b as usize];
-            }
-        }
+        self.tree
+            .walk(a, b, |_, _, link, _| out.push(EdgeId::new(link as usize)));
         out
     }
 }
 
-/// The 1-skeleton with lengths, as adjacency lists.
+/// The dual nodes on either side of `e`: its faces, or for a free side the
+/// outside node of the component.
+fn dual_ends(mesh: &Mesh, n_faces: usize, vertex_component: &[u32], e: EdgeId) -> (u32, u32) {
+    let h = mesh.edge_halfedge(e);
+    let node = |h| match mesh.face(h) {
+        Some(f) => f.index() as u32,
+        None => n_faces as u32 + vertex_component[mesh.origin(h).index()],
+    };
+    (node(h), node(mesh.twin(h)))
+}
+
+/// The 1-skeleton with lengths.
 struct Graph {
-    offsets: Vec<u32>,
-    around: Vec<(u32, u32)>,
+    adjacency: Adjacency,
     lengths: Vec<f64>,
     ends: Vec<(u32, u32)>,
 }
 
 impl Graph {
     fn new(mesh: &Mesh, lengths: &[f64]) -> Self {
-        let n = mesh.n_vertices();
         let ends: Vec<(u32, u32)> = mesh
             .edges()
             .map(|e| {
@@ -239,38 +212,21 @@ impl Graph {
                 (a.index() as u32, b.index() as u32)
             })
             .collect();
-        let mut offsets = vec![0u32; n + 1];
-        for &(a, b) in &ends {
-            offsets[a as usize + 1] += 1;
-            offsets[b as usize + 1] += 1;
-        }
-        for i in 1..=n {
-            offsets[i] += offsets[i - 1];
-        }
-        let mut fill = offsets.clone();
-        let mut around = vec![(0, 0); offsets[n] as usize];
-        for (e, &(a, b)) in ends.iter().enumerate() {
-            for (from, to) in [(a, b), (b, a)] {
-                around[fill[from as usize] as usize] = (to, e as u32);
-                fill[from as usize] += 1;
-            }
-        }
         Self {
-            offsets,
-            around,
+            adjacency: Adjacency::of_mesh(mesh, |_| true),
             lengths: lengths.to_vec(),
             ends,
         }
     }
 
     fn neighbours(&self, v: u32) -> &[(u32, u32)] {
-        &self.around[self.offsets[v as usize] as usize..self.offsets[v as usize + 1] as usize]
+        self.adjacency.of(v)
     }
 
     /// Dijkstra from `x`, ties by vertex id; each vertex's class vector is
     /// its tree path's cocycle parities.
     fn shortest_paths(&self, x: u32, cocycles: &Cocycles) -> PathTree {
-        let n = self.offsets.len() - 1;
+        let n = self.adjacency.n_nodes();
         let w = cocycles.words;
         let mut tree = PathTree {
             x,
