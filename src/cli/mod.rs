@@ -6,6 +6,7 @@ mod check;
 mod convert;
 mod diff;
 mod info;
+mod info_cycles;
 mod mesh;
 mod output;
 mod surface;

@@ -9,9 +9,8 @@ use chimesh::topology::generators::GeneratorsJson;
 use chimesh::topology::{self, HomologyMethod, TopologyReport};
 use chimesh::Mesh;
 
+use super::info_cycles as cycles;
 use super::{json_with_warnings, CliError, ReadArgs, Stdout};
-
-mod cycles;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
