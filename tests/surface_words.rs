@@ -344,3 +344,26 @@ fn cli_presets_cycles_and_refusals() {
     let out = common::chimesh(&["info", &ply, "--shortest"]);
     assert_eq!(out.status.code(), Some(2), "--shortest needs --generators");
 }
+
+#[test]
+fn mesh_json_reports_the_mesh_of_k() {
+    let dir = tempfile::tempdir().unwrap();
+    let ply = dir.path().join("sq.ply");
+    let ply = ply.to_str().unwrap();
+    let out = common::chimesh_ok(&["mesh", "square", "--h", "0.2", "--json", "-o", ply]);
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let d = json["mesh_diameter"].as_f64().expect("mesh_diameter");
+    let mesh = chimesh::io::read(std::path::Path::new(ply))
+        .unwrap()
+        .to_mesh()
+        .unwrap();
+    let longest = mesh
+        .edges()
+        .map(|e| {
+            let (a, b) = mesh.edge_vertices(e);
+            mesh.position(a).distance(mesh.position(b))
+        })
+        .fold(0.0, f64::max);
+    assert_eq!(d, longest);
+    assert!(d >= 0.2, "no shorter than the boundary segments: {d}");
+}
