@@ -7,6 +7,7 @@ use std::path::Path;
 use chimesh::topology::{report, report_exact, HomologyMethod, TopologyReport};
 
 mod common;
+mod topology_support;
 use common::{chimesh, chimesh_ok, stderr};
 
 fn load(path: &Path) -> chimesh::Mesh {
@@ -49,6 +50,17 @@ fn cli_table_and_json() {
     // The report's keys, then the reader's quirks (none in this file).
     let warnings = parsed.as_object_mut().unwrap().remove("warnings");
     assert_eq!(warnings, Some(serde_json::json!([])));
+    // The paper's mesh of K: the longest edge.
+    let mesh = load(Path::new(file));
+    let longest = mesh
+        .edges()
+        .map(|e| {
+            let (a, b) = mesh.edge_vertices(e);
+            mesh.position(a).distance(mesh.position(b))
+        })
+        .fold(0.0, f64::max);
+    let diameter = parsed.as_object_mut().unwrap().remove("mesh_diameter");
+    assert_eq!(diameter, Some(serde_json::json!(longest)));
     let expected = serde_json::to_value(report(&load(Path::new(file)))).unwrap();
     assert_eq!(parsed, expected);
     for key in [
@@ -83,4 +95,14 @@ fn cli_unreadable_input_exits_2() {
     let out = chimesh(&["info", "fixtures/topology/no-such-file.obj"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("no-such-file.obj"));
+}
+
+#[test]
+fn fixture_generators_are_independent_cycles_of_the_right_orders() {
+    insta::glob!("../fixtures/topology", "*.{obj,ply}", |path| {
+        let mesh = load(path);
+        let g = chimesh::topology::generators(&mesh).unwrap();
+        topology_support::cycles::check_generators(&mesh, &report(&mesh), &g)
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    });
 }
