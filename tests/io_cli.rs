@@ -311,7 +311,7 @@ fn check_dev_zero_stops_at_once_naming_what_was_expected() {
     assert_eq!(out.status.code(), Some(2), "{}", outcome(&out));
     assert_eq!(
         text(&out.stderr),
-        "chimesh: /dev/zero: not a PLY or OBJ file (no `ply` magic line and no .ply/.obj extension)\n"
+        "chimesh: /dev/zero: not a PLY, OBJ or OFF file (no `ply` magic line, no OFF header keyword and no .ply/.obj/.off extension)\n"
     );
 }
 
@@ -388,13 +388,13 @@ fn from_names_the_format_of_standard_input() {
     let out = chimesh_piped(&["check", "-", "--from", "stl"], &obj);
     assert_eq!(out.status.code(), Some(2));
     assert!(
-        text(&out.stderr).contains("expected ply or obj"),
+        text(&out.stderr).contains("expected ply, obj or off"),
         "{}",
         outcome(&out)
     );
     let out = chimesh_piped(&["check", "-"], b"\x00\x01\x02 binary");
     assert_eq!(out.status.code(), Some(2));
-    assert!(text(&out.stderr).starts_with("chimesh: <stdin>: not a PLY or OBJ file"));
+    assert!(text(&out.stderr).starts_with("chimesh: <stdin>: not a PLY, OBJ or OFF file"));
 }
 
 #[test]

@@ -26,7 +26,7 @@ mod text;
 pub use diff::{diff, diff_documents, DiffOptions, DiffReport, VertexMismatch};
 pub use document::document_text;
 pub use order::{canonicalize, Canonical};
-pub use semantic::{align, Meaning, PlyNames, SemanticView, SEMANTICS};
+pub use semantic::{align, SemanticView};
 pub use text::canonical_text;
 
 use glam::DVec3;

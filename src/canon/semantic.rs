@@ -1,69 +1,20 @@
 //! What a document's columns *mean*, whatever format stored them: the view
 //! `diff` compares through, so that a normal carried from PLY `nx ny nz` to
-//! OBJ `vn` is the same normal. [`SEMANTICS`] is the one table of which PLY
-//! properties hold which meaning; OBJ's `vn`, `vt` and `v … r g b` map to
-//! the same three. Values are put in one representation: normals and
+//! OBJ `vn` is the same normal. The io crosswalk ([`CROSSWALK`]) is the one
+//! table of which PLY properties hold which meaning; OBJ's `vn`, `vt` and
+//! `v … r g b` map to the same three. Values are put in one representation: normals and
 //! texture coordinates as their f64 values, colours as fractions of full
 //! intensity (uchar / 255, ushort / 65535, floats as they are), compared at
 //! the resolution of the coarser side. Everything else stays the column
-//! `canon` prints. (A later format-neutral attribute layer for STL/OFF can
-//! grow from this table.)
+//! `canon` prints.
 
 use super::text::float_text;
 use super::{Column, MeshTable};
+use crate::io::attributes::{full_scale, scalar_group, Semantic as Meaning, CROSSWALK};
 use crate::io::obj::{ObjData, NO_INDEX};
-use crate::io::ply::{Column as Values, PlyElement, PropertyData, PropertyKind, Scalar};
+use crate::io::ply::{PlyElement, PropertyData, PropertyKind, Scalar};
 use crate::io::Document;
 use crate::FaceList;
-
-/// A meaning a column can have.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Meaning {
-    Normal,
-    Color,
-    Texcoord,
-}
-
-impl Meaning {
-    pub fn name(self) -> &'static str {
-        match self {
-            Meaning::Normal => "normal",
-            Meaning::Color => "color",
-            Meaning::Texcoord => "texcoord",
-        }
-    }
-}
-
-/// Where PLY stores a meaning: vertex property groups, most specific
-/// first (RGBA before RGB), and a per-corner face list.
-#[derive(Clone, Copy, Debug)]
-pub struct PlyNames {
-    pub meaning: Meaning,
-    pub vertex: &'static [&'static [&'static str]],
-    pub corner_list: Option<&'static str>,
-}
-
-/// The one table of meanings and the PLY names that hold them.
-pub const SEMANTICS: [PlyNames; 3] = [
-    PlyNames {
-        meaning: Meaning::Normal,
-        vertex: &[&["nx", "ny", "nz"]],
-        corner_list: None,
-    },
-    PlyNames {
-        meaning: Meaning::Color,
-        vertex: &[
-            &["red", "green", "blue", "alpha"],
-            &["red", "green", "blue"],
-        ],
-        corner_list: None,
-    },
-    PlyNames {
-        meaning: Meaning::Texcoord,
-        vertex: &[&["texture_u", "texture_v"], &["u", "v"], &["s", "t"]],
-        corner_list: Some("texcoord"),
-    },
-];
 
 /// A document as `diff` sees it: semantic columns in place of the stored
 /// ones they came from, and the colour resolution of each side.
@@ -102,14 +53,15 @@ impl SemanticView {
     /// Each meaning's first complete group of scalar vertex properties
     /// becomes one column in place of the group's own.
     fn ply_vertex(&mut self, e: &PlyElement) {
-        for PlyNames {
-            meaning, vertex, ..
-        } in SEMANTICS
-        {
-            let found = vertex.iter().find_map(|g| scalars(e, g).map(|c| (*g, c)));
+        for row in &CROSSWALK {
+            let meaning = row.semantic;
+            let found = row
+                .ply
+                .iter()
+                .find_map(|g| scalar_group(e, g).map(|c| (*g, c)));
             let Some((names, cols)) = found else { continue };
             let scale = match meaning {
-                Meaning::Color => color_scale(cols[0].scalar()),
+                Meaning::Color => full_scale(cols[0].scalar()),
                 _ => 1.0,
             };
             if meaning == Meaning::Color && scale > 1.0 {
@@ -130,25 +82,6 @@ impl SemanticView {
                 .push(semantic(meaning, names.len(), values));
         }
     }
-}
-
-fn color_scale(s: Scalar) -> f64 {
-    match s {
-        Scalar::F32 | Scalar::F64 => 1.0,
-        Scalar::U16 => 65535.0,
-        _ => 255.0,
-    }
-}
-
-/// The scalar columns named `names`, if the element has all of them.
-fn scalars<'a>(e: &'a PlyElement, names: &[&str]) -> Option<Vec<&'a Values>> {
-    names
-        .iter()
-        .map(|n| match e.property(n).map(|p| &p.data) {
-            Some(PropertyData::Scalar(c)) => Some(c),
-            _ => None,
-        })
-        .collect()
 }
 
 /// A `float` value as a text format writes it: the f64 of the f32's
@@ -184,13 +117,9 @@ fn semantic(meaning: Meaning, channels: usize, values: Vec<String>) -> Column {
 /// MeshLab's per-corner face list (u v per corner, or an empty list) as
 /// a corner column.
 fn ply_corners(table: &mut MeshTable, e: &PlyElement, faces: &FaceList) {
-    for PlyNames {
-        meaning,
-        corner_list,
-        ..
-    } in SEMANTICS
-    {
-        let Some(p) = corner_list.and_then(|name| e.property(name)) else {
+    for row in &CROSSWALK {
+        let meaning = row.semantic;
+        let Some(p) = row.ply_corner_list.and_then(|name| e.property(name)) else {
             continue;
         };
         let PropertyData::List { offsets, values } = &p.data else {
@@ -304,8 +233,8 @@ fn per_vertex(faces: &FaceList, corner: &[String], n: usize) -> Option<Vec<Strin
 /// corner on the other is compared per corner; colours at the resolution
 /// of the coarser side (an OBJ fraction against a PLY uchar: to 1/255).
 pub fn align(a: &mut SemanticView, b: &mut SemanticView) {
-    for names in SEMANTICS {
-        let name = names.meaning.name();
+    for row in &CROSSWALK {
+        let name = row.semantic.name();
         spread_to_corners(&mut a.table, &b.table, name);
         spread_to_corners(&mut b.table, &a.table, name);
     }

@@ -1,18 +1,19 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use chimesh::io::attributes::Semantic;
 use chimesh::io::{self, Compression, Document, Format, Input};
 
 use super::{stderr_line, CliError, ReadArgs, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Input file (.ply or .obj, optionally .gz), or `-` for standard input.
+    /// Input file (.ply, .obj or .off, optionally .gz), or `-` for standard input.
     pub input: Input,
     /// Output file, or `-` for standard output; `.ply` is written as binary
     /// little-endian unless `--to` says otherwise, `.gz` is gzipped.
     pub output: PathBuf,
-    /// ply (ascii), ply-le, ply-be or obj, each optionally with `.gz`
+    /// ply (ascii), ply-le, ply-be, obj or off, each optionally with `.gz`
     /// (`ply.gz`); default from the extension.
     #[arg(long)]
     pub to: Option<String>,
@@ -52,7 +53,7 @@ fn target(args: &Args) -> Result<(Format, Compression), CliError> {
             };
             let format = Format::from_name(base).ok_or_else(|| {
                 refuse(format!(
-                    "unknown --to `{name}`: expected ply, ply-le, ply-be or obj, \
+                    "unknown --to `{name}`: expected ply, ply-le, ply-be, obj or off, \
                      optionally followed by .gz"
                 ))
             })?;
@@ -65,7 +66,7 @@ fn target(args: &Args) -> Result<(Format, Compression), CliError> {
             .map(|f| (f, named))
             .ok_or_else(|| {
                 refuse(format!(
-                    "{}: cannot tell the output format: use a .ply or .obj name \
+                    "{}: cannot tell the output format: use a .ply, .obj or .off name \
                      (optionally .gz), or --to",
                     args.output.display()
                 ))
@@ -87,11 +88,12 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     if args.triangulate {
         doc = io::triangulate(&doc).map_err(|e| io::placed(&args.input, e))?;
     }
-    // OBJ holds normals and texture coordinates per corner: nothing to split.
-    let split = if format.is_ply() {
-        io::vertices_to_split(&doc)
-    } else {
+    // A target that holds normals and texture coordinates per corner (OBJ)
+    // has nothing to split.
+    let split = if format.carries(Semantic::Normal).corner {
         0
+    } else {
+        io::vertices_to_split(&doc)
     };
     if args.split_vertices && split > 0 {
         doc = io::split_vertices(&doc);

@@ -76,8 +76,8 @@ impl CliError {
 /// command that reads a mesh.
 #[derive(clap::Args, Debug)]
 pub struct ReadArgs {
-    /// Input format when the name does not say (`-` is standard input): ply or
-    /// obj; without it the first bytes decide. gzip is recognised by its bytes.
+    /// Input format when the name does not say (`-` is standard input): ply,
+    /// obj or off; without it the first bytes decide. gzip is recognised by its bytes.
     #[arg(long, value_name = "FORMAT", value_parser = parse_from)]
     pub from: Option<Format>,
     /// Refuse the file over any quirk the reader would otherwise read past with a warning.
@@ -97,7 +97,7 @@ impl ReadArgs {
 
 /// Any name `--to` takes: `ply` means "PLY", whichever encoding the header says.
 fn parse_from(s: &str) -> Result<Format, String> {
-    Format::from_name(s).ok_or_else(|| format!("expected ply or obj, got `{s}`"))
+    Format::from_name(s).ok_or_else(|| format!("expected ply, obj or off, got `{s}`"))
 }
 
 /// `--max-memory`: how much memory a job may use before it is refused.

@@ -6,6 +6,7 @@ use std::borrow::Cow;
 
 use glam::DVec3;
 
+use super::attributes::{describe, full_scale, scalar_group, Semantic};
 use super::obj::{ObjData, TexCoord, NO_INDEX};
 use super::ply::{
     complete_table, Column, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind, Scalar,
@@ -14,7 +15,10 @@ use super::ply::{
 use super::Document;
 use crate::FaceList;
 
-const TEXCOORD_NAMES: [[&str; 2]; 3] = [["texture_u", "texture_v"], ["u", "v"], ["s", "t"]];
+/// PLY's vertex texture coordinate names, from the crosswalk.
+fn texcoord_names() -> &'static [&'static [&'static str]] {
+    Semantic::Texcoord.row().ply
+}
 
 /// The PLY table to write `doc` with, what OBJ data it could not carry,
 /// and header comments to add (`TextureFile` lines).
@@ -261,9 +265,9 @@ fn vertex_singles(e: &PlyElement, obj: &ObjData) -> Single {
     Single {
         position: positions.clone().count() == 3 && positions.clone().all(declared_f32),
         texcoord: obj.texcoords.is_empty()
-            && TEXCOORD_NAMES
+            && texcoord_names()
                 .iter()
-                .find(|n| columns(e, **n).is_some())
+                .find(|n| scalar_group(e, n).is_some())
                 .is_some_and(|n| all_f32(e, n)),
         normal: obj.normals.is_empty() && all_f32(e, &["nx", "ny", "nz"]),
         color: obj.colors.is_empty() && all_f32(e, &["red", "green", "blue"]),
@@ -288,14 +292,6 @@ pub(crate) fn strips_report(
         line += &format!(" (face {} 0 or empty on its triangles)", names.join(", "));
     }
     vec![line]
-}
-
-fn describe(element: &str, p: &PlyProperty) -> String {
-    let ty = match p.kind {
-        PropertyKind::Scalar(t) => t.as_str().to_string(),
-        PropertyKind::List { count, item } => format!("list {} {}", count.as_str(), item.as_str()),
-    };
-    format!("{element} property `{}` ({ty})", p.name)
 }
 
 /// The scalar columns named `names`, if the element has all of them.
@@ -343,19 +339,16 @@ fn vertex_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mu
         unattached("normals");
     }
     if let (Some(c), true) = (columns(e, ["red", "green", "blue"]), obj.colors.is_empty()) {
-        let scale = |col: &Column| match col.scalar() {
-            Scalar::F32 | Scalar::F64 => 1.0,
-            Scalar::U16 => 65535.0,
-            _ => 255.0,
-        };
         obj.colors = (0..c[0].len())
-            .map(|i| Some(c.map(|col| col.get_f64(i) / scale(col))))
+            .map(|i| Some(c.map(|col| col.get_f64(i) / full_scale(col.scalar()))))
             .collect();
         used.extend(["red", "green", "blue"]);
     }
-    if let Some(names) = TEXCOORD_NAMES.iter().find(|n| columns(e, **n).is_some()) {
+    let found = texcoord_names()
+        .iter()
+        .find_map(|n| scalar_group(e, n).map(|c| (*n, c)));
+    if let Some((names, c)) = found {
         if obj.texcoords.is_empty() {
-            let c = columns(e, *names).expect("found above");
             obj.texcoords = (0..c[0].len())
                 .map(|i| TexCoord {
                     uvw: [c[0].get_f64(i), c[1].get_f64(i), 0.0],
@@ -363,7 +356,7 @@ fn vertex_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mu
                 })
                 .collect();
             obj.corner_texcoords = doc.faces.indices().to_vec();
-            used.extend(names);
+            used.extend(names.iter().copied());
             unattached("texture coordinates");
         }
     }
@@ -604,7 +597,7 @@ fn texcoords_to_ply(table: &mut PlyTable, vi: usize, doc: &Document, dropped: &m
             let columns = (0..2).map(|k| float_column(channel(k))).collect();
             add_columns(
                 &mut table.elements[vi],
-                &TEXCOORD_NAMES[0],
+                texcoord_names()[0],
                 columns,
                 "`vt` texture coordinates",
                 dropped,

@@ -41,7 +41,10 @@ pub enum IoError {
     },
     #[error("{file}: the file is empty")]
     Empty { file: String },
-    #[error("{file}: not a PLY or OBJ file (no `ply` magic line and no .ply/.obj extension)")]
+    #[error(
+        "{file}: not a PLY, OBJ or OFF file (no `ply` magic line, no OFF header keyword and no \
+         .ply/.obj/.off extension)"
+    )]
     UnknownFormat { file: String },
     /// The gzip data is corrupt or ends early; `at` is how far into the
     /// compressed bytes the decoder had read.

@@ -5,16 +5,18 @@
 //! paths do this.
 
 use super::error::{IoError, Location};
-use super::{obj, ply, Input};
+use super::{obj, off, ply, Format, Input};
 use crate::mesh::BuildError;
 
-/// The line (ascii PLY, OBJ) or byte offset (binary PLY) where face `face`
+/// The line (ascii PLY, OBJ, OFF) or byte offset (binary PLY) where face `face`
 /// of the file `bytes` starts; `None` when there is no such face.
 pub fn locate_face(bytes: &[u8], face: usize) -> Option<Location> {
-    if super::looks_ply(bytes) {
-        ply::locate_face(bytes, face)
-    } else {
-        obj::locate_statement(bytes, b"f", face)
+    match super::detect(bytes)? {
+        Format::PlyAscii | Format::PlyBinaryLe | Format::PlyBinaryBe => {
+            ply::locate_face(bytes, face)
+        }
+        Format::Obj => obj::locate_statement(bytes, b"f", face),
+        Format::Off => off::locate_face(bytes, face),
     }
 }
 

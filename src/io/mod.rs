@@ -1,4 +1,4 @@
-//! PLY and OBJ interchange.
+//! PLY, OBJ and OFF interchange.
 //!
 //! [`read`] turns a file into a [`Document`]: positions and a
 //! [`FaceList`](crate::FaceList) for the mesh layer, plus every other thing
@@ -17,6 +17,7 @@
 //! CLI's `--to ply`) to get text.
 
 mod atomic;
+pub mod attributes;
 mod bridge;
 mod document;
 mod error;
@@ -24,6 +25,7 @@ mod gzip;
 mod locate;
 mod number;
 pub mod obj;
+pub mod off;
 pub mod ply;
 mod quick;
 mod source;
@@ -45,40 +47,54 @@ pub use triangulate::triangulate;
 pub use validate::{DocumentError, Referent};
 pub use warning::{ReadOptions, Warning, WarningKind, MAX_DETAIL};
 
-/// A file encoding chimesh reads and writes.
+/// A file encoding chimesh reads and writes. Everything that differs by
+/// format is a `match` on this enum; what each format can carry is its
+/// [`Family`](attributes::Family)'s column of the [crosswalk](attributes::CROSSWALK).
+// STL: the lead wires `Stl` (binary) and `StlAscii` in as one arm per match.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
     PlyAscii,
     PlyBinaryLe,
     PlyBinaryBe,
     Obj,
+    Off,
 }
 
 impl Format {
     /// The format for *writing* to `path`: `.ply` → binary little-endian,
-    /// `.obj` → OBJ (case-insensitive, under a `.gz` too); `None` for
-    /// anything else.
+    /// `.obj` → OBJ, `.off` → OFF (case-insensitive, under a `.gz` too);
+    /// `None` for anything else.
     pub fn from_path(path: &Path) -> Option<Format> {
         match inner_extension(path)?.as_str() {
             "ply" => Some(Format::PlyBinaryLe),
             "obj" => Some(Format::Obj),
+            "off" => Some(Format::Off),
             _ => None,
         }
     }
 
     /// The format for *reading* `path`: any PLY (the header says which
-    /// encoding) or OBJ, from the extension under a `.gz`.
+    /// encoding), OBJ or OFF, from the extension under a `.gz`.
     fn hint_from_path(path: &Path) -> Option<Format> {
-        Format::from_path(path).map(|f| if f.is_ply() { Format::PlyAscii } else { f })
+        Format::from_path(path).map(Format::for_reading)
     }
 
-    /// `ply` (ascii), `ply-le`, `ply-be` or `obj`.
+    /// The format a reader is chosen by: PLY's header names its own encoding.
+    fn for_reading(self) -> Format {
+        match self {
+            Format::PlyAscii | Format::PlyBinaryLe | Format::PlyBinaryBe => Format::PlyAscii,
+            Format::Obj | Format::Off => self,
+        }
+    }
+
+    /// `ply` (ascii), `ply-le`, `ply-be`, `obj` or `off`.
     pub fn from_name(s: &str) -> Option<Format> {
         match s {
             "ply" => Some(Format::PlyAscii),
             "ply-le" => Some(Format::PlyBinaryLe),
             "ply-be" => Some(Format::PlyBinaryBe),
             "obj" => Some(Format::Obj),
+            "off" => Some(Format::Off),
             _ => None,
         }
     }
@@ -89,12 +105,22 @@ impl Format {
             Format::PlyBinaryLe => "ply-le",
             Format::PlyBinaryBe => "ply-be",
             Format::Obj => "obj",
+            Format::Off => "off",
         }
     }
 
-    /// PLY (any encoding): one normal and one texture coordinate per vertex.
-    pub fn is_ply(self) -> bool {
-        self != Format::Obj
+    /// The crosswalk column of this format.
+    pub fn family(self) -> attributes::Family {
+        match self {
+            Format::PlyAscii | Format::PlyBinaryLe | Format::PlyBinaryBe => attributes::Family::Ply,
+            Format::Obj => attributes::Family::Obj,
+            Format::Off => attributes::Family::Off,
+        }
+    }
+
+    /// Where this format can hold `semantic` (per vertex, face, corner).
+    pub fn carries(self, semantic: attributes::Semantic) -> attributes::Carries {
+        semantic.row().carries(self.family())
     }
 }
 
@@ -283,7 +309,10 @@ fn read_utf8(
         _ if bytes.is_empty() => Err(IoError::Empty {
             file: name.to_string(),
         }),
-        Some(_) => ply::read_ply_with(bytes, name, options),
+        Some(Format::PlyAscii | Format::PlyBinaryLe | Format::PlyBinaryBe) => {
+            ply::read_ply_with(bytes, name, options)
+        }
+        Some(Format::Off) => off::read_off_with(bytes, name, options),
         None => match detect(bytes) {
             Some(f) => read_utf8(bytes, name, Some(f), options),
             None => Err(IoError::UnknownFormat {
@@ -293,12 +322,15 @@ fn read_utf8(
     }
 }
 
-/// The format `bytes` look like: PLY by its magic line, OBJ when the first
-/// [`source::HEAD`] bytes are text; `None` for binary data.
+/// The format `bytes` look like: PLY by its magic line, OFF by its header
+/// keyword, OBJ when the first [`source::HEAD`] bytes are text; `None` for
+/// binary data.
 fn detect(bytes: &[u8]) -> Option<Format> {
     let head = &bytes[..bytes.len().min(source::HEAD)];
     if looks_ply(head) {
         Some(Format::PlyAscii)
+    } else if off::looks_off(head) {
+        Some(Format::Off)
     } else if memchr::memchr(0, head).is_none() {
         Some(Format::Obj)
     } else {
@@ -333,8 +365,14 @@ fn sniff(head: &[u8], name: &str, hint: Option<Format>) -> Result<(), IoError> {
             )),
             None => Ok(()),
         },
+        Some(Format::Off) if off::looks_off(head) => Ok(()),
+        Some(Format::Off) => Err(syntax(
+            Location::Line(1),
+            "an OFF header keyword (`OFF`, `COFF`, `NOFF`, `STOFF`, `4OFF`, `nOFF`, …)",
+            found(0),
+        )),
         _ if looks_ply(head) => Ok(()),
-        Some(_) => Err(syntax(
+        Some(Format::PlyAscii | Format::PlyBinaryLe | Format::PlyBinaryBe) => Err(syntax(
             Location::Line(1),
             "`ply` and a line end (the PLY magic line)",
             found(0),
@@ -379,21 +417,10 @@ fn to_bytes_named(
         Format::PlyAscii => ply::Encoding::Ascii,
         Format::PlyBinaryLe => ply::Encoding::BinaryLe,
         Format::PlyBinaryBe => ply::Encoding::BinaryBe,
-        Format::Obj => {
-            let (obj, single, mut dropped, mtl) = bridge::obj_data(doc, mtl_name);
-            let empty = doc.faces.iter().filter(|f| f.is_empty()).count();
-            if empty > 0 {
-                dropped.push(format!(
-                    "{empty} faces without corners (an OBJ face needs at least one vertex)"
-                ));
-            }
-            let converted = bridge::strips_report(doc, "`f` faces", &mut dropped);
-            let report = WriteReport {
-                dropped,
-                converted,
-                ..WriteReport::default()
-            };
-            return Ok((obj::write_obj(doc, &obj, single), report, mtl));
+        Format::Obj => return Ok(obj_bytes(doc, mtl_name)),
+        Format::Off => {
+            let (bytes, report) = off::write_off(doc, name)?;
+            return Ok((bytes, report, None));
         }
     };
     let (table, mut dropped, comments) = bridge::ply_table(doc);
@@ -405,6 +432,24 @@ fn to_bytes_named(
     };
     let bytes = ply::write_ply(doc, &table, &comments, encoding, name)?;
     Ok((bytes, report, None))
+}
+
+/// The OBJ text of `doc`, its report and its material library's text.
+fn obj_bytes(doc: &Document, mtl_name: Option<&str>) -> (Vec<u8>, WriteReport, Option<String>) {
+    let (obj, single, mut dropped, mtl) = bridge::obj_data(doc, mtl_name);
+    let empty = doc.faces.iter().filter(|f| f.is_empty()).count();
+    if empty > 0 {
+        dropped.push(format!(
+            "{empty} faces without corners (an OBJ face needs at least one vertex)"
+        ));
+    }
+    let converted = bridge::strips_report(doc, "`f` faces", &mut dropped);
+    let report = WriteReport {
+        dropped,
+        converted,
+        ..WriteReport::default()
+    };
+    (obj::write_obj(doc, &obj, single), report, mtl)
 }
 
 /// [`to_bytes`], then compressed as `compression` says; `name` is the

@@ -54,6 +54,19 @@ impl Float for f32 {
     }
 }
 
+/// Appends `x`'s shortest round-trip digits: as an f32's when `f32s`
+/// says the value is one (checked, so that a value changed in memory
+/// keeps its digits), else as an f64's.
+pub(crate) fn write_shortest(out: &mut Vec<u8>, x: f64, f32s: bool) {
+    let mut buf = ryu::Buffer::new();
+    let digits = if f32s && f64::from(x as f32) == x {
+        buf.format(x as f32)
+    } else {
+        buf.format(x)
+    };
+    out.extend_from_slice(digits.as_bytes());
+}
+
 /// The number at the start of `s` and its length in bytes, exactly as
 /// `fast_float2::parse_partial` gives them; `None` where it gives an error.
 #[inline(always)]

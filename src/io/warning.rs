@@ -47,8 +47,10 @@ pub enum WarningKind {
     MissingNormal,
     /// `mtllib` files that are not next to the OBJ file.
     MissingMaterialLibrary,
-    /// Bytes after the last PLY element.
+    /// Bytes after the last PLY element or OFF face.
     TrailingBytes,
+    /// OFF face colours given as a colormap index (the colour is not in the file).
+    ColormapIndex,
 }
 
 impl WarningKind {
@@ -98,6 +100,10 @@ impl WarningKind {
             WarningKind::TrailingBytes => s(
                 "byte after the last element ignored",
                 "bytes after the last element ignored",
+            ),
+            WarningKind::ColormapIndex => s(
+                "face colour given as a colormap index, ignored (the colormap is not in the file)",
+                "face colours given as colormap indices, ignored (the colormap is not in the file)",
             ),
         };
         match self {

@@ -70,13 +70,7 @@ impl Writer {
     /// one (checked, so that a value changed in memory keeps its digits).
     fn float(&mut self, x: f64, f32s: bool) {
         self.out.push(b' ');
-        let mut buf = ryu::Buffer::new();
-        let digits = if f32s && f64::from(x as f32) == x {
-            buf.format(x as f32)
-        } else {
-            buf.format(x)
-        };
-        self.out.extend_from_slice(digits.as_bytes());
+        crate::io::number::write_shortest(&mut self.out, x, f32s);
     }
 
     fn end(&mut self) {

@@ -144,6 +144,7 @@ fn torus(n: u32, m: u32) -> Document {
         item: TypeName::new(Scalar::I32),
     };
     let ply = PlyTable {
+        strips: None,
         elements: vec![
             PlyElement {
                 name: "vertex".into(),

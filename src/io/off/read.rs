@@ -1,0 +1,682 @@
+//! The OFF reader: a nom parse of the header keyword, then one record per
+//! line with content (`#` starts a comment anywhere, also after values;
+//! blank lines and leading whitespace are skipped). Numbers go through the
+//! text readers' fast path (`number.rs`).
+//!
+//! Colours are decided per attribute for the whole file, as Geomview
+//! does: when every value is written as an integer and one is above 1,
+//! they are 0–255 (stored `uchar`, so they round-trip bit-exactly);
+//! otherwise they are fractions 0–1 (stored `double`, like every other
+//! OFF number, since the text says nothing of a narrower type).
+
+use glam::DVec3;
+use nom::bytes::complete::tag;
+use nom::character::complete::char;
+use nom::combinator::opt;
+use nom::{IResult, Parser};
+
+use super::Header;
+use crate::io::attributes::{land, Attribute, Semantic};
+use crate::io::error::{excerpt, IoError, Location};
+use crate::io::ply::{
+    complete_table, Column, PlyElement, PlyProperty, PropertyData, PropertyKind, Scalar, TypeName,
+};
+use crate::io::warning::Quirks;
+use crate::io::{number, Document, ReadOptions, WarningKind};
+use crate::FaceList;
+
+/// What the reader expects where the header keyword should be.
+const KEYWORD: &str =
+    "an OFF header keyword (`OFF`, `COFF`, `NOFF`, `CNOFF`, `STOFF`, `4OFF`, `nOFF`, …)";
+
+fn keyword(s: &[u8]) -> IResult<&[u8], Header> {
+    (
+        opt(tag(&b"ST"[..])),
+        opt(char('C')),
+        opt(char('N')),
+        opt(char('4')),
+        opt(char('n')),
+        tag(&b"OFF"[..]),
+    )
+        .map(|(st, c, n, four, dim, _)| Header {
+            texcoords: st.is_some(),
+            colors: c.is_some(),
+            normals: n.is_some(),
+            homogeneous: four.is_some(),
+            dimension: dim.is_some(),
+        })
+        .parse(s)
+}
+
+/// The keyword at the start of `text` and the rest of its line; a keyword
+/// must end at a blank, a digit (counts fused to it: `OFF8 6 12`) or the
+/// line's end, so that `OFFSET` is not OFF.
+fn header_keyword(text: &[u8]) -> Option<(&[u8], Header)> {
+    let (rest, header) = keyword(text).ok()?;
+    match rest.first() {
+        None => Some((rest, header)),
+        Some(b) if b.is_ascii_whitespace() || b.is_ascii_digit() => Some((rest, header)),
+        Some(_) => None,
+    }
+}
+
+/// Whether the first bytes of a stream begin an OFF file: the keyword is
+/// the first thing after blanks and `#` comment lines.
+pub(crate) fn looks_off(head: &[u8]) -> bool {
+    let mut lines = Lines::new(head);
+    lines.record().is_some_and(|t| header_keyword(t).is_some())
+}
+
+/// The lines of a file with content, without comments and blanks.
+struct Lines<'a> {
+    bytes: &'a [u8],
+    /// Where the next line starts.
+    next: usize,
+    /// The number of the line last returned (1-based).
+    line: usize,
+    comments: Vec<String>,
+    /// The first comment line that is not UTF-8, and how many there are.
+    not_utf8: Option<(usize, usize)>,
+}
+
+impl<'a> Lines<'a> {
+    fn new(bytes: &'a [u8]) -> Self {
+        Lines {
+            bytes,
+            next: 0,
+            line: 0,
+            comments: Vec::new(),
+            not_utf8: None,
+        }
+    }
+
+    /// The next line with content, trimmed, its comment (kept) cut off.
+    fn record(&mut self) -> Option<&'a [u8]> {
+        while self.next < self.bytes.len() {
+            let rest = &self.bytes[self.next..];
+            let end = memchr::memchr(b'\n', rest).unwrap_or(rest.len());
+            self.next += end + 1;
+            self.line += 1;
+            let mut text = &rest[..end];
+            if let Some(hash) = memchr::memchr(b'#', text) {
+                self.comment(&text[hash + 1..]);
+                text = &text[..hash];
+            }
+            let text = text.trim_ascii();
+            if !text.is_empty() {
+                return Some(text);
+            }
+        }
+        None
+    }
+
+    fn comment(&mut self, text: &[u8]) {
+        let text = text.trim_ascii();
+        if std::str::from_utf8(text).is_err() {
+            let (first, count) = self.not_utf8.unwrap_or((self.line, 0));
+            self.not_utf8 = Some((first, count + 1));
+        }
+        self.comments
+            .push(String::from_utf8_lossy(text).into_owned());
+    }
+
+    fn at(&self) -> Location {
+        Location::Line(self.line)
+    }
+
+    /// Bytes after the line last returned.
+    fn left(&self) -> usize {
+        self.bytes.len().saturating_sub(self.next)
+    }
+}
+
+fn fields(text: &[u8]) -> impl Iterator<Item = &[u8]> {
+    text.split(u8::is_ascii_whitespace)
+        .filter(|t| !t.is_empty())
+}
+
+/// The header's counts and what each vertex line holds.
+#[derive(Clone, Copy, Debug)]
+struct Layout {
+    header: Header,
+    vertices: usize,
+    faces: usize,
+}
+
+impl Layout {
+    /// Values on a vertex line besides its colour.
+    fn plain_values(&self) -> usize {
+        let h = self.header;
+        3 + usize::from(h.homogeneous) + 3 * usize::from(h.normals) + 2 * usize::from(h.texcoords)
+    }
+}
+
+/// One file being read: its lines, name and quirks.
+struct Reader<'a, 'q> {
+    lines: Lines<'a>,
+    file: &'a str,
+    quirks: Quirks<'q>,
+    /// The line of each face kept, when an error's place is being looked for.
+    face_lines: Option<Vec<usize>>,
+}
+
+impl<'a> Reader<'a, '_> {
+    fn syntax(&self, expected: impl Into<String>, found: String) -> IoError {
+        IoError::Syntax {
+            file: self.file.to_string(),
+            at: self.lines.at(),
+            expected: expected.into(),
+            found,
+        }
+    }
+
+    fn invalid(&self, message: String) -> IoError {
+        IoError::Invalid {
+            file: self.file.to_string(),
+            at: Some(self.lines.at()),
+            message,
+        }
+    }
+
+    /// The next record, or an error naming what was `expected` there.
+    fn record(&mut self, expected: impl FnOnce() -> String) -> Result<&'a [u8], IoError> {
+        match self.lines.record() {
+            Some(text) => Ok(text),
+            None => {
+                self.lines.line += 1;
+                Err(self.syntax(expected(), "the end of the file".into()))
+            }
+        }
+    }
+
+    fn count(&self, token: &[u8], what: &str) -> Result<u64, IoError> {
+        std::str::from_utf8(token)
+            .ok()
+            .and_then(|t| t.parse::<u64>().ok())
+            .ok_or_else(|| self.syntax(format!("{what} (a whole number)"), excerpt(token)))
+    }
+
+    fn number(&self, token: &[u8]) -> Result<f64, IoError> {
+        match number::parse_partial::<f64>(token) {
+            Some((x, n)) if n == token.len() => Ok(x),
+            _ => Err(self.syntax("a number", excerpt(token))),
+        }
+    }
+
+    fn header(&mut self) -> Result<Layout, IoError> {
+        let first = self.record(|| KEYWORD.to_string())?;
+        let Some((rest, header)) = header_keyword(first) else {
+            return Err(self.syntax(KEYWORD, excerpt(first)));
+        };
+        let mut tokens: Vec<&[u8]> = fields(rest).collect();
+        if tokens.first() == Some(&&b"BINARY"[..]) {
+            return Err(self.invalid(
+                "binary OFF (`OFF BINARY`) is not read by chimesh: write it as text OFF \
+                 (for example with Geomview or MeshLab) and read that"
+                    .into(),
+            ));
+        }
+        if header.dimension {
+            if tokens.is_empty() {
+                tokens = fields(self.record(|| "the dimension line of nOFF".into())?).collect();
+            }
+            let dim = self.count(tokens.remove(0), "the dimension of nOFF")?;
+            if dim != 3 {
+                return Err(self.invalid(format!(
+                    "nOFF of dimension {dim}: chimesh holds three-dimensional positions"
+                )));
+            }
+        }
+        if tokens.is_empty() {
+            tokens = fields(self.record(|| "the vertex, face and edge counts".into())?).collect();
+        }
+        let &[v, f, ref rest @ ..] = tokens.as_slice() else {
+            return Err(self.syntax(
+                "the vertex, face and edge counts (`NVertices NFaces NEdges`)",
+                excerpt(tokens.first().copied().unwrap_or_default()),
+            ));
+        };
+        let vertices = self.count(v, "the vertex count")?;
+        let faces = self.count(f, "the face count")?;
+        match *rest {
+            // The edge count says nothing a reader needs; it is read, not trusted.
+            [] => {}
+            [e] => {
+                self.count(e, "the edge count")?;
+            }
+            [_, extra, ..] => {
+                return Err(self.syntax("the end of the count line", excerpt(extra)));
+            }
+        }
+        let layout = Layout {
+            header,
+            vertices: 0,
+            faces: 0,
+        };
+        self.fits(vertices, faces, &layout)?;
+        Ok(Layout {
+            vertices: vertices as usize,
+            faces: faces as usize,
+            ..layout
+        })
+    }
+
+    /// Refuses counts the bytes left cannot hold, before anything is
+    /// allocated: each vertex value takes a digit and a separator, each
+    /// face at least its degree and a line end.
+    fn fits(&self, vertices: u64, faces: u64, layout: &Layout) -> Result<(), IoError> {
+        let available = self.lines.left();
+        let too_many = |element: &str, count: u64, min_bytes: usize, available: usize| {
+            IoError::TooManyElements {
+                file: self.file.to_string(),
+                at: self.lines.next.min(self.lines.bytes.len()),
+                element: element.to_string(),
+                count,
+                min_bytes,
+                available,
+            }
+        };
+        // The last line may lack its line end: one byte less per record is safe.
+        let vertex_bytes = 2 * layout.plain_values() - 1;
+        let needed = vertices.saturating_mul(vertex_bytes as u64);
+        if needed > available as u64 {
+            return Err(too_many("vertex", vertices, vertex_bytes, available));
+        }
+        let after = available - needed as usize;
+        if faces > after as u64 {
+            return Err(too_many("face", faces, 1, after));
+        }
+        Ok(())
+    }
+}
+
+/// Vertex data as read, before it is typed.
+#[derive(Default)]
+struct Vertices {
+    positions: Vec<DVec3>,
+    w: Vec<f64>,
+    normals: [Vec<f64>; 3],
+    texcoords: [Vec<f64>; 2],
+    colors: Colors,
+}
+
+/// Colour values as read, and what decides their storage.
+#[derive(Default)]
+struct Colors {
+    channels: usize,
+    values: Vec<f64>,
+    /// Every value was written as a whole number.
+    integers: bool,
+    /// The first line with a value above 1, and with one outside 0–255.
+    above_one: Option<usize>,
+    out_of_bytes: Option<usize>,
+}
+
+impl Colors {
+    fn new() -> Colors {
+        Colors {
+            integers: true,
+            ..Colors::default()
+        }
+    }
+
+    fn push(&mut self, token: &[u8], x: f64, line: usize) {
+        self.values.push(x);
+        self.integers &= is_integer_text(token);
+        if x > 1.0 && self.above_one.is_none() {
+            self.above_one = Some(line);
+        }
+        if !(0.0..=255.0).contains(&x) && self.out_of_bytes.is_none() {
+            self.out_of_bytes = Some(line);
+        }
+    }
+
+    /// The colour as an attribute: bytes when Geomview would read 0–255.
+    fn into_attribute(self, file: &str) -> Result<Option<Attribute>, IoError> {
+        if self.channels == 0 {
+            return Ok(None);
+        }
+        let bytes = self.integers && self.above_one.is_some();
+        if let (true, Some(line)) = (bytes, self.out_of_bytes) {
+            return Err(IoError::Invalid {
+                file: file.to_string(),
+                at: Some(Location::Line(line)),
+                message: "a 0–255 colour value (the file's colours are whole numbers above 1) \
+                          outside 0–255"
+                    .into(),
+            });
+        }
+        let n = self.channels;
+        let channel = |k: usize| self.values.iter().skip(k).step_by(n).copied();
+        let channels = (0..n)
+            .map(|k| match bytes {
+                true => Column::U8(channel(k).map(|x| x as u8).collect()),
+                false => Column::F64(channel(k).collect()),
+            })
+            .collect();
+        Ok(Some(Attribute {
+            semantic: Semantic::Color,
+            channels,
+        }))
+    }
+}
+
+impl<'a> Reader<'a, '_> {
+    fn vertices(&mut self, layout: &Layout) -> Result<Vertices, IoError> {
+        let n = layout.vertices;
+        let h = layout.header;
+        let mut v = Vertices {
+            positions: Vec::with_capacity(n),
+            colors: Colors::new(),
+            ..Vertices::default()
+        };
+        let plain = layout.plain_values();
+        let mut first_line = 0;
+        let mut tokens: Vec<&'a [u8]> = Vec::with_capacity(16);
+        for i in 0..n {
+            let text = self.record(|| format!("vertex {i} of the {n} the header declares"))?;
+            tokens.clear();
+            tokens.extend(fields(text));
+            if i == 0 {
+                first_line = self.lines.line;
+                v.colors.channels = match (h.colors, tokens.len().checked_sub(plain)) {
+                    (false, _) => 0,
+                    (true, Some(c @ (3 | 4))) => c,
+                    (true, _) => return Err(self.syntax(
+                        format!(
+                            "{} or {} values (coordinates, normal, r g b [a], texture coordinates)",
+                            plain + 3,
+                            plain + 4
+                        ),
+                        format!("{} values", tokens.len()),
+                    )),
+                };
+            }
+            let expected = plain + v.colors.channels;
+            if tokens.len() != expected {
+                return Err(self.syntax(
+                    format!("{expected} values on the line of vertex {i}, as on line {first_line}"),
+                    format!("{} values", tokens.len()),
+                ));
+            }
+            self.vertex(&tokens, h, &mut v)?;
+        }
+        Ok(v)
+    }
+
+    /// One vertex line, in Geomview's order: coordinates (and `w`), normal,
+    /// colour, texture coordinates.
+    fn vertex(&self, tokens: &[&[u8]], h: Header, v: &mut Vertices) -> Result<(), IoError> {
+        let mut at = 0;
+        let mut next = |r: &Self| {
+            let t = tokens[at];
+            at += 1;
+            r.number(t).map(|x| (t, x))
+        };
+        let mut p = [0.0; 3];
+        for c in &mut p {
+            let (t, x) = next(self)?;
+            if !x.is_finite() {
+                return Err(self.syntax("a finite coordinate", excerpt(t)));
+            }
+            *c = x;
+        }
+        v.positions.push(DVec3::from_array(p));
+        if h.homogeneous {
+            v.w.push(next(self)?.1);
+        }
+        if h.normals {
+            for axis in &mut v.normals {
+                axis.push(next(self)?.1);
+            }
+        }
+        for _ in 0..v.colors.channels {
+            let (t, x) = next(self)?;
+            v.colors.push(t, x, self.lines.line);
+        }
+        if h.texcoords {
+            for axis in &mut v.texcoords {
+                axis.push(next(self)?.1);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// `12`, `-3`: a number written without a point or an exponent.
+fn is_integer_text(token: &[u8]) -> bool {
+    let digits = token.strip_prefix(b"-").unwrap_or(token);
+    !digits.is_empty() && digits.iter().all(u8::is_ascii_digit)
+}
+
+/// Faces as read, and the colour channels every face has (0: none).
+struct Faces {
+    list: FaceList,
+    colors: Colors,
+    /// The line of the first face, whose colour count every face repeats.
+    first_line: usize,
+}
+
+impl<'a> Reader<'a, '_> {
+    fn faces(&mut self, layout: &Layout) -> Result<Faces, IoError> {
+        let n = layout.faces;
+        let mut faces = Faces {
+            list: FaceList::default(),
+            colors: Colors::new(),
+            first_line: 0,
+        };
+        let mut corners: Vec<u32> = Vec::with_capacity(16);
+        let mut tokens: Vec<&'a [u8]> = Vec::with_capacity(16);
+        for i in 0..n {
+            let text = self.record(|| format!("face {i} of the {n} the header declares"))?;
+            tokens.clear();
+            tokens.extend(fields(text));
+            let degree = self.count(tokens[0], "the number of the face's vertices")?;
+            let given = tokens.len() - 1;
+            if (given as u64) < degree {
+                return Err(self.syntax(
+                    format!("{degree} vertex indices (the face's first number)"),
+                    format!("{given}"),
+                ));
+            }
+            let degree = degree as usize;
+            corners.clear();
+            for t in &tokens[1..=degree] {
+                let index = self.count(t, "a vertex index")?;
+                let index = u32::try_from(index)
+                    .map_err(|_| self.syntax("a vertex index below 2^32", excerpt(t)))?;
+                corners.push(index);
+            }
+            self.face_color(&tokens[1 + degree..], i, &mut faces)?;
+            if degree < 3 {
+                let at = Some(self.lines.at());
+                let file = self.file;
+                let line = self.lines.at();
+                self.quirks
+                    .note(WarningKind::ShortFace, at, None, || IoError::Syntax {
+                        file: file.to_string(),
+                        at: line,
+                        expected: "a face of at least three vertices".into(),
+                        found: format!("{degree}"),
+                    })?;
+                // Its colour goes with it.
+                let c = faces.colors.channels;
+                faces.colors.values.truncate(faces.colors.values.len() - c);
+                continue;
+            }
+            faces.list.push(&corners);
+            if let Some(lines) = &mut self.face_lines {
+                lines.push(self.lines.line);
+            }
+        }
+        Ok(faces)
+    }
+
+    /// The colour after face `i`'s indices: none, a colormap index (which
+    /// names a colour the file does not hold: read past, warned), or 3 or
+    /// 4 values; every face has as many as the first.
+    fn face_color(&mut self, tokens: &[&[u8]], i: usize, faces: &mut Faces) -> Result<(), IoError> {
+        let given = match tokens.len() {
+            1 => {
+                let at = Some(self.lines.at());
+                let (file, line) = (self.file, self.lines.at());
+                self.quirks
+                    .note(WarningKind::ColormapIndex, at, Some(tokens[0]), || {
+                        IoError::Syntax {
+                            file: file.to_string(),
+                            at: line,
+                            expected: "a face colour of 3 or 4 values".into(),
+                            found: "one value (a colormap index)".into(),
+                        }
+                    })?;
+                0
+            }
+            n @ (0 | 3 | 4) => n,
+            n => {
+                return Err(self.syntax(
+                    "0, 3 or 4 colour values after the face's vertex indices",
+                    format!("{n} values"),
+                ))
+            }
+        };
+        if i == 0 {
+            faces.colors.channels = given;
+            faces.first_line = self.lines.line;
+        } else if given != faces.colors.channels {
+            return Err(self.syntax(
+                format!(
+                    "{} colour values after the indices, as on line {} (every face has a colour or none does)",
+                    faces.colors.channels, faces.first_line
+                ),
+                format!("{given}"),
+            ));
+        }
+        for t in &tokens[..given] {
+            let x = self.number(t)?;
+            faces.colors.push(t, x, self.lines.line);
+        }
+        Ok(())
+    }
+
+    /// Anything after the last face is read past, and said.
+    fn trailing(&mut self) -> Result<(), IoError> {
+        let start = self.lines.next;
+        let Some(text) = self.lines.record() else {
+            return Ok(());
+        };
+        let count = self
+            .lines
+            .bytes
+            .len()
+            .saturating_sub(start.min(self.lines.bytes.len()));
+        let at = Some(self.lines.at());
+        let (file, line) = (self.file, self.lines.at());
+        self.quirks
+            .note_many(WarningKind::TrailingBytes, at, count, None, || {
+                IoError::Syntax {
+                    file: file.to_string(),
+                    at: line,
+                    expected: "the end of the file after the last face".into(),
+                    found: excerpt(text),
+                }
+            })
+    }
+}
+
+/// Parses a whole OFF file.
+pub(crate) fn read_off_with(
+    bytes: &[u8],
+    file: &str,
+    options: &ReadOptions,
+) -> Result<Document, IoError> {
+    parse(bytes, file, options, None).map(|(doc, _)| doc)
+}
+
+/// The line where face `face` of an OFF file starts (for errors found after reading).
+pub(crate) fn locate_face(bytes: &[u8], face: usize) -> Option<Location> {
+    let (_, lines) = parse(bytes, "", &ReadOptions::default(), Some(Vec::new())).ok()?;
+    lines?.get(face).map(|&l| Location::Line(l))
+}
+
+fn parse(
+    bytes: &[u8],
+    file: &str,
+    options: &ReadOptions,
+    face_lines: Option<Vec<usize>>,
+) -> Result<(Document, Option<Vec<usize>>), IoError> {
+    let mut r = Reader {
+        lines: Lines::new(bytes),
+        file,
+        quirks: Quirks::new(file, options),
+        face_lines,
+    };
+    let layout = r.header()?;
+    let vertices = r.vertices(&layout)?;
+    let faces = r.faces(&layout)?;
+    r.trailing()?;
+    if let Some((first, count)) = r.lines.not_utf8 {
+        let at = Some(Location::Line(first));
+        r.quirks
+            .note_many(WarningKind::NotUtf8, at, count, None, || IoError::Syntax {
+                file: file.to_string(),
+                at: Location::Line(first),
+                expected: "a UTF-8 comment".into(),
+                found: "bytes that are not UTF-8".into(),
+            })?;
+    }
+    let doc = document(vertices, faces, r.lines.comments, file)?;
+    let warnings = r.quirks.finish();
+    Ok((Document { warnings, ..doc }, r.face_lines))
+}
+
+/// The document: positions and faces, the attributes landed in the
+/// attribute layer under their crosswalk names, `w` as a vertex property.
+fn document(v: Vertices, f: Faces, comments: Vec<String>, file: &str) -> Result<Document, IoError> {
+    let mut doc = Document {
+        positions: v.positions,
+        faces: f.list,
+        comments,
+        ..Document::default()
+    };
+    let mut table = complete_table(&doc).into_owned();
+    let float = |values: Vec<f64>| Column::F64(values);
+    let mut vertex_attributes = Vec::new();
+    if !v.normals[0].is_empty() {
+        vertex_attributes.push(Attribute {
+            semantic: Semantic::Normal,
+            channels: v.normals.into_iter().map(float).collect(),
+        });
+    }
+    vertex_attributes.extend(v.colors.into_attribute(file)?);
+    if !v.texcoords[0].is_empty() {
+        vertex_attributes.push(Attribute {
+            semantic: Semantic::Texcoord,
+            channels: v.texcoords.into_iter().map(float).collect(),
+        });
+    }
+    if let Some(vertex) = table.elements.iter_mut().find(|e| e.holds_positions()) {
+        vertex_attributes.into_iter().for_each(|a| {
+            land(vertex, a);
+        });
+        if !v.w.is_empty() {
+            push_double(vertex, "w", v.w);
+        }
+    }
+    let face_color = f.colors.into_attribute(file)?;
+    if let (Some(face), Some(c)) = (
+        table.elements.iter_mut().find(|e| e.holds_faces()),
+        face_color,
+    ) {
+        land(face, c);
+    }
+    doc.ply = table;
+    Ok(doc)
+}
+
+fn push_double(e: &mut PlyElement, name: &str, values: Vec<f64>) {
+    e.properties.push(PlyProperty {
+        name: name.into(),
+        kind: PropertyKind::Scalar(TypeName::new(Scalar::F64)),
+        data: PropertyData::Scalar(Column::F64(values)),
+    });
+}
