@@ -320,23 +320,7 @@ fn check_dev_zero_stops_at_once_naming_what_was_expected() {
 /// Runs chimesh in the fixture directory with `input` written into a pipe
 /// on its standard input, and its output read from pipes.
 fn chimesh_piped(args: &[&str], input: &[u8]) -> Output {
-    use std::io::Write;
-    use std::process::{Command, Stdio};
-    let mut child = Command::new(env!("CARGO_BIN_EXE_chimesh"))
-        .args(args)
-        .current_dir(fixture(""))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("run chimesh");
-    let mut stdin = child.stdin.take().unwrap();
-    let input = input.to_vec();
-    // A command that refuses early closes the pipe: that write may fail.
-    let writer = std::thread::spawn(move || drop(stdin.write_all(&input)));
-    let out = child.wait_with_output().unwrap();
-    writer.join().unwrap();
-    out
+    common::chimesh_piped_in(&fixture(""), args, input)
 }
 
 fn fixture_bytes(name: &str) -> Vec<u8> {

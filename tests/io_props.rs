@@ -261,7 +261,12 @@ fn fixtures() -> Vec<(String, Vec<u8>)> {
     let mut files: Vec<_> = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| e.unwrap().path())
-        .filter(|p| matches!(p.extension().and_then(|e| e.to_str()), Some("ply" | "obj")))
+        .filter(|p| {
+            matches!(
+                p.extension().and_then(|e| e.to_str()),
+                Some("ply" | "obj" | "off")
+            )
+        })
         .map(|p| {
             (
                 p.file_name().unwrap().to_string_lossy().into_owned(),
@@ -294,7 +299,7 @@ proptest! {
                 bytes.truncate(cut.index(bytes.len() + 1));
             }
         }
-        for hint in [None, Some(Format::PlyAscii), Some(Format::Obj)] {
+        for hint in [None, Some(Format::PlyAscii), Some(Format::Obj), Some(Format::Off)] {
             // Ok or Err are both fine; a panic fails the test.
             let _ = io::read_bytes(&bytes, &name, hint);
         }

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes chimesh's hand-made PLY/OBJ edge-case fixtures into fixtures/io/.
+"""Writes chimesh's hand-made PLY/OBJ/OFF edge-case fixtures into fixtures/io/.
 
 Each file breaks one thing, and its name says what. Binary files are packed
 here with `struct` (independently of chimesh's own writer), so they can be
@@ -85,6 +85,44 @@ def tristrips():
         + "0 0 0\n1 0 0\n0 1 0\n1 1 0\n5 0 1 2 3 4\n")
 
 
+def off_fixtures():
+    """OFF: every header variant, Geomview's colour conventions, and one error each."""
+    cube_v = "\n".join(f"{x} {y} {z}" for x, y, z in CUBE_V)
+    cube_f = "\n".join("4 " + " ".join(map(str, f)) for f in CUBE_F)
+    put("off-cube-comments-blanks.off",
+        "# a cube of quads, written by hand\n  OFF\n\n# counts: vertices faces edges\n8 6 12\n"
+        + "\n".join(f"  {x} {y} {z}" + ("  # first corner" if i == 0 else "") for i, (x, y, z) in enumerate(CUBE_V))
+        + "\n\n" + cube_f + " # last face\n")
+    put("off-fused-header.off", "OFF8 6 12\n" + cube_v + "\n" + cube_f + "\n")
+    rgba = [(255, 0, 0, 255), (0, 255, 0, 255), (0, 0, 255, 128), (10, 20, 30, 0),
+            (1, 2, 3, 4), (4, 5, 6, 7), (7, 8, 9, 10), (200, 100, 50, 25)]
+    put("coff-vertex-rgba-bytes.off", "COFF\n8 6 0\n"
+        + "\n".join(f"{x} {y} {z} {r} {g} {b} {a}" for (x, y, z), (r, g, b, a) in zip(CUBE_V, rgba)) + "\n" + cube_f + "\n")
+    put("coff-vertex-rgb-floats.off", "COFF\n4 2 5\n0 0 0 1 0 0\n1 0 0 0 1 0\n1 1 0 0 0 1\n0 1 0 0.5 0.25 0.125\n"
+        "3 0 1 2\n3 0 2 3\n")
+    put("noff-normals.off", "NOFF\n4 2 5\n0 0 0 0 0 1\n1 0 0 0 0 1\n1 1 0 0.6 0 0.8\n0 1 0 0 0.6 0.8\n3 0 1 2\n3 0 2 3\n")
+    put("cnoff-normals-colors.off", "CNOFF\n3 1 3\n0 0 0 0 0 1 255 0 0 255\n1 0 0 0 0 1 0 255 0 255\n"
+        "0 1 0 0 0 1 0 0 255 255\n3 0 1 2\n")
+    put("stoff-texcoords.off", "STOFF\n4 2 5\n0 0 0 0 0\n1 0 0 1 0\n1 1 0 1 1\n0 1 0 0 1\n3 0 1 2\n3 0 2 3\n")
+    put("4off-homogeneous.off", "4OFF\n3 1 3\n0 0 0 1\n2 0 0 2\n0 3 0 0.5\n3 0 1 2\n")
+    put("noff-dimension-line.off", "nOFF\n3\n3 1 3\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+    put("off-face-colors-int.off", "OFF\n" + "8 6 12\n" + cube_v + "\n"
+        + "\n".join("4 " + " ".join(map(str, f)) + f" {40 * i} {255 - 40 * i} 7" for i, f in enumerate(CUBE_F)) + "\n")
+    put("off-face-colors-float-rgba.off", "OFF\n4 2 5\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+        "3 0 1 2 1.0 0.5 0.25 1\n3 0 2 3 0 0 1 0.5\n")
+    put("off-polygons.off", "OFF\n9 3 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 0\n3 1 0\n2 1 0\n1.5 2 0\n0.5 2 0\n"
+        "3 0 1 2\n4 1 3 6 2\n6 3 4 5 7 8 6\n")
+    put("off-index-out-of-range.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 3\n")
+    put("quirk-off-colormap-index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 7\n")
+    # --- OFF that must fail, each with one clear error ----------------------------------
+    put("err-off-huge-count.off", "OFF\n300000000000 1 0\n0 0 0\n3 0 0 0\n")
+    put("err-off-short-face-line.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2\n")
+    put("err-off-nan-coordinate.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n")
+    put("err-off-vertex-values.off", "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n")
+    put("err-off-binary.off", b"OFF BINARY\n" + struct.pack(">iii", 3, 1, 0)
+        + b"".join(struct.pack(">fff", *v) for v in [(0, 0, 0), (1, 0, 0), (0, 1, 0)]) + struct.pack(">iiiii", 3, 0, 1, 2, 0))
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     vtx = "\n".join(f"{x} {y} {z}" for x, y, z in CUBE_V)
@@ -128,6 +166,7 @@ def main():
         + vtx + "\n3 0 1 2\n3 0 7 8\n")
 
     tristrips()
+    off_fixtures()
 
     # --- PLY that must fail, each with one clear error ------------------------------------
     put("err-empty.ply", b"")
@@ -205,6 +244,7 @@ def main():
     put("gzip-uv-seam-cube.obj.gz", gz(open(os.path.join(OUT, "uv-seam-cube.obj"), "rb").read()))
     whole = gz(binary_cube("le", "binary_little_endian"))
     put("err-truncated-gzip.ply.gz", whole[: len(whole) // 2])
+    put("gzip-off-polygons.off.gz", gz(open(os.path.join(OUT, "off-polygons.off"), "rb").read()))
 
 
 if __name__ == "__main__":

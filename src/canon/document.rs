@@ -148,15 +148,26 @@ fn add_obj_columns(table: &mut MeshTable, obj: &ObjData) {
     };
     let n = table.positions.len();
     if obj.colors.iter().any(Option::is_some) {
+        // `v x y z r g b a`: the alpha after the colour.
+        let alpha = |i: usize| match obj.alphas.get(i) {
+            Some(&a) => format!(" {}", float_text(a)),
+            None => String::new(),
+        };
         let values = obj
             .colors
             .iter()
-            .map(|c| c.map_or_else(|| "-".to_string(), triple))
+            .enumerate()
+            .map(|(i, c)| c.map_or_else(|| "-".to_string(), |c| triple(c) + &alpha(i)))
             .collect();
         let values = padded(values, n, "-");
+        let type_name = if obj.alphas.is_empty() {
+            "obj rgb"
+        } else {
+            "obj rgba"
+        };
         table.vertex_columns.push(Column {
             name: "color".into(),
-            type_name: "obj rgb".into(),
+            type_name: type_name.into(),
             values,
         });
     }

@@ -157,16 +157,21 @@ type ValueOf<'a> = &'a dyn Fn(u32) -> Option<String>;
 fn obj_semantics(table: &mut MeshTable, obj: &ObjData, faces: &FaceList) {
     let n = table.positions.len();
     if obj.colors.iter().any(Option::is_some) {
-        table.vertex_columns.retain(|c| c.type_name != "obj rgb");
+        table
+            .vertex_columns
+            .retain(|c| !c.type_name.starts_with("obj rgb"));
+        let alpha = |i: usize| obj.alphas.get(i).copied();
         let mut values: Vec<String> = obj
             .colors
             .iter()
-            .map(|c| c.map_or_else(|| "-".into(), |c| join(c.into_iter())))
+            .enumerate()
+            .map(|(i, c)| c.map_or_else(|| "-".into(), |c| join(c.into_iter().chain(alpha(i)))))
             .collect();
         values.resize(n, "-".into());
+        let channels = if obj.alphas.is_empty() { 3 } else { 4 };
         table
             .vertex_columns
-            .push(semantic(Meaning::Color, 3, values));
+            .push(semantic(Meaning::Color, channels, values));
     }
     let normals = |r: u32| {
         obj.normals

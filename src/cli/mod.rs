@@ -20,7 +20,7 @@ use chimesh::io::{self, Document, Format, Input, ReadOptions, Warning};
 use clap::{Parser, Subcommand};
 
 /// chimesh — half-edge topology engine: advancing-front mesher, glued
-/// surfaces, exact homology, PLY/OBJ interchange.
+/// surfaces, exact homology, PLY/OBJ/OFF interchange.
 #[derive(Parser, Debug)]
 #[command(name = "chimesh", version, about, long_about = None)]
 pub struct Cli {
@@ -36,7 +36,7 @@ enum Command {
     Surface(surface::Args),
     /// Report the topology of a mesh file.
     Info(info::Args),
-    /// Convert between PLY and OBJ.
+    /// Convert between PLY, OBJ and OFF.
     Convert(convert::Args),
     /// Parse a mesh file and report structural problems.
     Check(check::Args),

@@ -32,7 +32,7 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>, Vec<
     let obj = &doc.obj;
     if let Some(vi) = table.elements.iter().position(PlyElement::holds_positions) {
         let vertex = &mut table.elements[vi];
-        colors_to_ply(vertex, &obj.colors, &mut dropped);
+        colors_to_ply(vertex, obj, &mut dropped);
         normals_to_ply(vertex, doc, &mut dropped);
         texcoords_to_ply(&mut table, vi, doc, &mut dropped);
     }
@@ -339,10 +339,16 @@ fn vertex_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mu
         unattached("normals");
     }
     if let (Some(c), true) = (columns(e, ["red", "green", "blue"]), obj.colors.is_empty()) {
+        let unit = |col: &Column, i: usize| col.get_f64(i) / full_scale(col.scalar());
         obj.colors = (0..c[0].len())
-            .map(|i| Some(c.map(|col| col.get_f64(i) / full_scale(col.scalar()))))
+            .map(|i| Some(c.map(|col| unit(col, i))))
             .collect();
         used.extend(["red", "green", "blue"]);
+        // PLY alpha is the fourth value of OBJ's `v x y z r g b a`.
+        if let Some([a]) = columns(e, ["alpha"]) {
+            obj.alphas = (0..a.len()).map(|i| unit(a, i)).collect();
+            used.push("alpha");
+        }
     }
     let found = texcoord_names()
         .iter()
@@ -485,19 +491,28 @@ fn add_columns(
     }
 }
 
-fn colors_to_ply(vertex: &mut PlyElement, colors: &[Option<[f64; 3]>], dropped: &mut Vec<String>) {
+/// OBJ vertex colours (with alpha when some `v` line has one) as PLY
+/// `red green blue [alpha]`: `uchar` when every value is a whole 255th.
+fn colors_to_ply(vertex: &mut PlyElement, obj: &ObjData, dropped: &mut Vec<String>) {
+    let colors = &obj.colors;
     if colors.is_empty() {
         return;
     }
-    let channel = |k: usize| colors.iter().map(move |c| c.map_or(0.0, |c| c[k]));
+    let channel = |k: usize| {
+        colors.iter().enumerate().map(move |(i, c)| match (k, c) {
+            (3, _) => obj.alphas.get(i).copied().unwrap_or(1.0),
+            (_, c) => c.map_or(0.0, |c| c[k]),
+        })
+    };
+    let n = if obj.alphas.is_empty() { 3 } else { 4 };
     let is_byte =
         |x: f64| (0.0..=1.0).contains(&x) && ((x * 255.0).round() / 255.0 - x).abs() < 1e-12;
-    let columns: Vec<Column> = if (0..3).all(|k| channel(k).all(is_byte)) {
-        (0..3)
+    let columns: Vec<Column> = if (0..n).all(|k| channel(k).all(is_byte)) {
+        (0..n)
             .map(|k| Column::U8(channel(k).map(|x| (x * 255.0).round() as u8).collect()))
             .collect()
     } else {
-        (0..3).map(|k| float_column(channel(k))).collect()
+        (0..n).map(|k| float_column(channel(k))).collect()
     };
     let plain = colors.iter().filter(|c| c.is_none()).count();
     if plain > 0 {
@@ -505,13 +520,8 @@ fn colors_to_ply(vertex: &mut PlyElement, colors: &[Option<[f64; 3]>], dropped: 
             "the absence of a colour on {plain} plain `v` lines (written as black)"
         ));
     }
-    add_columns(
-        vertex,
-        &["red", "green", "blue"],
-        columns,
-        "vertex colours",
-        dropped,
-    );
+    let names = Semantic::Color.row().ply_names(n).unwrap_or_default();
+    add_columns(vertex, names, columns, "vertex colours", dropped);
 }
 
 /// One value per vertex from per-corner references, if no two corners of a

@@ -124,6 +124,9 @@ pub fn split_vertices(doc: &Document) -> Document {
     if !obj.weights.is_empty() {
         obj.weights = source.iter().map(|&v| doc.obj.weights[v]).collect();
     }
+    if !obj.alphas.is_empty() {
+        obj.alphas = source.iter().map(|&v| doc.obj.alphas[v]).collect();
+    }
     let first = |list: &FaceList| {
         let idx = list.indices().iter().map(|&v| p.base[v as usize]).collect();
         FaceList::from_parts(list.offsets().to_vec(), idx).expect("same offsets")

@@ -45,8 +45,11 @@ pub struct ObjState {
 pub struct ObjData {
     /// `w` of each `v` line (1.0 where a line had none).
     pub weights: Vec<f64>,
-    /// Colour of each `v x y z r g b` line; `None` for plain `v` lines.
+    /// Colour of each `v x y z r g b [a]` line; `None` for plain `v` lines.
     pub colors: Vec<Option<[f64; 3]>>,
+    /// Alpha of each `v x y z r g b a` line (1.0 for every other line);
+    /// empty when no line has one.
+    pub alphas: Vec<f64>,
     pub texcoords: Vec<TexCoord>,
     pub normals: Vec<DVec3>,
     /// Per face corner: index into `texcoords`, or [`NO_INDEX`].
@@ -89,6 +92,7 @@ impl ObjData {
     pub fn is_empty(&self) -> bool {
         self.weights.is_empty()
             && self.colors.is_empty()
+            && self.alphas.is_empty()
             && self.texcoords.is_empty()
             && self.normals.is_empty()
             && self.corner_texcoords.is_empty()

@@ -400,28 +400,33 @@ impl Reader<'_> {
     }
 
     fn vertex(&mut self, rest: &[u8]) -> Result<(), IoError> {
-        let form = "`v x y z`, `v x y z w` or `v x y z r g b`";
-        let (v, n) = self.numbers::<6>(rest, form)?;
-        if !matches!(n, 3 | 4 | 6) {
+        let form = "`v x y z`, `v x y z w`, `v x y z r g b` or `v x y z r g b a`";
+        let (v, n) = self.numbers::<7>(rest, form)?;
+        if !matches!(n, 3 | 4 | 6 | 7) {
             return Err(self.error(form, rest));
         }
         self.add_vertex(v, n);
         Ok(())
     }
 
-    /// A `v` line's position, and its `w` or colour when it has 4 or 6 values.
+    /// A `v` line's position, and its `w` or colour when it has 4, 6 or 7 values.
     fn add_vertex<const N: usize>(&mut self, v: [f64; N], n: usize) {
         let obj = &mut self.doc.obj;
         let k = self.doc.positions.len();
         match n {
             4 => backfill(&mut obj.weights, k, 1.0).push(v[3]),
-            6 => backfill(&mut obj.colors, k, None).push(Some([v[3], v[4], v[5]])),
+            6 | 7 => backfill(&mut obj.colors, k, None).push(Some([v[3], v[4], v[5]])),
             _ => {}
+        }
+        if n == 7 {
+            backfill(&mut obj.alphas, k, 1.0).push(v[6]);
+        } else if !obj.alphas.is_empty() {
+            obj.alphas.push(1.0);
         }
         if n != 4 && !obj.weights.is_empty() {
             obj.weights.push(1.0);
         }
-        if n != 6 && !obj.colors.is_empty() {
+        if !matches!(n, 6 | 7) && !obj.colors.is_empty() {
             obj.colors.push(None);
         }
         self.doc.positions.push(DVec3::new(v[0], v[1], v[2]));

@@ -105,7 +105,12 @@ impl Writer {
                 .into_iter()
                 .for_each(|x| self.float(x, position));
             match (obj.colors.get(i).copied().flatten(), obj.weights.get(i)) {
-                (Some(c), _) => c.into_iter().for_each(|x| self.float(x, color)),
+                (Some(c), _) => {
+                    c.into_iter().for_each(|x| self.float(x, color));
+                    if let Some(&a) = obj.alphas.get(i) {
+                        self.float(a, color);
+                    }
+                }
                 (None, Some(&w)) if w != 1.0 => self.float(w, false),
                 _ => {}
             }

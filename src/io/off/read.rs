@@ -382,14 +382,16 @@ impl<'a> Reader<'a, '_> {
                 v.colors.channels = match (h.colors, tokens.len().checked_sub(plain)) {
                     (false, _) => 0,
                     (true, Some(c @ (3 | 4))) => c,
-                    (true, _) => return Err(self.syntax(
-                        format!(
+                    (true, _) => {
+                        return Err(self.syntax(
+                            format!(
                             "{} or {} values (coordinates, normal, r g b [a], texture coordinates)",
                             plain + 3,
                             plain + 4
                         ),
-                        format!("{} values", tokens.len()),
-                    )),
+                            format!("{} values", tokens.len()),
+                        ))
+                    }
                 };
             }
             let expected = plain + v.colors.channels;
