@@ -221,7 +221,8 @@ fn a_conversion_that_drops_nothing_diffs_equal() {
         // A texture link crosses as another structure (PLY `TextureFile`
         // comments, OBJ `mtllib`/`usemtl` with a generated `.mtl`), which
         // the semantic view does not map yet: diff names it on one side.
-        if stderr(&convert).lines().any(|l| l.starts_with("wrote ")) {
+        let linked = |l: &str| l.starts_with("wrote ") || l.contains("`TextureFile`");
+        if stderr(&convert).lines().any(linked) {
             continue;
         }
         let d = chimesh(&["diff", input, output]);

@@ -191,6 +191,8 @@ def main():
     # --- OBJ that must read -------------------------------------------------------------
     put("mixed-colored-and-plain-vertices.obj",
         "# colours on some v lines only\nv 0 0 0 1 0 0\nv 1 0 0\nv 1 1 0 0 0.5 1\nv 0 1 0\nf 1 2 3 4\n")
+    put("vertex-colors-alpha.obj",
+        "# colours with alpha, without, and none\nv 0 0 0 1 0 0 0.5\nv 1 0 0 0 1 0\nv 1 1 0 0 0 1 1\nv 0 1 0\nf 1 2 3 4\n")
     put("corner-forms.obj",
         "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\n"
         "f 1 2 3\nf 1/1 3/3 4/2\nf 1//1 2//1 4//1\nf 2/2/1 3/3/1 4/1/1\n")

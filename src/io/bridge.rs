@@ -21,11 +21,16 @@ fn texcoord_names() -> &'static [&'static [&'static str]] {
 }
 
 /// The PLY table to write `doc` with, what OBJ data it could not carry,
-/// and header comments to add (`TextureFile` lines).
+/// and the header comments (the document's, less the `obj_info` lines
+/// lifted into the table, and `TextureFile` lines for OBJ textures).
 pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>, Vec<String>) {
-    let table = complete_table(doc);
+    let mut table = complete_table(doc);
+    let mut comments = doc.comments.clone();
+    if doc.ply.is_empty() {
+        lift_obj_info(&mut table, &mut comments);
+    }
     if doc.obj.is_empty() {
-        return (table, Vec::new(), Vec::new());
+        return (table, Vec::new(), comments);
     }
     let mut table = table.into_owned();
     let mut dropped = Vec::new();
@@ -46,13 +51,8 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>, Vec<
     if !obj.points.is_empty() {
         dropped.push(format!("{} `p` point statements", obj.points.len()));
     }
-    let comments = textures_to_ply(&mut table, doc);
-    if obj.states.iter().any(|s| *s != Default::default()) {
-        dropped.push(format!(
-            "OBJ objects, groups, smoothing groups and materials ({} states)",
-            obj.states.len() - 1
-        ));
-    }
+    comments.extend(textures_to_ply(&mut table, doc));
+    states_report(obj, &mut dropped);
     if let Some((_, first)) = obj.unused_states.first() {
         dropped.push(format!(
             "{} OBJ statements naming objects, groups or materials without faces (`{first}`, …)",
@@ -78,6 +78,63 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>, Vec<
         ));
     }
     (Cow::Owned(table), dropped, comments)
+}
+
+/// The OBJ materials whose images a PLY (or OFF) header carries as
+/// `TextureFile` comments, for the `converted` report.
+pub(crate) fn textures_converted(doc: &Document) -> Vec<String> {
+    let n = doc.obj.textures.len();
+    match n {
+        0 => Vec::new(),
+        _ => vec![format!(
+            "{n} OBJ material image{} (`map_Kd`) -> `TextureFile` comments",
+            if n == 1 { "" } else { "s" }
+        )],
+    }
+}
+
+/// How PLY writes an OBJ comment that held a PLY `obj_info` line.
+const OBJ_INFO: &str = "obj_info ";
+
+/// `# obj_info …` comments of a document that did not come from PLY (an
+/// OBJ written from a PLY keeps its `obj_info` lines so) become `obj_info`
+/// lines again, in order.
+fn lift_obj_info(table: &mut Cow<'_, PlyTable>, comments: &mut Vec<String>) {
+    if !comments.iter().any(|c| c.starts_with(OBJ_INFO)) {
+        return;
+    }
+    let info = &mut table.to_mut().obj_info;
+    comments.retain(|c| match c.strip_prefix(OBJ_INFO) {
+        Some(i) => {
+            info.push(i.to_string());
+            false
+        }
+        None => true,
+    });
+}
+
+/// Names the OBJ states PLY cannot hold. Materials whose images became
+/// `TextureFile` comments (and a face `texnumber`) are carried, not dropped.
+fn states_report(obj: &ObjData, dropped: &mut Vec<String>) {
+    if obj.textures.is_empty() {
+        if obj.states.iter().any(|s| *s != Default::default()) {
+            dropped.push(format!(
+                "OBJ objects, groups, smoothing groups and materials ({} states)",
+                obj.states.len() - 1
+            ));
+        }
+        return;
+    }
+    let lost = obj
+        .states
+        .iter()
+        .filter(|s| s.object.is_some() || s.group.is_some() || s.smoothing.is_some())
+        .count();
+    if lost > 0 {
+        dropped.push(format!(
+            "OBJ objects, groups and smoothing groups ({lost} states; materials are carried as `TextureFile` comments)"
+        ));
+    }
 }
 
 /// The `map_Kd` images of the OBJ's materials as MeshLab keeps them in PLY:
@@ -179,7 +236,7 @@ pub(crate) fn obj_data<'a>(
     }
     // `obj_info` has no OBJ statement; a comment keeps it readable.
     obj.comments
-        .extend(doc.ply.obj_info.iter().map(|i| format!("obj_info {i}")));
+        .extend(doc.ply.obj_info.iter().map(|i| format!("{OBJ_INFO}{i}")));
     let mtl = texture_files_to_obj(doc, &mut obj, mtl_name, &mut dropped);
     (Cow::Owned(obj), single, dropped, mtl)
 }

@@ -424,7 +424,8 @@ fn to_bytes_named(
         }
     };
     let (table, mut dropped, comments) = bridge::ply_table(doc);
-    let converted = bridge::strips_report(doc, "element face", &mut dropped);
+    let mut converted = bridge::strips_report(doc, "element face", &mut dropped);
+    converted.extend(bridge::textures_converted(doc));
     let report = WriteReport {
         dropped,
         converted,

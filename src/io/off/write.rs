@@ -79,6 +79,7 @@ pub(crate) fn write_off(doc: &Document, name: &str) -> Result<(Vec<u8>, WriteRep
     // OBJ data reach the table through the bridge, with what it cannot map.
     let (table, mut dropped, comments) = bridge::ply_table(doc);
     let mut converted = bridge::strips_report(doc, "OFF faces", &mut dropped);
+    converted.extend(bridge::textures_converted(doc));
     let attributes = Attributes::of(&table);
     let plan = plan(&table, &attributes, &mut dropped, &mut converted);
     let short = doc.faces.iter().filter(|f| f.len() < 3).count();
@@ -90,7 +91,9 @@ pub(crate) fn write_off(doc: &Document, name: &str) -> Result<(Vec<u8>, WriteRep
     let mut out = Vec::with_capacity(32 * (doc.positions.len() + doc.faces.len()) + 64);
     out.extend_from_slice(plan.header.keyword().as_bytes());
     out.push(b'\n');
-    for c in doc.comments.iter().chain(&comments) {
+    // OFF has comments only: PLY's `obj_info` lines are kept as comments too.
+    let obj_info = table.obj_info.iter().map(|i| format!("obj_info {i}"));
+    for c in comments.into_iter().chain(obj_info) {
         // A comment is one line: a line end inside it would start a record.
         let c = c.replace(['\n', '\r'], " ");
         out.extend_from_slice(format!("# {c}\n").trim_end_matches(' ').as_bytes());

@@ -11,7 +11,8 @@ use crate::io::error::IoError;
 use crate::io::{validate, Document};
 
 /// Serialises `doc` with the (complete) element table `table`.
-/// `comments` follow the document's own (a texture link from OBJ).
+/// `comments` are the header's comments (the bridge's: the document's own,
+/// and texture links from OBJ).
 pub(crate) fn write_ply(
     doc: &Document,
     table: &PlyTable,
@@ -37,7 +38,7 @@ pub(crate) fn write_ply(
             message,
         })?;
     }
-    let header = header(doc, table, comments, &counts, encoding);
+    let header = header(table, comments, &counts, encoding);
     let mut out = huge::vec_with_capacity(header.len() + estimate_body(doc));
     out.extend_from_slice(header.as_bytes());
     for (e, &n) in table.elements.iter().zip(&counts) {
@@ -188,15 +189,9 @@ fn index_value(s: Scalar, v: u32) -> i64 {
     }
 }
 
-fn header(
-    doc: &Document,
-    table: &PlyTable,
-    comments: &[String],
-    counts: &[usize],
-    encoding: Encoding,
-) -> String {
+fn header(table: &PlyTable, comments: &[String], counts: &[usize], encoding: Encoding) -> String {
     let mut h = format!("ply\nformat {} 1.0\n", encoding.keyword());
-    for c in doc.comments.iter().chain(comments) {
+    for c in comments {
         // A line break would end the comment and corrupt the header.
         h += &format!("comment {}\n", c.replace(['\n', '\r'], " "));
     }
