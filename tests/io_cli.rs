@@ -648,7 +648,8 @@ fn split_vertices_keeps_flat_normals_and_seams_in_ply() {
     for (c, &v) in ply.faces.indices().iter().enumerate() {
         let n = obj.obj.normals[obj.obj.corner_normals[c] as usize];
         let t = obj.obj.texcoords[obj.obj.corner_texcoords[c] as usize];
-        assert_eq!(nx.get_f64(v as usize), n.x, "corner {c}");
+        // `-0.4472136` is an f32's shortest digits: the normal is a PLY float.
+        assert_eq!(nx.get_f64(v as usize), f64::from(n.x as f32), "corner {c}");
         assert_eq!(u.get_f64(v as usize) as f32, t.uvw[0] as f32, "corner {c}");
         assert_eq!(
             ply.positions[v as usize],

@@ -705,3 +705,92 @@ fn objects_and_groups_without_faces_survive_obj_to_obj() {
         report.dropped
     );
 }
+
+/// `v x y z r g b a`: the alpha is kept (1 on lines without one), crosses
+/// to PLY `alpha` and comes back as the seventh value.
+#[test]
+fn vertex_colours_with_alpha_cross_to_ply_and_back() {
+    let doc = read("vertex-colors-alpha.obj");
+    assert_eq!(doc.obj.alphas, [0.5, 1.0, 1.0, 1.0]);
+    assert_eq!(doc.obj.colors[3], None);
+    let (ply, report) = io::to_bytes(&doc, Format::PlyAscii).unwrap();
+    let text = String::from_utf8(ply.clone()).unwrap();
+    assert!(text.contains("property float alpha\n"), "{text}");
+    assert!(text.contains("\n0.0 0.0 0.0 1.0 0.0 0.0 0.5\n"), "{text}");
+    assert_eq!(report.dropped.len(), 1, "{:?}", report.dropped); // the plain `v` line's black
+    let back = io::read_bytes(&ply, "a.ply", None).unwrap();
+    let (obj, _) = io::to_bytes(&back, Format::Obj).unwrap();
+    let obj = String::from_utf8(obj).unwrap();
+    assert!(obj.contains("v 0.0 0.0 0.0 1.0 0.0 0.0 0.5\n"), "{obj}");
+    let again = io::read_bytes(obj.as_bytes(), "a.obj", None).unwrap();
+    assert_eq!(again.obj.alphas, [0.5, 1.0, 1.0, 1.0]);
+}
+
+/// A PLY's `obj_info` lines, kept by OBJ as `# obj_info …` comments, are
+/// `obj_info` lines again in the PLY written from that OBJ.
+#[test]
+fn obj_info_survives_ply_to_obj_to_ply() {
+    let ply = io::read(&fixture("texture-file.ply")).unwrap();
+    assert_eq!(ply.ply.obj_info, ["scanned by hand"]);
+    let (obj, _) = io::to_bytes(&ply, Format::Obj).unwrap();
+    let obj = io::read_bytes(&obj, "t.obj", None).unwrap();
+    let (back, _) = io::to_bytes(&obj, Format::PlyAscii).unwrap();
+    let back = String::from_utf8(back).unwrap();
+    assert!(back.contains("\nobj_info scanned by hand\n"), "{back}");
+    assert!(!back.contains("comment obj_info"), "{back}");
+}
+
+/// Materials whose images become `TextureFile` comments are carried: the
+/// report says so under `converted`, and `dropped` does not name them.
+#[test]
+fn materials_carried_as_texture_files_are_not_reported_dropped() {
+    let doc = read("materials-per-face.obj");
+    let (_, report) = io::to_bytes(&doc, Format::PlyBinaryLe).unwrap();
+    assert!(
+        report.dropped.iter().all(|d| !d.contains("material")),
+        "{:?}",
+        report.dropped
+    );
+    assert!(
+        report.converted.iter().any(|c| c.contains("`TextureFile`")),
+        "{:?}",
+        report.converted
+    );
+    // Groups are still named when the file has them besides materials.
+    let mut grouped = doc.clone();
+    grouped.obj.states[1].group = Some("g1".into());
+    let (_, report) = io::to_bytes(&grouped, Format::PlyBinaryLe).unwrap();
+    assert!(
+        report
+            .dropped
+            .iter()
+            .any(|d| d.starts_with("OBJ objects, groups and smoothing groups")),
+        "{:?}",
+        report.dropped
+    );
+}
+
+/// `float` normals written to OBJ with the f32's shortest digits are
+/// `float` again in the PLY written from that OBJ, bit for bit.
+#[test]
+fn float_normals_come_back_float_through_obj() {
+    use chimesh::io::ply::{Column, PropertyData};
+    let ply = io::read(&fixture("openmesh-torus-normals-colors-binary.ply")).unwrap();
+    let nx = |d: &Document| match &d
+        .ply
+        .element("vertex")
+        .unwrap()
+        .property("nx")
+        .unwrap()
+        .data
+    {
+        PropertyData::Scalar(c) => c.clone(),
+        other => panic!("{other:?}"),
+    };
+    assert!(matches!(nx(&ply), Column::F32(_)));
+    let (obj, _) = io::to_bytes(&ply, Format::Obj).unwrap();
+    let obj = io::read_bytes(&obj, "t.obj", None).unwrap();
+    let (back, _) = io::to_bytes(&obj, Format::PlyBinaryLe).unwrap();
+    let back = io::read_bytes(&back, "t.ply", None).unwrap();
+    assert!(nx(&back).same_bits(&nx(&ply)));
+}

@@ -517,13 +517,28 @@ fn edges_to_obj(e: &PlyElement, obj: &mut ObjData, dropped: &mut Vec<String>) {
 
 // ------------------------------------------------------------- OBJ → PLY
 
-/// `float` when every value is exactly an f32, else `double`.
+/// `float` when an f32 holds every value, else `double`. OBJ text has no
+/// types: a value is taken to be an f32 when it is exactly one, or when it
+/// is the reading of an f32's shortest digits (what chimesh writes for
+/// `float` data, and f32 tools print), so `float` PLY → OBJ → PLY gives
+/// `float` back, and the f32 writes the same digits again.
 fn float_column(values: impl Iterator<Item = f64> + Clone) -> Column {
-    if values.clone().all(|x| (x as f32) as f64 == x || x.is_nan()) {
+    if values.clone().all(f32_text) {
         Column::F32(values.map(|x| x as f32).collect())
     } else {
         Column::F64(values.collect())
     }
+}
+
+/// Whether the f32 nearest `x` gives `x` back, exactly or through its
+/// shortest round-trip digits.
+fn f32_text(x: f64) -> bool {
+    let f = x as f32;
+    if f64::from(f) == x || x.is_nan() {
+        return true;
+    }
+    // Outside f32's range (or below its normal range) digits stop matching.
+    f.is_normal() && ryu::Buffer::new().format(f).parse::<f64>() == Ok(x)
 }
 
 /// Adds scalar properties to `vertex` unless one of the names is taken.
