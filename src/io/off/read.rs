@@ -682,3 +682,89 @@ fn push_double(e: &mut PlyElement, name: &str, values: Vec<f64>) {
         data: PropertyData::Scalar(Column::F64(values)),
     });
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn read(text: &str, strict: bool) -> Result<Document, IoError> {
+        read_off_with(
+            text.as_bytes(),
+            "t.off",
+            &ReadOptions::default().strict(strict),
+        )
+    }
+
+    #[test]
+    fn keyword_prefixes_in_geomview_order() {
+        let (rest, h) = header_keyword(b"STCN4nOFF 3 1 2 0").unwrap();
+        assert_eq!(rest, b" 3 1 2 0");
+        assert!(h.texcoords && h.colors && h.normals && h.homogeneous && h.dimension);
+        assert_eq!(h.keyword(), "STCN4nOFF");
+        let (rest, h) = header_keyword(b"OFF8 6 12").unwrap();
+        assert_eq!((rest, h), (&b"8 6 12"[..], Header::default()));
+        // Not OFF: a word that starts like it, the prefixes out of order.
+        assert!(header_keyword(b"OFFSET").is_none());
+        assert!(header_keyword(b"NCOFF").is_none());
+    }
+
+    #[test]
+    fn the_keyword_is_sniffed_after_comments_and_blanks() {
+        assert!(looks_off(b"# made by hand\n\n   COFF\n3 1 0\n"));
+        assert!(!looks_off(b"v 0 0 0\n"));
+        assert!(!looks_off(b"# only a comment\n"));
+    }
+
+    #[test]
+    fn integer_text_decides_byte_colours() {
+        assert!(is_integer_text(b"255") && is_integer_text(b"-3"));
+        assert!(!is_integer_text(b"1.0") && !is_integer_text(b"1e2") && !is_integer_text(b"-"));
+        // Whole numbers no greater than 1 are fractions, as Geomview reads them.
+        let doc = read("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 1 0 1\n", false).unwrap();
+        let a = crate::io::attributes::Attributes::of(&doc.ply);
+        assert_eq!(
+            a.face(Semantic::Color).unwrap().channels[0],
+            Column::F64(vec![1.0])
+        );
+        let err = read("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 300 0 1\n", false).unwrap_err();
+        assert!(
+            err.to_string().contains("line 6: a 0–255 colour value"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn short_faces_and_trailing_text_are_quirks() {
+        let text = "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n3 0 1 2\nextra\n";
+        let doc = read(text, false).unwrap();
+        assert_eq!(doc.faces.len(), 1);
+        let kinds: Vec<WarningKind> = doc.warnings.iter().map(|w| w.kind).collect();
+        assert_eq!(kinds, [WarningKind::ShortFace, WarningKind::TrailingBytes]);
+        let err = read(text, true).unwrap_err().to_string();
+        assert!(
+            err.contains("line 6: expected a face of at least three vertices"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn faces_must_agree_on_colours() {
+        let err = read(
+            "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 1 0 0\n3 0 2 1\n",
+            false,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            err.contains("line 7: expected 3 colour values after the indices, as on line 6"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn a_face_is_located_at_its_line() {
+        let text = b"OFF\n# c\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n\n3 0 1 2\n3 0 1 5\n";
+        assert_eq!(locate_face(text, 1), Some(Location::Line(9)));
+        assert_eq!(locate_face(text, 2), None);
+    }
+}
