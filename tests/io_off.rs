@@ -86,6 +86,29 @@ fn every_header_variant_reads_its_attributes() {
     assert_eq!(read("noff-dimension-line.off").faces.len(), 1);
 }
 
+/// `OFF BINARY`: big-endian counts and f32 values, kept as `float`.
+#[test]
+fn binary_off_reads_as_float_data() {
+    let plain = read("off-binary.off");
+    assert_eq!(plain.positions.len(), 3);
+    assert_eq!(plain.faces.face(0), [0, 1, 2]);
+    let doc = read("coff-binary-face-colors.off");
+    assert_eq!(doc.faces.len(), 2);
+    let vertex = channels(&doc, Semantic::Color, false);
+    assert_eq!(vertex.len(), 4);
+    assert_eq!(vertex[3], Column::F32(vec![1.0, 1.0, 0.5, 1.0]));
+    let face = channels(&doc, Semantic::Color, true);
+    assert_eq!(face[1], Column::F32(vec![0.5, 0.5]));
+    // Written back as text OFF, the f32 values keep their shortest digits.
+    let (text, report) = io::to_bytes(&doc, Format::Off).unwrap();
+    assert!(report.dropped.is_empty(), "{:?}", report.dropped);
+    let text = String::from_utf8(text).unwrap();
+    assert!(
+        text.starts_with("COFF\n4 2 0\n0.0 0.0 0.0 1.0 0.0 0.0 1.0\n"),
+        "{text}"
+    );
+}
+
 #[test]
 fn face_colours_are_bytes_or_fractions_per_file() {
     let ints = channels(&read("off-face-colors-int.off"), Semantic::Color, true);
@@ -122,8 +145,8 @@ fn bad_files_are_refused_naming_the_line_or_byte() {
             "line 4: expected 3 values on the line of vertex 1",
         ),
         (
-            "err-off-binary.off",
-            "line 1: binary OFF (`OFF BINARY`) is not read",
+            "err-off-binary-truncated.off",
+            "byte 63: the header declares 3 `face corner` elements",
         ),
     ];
     for (name, message) in cases {

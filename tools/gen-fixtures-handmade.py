@@ -119,8 +119,17 @@ def off_fixtures():
     put("err-off-short-face-line.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2\n")
     put("err-off-nan-coordinate.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n")
     put("err-off-vertex-values.off", "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n")
-    put("err-off-binary.off", b"OFF BINARY\n" + struct.pack(">iii", 3, 1, 0)
+    # Binary OFF: big-endian int32 counts, float32 vertex values, per face its degree,
+    # indices, a colour count and that many float32.
+    put("off-binary.off", b"OFF BINARY\n" + struct.pack(">iii", 3, 1, 0)
         + b"".join(struct.pack(">fff", *v) for v in [(0, 0, 0), (1, 0, 0), (0, 1, 0)]) + struct.pack(">iiiii", 3, 0, 1, 2, 0))
+    put("coff-binary-face-colors.off", b"COFF BINARY\n" + struct.pack(">iii", 4, 2, 5)
+        + b"".join(struct.pack(">fffffff", *v, *c) for v, c in zip(
+            [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)],
+            [(1, 0, 0, 1), (0, 1, 0, 1), (0, 0, 1, 0.5), (0.25, 0.5, 0.75, 1)]))
+        + struct.pack(">iiiiifff", 3, 0, 1, 2, 3, 1, 0.5, 0) + struct.pack(">iiiiifff", 3, 0, 2, 3, 3, 0, 0.5, 1))
+    put("err-off-binary-truncated.off", b"OFF BINARY\n" + struct.pack(">iii", 3, 1, 0)
+        + b"".join(struct.pack(">fff", *v) for v in [(0, 0, 0), (1, 0, 0), (0, 1, 0)]) + struct.pack(">iii", 3, 0, 1))
 
 
 def main():

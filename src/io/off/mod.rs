@@ -1,6 +1,7 @@
 //! Geomview's Object File Format: `[ST][C][N][4][n]OFF`, a count line,
 //! one line per vertex and one per face (its degree, its vertex indices
-//! and an optional colour).
+//! and an optional colour); or, after `OFF BINARY`, the same in
+//! big-endian binary.
 //!
 //! OFF has no properties of its own beyond what its header keyword says,
 //! so a document read from OFF keeps its colours, normals and texture
@@ -9,6 +10,7 @@
 //! attributes back through the same table. The header variant needs no
 //! extra field: the writer derives it from what the document holds.
 
+mod binary;
 mod read;
 mod write;
 

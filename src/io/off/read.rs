@@ -1,4 +1,4 @@
-//! The OFF reader: a nom parse of the header keyword, then one record per
+//! The OFF reader (text; `binary.rs` reads `OFF BINARY`): a nom parse of the header keyword, then one record per
 //! line with content (`#` starts a comment anywhere, also after values;
 //! blank lines and leading whitespace are skipped). Numbers go through the
 //! text readers' fast path (`number.rs`).
@@ -137,15 +137,17 @@ fn fields(text: &[u8]) -> impl Iterator<Item = &[u8]> {
 
 /// The header's counts and what each vertex line holds.
 #[derive(Clone, Copy, Debug)]
-struct Layout {
-    header: Header,
+pub(super) struct Layout {
+    pub(super) header: Header,
     vertices: usize,
     faces: usize,
+    /// `OFF BINARY`: the rest of the file is big-endian binary.
+    binary: bool,
 }
 
 impl Layout {
     /// Values on a vertex line besides its colour.
-    fn plain_values(&self) -> usize {
+    pub(super) fn plain_values(&self) -> usize {
         let h = self.header;
         3 + usize::from(h.homogeneous) + 3 * usize::from(h.normals) + 2 * usize::from(h.texcoords)
     }
@@ -210,11 +212,13 @@ impl<'a> Reader<'a, '_> {
         };
         let mut tokens: Vec<&[u8]> = fields(rest).collect();
         if tokens.first() == Some(&&b"BINARY"[..]) {
-            return Err(self.invalid(
-                "binary OFF (`OFF BINARY`) is not read by chimesh: write it as text OFF \
-                 (for example with Geomview or MeshLab) and read that"
-                    .into(),
-            ));
+            // Counts and records follow the line end in big-endian binary.
+            return Ok(Layout {
+                header,
+                vertices: 0,
+                faces: 0,
+                binary: true,
+            });
         }
         if header.dimension {
             if tokens.is_empty() {
@@ -252,6 +256,7 @@ impl<'a> Reader<'a, '_> {
             header,
             vertices: 0,
             faces: 0,
+            binary: false,
         };
         self.fits(vertices, faces, &layout)?;
         Ok(Layout {
@@ -292,19 +297,19 @@ impl<'a> Reader<'a, '_> {
 
 /// Vertex data as read, before it is typed.
 #[derive(Default)]
-struct Vertices {
-    positions: Vec<DVec3>,
-    w: Vec<f64>,
-    normals: [Vec<f64>; 3],
-    texcoords: [Vec<f64>; 2],
-    colors: Colors,
+pub(super) struct Vertices {
+    pub(super) positions: Vec<DVec3>,
+    pub(super) w: Vec<f64>,
+    pub(super) normals: [Vec<f64>; 3],
+    pub(super) texcoords: [Vec<f64>; 2],
+    pub(super) colors: Colors,
 }
 
 /// Colour values as read, and what decides their storage.
 #[derive(Default)]
-struct Colors {
-    channels: usize,
-    values: Vec<f64>,
+pub(super) struct Colors {
+    pub(super) channels: usize,
+    pub(super) values: Vec<f64>,
     /// Every value was written as a whole number.
     integers: bool,
     /// The first line with a value above 1, and with one outside 0–255.
@@ -313,14 +318,14 @@ struct Colors {
 }
 
 impl Colors {
-    fn new() -> Colors {
+    pub(super) fn new() -> Colors {
         Colors {
             integers: true,
             ..Colors::default()
         }
     }
 
-    fn push(&mut self, token: &[u8], x: f64, line: usize) {
+    pub(super) fn push(&mut self, token: &[u8], x: f64, line: usize) {
         self.values.push(x);
         self.integers &= is_integer_text(token);
         if x > 1.0 && self.above_one.is_none() {
@@ -331,8 +336,9 @@ impl Colors {
         }
     }
 
-    /// The colour as an attribute: bytes when Geomview would read 0–255.
-    fn into_attribute(self, file: &str) -> Result<Option<Attribute>, IoError> {
+    /// The colour as an attribute: bytes when Geomview would read 0–255,
+    /// else fractions (f32 from binary OFF).
+    fn into_attribute(self, file: &str, single: bool) -> Result<Option<Attribute>, IoError> {
         if self.channels == 0 {
             return Ok(None);
         }
@@ -351,7 +357,7 @@ impl Colors {
         let channels = (0..n)
             .map(|k| match bytes {
                 true => Column::U8(channel(k).map(|x| x as u8).collect()),
-                false => Column::F64(channel(k).collect()),
+                false => floats(channel(k).collect(), single),
             })
             .collect();
         Ok(Some(Attribute {
@@ -452,11 +458,11 @@ fn is_integer_text(token: &[u8]) -> bool {
 }
 
 /// Faces as read, and the colour channels every face has (0: none).
-struct Faces {
-    list: FaceList,
-    colors: Colors,
+pub(super) struct Faces {
+    pub(super) list: FaceList,
+    pub(super) colors: Colors,
     /// The line of the first face, whose colour count every face repeats.
-    first_line: usize,
+    pub(super) first_line: usize,
 }
 
 impl<'a> Reader<'a, '_> {
@@ -613,6 +619,13 @@ fn parse(
         face_lines,
     };
     let layout = r.header()?;
+    if layout.binary {
+        let start = r.lines.next.min(bytes.len());
+        let (v, f) = super::binary::read(&bytes[start..], start, layout, &mut r.quirks, file)?;
+        let doc = document(v, f, r.lines.comments, file, true)?;
+        let warnings = r.quirks.finish();
+        return Ok((Document { warnings, ..doc }, None));
+    }
     let vertices = r.vertices(&layout)?;
     let faces = r.faces(&layout)?;
     r.trailing()?;
@@ -626,14 +639,29 @@ fn parse(
                 found: "bytes that are not UTF-8".into(),
             })?;
     }
-    let doc = document(vertices, faces, r.lines.comments, file)?;
+    let doc = document(vertices, faces, r.lines.comments, file, false)?;
     let warnings = r.quirks.finish();
     Ok((Document { warnings, ..doc }, r.face_lines))
 }
 
+/// `double` values, or `float` ones from binary OFF (whose values are f32).
+fn floats(values: Vec<f64>, single: bool) -> Column {
+    match single {
+        true => Column::F32(values.into_iter().map(|x| x as f32).collect()),
+        false => Column::F64(values),
+    }
+}
+
 /// The document: positions and faces, the attributes landed in the
-/// attribute layer under their crosswalk names, `w` as a vertex property.
-fn document(v: Vertices, f: Faces, comments: Vec<String>, file: &str) -> Result<Document, IoError> {
+/// attribute layer under their crosswalk names, `w` as a vertex property;
+/// `single` for binary OFF, whose numbers are f32.
+fn document(
+    v: Vertices,
+    f: Faces,
+    comments: Vec<String>,
+    file: &str,
+    single: bool,
+) -> Result<Document, IoError> {
     let mut doc = Document {
         positions: v.positions,
         faces: f.list,
@@ -641,7 +669,7 @@ fn document(v: Vertices, f: Faces, comments: Vec<String>, file: &str) -> Result<
         ..Document::default()
     };
     let mut table = complete_table(&doc).into_owned();
-    let float = |values: Vec<f64>| Column::F64(values);
+    let float = |values: Vec<f64>| floats(values, single);
     let mut vertex_attributes = Vec::new();
     if !v.normals[0].is_empty() {
         vertex_attributes.push(Attribute {
@@ -649,7 +677,7 @@ fn document(v: Vertices, f: Faces, comments: Vec<String>, file: &str) -> Result<
             channels: v.normals.into_iter().map(float).collect(),
         });
     }
-    vertex_attributes.extend(v.colors.into_attribute(file)?);
+    vertex_attributes.extend(v.colors.into_attribute(file, single)?);
     if !v.texcoords[0].is_empty() {
         vertex_attributes.push(Attribute {
             semantic: Semantic::Texcoord,
@@ -660,11 +688,18 @@ fn document(v: Vertices, f: Faces, comments: Vec<String>, file: &str) -> Result<
         vertex_attributes.into_iter().for_each(|a| {
             land(vertex, a);
         });
+        if single {
+            vertex
+                .properties
+                .iter_mut()
+                .filter(|p| matches!(p.data, PropertyData::Position(_)))
+                .for_each(|p| p.kind = PropertyKind::Scalar(TypeName::new(Scalar::F32)));
+        }
         if !v.w.is_empty() {
-            push_double(vertex, "w", v.w);
+            push_w(vertex, float(v.w));
         }
     }
-    let face_color = f.colors.into_attribute(file)?;
+    let face_color = f.colors.into_attribute(file, single)?;
     if let (Some(face), Some(c)) = (
         table.elements.iter_mut().find(|e| e.holds_faces()),
         face_color,
@@ -675,11 +710,12 @@ fn document(v: Vertices, f: Faces, comments: Vec<String>, file: &str) -> Result<
     Ok(doc)
 }
 
-fn push_double(e: &mut PlyElement, name: &str, values: Vec<f64>) {
+/// 4OFF's homogeneous coordinate, as the vertex property `w`.
+fn push_w(e: &mut PlyElement, values: Column) {
     e.properties.push(PlyProperty {
-        name: name.into(),
-        kind: PropertyKind::Scalar(TypeName::new(Scalar::F64)),
-        data: PropertyData::Scalar(Column::F64(values)),
+        name: "w".into(),
+        kind: PropertyKind::Scalar(TypeName::new(values.scalar())),
+        data: PropertyData::Scalar(values),
     });
 }
 
