@@ -198,6 +198,19 @@ impl<'a> Reader<'a, '_> {
             .ok_or_else(|| self.syntax(format!("{what} (a whole number)"), excerpt(token)))
     }
 
+    /// A face's degree or index: up to nine digits read at once (the
+    /// text readers' quick path), anything longer checked against 2^32.
+    fn index(&self, token: &[u8], what: &str) -> Result<u32, IoError> {
+        match number::short_uint(token, 0) {
+            Some((v, end)) if end == token.len() => Ok(v),
+            _ => {
+                let n = self.count(token, what)?;
+                u32::try_from(n)
+                    .map_err(|_| self.syntax(format!("{what} below 2^32"), excerpt(token)))
+            }
+        }
+    }
+
     fn number(&self, token: &[u8]) -> Result<f64, IoError> {
         match number::parse_partial::<f64>(token) {
             Some((x, n)) if n == token.len() => Ok(x),
@@ -479,9 +492,9 @@ impl<'a> Reader<'a, '_> {
             let text = self.record(|| format!("face {i} of the {n} the header declares"))?;
             tokens.clear();
             tokens.extend(fields(text));
-            let degree = self.count(tokens[0], "the number of the face's vertices")?;
+            let degree = self.index(tokens[0], "the number of the face's vertices")?;
             let given = tokens.len() - 1;
-            if (given as u64) < degree {
+            if given < degree as usize {
                 return Err(self.syntax(
                     format!("{degree} vertex indices (the face's first number)"),
                     format!("{given}"),
@@ -490,10 +503,7 @@ impl<'a> Reader<'a, '_> {
             let degree = degree as usize;
             corners.clear();
             for t in &tokens[1..=degree] {
-                let index = self.count(t, "a vertex index")?;
-                let index = u32::try_from(index)
-                    .map_err(|_| self.syntax("a vertex index below 2^32", excerpt(t)))?;
-                corners.push(index);
+                corners.push(self.index(t, "a vertex index")?);
             }
             self.face_color(&tokens[1 + degree..], i, &mut faces)?;
             if degree < 3 {
