@@ -18,6 +18,7 @@ use super::ply::{
 
 /// A meaning a column can have.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[non_exhaustive]
 pub enum Semantic {
     Normal,
     Color,
@@ -61,6 +62,7 @@ const fn carries(vertex: bool, face: bool, corner: bool) -> Carries {
 
 /// The families of formats, one column each in the crosswalk.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Family {
     Ply,
     Obj,

@@ -51,7 +51,10 @@ pub use warning::{ReadOptions, Warning, WarningKind, MAX_DETAIL};
 /// format is a `match` on this enum; what each format can carry is its
 /// [`Family`](attributes::Family)'s column of the [crosswalk](attributes::CROSSWALK).
 // STL: the lead wires `Stl` (binary) and `StlAscii` in as one arm per match.
+// Exhaustive inside the crate (every match names each format); other crates
+// must allow for more.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Format {
     PlyAscii,
     PlyBinaryLe,
