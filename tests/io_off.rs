@@ -463,3 +463,50 @@ proptest! {
         prop_assert_eq!(String::from_utf8_lossy(&again), String::from_utf8_lossy(&off));
     }
 }
+
+/// Each vertex attribute as f64 fractions of full scale, whatever its
+/// type, at the vertices some face uses (OBJ has `vn`/`vt` for those only).
+fn units(d: &Document) -> Vec<(Semantic, Vec<u64>)> {
+    let used: std::collections::BTreeSet<usize> =
+        d.faces.indices().iter().map(|&v| v as usize).collect();
+    attributes(d)
+        .vertex
+        .iter()
+        .map(|a| {
+            let bits = used
+                .iter()
+                .flat_map(|&i| (0..a.channels.len()).map(move |k| (k, i)))
+                .map(|(k, i)| a.unit(k, i).to_bits())
+                .collect();
+            (a.semantic, bits)
+        })
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 100, ..ProptestConfig::default() })]
+
+    /// OFF → OBJ → OFF: positions, faces and vertex colours, normals and
+    /// texture coordinates come back with the same values (OBJ has no face
+    /// colours: named under `dropped`, never silently lost).
+    #[test]
+    fn off_through_obj_keeps_vertex_attributes(doc in arb_doc()) {
+        // Vertices no face uses have no OBJ `vn`/`vt` (named under `dropped`).
+        let used = !doc.faces.is_empty()
+            && (0..doc.positions.len() as u32).all(|v| doc.faces.indices().contains(&v));
+        let (obj, report) = io::to_bytes(&doc, Format::Obj).unwrap();
+        if attributes(&doc).face(Semantic::Color).is_some() {
+            prop_assert!(report.dropped.iter().any(|d| d.starts_with("face property `red`")));
+        } else if used {
+            prop_assert!(report.dropped.is_empty(), "{:?}", report.dropped);
+        }
+        let mid = io::read_bytes(&obj, "mid.obj", Some(Format::Obj)).unwrap();
+        let (off, _) = io::to_bytes(&mid, Format::Off).unwrap();
+        let back = io::read_bytes(&off, "back.off", None).unwrap();
+        prop_assert_eq!(&back.positions, &doc.positions);
+        prop_assert_eq!(&back.faces, &doc.faces);
+        if !doc.faces.is_empty() {
+            prop_assert_eq!(units(&back), units(&doc), "{}", String::from_utf8_lossy(&obj));
+        }
+    }
+}
