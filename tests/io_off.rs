@@ -464,9 +464,12 @@ proptest! {
     }
 }
 
-/// Each vertex attribute as f64 fractions of full scale, whatever its
-/// type, at the vertices some face uses (OBJ has `vn`/`vt` for those only).
-fn units(d: &Document) -> Vec<(Semantic, Vec<u64>)> {
+/// Each vertex attribute as fractions of full scale, whatever its type, at
+/// the vertices some face uses (OBJ has `vn`/`vt` for those only), to f32
+/// resolution: OBJ text has no types, an f32 holding a value exactly makes
+/// it a `float` column, and text written from an f32 (its shortest digits)
+/// reads back as another f64 with the same f32.
+fn units(d: &Document) -> Vec<(Semantic, Vec<u32>)> {
     let used: std::collections::BTreeSet<usize> =
         d.faces.indices().iter().map(|&v| v as usize).collect();
     attributes(d)
@@ -476,7 +479,7 @@ fn units(d: &Document) -> Vec<(Semantic, Vec<u64>)> {
             let bits = used
                 .iter()
                 .flat_map(|&i| (0..a.channels.len()).map(move |k| (k, i)))
-                .map(|(k, i)| a.unit(k, i).to_bits())
+                .map(|(k, i)| (a.unit(k, i) as f32).to_bits())
                 .collect();
             (a.semantic, bits)
         })
@@ -486,9 +489,9 @@ fn units(d: &Document) -> Vec<(Semantic, Vec<u64>)> {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 100, ..ProptestConfig::default() })]
 
-    /// OFF → OBJ → OFF: positions, faces and vertex colours, normals and
-    /// texture coordinates come back with the same values (OBJ has no face
-    /// colours: named under `dropped`, never silently lost).
+    /// OFF → OBJ → OFF: positions and faces bit-exactly, vertex colours,
+    /// normals and texture coordinates to f32 resolution (see `units`); OBJ
+    /// has no face colours: named under `dropped`, never silently lost.
     #[test]
     fn off_through_obj_keeps_vertex_attributes(doc in arb_doc()) {
         // Vertices no face uses have no OBJ `vn`/`vt` (named under `dropped`).
