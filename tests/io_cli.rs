@@ -311,7 +311,7 @@ fn check_dev_zero_stops_at_once_naming_what_was_expected() {
     assert_eq!(out.status.code(), Some(2), "{}", outcome(&out));
     assert_eq!(
         text(&out.stderr),
-        "chimesh: /dev/zero: not a PLY or OBJ file (no `ply` magic line and no .ply/.obj extension)\n"
+        "chimesh: /dev/zero: not a PLY, OBJ or OFF file (no `ply` magic line, no OFF header keyword and no .ply/.obj/.off extension)\n"
     );
 }
 
@@ -320,23 +320,7 @@ fn check_dev_zero_stops_at_once_naming_what_was_expected() {
 /// Runs chimesh in the fixture directory with `input` written into a pipe
 /// on its standard input, and its output read from pipes.
 fn chimesh_piped(args: &[&str], input: &[u8]) -> Output {
-    use std::io::Write;
-    use std::process::{Command, Stdio};
-    let mut child = Command::new(env!("CARGO_BIN_EXE_chimesh"))
-        .args(args)
-        .current_dir(fixture(""))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("run chimesh");
-    let mut stdin = child.stdin.take().unwrap();
-    let input = input.to_vec();
-    // A command that refuses early closes the pipe: that write may fail.
-    let writer = std::thread::spawn(move || drop(stdin.write_all(&input)));
-    let out = child.wait_with_output().unwrap();
-    writer.join().unwrap();
-    out
+    common::chimesh_piped_in(&fixture(""), args, input)
 }
 
 fn fixture_bytes(name: &str) -> Vec<u8> {
@@ -388,13 +372,13 @@ fn from_names_the_format_of_standard_input() {
     let out = chimesh_piped(&["check", "-", "--from", "stl"], &obj);
     assert_eq!(out.status.code(), Some(2));
     assert!(
-        text(&out.stderr).contains("expected ply or obj"),
+        text(&out.stderr).contains("expected ply, obj or off"),
         "{}",
         outcome(&out)
     );
     let out = chimesh_piped(&["check", "-"], b"\x00\x01\x02 binary");
     assert_eq!(out.status.code(), Some(2));
-    assert!(text(&out.stderr).starts_with("chimesh: <stdin>: not a PLY or OBJ file"));
+    assert!(text(&out.stderr).starts_with("chimesh: <stdin>: not a PLY, OBJ or OFF file"));
 }
 
 #[test]
@@ -664,7 +648,8 @@ fn split_vertices_keeps_flat_normals_and_seams_in_ply() {
     for (c, &v) in ply.faces.indices().iter().enumerate() {
         let n = obj.obj.normals[obj.obj.corner_normals[c] as usize];
         let t = obj.obj.texcoords[obj.obj.corner_texcoords[c] as usize];
-        assert_eq!(nx.get_f64(v as usize), n.x, "corner {c}");
+        // `-0.4472136` is an f32's shortest digits: the normal is a PLY float.
+        assert_eq!(nx.get_f64(v as usize), f64::from(n.x as f32), "corner {c}");
         assert_eq!(u.get_f64(v as usize) as f32, t.uvw[0] as f32, "corner {c}");
         assert_eq!(
             ply.positions[v as usize],

@@ -21,7 +21,7 @@ use chimesh::io::{self, Document, Format, Input, ReadOptions, Warning};
 use clap::{Parser, Subcommand};
 
 /// chimesh — half-edge topology engine: advancing-front mesher, glued
-/// surfaces, exact homology, PLY/OBJ interchange.
+/// surfaces, exact homology, PLY/OBJ/OFF interchange.
 #[derive(Parser, Debug)]
 #[command(name = "chimesh", version, about, long_about = None)]
 pub struct Cli {
@@ -37,7 +37,7 @@ enum Command {
     Surface(surface::Args),
     /// Report the topology of a mesh file.
     Info(info::Args),
-    /// Convert between PLY and OBJ.
+    /// Convert between PLY, OBJ and OFF.
     Convert(convert::Args),
     /// Parse a mesh file and report structural problems.
     Check(check::Args),
@@ -77,8 +77,8 @@ impl CliError {
 /// command that reads a mesh.
 #[derive(clap::Args, Debug)]
 pub struct ReadArgs {
-    /// Input format when the name does not say (`-` is standard input): ply or
-    /// obj; without it the first bytes decide. gzip is recognised by its bytes.
+    /// Input format when the name does not say (`-` is standard input): ply,
+    /// obj or off; without it the first bytes decide. gzip is recognised by its bytes.
     #[arg(long, value_name = "FORMAT", value_parser = parse_from)]
     pub from: Option<Format>,
     /// Refuse the file over any quirk the reader would otherwise read past with a warning.
@@ -98,7 +98,7 @@ impl ReadArgs {
 
 /// Any name `--to` takes: `ply` means "PLY", whichever encoding the header says.
 fn parse_from(s: &str) -> Result<Format, String> {
-    Format::from_name(s).ok_or_else(|| format!("expected ply or obj, got `{s}`"))
+    Format::from_name(s).ok_or_else(|| format!("expected ply, obj or off, got `{s}`"))
 }
 
 /// `--max-memory`: how much memory a job may use before it is refused.

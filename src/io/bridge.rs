@@ -6,6 +6,7 @@ use std::borrow::Cow;
 
 use glam::DVec3;
 
+use super::attributes::{describe, full_scale, scalar_group, Semantic};
 use super::obj::{ObjData, TexCoord, NO_INDEX};
 use super::ply::{
     complete_table, Column, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind, Scalar,
@@ -14,21 +15,29 @@ use super::ply::{
 use super::Document;
 use crate::FaceList;
 
-const TEXCOORD_NAMES: [[&str; 2]; 3] = [["texture_u", "texture_v"], ["u", "v"], ["s", "t"]];
+/// PLY's vertex texture coordinate names, from the crosswalk.
+fn texcoord_names() -> &'static [&'static [&'static str]] {
+    Semantic::Texcoord.row().ply
+}
 
 /// The PLY table to write `doc` with, what OBJ data it could not carry,
-/// and header comments to add (`TextureFile` lines).
+/// and the header comments (the document's, less the `obj_info` lines
+/// lifted into the table, and `TextureFile` lines for OBJ textures).
 pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>, Vec<String>) {
-    let table = complete_table(doc);
+    let mut table = complete_table(doc);
+    let mut comments = doc.comments.clone();
+    if doc.ply.is_empty() {
+        lift_obj_info(&mut table, &mut comments);
+    }
     if doc.obj.is_empty() {
-        return (table, Vec::new(), Vec::new());
+        return (table, Vec::new(), comments);
     }
     let mut table = table.into_owned();
     let mut dropped = Vec::new();
     let obj = &doc.obj;
     if let Some(vi) = table.elements.iter().position(PlyElement::holds_positions) {
         let vertex = &mut table.elements[vi];
-        colors_to_ply(vertex, &obj.colors, &mut dropped);
+        colors_to_ply(vertex, obj, &mut dropped);
         normals_to_ply(vertex, doc, &mut dropped);
         texcoords_to_ply(&mut table, vi, doc, &mut dropped);
     }
@@ -42,13 +51,8 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>, Vec<
     if !obj.points.is_empty() {
         dropped.push(format!("{} `p` point statements", obj.points.len()));
     }
-    let comments = textures_to_ply(&mut table, doc);
-    if obj.states.iter().any(|s| *s != Default::default()) {
-        dropped.push(format!(
-            "OBJ objects, groups, smoothing groups and materials ({} states)",
-            obj.states.len() - 1
-        ));
-    }
+    comments.extend(textures_to_ply(&mut table, doc));
+    states_report(obj, &mut dropped);
     if let Some((_, first)) = obj.unused_states.first() {
         dropped.push(format!(
             "{} OBJ statements naming objects, groups or materials without faces (`{first}`, …)",
@@ -74,6 +78,63 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>, Vec<
         ));
     }
     (Cow::Owned(table), dropped, comments)
+}
+
+/// The OBJ materials whose images a PLY (or OFF) header carries as
+/// `TextureFile` comments, for the `converted` report.
+pub(crate) fn textures_converted(doc: &Document) -> Vec<String> {
+    let n = doc.obj.textures.len();
+    match n {
+        0 => Vec::new(),
+        _ => vec![format!(
+            "{n} OBJ material image{} (`map_Kd`) -> `TextureFile` comments",
+            if n == 1 { "" } else { "s" }
+        )],
+    }
+}
+
+/// How PLY writes an OBJ comment that held a PLY `obj_info` line.
+const OBJ_INFO: &str = "obj_info ";
+
+/// `# obj_info …` comments of a document that did not come from PLY (an
+/// OBJ written from a PLY keeps its `obj_info` lines so) become `obj_info`
+/// lines again, in order.
+fn lift_obj_info(table: &mut Cow<'_, PlyTable>, comments: &mut Vec<String>) {
+    if !comments.iter().any(|c| c.starts_with(OBJ_INFO)) {
+        return;
+    }
+    let info = &mut table.to_mut().obj_info;
+    comments.retain(|c| match c.strip_prefix(OBJ_INFO) {
+        Some(i) => {
+            info.push(i.to_string());
+            false
+        }
+        None => true,
+    });
+}
+
+/// Names the OBJ states PLY cannot hold. Materials whose images became
+/// `TextureFile` comments (and a face `texnumber`) are carried, not dropped.
+fn states_report(obj: &ObjData, dropped: &mut Vec<String>) {
+    if obj.textures.is_empty() {
+        if obj.states.iter().any(|s| *s != Default::default()) {
+            dropped.push(format!(
+                "OBJ objects, groups, smoothing groups and materials ({} states)",
+                obj.states.len() - 1
+            ));
+        }
+        return;
+    }
+    let lost = obj
+        .states
+        .iter()
+        .filter(|s| s.object.is_some() || s.group.is_some() || s.smoothing.is_some())
+        .count();
+    if lost > 0 {
+        dropped.push(format!(
+            "OBJ objects, groups and smoothing groups ({lost} states; materials are carried as `TextureFile` comments)"
+        ));
+    }
 }
 
 /// The `map_Kd` images of the OBJ's materials as MeshLab keeps them in PLY:
@@ -175,7 +236,7 @@ pub(crate) fn obj_data<'a>(
     }
     // `obj_info` has no OBJ statement; a comment keeps it readable.
     obj.comments
-        .extend(doc.ply.obj_info.iter().map(|i| format!("obj_info {i}")));
+        .extend(doc.ply.obj_info.iter().map(|i| format!("{OBJ_INFO}{i}")));
     let mtl = texture_files_to_obj(doc, &mut obj, mtl_name, &mut dropped);
     (Cow::Owned(obj), single, dropped, mtl)
 }
@@ -261,9 +322,9 @@ fn vertex_singles(e: &PlyElement, obj: &ObjData) -> Single {
     Single {
         position: positions.clone().count() == 3 && positions.clone().all(declared_f32),
         texcoord: obj.texcoords.is_empty()
-            && TEXCOORD_NAMES
+            && texcoord_names()
                 .iter()
-                .find(|n| columns(e, **n).is_some())
+                .find(|n| scalar_group(e, n).is_some())
                 .is_some_and(|n| all_f32(e, n)),
         normal: obj.normals.is_empty() && all_f32(e, &["nx", "ny", "nz"]),
         color: obj.colors.is_empty() && all_f32(e, &["red", "green", "blue"]),
@@ -288,14 +349,6 @@ pub(crate) fn strips_report(
         line += &format!(" (face {} 0 or empty on its triangles)", names.join(", "));
     }
     vec![line]
-}
-
-fn describe(element: &str, p: &PlyProperty) -> String {
-    let ty = match p.kind {
-        PropertyKind::Scalar(t) => t.as_str().to_string(),
-        PropertyKind::List { count, item } => format!("list {} {}", count.as_str(), item.as_str()),
-    };
-    format!("{element} property `{}` ({ty})", p.name)
 }
 
 /// The scalar columns named `names`, if the element has all of them.
@@ -343,19 +396,22 @@ fn vertex_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mu
         unattached("normals");
     }
     if let (Some(c), true) = (columns(e, ["red", "green", "blue"]), obj.colors.is_empty()) {
-        let scale = |col: &Column| match col.scalar() {
-            Scalar::F32 | Scalar::F64 => 1.0,
-            Scalar::U16 => 65535.0,
-            _ => 255.0,
-        };
+        let unit = |col: &Column, i: usize| col.get_f64(i) / full_scale(col.scalar());
         obj.colors = (0..c[0].len())
-            .map(|i| Some(c.map(|col| col.get_f64(i) / scale(col))))
+            .map(|i| Some(c.map(|col| unit(col, i))))
             .collect();
         used.extend(["red", "green", "blue"]);
+        // PLY alpha is the fourth value of OBJ's `v x y z r g b a`.
+        if let Some([a]) = columns(e, ["alpha"]) {
+            obj.alphas = (0..a.len()).map(|i| unit(a, i)).collect();
+            used.push("alpha");
+        }
     }
-    if let Some(names) = TEXCOORD_NAMES.iter().find(|n| columns(e, **n).is_some()) {
+    let found = texcoord_names()
+        .iter()
+        .find_map(|n| scalar_group(e, n).map(|c| (*n, c)));
+    if let Some((names, c)) = found {
         if obj.texcoords.is_empty() {
-            let c = columns(e, *names).expect("found above");
             obj.texcoords = (0..c[0].len())
                 .map(|i| TexCoord {
                     uvw: [c[0].get_f64(i), c[1].get_f64(i), 0.0],
@@ -363,7 +419,7 @@ fn vertex_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mu
                 })
                 .collect();
             obj.corner_texcoords = doc.faces.indices().to_vec();
-            used.extend(names);
+            used.extend(names.iter().copied());
             unattached("texture coordinates");
         }
     }
@@ -461,13 +517,28 @@ fn edges_to_obj(e: &PlyElement, obj: &mut ObjData, dropped: &mut Vec<String>) {
 
 // ------------------------------------------------------------- OBJ → PLY
 
-/// `float` when every value is exactly an f32, else `double`.
+/// `float` when an f32 holds every value, else `double`. OBJ text has no
+/// types: a value is taken to be an f32 when it is exactly one, or when it
+/// is the reading of an f32's shortest digits (what chimesh writes for
+/// `float` data, and f32 tools print), so `float` PLY → OBJ → PLY gives
+/// `float` back, and the f32 writes the same digits again.
 fn float_column(values: impl Iterator<Item = f64> + Clone) -> Column {
-    if values.clone().all(|x| (x as f32) as f64 == x || x.is_nan()) {
+    if values.clone().all(f32_text) {
         Column::F32(values.map(|x| x as f32).collect())
     } else {
         Column::F64(values.collect())
     }
+}
+
+/// Whether the f32 nearest `x` gives `x` back, exactly or through its
+/// shortest round-trip digits.
+fn f32_text(x: f64) -> bool {
+    let f = x as f32;
+    if f64::from(f) == x || x.is_nan() {
+        return true;
+    }
+    // Outside f32's range (or below its normal range) digits stop matching.
+    f.is_normal() && ryu::Buffer::new().format(f).parse::<f64>() == Ok(x)
 }
 
 /// Adds scalar properties to `vertex` unless one of the names is taken.
@@ -492,19 +563,28 @@ fn add_columns(
     }
 }
 
-fn colors_to_ply(vertex: &mut PlyElement, colors: &[Option<[f64; 3]>], dropped: &mut Vec<String>) {
+/// OBJ vertex colours (with alpha when some `v` line has one) as PLY
+/// `red green blue [alpha]`: `uchar` when every value is a whole 255th.
+fn colors_to_ply(vertex: &mut PlyElement, obj: &ObjData, dropped: &mut Vec<String>) {
+    let colors = &obj.colors;
     if colors.is_empty() {
         return;
     }
-    let channel = |k: usize| colors.iter().map(move |c| c.map_or(0.0, |c| c[k]));
+    let channel = |k: usize| {
+        colors.iter().enumerate().map(move |(i, c)| match (k, c) {
+            (3, _) => obj.alphas.get(i).copied().unwrap_or(1.0),
+            (_, c) => c.map_or(0.0, |c| c[k]),
+        })
+    };
+    let n = if obj.alphas.is_empty() { 3 } else { 4 };
     let is_byte =
         |x: f64| (0.0..=1.0).contains(&x) && ((x * 255.0).round() / 255.0 - x).abs() < 1e-12;
-    let columns: Vec<Column> = if (0..3).all(|k| channel(k).all(is_byte)) {
-        (0..3)
+    let columns: Vec<Column> = if (0..n).all(|k| channel(k).all(is_byte)) {
+        (0..n)
             .map(|k| Column::U8(channel(k).map(|x| (x * 255.0).round() as u8).collect()))
             .collect()
     } else {
-        (0..3).map(|k| float_column(channel(k))).collect()
+        (0..n).map(|k| float_column(channel(k))).collect()
     };
     let plain = colors.iter().filter(|c| c.is_none()).count();
     if plain > 0 {
@@ -512,13 +592,8 @@ fn colors_to_ply(vertex: &mut PlyElement, colors: &[Option<[f64; 3]>], dropped: 
             "the absence of a colour on {plain} plain `v` lines (written as black)"
         ));
     }
-    add_columns(
-        vertex,
-        &["red", "green", "blue"],
-        columns,
-        "vertex colours",
-        dropped,
-    );
+    let names = Semantic::Color.row().ply_names(n).unwrap_or_default();
+    add_columns(vertex, names, columns, "vertex colours", dropped);
 }
 
 /// One value per vertex from per-corner references, if no two corners of a
@@ -604,7 +679,7 @@ fn texcoords_to_ply(table: &mut PlyTable, vi: usize, doc: &Document, dropped: &m
             let columns = (0..2).map(|k| float_column(channel(k))).collect();
             add_columns(
                 &mut table.elements[vi],
-                &TEXCOORD_NAMES[0],
+                texcoord_names()[0],
                 columns,
                 "`vt` texture coordinates",
                 dropped,

@@ -70,13 +70,7 @@ impl Writer {
     /// one (checked, so that a value changed in memory keeps its digits).
     fn float(&mut self, x: f64, f32s: bool) {
         self.out.push(b' ');
-        let mut buf = ryu::Buffer::new();
-        let digits = if f32s && f64::from(x as f32) == x {
-            buf.format(x as f32)
-        } else {
-            buf.format(x)
-        };
-        self.out.extend_from_slice(digits.as_bytes());
+        crate::io::number::write_shortest(&mut self.out, x, f32s);
     }
 
     fn end(&mut self) {
@@ -111,7 +105,12 @@ impl Writer {
                 .into_iter()
                 .for_each(|x| self.float(x, position));
             match (obj.colors.get(i).copied().flatten(), obj.weights.get(i)) {
-                (Some(c), _) => c.into_iter().for_each(|x| self.float(x, color)),
+                (Some(c), _) => {
+                    c.into_iter().for_each(|x| self.float(x, color));
+                    if let Some(&a) = obj.alphas.get(i) {
+                        self.float(a, color);
+                    }
+                }
                 (None, Some(&w)) if w != 1.0 => self.float(w, false),
                 _ => {}
             }
