@@ -4,6 +4,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use chimesh::io::attributes::Family;
 use chimesh::io::ply::{
     Column, PlyElement, PlyProperty, PropertyData, PropertyKind, Scalar, TypeName,
 };
@@ -24,8 +25,8 @@ pub fn output_formats(paths: &[PathBuf]) -> Result<Vec<(&PathBuf, Format)>, CliE
     paths
         .iter()
         .map(|p| match Format::from_path(p) {
-            Some(f) => Ok((p, f)),
-            None => Err(refuse(format!(
+            Some(f) if matches!(f.family(), Family::Ply | Family::Obj) => Ok((p, f)),
+            _ => Err(refuse(format!(
                 "{}: cannot tell the output format: use a .obj or .ply name for the cycles",
                 p.display()
             ))),
@@ -98,7 +99,8 @@ pub fn write(
         "chimesh info --generators: {} cycles over Z/2",
         cycles.len()
     ));
-    if format.is_ply() {
+    // `output_formats` let through only the two families that hold edges.
+    if format.family() == Family::Ply {
         doc.ply.elements.push(edge_element(mesh, cycles));
     } else {
         let mut lines = FaceList::new();
