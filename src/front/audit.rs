@@ -72,7 +72,7 @@ impl Auditor {
                 continue;
             }
             let lp = front.e(start).lp;
-            let (mut e, mut n, mut twice_area) = (start, 0u32, 0.0f64);
+            let (mut e, mut n, mut twice_area, mut magnitude) = (start, 0u32, 0.0f64, 0.0f64);
             let anchor = front.pos(front.origin(start));
             loop {
                 let ed = front.e(e);
@@ -80,12 +80,13 @@ impl Auditor {
                     return Err(format!("front loop {lp} is broken at edge {e}"));
                 }
                 self.seen[e as usize] = true;
-                untouched += usize::from(ed.he == super::loops::NONE);
+                untouched += usize::from(ed.he == super::loops::NONE && front.counted(e));
                 let (p, q) = (
                     front.pos(ed.origin) - anchor,
                     front.pos(front.dest(e)) - anchor,
                 );
                 twice_area += p.perp_dot(q);
+                magnitude += p.perp_dot(q).abs();
                 n += 1;
                 e = ed.next;
                 if e == start {
@@ -98,13 +99,18 @@ impl Auditor {
                     front.loop_len[lp as usize]
                 ));
             }
-            if n < 3 || twice_area == 0.0 {
-                return Err(format!(
-                    "front loop {lp} is degenerate ({n} edges, area {twice_area})"
-                ));
+            if n < 2 {
+                return Err(format!("front loop {lp} is degenerate ({n} edges)"));
             }
             walked += n as usize;
-            chi += if twice_area > 0.0 { 1 } else { -1 };
+            // A loop bounding no area (a slit or a tree of segments inside a
+            // face) is an inner boundary, as a clockwise loop is.
+            // Its terms cancel in pairs, up to rounding.
+            chi += if twice_area > 1e-12 * magnitude {
+                1
+            } else {
+                -1
+            };
         }
         if walked != front.alive || untouched != front.untouched {
             return Err(format!(

@@ -33,7 +33,7 @@ fn discretize_loop(l: &[DVec2], h: f64) -> Vec<DVec2> {
 /// The point j/k of the way from `a` to `b`, as (a·(k−j) + b·j)/k: for
 /// integer or dyadic coordinates the numerator is exact, so opposite sides
 /// of a square get bit-identical coordinates (k/n computed, not accumulated).
-fn split_point(a: DVec2, b: DVec2, j: usize, k: usize) -> DVec2 {
+pub(crate) fn split_point(a: DVec2, b: DVec2, j: usize, k: usize) -> DVec2 {
     let (wa, wb, kf) = ((k - j) as f64, j as f64, k as f64);
     DVec2::new((a.x * wa + b.x * wb) / kf, (a.y * wa + b.y * wb) / kf)
 }

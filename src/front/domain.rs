@@ -88,6 +88,9 @@ pub enum DomainError {
     CoordinateRange { max: f64 },
     #[error("a {what} must be a positive finite number, got {value}")]
     BadParameter { what: &'static str, value: f64 },
+    /// A planar straight-line graph refused (message names the file and line).
+    #[error("{0}")]
+    Pslg(String),
     /// A geometric error in a file's boundary, with the file named.
     #[error("{path}: {source}")]
     InFile {

@@ -39,8 +39,12 @@ pub(crate) struct Front {
     /// Alive edge lengths, bucketed: how far a query box must reach.
     lengths: LengthHistogram,
     pub alive: usize,
-    /// Alive edges without a mesh half-edge yet.
+    /// Edges without a mesh half-edge yet, a pair of twins counted once:
+    /// the undirected front edges the mesh does not have yet.
     pub untouched: usize,
+    /// Per initial edge: the front edge running the other way along the
+    /// same segment (a constraint with the domain on both sides), or NONE.
+    pub twin: Vec<u32>,
 }
 
 impl Front {
@@ -54,6 +58,7 @@ impl Front {
             lengths: LengthHistogram::new(unit),
             alive: 0,
             untouched: 0,
+            twin: Vec::new(),
         }
     }
 
@@ -95,13 +100,51 @@ impl Front {
         id
     }
 
+    /// Pairs every initial edge u→v with an initial edge v→u, if any (a
+    /// segment meshed on both sides). Call once, after the last `add_loop`.
+    pub(crate) fn pair_twins(&mut self) {
+        let n = self.edges.len() as u32;
+        self.twin = vec![NONE; n as usize];
+        let mut keys: Vec<(u32, u32, u32)> =
+            (0..n).map(|e| (self.origin(e), self.dest(e), e)).collect();
+        keys.sort_unstable();
+        for e in 0..n {
+            let (u, v) = (self.origin(e), self.dest(e));
+            let i = keys.partition_point(|k| (k.0, k.1) < (v, u));
+            if let Some(&(a, b, t)) = keys.get(i) {
+                if (a, b) == (v, u) {
+                    self.twin[e as usize] = t;
+                    self.untouched -= usize::from(e < t);
+                }
+            }
+        }
+    }
+
+    /// Front edge `e`, still without a half-edge, became a side of a
+    /// triangle whose free half-edge along it is `he_back` (running the
+    /// other way): the mesh now has the edge, and a twin front edge on
+    /// the other side of the segment takes `he_back` as its own.
+    pub(crate) fn touched(&mut self, e: u32, he_back: u32) {
+        self.untouched -= 1;
+        if let Some(&t) = self.twin.get(e as usize) {
+            if t != NONE && self.edges[t as usize].alive {
+                self.edges[t as usize].he = he_back;
+            }
+        }
+    }
+
+    /// The twin of `e` counts for both in [`Front::untouched`].
+    pub(crate) fn counted(&self, e: u32) -> bool {
+        let t = self.twin.get(e as usize).copied().unwrap_or(NONE);
+        t == NONE || !self.edges[t as usize].alive || e < t
+    }
+
     pub(crate) fn kill(&mut self, e: u32) {
         let len = self.len(e);
         self.lengths.remove(len);
         let ed = &mut self.edges[e as usize];
         ed.alive = false;
         self.alive -= 1;
-        self.untouched -= usize::from(ed.he == NONE);
         self.grid.remove(e);
     }
 

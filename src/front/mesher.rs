@@ -9,6 +9,7 @@ use glam::{DVec2, DVec3};
 
 use super::audit::Auditor;
 use super::grid::Grid;
+use super::input::FrontInput;
 use super::loops::{Front, NONE};
 use super::queue::EdgeQueue;
 use super::step::{StepCounts, StepKind, StepRecord};
@@ -144,13 +145,29 @@ pub(crate) struct Mesher<'o> {
 }
 
 impl<'o> Mesher<'o> {
+    #[cfg(test)]
     pub(crate) fn new(
         boundary: &[Vec<DVec2>],
         opts: &'o MeshOptions,
         chi_domain: i64,
         estimate: usize,
     ) -> Mesher<'o> {
-        let (lo, hi) = boundary.iter().flatten().fold(
+        Mesher::from_input(
+            &FrontInput::from_loops(boundary, chi_domain),
+            opts,
+            estimate,
+        )
+    }
+
+    /// A mesher whose front is `input`'s loops; `input.chi` is what the
+    /// Euler audit holds the run to.
+    pub(crate) fn from_input(
+        input: &FrontInput,
+        opts: &'o MeshOptions,
+        estimate: usize,
+    ) -> Mesher<'o> {
+        let chi_domain = input.chi;
+        let (lo, hi) = input.points.iter().fold(
             (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
             |(lo, hi), &p| (lo.min(p), hi.max(p)),
         );
@@ -162,18 +179,17 @@ impl<'o> Mesher<'o> {
         front.grid.reserve(3 * estimate / 2 + 16);
         let mut mesh = Mesh::new();
         // Near-equilateral triangles: V ≈ F/2, E ≈ 3F/2; 5% slack.
-        let n_boundary: usize = boundary.iter().map(Vec::len).sum();
+        let n_boundary = input.points.len();
         let faces = estimate + estimate / 20;
         mesh.reserve(faces / 2 + n_boundary, 3 * faces / 2 + n_boundary, faces);
-        for l in boundary {
-            let first = mesh.n_vertices() as u32;
-            for &p in l {
-                mesh.add_vertex(p.extend(0.0));
-                front.pts.push(p);
-            }
-            let ids: Vec<u32> = (first..first + l.len() as u32).collect();
-            front.add_loop(&ids);
+        for &p in &input.points {
+            mesh.add_vertex(p.extend(0.0));
+            front.pts.push(p);
         }
+        for l in &input.loops {
+            front.add_loop(l);
+        }
+        front.pair_twins();
         let auditor = opts.audit.then(|| Auditor::new(chi_domain));
         let mut m = Mesher {
             mesh,
@@ -389,8 +405,7 @@ impl<'o> Mesher<'o> {
         let (z, a, b, c) = (f.origin(pe), f.origin(e), f.dest(e), f.dest(ne));
         let (pz, pa, pb, pc) = (f.pos(z), f.pos(a), f.pos(b), f.pos(c));
         // Pseudo-angles (monotone in the angle, no atan2) pick the case.
-        let ang_a = geom::sweep_pseudo(pa, pb, pz);
-        let ang_b = geom::sweep_pseudo(pb, pc, pa);
+        let (ang_a, ang_b) = (corner_pseudo(pa, pb, pz), corner_pseudo(pb, pc, pa));
         let (close_max, two_max) = self.case_pseudo;
         let fails = f.e(e).fails;
         let acc = Accept::for_fails(fails);
@@ -658,13 +673,18 @@ impl<'o> Mesher<'o> {
             let Some(c) = t.corner[i] else { continue };
             let (from_v, to_v) = (f.dest(c.out), f.origin(c.inc));
             let sector = geom::Sector::new(t.p[i], f.pos(from_v), f.pos(to_v));
-            if sector.is_empty() {
-                return refused(&r.outside_corner);
-            }
+            // Both front edges the same way: a slit's tip, a full turn,
+            // holding everything but the slit's own ray.
+            let full = sector.is_empty();
             for j in [(i + 1) % 3, (i + 2) % 3] {
                 // A side along the corner's own front edge is on its boundary ray.
                 let on_ray = t.v[j] == from_v || t.v[j] == to_v;
-                if !on_ray && !sector.contains(t.p[j]) {
+                let inside = if full {
+                    !geom::same_direction(t.p[i], f.pos(from_v), t.p[j])
+                } else {
+                    sector.contains(t.p[j])
+                };
+                if !on_ray && !inside {
                     return refused(&r.outside_corner);
                 }
             }
@@ -749,16 +769,18 @@ impl<'o> Mesher<'o> {
         (he != NONE).then(|| HalfEdgeId::new(he as usize))
     }
 
-    /// Adds triangle [a, b, c] to the mesh, given the free half-edge along
-    /// each side that is a front edge (`None`: a new edge); returns the free
-    /// half-edges now along sides 1 and 2 (c→b, a→c).
+    /// Adds triangle [a, b, c] to the mesh, given the front edge along each
+    /// side that is one (`None`: a new edge); returns the free half-edges
+    /// now along sides 1 and 2 (c→b, a→c). A front edge the mesh had no
+    /// half-edge for gets one now, and so does its twin across a segment.
     fn add_triangle(
         &mut self,
         v: [u32; 3],
         hints: [Option<HalfEdgeId>; 3],
-        sides: [Option<HalfEdgeId>; 3],
+        fronts: [Option<u32>; 3],
     ) -> Result<(u32, u32), MeshError> {
         let ids = v.map(|x| VertexId::new(x as usize));
+        let sides = fronts.map(|e| e.and_then(|e| self.side_of(e)));
         let face = self
             .mesh
             .add_face_with_sides(&ids, &hints, &sides)
@@ -766,6 +788,11 @@ impl<'o> Mesher<'o> {
         let s0 = self.mesh.face_halfedge(face);
         let s1 = self.mesh.next(s0);
         let s2 = self.mesh.next(s1);
+        for (i, s) in [s0, s1, s2].into_iter().enumerate() {
+            if let (Some(e), None) = (fronts[i], sides[i]) {
+                self.front.touched(e, self.mesh.twin(s).index() as u32);
+            }
+        }
         Ok((
             self.mesh.twin(s1).index() as u32,
             self.mesh.twin(s2).index() as u32,
@@ -809,12 +836,12 @@ impl<'o> Mesher<'o> {
             }),
         ];
         // Sides b→v and v→a exist exactly when they are the front edges ne and pe.
-        let sides = [
-            self.side_of(e),
-            if v_in == ne { self.side_of(ne) } else { None },
-            if v_out == pe { self.side_of(pe) } else { None },
+        let fronts = [
+            Some(e),
+            (v_in == ne).then_some(ne),
+            (v_out == pe).then_some(pe),
         ];
-        let (he_vb, he_av) = self.add_triangle([a, b, v], hints, sides)?;
+        let (he_vb, he_av) = self.add_triangle([a, b, v], hints, fronts)?;
         let lp = self.front.e(e).lp;
         let fr = &mut self.front;
         let kind = if v_in == ne && v_out == pe {
@@ -866,8 +893,7 @@ impl<'o> Mesher<'o> {
         ];
         let v = self.mesh.add_vertex(DVec3::new(p.x, p.y, 0.0)).index() as u32;
         self.front.pts.push(p);
-        let sides = [self.side_of(e), None, None];
-        let (he_vb, he_av) = self.add_triangle([a, b, v], hints, sides)?;
+        let (he_vb, he_av) = self.add_triangle([a, b, v], hints, [Some(e), None, None])?;
         let lp = self.front.e(e).lp;
         let fr = &mut self.front;
         fr.kill(e);
@@ -896,6 +922,18 @@ impl<'o> Mesher<'o> {
 /// (measured at 0.7h–4h).
 pub(crate) fn grid_cell(h: f64) -> f64 {
     2.0 * h
+}
+
+/// The front angle at `v` from `from` to `to` as [`geom::sweep_pseudo`],
+/// except that two front edges leaving the same way make a full turn (4):
+/// a front never folds onto itself, so that corner is a slit's tip.
+fn corner_pseudo(v: DVec2, from: DVec2, to: DVec2) -> f64 {
+    let a = geom::sweep_pseudo(v, from, to);
+    if a == 0.0 && geom::same_direction(v, from, to) {
+        4.0
+    } else {
+        a
+    }
 }
 
 /// Squared distance from `p` to the segment `ab`.

@@ -10,15 +10,19 @@
 //! assert_eq!(out.mesh.euler_characteristic(), 1);
 //! ```
 
+mod arrange;
 mod audit;
 mod cleanup;
 mod discretize;
 mod domain;
 mod frame;
 mod grid;
+mod input;
 mod loops;
 mod mesher;
 mod poly;
+mod pslg;
+mod pslg_mesh;
 mod quality;
 mod queue;
 mod smooth;
@@ -27,12 +31,14 @@ mod step;
 pub use cleanup::{clean_thin_triangles, CleanupCounts, THIN_DEGREES};
 pub use discretize::{discretize, parts};
 pub use domain::{Domain, DomainError, SegmentRef};
+pub use pslg::{Pslg, PslgSegment, PslgSource, PslgVertex, PslgWarning, Region};
+pub use pslg_mesh::{mesh_pslg, PslgError, PslgOptions, PslgOutput};
 pub use quality::QualityReport;
 pub use smooth::smooth;
 pub use step::{StepCounts, StepKind, StepRecord};
 
 use crate::geom;
-use crate::mesh::Mesh;
+use crate::mesh::{FaceId, Mesh, VertexId};
 
 /// Front angles (degrees) that pick the paper's three cases. The paper
 /// uses 90° and 180°; on a straight front its second case makes two right
@@ -119,23 +125,16 @@ pub struct MeshOutput {
     pub cleanup_flips: usize,
     /// Cleanup point insertions made (see [`MeshOptions::cleanup`]).
     pub cleanup_insertions: usize,
+    /// The mesh's vertex ids of each loop of [`MeshOutput::boundary`]
+    /// (a point shared by several loops, as at a junction, has one id).
+    pub boundary_ids: Vec<Vec<crate::mesh::VertexId>>,
 }
 
 impl MeshOutput {
     /// The vertex ids of each boundary loop: the mesher numbers the
     /// discretized boundary first, loop by loop, in [`MeshOutput::boundary`] order.
     pub fn boundary_vertex_ids(&self) -> Vec<Vec<crate::mesh::VertexId>> {
-        let mut first = 0;
-        self.boundary
-            .iter()
-            .map(|l| {
-                let ids = (first..first + l.len())
-                    .map(crate::mesh::VertexId::new)
-                    .collect();
-                first += l.len();
-                ids
-            })
-            .collect()
+        self.boundary_ids.clone()
     }
 }
 
@@ -291,29 +290,36 @@ pub struct JobEstimate {
 /// absurd h gives an absurd but finite-or-infinite figure, never an overflow).
 pub fn estimate_job(domain: &Domain, h: f64) -> JobEstimate {
     let frame = frame::Frame::for_domain(domain);
-    let hu = frame.scale(h);
     let scaled = |p: glam::DVec2| glam::DVec2::new(frame.scale(p.x), frame.scale(p.y));
     let area = domain
         .loops()
         .map(|l| geom::polygon_area(&l.iter().map(|&p| scaled(p)).collect::<Vec<_>>()))
         .sum::<f64>();
+    let lengths = domain.loops().flat_map(|l| {
+        (0..l.len()).map(move |i| scaled(l[i]).distance(scaled(l[(i + 1) % l.len()])))
+    });
+    let bbox = bounding_box(domain.loops().flatten().map(|&p| scaled(p)));
+    estimate_from(area, lengths, bbox, frame.scale(h))
+}
+
+/// [`JobEstimate`] of a front in the unit frame at unit size `hu`: its
+/// area, the lengths of its input segments, its bounding box.
+fn estimate_from(
+    area: f64,
+    lengths: impl Iterator<Item = f64>,
+    (lo, hi): (glam::DVec2, glam::DVec2),
+    hu: f64,
+) -> JobEstimate {
     let (mut boundary, mut graded) = (0.0, 0.0);
-    for l in domain.loops() {
-        for i in 0..l.len() {
-            let len = scaled(l[i]).distance(scaled(l[(i + 1) % l.len()]));
-            let parts = (len / hu).ceil().max(1.0);
-            boundary += parts;
-            // Parts near h need no grading; far shorter ones a full set of layers.
-            graded += parts * (1.0 - len / parts / hu).max(0.0) * GRADED_TRIANGLES_PER_PART;
-        }
+    for len in lengths {
+        let parts = (len / hu).ceil().max(1.0);
+        boundary += parts;
+        // Parts near h need no grading; far shorter ones a full set of layers.
+        graded += parts * (1.0 - len / parts / hu).max(0.0) * GRADED_TRIANGLES_PER_PART;
     }
     let triangles = area / (3f64.sqrt() / 4.0 * hu * hu) + graded;
     // The grid's cells cover the bounding box, not the domain: a thin
     // diagonal domain has far more cells than triangles.
-    let (lo, hi) = domain.loops().flatten().fold(
-        (glam::DVec2::INFINITY, glam::DVec2::NEG_INFINITY),
-        |(lo, hi), &p| (lo.min(scaled(p)), hi.max(scaled(p))),
-    );
     let grid = grid::Grid::head_bytes(lo, hi, mesher::grid_cell(hu));
     JobEstimate {
         triangles,
@@ -323,6 +329,13 @@ pub fn estimate_job(domain: &Domain, h: f64) -> JobEstimate {
             + BYTES_PER_BOUNDARY_VERTEX * boundary
             + grid,
     }
+}
+
+fn bounding_box(points: impl Iterator<Item = glam::DVec2>) -> (glam::DVec2, glam::DVec2) {
+    points.fold(
+        (glam::DVec2::INFINITY, glam::DVec2::NEG_INFINITY),
+        |(lo, hi), p| (lo.min(p), hi.max(p)),
+    )
 }
 
 /// Meshes `domain` at target size `opts.h`.
@@ -356,8 +369,12 @@ pub fn mesh_polygon_with_progress(
         ..opts.clone()
     };
     let estimate = check_job(frame, &unit, h, &unit_opts)?;
-    let mut out =
-        mesh_unit(&unit, &unit_opts, estimate, progress).map_err(|e| e.unscaled(frame))?;
+    let out = mesh_unit(&unit, &unit_opts, estimate, progress).map_err(|e| e.unscaled(frame))?;
+    Ok(unscale_output(out, frame))
+}
+
+/// The output of a run in `frame`'s unit frame, taken back to the domain's own.
+fn unscale_output(mut out: MeshOutput, frame: frame::Frame) -> MeshOutput {
     for p in out.mesh.positions_mut() {
         *p = glam::DVec3::new(frame.unscale(p.x), frame.unscale(p.y), 0.0);
     }
@@ -368,7 +385,7 @@ pub fn mesh_polygon_with_progress(
     for q in [&mut out.quality, &mut out.quality_raw] {
         q.area = frame.unscale(frame.unscale(q.area));
     }
-    Ok(out)
+    out
 }
 
 /// Refuses what cannot or should not be meshed, before anything is
@@ -379,10 +396,18 @@ fn check_job(
     h: f64,
     opts: &MeshOptions,
 ) -> Result<JobEstimate, MeshError> {
-    let (lo, hi) = unit.loops().flatten().fold(
-        (glam::DVec2::INFINITY, glam::DVec2::NEG_INFINITY),
-        |(lo, hi), &p| (lo.min(p), hi.max(p)),
-    );
+    let bbox = bounding_box(unit.loops().flatten().copied());
+    check_size(frame, bbox, h, opts, estimate_job(unit, opts.h))
+}
+
+/// [`check_job`] given the bounding box and the estimate (unit frame).
+fn check_size(
+    frame: frame::Frame,
+    (lo, hi): (glam::DVec2, glam::DVec2),
+    h: f64,
+    opts: &MeshOptions,
+    estimate: JobEstimate,
+) -> Result<JobEstimate, MeshError> {
     let diagonal = lo.distance(hi);
     if opts.h > diagonal {
         let size = frame.unscale(diagonal);
@@ -394,7 +419,6 @@ fn check_job(
         let magnitude = frame.unscale(magnitude);
         return Err(MeshError::SizeBelowPrecision { h, magnitude });
     }
-    let estimate = estimate_job(unit, opts.h);
     if let Some(budget) = opts.memory_budget {
         if estimate.bytes > budget as f64 {
             return Err(MeshError::OverMemory {
@@ -422,27 +446,35 @@ fn mesh_unit(
     estimate: JobEstimate,
     progress: &mut dyn FnMut(usize),
 ) -> Result<MeshOutput, MeshError> {
+    let boundary = discretize(domain, opts.h);
+    let input = input::FrontInput::from_loops(&boundary, domain.euler_characteristic());
+    mesh_front(&input, opts, estimate.triangles as usize, progress)
+}
+
+/// Meshes the front `input` (unit frame): the advancing front, the χ check,
+/// the constraint and marker data on the mesh, cleanup and smoothing.
+fn mesh_front(
+    input: &input::FrontInput,
+    opts: &MeshOptions,
+    estimate: usize,
+    progress: &mut dyn FnMut(usize),
+) -> Result<MeshOutput, MeshError> {
     let h = opts.h;
-    let boundary = discretize(domain, h);
-    let mut m = mesher::Mesher::new(
-        &boundary,
-        opts,
-        domain.euler_characteristic(),
-        estimate.triangles as usize,
-    );
+    let mut m = mesher::Mesher::from_input(input, opts, estimate);
     m.run(progress)?;
     m.finish_audit()?;
     let mut mesh = m.mesh;
-    if mesh.euler_characteristic() != domain.euler_characteristic() {
+    if mesh.euler_characteristic() != input.chi {
         return Err(MeshError::AuditFailed {
             step: m.counts.total(),
             message: format!(
-                "final χ = {}, expected 1 − holes = {}",
+                "final χ = {}, expected χ(domain) = {}",
                 mesh.euler_characteristic(),
-                domain.euler_characteristic()
+                input.chi
             ),
         });
     }
+    mark_constraints(&mut mesh, input)?;
     let cleanup = if opts.cleanup {
         clean_thin_triangles(&mut mesh)
     } else {
@@ -459,6 +491,16 @@ fn mesh_unit(
     } else {
         quality_raw.clone()
     };
+    let boundary_ids = input
+        .loops
+        .iter()
+        .map(|l| l.iter().map(|&v| VertexId::new(v as usize)).collect())
+        .collect();
+    let boundary = input
+        .loops
+        .iter()
+        .map(|l| l.iter().map(|&v| input.points[v as usize]).collect())
+        .collect();
     Ok(MeshOutput {
         mesh,
         steps: m.steps,
@@ -469,5 +511,60 @@ fn mesh_unit(
         smoothing_moves,
         cleanup_flips: cleanup.flips,
         cleanup_insertions: cleanup.insertions,
+        boundary_ids,
     })
+}
+
+/// Every segment piece is a mesh edge (the mesh conforms): flags it as a
+/// constraint with its marker, its ends as fixed with theirs, and each
+/// loop's region onto the faces it reaches without crossing a constraint.
+fn mark_constraints(mesh: &mut Mesh, input: &input::FrontInput) -> Result<(), MeshError> {
+    for piece in &input.pieces {
+        let (a, b) = (
+            VertexId::new(piece.a as usize),
+            VertexId::new(piece.b as usize),
+        );
+        let h = mesh.find_halfedge(a, b).ok_or_else(|| {
+            MeshError::Internal(format!("segment piece {a}–{b} is not a mesh edge"))
+        })?;
+        let e = mesh.edge(h);
+        let data = mesh.data_mut();
+        data.constraint.set(e, true);
+        data.edge_marker.set(e, piece.marker);
+    }
+    for (v, &marker) in input.marker.iter().enumerate() {
+        let data = mesh.data_mut();
+        data.fixed.set(VertexId::new(v), true);
+        data.vertex_marker.set(VertexId::new(v), marker);
+    }
+    if input.loop_region.iter().all(|&r| r == 0) {
+        return Ok(());
+    }
+    let mut stack = Vec::new();
+    for (l, &region) in input.loops.iter().zip(&input.loop_region) {
+        // The face on the left of the loop's first edge lies in its region.
+        let (a, b) = (l[0], l[1 % l.len()]);
+        let h = mesh.find_halfedge(VertexId::new(a as usize), VertexId::new(b as usize));
+        if let Some(f) = h.and_then(|h| mesh.face(h)) {
+            if *mesh.data().region.get(f) == 0 && region != 0 {
+                mesh.data_mut().region.set(f, region);
+                stack.push(f);
+            }
+        }
+    }
+    while let Some(f) = stack.pop() {
+        let region = *mesh.data().region.get(f);
+        let across: Vec<FaceId> = mesh
+            .face_halfedges(f)
+            .filter(|&h| !*mesh.data().constraint.get(mesh.edge(h)))
+            .filter_map(|h| mesh.face(mesh.twin(h)))
+            .collect();
+        for g in across {
+            if *mesh.data().region.get(g) == 0 {
+                mesh.data_mut().region.set(g, region);
+                stack.push(g);
+            }
+        }
+    }
+    Ok(())
 }

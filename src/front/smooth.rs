@@ -5,7 +5,8 @@
 //! [`POLISH_DEGREES`] get an angle-based polish (a pattern search that
 //! moves a vertex only where its star's worst angle rises): Laplacian
 //! averaging cannot lift a seam where a vertex has too few or too many
-//! neighbours. Topology is never touched.
+//! neighbours. Topology is never touched, and vertices the mesh marks
+//! fixed (on a constraint, or input points) never move.
 
 use glam::DVec2;
 
@@ -18,7 +19,7 @@ use crate::mesh::{Mesh, VertexId};
 pub fn smooth(mesh: &mut Mesh, passes: u32) -> usize {
     let interior: Vec<VertexId> = mesh
         .vertices()
-        .filter(|&v| !mesh.is_boundary_vertex(v))
+        .filter(|&v| !mesh.is_boundary_vertex(v) && !*mesh.data().fixed.get(v))
         .collect();
     let mut star: Vec<(VertexId, VertexId)> = Vec::new();
     let mut moved = 0;
@@ -65,7 +66,7 @@ fn polish(mesh: &mut Mesh, star: &mut Vec<(VertexId, VertexId)>) -> usize {
         if !geom::min_angle_at_least(a, b, c, cos_polish) {
             targets.extend(
                 mesh.face_vertices(f)
-                    .filter(|&v| !mesh.is_boundary_vertex(v)),
+                    .filter(|&v| !mesh.is_boundary_vertex(v) && !*mesh.data().fixed.get(v)),
             );
         }
     }

@@ -12,6 +12,8 @@ pub enum FlipError {
     NotInterior(HalfEdgeId),
     #[error("half-edge {0} is on a non-manifold or orientation-reversing edge")]
     NotOrdinary(HalfEdgeId),
+    #[error("half-edge {0} is on a constraint edge")]
+    Constrained(HalfEdgeId),
     #[error("a face beside half-edge {0} is not a triangle")]
     NotTriangles(HalfEdgeId),
     #[error("flipping half-edge {h} would duplicate the edge {c}-{d}")]
@@ -32,6 +34,9 @@ impl Mesh {
         }
         if self.is_twin_flipped(h) || self.is_cut(h) || self.is_cut(t) {
             return Err(FlipError::NotOrdinary(h));
+        }
+        if *self.data.constraint.get(self.edge(h)) {
+            return Err(FlipError::Constrained(h));
         }
         let is_triangle = |x: HalfEdgeId| self.next(self.next(self.next(x))) == x;
         if !is_triangle(h) || !is_triangle(t) {

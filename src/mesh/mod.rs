@@ -58,6 +58,7 @@
 //!    leaves the vertex (an isolated vertex).
 
 mod build;
+mod data;
 mod face_list;
 mod flip;
 mod ids;
@@ -73,6 +74,7 @@ use std::collections::BTreeMap;
 use glam::DVec3;
 
 pub use build::BuildError;
+pub use data::{EdgeData, ElementData, ElementIndex, FaceData, MeshData, VertexData};
 pub use face_list::FaceList;
 pub use flip::FlipError;
 pub use ids::{EdgeId, FaceId, HalfEdgeId, VertexId};
@@ -134,6 +136,8 @@ pub struct Mesh {
     /// when `add_face` closes the fan it sees, it looks for the vertex's
     /// other free half-edges in the whole mesh (invariant 7).
     pinched: bool,
+    /// Per-element data (constraints, markers, regions); see [`MeshData`].
+    data: MeshData,
 }
 
 impl Mesh {
@@ -163,6 +167,14 @@ impl Mesh {
         self.positions.push(position);
         self.vertex_out.push(NONE);
         id
+    }
+
+    /// The per-element data.
+    pub fn data(&self) -> &MeshData {
+        &self.data
+    }
+    pub fn data_mut(&mut self) -> &mut MeshData {
+        &mut self.data
     }
 
     pub fn n_vertices(&self) -> usize {

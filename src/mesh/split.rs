@@ -35,6 +35,11 @@ impl Mesh {
         let (cv, vc) = self.push_edge(c, v);
         let (av, va) = self.push_edge(a, v);
         let (f1, f2) = (self.push_face(h1), self.push_face(h2));
+        // The pieces lie in the region of the face they split.
+        let region = *self.data.region.get(f);
+        for g in [f1, f2] {
+            self.data.region.set(FaceId(g), region);
+        }
         self.link_cycle([h0, bv, va], f.raw());
         self.link_cycle([h1, cv, vb], f1);
         self.link_cycle([h2, av, vc], f2);

@@ -12,6 +12,7 @@ fn pos(mesh: &Mesh, v: chimesh::VertexId) -> DVec2 {
 }
 
 /// Panics with a description unless `out` is a valid triangulation of `domain`.
+#[allow(dead_code)]
 pub fn check_triangulation(domain: &Domain, out: &MeshOutput) {
     let mesh = &out.mesh;
     let report = mesh.validate();
@@ -86,4 +87,123 @@ pub fn check_triangulation(domain: &Domain, out: &MeshOutput) {
         mesh.vertices().all(|v| !mesh.is_isolated(v)),
         "isolated vertex"
     );
+}
+
+/// Panics unless `out` is a valid triangulation of the PSLG `g`, of total
+/// area `area` and Euler characteristic `chi`, conforming to every input
+/// segment: the constraint edges on each segment cover it exactly.
+#[allow(dead_code)]
+pub fn check_pslg_mesh(
+    g: &chimesh::front::Pslg,
+    out: &chimesh::front::PslgOutput,
+    area: f64,
+    chi: i64,
+) {
+    let mesh = &out.out.mesh;
+    let report = mesh.validate();
+    assert!(report.is_ok(), "invalid mesh: {report}");
+    let problems = mesh.problems();
+    assert!(problems.is_clean(), "mesh problems: {problems:?}");
+    let mut sum = 0.0;
+    for f in mesh.faces() {
+        let vs: Vec<_> = mesh.face_vertices(f).collect();
+        assert_eq!(vs.len(), 3, "face {f} is not a triangle");
+        let (a, b, c) = (pos(mesh, vs[0]), pos(mesh, vs[1]), pos(mesh, vs[2]));
+        assert!(
+            geom::orient2d(a, b, c) > 0.0,
+            "face {f} is not anticlockwise"
+        );
+        sum += geom::triangle_area(a, b, c);
+    }
+    assert!(
+        ((sum - area) / area).abs() < 1e-9,
+        "areas sum to {sum}, expected {area}"
+    );
+    assert_eq!(mesh.euler_characteristic(), chi, "χ");
+    for e in mesh.edges() {
+        let n = mesh.edge_face_count(e);
+        assert!(n == 1 || n == 2, "edge {e} has {n} faces");
+    }
+    // Conformity: the constraint edges lying on each input segment add up
+    // to its length, and every free (boundary) edge is a constraint.
+    let constraint: Vec<(DVec2, DVec2)> = mesh
+        .edges()
+        .filter(|&e| *mesh.data().constraint.get(e))
+        .map(|e| {
+            let (a, b) = mesh.edge_vertices(e);
+            (pos(mesh, a), pos(mesh, b))
+        })
+        .collect();
+    for (k, s) in g.segments.iter().enumerate() {
+        let (a, b) = (g.vertices[s.a].p, g.vertices[s.b].p);
+        let covered: f64 = constraint
+            .iter()
+            .filter(|(p, q)| near_segment(a, b, *p) && near_segment(a, b, *q))
+            .map(|(p, q)| p.distance(*q))
+            .sum();
+        let len = a.distance(b);
+        // A segment in a hole is not meshed: nothing or all of it.
+        assert!(
+            covered < 1e-9 || (covered - len).abs() < 1e-9 * len.max(1.0),
+            "segment {k} ({a}–{b}, length {len}) is covered by constraint edges of length {covered}"
+        );
+    }
+    for h in mesh.halfedges().filter(|&h| mesh.face(h).is_none()) {
+        assert!(
+            *mesh.data().constraint.get(mesh.edge(h)),
+            "boundary edge {h} is no constraint"
+        );
+    }
+    // Every input vertex on a kept segment is a mesh vertex, unmoved.
+    let positions: BTreeSet<(u64, u64)> = mesh
+        .positions()
+        .iter()
+        .map(|p| (p.x.to_bits(), p.y.to_bits()))
+        .collect();
+    for s in &g.segments {
+        for v in [s.a, s.b] {
+            let p = g.vertices[v].p;
+            let on_kept = constraint.iter().any(|(x, y)| *x == p || *y == p);
+            assert!(!on_kept || positions.contains(&(p.x.to_bits(), p.y.to_bits())));
+        }
+    }
+    assert!(
+        mesh.vertices().all(|v| !mesh.is_isolated(v)),
+        "isolated vertex"
+    );
+}
+
+/// Whether `p` lies on segment ab up to rounding (discretized points are
+/// computed, not exact).
+fn near_segment(a: DVec2, b: DVec2, p: DVec2) -> bool {
+    let ab = b - a;
+    let t = (p - a).dot(ab) / ab.length_squared();
+    (-1e-12..=1.0 + 1e-12).contains(&t) && (a + ab * t).distance(p) <= 1e-12 * ab.length().max(1.0)
+}
+
+/// Every face's region is `expected(centroid)`.
+#[allow(dead_code)]
+pub fn check_regions(out: &chimesh::front::PslgOutput, expected: &dyn Fn(DVec2) -> u32) {
+    let mesh = &out.out.mesh;
+    for f in mesh.faces() {
+        let c = mesh.face_vertices(f).map(|v| pos(mesh, v)).sum::<DVec2>() / 3.0;
+        assert_eq!(*mesh.data().region.get(f), expected(c), "face {f} at {c}");
+    }
+}
+
+/// No triangle above its region's max area, nor above `global`.
+#[allow(dead_code)]
+pub fn check_area_limits(out: &chimesh::front::PslgOutput, global: Option<f64>) {
+    let mesh = &out.out.mesh;
+    for f in mesh.faces() {
+        let vs: Vec<_> = mesh.face_vertices(f).map(|v| pos(mesh, v)).collect();
+        let area = geom::triangle_area(vs[0], vs[1], vs[2]);
+        let r = *mesh.data().region.get(f);
+        let own = (r > 0)
+            .then(|| out.regions[r as usize - 1].max_area)
+            .filter(|&a| a > 0.0);
+        for limit in own.into_iter().chain(global) {
+            assert!(area <= limit, "face {f} has area {area} > {limit}");
+        }
+    }
 }

@@ -185,7 +185,15 @@ fn gather(mesh: &Mesh, f: FaceId) -> Option<Patch> {
         tris.push(t);
     }
     let pts = verts.iter().map(|&v| mesh.position(v)).collect();
-    let local = Mesh::from_triangles(pts, &tris).ok()?;
+    let mut local = Mesh::from_triangles(pts, &tris).ok()?;
+    // Constraint edges stay constraints in the copy, so its flips refuse them too.
+    for e in local.edges() {
+        let (a, b) = local.edge_vertices(e);
+        let global = mesh.find_halfedge(verts[a.index()], verts[b.index()]);
+        if global.is_some_and(|h| *mesh.data().constraint.get(mesh.edge(h))) {
+            local.data_mut().constraint.set(e, true);
+        }
+    }
     Some(Patch {
         faces,
         verts,

@@ -1,0 +1,249 @@
+//! The faces of a cleaned planar graph, and from them the initial front.
+//!
+//! Every segment gives two darts (directed copies). At each point the darts
+//! leaving it are sorted by angle; the dart after u→v is the one leaving v
+//! next clockwise from v→u, so each cycle of darts has the face it bounds
+//! on its left. A cycle of positive area is the outer boundary of a
+//! bounded face; any other (negative area, or a tree such as a lone slit,
+//! all of whose darts come with their twins) is an inner boundary of the
+//! smallest positive cycle around it, or of the unbounded face.
+//!
+//! Hole points eat the face they lie in (up to segments: Triangle's
+//! "eating outward"); region points give theirs an attribute and an area
+//! limit. The front is every cycle whose face is meshed; a segment with
+//! meshed faces on both sides appears in the front twice, once per side.
+
+use glam::DVec2;
+
+use super::domain::DomainError;
+use super::pslg::{Cleaned, Pslg, Region};
+use crate::geom;
+
+pub(crate) const UNBOUNDED: usize = usize::MAX;
+
+/// The faces of the graph and which of them are meshed.
+#[derive(Clone, Debug)]
+pub(crate) struct Arrangement {
+    /// Dart 2k runs segment k forward (a→b), 2k+1 backward.
+    pub next: Vec<usize>,
+    /// Cycle index per dart.
+    pub cycle: Vec<usize>,
+    /// First dart of each cycle.
+    pub cycles: Vec<usize>,
+    /// The face per cycle: its own index for an outer (positive) cycle, the
+    /// enclosing outer cycle (or [`UNBOUNDED`]) for an inner one.
+    pub face: Vec<usize>,
+    /// Per cycle (meaningful for outer cycles): eaten by a hole point.
+    pub eaten: Vec<bool>,
+    /// Per cycle: index into the regions list + 1, 0 for none.
+    pub region: Vec<u32>,
+}
+
+impl Arrangement {
+    /// Whether the face of cycle `c` is meshed.
+    pub fn meshed(&self, c: usize) -> bool {
+        let f = self.face[c];
+        f != UNBOUNDED && !self.eaten[f]
+    }
+
+    /// The region (index + 1, 0 for none) of the face of cycle `c`.
+    pub fn region_of(&self, c: usize) -> u32 {
+        match self.face[c] {
+            UNBOUNDED => 0,
+            f => self.region[f],
+        }
+    }
+
+    pub fn dart_ends(c: &Cleaned, d: usize) -> (usize, usize) {
+        let s = c.segments[d / 2];
+        if d.is_multiple_of(2) {
+            (s.a, s.b)
+        } else {
+            (s.b, s.a)
+        }
+    }
+}
+
+/// Builds the faces of `c` and places the hole and region points of `g`
+/// (given in the same frame as `c`, as `holes` and `regions`).
+pub(crate) fn arrange(
+    g: &Pslg,
+    c: &Cleaned,
+    holes: &[DVec2],
+    regions: &[Region],
+) -> Result<Arrangement, DomainError> {
+    let next = dart_next(c);
+    let n = next.len();
+    let mut cycle = vec![usize::MAX; n];
+    let mut cycles = Vec::new();
+    for d in 0..n {
+        if cycle[d] != usize::MAX {
+            continue;
+        }
+        let id = cycles.len();
+        cycles.push(d);
+        let mut x = d;
+        while cycle[x] == usize::MAX {
+            cycle[x] = id;
+            x = next[x];
+        }
+    }
+    let polygons: Vec<Vec<DVec2>> = cycles
+        .iter()
+        .map(|&d| {
+            walk(&next, d)
+                .map(|x| c.points[Arrangement::dart_ends(c, x).0])
+                .collect()
+        })
+        .collect();
+    let outer: Vec<bool> = (0..cycles.len())
+        .map(|k| {
+            let tree = walk(&next, cycles[k]).all(|x| cycle[x ^ 1] == k);
+            !tree && geom::polygon_area(&polygons[k]) > 0.0
+        })
+        .collect();
+    let areas: Vec<f64> = polygons.iter().map(|p| geom::polygon_area(p)).collect();
+    let component = components(c);
+    let comp_of = |k: usize| component[Arrangement::dart_ends(c, cycles[k]).0];
+    // The smallest outer cycle strictly around q, skipping those of component `skip`.
+    let around = |q: DVec2, skip: usize| -> usize {
+        let mut best = UNBOUNDED;
+        for k in 0..cycles.len() {
+            if !outer[k] || comp_of(k) == skip || !geom::point_in_polygon(q, &polygons[k]) {
+                continue;
+            }
+            if best == UNBOUNDED || areas[k] < areas[best] {
+                best = k;
+            }
+        }
+        best
+    };
+    // An inner cycle's points lie on no other component's segments, so one
+    // of them decides which face holds it.
+    let face: Vec<usize> = (0..cycles.len())
+        .map(|k| {
+            if outer[k] {
+                k
+            } else {
+                around(polygons[k][0], comp_of(k))
+            }
+        })
+        .collect();
+    let mut eaten = vec![false; cycles.len()];
+    let mut region = vec![0u32; cycles.len()];
+    let on_segment = |q: DVec2| {
+        c.segments
+            .iter()
+            .any(|s| geom::point_on_segment(c.points[s.a], c.points[s.b], q))
+    };
+    for (i, &q) in holes.iter().enumerate() {
+        let f = around(q, usize::MAX);
+        if on_segment(q) {
+            return Err(DomainError::Pslg(format!(
+                "{}hole {} at ({}, {}) lies on a segment: it must be inside the area it removes",
+                g.source.hole(i),
+                i + g.base,
+                g.holes[i].x,
+                g.holes[i].y
+            )));
+        }
+        if f == UNBOUNDED {
+            return Err(DomainError::Pslg(format!(
+                "{}hole point {} at ({}, {}) lies in no region bounded by segments",
+                g.source.hole(i),
+                i + g.base,
+                g.holes[i].x,
+                g.holes[i].y
+            )));
+        }
+        eaten[f] = true;
+    }
+    for (i, r) in regions.iter().enumerate() {
+        let f = around(r.p, usize::MAX);
+        let (x, y) = (g.regions[i].p.x, g.regions[i].p.y);
+        if f == UNBOUNDED || on_segment(r.p) {
+            return Err(DomainError::Pslg(format!(
+                "{}region point {} at ({x}, {y}) lies outside the domain (in no area bounded by segments, or on one)",
+                g.source.region(i), i + g.base
+            )));
+        }
+        region[f] = i as u32 + 1;
+    }
+    Ok(Arrangement {
+        next,
+        cycle,
+        cycles,
+        face,
+        eaten,
+        region,
+    })
+}
+
+/// The darts of the cycle through `d`, in order.
+pub(crate) fn walk(next: &[usize], d: usize) -> impl Iterator<Item = usize> + '_ {
+    let mut x = Some(d);
+    std::iter::from_fn(move || {
+        let cur = x?;
+        let nx = next[cur];
+        x = (nx != d).then_some(nx);
+        Some(cur)
+    })
+}
+
+/// `next` per dart: at the head v of u→v, the dart leaving v next clockwise
+/// from v→u (face on the left).
+fn dart_next(c: &Cleaned) -> Vec<usize> {
+    let n = 2 * c.segments.len();
+    let mut out: Vec<Vec<usize>> = vec![Vec::new(); c.points.len()];
+    for d in 0..n {
+        out[Arrangement::dart_ends(c, d).0].push(d);
+    }
+    // Position of each dart in its origin's anticlockwise order.
+    let mut rank = vec![0; n];
+    for (v, darts) in out.iter_mut().enumerate() {
+        let o = c.points[v];
+        let head = |d: usize| c.points[Arrangement::dart_ends(c, d).1];
+        darts.sort_by(|&x, &y| angle_order(o, head(x), head(y)).then(x.cmp(&y)));
+        for (i, &d) in darts.iter().enumerate() {
+            rank[d] = i;
+        }
+    }
+    (0..n)
+        .map(|d| {
+            let (_, v) = Arrangement::dart_ends(c, d);
+            let around = &out[v];
+            // Next clockwise from v→u (dart d ^ 1): one step back anticlockwise.
+            around[(rank[d ^ 1] + around.len() - 1) % around.len()]
+        })
+        .collect()
+}
+
+/// Anticlockwise order round `o` of the directions to `a` and `b`, from
+/// the positive x axis (exact: the half-plane by coordinate comparison,
+/// then the orientation predicate).
+fn angle_order(o: DVec2, a: DVec2, b: DVec2) -> std::cmp::Ordering {
+    let upper = |p: DVec2| p.y > o.y || (p.y == o.y && p.x > o.x);
+    match (upper(a), upper(b)) {
+        (true, false) => std::cmp::Ordering::Less,
+        (false, true) => std::cmp::Ordering::Greater,
+        // b anticlockwise of a (positive turn) puts a first.
+        _ => 0.0f64.total_cmp(&geom::orient2d(o, a, b)),
+    }
+}
+
+/// Connected component per point (union–find over segments).
+fn components(c: &Cleaned) -> Vec<usize> {
+    let mut parent: Vec<usize> = (0..c.points.len()).collect();
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    for s in &c.segments {
+        let (a, b) = (find(&mut parent, s.a), find(&mut parent, s.b));
+        parent[a.max(b)] = a.min(b);
+    }
+    (0..c.points.len()).map(|v| find(&mut parent, v)).collect()
+}

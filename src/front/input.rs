@@ -1,0 +1,129 @@
+//! What the front starts from: points, loops of point ids (region on the
+//! left), and the segment pieces the mesh must contain as edges.
+
+use glam::DVec2;
+
+use super::arrange::{walk, Arrangement};
+use super::discretize::{parts, split_point};
+use super::pslg::Cleaned;
+
+/// One discretized piece of an input segment.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Piece {
+    pub a: u32,
+    pub b: u32,
+    pub marker: i64,
+}
+
+#[derive(Clone, Debug, Default)]
+pub(crate) struct FrontInput {
+    pub points: Vec<DVec2>,
+    /// Boundary marker per point (segment points take their segment's).
+    pub marker: Vec<i64>,
+    pub loops: Vec<Vec<u32>>,
+    /// Region (index + 1, 0: none) on the left of each loop.
+    pub loop_region: Vec<u32>,
+    pub pieces: Vec<Piece>,
+    /// χ of the domain: V − E of the front's graph plus one per outer loop,
+    /// minus one per inner loop (each meshed face is a disk with holes).
+    pub chi: i64,
+}
+
+impl FrontInput {
+    /// Closed loops numbered one after another (the outer-plus-holes domain).
+    pub(crate) fn from_loops(boundary: &[Vec<DVec2>], chi: i64) -> FrontInput {
+        let mut f = FrontInput {
+            chi,
+            ..FrontInput::default()
+        };
+        for l in boundary {
+            let first = f.points.len() as u32;
+            f.points.extend_from_slice(l);
+            let ids: Vec<u32> = (first..first + l.len() as u32).collect();
+            for i in 0..ids.len() {
+                f.pieces.push(Piece {
+                    a: ids[i],
+                    b: ids[(i + 1) % ids.len()],
+                    marker: 0,
+                });
+            }
+            f.loops.push(ids);
+            f.loop_region.push(0);
+        }
+        f.marker = vec![0; f.points.len()];
+        f
+    }
+
+    /// The front of the meshed faces of `arr`, every kept segment split into
+    /// the fewest equal parts no longer than `h(segment)`. Points are
+    /// numbered in the order the loops first reach them.
+    pub(crate) fn from_arrangement(
+        c: &Cleaned,
+        arr: &Arrangement,
+        h: &dyn Fn(usize) -> f64,
+    ) -> FrontInput {
+        let mut f = FrontInput::default();
+        let mut id_of = vec![u32::MAX; c.points.len()];
+        // Interior point ids of each segment, from a to b; None: not kept.
+        let mut inner: Vec<Option<Vec<u32>>> = vec![None; c.segments.len()];
+        let point = |f: &mut FrontInput, p: DVec2, marker: i64| {
+            f.points.push(p);
+            f.marker.push(marker);
+            f.points.len() as u32 - 1
+        };
+        for (k, &start) in arr.cycles.iter().enumerate() {
+            if !arr.meshed(k) {
+                continue;
+            }
+            let mut ids = Vec::new();
+            for d in walk(&arr.next, start) {
+                let (u, _) = Arrangement::dart_ends(c, d);
+                let s = c.segments[d / 2];
+                if id_of[u] == u32::MAX {
+                    let m = if c.marker[u] != 0 {
+                        c.marker[u]
+                    } else {
+                        s.marker
+                    };
+                    id_of[u] = point(&mut f, c.points[u], m);
+                }
+                ids.push(id_of[u]);
+                if inner[d / 2].is_none() {
+                    let (pa, pb) = (c.points[s.a], c.points[s.b]);
+                    let n = parts(pa.distance(pb), h(d / 2));
+                    let mids: Vec<u32> = (1..n)
+                        .map(|j| point(&mut f, split_point(pa, pb, j, n), s.marker))
+                        .collect();
+                    inner[d / 2] = Some(mids);
+                }
+                let mids = inner[d / 2].as_deref().unwrap_or(&[]);
+                if d.is_multiple_of(2) {
+                    ids.extend_from_slice(mids);
+                } else {
+                    ids.extend(mids.iter().rev());
+                }
+            }
+            f.chi += if arr.face[k] == k { 1 } else { -1 };
+            f.loops.push(ids);
+            f.loop_region.push(arr.region_of(k));
+        }
+        // Heads of kept segments not yet numbered (each is some loop's).
+        for (k, mids) in inner.iter().enumerate() {
+            let Some(mids) = mids else { continue };
+            let s = c.segments[k];
+            let chain: Vec<u32> = std::iter::once(id_of[s.a])
+                .chain(mids.iter().copied())
+                .chain([id_of[s.b]])
+                .collect();
+            for w in chain.windows(2) {
+                f.pieces.push(Piece {
+                    a: w[0],
+                    b: w[1],
+                    marker: s.marker,
+                });
+            }
+        }
+        f.chi += f.points.len() as i64 - f.pieces.len() as i64;
+        f
+    }
+}

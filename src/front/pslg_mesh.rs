@@ -1,0 +1,268 @@
+//! Meshing a [`Pslg`]: cleaned and arranged in the unit frame, its meshed
+//! faces become the front, the front conforms to every segment, and each
+//! triangle gets its region.
+
+use glam::DVec2;
+
+use super::arrange::arrange;
+use super::domain::DomainError;
+use super::frame::Frame;
+use super::input::FrontInput;
+use super::pslg::{Pslg, PslgWarning, Region};
+use super::{
+    bounding_box, check_size, estimate_from, mesh_front, MeshError, MeshOptions, MeshOutput,
+};
+use crate::geom;
+
+/// How to mesh a PSLG, beyond [`MeshOptions`].
+#[derive(Clone, Debug)]
+pub struct PslgOptions {
+    pub mesh: MeshOptions,
+    /// Refuse duplicates, crossings and repeats instead of repairing them.
+    pub strict: bool,
+    /// Mesh the convex hull of every vertex (Triangle's `-c`).
+    pub convex_hull: bool,
+    /// Largest triangle area anywhere (`--max-area`).
+    pub max_area: Option<f64>,
+}
+
+impl PslgOptions {
+    pub fn new(h: f64) -> PslgOptions {
+        PslgOptions {
+            mesh: MeshOptions::new(h),
+            strict: false,
+            convex_hull: false,
+            max_area: None,
+        }
+    }
+}
+
+/// The mesh of a PSLG and what was said about its input.
+#[derive(Clone, Debug)]
+pub struct PslgOutput {
+    /// The mesh; its [`crate::mesh::MeshData`] holds the constraint edges,
+    /// markers, fixed vertices and each face's region (index + 1 into
+    /// `regions`, 0 for none).
+    pub out: MeshOutput,
+    pub warnings: Vec<PslgWarning>,
+    pub regions: Vec<Region>,
+    /// The h the front was run at (the asked h, or less where an area limit needs it).
+    pub h_used: f64,
+}
+
+/// Why a PSLG could not be meshed.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum PslgError {
+    #[error(transparent)]
+    Input(#[from] DomainError),
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
+}
+
+impl PslgError {
+    /// Whether the input was refused (exit 2) rather than the mesher failing.
+    pub fn is_bad_input(&self) -> bool {
+        match self {
+            PslgError::Input(_) => true,
+            PslgError::Mesh(m) => m.is_bad_input(),
+        }
+    }
+}
+
+/// Tries at ever smaller h before an area limit is declared unmet.
+const AREA_TRIES: usize = 4;
+
+/// Meshes `g`.
+pub fn mesh_pslg(g: &Pslg, opts: &PslgOptions) -> Result<PslgOutput, PslgError> {
+    let h = opts.mesh.h;
+    if !(h.is_finite() && h > 0.0) {
+        return Err(MeshError::BadSize(h).into());
+    }
+    if let Some(a) = opts.max_area {
+        if !(a.is_finite() && a > 0.0) {
+            return Err(DomainError::BadParameter {
+                what: "maximum area",
+                value: a,
+            }
+            .into());
+        }
+    }
+    let all = g
+        .vertices
+        .iter()
+        .map(|v| v.p)
+        .chain(g.holes.iter().copied())
+        .chain(g.regions.iter().map(|r| r.p));
+    let frame = Frame::for_points(all);
+    let unit = |pts: &[DVec2]| {
+        frame.unit_loop(pts).ok_or(DomainError::CoordinateRange {
+            max: frame.unscale(1.0),
+        })
+    };
+    let points = unit(&g.vertices.iter().map(|v| v.p).collect::<Vec<_>>())?;
+    let holes = unit(&g.holes)?;
+    let region_points = unit(&g.regions.iter().map(|r| r.p).collect::<Vec<_>>())?;
+    let regions: Vec<Region> = g
+        .regions
+        .iter()
+        .zip(&region_points)
+        .map(|(r, &p)| Region {
+            p,
+            max_area: if r.max_area > 0.0 {
+                frame.scale(frame.scale(r.max_area))
+            } else {
+                0.0
+            },
+            ..*r
+        })
+        .collect();
+    let mut warnings = Vec::new();
+    let c = g.clean_with_hull(&points, opts.strict, opts.convex_hull, &mut warnings)?;
+    if c.segments.is_empty() {
+        return Err(DomainError::Pslg(format!(
+            "{}no segments: nothing bounds a domain (use --convex-hull to mesh the hull of the points)",
+            g.source.name.clone() + if g.source.name.is_empty() { "" } else { ": " }
+        ))
+        .into());
+    }
+    let arr = arrange(g, &c, &holes, &regions)?;
+    report_outside(g, &c, &arr, &mut warnings)?;
+    let global_area = opts.max_area.map(|a| frame.scale(frame.scale(a)));
+    let limit_of = |region: u32| -> Option<f64> {
+        let own = (region > 0)
+            .then(|| regions[region as usize - 1].max_area)
+            .filter(|&a| a > 0.0);
+        match (own, global_area) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    };
+    let meshed_limits = (0..arr.cycles.len())
+        .filter(|&k| arr.meshed(k))
+        .filter_map(|k| limit_of(arr.region_of(k)));
+    let area_h = meshed_limits.fold(f64::INFINITY, |m, a| m.min(h_for_area(a)));
+    let mut hu = frame.scale(h).min(area_h);
+    for _ in 0..AREA_TRIES {
+        let input = FrontInput::from_arrangement(&c, &arr, &|_| hu);
+        let unit_opts = MeshOptions {
+            h: hu,
+            ..opts.mesh.clone()
+        };
+        let estimate = estimate_input(&input, hu);
+        check_size(
+            frame,
+            bounding_box(input.points.iter().copied()),
+            frame.unscale(hu),
+            &unit_opts,
+            estimate,
+        )?;
+        let out = mesh_front(&input, &unit_opts, estimate.triangles as usize, &mut |_| {})
+            .map_err(|e| e.unscaled(frame))?;
+        if let Some(worst) = over_area(&out, &limit_of) {
+            if worst > 1.0 {
+                hu *= 0.9 / worst.sqrt();
+                continue;
+            }
+        }
+        let mut regions = regions.clone();
+        for (r, orig) in regions.iter_mut().zip(&g.regions) {
+            r.p = orig.p;
+            r.max_area = orig.max_area;
+        }
+        return Ok(PslgOutput {
+            out: super::unscale_output(out, frame),
+            warnings,
+            regions,
+            h_used: frame.unscale(hu),
+        });
+    }
+    Err(MeshError::Internal(format!(
+        "the area limits were still exceeded after {AREA_TRIES} tries at smaller h"
+    ))
+    .into())
+}
+
+/// The h at which near-equilateral triangles (edges up to about 1.2 h,
+/// as the front makes them) stay below area `a`.
+fn h_for_area(a: f64) -> f64 {
+    (4.0 * a / 3f64.sqrt()).sqrt() / 1.2
+}
+
+/// The largest ratio area / limit over the triangles with a limit, if > 0.
+fn over_area(out: &MeshOutput, limit_of: &dyn Fn(u32) -> Option<f64>) -> Option<f64> {
+    let mesh = &out.mesh;
+    let mut worst: Option<f64> = None;
+    for f in mesh.faces() {
+        let Some(limit) = limit_of(*mesh.data().region.get(f)) else {
+            continue;
+        };
+        let [a, b, c] = super::quality::triangle_corners(mesh, f);
+        let r = geom::triangle_area(a, b, c) / limit;
+        worst = Some(worst.map_or(r, |w: f64| w.max(r)));
+    }
+    worst
+}
+
+/// [`super::JobEstimate`] of a front in the unit frame.
+fn estimate_input(input: &FrontInput, hu: f64) -> super::JobEstimate {
+    let area: f64 = input
+        .loops
+        .iter()
+        .map(|l| {
+            geom::polygon_area(
+                &l.iter()
+                    .map(|&v| input.points[v as usize])
+                    .collect::<Vec<_>>(),
+            )
+        })
+        .sum();
+    let lengths = input
+        .pieces
+        .iter()
+        .map(|p| input.points[p.a as usize].distance(input.points[p.b as usize]));
+    estimate_from(
+        area,
+        lengths,
+        bounding_box(input.points.iter().copied()),
+        hu,
+    )
+}
+
+/// Says which segments and vertices were left out (outside every meshed
+/// face); refuses vertices inside the domain on no segment, which the
+/// front cannot take yet.
+fn report_outside(
+    g: &Pslg,
+    c: &super::pslg::Cleaned,
+    arr: &super::arrange::Arrangement,
+    warnings: &mut Vec<PslgWarning>,
+) -> Result<(), DomainError> {
+    let outside: Vec<usize> = (0..c.segments.len())
+        .filter(|&k| !arr.meshed(arr.cycle[2 * k]) && !arr.meshed(arr.cycle[2 * k + 1]))
+        .filter(|&k| c.segments[k].input != super::pslg::HULL)
+        .map(|k| c.segments[k].input)
+        .collect();
+    if let Some(&first) = outside.iter().min() {
+        warnings.push(PslgWarning::OutsideSegments {
+            at: g.source.segment(first),
+            first: first + g.base,
+            count: outside.len(),
+        });
+    }
+    let mut on_segment = vec![false; c.points.len()];
+    for s in &c.segments {
+        on_segment[s.a] = true;
+        on_segment[s.b] = true;
+    }
+    let loose: Vec<usize> = (0..c.points.len()).filter(|&v| !on_segment[v]).collect();
+    if let Some(&v) = loose.first() {
+        let i = c.origin[v];
+        return Err(DomainError::Pslg(format!(
+            "{}vertex {} is on no segment: interior points are not supported yet",
+            g.source.vertex(i),
+            g.number(i)
+        )));
+    }
+    Ok(())
+}

@@ -1,0 +1,130 @@
+//! Planar straight-line graphs: internal segments, slits, junctions, holes
+//! eaten up to segments, islands, several parts, regions. Every mesh is
+//! checked by `mesh_support::check_pslg_mesh`.
+
+mod mesh_support;
+
+use chimesh::front::{mesh_pslg, Pslg, PslgOptions, PslgSegment, PslgVertex, Region};
+use glam::DVec2;
+
+fn graph(points: &[(f64, f64)], segs: &[(usize, usize)]) -> Pslg {
+    Pslg {
+        vertices: points
+            .iter()
+            .map(|&(x, y)| PslgVertex {
+                p: DVec2::new(x, y),
+                attributes: vec![],
+                marker: 0,
+            })
+            .collect(),
+        segments: segs
+            .iter()
+            .map(|&(a, b)| PslgSegment { a, b, marker: 0 })
+            .collect(),
+        ..Pslg::default()
+    }
+}
+
+const SQUARE: [(f64, f64); 4] = [(0., 0.), (1., 0.), (1., 1.), (0., 1.)];
+const SQUARE_SEGS: [(usize, usize); 4] = [(0, 1), (1, 2), (2, 3), (3, 0)];
+
+fn square_with(extra_pts: &[(f64, f64)], extra: &[(usize, usize)]) -> Pslg {
+    let mut pts = SQUARE.to_vec();
+    pts.extend_from_slice(extra_pts);
+    let mut segs = SQUARE_SEGS.to_vec();
+    segs.extend_from_slice(extra);
+    graph(&pts, &segs)
+}
+
+fn opts(h: f64) -> PslgOptions {
+    let mut o = PslgOptions::new(h);
+    o.mesh.audit = true;
+    o
+}
+
+#[test]
+fn a_chord_splits_the_square_into_two_regions() {
+    let g = square_with(&[(0.5, 0.), (0.5, 1.)], &[(4, 5)]);
+    for h in [0.3, 0.1, 0.05] {
+        let out = mesh_pslg(&g, &opts(h)).unwrap_or_else(|e| panic!("h {h}: {e}"));
+        mesh_support::check_pslg_mesh(&g, &out, 1.0, 1);
+    }
+}
+
+#[test]
+fn a_slit_from_the_boundary_and_a_free_crack() {
+    // A slit from the bottom edge's midpoint up to the centre, and a free
+    // crack near the top: both sides of each are meshed.
+    let g = square_with(
+        &[(0.5, 0.), (0.5, 0.5), (0.2, 0.8), (0.7, 0.75)],
+        &[(4, 5), (6, 7)],
+    );
+    for h in [0.2, 0.1, 0.04] {
+        let out = mesh_pslg(&g, &opts(h)).unwrap_or_else(|e| panic!("h {h}: {e}"));
+        mesh_support::check_pslg_mesh(&g, &out, 1.0, 1);
+    }
+}
+
+#[test]
+fn a_t_junction_and_a_star_of_eight() {
+    let t = square_with(
+        &[(0.5, 0.), (0.5, 0.6), (0., 0.6), (1., 0.6)],
+        &[(4, 5), (6, 5), (5, 7)],
+    );
+    let out = mesh_pslg(&t, &opts(0.08)).unwrap();
+    mesh_support::check_pslg_mesh(&t, &out, 1.0, 1);
+    let mut pts = vec![(0.5, 0.5)];
+    let mut segs = Vec::new();
+    for k in 0..8 {
+        let a = k as f64 * std::f64::consts::TAU / 8.0;
+        pts.push((0.5 + 0.3 * a.cos(), 0.5 + 0.3 * a.sin()));
+        segs.push((4, 5 + k));
+    }
+    let star = square_with(&pts, &segs);
+    for h in [0.1, 0.04] {
+        let out = mesh_pslg(&star, &opts(h)).unwrap_or_else(|e| panic!("h {h}: {e}"));
+        mesh_support::check_pslg_mesh(&star, &out, 1.0, 1);
+    }
+}
+
+#[test]
+fn an_island_in_a_hole_and_two_parts() {
+    // Square, hole [0.2, 0.8]², island [0.4, 0.6]² inside the hole, and a
+    // second part [2, 3] × [0, 1].
+    let ring = |lo: f64, hi: f64| vec![(lo, lo), (hi, lo), (hi, hi), (lo, hi)];
+    let mut pts = SQUARE.to_vec();
+    pts.extend(ring(0.2, 0.8));
+    pts.extend(ring(0.4, 0.6));
+    pts.extend([(2., 0.), (3., 0.), (3., 1.), (2., 1.)]);
+    let mut segs = Vec::new();
+    for r in 0..4 {
+        for i in 0..4 {
+            segs.push((4 * r + i, 4 * r + (i + 1) % 4));
+        }
+    }
+    let mut g = graph(&pts, &segs);
+    g.holes.push(DVec2::new(0.3, 0.3));
+    let out = mesh_pslg(&g, &opts(0.05)).unwrap();
+    let area = 1.0 - 0.36 + 0.04 + 1.0;
+    // Components: the ring (χ 0), the island (1), the second square (1).
+    mesh_support::check_pslg_mesh(&g, &out, area, 2);
+}
+
+#[test]
+fn regions_carry_attributes_and_area_limits() {
+    let mut g = square_with(&[(0.5, 0.), (0.5, 1.)], &[(4, 5)]);
+    g.regions.push(Region {
+        p: DVec2::new(0.25, 0.5),
+        attribute: 7.0,
+        max_area: 0.001,
+    });
+    g.regions.push(Region {
+        p: DVec2::new(0.75, 0.5),
+        attribute: -2.5,
+        max_area: 0.0,
+    });
+    let out = mesh_pslg(&g, &opts(0.2)).unwrap();
+    mesh_support::check_pslg_mesh(&g, &out, 1.0, 1);
+    mesh_support::check_regions(&out, &|p: DVec2| if p.x < 0.5 { 1 } else { 2 });
+    mesh_support::check_area_limits(&out, None);
+}
