@@ -68,9 +68,17 @@ fn bad_input_exit_codes() {
     let o = chimesh(&["mesh", "square", "-o", "out.stl"]);
     assert_eq!(o.status.code(), Some(2));
     let bowtie = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/front/bowtie.poly");
-    let o = chimesh(&["mesh", bowtie]);
+    // A crossing is split with a warning (Triangle's way); --strict refuses it.
+    let o = chimesh(&["mesh", bowtie, "--strict"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("intersect"));
+    assert!(
+        stderr(&o).contains("segment 1 and segment 3 cross"),
+        "{}",
+        stderr(&o)
+    );
+    let o = chimesh(&["mesh", bowtie]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stderr(&o).contains("warning: ") && stderr(&o).contains("cross at"));
 }
 
 #[test]

@@ -128,3 +128,90 @@ fn regions_carry_attributes_and_area_limits() {
     mesh_support::check_regions(&out, &|p: DVec2| if p.x < 0.5 { 1 } else { 2 });
     mesh_support::check_area_limits(&out, None);
 }
+
+fn fixture(name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fixtures/front")
+        .join(name)
+}
+
+/// Each fixture of a PSLG feature meshes, conforms, and keeps its area,
+/// χ and (where it has regions) attributes and area limits.
+#[test]
+fn pslg_fixtures_mesh_and_conform() {
+    for (name, hull, area, chi, warnings) in [
+        ("slit.poly", false, 1.0, 1, 0),
+        ("tjunction.poly", false, 1.0, 1, 0),
+        ("star8.poly", false, 1.0, 1, 0),
+        ("island.poly", false, 9.0 - 4.0 + 1.0, 1, 0),
+        ("two_parts.poly", false, 1.0 + 0.5, 2, 0),
+        ("regions.poly", false, 2.0, 1, 0),
+        ("companion.poly", false, 12.0, 0, 0),
+        ("duplicates.poly", false, 1.0, 1, 1),
+        ("crossing.poly", false, 1.0, 1, 1),
+        ("points.node", true, 5.125, 1, 0),
+        ("open.poly", true, 4.0, 1, 0),
+    ] {
+        let (g, kind) = Pslg::read(&fixture(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let mut o = opts(0.05);
+        o.convex_hull = hull;
+        assert_eq!(
+            kind == chimesh::front::PslgKind::PointSet,
+            name.ends_with(".node")
+        );
+        let out = mesh_pslg(&g, &o).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(out.warnings.len(), warnings, "{name}: {:?}", out.warnings);
+        mesh_support::check_pslg_mesh(&g, &out, area, chi);
+        mesh_support::check_area_limits(&out, None);
+        // Every input vertex is a mesh vertex (interior points included).
+        for v in &g.vertices {
+            assert!(
+                out.out.mesh.positions().iter().any(|p| p.truncate() == v.p),
+                "{name}: vertex {} missing",
+                v.p
+            );
+        }
+        // No fixture has an input angle below 45°: the 30° guarantee holds;
+        // the seams along internal segments cost some mean quality.
+        let q = &out.out.quality;
+        assert!(q.min_angle >= 30.0, "{name}: min angle {}", q.min_angle);
+        assert!(q.mean_q >= 0.96, "{name}: mean q {}", q.mean_q);
+    }
+    let (g, _) = Pslg::read(&fixture("regions.poly")).unwrap();
+    let out = mesh_pslg(&g, &opts(0.1)).unwrap();
+    mesh_support::check_regions(&out, &|p: DVec2| if p.x < 1.0 { 1 } else { 2 });
+}
+
+#[test]
+fn max_area_bounds_every_triangle() {
+    let g = square_with(&[], &[]);
+    let mut o = opts(0.3);
+    o.max_area = Some(0.002);
+    let out = mesh_pslg(&g, &o).unwrap();
+    mesh_support::check_pslg_mesh(&g, &out, 1.0, 1);
+    mesh_support::check_area_limits(&out, Some(0.002));
+}
+
+#[test]
+fn bad_graphs_are_errors_naming_the_line() {
+    let parse = |t: &str| {
+        Pslg::parse_poly_with(t, "t.poly", &|| {
+            Err(chimesh::front::DomainError::Pslg("no .node".into()))
+        })
+    };
+    let run = |t: &str| {
+        mesh_pslg(&parse(t).unwrap(), &opts(0.1))
+            .unwrap_err()
+            .to_string()
+    };
+    let sq = "4 2 0 0\n0 0 0\n1 1 0\n2 1 1\n3 0 1\n4 0\n0 0 1\n1 1 2\n2 2 3\n3 3 0\n";
+    let hole_outside = format!("{sq}1\n0 5 5\n");
+    assert!(run(&hole_outside).contains("t.poly:12: hole point 0 at (5, 5) lies in no region"));
+    let region_outside = format!("{sq}0\n1\n0 -1 0.5 3 0\n");
+    assert!(run(&region_outside).contains("t.poly:13: region point 0 at (-1, 0.5) lies outside"));
+    let missing = "3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n1 0\n0 0 3\n";
+    assert!(parse(missing)
+        .unwrap_err()
+        .to_string()
+        .contains("t.poly:6: segment 0 names vertex 3"));
+}

@@ -13,7 +13,10 @@ use super::{CliError, MemoryBudget, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// A built-in domain (square, lshape, annulus, key) or a Triangle .poly file.
+    /// A built-in domain (square, lshape, annulus, key), a Triangle .poly
+    /// file (any planar straight-line graph: segments, holes, regions; 0
+    /// vertices: they are read from the .node file of the same name) or a
+    /// .node file (a point set: its convex hull is meshed).
     #[arg(default_value = "square")]
     pub domain: String,
     /// Target edge length.
@@ -22,7 +25,8 @@ pub struct Args {
     /// Laplacian smoothing passes (never inverting, never lowering a star's worst angle).
     #[arg(long, default_value_t = 0)]
     pub smooth: u32,
-    /// Output files; the format follows the extension (.ply, .obj, .svg).
+    /// Output files; the format follows the extension (.ply, .obj, .svg, or
+    /// Triangle's .ele (with its .node), .node, .poly, .edge, .neigh).
     #[arg(short = 'o', long = "output")]
     pub outputs: Vec<PathBuf>,
     /// Vertex and face ids in SVG output (small meshes only).
@@ -53,6 +57,24 @@ pub struct Args {
     /// 4G. A job whose estimate exceeds it is refused before it starts.
     #[arg(long, value_name = "BYTES|auto", default_value = "auto", value_parser = super::parse_memory_budget)]
     pub max_memory: MemoryBudget,
+    /// Refuse duplicate vertices, crossing or overlapping segments instead
+    /// of merging or splitting them with a warning.
+    #[arg(long)]
+    pub strict: bool,
+    /// Mesh the convex hull of the input, its segments kept inside (Triangle's -c).
+    #[arg(long)]
+    pub convex_hull: bool,
+    /// Largest triangle area anywhere (regions of a .poly may ask for less).
+    #[arg(long, value_name = "A")]
+    pub max_area: Option<f64>,
+}
+
+/// Whether the domain argument names a file rather than a built-in domain.
+fn is_file(spec: &str) -> bool {
+    Domain::builtin(spec, 1.0).is_err()
+        && (spec.ends_with(".poly")
+            || spec.ends_with(".node")
+            || std::path::Path::new(spec).exists())
 }
 
 /// Progress bars only for runs this large, and only on a terminal.
@@ -66,11 +88,19 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
             code: 2,
         });
     }
+    let budget = args.max_memory.resolve();
+    let wants_pslg = is_file(&args.domain)
+        || args.strict
+        || args.convex_hull
+        || args.max_area.is_some()
+        || formats.iter().any(|f| matches!(f, Output::Triangle(_)));
+    if wants_pslg {
+        return run_pslg(&args, &formats, budget.as_ref().map(|b| b.0));
+    }
     let domain = Domain::from_spec(&args.domain, args.h).map_err(|e| CliError::Message {
         message: e.to_string(),
         code: 2,
     })?;
-    let budget = args.max_memory.resolve();
     let opts = MeshOptions {
         memory_budget: budget.as_ref().map(|b| b.0),
         smooth: args.smooth,
@@ -159,6 +189,83 @@ fn mesh_with_progress(domain: &Domain, opts: &MeshOptions) -> Result<MeshOutput,
 enum Output {
     Mesh(Format),
     Svg,
+    /// One of Triangle's files, by extension.
+    Triangle(&'static str),
+}
+
+const TRIANGLE_EXTENSIONS: [&str; 5] = ["node", "ele", "poly", "edge", "neigh"];
+
+/// A planar straight-line graph (a file, or a built-in domain as one)
+/// through `front::mesh_pslg`: warnings on stderr, Triangle outputs.
+fn run_pslg(args: &Args, formats: &[Output], budget: Option<u64>) -> Result<ExitCode, CliError> {
+    let bad = |message: String| CliError::Message { message, code: 2 };
+    let (pslg, kind) = if is_file(&args.domain) {
+        front::Pslg::read(std::path::Path::new(&args.domain)).map_err(|e| bad(e.to_string()))?
+    } else {
+        let d = Domain::from_spec(&args.domain, args.h).map_err(|e| bad(e.to_string()))?;
+        (front::Pslg::from_domain(&d), front::PslgKind::Poly)
+    };
+    let mut opts = front::PslgOptions::new(args.h);
+    opts.mesh = MeshOptions {
+        memory_budget: budget,
+        smooth: args.smooth,
+        audit: args.audit,
+        record_steps: args.steps.is_some() || args.frames.is_some(),
+        cleanup: !(args.no_cleanup || args.frames.is_some()),
+        ..MeshOptions::new(args.h)
+    };
+    opts.strict = args.strict;
+    opts.convex_hull = args.convex_hull || kind == front::PslgKind::PointSet;
+    opts.max_area = args.max_area;
+    let res = front::mesh_pslg(&pslg, &opts).map_err(|e| CliError::Message {
+        message: e.to_string(),
+        code: if e.is_bad_input() { 2 } else { 1 },
+    })?;
+    for w in &res.warnings {
+        super::output::warn(w);
+    }
+    if let Some(path) = &args.steps {
+        io::write_atomic(path, &steps_jsonl(&res.out))?;
+    }
+    write_outputs(args, &res.out, formats)?;
+    let files = front::TriangleFiles::new(&res, pslg.base);
+    for (path, format) in args.outputs.iter().zip(formats) {
+        if let Output::Triangle(ext) = format {
+            write_triangle(path, ext, &files)?;
+        }
+    }
+    if let Some(dir) = &args.frames {
+        write_frames(dir, &res.out, args.every)?;
+    }
+    let text = if args.json {
+        summary_json(args, &res.out)
+    } else {
+        summary_text(args, &res.out)
+    };
+    let mut stdout = Stdout::lock();
+    stdout.write_str(&text)?;
+    stdout.finish()?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `out.ele` brings its `out.node` (Triangle writes both); the others are one file.
+fn write_triangle(
+    path: &std::path::Path,
+    ext: &str,
+    files: &front::TriangleFiles,
+) -> Result<(), CliError> {
+    let text = match ext {
+        "ele" => {
+            io::write_atomic(&path.with_extension("node"), files.node().as_bytes())?;
+            files.ele()
+        }
+        "node" => files.node(),
+        "poly" => files.poly(),
+        "edge" => files.edge(),
+        _ => files.neigh(),
+    };
+    io::write_atomic(path, text.as_bytes())?;
+    Ok(())
 }
 
 /// Every output's format, checked before any work is done.
@@ -170,11 +277,15 @@ fn output_formats(outputs: &[PathBuf]) -> Result<Vec<Output>, CliError> {
             if is_svg {
                 return Ok(Output::Svg);
             }
+            let ext = p.extension().and_then(|e| e.to_str()).unwrap_or("");
+            if let Some(t) = TRIANGLE_EXTENSIONS.iter().find(|t| ext.eq_ignore_ascii_case(t)) {
+                return Ok(Output::Triangle(t));
+            }
             Format::from_path(p)
                 .map(Output::Mesh)
                 .ok_or_else(|| CliError::Message {
                     message: format!(
-                        "{}: cannot tell the output format: use a .ply, .obj or .svg name",
+                        "{}: cannot tell the output format: use a .ply, .obj, .svg, .ele, .node, .poly, .edge or .neigh name",
                         p.display()
                     ),
                     code: 2,
@@ -200,6 +311,8 @@ fn write_outputs(args: &Args, out: &MeshOutput, formats: &[Output]) -> Result<()
                 };
                 io::write_atomic(path, render::planar_svg(&out.mesh, &style).as_bytes())?;
             }
+            // Written by the caller, which has the PSLG's regions and numbering.
+            Output::Triangle(_) => {}
         }
     }
     Ok(())

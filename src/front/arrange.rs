@@ -37,12 +37,18 @@ pub(crate) struct Arrangement {
     pub eaten: Vec<bool>,
     /// Per cycle: index into the regions list + 1, 0 for none.
     pub region: Vec<u32>,
+    /// Points on no segment, each with the face it lies in.
+    pub loose: Vec<(usize, usize)>,
 }
 
 impl Arrangement {
     /// Whether the face of cycle `c` is meshed.
     pub fn meshed(&self, c: usize) -> bool {
-        let f = self.face[c];
+        self.face_meshed(self.face[c])
+    }
+
+    /// Whether face `f` (an outer cycle's index, or [`UNBOUNDED`]) is meshed.
+    pub fn face_meshed(&self, f: usize) -> bool {
         f != UNBOUNDED && !self.eaten[f]
     }
 
@@ -169,7 +175,17 @@ pub(crate) fn arrange(
         }
         region[f] = i as u32 + 1;
     }
+    let mut on_segment = vec![false; c.points.len()];
+    for s in &c.segments {
+        on_segment[s.a] = true;
+        on_segment[s.b] = true;
+    }
+    let loose = (0..c.points.len())
+        .filter(|&v| !on_segment[v])
+        .map(|v| (v, around(c.points[v], usize::MAX)))
+        .collect();
     Ok(Arrangement {
+        loose,
         next,
         cycle,
         cycles,

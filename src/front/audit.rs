@@ -118,7 +118,8 @@ impl Auditor {
                 front.alive
             ));
         }
-        Ok(chi)
+        // Every interior point not reached yet is an inner boundary.
+        Ok(chi - front.n_free as i64)
     }
 
     pub(crate) fn final_check(&self, mesh: &Mesh) -> Result<(), MeshError> {

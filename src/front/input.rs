@@ -24,6 +24,8 @@ pub(crate) struct FrontInput {
     /// Region (index + 1, 0: none) on the left of each loop.
     pub loop_region: Vec<u32>,
     pub pieces: Vec<Piece>,
+    /// Points on no loop (interior points), which become mesh vertices.
+    pub interior: Vec<u32>,
     /// χ of the domain: V − E of the front's graph plus one per outer loop,
     /// minus one per inner loop (each meshed face is a disk with holes).
     pub chi: i64,
@@ -125,5 +127,15 @@ impl FrontInput {
         }
         f.chi += f.points.len() as i64 - f.pieces.len() as i64;
         f
+    }
+
+    /// Adds interior points; each is a vertex and an inner boundary of its
+    /// own, so χ is unchanged (+1 vertex, −1 boundary).
+    pub(crate) fn add_interior(&mut self, points: &[(DVec2, i64)]) {
+        for &(p, marker) in points {
+            self.interior.push(self.points.len() as u32);
+            self.points.push(p);
+            self.marker.push(marker);
+        }
     }
 }

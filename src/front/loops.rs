@@ -45,11 +45,16 @@ pub(crate) struct Front {
     /// Per initial edge: the front edge running the other way along the
     /// same segment (a constraint with the domain on both sides), or NONE.
     pub twin: Vec<u32>,
+    /// Interior points (input vertices on no segment) no triangle has
+    /// reached yet, by vertex id: each is a component of the front of its
+    /// own, a degenerate inner boundary (χ −1 in the audit).
+    pub free: Grid,
+    pub n_free: usize,
 }
 
 impl Front {
     /// An empty front; `unit` (about h) scales the length histogram.
-    pub(crate) fn new(grid: Grid, unit: f64) -> Front {
+    pub(crate) fn new(grid: Grid, free: Grid, unit: f64) -> Front {
         Front {
             edges: Vec::new(),
             loop_len: Vec::new(),
@@ -59,6 +64,8 @@ impl Front {
             alive: 0,
             untouched: 0,
             twin: Vec::new(),
+            free,
+            n_free: 0,
         }
     }
 

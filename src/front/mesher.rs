@@ -171,7 +171,8 @@ impl<'o> Mesher<'o> {
             (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
             |(lo, hi), &p| (lo.min(p), hi.max(p)),
         );
-        let mut front = Front::new(Grid::new(lo, hi, grid_cell(opts.h)), opts.h);
+        let free = Grid::new(lo, hi, grid_cell(opts.h));
+        let mut front = Front::new(Grid::new(lo, hi, grid_cell(opts.h)), free, opts.h);
         // About 1.5 front edges are made per triangle (advance-two makes three for two).
         // Hints, as `Mesh::reserve`: skipped when they cannot be had.
         let _ = front.pts.try_reserve(estimate / 2 + 16);
@@ -190,6 +191,10 @@ impl<'o> Mesher<'o> {
             front.add_loop(l);
         }
         front.pair_twins();
+        for &v in &input.interior {
+            front.free.insert(v, input.points[v as usize]);
+        }
+        front.n_free = input.interior.len();
         let auditor = opts.audit.then(|| Auditor::new(chi_domain));
         let mut m = Mesher {
             mesh,
@@ -519,12 +524,17 @@ impl<'o> Mesher<'o> {
         let (rv, re) = (0.6 * s, 0.35 * s);
         let reach = DVec2::splat(rv.max(re) + self.front.reach());
         let f = &self.front;
-        !f.grid.any_in_box(p - reach, p + reach, |i| {
-            let o = f.origin(i);
-            let q = f.pos(o);
-            (!skip.contains(&o) && q.distance_squared(p) < rv * rv)
-                || segment_distance_sq(p, q, f.pos(f.dest(i))) < re * re
-        })
+        let near_free = f.n_free > 0
+            && f.free.any_in_box(p - reach, p + reach, |v| {
+                f.pos(v).distance_squared(p) < rv * rv
+            });
+        !near_free
+            && !f.grid.any_in_box(p - reach, p + reach, |i| {
+                let o = f.origin(i);
+                let q = f.pos(o);
+                (!skip.contains(&o) && q.distance_squared(p) < rv * rv)
+                    || segment_distance_sq(p, q, f.pos(f.dest(i))) < re * re
+            })
     }
 
     /// Existing front vertices near `ideal`, best triangle quality first.
@@ -551,12 +561,26 @@ impl<'o> Mesher<'o> {
                 }
             }
         });
+        // Interior points in reach, marked by an `out` of NONE.
+        if f.n_free > 0 {
+            f.free.for_each_in_box(ideal - reach, ideal + reach, |v| {
+                let q = f.pos(v);
+                if q.distance_squared(ideal) <= radius * radius && geom::orient2d(pa, pb, q) > 0.0 {
+                    cands.push((geom::triangle_quality(pa, pb, q), v, NONE));
+                }
+            });
+        }
         self.cands
             .sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
         let cands = std::mem::take(&mut self.cands);
         let mut found = None;
-        for &(_, _, out) in &cands {
-            if let Some(k) = self.try_apex(e, out, acc)? {
+        for &(_, v, out) in &cands {
+            let step = if out == NONE {
+                self.try_free(e, v, acc)?
+            } else {
+                self.try_apex(e, out, acc)?
+            };
+            if let Some(k) = step {
                 found = Some(k);
                 break;
             }
@@ -655,6 +679,32 @@ impl<'o> Mesher<'o> {
         self.apply_point(e, p).map(Some)
     }
 
+    /// Triangle (a, b, v) on edge `e` to the interior point `v`, which then
+    /// joins the front: a merge of the loop with the point's own boundary.
+    fn try_free(&mut self, e: u32, v: u32, acc: Accept) -> Result<Option<StepKind>, MeshError> {
+        let f = &self.front;
+        let (a, b) = (f.origin(e), f.dest(e));
+        let tri = Tri {
+            v: [a, b, v],
+            p: [f.pos(a), f.pos(b), f.pos(v)],
+            corner: [
+                Some(self.corner_of(e)),
+                Some(Corner {
+                    inc: e,
+                    out: f.next(e),
+                }),
+                None,
+            ],
+        };
+        if !self.valid(&tri, acc) {
+            return Ok(None);
+        }
+        self.front.free.remove(v);
+        self.front.n_free -= 1;
+        self.attach(e, v)?;
+        Ok(Some(StepKind::Merge))
+    }
+
     /// The exact admissibility test: anticlockwise with positive area, each
     /// existing corner inside its front corner, no new side meeting a front
     /// edge other than at a shared vertex, no front vertex inside.
@@ -724,10 +774,28 @@ impl<'o> Mesher<'o> {
                     && geom::orient2d(p1, p2, px) > 0.0
                     && geom::orient2d(p2, p0, px) > 0.0)
         });
-        if blocked {
+        if blocked || self.covers_free_point(t, tlo, thi) {
             return refused(&r.blocked);
         }
         true
+    }
+
+    /// Whether an interior point not yet reached (other than the
+    /// triangle's own corners) lies in the closed triangle: the front would
+    /// pass over it.
+    fn covers_free_point(&self, t: &Tri, lo: DVec2, hi: DVec2) -> bool {
+        let f = &self.front;
+        if f.n_free == 0 {
+            return false;
+        }
+        let [p0, p1, p2] = t.p;
+        f.free.any_in_box(lo, hi, |v| {
+            let q = f.pos(v);
+            !t.v.contains(&v)
+                && geom::orient2d(p0, p1, q) >= 0.0
+                && geom::orient2d(p1, p2, q) >= 0.0
+                && geom::orient2d(p2, p0, q) >= 0.0
+        })
     }
 
     /// Shape and leftover-front-angle criteria (see [`Accept`]).
@@ -883,6 +951,15 @@ impl<'o> Mesher<'o> {
     }
 
     fn apply_point(&mut self, e: u32, p: DVec2) -> Result<StepKind, MeshError> {
+        let v = self.mesh.add_vertex(DVec3::new(p.x, p.y, 0.0)).index() as u32;
+        self.front.pts.push(p);
+        self.attach(e, v)?;
+        Ok(StepKind::AdvanceOne)
+    }
+
+    /// Triangle (a, b, v) on front edge `e` = a→b, `v` a vertex on no front
+    /// edge (new, or an interior point): the front goes a→v→b instead.
+    fn attach(&mut self, e: u32, v: u32) -> Result<(), MeshError> {
         let f = &self.front;
         let (pe, ne) = (f.prev(e), f.next(e));
         let (a, b) = (f.origin(e), f.dest(e));
@@ -891,8 +968,6 @@ impl<'o> Mesher<'o> {
             self.gap_hint(Corner { inc: e, out: ne }),
             None,
         ];
-        let v = self.mesh.add_vertex(DVec3::new(p.x, p.y, 0.0)).index() as u32;
-        self.front.pts.push(p);
         let (he_vb, he_av) = self.add_triangle([a, b, v], hints, [Some(e), None, None])?;
         let lp = self.front.e(e).lp;
         let fr = &mut self.front;
@@ -905,7 +980,7 @@ impl<'o> Mesher<'o> {
         fr.loop_len[lp as usize] += 1;
         self.pending.push(av);
         self.pending.push(vb);
-        Ok(StepKind::AdvanceOne)
+        Ok(())
     }
 
     pub(crate) fn finish_audit(&self) -> Result<(), MeshError> {

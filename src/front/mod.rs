@@ -23,19 +23,23 @@ mod mesher;
 mod poly;
 mod pslg;
 mod pslg_mesh;
+mod pslg_read;
 mod quality;
 mod queue;
 mod smooth;
 mod step;
+mod triangle_out;
 
 pub use cleanup::{clean_thin_triangles, CleanupCounts, THIN_DEGREES};
 pub use discretize::{discretize, parts};
 pub use domain::{Domain, DomainError, SegmentRef};
 pub use pslg::{Pslg, PslgSegment, PslgSource, PslgVertex, PslgWarning, Region};
 pub use pslg_mesh::{mesh_pslg, PslgError, PslgOptions, PslgOutput};
+pub use pslg_read::PslgKind;
 pub use quality::QualityReport;
 pub use smooth::smooth;
 pub use step::{StepCounts, StepKind, StepRecord};
+pub use triangle_out::TriangleFiles;
 
 use crate::geom;
 use crate::mesh::{FaceId, Mesh, VertexId};

@@ -17,14 +17,14 @@ use glam::DVec2;
 use super::domain::{check_and_classify, normalise, unit_loops, Domain, DomainError, SegmentRef};
 use crate::geom;
 
-struct Lines<'a> {
+pub(super) struct Lines<'a> {
     source: &'a str,
     iter: Box<dyn Iterator<Item = (usize, Vec<&'a str>)> + 'a>,
     last_line: usize,
 }
 
 impl<'a> Lines<'a> {
-    fn new(text: &'a str, source: &'a str) -> Self {
+    pub(super) fn new(text: &'a str, source: &'a str) -> Self {
         let iter = text.lines().enumerate().filter_map(|(i, l)| {
             let l = l.split('#').next().unwrap_or("");
             let toks: Vec<&str> = l.split_whitespace().collect();
@@ -37,7 +37,7 @@ impl<'a> Lines<'a> {
         }
     }
 
-    fn err(&self, line: usize, message: impl Into<String>) -> DomainError {
+    pub(super) fn err(&self, line: usize, message: impl Into<String>) -> DomainError {
         DomainError::Parse {
             source_name: self.source.to_string(),
             line,
@@ -46,7 +46,11 @@ impl<'a> Lines<'a> {
     }
 
     /// The next non-empty line, which must have at least `min` tokens.
-    fn next(&mut self, what: &str, min: usize) -> Result<(usize, Vec<&'a str>), DomainError> {
+    pub(super) fn next(
+        &mut self,
+        what: &str,
+        min: usize,
+    ) -> Result<(usize, Vec<&'a str>), DomainError> {
         match self.iter.next() {
             Some((line, toks)) => {
                 self.last_line = line;
@@ -68,7 +72,7 @@ impl<'a> Lines<'a> {
         }
     }
 
-    fn int(&self, line: usize, tok: &str, what: &str) -> Result<usize, DomainError> {
+    pub(super) fn int(&self, line: usize, tok: &str, what: &str) -> Result<usize, DomainError> {
         tok.parse::<usize>().map_err(|_| {
             self.err(
                 line,
@@ -77,7 +81,7 @@ impl<'a> Lines<'a> {
         })
     }
 
-    fn float(&self, line: usize, tok: &str, what: &str) -> Result<f64, DomainError> {
+    pub(super) fn float(&self, line: usize, tok: &str, what: &str) -> Result<f64, DomainError> {
         let v = tok
             .parse::<f64>()
             .map_err(|_| self.err(line, format!("expected {what} (a number), found `{tok}`")))?;

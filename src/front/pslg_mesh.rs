@@ -128,6 +128,12 @@ pub fn mesh_pslg(g: &Pslg, opts: &PslgOptions) -> Result<PslgOutput, PslgError> 
     }
     let arr = arrange(g, &c, &holes, &regions)?;
     report_outside(g, &c, &arr, &mut warnings)?;
+    let interior: Vec<(DVec2, i64)> = arr
+        .loose
+        .iter()
+        .filter(|&&(_, f)| arr.face_meshed(f))
+        .map(|&(v, _)| (c.points[v], c.marker[v]))
+        .collect();
     let global_area = opts.max_area.map(|a| frame.scale(frame.scale(a)));
     let limit_of = |region: u32| -> Option<f64> {
         let own = (region > 0)
@@ -144,7 +150,8 @@ pub fn mesh_pslg(g: &Pslg, opts: &PslgOptions) -> Result<PslgOutput, PslgError> 
     let area_h = meshed_limits.fold(f64::INFINITY, |m, a| m.min(h_for_area(a)));
     let mut hu = frame.scale(h).min(area_h);
     for _ in 0..AREA_TRIES {
-        let input = FrontInput::from_arrangement(&c, &arr, &|_| hu);
+        let mut input = FrontInput::from_arrangement(&c, &arr, &|_| hu);
+        input.add_interior(&interior);
         let unit_opts = MeshOptions {
             h: hu,
             ..opts.mesh.clone()
@@ -230,8 +237,7 @@ fn estimate_input(input: &FrontInput, hu: f64) -> super::JobEstimate {
 }
 
 /// Says which segments and vertices were left out (outside every meshed
-/// face); refuses vertices inside the domain on no segment, which the
-/// front cannot take yet.
+/// face); refuses a graph that bounds nothing.
 fn report_outside(
     g: &Pslg,
     c: &super::pslg::Cleaned,
@@ -250,18 +256,27 @@ fn report_outside(
             count: outside.len(),
         });
     }
-    let mut on_segment = vec![false; c.points.len()];
-    for s in &c.segments {
-        on_segment[s.a] = true;
-        on_segment[s.b] = true;
+    let outside: Vec<usize> = arr
+        .loose
+        .iter()
+        .filter(|&&(_, f)| !arr.face_meshed(f))
+        .map(|&(v, _)| c.origin[v])
+        .collect();
+    if let Some(&first) = outside.first() {
+        warnings.push(PslgWarning::OutsideVertices {
+            at: g.source.vertex(first),
+            first: g.number(first),
+            count: outside.len(),
+        });
     }
-    let loose: Vec<usize> = (0..c.points.len()).filter(|&v| !on_segment[v]).collect();
-    if let Some(&v) = loose.first() {
-        let i = c.origin[v];
+    if !(0..arr.cycles.len()).any(|k| arr.meshed(k)) {
         return Err(DomainError::Pslg(format!(
-            "{}vertex {} is on no segment: interior points are not supported yet",
-            g.source.vertex(i),
-            g.number(i)
+            "{}the segments bound no area to mesh (an open outer boundary needs --convex-hull)",
+            if g.source.name.is_empty() {
+                String::new()
+            } else {
+                g.source.name.clone() + ": "
+            }
         )));
     }
     Ok(())
