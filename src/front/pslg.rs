@@ -303,8 +303,9 @@ impl Pslg {
             add_hull(&mut c);
         }
         for _ in 0..CROSSING_ROUNDS {
-            if !self.split_round(&mut c, strict, warnings)? {
-                self.drop_repeats(&mut c, strict, warnings)?;
+            let split = self.split_round(&mut c, strict, warnings)?;
+            self.drop_repeats(&mut c, strict, warnings)?;
+            if !split {
                 return Ok(c);
             }
         }
@@ -393,11 +394,18 @@ impl Pslg {
         strict: bool,
         warnings: &mut Vec<PslgWarning>,
     ) -> Result<bool, DomainError> {
-        let cuts = find_cuts(c);
+        let mut cuts = find_cuts(c);
         if cuts.is_empty() {
             return Ok(false);
         }
+        // Splits at existing points first: overlapping segments become
+        // repeats and are dropped before any crossing point is computed,
+        // which would otherwise be rounded differently on each copy.
+        if cuts.iter().any(|c| matches!(c.2, Cut::Through(_))) {
+            cuts.retain(|c| matches!(c.2, Cut::Through(_)));
+        }
         let mut at: Vec<Vec<usize>> = vec![Vec::new(); c.segments.len()];
+        let first_new = c.points.len();
         for cut in &cuts {
             let (si, sj) = (c.segments[cut.0].input, c.segments[cut.1].input);
             match cut.2 {
@@ -433,10 +441,12 @@ impl Pslg {
                             ),
                         ));
                     }
-                    let v = c.points.len();
-                    c.points.push(p);
-                    c.origin.push(NO_VERTEX);
-                    c.marker.push(0);
+                    let v = snap(c, p, first_new).unwrap_or_else(|| {
+                        c.points.push(p);
+                        c.origin.push(NO_VERTEX);
+                        c.marker.push(0);
+                        c.points.len() - 1
+                    });
                     if warnings.len() < 64 {
                         warnings.push(PslgWarning::Crossing {
                             at: self.source.segment(si.max(sj)),
@@ -520,6 +530,17 @@ impl Pslg {
         });
         Ok(())
     }
+}
+
+/// Crossing points this close (in the unit frame, where coordinates are
+/// below 2) are one point: three segments through one point give three
+/// pairwise crossings that differ only by rounding.
+const SNAP: f64 = 1e-12;
+
+/// A crossing point of this round (from index `first_new`) within
+/// [`SNAP`] of `p`, to be reused.
+fn snap(c: &Cleaned, p: DVec2, first_new: usize) -> Option<usize> {
+    (first_new..c.points.len()).find(|&v| c.points[v].distance(p) <= SNAP)
 }
 
 /// How two segments meet badly.

@@ -1,0 +1,159 @@
+//! `chimesh mesh` on planar straight-line graphs: Triangle's output files,
+//! warnings, --strict, --convex-hull, and errors naming the line.
+
+mod common;
+use common::{chimesh, chimesh_ok, stderr};
+
+fn fx(name: &str) -> String {
+    format!("{}/fixtures/front/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Non-comment lines of a Triangle file, split into fields.
+fn rows(path: &std::path::Path) -> Vec<Vec<String>> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .map(|l| {
+            l.split('#')
+                .next()
+                .unwrap_or("")
+                .split_whitespace()
+                .map(String::from)
+                .collect::<Vec<_>>()
+        })
+        .filter(|r| !r.is_empty())
+        .collect()
+}
+
+#[test]
+fn triangle_files_describe_the_mesh() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = |ext: &str| dir.path().join(format!("m.{ext}"));
+    let args: Vec<String> = ["mesh", &fx("regions.poly"), "--h", "0.2", "--json"]
+        .iter()
+        .map(|s| s.to_string())
+        .chain(
+            ["ele", "poly", "edge", "neigh"]
+                .iter()
+                .flat_map(|e| ["-o".to_string(), out(e).display().to_string()]),
+        )
+        .collect();
+    let o = chimesh_ok(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    let summary: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let (nt, nv) = (
+        summary["quality"]["triangles"].as_u64().unwrap(),
+        summary["quality"]["vertices"].as_u64().unwrap(),
+    );
+    let node = rows(&out("node"));
+    assert_eq!(
+        node[0],
+        ["{nv}", "2", "0", "1"].map(|s| s.replace("{nv}", &nv.to_string()))
+    );
+    assert_eq!(node.len() as u64, nv + 1);
+    // regions.poly numbers from 0; every triangle carries its region's attribute.
+    assert_eq!(node[1][0], "0");
+    let ele = rows(&out("ele"));
+    assert_eq!(ele[0], [nt.to_string(), "3".into(), "1".into()]);
+    assert_eq!(ele.len() as u64, nt + 1);
+    for r in &ele[1..] {
+        let x: f64 = r[1..4]
+            .iter()
+            .map(|i| {
+                node[1 + i.parse::<usize>().unwrap()][1]
+                    .parse::<f64>()
+                    .unwrap()
+            })
+            .sum::<f64>()
+            / 3.0;
+        assert_eq!(r[4], if x < 1.0 { "1" } else { "2" }, "triangle {r:?}");
+    }
+    // Every neighbour is a triangle or −1, and neighbourhood is symmetric.
+    let neigh = rows(&out("neigh"));
+    assert_eq!(neigh.len() as u64, nt + 1);
+    for r in &neigh[1..] {
+        for n in &r[1..] {
+            if n != "-1" {
+                let back = &neigh[1 + n.parse::<usize>().unwrap()];
+                assert!(back[1..].contains(&r[0]), "{r:?} / {back:?}");
+            }
+        }
+    }
+    // The .poly lists the subdivided segments: 7 of length 1, each in k
+    // equal parts, k ≥ 12 as the left region's area limit asks (h ≤ 0.09).
+    let poly = rows(&out("poly"));
+    assert_eq!(poly[0], ["0", "2", "0", "1"]);
+    let n_seg: usize = poly[1][0].parse().unwrap();
+    assert!(n_seg % 7 == 0 && n_seg >= 7 * 12, "{n_seg} segments");
+    let edges = rows(&out("edge"));
+    let edge_set: std::collections::BTreeSet<(String, String)> = edges[1..]
+        .iter()
+        .map(|r| (r[1].clone(), r[2].clone()))
+        .collect();
+    for r in &poly[2..2 + n_seg] {
+        assert!(
+            edge_set.contains(&(r[1].clone(), r[2].clone())),
+            "segment {r:?} is no edge"
+        );
+    }
+    // Euler: E = V + F − 1 for a disk.
+    assert_eq!(edges.len() as u64 - 1, nv + nt - 1);
+}
+
+#[test]
+fn warnings_strict_and_hull() {
+    let o = chimesh_ok(&["mesh", &fx("duplicates.poly"), "--h", "0.2"]);
+    assert!(
+        stderr(&o).contains("duplicates.poly:8: vertex 4 duplicates vertex 2 at (1, 1): merged"),
+        "{}",
+        stderr(&o)
+    );
+    let o = chimesh(&["mesh", &fx("duplicates.poly"), "--h", "0.2", "--strict"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("vertex 4 duplicates vertex 2"));
+    let o = chimesh(&["mesh", &fx("crossing.poly"), "--h", "0.2", "--strict"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("segment 4 and segment 5 cross"),
+        "{}",
+        stderr(&o)
+    );
+    let o = chimesh(&["mesh", &fx("open.poly"), "--h", "0.2"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("needs --convex-hull"), "{}", stderr(&o));
+    let o = chimesh_ok(&[
+        "mesh",
+        &fx("open.poly"),
+        "--h",
+        "0.2",
+        "--convex-hull",
+        "--json",
+    ]);
+    let summary: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!((summary["quality"]["area"].as_f64().unwrap() - 4.0).abs() < 1e-9);
+}
+
+#[test]
+fn bad_graphs_exit_2_naming_the_line() {
+    let dir = tempfile::tempdir().unwrap();
+    for (text, needle) in [
+        (
+            "3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n1 0\n0 0 7\n",
+            "g.poly:6: segment 0 names vertex 7",
+        ),
+        (
+            "3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n3 0\n0 0 1\n1 1 2\n2 2 0\n1\n0 3 3\n",
+            "g.poly:10: hole point 0 at (3, 3) lies in no region",
+        ),
+        (
+            "3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n3 0\n0 0 1\n1 1 2\n2 2 0\n0\n1\n0 3 3 1 0\n",
+            "g.poly:11: region point 0 at (3, 3) lies outside",
+        ),
+        ("0 2 0 0\n0 0\n", "cannot read"),
+    ] {
+        let path = dir.path().join("g.poly");
+        std::fs::write(&path, text).unwrap();
+        let o = chimesh(&["mesh", path.to_str().unwrap(), "--h", "0.2"]);
+        assert_eq!(o.status.code(), Some(2), "{text}");
+        assert!(stderr(&o).contains(needle), "{text}: {}", stderr(&o));
+    }
+}
