@@ -18,7 +18,10 @@ fn vertex(x: f64, y: f64) -> PslgVertex {
 }
 
 /// The unit square plus `segs` (grid coordinates in 1..16, /16) and `points`.
-fn graph(segs: &[((u8, u8), (u8, u8))], points: &[(u8, u8)]) -> Pslg {
+/// A grid point, coordinates in sixteenths.
+type Cell = (u8, u8);
+
+fn graph(segs: &[(Cell, Cell)], points: &[Cell]) -> Pslg {
     let mut g = Pslg::default();
     for (x, y) in [(0., 0.), (1., 0.), (1., 1.), (0., 1.)] {
         g.vertices.push(vertex(x, y));
