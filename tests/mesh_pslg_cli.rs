@@ -83,7 +83,10 @@ fn triangle_files_describe_the_mesh() {
     let poly = rows(&out("poly"));
     assert_eq!(poly[0], ["0", "2", "0", "1"]);
     let n_seg: usize = poly[1][0].parse().unwrap();
-    assert!(n_seg % 7 == 0 && n_seg >= 7 * 12, "{n_seg} segments");
+    assert!(
+        n_seg.is_multiple_of(7) && n_seg >= 7 * 12,
+        "{n_seg} segments"
+    );
     let edges = rows(&out("edge"));
     let edge_set: std::collections::BTreeSet<(String, String)> = edges[1..]
         .iter()
