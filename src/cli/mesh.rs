@@ -95,7 +95,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         || args.max_area.is_some()
         || formats.iter().any(|f| matches!(f, Output::Triangle(_)));
     if wants_pslg {
-        return run_pslg(&args, &formats, budget.as_ref().map(|b| b.0));
+        return run_pslg(&args, &formats, budget.as_ref());
     }
     let domain = Domain::from_spec(&args.domain, args.h).map_err(|e| CliError::Message {
         message: e.to_string(),
@@ -197,7 +197,11 @@ const TRIANGLE_EXTENSIONS: [&str; 5] = ["node", "ele", "poly", "edge", "neigh"];
 
 /// A planar straight-line graph (a file, or a built-in domain as one)
 /// through `front::mesh_pslg`: warnings on stderr, Triangle outputs.
-fn run_pslg(args: &Args, formats: &[Output], budget: Option<u64>) -> Result<ExitCode, CliError> {
+fn run_pslg(
+    args: &Args,
+    formats: &[Output],
+    budget: Option<&(u64, String)>,
+) -> Result<ExitCode, CliError> {
     let bad = |message: String| CliError::Message { message, code: 2 };
     let (pslg, kind) = if is_file(&args.domain) {
         front::Pslg::read(std::path::Path::new(&args.domain)).map_err(|e| bad(e.to_string()))?
@@ -207,7 +211,7 @@ fn run_pslg(args: &Args, formats: &[Output], budget: Option<u64>) -> Result<Exit
     };
     let mut opts = front::PslgOptions::new(args.h);
     opts.mesh = MeshOptions {
-        memory_budget: budget,
+        memory_budget: budget.map(|b| b.0),
         smooth: args.smooth,
         audit: args.audit,
         record_steps: args.steps.is_some() || args.frames.is_some(),
@@ -217,9 +221,22 @@ fn run_pslg(args: &Args, formats: &[Output], budget: Option<u64>) -> Result<Exit
     opts.strict = args.strict;
     opts.convex_hull = args.convex_hull || kind == front::PslgKind::PointSet;
     opts.max_area = args.max_area;
-    let res = front::mesh_pslg(&pslg, &opts).map_err(|e| CliError::Message {
-        message: e.to_string(),
-        code: if e.is_bad_input() { 2 } else { 1 },
+    let res = front::mesh_pslg(&pslg, &opts).map_err(|e| match (&e, budget) {
+        (
+            front::PslgError::Mesh(front::MeshError::OverMemory {
+                triangles, needed, ..
+            }),
+            Some((bytes, source)),
+        ) => bad(super::over_memory(
+            &format!("h = {} ({triangles:.3e} triangles)", front::num(args.h)),
+            *needed,
+            *bytes,
+            source,
+        )),
+        _ => CliError::Message {
+            message: e.to_string(),
+            code: if e.is_bad_input() { 2 } else { 1 },
+        },
     })?;
     for w in &res.warnings {
         super::output::warn(w);

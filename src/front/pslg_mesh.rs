@@ -150,13 +150,17 @@ pub fn mesh_pslg(g: &Pslg, opts: &PslgOptions) -> Result<PslgOutput, PslgError> 
     let area_h = meshed_limits.fold(f64::INFINITY, |m, a| m.min(h_for_area(a)));
     let mut hu = frame.scale(h).min(area_h);
     for _ in 0..AREA_TRIES {
-        let mut input = FrontInput::from_arrangement(&c, &arr, &|_| hu);
-        input.add_interior(&interior);
         let unit_opts = MeshOptions {
             h: hu,
             ..opts.mesh.clone()
         };
-        let estimate = estimate_input(&input, hu);
+        // Sized from the graph before any segment is divided: an absurd h
+        // must be refused, not allocated.
+        let estimate = estimate_graph(&c, &arr, hu);
+        let bbox = bounding_box(c.points.iter().copied());
+        check_size(frame, bbox, frame.unscale(hu), &unit_opts, estimate)?;
+        let mut input = FrontInput::from_arrangement(&c, &arr, &|_| hu);
+        input.add_interior(&interior);
         check_size(
             frame,
             bounding_box(input.points.iter().copied()),
@@ -209,6 +213,32 @@ fn over_area(out: &MeshOutput, limit_of: &dyn Fn(u32) -> Option<f64>) -> Option<
         worst = Some(worst.map_or(r, |w: f64| w.max(r)));
     }
     worst
+}
+
+/// [`super::JobEstimate`] of the meshed faces of `arr` at unit size `hu`.
+fn estimate_graph(
+    c: &super::pslg::Cleaned,
+    arr: &super::arrange::Arrangement,
+    hu: f64,
+) -> super::JobEstimate {
+    let area: f64 = (0..arr.cycles.len())
+        .filter(|&k| arr.meshed(k))
+        .map(|k| {
+            let pts: Vec<DVec2> = super::arrange::walk(&arr.next, arr.cycles[k])
+                .map(|d| c.points[super::arrange::Arrangement::dart_ends(c, d).0])
+                .collect();
+            geom::polygon_area(&pts)
+        })
+        .sum();
+    let lengths = (0..c.segments.len())
+        .filter(|&k| arr.meshed(arr.cycle[2 * k]) || arr.meshed(arr.cycle[2 * k + 1]))
+        .map(|k| c.points[c.segments[k].a].distance(c.points[c.segments[k].b]));
+    estimate_from(
+        area.max(0.0),
+        lengths,
+        bounding_box(c.points.iter().copied()),
+        hu,
+    )
 }
 
 /// [`super::JobEstimate`] of a front in the unit frame.
