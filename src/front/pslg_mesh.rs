@@ -161,13 +161,6 @@ pub fn mesh_pslg(g: &Pslg, opts: &PslgOptions) -> Result<PslgOutput, PslgError> 
         check_size(frame, bbox, frame.unscale(hu), &unit_opts, estimate)?;
         let mut input = FrontInput::from_arrangement(&c, &arr, &|_| hu);
         input.add_interior(&interior);
-        check_size(
-            frame,
-            bounding_box(input.points.iter().copied()),
-            frame.unscale(hu),
-            &unit_opts,
-            estimate,
-        )?;
         let out = mesh_front(&input, &unit_opts, estimate.triangles as usize, &mut |_| {})
             .map_err(|e| e.unscaled(frame))?;
         if let Some(worst) = over_area(&out, &limit_of) {
@@ -237,31 +230,6 @@ fn estimate_graph(
         area.max(0.0),
         lengths,
         bounding_box(c.points.iter().copied()),
-        hu,
-    )
-}
-
-/// [`super::JobEstimate`] of a front in the unit frame.
-fn estimate_input(input: &FrontInput, hu: f64) -> super::JobEstimate {
-    let area: f64 = input
-        .loops
-        .iter()
-        .map(|l| {
-            geom::polygon_area(
-                &l.iter()
-                    .map(|&v| input.points[v as usize])
-                    .collect::<Vec<_>>(),
-            )
-        })
-        .sum();
-    let lengths = input
-        .pieces
-        .iter()
-        .map(|p| input.points[p.a as usize].distance(input.points[p.b as usize]));
-    estimate_from(
-        area,
-        lengths,
-        bounding_box(input.points.iter().copied()),
         hu,
     )
 }
