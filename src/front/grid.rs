@@ -78,6 +78,7 @@ impl Grid {
         4.0 * cells.min(MAX_CELLS)
     }
 
+    #[inline]
     pub(crate) fn insert(&mut self, item: u32, p: DVec2) {
         let i = item as usize;
         if self.nodes.len() <= i {

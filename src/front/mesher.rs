@@ -171,7 +171,13 @@ impl<'o> Mesher<'o> {
             (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
             |(lo, hi), &p| (lo.min(p), hi.max(p)),
         );
-        let free = Grid::new(lo, hi, grid_cell(opts.h));
+        // Without interior points one cell will do (no grid of cells to clear).
+        let free_cell = if input.interior.is_empty() {
+            (hi - lo).max_element().max(grid_cell(opts.h))
+        } else {
+            grid_cell(opts.h)
+        };
+        let free = Grid::new(lo, hi, free_cell);
         let mut front = Front::new(Grid::new(lo, hi, grid_cell(opts.h)), free, opts.h);
         // About 1.5 front edges are made per triangle (advance-two makes three for two).
         // Hints, as `Mesh::reserve`: skipped when they cannot be had.
@@ -723,18 +729,18 @@ impl<'o> Mesher<'o> {
             let Some(c) = t.corner[i] else { continue };
             let (from_v, to_v) = (f.dest(c.out), f.origin(c.inc));
             let sector = geom::Sector::new(t.p[i], f.pos(from_v), f.pos(to_v));
-            // Both front edges the same way: a slit's tip, a full turn,
-            // holding everything but the slit's own ray.
-            let full = sector.is_empty();
+            if sector.is_empty() {
+                // Both front edges the same way: a slit's tip (rare; kept
+                // out of the common path, which stays as it was).
+                if !fits_full_turn(t, i, f.pos(from_v), [from_v, to_v]) {
+                    return refused(&r.outside_corner);
+                }
+                continue;
+            }
             for j in [(i + 1) % 3, (i + 2) % 3] {
                 // A side along the corner's own front edge is on its boundary ray.
                 let on_ray = t.v[j] == from_v || t.v[j] == to_v;
-                let inside = if full {
-                    !geom::same_direction(t.p[i], f.pos(from_v), t.p[j])
-                } else {
-                    sector.contains(t.p[j])
-                };
-                if !on_ray && !inside {
+                if !on_ray && !sector.contains(t.p[j]) {
                     return refused(&r.outside_corner);
                 }
             }
@@ -774,7 +780,7 @@ impl<'o> Mesher<'o> {
                     && geom::orient2d(p1, p2, px) > 0.0
                     && geom::orient2d(p2, p0, px) > 0.0)
         });
-        if blocked || self.covers_free_point(t, tlo, thi) {
+        if blocked || (f.n_free > 0 && self.covers_free_point(t, tlo, thi)) {
             return refused(&r.blocked);
         }
         true
@@ -997,6 +1003,16 @@ impl<'o> Mesher<'o> {
 /// (measured at 0.7h–4h).
 pub(crate) fn grid_cell(h: f64) -> f64 {
     2.0 * h
+}
+
+/// Whether the other corners of `t` fit the full-turn corner at corner `i`
+/// (a slit's tip, both front edges towards `ray`): anywhere but on the
+/// slit's own ray, the slit's vertices `ends` excepted.
+#[cold]
+fn fits_full_turn(t: &Tri, i: usize, ray: DVec2, ends: [u32; 2]) -> bool {
+    [(i + 1) % 3, (i + 2) % 3]
+        .into_iter()
+        .all(|j| ends.contains(&t.v[j]) || !geom::same_direction(t.p[i], ray, t.p[j]))
 }
 
 /// The front angle at `v` from `from` to `to` as [`geom::sweep_pseudo`],
