@@ -4,25 +4,11 @@
 
 mod mesh_support;
 
-use chimesh::front::{mesh_pslg, Pslg, PslgOptions, PslgSegment, PslgVertex, Region};
+use chimesh::front::{mesh_pslg, Pslg, PslgOptions, Region};
 use glam::DVec2;
 
 fn graph(points: &[(f64, f64)], segs: &[(usize, usize)]) -> Pslg {
-    Pslg {
-        vertices: points
-            .iter()
-            .map(|&(x, y)| PslgVertex {
-                p: DVec2::new(x, y),
-                attributes: vec![],
-                marker: 0,
-            })
-            .collect(),
-        segments: segs
-            .iter()
-            .map(|&(a, b)| PslgSegment { a, b, marker: 0 })
-            .collect(),
-        ..Pslg::default()
-    }
+    Pslg::from_parts(points, segs)
 }
 
 const SQUARE: [(f64, f64); 4] = [(0., 0.), (1., 0.), (1., 1.), (0., 1.)];

@@ -665,10 +665,19 @@ impl<'o> Mesher<'o> {
 
     /// Triangle (a, b, P) on edge `e` with a new vertex at `p`.
     fn try_point(&mut self, e: u32, p: DVec2, acc: Accept) -> Result<Option<StepKind>, MeshError> {
+        if !self.valid(&self.cornerless(e, NONE, p), acc) {
+            return Ok(None);
+        }
+        self.apply_point(e, p).map(Some)
+    }
+
+    /// The triangle on front edge `e` = a→b whose apex `v` at `p` has no
+    /// front corner (a new point, v = NONE, or an interior point).
+    fn cornerless(&self, e: u32, v: u32, p: DVec2) -> Tri {
         let f = &self.front;
         let (a, b) = (f.origin(e), f.dest(e));
-        let tri = Tri {
-            v: [a, b, NONE],
+        Tri {
+            v: [a, b, v],
             p: [f.pos(a), f.pos(b), p],
             corner: [
                 Some(self.corner_of(e)),
@@ -678,31 +687,13 @@ impl<'o> Mesher<'o> {
                 }),
                 None,
             ],
-        };
-        if !self.valid(&tri, acc) {
-            return Ok(None);
         }
-        self.apply_point(e, p).map(Some)
     }
 
     /// Triangle (a, b, v) on edge `e` to the interior point `v`, which then
     /// joins the front: a merge of the loop with the point's own boundary.
     fn try_free(&mut self, e: u32, v: u32, acc: Accept) -> Result<Option<StepKind>, MeshError> {
-        let f = &self.front;
-        let (a, b) = (f.origin(e), f.dest(e));
-        let tri = Tri {
-            v: [a, b, v],
-            p: [f.pos(a), f.pos(b), f.pos(v)],
-            corner: [
-                Some(self.corner_of(e)),
-                Some(Corner {
-                    inc: e,
-                    out: f.next(e),
-                }),
-                None,
-            ],
-        };
-        if !self.valid(&tri, acc) {
+        if !self.valid(&self.cornerless(e, v, self.front.pos(v)), acc) {
             return Ok(None);
         }
         self.front.free.remove(v);

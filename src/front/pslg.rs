@@ -163,6 +163,26 @@ impl Pslg {
         g
     }
 
+    /// A graph of unmarked vertices at `points` and unmarked segments
+    /// between them (0-based), for graphs built in code.
+    pub fn from_parts(points: &[(f64, f64)], segments: &[(usize, usize)]) -> Pslg {
+        Pslg {
+            vertices: points
+                .iter()
+                .map(|&(x, y)| PslgVertex {
+                    p: DVec2::new(x, y),
+                    attributes: vec![],
+                    marker: 0,
+                })
+                .collect(),
+            segments: segments
+                .iter()
+                .map(|&(a, b)| PslgSegment { a, b, marker: 0 })
+                .collect(),
+            ..Pslg::default()
+        }
+    }
+
     /// Vertex number `i` as written in the file.
     pub fn number(&self, i: usize) -> usize {
         i + self.base
@@ -629,21 +649,7 @@ mod tests {
     use super::*;
 
     fn graph(points: &[(f64, f64)], segs: &[(usize, usize)]) -> Pslg {
-        Pslg {
-            vertices: points
-                .iter()
-                .map(|&(x, y)| PslgVertex {
-                    p: DVec2::new(x, y),
-                    attributes: vec![],
-                    marker: 0,
-                })
-                .collect(),
-            segments: segs
-                .iter()
-                .map(|&(a, b)| PslgSegment { a, b, marker: 0 })
-                .collect(),
-            ..Pslg::default()
-        }
+        Pslg::from_parts(points, segs)
     }
 
     fn clean(g: &Pslg, strict: bool) -> Result<(Cleaned, Vec<PslgWarning>), DomainError> {
