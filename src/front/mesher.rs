@@ -9,6 +9,7 @@ use glam::{DVec2, DVec3};
 
 use super::audit::Auditor;
 use super::grid::Grid;
+use super::input::FrontInput;
 use super::loops::{Front, NONE};
 use super::queue::EdgeQueue;
 use super::step::{StepCounts, StepKind, StepRecord};
@@ -144,17 +145,40 @@ pub(crate) struct Mesher<'o> {
 }
 
 impl<'o> Mesher<'o> {
+    #[cfg(test)]
     pub(crate) fn new(
         boundary: &[Vec<DVec2>],
         opts: &'o MeshOptions,
         chi_domain: i64,
         estimate: usize,
     ) -> Mesher<'o> {
-        let (lo, hi) = boundary.iter().flatten().fold(
+        Mesher::from_input(
+            &FrontInput::from_loops(boundary, chi_domain),
+            opts,
+            estimate,
+        )
+    }
+
+    /// A mesher whose front is `input`'s loops; `input.chi` is what the
+    /// Euler audit holds the run to.
+    pub(crate) fn from_input(
+        input: &FrontInput,
+        opts: &'o MeshOptions,
+        estimate: usize,
+    ) -> Mesher<'o> {
+        let chi_domain = input.chi;
+        let (lo, hi) = input.points.iter().fold(
             (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
             |(lo, hi), &p| (lo.min(p), hi.max(p)),
         );
-        let mut front = Front::new(Grid::new(lo, hi, grid_cell(opts.h)), opts.h);
+        // Without interior points one cell will do (no grid of cells to clear).
+        let free_cell = if input.interior.is_empty() {
+            (hi - lo).max_element().max(grid_cell(opts.h))
+        } else {
+            grid_cell(opts.h)
+        };
+        let free = Grid::new(lo, hi, free_cell);
+        let mut front = Front::new(Grid::new(lo, hi, grid_cell(opts.h)), free, opts.h);
         // About 1.5 front edges are made per triangle (advance-two makes three for two).
         // Hints, as `Mesh::reserve`: skipped when they cannot be had.
         let _ = front.pts.try_reserve(estimate / 2 + 16);
@@ -162,18 +186,21 @@ impl<'o> Mesher<'o> {
         front.grid.reserve(3 * estimate / 2 + 16);
         let mut mesh = Mesh::new();
         // Near-equilateral triangles: V ≈ F/2, E ≈ 3F/2; 5% slack.
-        let n_boundary: usize = boundary.iter().map(Vec::len).sum();
+        let n_boundary = input.points.len();
         let faces = estimate + estimate / 20;
         mesh.reserve(faces / 2 + n_boundary, 3 * faces / 2 + n_boundary, faces);
-        for l in boundary {
-            let first = mesh.n_vertices() as u32;
-            for &p in l {
-                mesh.add_vertex(p.extend(0.0));
-                front.pts.push(p);
-            }
-            let ids: Vec<u32> = (first..first + l.len() as u32).collect();
-            front.add_loop(&ids);
+        for &p in &input.points {
+            mesh.add_vertex(p.extend(0.0));
+            front.pts.push(p);
         }
+        for l in &input.loops {
+            front.add_loop(l);
+        }
+        front.pair_twins();
+        for &v in &input.interior {
+            front.free.insert(v, input.points[v as usize]);
+        }
+        front.n_free = input.interior.len();
         let auditor = opts.audit.then(|| Auditor::new(chi_domain));
         let mut m = Mesher {
             mesh,
@@ -389,8 +416,7 @@ impl<'o> Mesher<'o> {
         let (z, a, b, c) = (f.origin(pe), f.origin(e), f.dest(e), f.dest(ne));
         let (pz, pa, pb, pc) = (f.pos(z), f.pos(a), f.pos(b), f.pos(c));
         // Pseudo-angles (monotone in the angle, no atan2) pick the case.
-        let ang_a = geom::sweep_pseudo(pa, pb, pz);
-        let ang_b = geom::sweep_pseudo(pb, pc, pa);
+        let (ang_a, ang_b) = (corner_pseudo(pa, pb, pz), corner_pseudo(pb, pc, pa));
         let (close_max, two_max) = self.case_pseudo;
         let fails = f.e(e).fails;
         let acc = Accept::for_fails(fails);
@@ -504,12 +530,17 @@ impl<'o> Mesher<'o> {
         let (rv, re) = (0.6 * s, 0.35 * s);
         let reach = DVec2::splat(rv.max(re) + self.front.reach());
         let f = &self.front;
-        !f.grid.any_in_box(p - reach, p + reach, |i| {
-            let o = f.origin(i);
-            let q = f.pos(o);
-            (!skip.contains(&o) && q.distance_squared(p) < rv * rv)
-                || segment_distance_sq(p, q, f.pos(f.dest(i))) < re * re
-        })
+        let near_free = f.n_free > 0
+            && f.free.any_in_box(p - reach, p + reach, |v| {
+                f.pos(v).distance_squared(p) < rv * rv
+            });
+        !near_free
+            && !f.grid.any_in_box(p - reach, p + reach, |i| {
+                let o = f.origin(i);
+                let q = f.pos(o);
+                (!skip.contains(&o) && q.distance_squared(p) < rv * rv)
+                    || segment_distance_sq(p, q, f.pos(f.dest(i))) < re * re
+            })
     }
 
     /// Existing front vertices near `ideal`, best triangle quality first.
@@ -536,12 +567,26 @@ impl<'o> Mesher<'o> {
                 }
             }
         });
+        // Interior points in reach, marked by an `out` of NONE.
+        if f.n_free > 0 {
+            f.free.for_each_in_box(ideal - reach, ideal + reach, |v| {
+                let q = f.pos(v);
+                if q.distance_squared(ideal) <= radius * radius && geom::orient2d(pa, pb, q) > 0.0 {
+                    cands.push((geom::triangle_quality(pa, pb, q), v, NONE));
+                }
+            });
+        }
         self.cands
             .sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
         let cands = std::mem::take(&mut self.cands);
         let mut found = None;
-        for &(_, _, out) in &cands {
-            if let Some(k) = self.try_apex(e, out, acc)? {
+        for &(_, v, out) in &cands {
+            let step = if out == NONE {
+                self.try_free(e, v, acc)?
+            } else {
+                self.try_apex(e, out, acc)?
+            };
+            if let Some(k) = step {
                 found = Some(k);
                 break;
             }
@@ -620,10 +665,19 @@ impl<'o> Mesher<'o> {
 
     /// Triangle (a, b, P) on edge `e` with a new vertex at `p`.
     fn try_point(&mut self, e: u32, p: DVec2, acc: Accept) -> Result<Option<StepKind>, MeshError> {
+        if !self.valid(&self.cornerless(e, NONE, p), acc) {
+            return Ok(None);
+        }
+        self.apply_point(e, p).map(Some)
+    }
+
+    /// The triangle on front edge `e` = a→b whose apex `v` at `p` has no
+    /// front corner (a new point, v = NONE, or an interior point).
+    fn cornerless(&self, e: u32, v: u32, p: DVec2) -> Tri {
         let f = &self.front;
         let (a, b) = (f.origin(e), f.dest(e));
-        let tri = Tri {
-            v: [a, b, NONE],
+        Tri {
+            v: [a, b, v],
             p: [f.pos(a), f.pos(b), p],
             corner: [
                 Some(self.corner_of(e)),
@@ -633,11 +687,19 @@ impl<'o> Mesher<'o> {
                 }),
                 None,
             ],
-        };
-        if !self.valid(&tri, acc) {
+        }
+    }
+
+    /// Triangle (a, b, v) on edge `e` to the interior point `v`, which then
+    /// joins the front: a merge of the loop with the point's own boundary.
+    fn try_free(&mut self, e: u32, v: u32, acc: Accept) -> Result<Option<StepKind>, MeshError> {
+        if !self.valid(&self.cornerless(e, v, self.front.pos(v)), acc) {
             return Ok(None);
         }
-        self.apply_point(e, p).map(Some)
+        self.front.free.remove(v);
+        self.front.n_free -= 1;
+        self.attach(e, v)?;
+        Ok(Some(StepKind::Merge))
     }
 
     /// The exact admissibility test: anticlockwise with positive area, each
@@ -659,7 +721,12 @@ impl<'o> Mesher<'o> {
             let (from_v, to_v) = (f.dest(c.out), f.origin(c.inc));
             let sector = geom::Sector::new(t.p[i], f.pos(from_v), f.pos(to_v));
             if sector.is_empty() {
-                return refused(&r.outside_corner);
+                // Both front edges the same way: a slit's tip (rare; kept
+                // out of the common path, which stays as it was).
+                if !fits_full_turn(t, i, f.pos(from_v), [from_v, to_v]) {
+                    return refused(&r.outside_corner);
+                }
+                continue;
             }
             for j in [(i + 1) % 3, (i + 2) % 3] {
                 // A side along the corner's own front edge is on its boundary ray.
@@ -704,10 +771,28 @@ impl<'o> Mesher<'o> {
                     && geom::orient2d(p1, p2, px) > 0.0
                     && geom::orient2d(p2, p0, px) > 0.0)
         });
-        if blocked {
+        if blocked || (f.n_free > 0 && self.covers_free_point(t, tlo, thi)) {
             return refused(&r.blocked);
         }
         true
+    }
+
+    /// Whether an interior point not yet reached (other than the
+    /// triangle's own corners) lies in the closed triangle: the front would
+    /// pass over it.
+    fn covers_free_point(&self, t: &Tri, lo: DVec2, hi: DVec2) -> bool {
+        let f = &self.front;
+        if f.n_free == 0 {
+            return false;
+        }
+        let [p0, p1, p2] = t.p;
+        f.free.any_in_box(lo, hi, |v| {
+            let q = f.pos(v);
+            !t.v.contains(&v)
+                && geom::orient2d(p0, p1, q) >= 0.0
+                && geom::orient2d(p1, p2, q) >= 0.0
+                && geom::orient2d(p2, p0, q) >= 0.0
+        })
     }
 
     /// Shape and leftover-front-angle criteria (see [`Accept`]).
@@ -749,16 +834,18 @@ impl<'o> Mesher<'o> {
         (he != NONE).then(|| HalfEdgeId::new(he as usize))
     }
 
-    /// Adds triangle [a, b, c] to the mesh, given the free half-edge along
-    /// each side that is a front edge (`None`: a new edge); returns the free
-    /// half-edges now along sides 1 and 2 (c→b, a→c).
+    /// Adds triangle [a, b, c] to the mesh, given the front edge along each
+    /// side that is one (`None`: a new edge); returns the free half-edges
+    /// now along sides 1 and 2 (c→b, a→c). A front edge the mesh had no
+    /// half-edge for gets one now, and so does its twin across a segment.
     fn add_triangle(
         &mut self,
         v: [u32; 3],
         hints: [Option<HalfEdgeId>; 3],
-        sides: [Option<HalfEdgeId>; 3],
+        fronts: [Option<u32>; 3],
     ) -> Result<(u32, u32), MeshError> {
         let ids = v.map(|x| VertexId::new(x as usize));
+        let sides = fronts.map(|e| e.and_then(|e| self.side_of(e)));
         let face = self
             .mesh
             .add_face_with_sides(&ids, &hints, &sides)
@@ -766,6 +853,11 @@ impl<'o> Mesher<'o> {
         let s0 = self.mesh.face_halfedge(face);
         let s1 = self.mesh.next(s0);
         let s2 = self.mesh.next(s1);
+        for (i, s) in [s0, s1, s2].into_iter().enumerate() {
+            if let (Some(e), None) = (fronts[i], sides[i]) {
+                self.front.touched(e, self.mesh.twin(s).index() as u32);
+            }
+        }
         Ok((
             self.mesh.twin(s1).index() as u32,
             self.mesh.twin(s2).index() as u32,
@@ -809,12 +901,12 @@ impl<'o> Mesher<'o> {
             }),
         ];
         // Sides b→v and v→a exist exactly when they are the front edges ne and pe.
-        let sides = [
-            self.side_of(e),
-            if v_in == ne { self.side_of(ne) } else { None },
-            if v_out == pe { self.side_of(pe) } else { None },
+        let fronts = [
+            Some(e),
+            (v_in == ne).then_some(ne),
+            (v_out == pe).then_some(pe),
         ];
-        let (he_vb, he_av) = self.add_triangle([a, b, v], hints, sides)?;
+        let (he_vb, he_av) = self.add_triangle([a, b, v], hints, fronts)?;
         let lp = self.front.e(e).lp;
         let fr = &mut self.front;
         let kind = if v_in == ne && v_out == pe {
@@ -856,6 +948,15 @@ impl<'o> Mesher<'o> {
     }
 
     fn apply_point(&mut self, e: u32, p: DVec2) -> Result<StepKind, MeshError> {
+        let v = self.mesh.add_vertex(DVec3::new(p.x, p.y, 0.0)).index() as u32;
+        self.front.pts.push(p);
+        self.attach(e, v)?;
+        Ok(StepKind::AdvanceOne)
+    }
+
+    /// Triangle (a, b, v) on front edge `e` = a→b, `v` a vertex on no front
+    /// edge (new, or an interior point): the front goes a→v→b instead.
+    fn attach(&mut self, e: u32, v: u32) -> Result<(), MeshError> {
         let f = &self.front;
         let (pe, ne) = (f.prev(e), f.next(e));
         let (a, b) = (f.origin(e), f.dest(e));
@@ -864,10 +965,7 @@ impl<'o> Mesher<'o> {
             self.gap_hint(Corner { inc: e, out: ne }),
             None,
         ];
-        let v = self.mesh.add_vertex(DVec3::new(p.x, p.y, 0.0)).index() as u32;
-        self.front.pts.push(p);
-        let sides = [self.side_of(e), None, None];
-        let (he_vb, he_av) = self.add_triangle([a, b, v], hints, sides)?;
+        let (he_vb, he_av) = self.add_triangle([a, b, v], hints, [Some(e), None, None])?;
         let lp = self.front.e(e).lp;
         let fr = &mut self.front;
         fr.kill(e);
@@ -879,7 +977,7 @@ impl<'o> Mesher<'o> {
         fr.loop_len[lp as usize] += 1;
         self.pending.push(av);
         self.pending.push(vb);
-        Ok(StepKind::AdvanceOne)
+        Ok(())
     }
 
     pub(crate) fn finish_audit(&self) -> Result<(), MeshError> {
@@ -896,6 +994,28 @@ impl<'o> Mesher<'o> {
 /// (measured at 0.7h–4h).
 pub(crate) fn grid_cell(h: f64) -> f64 {
     2.0 * h
+}
+
+/// Whether the other corners of `t` fit the full-turn corner at corner `i`
+/// (a slit's tip, both front edges towards `ray`): anywhere but on the
+/// slit's own ray, the slit's vertices `ends` excepted.
+#[cold]
+fn fits_full_turn(t: &Tri, i: usize, ray: DVec2, ends: [u32; 2]) -> bool {
+    [(i + 1) % 3, (i + 2) % 3]
+        .into_iter()
+        .all(|j| ends.contains(&t.v[j]) || !geom::same_direction(t.p[i], ray, t.p[j]))
+}
+
+/// The front angle at `v` from `from` to `to` as [`geom::sweep_pseudo`],
+/// except that two front edges leaving the same way make a full turn (4):
+/// a front never folds onto itself, so that corner is a slit's tip.
+fn corner_pseudo(v: DVec2, from: DVec2, to: DVec2) -> f64 {
+    let a = geom::sweep_pseudo(v, from, to);
+    if a == 0.0 && geom::same_direction(v, from, to) {
+        4.0
+    } else {
+        a
+    }
 }
 
 /// Squared distance from `p` to the segment `ab`.
