@@ -1,4 +1,4 @@
-//! `chimesh info FILE [--json] [--generators [--shortest] [-o cycles.obj|.ply]]`:
+//! `chimesh info FILE [--json] [--generators [--shortest] [-o cycles.obj|.ply|.svg]]`:
 //! the topology report of a PLY or OBJ file, and homology generators as cycles.
 
 use std::path::PathBuf;
@@ -29,8 +29,9 @@ pub struct Args {
     /// edge lengths from the positions; manifold meshes up to 5000 vertices).
     #[arg(long, requires = "generators")]
     pub shortest: bool,
-    /// Write the Z/2 cycles as polylines: .obj (`l` lines) or .ply (an
-    /// `edge` element with a `cycle` property).
+    /// Write the Z/2 cycles as polylines: .obj (`l` lines), .ply (an
+    /// `edge` element with a `cycle` property) or .svg (drawn over the
+    /// mesh, one colour per cycle; flat when every z is 0, else in 3D).
     #[arg(short = 'o', long = "output", requires = "generators")]
     pub outputs: Vec<PathBuf>,
 }

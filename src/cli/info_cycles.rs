@@ -19,17 +19,35 @@ fn refuse(message: String) -> CliError {
     CliError::Message { message, code: 2 }
 }
 
-/// The format of each `-o` path, refused before any work when it is not
-/// .obj or .ply.
-pub fn output_formats(paths: &[PathBuf]) -> Result<Vec<(&PathBuf, Format)>, CliError> {
+/// Where the cycles of one `-o` path go.
+#[derive(Clone, Copy, Debug)]
+pub enum Target {
+    /// Polylines in a mesh file (a format whose family holds edges).
+    Mesh(Format),
+    /// Drawn over the mesh in an SVG picture.
+    Svg,
+}
+
+/// The target of each `-o` path, refused before any work when it is not
+/// .obj, .ply or .svg.
+pub fn output_formats(paths: &[PathBuf]) -> Result<Vec<(&PathBuf, Target)>, CliError> {
     paths
         .iter()
-        .map(|p| match Format::from_path(p) {
-            Some(f) if matches!(f.family(), Family::Ply | Family::Obj) => Ok((p, f)),
-            _ => Err(refuse(format!(
-                "{}: cannot tell the output format: use a .obj or .ply name for the cycles",
-                p.display()
-            ))),
+        .map(|p| {
+            let svg = p
+                .extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| e.eq_ignore_ascii_case("svg"));
+            match Format::from_path(p) {
+                _ if svg => Ok((p, Target::Svg)),
+                Some(f) if matches!(f.family(), Family::Ply | Family::Obj) => {
+                    Ok((p, Target::Mesh(f)))
+                }
+                _ => Err(refuse(format!(
+                    "{}: cannot tell the output format: use a .obj, .ply or .svg name for the cycles",
+                    p.display()
+                ))),
+            }
         })
         .collect()
 }
@@ -84,13 +102,23 @@ pub fn summary(mesh: &Mesh, g: &Generators) -> String {
 }
 
 /// Writes the cycles: OBJ polylines (each closed walk an `l` line, first
-/// vertex repeated), or a PLY `edge` element (vertex1, vertex2, cycle).
+/// vertex repeated), a PLY `edge` element (vertex1, vertex2, cycle), or an
+/// SVG picture with one colour per cycle.
 pub fn write(
     path: &Path,
-    format: Format,
+    target: Target,
     mesh: &Mesh,
     cycles: &[Vec<EdgeId>],
 ) -> Result<(), CliError> {
+    let format = match target {
+        Target::Mesh(format) => format,
+        Target::Svg => {
+            let title = format!("{} cycles over Z/2", cycles.len());
+            let svg = chimesh::render::cycles_svg(mesh, cycles, Some(title));
+            io::write_atomic(path, svg.as_bytes())?;
+            return Ok(());
+        }
+    };
     let mut doc = Document {
         positions: mesh.positions().to_vec(),
         ..Document::default()

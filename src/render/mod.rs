@@ -6,6 +6,7 @@
 //! elements in id order, numbers with a fixed number of decimals.
 
 pub mod colour;
+pub mod cycles;
 pub mod front_frames;
 pub mod gluing;
 pub mod histogram;
@@ -15,6 +16,7 @@ pub mod planar;
 pub mod svg;
 pub mod view3d;
 
+pub use cycles::{cycle_colour, cycles_svg};
 pub use front_frames::{
     frame_file_name, frame_steps, frames_index_html, front_frame, front_from_free_loops,
     replay_frames, Frame, FrameError, FrameInfo, FrameRecorder, FrameSchedule,

@@ -9,6 +9,10 @@ use super::legend::{self, Column};
 use super::svg::Svg;
 use crate::Mesh;
 
+/// Extra drawing over a picture: the SVG, the map from a mesh position to
+/// the canvas, and a bold stroke width suited to the picture's scale.
+pub(crate) type Overlay<'a> = dyn Fn(&mut Svg, &dyn Fn(glam::DVec3) -> [f64; 2], f64) + 'a;
+
 /// Labels are drawn only up to this many faces; beyond it they would hide
 /// the mesh, and the legend says they were left out.
 pub const LABEL_FACE_LIMIT: usize = 2000;
@@ -33,6 +37,12 @@ pub struct PlanarStyle {
 /// The mesh's x, y as an SVG picture (see the module docs). Exactly one
 /// filled `<polygon>` per face, in face id order; nothing else is a polygon.
 pub fn planar_svg(mesh: &Mesh, style: &PlanarStyle) -> String {
+    planar_svg_over(mesh, style, &|_, _, _| {})
+}
+
+/// [`planar_svg`] with `overlay` drawn over the faces and boundary (before
+/// labels and legend), given the plane-to-canvas map and a bold stroke width.
+pub(crate) fn planar_svg_over(mesh: &Mesh, style: &PlanarStyle, overlay: &Overlay<'_>) -> String {
     let vp = Viewport::fit(Bounds::of_mesh(mesh), [MARGIN, MARGIN]);
     let strokes = Strokes::for_mesh(mesh, &vp);
     let scale = Scale::min_angle();
@@ -65,6 +75,7 @@ pub fn planar_svg(mesh: &Mesh, style: &PlanarStyle) -> String {
             ("stroke-linecap", "round".into()),
         ],
     );
+    overlay(&mut svg, &|p| vp.map(p), strokes.bold);
     let labelled = style.labels && mesh.n_faces() <= LABEL_FACE_LIMIT;
     if labelled {
         layout::draw_labels(&mut svg, mesh, &vp, strokes.unit);

@@ -7,6 +7,7 @@ use glam::DVec3;
 
 use super::colour::Rgb;
 use super::layout::{self, MARGIN};
+use super::planar::Overlay;
 use super::svg::{Anchor, Svg};
 use crate::{FaceId, Mesh};
 
@@ -159,6 +160,12 @@ fn shade(mesh: &Mesh, cam: &Camera, style: &ViewStyle, f: FaceId, buf: &mut Vec<
 /// The mesh seen by the fixed camera (see the module docs). One filled
 /// `<polygon>` per face, drawn farthest first, ties by face id.
 pub fn view3d_svg(mesh: &Mesh, style: &ViewStyle) -> String {
+    view3d_svg_over(mesh, style, &|_, _, _| {})
+}
+
+/// [`view3d_svg`] with `overlay` drawn over all faces (before the caption),
+/// given the camera's map from a position to the canvas and a bold stroke.
+pub(crate) fn view3d_svg_over(mesh: &Mesh, style: &ViewStyle, overlay: &Overlay<'_>) -> String {
     let cam = Camera::looking_at(mesh, style);
     let screen: Vec<[f64; 2]> = mesh.positions().iter().map(|&p| cam.project(p).0).collect();
     let mut buf = Vec::new();
@@ -210,6 +217,8 @@ pub fn view3d_svg(mesh: &Mesh, style: &ViewStyle) -> String {
         );
     }
     svg.close_group();
+    let bold = (3.0 * wire).clamp(1.0, 5.0);
+    overlay(&mut svg, &|p| fit.map(cam.project(p).0), bold);
     caption(&mut svg, mesh, style, [MARGIN, height - 14.0]);
     svg.finish()
 }
