@@ -2,8 +2,12 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use chimesh::io::{self, Document, Format};
-use chimesh::render::{gluing_svg, planar_svg, view3d_svg, GluingDiagram, PlanarStyle, ViewStyle};
+use chimesh::render::{
+    gluing_svg, polygon_gluing_svg, view3d_svg, GluingDiagram, PlanarStyle, PolygonDiagram,
+    PolygonSide, ViewStyle,
+};
 use chimesh::surface::{self, Surface, SurfaceKind, SurfaceOptions, Word, WordSurface, DEFAULT_H};
+use std::collections::BTreeMap;
 
 use super::{CliError, MemoryBudget, Stdout};
 
@@ -30,7 +34,7 @@ pub struct Args {
     #[arg(long)]
     pub flat: bool,
     /// Output files by extension: .ply (binary), .obj, or .svg (a 3D view;
-    /// with --flat, the gluing diagram of the meshed square).
+    /// with --flat, the gluing diagram of the meshed square or polygon).
     #[arg(short = 'o', long = "output")]
     pub outputs: Vec<PathBuf>,
     /// Memory the job may use: `auto` (what this machine has available) or
@@ -210,7 +214,8 @@ fn word_svg(s: &WordSurface, flat: bool) -> Result<String, CliError> {
     };
     if flat {
         let polygon = s.polygon_mesh().map_err(|e| refuse(e.to_string()))?;
-        return Ok(planar_svg(&polygon, &style));
+        let diagram = word_diagram(s, style.title);
+        return polygon_gluing_svg(&polygon, &diagram).map_err(|e| refuse(e.to_string()));
     }
     let view = ViewStyle {
         wireframe: true,
@@ -218,6 +223,37 @@ fn word_svg(s: &WordSurface, flat: bool) -> Result<String, CliError> {
         ..ViewStyle::default()
     };
     Ok(view3d_svg(&s.mesh, &view))
+}
+
+/// The word's gluing diagram: each polygon side labelled by its letter
+/// (glued when the letter occurs twice or more), the seam classes dotted.
+fn word_diagram(s: &WordSurface, title: Option<String>) -> PolygonDiagram {
+    let mut count: BTreeMap<&str, usize> = BTreeMap::new();
+    for l in &s.word.letters {
+        *count.entry(l.name.as_str()).or_default() += 1;
+    }
+    let corners = s.corners();
+    let per = s.sides_per_letter.max(1) as usize;
+    let sides = (0..corners.len())
+        .map(|j| {
+            let l = s.word.letters.get(j / per)?;
+            (count[l.name.as_str()] >= 2).then(|| PolygonSide {
+                letter: l.name.clone(),
+                inverse: l.inverse,
+            })
+        })
+        .collect();
+    PolygonDiagram {
+        corners,
+        sides,
+        vertex_classes: Some(
+            (0..s.polygon.points.len() as u32)
+                .map(|v| s.classes.class_of(v).0)
+                .collect(),
+        ),
+        title,
+        notes: vec![format!("word {}", s.word)],
+    }
 }
 
 fn print_word_summary(out: &mut Stdout, s: &WordSurface, h: f64) -> Result<(), CliError> {

@@ -153,7 +153,195 @@ fn group_letter(g: ArrowGroup) -> &'static str {
 /// [`GluingError::ClassCountMismatch`] when the classes do not cover the
 /// mesh's vertices one to one.
 pub fn gluing_svg(mesh: &Mesh, diagram: &GluingDiagram) -> Result<String, GluingError> {
-    if let Some(c) = &diagram.vertex_classes {
+    let corners = Side::ALL.map(|side| ends(side)[0]).to_vec();
+    let sides = Side::ALL
+        .iter()
+        .map(|&side| {
+            diagram.sides[side as usize].map(|a| DrawnSide {
+                colour: group_colour(a.group),
+                heads: match a.group {
+                    ArrowGroup::Single => 1,
+                    ArrowGroup::Double => 2,
+                },
+                direction: a.direction,
+                letter: group_letter(a.group).to_string(),
+            })
+        })
+        .collect();
+    let outline = Outline {
+        corners,
+        sides,
+        swatches: square_swatches(diagram),
+        shape: "square",
+    };
+    outline_svg(mesh, &outline, &diagram.meta())
+}
+
+/// A polygon word's diagram: the meshed polygon with an arrow on each glued
+/// side, every occurrence of a letter in that letter's colour and number of
+/// arrowheads (by first appearance), inverse letters pointing clockwise.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PolygonDiagram {
+    /// The polygon's corners, anticlockwise; side `i` runs from corner `i`.
+    pub corners: Vec<DVec2>,
+    /// The letter on each side (`None` for a free side), as the word reads.
+    pub sides: Vec<Option<PolygonSide>>,
+    /// As [`GluingDiagram::vertex_classes`].
+    pub vertex_classes: Option<Vec<u32>>,
+    pub title: Option<String>,
+    pub notes: Vec<String>,
+}
+
+/// A glued side of a [`PolygonDiagram`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PolygonSide {
+    pub letter: String,
+    /// The side is walked clockwise (the letter's inverse).
+    pub inverse: bool,
+}
+
+/// Why a polygon diagram cannot be drawn.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PolygonDiagramError {
+    #[error(transparent)]
+    Gluing(#[from] GluingError),
+    #[error("the diagram has {sides} sides but {corners} corners (need equal counts, at least 3)")]
+    SideCountMismatch { sides: usize, corners: usize },
+}
+
+/// The polygon diagram over its mesh (the polygon meshed, z ignored). One
+/// filled `<polygon>` per face, as [`gluing_svg`].
+///
+/// # Errors
+/// A class list that does not cover the mesh, or sides that do not match
+/// the corners.
+pub fn polygon_gluing_svg(
+    mesh: &Mesh,
+    diagram: &PolygonDiagram,
+) -> Result<String, PolygonDiagramError> {
+    let (n, m) = (diagram.sides.len(), diagram.corners.len());
+    if n != m || n < 3 {
+        return Err(PolygonDiagramError::SideCountMismatch {
+            sides: n,
+            corners: m,
+        });
+    }
+    // Letters ranked by first appearance pick the colour and arrowheads.
+    let mut rank: BTreeMap<&str, usize> = BTreeMap::new();
+    for side in diagram.sides.iter().flatten() {
+        let next = rank.len();
+        rank.entry(side.letter.as_str()).or_insert(next);
+    }
+    let style = |k: usize| (categorical(k as u32), k % 3 + 1);
+    let sides = diagram
+        .sides
+        .iter()
+        .map(|side| {
+            side.as_ref().map(|s| {
+                let (colour, heads) = style(rank[s.letter.as_str()]);
+                DrawnSide {
+                    colour,
+                    heads,
+                    direction: if s.inverse {
+                        SideDirection::Against
+                    } else {
+                        SideDirection::Along
+                    },
+                    letter: s.letter.clone(),
+                }
+            })
+        })
+        .collect();
+    let mut by_rank: Vec<(&str, usize)> = rank.iter().map(|(&l, &k)| (l, k)).collect();
+    by_rank.sort_by_key(|&(_, k)| k);
+    let swatches = by_rank
+        .iter()
+        .map(|&(letter, k)| {
+            let count = diagram
+                .sides
+                .iter()
+                .flatten()
+                .filter(|s| s.letter == letter)
+                .count();
+            let (colour, heads) = style(k);
+            let plural = if heads == 1 { "" } else { "s" };
+            (
+                colour,
+                format!("{letter}: {count} sides, {heads} arrowhead{plural}, glued"),
+            )
+        })
+        .collect();
+    let outline = Outline {
+        corners: diagram.corners.clone(),
+        sides,
+        swatches,
+        shape: "polygon",
+    };
+    let meta = Meta {
+        vertex_classes: diagram.vertex_classes.as_deref(),
+        title: diagram.title.as_deref(),
+        notes: &diagram.notes,
+    };
+    Ok(outline_svg(mesh, &outline, &meta)?)
+}
+
+/// What a diagram draws on its outline, whatever the number of sides.
+struct Outline {
+    corners: Vec<DVec2>,
+    sides: Vec<Option<DrawnSide>>,
+    /// Legend rows, one per arrow style.
+    swatches: Vec<(Rgb, String)>,
+    /// "square" or "polygon", for the legend's counts line.
+    shape: &'static str,
+}
+
+/// An arrow as drawn: colour, arrowhead count, direction, letter.
+struct DrawnSide {
+    colour: Rgb,
+    heads: usize,
+    direction: SideDirection,
+    letter: String,
+}
+
+/// The legend's title, notes and vertex classes.
+struct Meta<'a> {
+    vertex_classes: Option<&'a [u32]>,
+    title: Option<&'a str>,
+    notes: &'a [String],
+}
+
+impl GluingDiagram {
+    fn meta(&self) -> Meta<'_> {
+        Meta {
+            vertex_classes: self.vertex_classes.as_deref(),
+            title: self.title.as_deref(),
+            notes: &self.notes,
+        }
+    }
+}
+
+/// The square's legend rows: one per arrow group in use.
+fn square_swatches(diagram: &GluingDiagram) -> Vec<(Rgb, String)> {
+    [ArrowGroup::Single, ArrowGroup::Double]
+        .into_iter()
+        .filter(|&g| diagram.sides.iter().flatten().any(|a| a.group == g))
+        .map(|g| {
+            let heads = if g == ArrowGroup::Single {
+                "one arrowhead"
+            } else {
+                "two arrowheads"
+            };
+            (
+                group_colour(g),
+                format!("{}: sides with {heads}, glued", group_letter(g)),
+            )
+        })
+        .collect()
+}
+
+fn outline_svg(mesh: &Mesh, outline: &Outline, meta: &Meta<'_>) -> Result<String, GluingError> {
+    if let Some(c) = meta.vertex_classes {
         if c.len() != mesh.n_vertices() {
             return Err(GluingError::ClassCountMismatch {
                 classes: c.len(),
@@ -161,13 +349,17 @@ pub fn gluing_svg(mesh: &Mesh, diagram: &GluingDiagram) -> Result<String, Gluing
             });
         }
     }
-    let square = [DVec2::ZERO, DVec2::ONE];
-    let bounds = Bounds::of_points(mesh.positions().iter().map(|p| p.truncate()).chain(square))
-        .unwrap_or(Bounds {
-            min: DVec2::ZERO,
-            max: DVec2::ONE,
-        });
-    // Room outside the square for the side letters.
+    let bounds = Bounds::of_points(
+        mesh.positions()
+            .iter()
+            .map(|p| p.truncate())
+            .chain(outline.corners.iter().copied()),
+    )
+    .unwrap_or(Bounds {
+        min: DVec2::ZERO,
+        max: DVec2::ONE,
+    });
+    // Room outside the outline for the side letters.
     let pad = 0.09 * bounds.size().max_element();
     let bounds = Bounds {
         min: bounds.min - DVec2::splat(pad),
@@ -182,9 +374,9 @@ pub fn gluing_svg(mesh: &Mesh, diagram: &GluingDiagram) -> Result<String, Gluing
     layout::draw_faces(&mut svg, mesh, &vp, (EDGE_COLOUR, strokes.edge), |_| {
         FACE_COLOUR
     });
-    let n_seam = draw_classes(&mut svg, mesh, &vp, diagram, strokes.unit);
-    draw_sides(&mut svg, &vp, diagram);
-    gluing_legend(&mut svg, &vp, mesh, diagram, n_seam);
+    let n_seam = draw_classes(&mut svg, mesh, &vp, meta.vertex_classes, strokes.unit);
+    draw_sides(&mut svg, &vp, outline);
+    gluing_legend(&mut svg, &vp, mesh, outline, meta, n_seam);
     Ok(svg.finish())
 }
 
@@ -194,10 +386,10 @@ fn draw_classes(
     svg: &mut Svg,
     mesh: &Mesh,
     vp: &Viewport,
-    diagram: &GluingDiagram,
+    classes: Option<&[u32]>,
     unit: f64,
 ) -> usize {
-    let Some(classes) = &diagram.vertex_classes else {
+    let Some(classes) = classes else {
         return 0;
     };
     let mut members: BTreeMap<u32, usize> = BTreeMap::new();
@@ -227,15 +419,15 @@ fn draw_classes(
     rank.len()
 }
 
-/// The square's outline, glued sides in their group's colour, with arrows
-/// at mid-side and the group letter outside.
-fn draw_sides(svg: &mut Svg, vp: &Viewport, diagram: &GluingDiagram) {
+/// The outline, glued sides in their letter's colour, with arrows at
+/// mid-side and the letter outside.
+fn draw_sides(svg: &mut Svg, vp: &Viewport, outline: &Outline) {
     let size = 0.045 * layout::DRAW_SIZE;
-    for side in Side::ALL {
-        let [a, b] = ends(side);
+    let n = outline.corners.len();
+    for (i, side) in outline.sides.iter().enumerate() {
+        let (a, b) = (outline.corners[i], outline.corners[(i + 1) % n]);
         let (pa, pb) = (vp.map(a.extend(0.0)), vp.map(b.extend(0.0)));
-        let arrow = diagram.sides[side as usize];
-        let colour = arrow.map_or(SQUARE_COLOUR, |x| group_colour(x.group));
+        let colour = side.as_ref().map_or(SQUARE_COLOUR, |x| x.colour);
         svg.line(
             pa,
             pb,
@@ -245,29 +437,27 @@ fn draw_sides(svg: &mut Svg, vp: &Viewport, diagram: &GluingDiagram) {
                 ("stroke-linecap", "round".into()),
             ],
         );
-        let Some(arrow) = arrow else { continue };
+        let Some(arrow) = side else { continue };
         let along = DVec2::new(pb[0] - pa[0], pb[1] - pa[1]).normalize_or_zero();
         let dir = match arrow.direction {
             SideDirection::Along => along,
             SideDirection::Against => -along,
         };
         let mid = DVec2::new(pa[0] + pb[0], pa[1] + pb[1]) / 2.0;
-        let heads: &[f64] = match arrow.group {
-            ArrowGroup::Single => &[0.0],
-            ArrowGroup::Double => &[-0.4, 0.4],
-        };
-        for &t in heads {
+        // Heads 0.8 arrow sizes apart, centred on the side's midpoint.
+        for k in 0..arrow.heads {
+            let t = (k as f64 - (arrow.heads - 1) as f64 / 2.0) * 0.8;
             arrowhead(svg, mid + dir * (t * size), dir, size, colour);
         }
-        // Outward normal on the canvas: the square runs anticlockwise in the
-        // plane, which is clockwise on the y-down canvas.
+        // Outward normal on the canvas: the outline runs anticlockwise in
+        // the plane, which is clockwise on the y-down canvas.
         let out = DVec2::new(-along.y, along.x);
         let at = mid + out * (size * 1.1) + DVec2::new(0.0, size * 0.3);
         svg.text(
             [at.x, at.y],
             size * 0.9,
             super::svg::Anchor::Middle,
-            group_letter(arrow.group),
+            &arrow.letter,
             &[
                 ("fill", colour.into()),
                 ("font-style", "italic".into()),
@@ -305,32 +495,22 @@ fn gluing_legend(
     svg: &mut Svg,
     vp: &Viewport,
     mesh: &Mesh,
-    diagram: &GluingDiagram,
+    outline: &Outline,
+    meta: &Meta<'_>,
     n_seam: usize,
 ) {
     let mut col = Column::new(vp.right() + MARGIN, MARGIN - 10.0);
-    if let Some(t) = &diagram.title {
+    if let Some(t) = meta.title {
         col.heading(svg, 20.0, t);
     }
-    for n in &diagram.notes {
+    for n in meta.notes {
         col.line(svg, 15.0, n);
     }
     col.gap(6.0);
-    for g in [ArrowGroup::Single, ArrowGroup::Double] {
-        if diagram.sides.iter().flatten().any(|a| a.group == g) {
-            let heads = if g == ArrowGroup::Single {
-                "one arrowhead"
-            } else {
-                "two arrowheads"
-            };
-            col.swatch(
-                svg,
-                group_colour(g),
-                &format!("{}: sides with {heads}, glued", group_letter(g)),
-            );
-        }
+    for (colour, text) in &outline.swatches {
+        col.swatch(svg, *colour, text);
     }
-    if diagram.sides.iter().all(Option::is_none) {
+    if outline.sides.iter().all(Option::is_none) {
         col.line(svg, 13.0, "no sides glued");
     } else {
         col.line(svg, 12.0, "arrows of one letter are matched");
@@ -340,9 +520,14 @@ fn gluing_legend(
     col.line(
         svg,
         13.0,
-        &format!("square: V {}  F {}", mesh.n_vertices(), mesh.n_faces()),
+        &format!(
+            "{}: V {}  F {}",
+            outline.shape,
+            mesh.n_vertices(),
+            mesh.n_faces()
+        ),
     );
-    if let Some(classes) = &diagram.vertex_classes {
+    if let Some(classes) = meta.vertex_classes {
         let distinct: std::collections::BTreeSet<u32> = classes.iter().copied().collect();
         col.line(
             svg,

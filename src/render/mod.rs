@@ -21,7 +21,10 @@ pub use front_frames::{
     frame_file_name, frame_steps, frames_index_html, front_frame, front_from_free_loops,
     replay_frames, Frame, FrameError, FrameInfo, FrameRecorder, FrameSchedule,
 };
-pub use gluing::{gluing_svg, ArrowGroup, GluingDiagram, GluingError, SideArrow, SideDirection};
+pub use gluing::{
+    gluing_svg, polygon_gluing_svg, ArrowGroup, GluingDiagram, GluingError, PolygonDiagram,
+    PolygonDiagramError, PolygonSide, SideArrow, SideDirection,
+};
 pub use histogram::{min_angle_histogram, Histogram};
 pub use layout::Bounds;
 pub use planar::{planar_svg, PlanarStyle};

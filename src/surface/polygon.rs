@@ -387,6 +387,12 @@ pub fn estimate_word_job(word: &Word, h: f64) -> Option<crate::front::JobEstimat
 }
 
 impl WordSurface {
+    /// The polygon's corners, anticlockwise, the first side along the
+    /// bottom; letter `i` runs along sides `i·k .. (i+1)·k`, k = `sides_per_letter`.
+    pub fn corners(&self) -> Vec<DVec2> {
+        Layout::of(&self.word).corners
+    }
+
     /// The polygon mesh itself (z = 0), before gluing.
     ///
     /// # Errors
