@@ -7,4 +7,4 @@ here="$(cd "$(dirname "$0")" && pwd)"
 if [ ! -x "$here/.venv/bin/python" ]; then
   python3 -m venv "$here/.venv"
 fi
-"$here/.venv/bin/pip" install --quiet --disable-pip-version-check pymeshlab numpy trimesh==5.2.0 pillow==13.0.0 scipy==1.17.1
+"$here/.venv/bin/pip" install --quiet --disable-pip-version-check pymeshlab numpy trimesh==5.2.0 pillow==13.0.0 scipy==1.17.1 meshio==5.3.5 numpy-stl==4.1.1

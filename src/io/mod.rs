@@ -28,6 +28,7 @@ pub mod ply;
 mod quick;
 mod source;
 mod split;
+pub mod stl;
 mod triangulate;
 mod validate;
 mod warning;

@@ -47,8 +47,10 @@ pub enum WarningKind {
     MissingNormal,
     /// `mtllib` files that are not next to the OBJ file.
     MissingMaterialLibrary,
-    /// Bytes after the last PLY element.
+    /// Bytes after the last PLY element or binary STL facet.
     TrailingBytes,
+    /// NaN or infinite coordinates (STL), kept as stored.
+    NonFiniteCoordinate,
 }
 
 impl WarningKind {
@@ -98,6 +100,10 @@ impl WarningKind {
             WarningKind::TrailingBytes => s(
                 "byte after the last element ignored",
                 "bytes after the last element ignored",
+            ),
+            WarningKind::NonFiniteCoordinate => s(
+                "corner with a NaN or infinite coordinate, kept",
+                "corners with NaN or infinite coordinates, kept",
             ),
         };
         match self {

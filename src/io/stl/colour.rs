@@ -1,0 +1,162 @@
+//! Facet colours in the binary attribute field.
+//!
+//! Two conventions pack a 15-bit colour (5 bits a channel) into the field:
+//!
+//! - **Materialise Magics**, recognised by `COLOR=` in the header, followed
+//!   by four bytes: the whole part's red, green, blue and alpha. Bits 0–4
+//!   are red, 5–9 green, 10–14 blue ("BGR" read from the high bits down);
+//!   bit 15 *clear* means the facet has this colour of its own, *set* that
+//!   it takes the part's colour from the header. (`MATERIAL=`, the part's
+//!   diffuse/specular/ambient colours, may follow; it is not needed.)
+//! - **VisCAM / SolidView**, used when the header has no `COLOR=` and some
+//!   facet's bit 15 is set: bits 10–14 are red, 5–9 green, 0–4 blue; bit 15
+//!   *set* means the facet has that colour, clear that it has none.
+//!
+//! Otherwise (ASCII, or no facet with bit 15 set) there are no colours. A
+//! 5-bit channel `v` becomes the 8-bit `v << 3 | v >> 2`, so 0 and 31 map to
+//! 0 and 255. Whatever the convention, [`StlData::attributes`] keeps the
+//! raw `u16`, and writers write it back unchanged.
+
+use super::StlData;
+
+/// Which convention the colours were decoded by.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColourConvention {
+    /// With the header's part colour (red, green, blue, alpha).
+    Materialise {
+        part: [u8; 4],
+    },
+    VisCam,
+}
+
+/// One colour per facet (`None` for a facet without one), and how they
+/// were decoded.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FacetColours {
+    pub convention: ColourConvention,
+    pub colours: Vec<Option<[u8; 3]>>,
+}
+
+const VALID: u16 = 1 << 15;
+
+/// The facet colours of a binary file, by the convention its header and
+/// attributes indicate (see the module docs); `None` when it has none.
+pub fn facet_colours(data: &StlData) -> Option<FacetColours> {
+    let attributes = &data.attributes;
+    if let Some(part) = data.header.as_ref().and_then(materialise_colour) {
+        let colours = attributes
+            .iter()
+            .map(|&a| {
+                Some(if a & VALID == 0 {
+                    channels(a, 0, 10)
+                } else {
+                    rgb(part)
+                })
+            })
+            .collect();
+        return Some(FacetColours {
+            convention: ColourConvention::Materialise { part },
+            colours,
+        });
+    }
+    if !attributes.iter().any(|&a| a & VALID != 0) {
+        return None;
+    }
+    let colours = attributes
+        .iter()
+        .map(|&a| (a & VALID != 0).then(|| channels(a, 10, 0)))
+        .collect();
+    Some(FacetColours {
+        convention: ColourConvention::VisCam,
+        colours,
+    })
+}
+
+fn rgb(c: [u8; 4]) -> [u8; 3] {
+    [c[0], c[1], c[2]]
+}
+
+/// The four bytes after `COLOR=` in a header.
+fn materialise_colour(header: &[u8; 80]) -> Option<[u8; 4]> {
+    const TAG: &[u8] = b"COLOR=";
+    let at = header.windows(TAG.len()).position(|w| w == TAG)? + TAG.len();
+    let c = header.get(at..at + 4)?;
+    Some([c[0], c[1], c[2], c[3]])
+}
+
+/// Red at bit `red`, green at 5, blue at bit `blue`, each widened to 8 bits.
+fn channels(a: u16, red: u32, blue: u32) -> [u8; 3] {
+    let widen = |shift: u32| {
+        let v = ((a >> shift) & 31) as u8;
+        v << 3 | v >> 2
+    };
+    [widen(red), widen(5), widen(blue)]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::io::stl::{Solid, StlEncoding};
+
+    fn data(header: &[u8], attributes: Vec<u16>) -> StlData {
+        let mut h = [b' '; 80];
+        h[..header.len()].copy_from_slice(header);
+        StlData {
+            header: Some(h),
+            encoding: StlEncoding::Binary,
+            corners: vec![[0.0; 3]; 3 * attributes.len()],
+            normals: vec![[0.0; 3]; attributes.len()],
+            solids: vec![Solid::default()],
+            attributes,
+            warnings: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn viscam_is_red_high_valid_when_bit_15_is_set() {
+        let red = VALID | 31 << 10;
+        let teal = VALID | 16 << 5 | 31;
+        let d = data(b"plain", vec![red, teal, 31 << 10]);
+        let c = facet_colours(&d).unwrap();
+        assert_eq!(c.convention, ColourConvention::VisCam);
+        assert_eq!(c.colours, [Some([255, 0, 0]), Some([0, 132, 255]), None]);
+    }
+
+    #[test]
+    fn materialise_is_red_low_and_bit_15_means_the_part_colour() {
+        let mut header = b"COLOR=".to_vec();
+        header.extend_from_slice(&[10, 20, 30, 255]);
+        header.extend_from_slice(b",MATERIAL=");
+        let d = data(&header, vec![31, 31 << 10, VALID | 31]);
+        let c = facet_colours(&d).unwrap();
+        assert_eq!(
+            c.convention,
+            ColourConvention::Materialise {
+                part: [10, 20, 30, 255]
+            }
+        );
+        assert_eq!(
+            c.colours,
+            [Some([255, 0, 0]), Some([0, 0, 255]), Some([10, 20, 30])]
+        );
+    }
+
+    #[test]
+    fn no_valid_bit_and_no_header_tag_means_no_colours() {
+        assert_eq!(facet_colours(&data(b"solid x", vec![0, 1234])), None);
+        let mut ascii = data(b"", vec![]);
+        ascii.header = None;
+        assert_eq!(facet_colours(&ascii), None);
+    }
+
+    #[test]
+    fn a_tag_at_the_very_end_has_no_colour_bytes() {
+        let mut d = data(b"", vec![VALID]);
+        let h = d.header.as_mut().unwrap();
+        h[74..80].copy_from_slice(b"COLOR=");
+        assert_eq!(
+            facet_colours(&d).unwrap().convention,
+            ColourConvention::VisCam
+        );
+    }
+}
