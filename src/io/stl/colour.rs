@@ -2,20 +2,24 @@
 //!
 //! Two conventions pack a 15-bit colour (5 bits a channel) into the field:
 //!
-//! - **Materialise Magics**, recognised by `COLOR=` in the header, followed
-//!   by four bytes: the whole part's red, green, blue and alpha. Bits 0–4
-//!   are red, 5–9 green, 10–14 blue ("BGR" read from the high bits down);
-//!   bit 15 *clear* means the facet has this colour of its own, *set* that
-//!   it takes the part's colour from the header. (`MATERIAL=`, the part's
-//!   diffuse/specular/ambient colours, may follow; it is not needed.)
-//! - **VisCAM / SolidView**, used when the header has no `COLOR=` and some
-//!   facet's bit 15 is set: bits 10–14 are red, 5–9 green, 0–4 blue; bit 15
-//!   *set* means the facet has that colour, clear that it has none.
+//! - **Materialise Magics**, recognised as MeshLab recognises it: the header
+//!   holds both `COLOR=` (followed by four bytes, the whole part's red,
+//!   green, blue and alpha) and `MATERIAL=`. Bits 0–4 are red, 5–9 green,
+//!   10–14 blue ("BGR" read from the high bits down). Magics' own rule is
+//!   that bit 15 *set* means "the part's colour", but MeshLab sets bit 15 on
+//!   every facet it colours; so a facet takes the part colour only when
+//!   bit 15 is set and its colour bits are all zero (`0x8000`), and its own
+//!   colour otherwise.
+//! - **VisCAM / SolidView**, used otherwise when some facet's bit 15 is set:
+//!   bits 10–14 are red, 5–9 green, 0–4 blue; bit 15 *set* means the facet
+//!   has that colour, clear that it has none.
 //!
-//! Otherwise (ASCII, or no facet with bit 15 set) there are no colours. A
-//! 5-bit channel `v` becomes the 8-bit `v << 3 | v >> 2`, so 0 and 31 map to
-//! 0 and 255. Whatever the convention, [`StlData::attributes`] keeps the
-//! raw `u16`, and writers write it back unchanged.
+//! A file whose attributes are all zero has no colours, whatever its header
+//! says (MeshLab writes the Materialise header even when it saves no
+//! colour), and neither does ASCII. A 5-bit channel `v` becomes the 8-bit
+//! `v << 3 | v >> 2`, so 0 and 31 map to 0 and 255. Whatever the
+//! convention, [`StlData::attributes`] keeps the raw `u16`, and writers
+//! write it back unchanged.
 
 use super::StlData;
 
@@ -43,20 +47,20 @@ const VALID: u16 = 1 << 15;
 /// attributes indicate (see the module docs); `None` when it has none.
 pub fn facet_colours(data: &StlData) -> Option<FacetColours> {
     let attributes = &data.attributes;
+    if attributes.iter().all(|&a| a == 0) {
+        return None;
+    }
     if let Some(part) = data.header.as_ref().and_then(materialise_colour) {
-        let colours = attributes
-            .iter()
-            .map(|&a| {
-                Some(if a & VALID == 0 {
-                    channels(a, 0, 10)
-                } else {
-                    rgb(part)
-                })
-            })
-            .collect();
+        let colour = |a: u16| {
+            if a == VALID {
+                rgb(part)
+            } else {
+                channels(a, 0, 10)
+            }
+        };
         return Some(FacetColours {
             convention: ColourConvention::Materialise { part },
-            colours,
+            colours: attributes.iter().map(|&a| Some(colour(a))).collect(),
         });
     }
     if !attributes.iter().any(|&a| a & VALID != 0) {
@@ -76,10 +80,11 @@ fn rgb(c: [u8; 4]) -> [u8; 3] {
     [c[0], c[1], c[2]]
 }
 
-/// The four bytes after `COLOR=` in a header.
+/// The four bytes after `COLOR=` in a header that also holds `MATERIAL=`.
 fn materialise_colour(header: &[u8; 80]) -> Option<[u8; 4]> {
-    const TAG: &[u8] = b"COLOR=";
-    let at = header.windows(TAG.len()).position(|w| w == TAG)? + TAG.len();
+    let find = |tag: &[u8]| header.windows(tag.len()).position(|w| w == tag);
+    find(b"MATERIAL=")?;
+    let at = find(b"COLOR=")? + b"COLOR=".len();
     let c = header.get(at..at + 4)?;
     Some([c[0], c[1], c[2], c[3]])
 }
@@ -123,27 +128,29 @@ mod tests {
     }
 
     #[test]
-    fn materialise_is_red_low_and_bit_15_means_the_part_colour() {
+    fn materialise_is_red_low_and_a_bare_bit_15_means_the_part_colour() {
         let mut header = b"COLOR=".to_vec();
         header.extend_from_slice(&[10, 20, 30, 255]);
         header.extend_from_slice(b",MATERIAL=");
-        let d = data(&header, vec![31, 31 << 10, VALID | 31]);
+        let d = data(&header, vec![31, 31 << 10, VALID, VALID | 31 << 5]);
         let c = facet_colours(&d).unwrap();
-        assert_eq!(
-            c.convention,
-            ColourConvention::Materialise {
-                part: [10, 20, 30, 255]
-            }
-        );
-        assert_eq!(
-            c.colours,
-            [Some([255, 0, 0]), Some([0, 0, 255]), Some([10, 20, 30])]
-        );
+        let part = [10, 20, 30, 255];
+        assert_eq!(c.convention, ColourConvention::Materialise { part });
+        let expected = [[255, 0, 0], [0, 0, 255], [10, 20, 30], [0, 255, 0]];
+        assert_eq!(c.colours, expected.map(Some));
+        // Without `MATERIAL=` the header is not Materialise's.
+        let d = data(b"COLOR=abcd", vec![VALID | 31]);
+        let c = facet_colours(&d).unwrap();
+        assert_eq!(c.convention, ColourConvention::VisCam);
     }
 
     #[test]
     fn no_valid_bit_and_no_header_tag_means_no_colours() {
         assert_eq!(facet_colours(&data(b"solid x", vec![0, 1234])), None);
+        assert_eq!(
+            facet_colours(&data(b"COLOR=abcdMATERIAL=", vec![0, 0])),
+            None
+        );
         let mut ascii = data(b"", vec![]);
         ascii.header = None;
         assert_eq!(facet_colours(&ascii), None);
@@ -153,6 +160,7 @@ mod tests {
     fn a_tag_at_the_very_end_has_no_colour_bytes() {
         let mut d = data(b"", vec![VALID]);
         let h = d.header.as_mut().unwrap();
+        h[..9].copy_from_slice(b"MATERIAL=");
         h[74..80].copy_from_slice(b"COLOR=");
         assert_eq!(
             facet_colours(&d).unwrap().convention,

@@ -3,7 +3,9 @@
 //! CPU-second, chimesh's in both [`Memory`] conditions, and the ratios.
 //! Files go to the directory given as the first argument. For profilers:
 //! `--probe FILE N [warm]` reads FILE N times, `--probe-mesh FILE N [warm]`
-//! also builds the half-edge mesh, each printing its times.
+//! also builds the half-edge mesh, each printing its times. STL (read, read
+//! and weld, write, through `chimesh::io::stl` directly) is timed last, beside
+//! numpy-stl, trimesh and meshio (`stl_peers.py`); `--stl [DIR]` times only it.
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -11,7 +13,8 @@ use std::time::{Duration, Instant};
 use chimesh::io::ply::{
     PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind, Scalar, TypeName,
 };
-use chimesh::io::{self, Document, Format};
+use chimesh::io::stl::{self, StlMesh};
+use chimesh::io::{self, Document, Format, ReadOptions};
 use chimesh::{FaceList, Mesh};
 use glam::DVec3;
 
@@ -161,6 +164,7 @@ fn torus(n: u32, m: u32) -> Document {
             },
         ],
         obj_info: Vec::new(),
+        strips: None,
     };
     Document {
         positions,
@@ -351,13 +355,18 @@ fn main() {
             args[1] == "--probe-mesh",
         );
     }
+    // `--stl [DIR]` times the STL part alone.
+    let stl_only = args.get(1).map(String::as_str) == Some("--stl");
     let dir = PathBuf::from(
-        std::env::args()
-            .nth(1)
+        args.get(1 + usize::from(stl_only))
+            .cloned()
             .unwrap_or_else(|| "bench-out".into()),
     );
     std::fs::create_dir_all(&dir).unwrap();
     let doc = torus(1000, 1000);
+    if stl_only {
+        return stl_bench(&doc, &dir);
+    }
     println!(
         "torus: {} vertices, {} triangles; medians of {RUNS} runs from the page cache, \
          warm-up call untimed\n",
@@ -469,4 +478,131 @@ fn main() {
     for (label, faces, t, path) in mesh_reads {
         print_mesh_reads(label, faces, t, &peers, &path);
     }
+    stl_bench(&doc, &dir);
+}
+
+/// The torus as STL's shared-vertex input: f32 positions, triangles.
+fn stl_input(doc: &Document) -> (Vec<[f32; 3]>, Vec<[u32; 3]>) {
+    let positions = doc
+        .positions
+        .iter()
+        .map(|p| p.as_vec3().to_array())
+        .collect();
+    let triangles = doc.faces.iter().map(|f| [f[0], f[1], f[2]]).collect();
+    (positions, triangles)
+}
+
+/// STL binary and ASCII through `chimesh::io::stl` directly (read, read and
+/// weld, write), beside the Python peers of `stl_peers.py` when tools/.venv
+/// exists. Peers are timed in their own process, warm, as CPU time.
+fn stl_bench(doc: &Document, dir: &Path) {
+    let (positions, triangles) = stl_input(doc);
+    let mesh = StlMesh::new(&positions, &triangles);
+    let files = [
+        (
+            "binary",
+            "torus-binary.stl",
+            stl::write_binary(&mesh).unwrap(),
+        ),
+        ("ascii", "torus-ascii.stl", stl::write_ascii(&mesh).unwrap()),
+    ];
+    for (_, name, bytes) in &files {
+        let mut f = std::fs::File::create(dir.join(name)).unwrap();
+        std::io::Write::write_all(&mut f, bytes).unwrap();
+        f.sync_all().unwrap();
+    }
+    let options = ReadOptions::default();
+    let mut rows = Vec::new();
+    for (label, name, bytes) in &files {
+        let path = dir.join(name);
+        let peers = stl_peers(&path, label);
+        let peer = |op: &str| peers.iter().find(|p| p.1 == op).map(|p| (p.0, p.2));
+        let read = both(|| {
+            let d = stl::read(bytes, name, &options).unwrap();
+            assert_eq!(d.facet_count(), triangles.len());
+        });
+        let weld = both(|| {
+            let d = stl::read(bytes, name, &options).unwrap();
+            let w = stl::weld(&d.corners).unwrap();
+            assert_eq!(w.positions.len(), positions.len());
+        });
+        let write = both(|| {
+            let out = match *label {
+                "binary" => stl::write_binary(&mesh),
+                _ => stl::write_ascii(&mesh),
+            };
+            std::hint::black_box(out.unwrap());
+        });
+        let n = bytes.len();
+        let row = |what: String, ours, peer| Row {
+            what,
+            bytes: n,
+            ours,
+            peer,
+        };
+        rows.push(row(
+            format!("stl {label}: read -> soup"),
+            read,
+            peer("read-soup"),
+        ));
+        rows.push(row(
+            format!("stl {label}: read + weld"),
+            weld,
+            peer("read-weld"),
+        ));
+        rows.push(row(
+            format!("stl {label}: write (to memory)"),
+            write,
+            peer("write"),
+        ));
+    }
+    println!("\nSTL (chimesh::io::stl; peers' best of their libraries for each operation):\n");
+    print(&rows);
+}
+
+/// (library, operation, CPU time) per operation the Python peers time on
+/// `path` (`read-soup`, `read-weld`, `write`), fastest peer first; empty
+/// without tools/.venv.
+fn stl_peers(path: &Path, encoding: &str) -> Vec<(&'static str, String, Timing)> {
+    let Ok(python) = std::env::var("BENCH_IO_PYTHON") else {
+        return Vec::new();
+    };
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("stl_peers.py");
+    let out = std::process::Command::new(python)
+        .arg(script)
+        .arg(path)
+        .arg(encoding)
+        .output();
+    let Ok(out) = out else {
+        return Vec::new();
+    };
+    if !out.status.success() {
+        eprintln!(
+            "stl_peers.py failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let mut found: Vec<(&'static str, String, Timing)> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|line| {
+            let mut w = line.split_whitespace();
+            let (lib, op, secs) = (w.next()?, w.next()?, w.next()?.parse::<f64>().ok()?);
+            let lib: &'static str = match lib {
+                "numpy-stl" => "numpy-stl",
+                "trimesh" => "trimesh",
+                "meshio" => "meshio",
+                _ => return None,
+            };
+            let cpu = Duration::from_secs_f64(secs);
+            Some((lib, op.to_string(), Timing { cpu }))
+        })
+        .collect();
+    found.sort_by_key(|p| p.2.cpu);
+    for (lib, op, t) in &found {
+        println!(
+            "  peer {lib:<10} {encoding:<6} {op:<10} {:>8.1} ms",
+            t.cpu.as_secs_f64() * 1e3
+        );
+    }
+    found
 }
