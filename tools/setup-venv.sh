@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Creates tools/.venv (git-ignored) with pymeshlab, numpy and trimesh (with pillow
 # and scipy, which its texture and edge code imports), used by
-# tools/gen-fixtures-meshlab.py and tools/crosscheck-io.
+# tools/gen-fixtures-meshlab.py and tools/crosscheck-io; meshio and numpy-stl too,
+# for tools/gen-fixtures-peers-stl-off.sh and the STL part of tools/bench-io.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 if [ ! -x "$here/.venv/bin/python" ]; then
