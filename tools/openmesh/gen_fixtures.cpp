@@ -1,23 +1,8 @@
 // Writes the OpenMesh-made fixtures of fixtures/io/ (see fixtures/io/README.md).
 // Built and run by tools/gen-fixtures-openmesh.sh against Debian's libopenmesh-dev.
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include "fixture_io.hh"
 #include <cmath>
-#include <cstdio>
-#include <string>
 #include <vector>
-
-typedef OpenMesh::TriMesh_ArrayKernelT<> TriMesh;
-typedef OpenMesh::PolyMesh_ArrayKernelT<> PolyMesh;
-namespace IO = OpenMesh::IO;
-
-static void write(const auto& mesh, const std::string& path, IO::Options opt) {
-  if (!IO::write_mesh(mesh, path, opt)) {
-    std::fprintf(stderr, "OpenMesh could not write %s\n", path.c_str());
-    std::exit(1);
-  }
-}
 
 // A 12 x 8 torus grid of triangles with per-vertex normals and colours.
 static TriMesh torus() {

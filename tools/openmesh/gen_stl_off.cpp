@@ -2,23 +2,7 @@
 // reads the torus fixture OpenMesh wrote before (openmesh-torus-normals-colors-binary.ply)
 // and saves it as binary and ASCII STL and as OFF. Built and run by
 // tools/gen-fixtures-peers-stl-off.sh against Debian's libopenmesh-dev.
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <cstdio>
-#include <cstdlib>
-#include <string>
-
-typedef OpenMesh::TriMesh_ArrayKernelT<> TriMesh;
-typedef OpenMesh::PolyMesh_ArrayKernelT<> PolyMesh;
-namespace IO = OpenMesh::IO;
-
-static void write(const auto& mesh, const std::string& path, IO::Options opt) {
-  if (!IO::write_mesh(mesh, path, opt)) {
-    std::fprintf(stderr, "OpenMesh could not write %s\n", path.c_str());
-    std::exit(1);
-  }
-}
+#include "fixture_io.hh"
 
 template <typename Mesh>
 static void read(Mesh& mesh, const std::string& path, IO::Options opt) {
