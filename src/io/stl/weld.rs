@@ -65,15 +65,24 @@ pub fn weld(corners: &[[f32; 3]]) -> Result<Welded, WeldError> {
     let mut table = Table::with_capacity(corners.len() / 6);
     let mut positions = crate::huge::vec_with_capacity(corners.len() / 4);
     let mut triangles = crate::huge::vec_with_capacity(corners.len() / 3);
-    for t in corners.chunks_exact(3) {
+    for (t, tri) in corners.chunks_exact(3).enumerate() {
+        // Each lookup is a cache miss in a table far larger than the cache;
+        // asking for the slots of a later triangle now lets the misses of
+        // several triangles overlap instead of queueing one by one.
+        if let Some(ahead) = corners.get(3 * (t + AHEAD)..3 * (t + AHEAD) + 3) {
+            ahead.iter().for_each(|&c| table.prefetch(c));
+        }
         let mut id = |c: [f32; 3]| table.id(c, &mut positions);
-        triangles.push([id(t[0]), id(t[1]), id(t[2])]);
+        triangles.push([id(tri[0]), id(tri[1]), id(tri[2])]);
     }
     Ok(Welded {
         positions,
         triangles,
     })
 }
+
+/// How many triangles ahead [`weld`] asks for the slots it will probe.
+const AHEAD: usize = 8;
 
 /// The bits a coordinate is compared by: `-0.0` as `0.0`.
 #[inline(always)]
@@ -99,6 +108,14 @@ fn hash(k: [u32; 3]) -> u64 {
     (m as u64) ^ (m >> 64) as u64
 }
 
+/// `n` empty slots, on huge pages when large: the table is touched at
+/// random, so 4 KiB pages would each fault (and miss the TLB) separately.
+fn zeroed(n: usize) -> Vec<[u32; 4]> {
+    let mut slots = crate::huge::vec_with_capacity(n);
+    slots.resize(n, [0; 4]);
+    slots
+}
+
 /// Open addressing, linear probing; a slot is `[x, y, z, id + 1]`, so that
 /// zeroed memory (which the allocator gives without touching it) is empty.
 struct Table {
@@ -112,10 +129,25 @@ impl Table {
     fn with_capacity(n: usize) -> Table {
         let slots = (2 * n).next_power_of_two().max(64);
         Table {
-            slots: vec![[0; 4]; slots],
+            slots: zeroed(slots),
             shift: 64 - slots.trailing_zeros(),
             len: 0,
         }
+    }
+
+    /// Asks the CPU to bring the first slot `c` would probe into the cache.
+    #[inline(always)]
+    fn prefetch(&self, c: [f32; 3]) {
+        let i = (hash(key(c)) >> self.shift) as usize;
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: a prefetch is only a hint: it never faults and changes no
+        // memory; `i` is in bounds anyway (the shift leaves log2(len) bits).
+        unsafe {
+            use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+            _mm_prefetch::<_MM_HINT_T0>(self.slots.as_ptr().add(i).cast());
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = i;
     }
 
     /// The id of `c`'s vertex, appending `c` to `positions` if it is new.
@@ -148,7 +180,7 @@ impl Table {
     fn grow(&mut self) {
         let old = std::mem::take(&mut self.slots);
         let slots = 2 * old.len();
-        self.slots = vec![[0; 4]; slots];
+        self.slots = zeroed(slots);
         self.shift -= 1;
         let mask = slots - 1;
         for s in old.into_iter().filter(|s| s[3] != 0) {
