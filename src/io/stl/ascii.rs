@@ -3,7 +3,7 @@
 //! decimal path. No line is counted while reading: an error's line is
 //! found from its byte offset, on the error path only.
 
-use nom::bytes::complete::{tag_no_case, take_till};
+use nom::bytes::complete::tag_no_case;
 use nom::character::complete::multispace0;
 use nom::{IResult, Parser};
 
@@ -66,9 +66,11 @@ fn triple(i: &[u8]) -> IResult<&[u8], [f32; 3]> {
     Ok((i, [x, y, z]))
 }
 
-/// The rest of the line, without its line end.
-fn rest_of_line(i: &[u8]) -> IResult<&[u8], &[u8]> {
-    take_till(|b| b == b'\n').parse(i)
+/// What follows and the rest of the line (without its line end, which
+/// stays in what follows).
+fn rest_of_line(i: &[u8]) -> (&[u8], &[u8]) {
+    let end = memchr::memchr(b'\n', i).unwrap_or(i.len());
+    (&i[end..], &i[..end])
 }
 
 /// The reader: the whole file, and where an error was found.
@@ -142,12 +144,12 @@ impl<'a> Reader<'a, '_> {
     /// `solid NAME`, its facets and `endsolid [NAME]`.
     fn solid(&mut self, i: &'a [u8]) -> Result<&'a [u8], IoError> {
         let (i, ()) = keyword(i, "solid").map_err(|_| self.expected(i, "`solid`"))?;
-        let (mut i, name) = rest_of_line(i).map_err(|_| self.expected(i, "a solid name"))?;
+        let (mut i, name) = rest_of_line(i);
         let name = self.name(name, i)?;
         let first = self.data.normals.len() as u32;
         loop {
             if let Ok((rest, ())) = keyword(i, "endsolid") {
-                let (rest, _) = rest_of_line(rest).map_err(|_| self.expected(rest, "a name"))?;
+                let (rest, _) = rest_of_line(rest);
                 let facets = first..self.data.normals.len() as u32;
                 self.data.solids.push(Solid { name, facets });
                 return Ok(rest);
