@@ -47,10 +47,12 @@ pub enum WarningKind {
     MissingNormal,
     /// `mtllib` files that are not next to the OBJ file.
     MissingMaterialLibrary,
-    /// Bytes after the last PLY element or OFF face.
+    /// Bytes after the last PLY element, OFF face or binary STL facet.
     TrailingBytes,
     /// OFF face colours given as a colormap index (the colour is not in the file).
     ColormapIndex,
+    /// NaN or infinite coordinates (STL), kept as stored.
+    NonFiniteCoordinate,
 }
 
 impl WarningKind {
@@ -104,6 +106,10 @@ impl WarningKind {
             WarningKind::ColormapIndex => s(
                 "face colour given as a colormap index, ignored (the colormap is not in the file)",
                 "face colours given as colormap indices, ignored (the colormap is not in the file)",
+            ),
+            WarningKind::NonFiniteCoordinate => s(
+                "corner with a NaN or infinite coordinate, kept",
+                "corners with NaN or infinite coordinates, kept",
             ),
         };
         match self {
