@@ -7,7 +7,7 @@ use super::{CliError, ReadArgs, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// A PLY, OBJ or OFF file (optionally .gz), or `-` for standard input.
+    /// A PLY, OBJ, OFF or STL file (optionally .gz), or `-` for standard input.
     pub file: Input,
     #[command(flatten)]
     pub read: ReadArgs,

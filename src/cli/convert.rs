@@ -8,13 +8,14 @@ use super::{stderr_line, CliError, ReadArgs, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Input file (.ply, .obj or .off, optionally .gz), or `-` for standard input.
+    /// Input file (.ply, .obj, .off or .stl, optionally .gz), or `-` for standard input.
     pub input: Input,
     /// Output file, or `-` for standard output; `.ply` is written as binary
-    /// little-endian unless `--to` says otherwise, `.gz` is gzipped.
+    /// little-endian and `.stl` as binary STL unless `--to` says otherwise,
+    /// `.gz` is gzipped.
     pub output: PathBuf,
-    /// ply (ascii), ply-le, ply-be, obj or off, each optionally with `.gz`
-    /// (`ply.gz`); default from the extension.
+    /// ply (ascii), ply-le, ply-be, obj, off, stl (binary) or stl-ascii,
+    /// each optionally with `.gz` (`ply.gz`); default from the extension.
     #[arg(long)]
     pub to: Option<String>,
     #[command(flatten)]
@@ -53,8 +54,8 @@ fn target(args: &Args) -> Result<(Format, Compression), CliError> {
             };
             let format = Format::from_name(base).ok_or_else(|| {
                 refuse(format!(
-                    "unknown --to `{name}`: expected ply, ply-le, ply-be, obj or off, \
-                     optionally followed by .gz"
+                    "unknown --to `{name}`: expected {}, optionally followed by .gz",
+                    Format::NAMES
                 ))
             })?;
             Ok((format, compression))
@@ -66,7 +67,7 @@ fn target(args: &Args) -> Result<(Format, Compression), CliError> {
             .map(|f| (f, named))
             .ok_or_else(|| {
                 refuse(format!(
-                    "{}: cannot tell the output format: use a .ply, .obj or .off name \
+                    "{}: cannot tell the output format: use a .ply, .obj, .off or .stl name \
                      (optionally .gz), or --to",
                     args.output.display()
                 ))

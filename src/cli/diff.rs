@@ -7,7 +7,7 @@ use super::{json_with_warnings, CliError, ReadArgs, Stdout};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// A PLY, OBJ or OFF file (optionally .gz), or `-` for standard input.
+    /// A PLY, OBJ, OFF or STL file (optionally .gz), or `-` for standard input.
     pub a: Input,
     /// Another; at most one of the two can be `-`.
     pub b: Input,
@@ -41,6 +41,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         let side = ReadArgs {
             from: args.read.from.filter(|_| *input == Input::Stdin),
             strict: args.read.strict,
+            no_weld: args.read.no_weld,
         };
         side.read(input)
     };

@@ -174,7 +174,7 @@ fn output_formats(outputs: &[PathBuf]) -> Result<Vec<Output>, CliError> {
                 .map(Output::Mesh)
                 .ok_or_else(|| CliError::Message {
                     message: format!(
-                        "{}: cannot tell the output format: use a .ply, .obj or .svg name",
+                        "{}: cannot tell the output format: use a .ply, .obj, .off, .stl or .svg name",
                         p.display()
                     ),
                     code: 2,

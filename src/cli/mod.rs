@@ -21,7 +21,7 @@ use chimesh::io::{self, Document, Format, Input, ReadOptions, Warning};
 use clap::{Parser, Subcommand};
 
 /// chimesh — half-edge topology engine: advancing-front mesher, glued
-/// surfaces, exact homology, PLY/OBJ/OFF interchange.
+/// surfaces, exact homology, PLY/OBJ/OFF/STL interchange.
 #[derive(Parser, Debug)]
 #[command(name = "chimesh", version, about, long_about = None)]
 pub struct Cli {
@@ -37,7 +37,7 @@ enum Command {
     Surface(surface::Args),
     /// Report the topology of a mesh file.
     Info(info::Args),
-    /// Convert between PLY, OBJ and OFF.
+    /// Convert between PLY, OBJ, OFF and STL.
     Convert(convert::Args),
     /// Parse a mesh file and report structural problems.
     Check(check::Args),
@@ -78,18 +78,26 @@ impl CliError {
 #[derive(clap::Args, Debug)]
 pub struct ReadArgs {
     /// Input format when the name does not say (`-` is standard input): ply,
-    /// obj or off; without it the first bytes decide. gzip is recognised by its bytes.
+    /// obj, off or stl (`stl-ascii` reads as `stl`: the bytes say which);
+    /// without it the first bytes decide (a binary STL on standard input
+    /// needs `--from stl`). gzip is recognised by its bytes.
     #[arg(long, value_name = "FORMAT", value_parser = parse_from)]
     pub from: Option<Format>,
     /// Refuse the file over any quirk the reader would otherwise read past with a warning.
     #[arg(long)]
     pub strict: bool,
+    /// STL: keep the triangle soup (three vertices per facet) instead of
+    /// welding corners at equal positions into shared vertices.
+    #[arg(long)]
+    pub no_weld: bool,
 }
 
 impl ReadArgs {
     /// Reads `input` as these arguments say and prints its warnings.
     pub fn read(&self, input: &Input) -> Result<Document, CliError> {
-        let options = ReadOptions::default().strict(self.strict);
+        let options = ReadOptions::default()
+            .strict(self.strict)
+            .no_weld(self.no_weld);
         let doc = io::read_input(input, self.from, &options)?;
         doc.warnings.iter().for_each(warn);
         Ok(doc)
@@ -98,7 +106,7 @@ impl ReadArgs {
 
 /// Any name `--to` takes: `ply` means "PLY", whichever encoding the header says.
 fn parse_from(s: &str) -> Result<Format, String> {
-    Format::from_name(s).ok_or_else(|| format!("expected ply, obj or off, got `{s}`"))
+    Format::from_name(s).ok_or_else(|| format!("expected {}, got `{s}`", Format::NAMES))
 }
 
 /// `--max-memory`: how much memory a job may use before it is refused.

@@ -60,7 +60,7 @@ fn output_kind(path: &Path) -> Result<Output, CliError> {
     }
     Format::from_path(path).map(Output::Mesh).ok_or_else(|| {
         refuse(format!(
-            "{}: cannot tell the output format: use a .ply, .obj or .svg name",
+            "{}: cannot tell the output format: use a .ply, .obj, .off, .stl or .svg name",
             path.display()
         ))
     })

@@ -251,6 +251,18 @@ pub(crate) fn describe(element: &str, p: &PlyProperty) -> String {
     format!("{element} property `{}` ({ty})", p.name)
 }
 
+/// `element `edge` (12 elements: …)`: how a format without other
+/// elements names one it drops.
+pub(crate) fn element_note(e: &PlyElement) -> String {
+    let names: Vec<String> = e.properties.iter().map(|p| describe(&e.name, p)).collect();
+    format!(
+        "element `{}` ({} elements: {})",
+        e.name,
+        e.count,
+        names.join(", ")
+    )
+}
+
 /// Stores `attribute` in `element` under its crosswalk names, each
 /// channel with its own declared type; `false` (and nothing stored) when
 /// the meaning has no names for that many channels or one is taken.

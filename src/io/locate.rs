@@ -5,7 +5,7 @@
 //! paths do this.
 
 use super::error::{IoError, Location};
-use super::{obj, off, ply, Format, Input};
+use super::{obj, off, ply, stl, Format, Input};
 use crate::mesh::BuildError;
 
 /// The line (ascii PLY, OBJ, OFF) or byte offset (binary PLY) where face `face`
@@ -17,6 +17,7 @@ pub fn locate_face(bytes: &[u8], face: usize) -> Option<Location> {
         }
         Format::Obj => obj::locate_statement(bytes, b"f", face),
         Format::Off => off::locate_face(bytes, face),
+        Format::Stl | Format::StlAscii => stl::locate_facet(bytes, face),
     }
 }
 

@@ -1,4 +1,4 @@
-//! PLY, OBJ and OFF interchange.
+//! PLY, OBJ, OFF and STL interchange.
 //!
 //! [`read`] turns a file into a [`Document`]: positions and a
 //! [`FaceList`](crate::FaceList) for the mesh layer, plus every other thing
@@ -51,7 +51,6 @@ pub use warning::{ReadOptions, Warning, WarningKind, MAX_DETAIL};
 /// A file encoding chimesh reads and writes. Everything that differs by
 /// format is a `match` on this enum; what each format can carry is its
 /// [`Family`](attributes::Family)'s column of the [crosswalk](attributes::CROSSWALK).
-// STL: the lead wires `Stl` (binary) and `StlAscii` in as one arm per match.
 // Exhaustive inside the crate (every match names each format); other crates
 // must allow for more.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -62,17 +61,22 @@ pub enum Format {
     PlyBinaryBe,
     Obj,
     Off,
+    /// Binary STL (what `.stl` is written as).
+    Stl,
+    StlAscii,
 }
 
 impl Format {
     /// The format for *writing* to `path`: `.ply` → binary little-endian,
-    /// `.obj` → OBJ, `.off` → OFF (case-insensitive, under a `.gz` too);
+    /// `.obj` → OBJ, `.off` → OFF, `.stl` → binary STL (case-insensitive,
+    /// under a `.gz` too);
     /// `None` for anything else.
     pub fn from_path(path: &Path) -> Option<Format> {
         match inner_extension(path)?.as_str() {
             "ply" => Some(Format::PlyBinaryLe),
             "obj" => Some(Format::Obj),
             "off" => Some(Format::Off),
+            "stl" => Some(Format::Stl),
             _ => None,
         }
     }
@@ -83,15 +87,21 @@ impl Format {
         Format::from_path(path).map(Format::for_reading)
     }
 
-    /// The format a reader is chosen by: PLY's header names its own encoding.
+    /// The format a reader is chosen by: PLY's header names its own
+    /// encoding, and an STL file's size and first word name its own.
     fn for_reading(self) -> Format {
         match self {
             Format::PlyAscii | Format::PlyBinaryLe | Format::PlyBinaryBe => Format::PlyAscii,
+            Format::Stl | Format::StlAscii => Format::Stl,
             Format::Obj | Format::Off => self,
         }
     }
 
-    /// `ply` (ascii), `ply-le`, `ply-be`, `obj` or `off`.
+    /// Every name [`Format::from_name`] takes, for help texts and errors.
+    pub const NAMES: &'static str = "ply, ply-le, ply-be, obj, off, stl or stl-ascii";
+
+    /// `ply` (ascii), `ply-le`, `ply-be`, `obj`, `off`, `stl` (binary) or
+    /// `stl-ascii`.
     pub fn from_name(s: &str) -> Option<Format> {
         match s {
             "ply" => Some(Format::PlyAscii),
@@ -99,6 +109,8 @@ impl Format {
             "ply-be" => Some(Format::PlyBinaryBe),
             "obj" => Some(Format::Obj),
             "off" => Some(Format::Off),
+            "stl" => Some(Format::Stl),
+            "stl-ascii" => Some(Format::StlAscii),
             _ => None,
         }
     }
@@ -110,6 +122,8 @@ impl Format {
             Format::PlyBinaryBe => "ply-be",
             Format::Obj => "obj",
             Format::Off => "off",
+            Format::Stl => "stl",
+            Format::StlAscii => "stl-ascii",
         }
     }
 
@@ -119,6 +133,7 @@ impl Format {
             Format::PlyAscii | Format::PlyBinaryLe | Format::PlyBinaryBe => attributes::Family::Ply,
             Format::Obj => attributes::Family::Obj,
             Format::Off => attributes::Family::Off,
+            Format::Stl | Format::StlAscii => attributes::Family::Stl,
         }
     }
 
@@ -252,7 +267,9 @@ pub fn read_bytes_with(
     format_hint: Option<Format>,
     options: &ReadOptions,
 ) -> Result<Document, IoError> {
-    let Some(bom) = utf16_bom(bytes) else {
+    // A binary STL header is free bytes: FF FE there is no byte order mark.
+    let stl = matches!(format_hint, Some(Format::Stl | Format::StlAscii));
+    let Some(bom) = utf16_bom(bytes).filter(|_| !stl) else {
         return read_utf8(bytes, name, format_hint, options);
     };
     let mut quirks = warning::Quirks::new(name, options);
@@ -310,6 +327,7 @@ fn read_utf8(
 ) -> Result<Document, IoError> {
     match format_hint {
         Some(Format::Obj) => obj::read_obj_with(bytes, name, options),
+        Some(Format::Stl | Format::StlAscii) => stl::read_stl_with(bytes, name, options),
         _ if bytes.is_empty() => Err(IoError::Empty {
             file: name.to_string(),
         }),
@@ -326,13 +344,16 @@ fn read_utf8(
     }
 }
 
-/// The format `bytes` look like: PLY by its magic line, OFF by its header
-/// keyword, OBJ when the first [`source::HEAD`] bytes are text; `None` for
-/// binary data.
+/// The format `bytes` look like: PLY by its magic line, STL by its size
+/// equation or its first word `solid` ([`stl::looks_like_stl`]), OFF by
+/// its header keyword, OBJ when the first [`source::HEAD`] bytes are text;
+/// `None` for other binary data.
 fn detect(bytes: &[u8]) -> Option<Format> {
     let head = &bytes[..bytes.len().min(source::HEAD)];
     if looks_ply(head) {
         Some(Format::PlyAscii)
+    } else if stl::looks_like_stl(head, bytes.len() as u64) {
+        Some(Format::Stl)
     } else if off::looks_off(head) {
         Some(Format::Off)
     } else if memchr::memchr(0, head).is_none() {
@@ -369,6 +390,20 @@ fn sniff(head: &[u8], name: &str, hint: Option<Format>) -> Result<(), IoError> {
             )),
             None => Ok(()),
         },
+        Some(Format::Stl | Format::StlAscii)
+            if stl::stream_may_be_stl(head, head.len() < source::HEAD) =>
+        {
+            Ok(())
+        }
+        Some(Format::Stl | Format::StlAscii) => Err(syntax(
+            Location::Byte(80),
+            "ASCII STL (`solid`) or a binary facet count reaching past the bytes read",
+            format!(
+                "a count of {} facets, which ends the file before byte {}",
+                u32::from_le_bytes([head[80], head[81], head[82], head[83]]),
+                head.len()
+            ),
+        )),
         Some(Format::Off) if off::looks_off(head) => Ok(()),
         Some(Format::Off) => Err(syntax(
             Location::Line(1),
@@ -424,6 +459,10 @@ fn to_bytes_named(
         Format::Obj => return Ok(obj_bytes(doc, mtl_name)),
         Format::Off => {
             let (bytes, report) = off::write_off(doc, name)?;
+            return Ok((bytes, report, None));
+        }
+        Format::Stl | Format::StlAscii => {
+            let (bytes, report) = stl::write_stl(doc, format == Format::StlAscii, name)?;
             return Ok((bytes, report, None));
         }
     };

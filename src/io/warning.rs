@@ -11,11 +11,19 @@ use super::error::{IoError, Location};
 pub struct ReadOptions {
     /// Refuse the first quirk (the error it was before quirks were read).
     pub strict: bool,
+    /// STL: keep the triangle soup (every corner its own vertex) instead of
+    /// welding corners at equal positions into shared vertices.
+    pub no_weld: bool,
 }
 
 impl ReadOptions {
     pub fn strict(mut self, strict: bool) -> Self {
         self.strict = strict;
+        self
+    }
+
+    pub fn no_weld(mut self, no_weld: bool) -> Self {
+        self.no_weld = no_weld;
         self
     }
 }

@@ -5,7 +5,7 @@
 //! `float` data), `uchar` colours whole numbers 0–255.
 
 use super::Header;
-use crate::io::attributes::{describe, Attribute, Attributes, Semantic};
+use crate::io::attributes::{element_note, Attribute, Attributes, Semantic};
 use crate::io::error::IoError;
 use crate::io::ply::{Column, PlyElement, PlyTable, PropertyData, PropertyKind, Scalar};
 use crate::io::{bridge, number, Document, WriteReport};
@@ -170,16 +170,6 @@ fn plan<'t>(
         face_color,
         f32_positions: vertex.is_some_and(positions_f32),
     }
-}
-
-fn element_note(e: &PlyElement) -> String {
-    let names: Vec<String> = e.properties.iter().map(|p| describe(&e.name, p)).collect();
-    format!(
-        "element `{}` ({} elements: {})",
-        e.name,
-        e.count,
-        names.join(", ")
-    )
 }
 
 fn positions_f32(e: &PlyElement) -> bool {

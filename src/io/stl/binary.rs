@@ -15,10 +15,15 @@ fn count(head: &[u8]) -> Option<u32> {
     Some(u32::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3]]))
 }
 
+/// The length in bytes a binary file's count says it has.
+pub(super) fn claimed_len(head: &[u8]) -> Option<u64> {
+    count(head).map(|n| PREAMBLE as u64 + RECORD as u64 * u64::from(n))
+}
+
 /// Whether a file of `len` bytes starting with `head` is exactly as long
 /// as its count says.
 pub(super) fn size_matches(head: &[u8], len: u64) -> bool {
-    count(head).is_some_and(|n| PREAMBLE as u64 + RECORD as u64 * u64::from(n) == len)
+    claimed_len(head) == Some(len)
 }
 
 /// Reads a binary file (see the module docs for size checks).

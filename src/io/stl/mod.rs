@@ -79,15 +79,20 @@
 mod ascii;
 mod binary;
 mod colour;
+mod document;
+mod export;
 mod weld;
 mod write;
 
 use std::ops::Range;
 
-use super::error::IoError;
+use super::error::{self, IoError};
 use super::warning::{Quirks, ReadOptions, Warning};
 
 pub use colour::{facet_colours, ColourConvention, FacetColours};
+pub(crate) use document::read_stl_with;
+pub use document::{ATTRIBUTE, SOLID_COMMENT};
+pub(crate) use export::write_stl;
 pub use weld::{soup, weld, WeldError, Welded};
 pub use write::{facet_normal, write_ascii, write_binary, StlMesh, StlWriteError, BINARY_HEADER};
 
@@ -183,6 +188,39 @@ pub fn looks_like_stl(head: &[u8], len: u64) -> bool {
     binary::size_matches(head, len) || starts_like_ascii(head)
 }
 
+/// Where facet `facet` of the STL file `bytes` starts: the byte of its
+/// record, or the line of its `facet` keyword; `None` when there is no
+/// such facet. For errors found after reading (the error path only).
+pub(crate) fn locate_facet(bytes: &[u8], facet: usize) -> Option<error::Location> {
+    if !is_ascii(bytes) {
+        let at = binary::PREAMBLE + binary::RECORD * facet;
+        let n = binary::claimed_len(bytes)?;
+        return ((at + binary::RECORD) as u64 <= n).then_some(error::Location::Byte(at));
+    }
+    let mut seen = 0;
+    for (line, text) in bytes.split(|&b| b == b'\n').enumerate() {
+        let words = text.split(|b| b.is_ascii_whitespace());
+        for _ in words.filter(|w| w.eq_ignore_ascii_case(b"facet")) {
+            if seen == facet {
+                return Some(error::Location::Line(line + 1));
+            }
+            seen += 1;
+        }
+    }
+    None
+}
+
+/// Whether a stream whose first bytes are `head` may be STL when the
+/// reader is told it is (`--from stl`): ASCII by its first word; binary when
+/// the stream `ended` within `head` (the reader then judges its size) or
+/// its count does not end it before the bytes already seen. Binary STL may
+/// be any bytes, so the count is what keeps `/dev/zero` (count 0, so 84
+/// bytes) from being read until memory runs out.
+pub fn stream_may_be_stl(head: &[u8], ended: bool) -> bool {
+    let claims = binary::claimed_len(head);
+    starts_like_ascii(head) || ended || claims.is_some_and(|n| n >= head.len() as u64)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -197,6 +235,10 @@ mod tests {
         binary[80..84].copy_from_slice(&2u32.to_le_bytes());
         assert!(looks_like_stl(&binary, 184));
         assert!(!looks_like_stl(&binary, 185));
+        // A stream: binary when its count reaches past the bytes seen.
+        assert!(stream_may_be_stl(&binary, false));
+        assert!(!stream_may_be_stl(&[0; 1024], false));
+        assert!(stream_may_be_stl(&[0; 100], true));
     }
 
     #[test]
