@@ -10,7 +10,8 @@ import pymeshlab
 import trimesh
 
 CHIMESH, OM_DUMP, FIXTURES = sys.argv[1:4]
-FORMATS = {"ply": "ply", "ply-le": "ply", "ply-be": "ply", "obj": "obj"}
+FORMATS = {"ply": "ply", "ply-le": "ply", "ply-be": "ply", "obj": "obj", "off": "off",
+           "stl": "stl", "stl-ascii": "stl"}
 
 # Peer limitations that are expected and documented: (fixture glob, tool, format glob) -> why.
 KNOWN = [
@@ -113,6 +114,53 @@ def unique_rows(pos):
     return np.unique(pos, axis=0) if len(pos) else pos
 
 
+def as_off(ref):
+    """What chimesh's OFF holds: every vertex, the faces of three or more corners."""
+    return ref[0], [f for f in ref[1] if len(f) >= 3]
+
+
+def as_stl(ref):
+    """What chimesh's STL holds: the distinct f32 positions of the vertices
+    its triangles use (a polygon of n corners is n - 2 triangles; shorter
+    faces and unused vertices are dropped), and the triangle count."""
+    faces = [f for f in ref[1] if len(f) >= 3]
+    used = sorted({v for f in faces for v in f})
+    pos = ref[0][used].astype(np.float32).astype(float) if used else np.zeros((0, 3))
+    return unique_rows(pos), sum(len(f) - 2 for f in faces)
+
+
+def compare_stl(ref, got, tool):
+    """STL stores each triangle's corners apart: the peers that weld them
+    (OpenMesh, MeshLab) and trimesh (which does not, with process=False)
+    are compared by their distinct positions and their triangle count."""
+    if got is None:
+        return f"{tool} could not read it"
+    rpos, rtris = ref
+    gpos = unique_rows(got[0])
+    gtris = got[1] if isinstance(got[1], int) else len(got[1])
+    if gpos.shape != rpos.shape:
+        return f"{tool}: {len(gpos)} distinct positions, expected {len(rpos)}"
+    if len(rpos) and not np.allclose(gpos, rpos, rtol=1e-6, atol=1e-6):
+        return f"{tool}: coordinates differ (max {np.abs(gpos - rpos).max():.3g})"
+    if gtris != rtris:
+        return f"{tool}: {gtris} triangles, expected {rtris}"
+    return None
+
+
+def comparisons(fmt, ref, out):
+    """(tool, problem or None) for each peer reading `out`, written as `fmt`."""
+    if fmt.startswith("stl"):
+        ref = as_stl(ref)
+        return (("openmesh", compare_stl(ref, openmesh(out), "openmesh")),
+                ("meshlab", compare_stl(ref, meshlab(out), "meshlab")),
+                ("trimesh", compare_stl(ref, trimesh_read(out), "trimesh")))
+    if fmt == "off":
+        ref = as_off(ref)
+    return (("openmesh", compare(ref, openmesh(out), "openmesh", True)),
+            ("meshlab", compare(ref, meshlab(out), "meshlab", False)),
+            ("trimesh", compare_trimesh(ref, trimesh_read(out))))
+
+
 def compare_trimesh(ref, got):
     """trimesh gives each distinct (position, texture coordinate, normal)
     corner its own vertex (its vertices carry one UV and one normal), so
@@ -143,8 +191,11 @@ def compare(ref, got, tool, exact_faces):
 
 
 def main():
+    # Not the refusals, the files with faces past their vertices, nor the
+    # NaN STL (OFF refuses non-finite coordinates: nothing to compare).
     names = sorted(n for n in os.listdir(FIXTURES)
-                   if n.endswith((".ply", ".obj")) and not n.startswith("err-") and not n.endswith("index-out-of-range.ply"))
+                   if n.endswith((".ply", ".obj", ".off", ".stl")) and not n.startswith("err-")
+                   and "index-out-of-range" not in n and n != "quirk-stl-nan.stl")
     failures, checked, excused = 0, 0, 0
     with tempfile.TemporaryDirectory() as tmp:
         for name in names:
@@ -155,9 +206,7 @@ def main():
             for fmt, ext in FORMATS.items():
                 out = os.path.join(tmp, f"out-{fmt}.{ext}")
                 subprocess.run([CHIMESH, "convert", src, out, "--to", fmt], check=True, capture_output=True)
-                for tool, problem in (("openmesh", compare(ref, openmesh(out), "openmesh", True)),
-                                      ("meshlab", compare(ref, meshlab(out), "meshlab", False)),
-                                      ("trimesh", compare_trimesh(ref, trimesh_read(out)))):
+                for tool, problem in comparisons(fmt, ref, out):
                     checked += 1
                     why = known(name, tool, fmt, out, ref)
                     if problem and why:
