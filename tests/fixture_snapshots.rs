@@ -57,6 +57,15 @@ fn canon_of_every_off_fixture() {
     });
 }
 
+#[test]
+fn canon_of_every_stl_fixture() {
+    insta::glob!("../fixtures", "**/*.stl", |path| {
+        if !is_fuzz_find(path) {
+            insta::assert_snapshot!(canon_or_error(path));
+        }
+    });
+}
+
 /// gzip fixtures (`*.ply.gz`, `*.obj.gz`): the same canonical text as the
 /// plain file they wrap, or the gzip error.
 #[test]

@@ -333,6 +333,18 @@ fn peer_off_files_read_as_the_meshes_they_were_written_from() {
             assert!((*p - *q).abs().max_element() < 1e-5, "{name}: {p} vs {q}");
         }
     }
+    // OpenMesh's `OFF BINARY` is little-endian, its faces without a colour
+    // count: read so, with a warning; strict reading refuses it.
+    let binary = read("peers/openmesh-torus-binary.off");
+    assert_eq!(binary.faces, expected.faces);
+    assert_eq!(
+        binary.positions, expected.positions,
+        "float data, bit for bit"
+    );
+    let kinds: Vec<_> = binary.warnings.iter().map(|w| w.kind).collect();
+    assert_eq!(kinds, [chimesh::io::WarningKind::LittleEndianOff]);
+    let strict = ReadOptions::default().strict(true);
+    assert!(io::read_with(&fixture("peers/openmesh-torus-binary.off"), &strict).is_err());
     for name in ["openmesh-cube-quads.off", "meshlab-cube-quads.off"] {
         let doc = read(&format!("peers/{name}"));
         assert_eq!((doc.positions.len(), doc.faces.len()), (8, 6), "{name}");

@@ -61,6 +61,8 @@ pub enum WarningKind {
     ColormapIndex,
     /// NaN or infinite coordinates (STL), kept as stored.
     NonFiniteCoordinate,
+    /// Binary OFF in little-endian byte order (as OpenMesh writes it).
+    LittleEndianOff,
 }
 
 impl WarningKind {
@@ -119,6 +121,10 @@ impl WarningKind {
                 "corner with a NaN or infinite coordinate, kept",
                 "corners with NaN or infinite coordinates, kept",
             ),
+            WarningKind::LittleEndianOff => {
+                "binary OFF in little-endian byte order (as OpenMesh writes it), read so"
+                    .to_string()
+            }
         };
         match self {
             WarningKind::UnknownStatement | WarningKind::ShortFace => {
@@ -127,7 +133,9 @@ impl WarningKind {
             WarningKind::MissingTexcoord | WarningKind::MissingNormal => {
                 format!("dropped {count} {what}")
             }
-            WarningKind::Utf16 | WarningKind::HeaderCrLineEnds => what,
+            WarningKind::Utf16 | WarningKind::HeaderCrLineEnds | WarningKind::LittleEndianOff => {
+                what
+            }
             _ => format!("{count} {what}"),
         }
     }

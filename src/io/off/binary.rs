@@ -3,6 +3,13 @@
 //! face and edge counts, each vertex's floats in the text order (a colour
 //! is always RGBA), and per face its degree, its indices, a colour count
 //! and that many floats.
+//!
+//! OpenMesh writes the layout little-endian, and its faces without the
+//! colour count (degree and indices only). A file whose big-endian
+//! counts cannot be (negative, or more than its bytes hold) while its
+//! little-endian ones fit is read little-endian, with a warning
+//! ([`WarningKind::LittleEndianOff`]; `--strict` refuses it with the
+//! big-endian reading's error).
 
 use glam::DVec3;
 
@@ -12,12 +19,15 @@ use crate::io::warning::Quirks;
 use crate::io::WarningKind;
 use crate::FaceList;
 
-/// Big-endian words from `bytes`, which start at byte `base` of the file.
+/// Big-endian words from `bytes`, which start at byte `base` of the file
+/// (little-endian ones when `little`: each word is then handed out reversed,
+/// so every reader below decodes big-endian).
 struct Words<'a> {
     bytes: &'a [u8],
     at: usize,
     base: usize,
     file: &'a str,
+    little: bool,
 }
 
 impl Words<'_> {
@@ -31,7 +41,10 @@ impl Words<'_> {
             });
         };
         self.at += 4;
-        Ok([w[0], w[1], w[2], w[3]])
+        Ok(match self.little {
+            false => [w[0], w[1], w[2], w[3]],
+            true => [w[3], w[2], w[1], w[0]],
+        })
     }
 
     fn count(&mut self, what: &str) -> Result<usize, IoError> {
@@ -81,35 +94,28 @@ pub(super) fn read(
     quirks: &mut Quirks,
     file: &str,
 ) -> Result<(Vertices, Faces), IoError> {
-    let mut w = Words {
+    let words = |little| Words {
         bytes,
         at: 0,
         base,
         file,
+        little,
     };
-    let h = layout.header;
-    if h.dimension {
-        let at = w.place();
-        let dim = w.count("the dimension of nOFF")?;
-        if dim != 3 {
-            return Err(IoError::Invalid {
-                file: file.to_string(),
-                at: Some(at),
-                message: format!(
-                    "nOFF of dimension {dim}: chimesh holds three-dimensional positions"
-                ),
-            });
+    let mut w = words(false);
+    let (nv, nf) = match counts(&mut w, layout) {
+        Ok(c) => c,
+        Err(big) => {
+            w = words(true);
+            let Ok(c) = counts(&mut w, layout) else {
+                return Err(big);
+            };
+            let at = Some(Location::Byte(base));
+            quirks.note(WarningKind::LittleEndianOff, at, None, || big)?;
+            c
         }
-    }
-    let nv = w.count("the vertex count")?;
-    let nf = w.count("the face count")?;
-    w.count("the edge count")?;
-    let colours = if h.colors { 4 } else { 0 };
-    let per_vertex = layout.plain_values() + colours;
-    w.fits("vertex", nv, 4 * per_vertex)?;
+    };
+    let colours = if layout.header.colors { 4 } else { 0 };
     let vertices = vertices(&mut w, nv, layout, colours)?;
-    // A face holds at least its degree and its colour count.
-    w.fits("face", nf, 8)?;
     let faces = faces(&mut w, nf, quirks)?;
     if w.left() > 0 {
         let at = Some(w.place());
@@ -124,6 +130,36 @@ pub(super) fn read(
         })?;
     }
     Ok((vertices, faces))
+}
+
+/// The dimension (nOFF) and the counts, refused when the bytes cannot hold
+/// them; `w` is left at the first vertex.
+fn counts(w: &mut Words, layout: Layout) -> Result<(usize, usize), IoError> {
+    if layout.header.dimension {
+        let at = w.place();
+        let dim = w.count("the dimension of nOFF")?;
+        if dim != 3 {
+            return Err(IoError::Invalid {
+                file: w.file.to_string(),
+                at: Some(at),
+                message: format!(
+                    "nOFF of dimension {dim}: chimesh holds three-dimensional positions"
+                ),
+            });
+        }
+    }
+    let nv = w.count("the vertex count")?;
+    let nf = w.count("the face count")?;
+    w.count("the edge count")?;
+    let colours = if layout.header.colors { 4 } else { 0 };
+    let vertex_bytes = 4 * (layout.plain_values() + colours);
+    w.fits("vertex", nv, vertex_bytes)?;
+    // A face holds at least its degree and its colour count (OpenMesh's
+    // little-endian ones a degree and an index), after the vertices.
+    let faces_at = w.at + vertex_bytes * nv;
+    let after = Words { at: faces_at, ..*w };
+    after.fits("face", nf, 8)?;
+    Ok((nv, nf))
 }
 
 fn vertices(w: &mut Words, n: usize, layout: Layout, colours: usize) -> Result<Vertices, IoError> {
@@ -192,7 +228,8 @@ fn faces(w: &mut Words, n: usize, quirks: &mut Quirks) -> Result<Faces, IoError>
             })?;
             corners.push(index);
         }
-        let given = w.count(&what)?;
+        // OpenMesh's little-endian faces end at their indices.
+        let given = if w.little { 0 } else { w.count(&what)? };
         w.fits("face colour value", given, 4)?;
         let values: Vec<f64> = (0..given)
             .map(|_| w.float(&what))

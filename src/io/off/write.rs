@@ -91,7 +91,14 @@ pub(crate) fn write_off(doc: &Document, name: &str) -> Result<(Vec<u8>, WriteRep
     let mut out = Vec::with_capacity(32 * (doc.positions.len() + doc.faces.len()) + 64);
     out.extend_from_slice(plan.header.keyword().as_bytes());
     out.push(b'\n');
+    let kept = doc.faces.len() - short;
+    out.extend_from_slice(format!("{} {kept} 0\n", doc.positions.len()).as_bytes());
+    vertices(&mut out, doc, &plan);
+    faces(&mut out, doc, &plan);
     // OFF has comments only: PLY's `obj_info` lines are kept as comments too.
+    // They go after the last face: OpenMesh's reader takes a comment line
+    // before the counts for the counts (and reads no vertices), and readers
+    // that stop after the last face never see them.
     let obj_info = table.obj_info.iter().map(|i| format!("obj_info {i}"));
     for c in comments.into_iter().chain(obj_info) {
         // A comment is one line: a line end inside it would start a record.
@@ -101,10 +108,6 @@ pub(crate) fn write_off(doc: &Document, name: &str) -> Result<(Vec<u8>, WriteRep
             out.push(b'\n');
         }
     }
-    let kept = doc.faces.len() - short;
-    out.extend_from_slice(format!("{} {kept} 0\n", doc.positions.len()).as_bytes());
-    vertices(&mut out, doc, &plan);
-    faces(&mut out, doc, &plan);
     let report = WriteReport {
         dropped,
         converted,
