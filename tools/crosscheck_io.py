@@ -22,7 +22,23 @@ KNOWN = [
     ("uv-seam-cube.obj", "*", "ply*", "a UV seam on quads is written as a per-corner `texcoord` face list of 8 values; OpenMesh and MeshLab expect 6 (triangles)"),
     ("empty.obj", "meshlab", "obj", "MeshLab refuses an OBJ with no vertices (an empty mesh, which chimesh and OpenMesh read)"),
     ("custom-elements.ply", "trimesh", "ply-[lb]e", "trimesh reads a binary `edge` element as a structured array it then refuses ('edges are not (n, 2)')"),
+    ("4off-homogeneous.off", "*", "off", "OpenMesh and MeshLab do not read `4OFF` (a homogeneous coordinate after x y z)"),
+    ("mixed-polygons.ply", "meshlab", "off", "MeshLab's OFF importer triangulates polygons itself and keeps 3 of the 6 triangles of this fixture's degenerate quad and pentagon (its PLY importer keeps all)"),
 ]
+
+
+def off_face_colours(path):
+    """Whether the first face line of an OFF file holds values after its indices."""
+    with open(path, "rb") as f:
+        lines = [l.split(b"#")[0].split() for l in f.read().split(b"\n")]
+    lines = [l for l in lines if l]
+    if len(lines) < 2 or lines[0][0] != b"OFF" and not lines[0][0].endswith(b"OFF"):
+        return False
+    nv, nf = int(lines[1][0]), int(lines[1][1])
+    if nf == 0 or len(lines) <= 2 + nv:
+        return False
+    face = lines[2 + nv]
+    return len(face) > 1 + int(face[0])
 
 
 def header(path):
@@ -42,6 +58,14 @@ def known(name, tool, fmt, out, ref):
         return "trimesh's binary PLY reader takes every face's lists to be as long as the first face's"
     if tool == "openmesh" and "list uchar float texcoord" in h:
         return "OpenMesh 9 stops after the first face of a PLY with a per-corner `texcoord` face list (MeshLab's)"
+    if tool == "openmesh" and "double red" in h:
+        return "OpenMesh misreads `double` colour properties (vertex or face): the records after them shift"
+    if tool == "openmesh" and fmt == "off" and off_face_colours(out):
+        return "OpenMesh's OFF reader stops after the first face line that carries a colour"
+    if tool == "trimesh" and fmt == "off" and any(len(f) != 3 for f in ref[1]):
+        return "trimesh 5.2's OFF loader fails on polygons under numpy 2 (a TypeError in its string multiply)"
+    if tool == "meshlab" and fmt == "stl-ascii" and as_stl(ref)[1] == 0:
+        return "MeshLab refuses an ASCII STL without facets (`solid` / `endsolid`)"
     if tool == "openmesh" and "double nx" in h:
         return "OpenMesh cannot read `double` normals ('unsupported conversion type to integral')"
     return None
