@@ -118,14 +118,15 @@ fn a_failed_conversion_keeps_the_previous_output() {
 
 #[test]
 fn convert_refuses_unknown_target_formats() {
-    let out = chimesh(&["convert", "cube-quads-colors.ply", "/tmp/x.stl"]);
+    // Both are refused before anything is read or written.
+    let out = chimesh(&["convert", "cube-quads-colors.ply", "/tmp/x.stp"]);
     insta::assert_snapshot!(outcome(&out));
     let out = chimesh(&[
         "convert",
         "cube-quads-colors.ply",
         "/tmp/x.ply",
         "--to",
-        "stl",
+        "stp",
     ]);
     insta::assert_snapshot!(outcome(&out));
 }
@@ -369,10 +370,10 @@ fn from_names_the_format_of_standard_input() {
         "{}",
         outcome(&out)
     );
-    let out = chimesh_piped(&["check", "-", "--from", "stl"], &obj);
+    let out = chimesh_piped(&["check", "-", "--from", "stp"], &obj);
     assert_eq!(out.status.code(), Some(2));
     assert!(
-        text(&out.stderr).contains("expected ply, obj or off"),
+        text(&out.stderr).contains("expected ply, ply-le, ply-be, obj, off, stl or stl-ascii"),
         "{}",
         outcome(&out)
     );

@@ -261,6 +261,10 @@ fn stl_through_ply_comes_back_byte_for_byte() {
         let original = std::fs::read(fixture(name)).unwrap();
         let written = std::fs::read(&back).unwrap();
         assert_eq!(written[80..], original[80..], "{name}");
+        // A Materialise header goes with the field it explains.
+        if name.contains("materialise") {
+            assert_eq!(written[..80], original[..80], "{name}");
+        }
     }
     // Solid names go through PLY comments and back into ASCII STL.
     let ply = dir.path().join("m.ply");

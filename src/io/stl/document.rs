@@ -15,11 +15,15 @@
 //!   named solid, with its facet range. The document's only group store is
 //!   OBJ's state table, which drives the OBJ writer; comments survive PLY,
 //!   OBJ and OFF, and the STL writer turns them back into solids when they
-//!   still cover its facets.
+//!   still cover its facets;
+//! - a Materialise header (whose `COLOR=` and `MATERIAL=` say how the
+//!   attribute field is read): the comment [`HEADER_COMMENT`] and its 80
+//!   bytes in hex, which the binary writer writes back, so that the field
+//!   means the same colours when read again.
 
 use glam::DVec3;
 
-use super::{facet_colours, soup, weld, FacetColours, Solid, StlData};
+use super::{facet_colours, soup, weld, ColourConvention, FacetColours, Solid, StlData};
 use crate::io::attributes::{land, Attribute, Semantic};
 use crate::io::error::IoError;
 use crate::io::ply::{
@@ -33,6 +37,9 @@ pub const ATTRIBUTE: &str = "stl_attribute";
 
 /// How a comment names a solid: `stl solid 0..12 unit cube`.
 pub const SOLID_COMMENT: &str = "stl solid ";
+
+/// How a comment keeps a Materialise header: `stl header ` and 160 hex digits.
+pub const HEADER_COMMENT: &str = "stl header ";
 
 /// Reads STL `bytes` into a document, welded unless `options.no_weld`.
 ///
@@ -67,8 +74,30 @@ pub(crate) fn read_stl_with(
         ..Document::default()
     };
     doc.ply = table(&doc, &data);
+    if let Some(h) = data.header.filter(|_| materialise(&data)) {
+        let hex: String = h.iter().map(|b| format!("{b:02x}")).collect();
+        doc.comments.push(format!("{HEADER_COMMENT}{hex}"));
+    }
     doc.warnings = data.warnings;
     Ok(doc)
+}
+
+fn materialise(data: &StlData) -> bool {
+    facet_colours(data)
+        .is_some_and(|c| matches!(c.convention, ColourConvention::Materialise { .. }))
+}
+
+/// The header a [`HEADER_COMMENT`] keeps, if `comment` is one.
+pub(super) fn header_from_comment(comment: &str) -> Option<[u8; 80]> {
+    let hex = comment.strip_prefix(HEADER_COMMENT)?.as_bytes();
+    if hex.len() != 160 {
+        return None;
+    }
+    let mut h = [0; 80];
+    for (i, pair) in hex.chunks(2).enumerate() {
+        h[i] = u8::from_str_radix(std::str::from_utf8(pair).ok()?, 16).ok()?;
+    }
+    Some(h)
 }
 
 /// A comment per named solid (an unnamed single solid needs none).
@@ -99,7 +128,7 @@ pub(super) fn solids_from_comments(
     let mut covered = true;
     for c in comments {
         let Some(rest) = c.strip_prefix(SOLID_COMMENT) else {
-            others += 1;
+            others += usize::from(header_from_comment(c).is_none());
             continue;
         };
         match parse_solid(rest) {

@@ -10,7 +10,7 @@
 //! - solids (ASCII only): from the `stl solid A..B NAME` comments when they
 //!   cover the facets written.
 
-use super::document::{solids_from_comments, ATTRIBUTE};
+use super::document::{header_from_comment, solids_from_comments, ATTRIBUTE};
 use super::{write_ascii, write_binary, StlMesh};
 use crate::io::attributes::{element_note, Attribute, Attributes, Semantic};
 use crate::io::error::IoError;
@@ -87,6 +87,7 @@ pub(crate) fn write_stl(
         _ => Vec::new(),
     };
     let attributes = plan.attributes(&mut dropped);
+    let header = comments.iter().find_map(|c| header_from_comment(c));
     if ascii
         && attributes
             .as_ref()
@@ -100,7 +101,8 @@ pub(crate) fn write_stl(
         normals: plan.normals.as_deref(),
         attributes: attributes.as_deref(),
         solids: &solids,
-        header: None,
+        // A Materialise header goes with the raw field it explains.
+        header: header.as_ref().filter(|_| plan.raw.is_some() && !ascii),
     };
     let bytes = match ascii {
         true => write_ascii(&mesh),
