@@ -222,9 +222,11 @@ fn ply_to_off_keeps_colours_and_names_what_it_drops() {
     let (bytes, report) = io::to_bytes(&ply, Format::Off).unwrap();
     let text = String::from_utf8(bytes.clone()).unwrap();
     assert!(
-        text.starts_with("COFF\n# a cube of quads\n8 6 0\n0.0 0.0 0.0 255 0 0\n"),
+        text.starts_with("COFF\n8 6 0\n0.0 0.0 0.0 255 0 0\n"),
         "{text}"
     );
+    // Comments after the last face (OpenMesh reads none before the counts).
+    assert!(text.ends_with("\n# a cube of quads\n"), "{text}");
     assert_eq!(
         report.dropped,
         [
