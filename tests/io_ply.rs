@@ -394,12 +394,14 @@ fn formats_from_paths_and_names() {
         Some(Format::PlyBinaryLe)
     );
     assert_eq!(Format::from_path(Path::new("b.obj")), Some(Format::Obj));
-    assert_eq!(Format::from_path(Path::new("b.stl")), None);
+    assert_eq!(Format::from_path(Path::new("b.stl")), Some(Format::Stl));
+    assert_eq!(Format::from_path(Path::new("b.stp")), None);
     assert_eq!(Format::from_name("ply"), Some(Format::PlyAscii));
     assert_eq!(Format::from_name("ply-le"), Some(Format::PlyBinaryLe));
     assert_eq!(Format::from_name("ply-be"), Some(Format::PlyBinaryBe));
     assert_eq!(Format::from_name("obj"), Some(Format::Obj));
-    assert_eq!(Format::from_name("stl"), None);
+    assert_eq!(Format::from_name("stl"), Some(Format::Stl));
+    assert_eq!(Format::from_name("stp"), None);
 }
 
 #[test]

@@ -65,7 +65,7 @@ fn bad_input_exit_codes() {
     let o = chimesh(&["mesh", "square", "--h=-1"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("h must be a positive"));
-    let o = chimesh(&["mesh", "square", "-o", "out.stl"]);
+    let o = chimesh(&["mesh", "square", "-o", "out.stp"]);
     assert_eq!(o.status.code(), Some(2));
     let bowtie = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/front/bowtie.poly");
     let o = chimesh(&["mesh", bowtie]);

@@ -93,7 +93,7 @@ fn bad_arguments_are_refused_before_any_work() {
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("unknown surface `donut`"));
     let dir = tempfile::tempdir().unwrap();
-    let stl = dir.path().join("t.stl");
+    let stl = dir.path().join("t.stp");
     let out = chimesh(&["surface", "torus", "-o", stl.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("cannot tell the output format"));
