@@ -302,7 +302,7 @@ fn output_formats(outputs: &[PathBuf]) -> Result<Vec<Output>, CliError> {
                 .map(Output::Mesh)
                 .ok_or_else(|| CliError::Message {
                     message: format!(
-                        "{}: cannot tell the output format: use a .ply, .obj, .svg, .ele, .node, .poly, .edge or .neigh name",
+                        "{}: cannot tell the output format: use a .ply, .obj, .off, .stl, .svg, .ele, .node, .poly, .edge or .neigh name",
                         p.display()
                     ),
                     code: 2,

@@ -11,11 +11,19 @@ use super::error::{IoError, Location};
 pub struct ReadOptions {
     /// Refuse the first quirk (the error it was before quirks were read).
     pub strict: bool,
+    /// STL: keep the triangle soup (every corner its own vertex) instead of
+    /// welding corners at equal positions into shared vertices.
+    pub no_weld: bool,
 }
 
 impl ReadOptions {
     pub fn strict(mut self, strict: bool) -> Self {
         self.strict = strict;
+        self
+    }
+
+    pub fn no_weld(mut self, no_weld: bool) -> Self {
+        self.no_weld = no_weld;
         self
     }
 }
@@ -47,10 +55,14 @@ pub enum WarningKind {
     MissingNormal,
     /// `mtllib` files that are not next to the OBJ file.
     MissingMaterialLibrary,
-    /// Bytes after the last PLY element or OFF face.
+    /// Bytes after the last PLY element, OFF face or binary STL facet.
     TrailingBytes,
     /// OFF face colours given as a colormap index (the colour is not in the file).
     ColormapIndex,
+    /// NaN or infinite coordinates (STL), kept as stored.
+    NonFiniteCoordinate,
+    /// Binary OFF in little-endian byte order (as OpenMesh writes it).
+    LittleEndianOff,
 }
 
 impl WarningKind {
@@ -105,6 +117,14 @@ impl WarningKind {
                 "face colour given as a colormap index, ignored (the colormap is not in the file)",
                 "face colours given as colormap indices, ignored (the colormap is not in the file)",
             ),
+            WarningKind::NonFiniteCoordinate => s(
+                "corner with a NaN or infinite coordinate, kept",
+                "corners with NaN or infinite coordinates, kept",
+            ),
+            WarningKind::LittleEndianOff => {
+                "binary OFF in little-endian byte order (as OpenMesh writes it), read so"
+                    .to_string()
+            }
         };
         match self {
             WarningKind::UnknownStatement | WarningKind::ShortFace => {
@@ -113,7 +133,9 @@ impl WarningKind {
             WarningKind::MissingTexcoord | WarningKind::MissingNormal => {
                 format!("dropped {count} {what}")
             }
-            WarningKind::Utf16 | WarningKind::HeaderCrLineEnds => what,
+            WarningKind::Utf16 | WarningKind::HeaderCrLineEnds | WarningKind::LittleEndianOff => {
+                what
+            }
             _ => format!("{count} {what}"),
         }
     }

@@ -5,7 +5,7 @@
 //! `float` data), `uchar` colours whole numbers 0–255.
 
 use super::Header;
-use crate::io::attributes::{describe, Attribute, Attributes, Semantic};
+use crate::io::attributes::{element_note, Attribute, Attributes, Semantic};
 use crate::io::error::IoError;
 use crate::io::ply::{Column, PlyElement, PlyTable, PropertyData, PropertyKind, Scalar};
 use crate::io::{bridge, number, Document, WriteReport};
@@ -91,7 +91,14 @@ pub(crate) fn write_off(doc: &Document, name: &str) -> Result<(Vec<u8>, WriteRep
     let mut out = Vec::with_capacity(32 * (doc.positions.len() + doc.faces.len()) + 64);
     out.extend_from_slice(plan.header.keyword().as_bytes());
     out.push(b'\n');
+    let kept = doc.faces.len() - short;
+    out.extend_from_slice(format!("{} {kept} 0\n", doc.positions.len()).as_bytes());
+    vertices(&mut out, doc, &plan);
+    faces(&mut out, doc, &plan);
     // OFF has comments only: PLY's `obj_info` lines are kept as comments too.
+    // They go after the last face: OpenMesh's reader takes a comment line
+    // before the counts for the counts (and reads no vertices), and readers
+    // that stop after the last face never see them.
     let obj_info = table.obj_info.iter().map(|i| format!("obj_info {i}"));
     for c in comments.into_iter().chain(obj_info) {
         // A comment is one line: a line end inside it would start a record.
@@ -101,10 +108,6 @@ pub(crate) fn write_off(doc: &Document, name: &str) -> Result<(Vec<u8>, WriteRep
             out.push(b'\n');
         }
     }
-    let kept = doc.faces.len() - short;
-    out.extend_from_slice(format!("{} {kept} 0\n", doc.positions.len()).as_bytes());
-    vertices(&mut out, doc, &plan);
-    faces(&mut out, doc, &plan);
     let report = WriteReport {
         dropped,
         converted,
@@ -170,16 +173,6 @@ fn plan<'t>(
         face_color,
         f32_positions: vertex.is_some_and(positions_f32),
     }
-}
-
-fn element_note(e: &PlyElement) -> String {
-    let names: Vec<String> = e.properties.iter().map(|p| describe(&e.name, p)).collect();
-    format!(
-        "element `{}` ({} elements: {})",
-        e.name,
-        e.count,
-        names.join(", ")
-    )
 }
 
 fn positions_f32(e: &PlyElement) -> bool {
