@@ -11,15 +11,15 @@ fn pos(mesh: &Mesh, v: chimesh::VertexId) -> DVec2 {
     mesh.position(v).truncate()
 }
 
-/// Panics with a description unless `out` is a valid triangulation of `domain`.
+/// Panics unless `mesh` is valid and clean, made of anticlockwise planar
+/// triangles whose areas sum to `area`, with one or two faces on every edge.
 #[allow(dead_code)]
-pub fn check_triangulation(domain: &Domain, out: &MeshOutput) {
-    let mesh = &out.mesh;
+fn check_planar_triangles(mesh: &Mesh, area: f64) {
     let report = mesh.validate();
     assert!(report.is_ok(), "invalid mesh: {report}");
     let problems = mesh.problems();
     assert!(problems.is_clean(), "mesh problems: {problems:?}");
-    let mut area = 0.0;
+    let mut sum = 0.0;
     for f in mesh.faces() {
         let vs: Vec<_> = mesh.face_vertices(f).collect();
         assert_eq!(vs.len(), 3, "face {f} is not a triangle");
@@ -28,17 +28,23 @@ pub fn check_triangulation(domain: &Domain, out: &MeshOutput) {
             geom::orient2d(a, b, c) > 0.0,
             "face {f} is not anticlockwise: {a} {b} {c}"
         );
-        area += geom::triangle_area(a, b, c);
+        sum += geom::triangle_area(a, b, c);
     }
-    let want = domain.area();
     assert!(
-        ((area - want) / want).abs() < 1e-9,
-        "areas sum to {area}, domain has {want}"
+        ((sum - area) / area).abs() < 1e-9,
+        "areas sum to {sum}, expected {area}"
     );
     for e in mesh.edges() {
         let n = mesh.edge_face_count(e);
         assert!(n == 1 || n == 2, "edge {e} has {n} faces");
     }
+}
+
+/// Panics with a description unless `out` is a valid triangulation of `domain`.
+#[allow(dead_code)]
+pub fn check_triangulation(domain: &Domain, out: &MeshOutput) {
+    let mesh = &out.mesh;
+    check_planar_triangles(mesh, domain.area());
     // Boundary edges are exactly the discretized boundary (free half-edges run against it).
     let mut expected = BTreeSet::new();
     let mut first = 0u32;
@@ -100,30 +106,8 @@ pub fn check_pslg_mesh(
     chi: i64,
 ) {
     let mesh = &out.out.mesh;
-    let report = mesh.validate();
-    assert!(report.is_ok(), "invalid mesh: {report}");
-    let problems = mesh.problems();
-    assert!(problems.is_clean(), "mesh problems: {problems:?}");
-    let mut sum = 0.0;
-    for f in mesh.faces() {
-        let vs: Vec<_> = mesh.face_vertices(f).collect();
-        assert_eq!(vs.len(), 3, "face {f} is not a triangle");
-        let (a, b, c) = (pos(mesh, vs[0]), pos(mesh, vs[1]), pos(mesh, vs[2]));
-        assert!(
-            geom::orient2d(a, b, c) > 0.0,
-            "face {f} is not anticlockwise"
-        );
-        sum += geom::triangle_area(a, b, c);
-    }
-    assert!(
-        ((sum - area) / area).abs() < 1e-9,
-        "areas sum to {sum}, expected {area}"
-    );
+    check_planar_triangles(mesh, area);
     assert_eq!(mesh.euler_characteristic(), chi, "χ");
-    for e in mesh.edges() {
-        let n = mesh.edge_face_count(e);
-        assert!(n == 1 || n == 2, "edge {e} has {n} faces");
-    }
     // Conformity: the constraint edges lying on each input segment add up
     // to its length, and every free (boundary) edge is a constraint.
     let constraint: Vec<(DVec2, DVec2)> = mesh
