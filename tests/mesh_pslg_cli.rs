@@ -160,3 +160,60 @@ fn bad_graphs_exit_2_naming_the_line() {
         assert!(stderr(&o).contains(needle), "{text}: {}", stderr(&o));
     }
 }
+
+/// PLY output carries what Triangle's files do: each vertex's marker, each
+/// face's regional attribute and the segments as an `edge` element, equal
+/// to the `.node`, `.ele` and `.poly` of the same run; a format without
+/// properties names them under `dropped:`.
+#[test]
+fn ply_output_carries_markers_regions_and_segments() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = |ext: &str| dir.path().join(format!("m.{ext}"));
+    let arg = |ext: &str| path(ext).display().to_string();
+    let (ply, ele, poly, obj) = (arg("ply"), arg("ele"), arg("poly"), arg("obj"));
+    let out = chimesh(&[
+        "mesh",
+        &fx("regions.poly"),
+        "--h",
+        "0.2",
+        "-o",
+        &ply,
+        "-o",
+        &ele,
+        "-o",
+        &poly,
+        "-o",
+        &obj,
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains(
+            "m.obj: dropped: vertex property `marker` (int), face property `region` (double)"
+        ),
+        "{}",
+        stderr(&out)
+    );
+    let doc = chimesh::io::read(&path("ply")).unwrap();
+    let column = |element: &str, name: &str| -> Vec<f64> {
+        let p = doc.ply.element(element).unwrap().property(name).unwrap();
+        match &p.data {
+            chimesh::io::ply::PropertyData::Scalar(c) => {
+                (0..c.len()).map(|i| c.get_f64(i)).collect()
+            }
+            other => panic!("{element} {name}: {other:?}"),
+        }
+    };
+    let field = |rows: &[Vec<String>], k: usize| -> Vec<f64> {
+        rows.iter().map(|r| r[k].parse().unwrap()).collect()
+    };
+    let node = rows(&path("node"));
+    assert_eq!(column("vertex", "marker"), field(&node[1..], 3));
+    let tris = rows(&path("ele"));
+    assert_eq!(column("face", "region"), field(&tris[1..], 4));
+    // The .poly: a vertex header, a segment header, the segments, a hole count.
+    let segs = rows(&path("poly"));
+    let segs = &segs[2..segs.len() - 1];
+    assert_eq!(column("edge", "marker"), field(segs, 3));
+    assert_eq!(column("edge", "vertex1"), field(segs, 1));
+    assert_eq!(column("edge", "vertex2"), field(segs, 2));
+}

@@ -130,7 +130,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     if let Some(path) = &args.steps {
         io::write_atomic(path, &steps_jsonl(&out))?;
     }
-    write_outputs(&args, &out, &formats)?;
+    write_outputs(&args, &out, &formats, || io::Document::from_mesh(&out.mesh))?;
     if let Some(dir) = &args.frames {
         write_frames(dir, &out, args.every)?;
     }
@@ -244,8 +244,10 @@ fn run_pslg(
     if let Some(path) = &args.steps {
         io::write_atomic(path, &steps_jsonl(&res.out))?;
     }
-    write_outputs(args, &res.out, formats)?;
     let files = front::TriangleFiles::new(&res, pslg.base);
+    write_outputs(args, &res.out, formats, || {
+        pslg_document(&res.out.mesh, &files)
+    })?;
     for (path, format) in args.outputs.iter().zip(formats) {
         if let Output::Triangle(ext) = format {
             write_triangle(path, ext, &files)?;
@@ -311,14 +313,82 @@ fn output_formats(outputs: &[PathBuf]) -> Result<Vec<Output>, CliError> {
         .collect()
 }
 
-fn write_outputs(args: &Args, out: &MeshOutput, formats: &[Output]) -> Result<(), CliError> {
+/// The mesh of a PSLG as a document whose PLY form carries what Triangle's
+/// files do: a vertex property `marker`, a face property `region` (the
+/// regional attribute, when the domain has regions) and an `edge` element
+/// of the segments (`vertex1 vertex2 marker`). Formats without properties
+/// name them under `dropped:`.
+fn pslg_document(mesh: &chimesh::Mesh, files: &front::TriangleFiles) -> io::Document {
+    use io::ply::{Column, PlyElement, PlyProperty, PropertyData, PropertyKind, Scalar, TypeName};
+    let scalar = |name: &str, column: Column| PlyProperty {
+        name: name.into(),
+        kind: PropertyKind::Scalar(TypeName::new(column.scalar())),
+        data: PropertyData::Scalar(column),
+    };
+    // Markers are Triangle's ints; a value past i32 cannot come from a file.
+    let int = |v: i64| i32::try_from(v).unwrap_or(if v < 0 { i32::MIN } else { i32::MAX });
+    let axis = |name: &str, a| PlyProperty {
+        name: name.into(),
+        kind: PropertyKind::Scalar(TypeName::new(Scalar::F64)),
+        data: PropertyData::Position(a),
+    };
+    let markers = files.vertex_markers().into_iter().map(int).collect();
+    let mut vertex = PlyElement {
+        name: "vertex".into(),
+        count: 0,
+        properties: vec![axis("x", 0), axis("y", 1), axis("z", 2)],
+    };
+    vertex
+        .properties
+        .push(scalar("marker", Column::I32(markers)));
+    let mut face = PlyElement {
+        name: "face".into(),
+        count: 0,
+        properties: vec![PlyProperty {
+            name: "vertex_indices".into(),
+            kind: PropertyKind::List {
+                count: TypeName::new(Scalar::U8),
+                item: TypeName::new(Scalar::I32),
+            },
+            data: PropertyData::FaceIndices,
+        }],
+    };
+    if let Some(attributes) = files.face_attributes() {
+        face.properties
+            .push(scalar("region", Column::F64(attributes)));
+    }
+    let segments = files.segments();
+    let end = |k: usize| Column::I32(segments.iter().map(|(v, _)| v[k] as i32).collect());
+    let edge = PlyElement {
+        name: "edge".into(),
+        count: segments.len(),
+        properties: vec![
+            scalar("vertex1", end(0)),
+            scalar("vertex2", end(1)),
+            scalar(
+                "marker",
+                Column::I32(segments.iter().map(|s| int(s.1)).collect()),
+            ),
+        ],
+    };
+    let mut doc = io::Document::from_mesh(mesh);
+    doc.ply.elements = vec![vertex, face, edge];
+    doc
+}
+
+fn write_outputs(
+    args: &Args,
+    out: &MeshOutput,
+    formats: &[Output],
+    document: impl Fn() -> io::Document,
+) -> Result<(), CliError> {
     // Built on first use: a run with only pictures (or none) never needs it.
     let mut doc = None;
     for (path, format) in args.outputs.iter().zip(formats) {
         match format {
             Output::Mesh(f) => {
-                let doc = doc.get_or_insert_with(|| io::Document::from_mesh(&out.mesh));
-                io::write(path, doc, *f)?;
+                let doc = doc.get_or_insert_with(&document);
+                super::write_report(path, &io::write(path, doc, *f)?);
             }
             Output::Svg => {
                 let style = PlanarStyle {

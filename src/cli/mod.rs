@@ -12,7 +12,7 @@ mod output;
 mod surface;
 mod view;
 
-pub use output::{stderr_line, warn, Stdout};
+pub use output::{stderr_line, warn, write_report, Stdout};
 
 use std::process::ExitCode;
 

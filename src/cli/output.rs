@@ -56,6 +56,25 @@ pub fn stderr_line(line: fmt::Arguments<'_>) {
     let _ = writeln!(std::io::stderr().lock(), "{line}");
 }
 
+/// What a write of `path` converted, wrote beside it or could not carry,
+/// one `path: converted: …` / `wrote …` / `path: dropped: …` line each on
+/// standard error (nothing when the format held everything).
+pub fn write_report(path: &std::path::Path, report: &chimesh::io::WriteReport) {
+    let p = path.display();
+    if !report.converted.is_empty() {
+        stderr_line(format_args!(
+            "{p}: converted: {}",
+            report.converted.join(", ")
+        ));
+    }
+    for file in &report.written {
+        stderr_line(format_args!("wrote {file}"));
+    }
+    if !report.dropped.is_empty() {
+        stderr_line(format_args!("{p}: dropped: {}", report.dropped.join(", ")));
+    }
+}
+
 /// `chimesh: warning: …` on standard error.
 pub fn warn(what: impl fmt::Display) {
     stderr_line(format_args!("chimesh: warning: {what}"));

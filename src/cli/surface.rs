@@ -167,9 +167,7 @@ fn write_outputs(
 ) -> Result<(), CliError> {
     for &(path, output) in outputs {
         match output {
-            Output::Mesh(format) => {
-                io::write(path, doc, format)?;
-            }
+            Output::Mesh(format) => super::write_report(path, &io::write(path, doc, format)?),
             Output::Svg => io::write_atomic(path, svg(())?.as_bytes())?,
         }
         writeln!(out, "wrote {}", path.display())?;

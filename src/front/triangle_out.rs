@@ -70,17 +70,51 @@ impl<'a> TriangleFiles<'a> {
             let c = self.corners(f);
             let _ = write!(s, "{} {} {} {}", f.index() + self.base, c[0], c[1], c[2]);
             if attributes {
-                let r = *mesh.data().region.get(f);
-                let a = if r == 0 {
-                    0.0
-                } else {
-                    self.out.regions[r as usize - 1].attribute
-                };
-                let _ = write!(s, " {}", num(a));
+                let _ = write!(s, " {}", num(self.face_attribute(f)));
             }
             s.push('\n');
         }
         s
+    }
+
+    /// The regional attribute of the region `f` lies in (0 outside every region).
+    fn face_attribute(&self, f: FaceId) -> f64 {
+        match *self.mesh().data().region.get(f) {
+            0 => 0.0,
+            r => self.out.regions[r as usize - 1].attribute,
+        }
+    }
+
+    /// Each vertex's boundary marker, in vertex order (as in the `.node`).
+    pub fn vertex_markers(&self) -> Vec<i64> {
+        self.mesh()
+            .vertices()
+            .map(|v| self.vertex_marker(v))
+            .collect()
+    }
+
+    /// Each face's regional attribute, in face order (as in the `.ele`);
+    /// `None` when the domain has no regions.
+    pub fn face_attributes(&self) -> Option<Vec<f64>> {
+        (!self.out.regions.is_empty()).then(|| {
+            self.mesh()
+                .faces()
+                .map(|f| self.face_attribute(f))
+                .collect()
+        })
+    }
+
+    /// The mesh's segments (every constraint edge) as vertex ids from 0,
+    /// with their markers, in edge order (as in the `.poly`).
+    pub fn segments(&self) -> Vec<([usize; 2], i64)> {
+        let mesh = self.mesh();
+        mesh.edges()
+            .filter(|&e| *mesh.data().constraint.get(e))
+            .map(|e| {
+                let (a, b) = mesh.edge_vertices(e);
+                ([a.index(), b.index()], self.edge_marker(e))
+            })
+            .collect()
     }
 
     /// Edge marker: the constraint's own, else 1 on the boundary (Triangle).
@@ -97,22 +131,11 @@ impl<'a> TriangleFiles<'a> {
     }
 
     pub fn poly(&self) -> String {
-        let mesh = self.mesh();
-        let segs: Vec<_> = mesh
-            .edges()
-            .filter(|&e| *mesh.data().constraint.get(e))
-            .collect();
+        let segs = self.segments();
         let mut s = format!("0 2 0 1\n{} 1\n", segs.len());
-        for (i, &e) in segs.iter().enumerate() {
-            let (a, b) = mesh.edge_vertices(e);
-            let _ = writeln!(
-                s,
-                "{} {} {} {}",
-                i + self.base,
-                a.index() + self.base,
-                b.index() + self.base,
-                self.edge_marker(e)
-            );
+        for (i, ([a, b], marker)) in segs.into_iter().enumerate() {
+            let base = self.base;
+            let _ = writeln!(s, "{} {} {} {marker}", i + base, a + base, b + base);
         }
         s.push_str("0\n");
         s
