@@ -300,11 +300,15 @@ def check():
         OUT = tmp
         # Some fixtures are built from others (the gzipped OBJ): start from a copy.
         for name in os.listdir(committed):
+            if not os.path.isfile(os.path.join(committed, name)):
+                continue  # peers/: written by another script
             with open(os.path.join(committed, name), "rb") as src, open(os.path.join(tmp, name), "wb") as dst:
                 dst.write(src.read())
-        before = {n: open(os.path.join(tmp, n), "rb").read() for n in os.listdir(tmp)}
+        def files():
+            return [n for n in os.listdir(tmp) if os.path.isfile(os.path.join(tmp, n))]
+        before = {n: open(os.path.join(tmp, n), "rb").read() for n in files()}
         main()
-        stale = sorted(n for n in os.listdir(tmp) if before.get(n) != open(os.path.join(tmp, n), "rb").read())
+        stale = sorted(n for n in files() if before.get(n) != open(os.path.join(tmp, n), "rb").read())
     for name in stale:
         print(f"fixtures/io/{name}: differs from what tools/gen-fixtures-handmade.py writes", file=sys.stderr)
     sys.exit(1 if stale else 0)
