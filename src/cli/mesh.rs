@@ -325,22 +325,24 @@ fn pslg_document(mesh: &chimesh::Mesh, files: &front::TriangleFiles) -> io::Docu
         kind: PropertyKind::Scalar(TypeName::new(column.scalar())),
         data: PropertyData::Scalar(column),
     };
-    // Markers are Triangle's ints; a value past i32 cannot come from a file.
-    let int = |v: i64| i32::try_from(v).unwrap_or(if v < 0 { i32::MIN } else { i32::MAX });
+    // Markers are Triangle's ints: PLY `int` when they fit, else `double`
+    // (exact to 2^53) rather than a clamped value.
+    let markers_column = |m: Vec<i64>| match m.iter().map(|&v| i32::try_from(v)).collect() {
+        Ok(ints) => Column::I32(ints),
+        Err(_) => Column::F64(m.into_iter().map(|v| v as f64).collect()),
+    };
     let axis = |name: &str, a| PlyProperty {
         name: name.into(),
         kind: PropertyKind::Scalar(TypeName::new(Scalar::F64)),
         data: PropertyData::Position(a),
     };
-    let markers = files.vertex_markers().into_iter().map(int).collect();
     let mut vertex = PlyElement {
         name: "vertex".into(),
         count: 0,
         properties: vec![axis("x", 0), axis("y", 1), axis("z", 2)],
     };
-    vertex
-        .properties
-        .push(scalar("marker", Column::I32(markers)));
+    let markers = markers_column(files.vertex_markers());
+    vertex.properties.push(scalar("marker", markers));
     let mut face = PlyElement {
         name: "face".into(),
         count: 0,
@@ -367,7 +369,7 @@ fn pslg_document(mesh: &chimesh::Mesh, files: &front::TriangleFiles) -> io::Docu
             scalar("vertex2", end(1)),
             scalar(
                 "marker",
-                Column::I32(segments.iter().map(|s| int(s.1)).collect()),
+                markers_column(segments.iter().map(|s| s.1).collect()),
             ),
         ],
     };
