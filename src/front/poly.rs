@@ -72,6 +72,34 @@ impl<'a> Lines<'a> {
         }
     }
 
+    /// Checks the number of vertex `i` of the file: the first is 0 or 1 and
+    /// sets the base, each later one is the base plus `i`. Returns the base.
+    pub(super) fn vertex_number(
+        &self,
+        line: usize,
+        tok: &str,
+        i: usize,
+        base: usize,
+    ) -> Result<usize, DomainError> {
+        let id = self.int(line, tok, "the vertex number")?;
+        if i == 0 {
+            if id > 1 {
+                return Err(self.err(
+                    line,
+                    format!("vertices must be numbered from 0 or 1, first is {id}"),
+                ));
+            }
+            return Ok(id);
+        }
+        if id != base + i {
+            return Err(self.err(
+                line,
+                format!("expected vertex number {}, found {id}", base + i),
+            ));
+        }
+        Ok(base)
+    }
+
     pub(super) fn int(&self, line: usize, tok: &str, what: &str) -> Result<usize, DomainError> {
         tok.parse::<usize>().map_err(|_| {
             self.err(
@@ -138,21 +166,7 @@ fn read_vertices(lines: &mut Lines) -> Result<(Vec<DVec2>, usize), DomainError> 
     let mut base = 0;
     for i in 0..n {
         let (line, toks) = lines.next("a vertex line `<#> <x> <y>`", 3)?;
-        let id = lines.int(line, toks[0], "the vertex number")?;
-        if i == 0 {
-            if id > 1 {
-                return Err(lines.err(
-                    line,
-                    format!("vertices must be numbered from 0 or 1, first is {id}"),
-                ));
-            }
-            base = id;
-        } else if id != base + i {
-            return Err(lines.err(
-                line,
-                format!("expected vertex number {}, found {id}", base + i),
-            ));
-        }
+        base = lines.vertex_number(line, toks[0], i, base)?;
         vertices.push(DVec2::new(
             lines.float(line, toks[1], "x")?,
             lines.float(line, toks[2], "y")?,

@@ -174,21 +174,7 @@ fn read_vertices(lines: &mut Lines, g: &mut Pslg, allow_empty: bool) -> Result<b
             fields,
             "a vertex line `<#> <x> <y> [attributes] [marker]`",
         )?;
-        let id = lines.int(line, toks[0], "the vertex number")?;
-        if i == 0 {
-            if id > 1 {
-                return Err(lines.err(
-                    line,
-                    format!("vertices must be numbered from 0 or 1, first is {id}"),
-                ));
-            }
-            g.base = id;
-        } else if id != g.base + i {
-            return Err(lines.err(
-                line,
-                format!("expected vertex number {}, found {id}", g.base + i),
-            ));
-        }
+        g.base = lines.vertex_number(line, toks[0], i, g.base)?;
         let p = DVec2::new(
             lines.float(line, toks[1], "x")?,
             lines.float(line, toks[2], "y")?,
