@@ -67,6 +67,40 @@ pub struct Args {
     /// Largest triangle area anywhere (regions of a .poly may ask for less).
     #[arg(long, value_name = "A")]
     pub max_area: Option<f64>,
+    /// Gradation: sizes grow away from small features (and from finer
+    /// regions and background sizes) by at most G − 1 per unit of
+    /// distance. 1: no local-feature-size grading.
+    #[arg(long, value_name = "G", default_value_t = chimesh::front::sizing::DEFAULT_GRADE)]
+    pub grade: f64,
+    /// A background size field: a Triangle .node/.ele pair (name either)
+    /// whose first vertex attribute is the target edge length, linear
+    /// inside its triangles, h outside; the smallest of it, h, the area
+    /// limits and the graded feature size wins.
+    #[arg(long, value_name = "BG")]
+    pub size: Option<PathBuf>,
+}
+
+/// The size field options of `args`, the background read.
+fn sizing(args: &Args) -> Result<front::Sizing, CliError> {
+    if !(args.grade.is_finite() && args.grade >= 1.0) {
+        return Err(CliError::Message {
+            message: format!("--grade must be a number ≥ 1, got {}", args.grade),
+            code: 2,
+        });
+    }
+    let background = match &args.size {
+        Some(path) => Some(std::sync::Arc::new(front::read_background(path).map_err(
+            |e| CliError::Message {
+                message: e.to_string(),
+                code: 2,
+            },
+        )?)),
+        None => None,
+    };
+    Ok(front::Sizing {
+        grade: args.grade,
+        background,
+    })
 }
 
 /// Whether the domain argument names a file rather than a built-in domain.
@@ -107,6 +141,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         audit: args.audit,
         record_steps: args.steps.is_some() || args.frames.is_some(),
         cleanup: !(args.no_cleanup || args.frames.is_some()),
+        sizing: sizing(&args)?,
         ..MeshOptions::new(args.h)
     };
     let out = mesh_with_progress(&domain, &opts).map_err(|e| match (e, &budget) {
@@ -216,6 +251,7 @@ fn run_pslg(
         audit: args.audit,
         record_steps: args.steps.is_some() || args.frames.is_some(),
         cleanup: !(args.no_cleanup || args.frames.is_some()),
+        sizing: sizing(args)?,
         ..MeshOptions::new(args.h)
     };
     opts.strict = args.strict;
@@ -458,6 +494,16 @@ fn summary_json(args: &Args, out: &MeshOutput) -> String {
         "cleanup_flips": out.cleanup_flips,
         "cleanup_insertions": out.cleanup_insertions,
         "min_angle_histogram": out.quality.min_angle_histogram,
+        "grade": args.grade,
+        "size_field": {
+            "min": out.sizes.min,
+            "max": out.sizes.max,
+            "edge_over_target": {
+                "mean": out.sizes.ratio_mean,
+                "p5": out.sizes.ratio_p5,
+                "p95": out.sizes.ratio_p95,
+            },
+        },
         "mesh_diameter": super::info::mesh_diameter(&out.mesh),
     });
     let mut s = serde_json::to_string_pretty(&v).unwrap_or_default();
@@ -515,6 +561,18 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
         ));
     }
     s.push_str(&quality_lines(q));
+    let z = &out.sizes;
+    // A graded field only: a uniform one is h, and edge/h says it all.
+    if z.min < z.max {
+        s.push_str(&format!(
+            "size       field {}–{}, edge/target mean {:.3}, p5 {:.3}, p95 {:.3}\n",
+            front::num(z.min),
+            front::num(z.max),
+            z.ratio_mean,
+            z.ratio_p5,
+            z.ratio_p95
+        ));
+    }
     s.push_str("min angle per triangle, 5° bins:\n");
     s.push_str(&out.quality.min_angle_histogram.to_text(40));
     s

@@ -4,12 +4,34 @@
 use glam::DVec2;
 
 use super::domain::Domain;
+use super::sizing::{split_by_field, SizeField};
 
 /// The discretized boundary loops, outer first, with the domain's
 /// orientation. Each loop lists its vertices once (the closing edge is
 /// implied); the input vertices are among them, in order.
 pub fn discretize(domain: &Domain, h: f64) -> Vec<Vec<DVec2>> {
     domain.loops().map(|l| discretize_loop(l, h)).collect()
+}
+
+/// The discretized boundary loops at the size field's sizes: equal parts
+/// of at most h when it is uniform ([`discretize`] bit for bit), else parts
+/// following the field along each segment.
+pub(crate) fn discretize_field(domain: &Domain, field: &SizeField) -> Vec<Vec<DVec2>> {
+    if field.is_uniform() {
+        return discretize(domain, field.cap());
+    }
+    domain
+        .loops()
+        .map(|l| {
+            let mut out = Vec::new();
+            for i in 0..l.len() {
+                let (a, b) = (l[i], l[(i + 1) % l.len()]);
+                out.push(a);
+                out.extend(split_by_field(a, b, &|p| field.at(p, 0)));
+            }
+            out
+        })
+        .collect()
 }
 
 /// Number of parts for a segment of length `len`.

@@ -4,7 +4,6 @@
 use glam::DVec2;
 
 use super::arrange::{walk, Arrangement};
-use super::discretize::{parts, split_point};
 use super::pslg::Cleaned;
 
 /// One discretized piece of an input segment.
@@ -56,13 +55,13 @@ impl FrontInput {
         f
     }
 
-    /// The front of the meshed faces of `arr`, every kept segment split into
-    /// the fewest equal parts no longer than `h(segment)`. Points are
-    /// numbered in the order the loops first reach them.
+    /// The front of the meshed faces of `arr`, every kept segment split at
+    /// the points `split(segment)` gives (from a to b, ends excluded).
+    /// Points are numbered in the order the loops first reach them.
     pub(crate) fn from_arrangement(
         c: &Cleaned,
         arr: &Arrangement,
-        h: &dyn Fn(usize) -> f64,
+        split: &dyn Fn(usize) -> Vec<DVec2>,
     ) -> FrontInput {
         let mut f = FrontInput::default();
         let mut id_of = vec![u32::MAX; c.points.len()];
@@ -91,10 +90,9 @@ impl FrontInput {
                 }
                 ids.push(id_of[u]);
                 if inner[d / 2].is_none() {
-                    let (pa, pb) = (c.points[s.a], c.points[s.b]);
-                    let n = parts(pa.distance(pb), h(d / 2));
-                    let mids: Vec<u32> = (1..n)
-                        .map(|j| point(&mut f, split_point(pa, pb, j, n), s.marker))
+                    let mids: Vec<u32> = split(d / 2)
+                        .into_iter()
+                        .map(|p| point(&mut f, p, s.marker))
                         .collect();
                     inner[d / 2] = Some(mids);
                 }

@@ -101,7 +101,7 @@ impl Front {
         });
         self.lengths.insert(len as f64);
         // Filed under its midpoint: every point of it is within max_len/2.
-        self.grid.insert(id, 0.5 * (p + q));
+        self.grid.insert_sized(id, 0.5 * (p + q), len as f64);
         self.alive += 1;
         self.untouched += usize::from(he == NONE);
         id

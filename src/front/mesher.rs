@@ -12,6 +12,7 @@ use super::grid::Grid;
 use super::input::FrontInput;
 use super::loops::{Front, NONE};
 use super::queue::EdgeQueue;
+use super::sizing::SizeField;
 use super::step::{StepCounts, StepKind, StepRecord};
 use super::{MeshError, MeshOptions};
 use crate::geom;
@@ -128,6 +129,12 @@ pub(crate) struct Mesher<'o> {
     queue: EdgeQueue,
     h: f64,
     opts: &'o MeshOptions,
+    /// The target size; `h` where it is uniform (then never asked).
+    field: &'o SizeField,
+    uniform: bool,
+    /// Region (0: none) of each front loop, for the field's region caps:
+    /// a loop never leaves the face of the input it started in.
+    loop_region: Vec<u32>,
     pub steps: Vec<StepRecord>,
     pub counts: StepCounts,
     auditor: Option<Auditor>,
@@ -149,12 +156,14 @@ impl<'o> Mesher<'o> {
     pub(crate) fn new(
         boundary: &[Vec<DVec2>],
         opts: &'o MeshOptions,
+        field: &'o SizeField,
         chi_domain: i64,
         estimate: usize,
     ) -> Mesher<'o> {
         Mesher::from_input(
             &FrontInput::from_loops(boundary, chi_domain),
             opts,
+            field,
             estimate,
         )
     }
@@ -164,6 +173,7 @@ impl<'o> Mesher<'o> {
     pub(crate) fn from_input(
         input: &FrontInput,
         opts: &'o MeshOptions,
+        field: &'o SizeField,
         estimate: usize,
     ) -> Mesher<'o> {
         let chi_domain = input.chi;
@@ -178,7 +188,10 @@ impl<'o> Mesher<'o> {
             grid_cell(opts.h)
         };
         let free = Grid::new(lo, hi, free_cell);
-        let mut front = Front::new(Grid::new(lo, hi, grid_cell(opts.h)), free, opts.h);
+        let grid = Grid::adaptive(lo, hi, grid_cell(opts.h), estimate, &|lo, hi| {
+            grid_cell(field.lower_bound(lo, hi))
+        });
+        let mut front = Front::new(grid, free, opts.h);
         // About 1.5 front edges are made per triangle (advance-two makes three for two).
         // Hints, as `Mesh::reserve`: skipped when they cannot be had.
         let _ = front.pts.try_reserve(estimate / 2 + 16);
@@ -208,6 +221,9 @@ impl<'o> Mesher<'o> {
             queue: EdgeQueue::default(),
             h: opts.h,
             opts,
+            field,
+            uniform: field.is_uniform(),
+            loop_region: input.loop_region.clone(),
             steps: Vec::new(),
             counts: StepCounts::default(),
             auditor,
@@ -442,8 +458,8 @@ impl<'o> Mesher<'o> {
             }
         }
         let l = pa.distance(pb);
-        let s = self.size_for(l);
         let mid = 0.5 * (pa + pb);
+        let s = self.size_for(l, mid, self.front.e(e).lp);
         let normal = (pb - pa).perp() / l;
         let ideal = mid + normal * (0.75f64.sqrt() * s);
         let clean = self.is_clean(ideal, s, [a, b]);
@@ -462,10 +478,17 @@ impl<'o> Mesher<'o> {
         Ok(None)
     }
 
-    /// Target size of a triangle built on an edge of length `l`: h, but
-    /// grading smoothly (×1.5 per layer) away from short edges.
-    fn size_for(&self, l: f64) -> f64 {
-        self.h.min(1.5 * l).max(0.7 * l)
+    /// Target size of a triangle built on an edge of length `l` at `p` of
+    /// loop `lp`: the size field there (h when uniform), but grading
+    /// smoothly (×1.5 per layer at most) away from edges of other lengths.
+    fn size_for(&self, l: f64, p: DVec2, lp: u32) -> f64 {
+        let target = if self.uniform {
+            self.h
+        } else {
+            let region = self.loop_region.get(lp as usize).copied().unwrap_or(0);
+            self.field.at(p, region)
+        };
+        target.min(1.5 * l).max(0.7 * l)
     }
 
     /// The paper's second case at `a` or `b`: a point on the bisector, one
@@ -487,7 +510,7 @@ impl<'o> Mesher<'o> {
         let pv = f.pos(v);
         let out_dir = (f.pos(f.dest(leaving)) - pv).normalize();
         let in_dir = (f.pos(f.origin(arriving)) - pv).normalize();
-        let s = self.size_for(0.5 * (f.len(leaving) + f.len(arriving)));
+        let s = self.size_for(0.5 * (f.len(leaving) + f.len(arriving)), pv, f.e(e).lp);
         // The corner is at most straight, so the unit sum is its bisector,
         // or (straight: the paper's 180° threshold) the left normal.
         let sum = out_dir + in_dir;
@@ -528,14 +551,14 @@ impl<'o> Mesher<'o> {
     /// (the ends of the current edge excepted): `p` would make no short edge.
     fn is_clean(&self, p: DVec2, s: f64, skip: [u32; 2]) -> bool {
         let (rv, re) = (0.6 * s, 0.35 * s);
-        let reach = DVec2::splat(rv.max(re) + self.front.reach());
         let f = &self.front;
+        let (r0, reach) = (DVec2::splat(rv.max(re)), f.reach());
         let near_free = f.n_free > 0
-            && f.free.any_in_box(p - reach, p + reach, |v| {
+            && f.free.any_in_box(p - r0, p + r0, reach, |v| {
                 f.pos(v).distance_squared(p) < rv * rv
             });
         !near_free
-            && !f.grid.any_in_box(p - reach, p + reach, |i| {
+            && !f.grid.any_in_box(p - r0, p + r0, reach, |i| {
                 let o = f.origin(i);
                 let q = f.pos(o);
                 (!skip.contains(&o) && q.distance_squared(p) < rv * rv)
@@ -554,10 +577,10 @@ impl<'o> Mesher<'o> {
         let f = &self.front;
         let (a, b) = (f.origin(e), f.dest(e));
         let (pa, pb) = (f.pos(a), f.pos(b));
-        let reach = DVec2::splat(radius + f.reach());
+        let (r0, reach) = (DVec2::splat(radius), f.reach());
         self.cands.clear();
         let cands = &mut self.cands;
-        f.grid.for_each_in_box(ideal - reach, ideal + reach, |i| {
+        f.grid.for_each_in_box(ideal - r0, ideal + r0, reach, |i| {
             let v = f.origin(i);
             let q = f.pos(v);
             if v != a && v != b && q.distance_squared(ideal) <= radius * radius {
@@ -569,7 +592,7 @@ impl<'o> Mesher<'o> {
         });
         // Interior points in reach, marked by an `out` of NONE.
         if f.n_free > 0 {
-            f.free.for_each_in_box(ideal - reach, ideal + reach, |v| {
+            f.free.for_each_in_box(ideal - r0, ideal + r0, reach, |v| {
                 let q = f.pos(v);
                 if q.distance_squared(ideal) <= radius * radius && geom::orient2d(pa, pb, q) > 0.0 {
                     cands.push((geom::triangle_quality(pa, pb, q), v, NONE));
@@ -744,9 +767,7 @@ impl<'o> Mesher<'o> {
         let existing = |i: usize| t.corner[i].is_some_and(|c| f.dest(c.out) == t.v[(i + 1) % 3]);
         let new_sides: [bool; 3] = [!existing(0), !existing(1), !existing(2)];
         let (tlo, thi) = (p0.min(p1).min(p2), p0.max(p1).max(p2));
-        let reach = DVec2::splat(f.reach());
-        let (lo, hi) = (tlo - reach, thi + reach);
-        let blocked = f.grid.any_in_box(lo, hi, |g| {
+        let blocked = f.grid.any_in_box(tlo, thi, f.reach(), |g| {
             let (x, y) = (f.origin(g), f.dest(g));
             let (px, py) = (f.pos(x), f.pos(y));
             // Neither a crossing nor a vertex inside is possible off the triangle's box.
@@ -786,7 +807,7 @@ impl<'o> Mesher<'o> {
             return false;
         }
         let [p0, p1, p2] = t.p;
-        f.free.any_in_box(lo, hi, |v| {
+        f.free.any_in_box(lo, hi, 0.0, |v| {
             let q = f.pos(v);
             !t.v.contains(&v)
                 && geom::orient2d(p0, p1, q) >= 0.0
@@ -931,6 +952,9 @@ impl<'o> Mesher<'o> {
             let kind = if lv == lp {
                 let total = fr.loop_len[lp as usize] + 1;
                 fr.split_loops(av, vb, lp, total);
+                // The new loop is the last; it lies in its parent's face.
+                let region = self.loop_region.get(lp as usize).copied().unwrap_or(0);
+                self.loop_region.resize(fr.loop_len.len(), region);
                 StepKind::Split
             } else {
                 let (le, llv) = (fr.loop_len[lp as usize], fr.loop_len[lv as usize]);
@@ -1080,7 +1104,8 @@ mod tests {
         let (d, opts) = (Domain::square(1.0), MeshOptions::new(0.005));
         let boundary = discretize(&d, opts.h);
         // Estimate 0: a budget of 10 000 steps for a job of ~46 000 triangles.
-        let mut m = Mesher::new(&boundary, &opts, 1, 0);
+        let field = SizeField::uniform(opts.h);
+        let mut m = Mesher::new(&boundary, &opts, &field, 1, 0);
         let err = m.run(&mut |_| {}).unwrap_err();
         let MeshError::StepLimit {
             steps,

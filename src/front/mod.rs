@@ -26,6 +26,8 @@ mod pslg_mesh;
 mod pslg_read;
 mod quality;
 mod queue;
+pub mod sizing;
+mod sizing_read;
 mod smooth;
 mod step;
 mod triangle_out;
@@ -37,6 +39,8 @@ pub use pslg::{Pslg, PslgSegment, PslgSource, PslgVertex, PslgWarning, Region};
 pub use pslg_mesh::{mesh_pslg, PslgError, PslgOptions, PslgOutput};
 pub use pslg_read::PslgKind;
 pub use quality::QualityReport;
+pub use sizing::{Background, BackgroundError, SizeReport, Sizing};
+pub use sizing_read::{read_background, BackgroundReadError};
 pub use smooth::smooth;
 pub use step::{StepCounts, StepKind, StepRecord};
 pub use triangle_out::TriangleFiles;
@@ -92,6 +96,9 @@ pub struct MeshOptions {
     /// bytes exceed this, before anything is allocated; `None`: no check
     /// (the binary passes [`crate::memory::available`] unless told otherwise).
     pub memory_budget: Option<u64>,
+    /// The size field beyond h: gradation by local feature size and a
+    /// background field ([`Sizing::default`]: graded by 1.3, no background).
+    pub sizing: Sizing,
 }
 
 impl MeshOptions {
@@ -104,6 +111,7 @@ impl MeshOptions {
             thresholds: CaseThresholds::QUALITY,
             cleanup: true,
             memory_budget: None,
+            sizing: Sizing::default(),
         }
     }
 }
@@ -132,6 +140,8 @@ pub struct MeshOutput {
     /// The mesh's vertex ids of each loop of [`MeshOutput::boundary`]
     /// (a point shared by several loops, as at a junction, has one id).
     pub boundary_ids: Vec<Vec<crate::mesh::VertexId>>,
+    /// The size field over the returned mesh's edges.
+    pub sizes: sizing::SizeReport,
 }
 
 impl MeshOutput {
@@ -372,9 +382,53 @@ pub fn mesh_polygon_with_progress(
         h: frame.scale(h),
         ..opts.clone()
     };
-    let estimate = check_job(frame, &unit, h, &unit_opts)?;
-    let out = mesh_unit(&unit, &unit_opts, estimate, progress).map_err(|e| e.unscaled(frame))?;
+    let background = unit_background(frame, &opts.sizing);
+    let field = domain_field(&unit, &unit_opts, background.as_ref());
+    let mut estimate = check_job(frame, &unit, h, &unit_opts)?;
+    estimate.triangles += field.extra_triangles(bounding_box(unit.loops().flatten().copied()));
+    let out =
+        mesh_unit(&unit, &unit_opts, &field, estimate, progress).map_err(|e| e.unscaled(frame))?;
     Ok(unscale_output(out, frame))
+}
+
+/// The background of `sizing` taken into `frame` (positions and sizes).
+fn unit_background(frame: frame::Frame, sizing: &Sizing) -> Option<Background> {
+    sizing.background.as_deref().map(|bg| Background {
+        points: bg
+            .points
+            .iter()
+            .map(|p| glam::DVec2::new(frame.scale(p.x), frame.scale(p.y)))
+            .collect(),
+        sizes: bg.sizes.iter().map(|&s| frame.scale(s)).collect(),
+        triangles: bg.triangles.clone(),
+    })
+}
+
+/// The size field of a domain (unit frame): its loops' edges are the features.
+fn domain_field(
+    unit: &Domain,
+    opts: &MeshOptions,
+    background: Option<&Background>,
+) -> sizing::SizeField {
+    let points: Vec<glam::DVec2> = unit.loops().flatten().copied().collect();
+    let mut features = Vec::with_capacity(points.len());
+    let mut first = 0u32;
+    for l in unit.loops() {
+        let n = l.len() as u32;
+        features.extend((0..n).map(|i| sizing::Feature {
+            a: first + i,
+            b: first + (i + 1) % n,
+        }));
+        first += n;
+    }
+    sizing::SizeField::build(&sizing::FieldInput {
+        h: opts.h,
+        sizing: &opts.sizing,
+        background,
+        points: &points,
+        features: &features,
+        regions: vec![(f64::INFINITY, Vec::new())],
+    })
 }
 
 /// The output of a run in `frame`'s unit frame, taken back to the domain's own.
@@ -389,6 +443,8 @@ fn unscale_output(mut out: MeshOutput, frame: frame::Frame) -> MeshOutput {
     for q in [&mut out.quality, &mut out.quality_raw] {
         q.area = frame.unscale(frame.unscale(q.area));
     }
+    out.sizes.min = frame.unscale(out.sizes.min);
+    out.sizes.max = frame.unscale(out.sizes.max);
     out
 }
 
@@ -447,12 +503,13 @@ fn check_size(
 fn mesh_unit(
     domain: &Domain,
     opts: &MeshOptions,
+    field: &sizing::SizeField,
     estimate: JobEstimate,
     progress: &mut dyn FnMut(usize),
 ) -> Result<MeshOutput, MeshError> {
-    let boundary = discretize(domain, opts.h);
+    let boundary = discretize::discretize_field(domain, field);
     let input = input::FrontInput::from_loops(&boundary, domain.euler_characteristic());
-    mesh_front(&input, opts, estimate.triangles as usize, progress)
+    mesh_front(&input, opts, field, estimate.triangles as usize, progress)
 }
 
 /// Meshes the front `input` (unit frame): the advancing front, the χ check,
@@ -460,11 +517,12 @@ fn mesh_unit(
 fn mesh_front(
     input: &input::FrontInput,
     opts: &MeshOptions,
+    field: &sizing::SizeField,
     estimate: usize,
     progress: &mut dyn FnMut(usize),
 ) -> Result<MeshOutput, MeshError> {
     let h = opts.h;
-    let mut m = mesher::Mesher::from_input(input, opts, estimate);
+    let mut m = mesher::Mesher::from_input(input, opts, field, estimate);
     m.run(progress)?;
     m.finish_audit()?;
     let mut mesh = m.mesh;
@@ -495,6 +553,7 @@ fn mesh_front(
     } else {
         quality_raw.clone()
     };
+    let sizes = field.report(&mesh);
     let boundary_ids = input
         .loops
         .iter()
@@ -516,6 +575,7 @@ fn mesh_front(
         cleanup_flips: cleanup.flips,
         cleanup_insertions: cleanup.insertions,
         boundary_ids,
+        sizes,
     })
 }
 

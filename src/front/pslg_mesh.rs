@@ -5,10 +5,12 @@
 use glam::DVec2;
 
 use super::arrange::arrange;
+use super::discretize::{parts, split_point};
 use super::domain::DomainError;
 use super::frame::Frame;
 use super::input::FrontInput;
 use super::pslg::{Pslg, PslgWarning, Region};
+use super::sizing::{h_for_area, split_by_field, Feature, FieldInput, SizeField};
 use super::{
     bounding_box, check_size, estimate_from, mesh_front, MeshError, MeshOptions, MeshOutput,
 };
@@ -144,28 +146,44 @@ pub fn mesh_pslg(g: &Pslg, opts: &PslgOptions) -> Result<PslgOutput, PslgError> 
             (a, b) => a.or(b),
         }
     };
-    let meshed_limits = (0..arr.cycles.len())
-        .filter(|&k| arr.meshed(k))
-        .filter_map(|k| limit_of(arr.region_of(k)));
-    let area_h = meshed_limits.fold(f64::INFINITY, |m, a| m.min(h_for_area(a)));
-    let mut hu = frame.scale(h).min(area_h);
+    let hu = frame.scale(h);
+    let background = super::unit_background(frame, &opts.mesh.sizing);
+    // Area limits become local caps; a cap that still lets a triangle
+    // through too big is tightened (by this factor) and the job rerun.
+    let mut area_scale = 1.0;
     for _ in 0..AREA_TRIES {
         let unit_opts = MeshOptions {
             h: hu,
             ..opts.mesh.clone()
         };
+        let field = pslg_field(
+            &c,
+            &arr,
+            &unit_opts,
+            background.as_ref(),
+            &|r| limit_of(r).map(|a| h_for_area(a) * area_scale),
+            regions.len(),
+        );
         // Sized from the graph before any segment is divided: an absurd h
         // must be refused, not allocated.
-        let estimate = estimate_graph(&c, &arr, hu);
+        let mut estimate = estimate_graph(&c, &arr, hu, &|r| field.region_cap(r));
         let bbox = bounding_box(c.points.iter().copied());
+        estimate.triangles += field.extra_triangles(bbox);
         check_size(frame, bbox, frame.unscale(hu), &unit_opts, estimate)?;
-        let mut input = FrontInput::from_arrangement(&c, &arr, &|_| hu);
+        let mut input =
+            FrontInput::from_arrangement(&c, &arr, &|k| split_segment(&c, &arr, &field, k));
         input.add_interior(&interior);
-        let out = mesh_front(&input, &unit_opts, estimate.triangles as usize, &mut |_| {})
-            .map_err(|e| e.unscaled(frame))?;
+        let out = mesh_front(
+            &input,
+            &unit_opts,
+            &field,
+            estimate.triangles as usize,
+            &mut |_| {},
+        )
+        .map_err(|e| e.unscaled(frame))?;
         if let Some(worst) = over_area(&out, &limit_of) {
             if worst > 1.0 {
-                hu *= 0.9 / worst.sqrt();
+                area_scale *= 0.9 / worst.sqrt();
                 continue;
             }
         }
@@ -178,19 +196,90 @@ pub fn mesh_pslg(g: &Pslg, opts: &PslgOptions) -> Result<PslgOutput, PslgError> 
             out: super::unscale_output(out, frame),
             warnings,
             regions,
-            h_used: frame.unscale(hu),
+            h_used: h,
         });
     }
     Err(MeshError::Internal(format!(
-        "the area limits were still exceeded after {AREA_TRIES} tries at smaller h"
+        "the area limits were still exceeded after {AREA_TRIES} tries at smaller sizes"
     ))
     .into())
 }
 
-/// The h at which near-equilateral triangles (edges up to about 1.2 h,
-/// as the front makes them) stay below area `a`.
-fn h_for_area(a: f64) -> f64 {
-    (4.0 * a / 3f64.sqrt()).sqrt() / 1.2
+/// The size field of a cleaned PSLG (unit frame): its kept segments and
+/// interior points are the features, each region with an area limit
+/// (`cap_of`, its size) is capped and its boundary a source.
+fn pslg_field(
+    c: &super::pslg::Cleaned,
+    arr: &super::arrange::Arrangement,
+    opts: &MeshOptions,
+    background: Option<&super::sizing::Background>,
+    cap_of: &dyn Fn(u32) -> Option<f64>,
+    n_regions: usize,
+) -> SizeField {
+    let kept = |k: usize| arr.meshed(arr.cycle[2 * k]) || arr.meshed(arr.cycle[2 * k + 1]);
+    let mut features: Vec<Feature> = (0..c.segments.len())
+        .filter(|&k| kept(k))
+        .map(|k| Feature {
+            a: c.segments[k].a as u32,
+            b: c.segments[k].b as u32,
+        })
+        .collect();
+    features.extend(
+        arr.loose
+            .iter()
+            .filter(|&&(_, f)| arr.face_meshed(f))
+            .map(|&(v, _)| Feature {
+                a: v as u32,
+                b: v as u32,
+            }),
+    );
+    let mut regions: Vec<(f64, Vec<(u32, u32)>)> = (0..=n_regions as u32)
+        .map(|r| (cap_of(r).unwrap_or(f64::INFINITY), Vec::new()))
+        .collect();
+    for k in (0..c.segments.len()).filter(|&k| kept(k)) {
+        let s = c.segments[k];
+        for side in [arr.cycle[2 * k], arr.cycle[2 * k + 1]] {
+            if arr.meshed(side) {
+                let r = arr.region_of(side) as usize;
+                if let Some(entry) = regions.get_mut(r) {
+                    entry.1.push((s.a as u32, s.b as u32));
+                }
+            }
+        }
+    }
+    SizeField::build(&FieldInput {
+        h: opts.h,
+        sizing: &opts.sizing,
+        background,
+        points: &c.points,
+        features: &features,
+        regions,
+    })
+}
+
+/// The inner points of kept segment `k` at the field's sizes (equal parts
+/// of at most h where the field is uniform).
+fn split_segment(
+    c: &super::pslg::Cleaned,
+    arr: &super::arrange::Arrangement,
+    field: &SizeField,
+    k: usize,
+) -> Vec<DVec2> {
+    let s = c.segments[k];
+    let (pa, pb) = (c.points[s.a], c.points[s.b]);
+    if field.is_uniform() {
+        let n = parts(pa.distance(pb), field.cap());
+        return (1..n).map(|j| split_point(pa, pb, j, n)).collect();
+    }
+    let side = |d: usize| {
+        if arr.meshed(arr.cycle[d]) {
+            arr.region_of(arr.cycle[d])
+        } else {
+            0
+        }
+    };
+    let (r1, r2) = (side(2 * k), side(2 * k + 1));
+    split_by_field(pa, pb, &|p| field.on_segment(p, r1, r2))
 }
 
 /// The largest ratio area / limit over the triangles with a limit, if > 0.
@@ -209,10 +298,14 @@ fn over_area(out: &MeshOutput, limit_of: &dyn Fn(u32) -> Option<f64>) -> Option<
 }
 
 /// [`super::JobEstimate`] of the meshed faces of `arr` at unit size `hu`.
+///
+/// A region capped at a size below `hu` (`cap_of`) counts as that much
+/// more area at `hu`.
 fn estimate_graph(
     c: &super::pslg::Cleaned,
     arr: &super::arrange::Arrangement,
     hu: f64,
+    cap_of: &dyn Fn(u32) -> f64,
 ) -> super::JobEstimate {
     let area: f64 = (0..arr.cycles.len())
         .filter(|&k| arr.meshed(k))
@@ -220,7 +313,8 @@ fn estimate_graph(
             let pts: Vec<DVec2> = super::arrange::walk(&arr.next, arr.cycles[k])
                 .map(|d| c.points[super::arrange::Arrangement::dart_ends(c, d).0])
                 .collect();
-            geom::polygon_area(&pts)
+            let cap = cap_of(arr.region_of(k)).min(hu);
+            geom::polygon_area(&pts) * (hu / cap).powi(2)
         })
         .sum();
     let lengths = (0..c.segments.len())
