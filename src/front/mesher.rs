@@ -459,8 +459,8 @@ impl<'o> Mesher<'o> {
         }
         let l = pa.distance(pb);
         let mid = 0.5 * (pa + pb);
-        let s = self.size_for(l, mid, self.front.e(e).lp);
         let normal = (pb - pa).perp() / l;
+        let s = self.size_for(l, mid, self.front.e(e).lp);
         let ideal = mid + normal * (0.75f64.sqrt() * s);
         let clean = self.is_clean(ideal, s, [a, b]);
         if clean {
@@ -481,6 +481,9 @@ impl<'o> Mesher<'o> {
     /// Target size of a triangle built on an edge of length `l` at `p` of
     /// loop `lp`: the size field there (h when uniform), but grading
     /// smoothly (×1.5 per layer at most) away from edges of other lengths.
+    /// (The field a layer further in, where the new sides' midpoints lie,
+    /// saved 1% of the triangles on the airfoil and made a 6° triangle
+    /// under a background field.)
     fn size_for(&self, l: f64, p: DVec2, lp: u32) -> f64 {
         let target = if self.uniform {
             self.h
