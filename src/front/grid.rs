@@ -207,24 +207,49 @@ impl Grid {
         reach: f64,
         mut hit: impl FnMut(u32) -> bool,
     ) -> bool {
-        // A child's loose box reaches a quarter of a top cell beyond it.
-        let reach = if self.kids.is_empty() {
-            reach
-        } else {
-            reach.max(0.25 * self.cell)
-        };
+        if !self.kids.is_empty() {
+            return self.any_in_tree(lo, hi, reach, &mut hit);
+        }
+        // The flat grid's loop, written out: called through `scan` it is
+        // not inlined into the mesher's checks, +16% instructions on the square.
         let r = DVec2::splat(reach);
         let (x0, y0) = self.coords(lo - r);
         let (x1, y1) = self.coords(hi + r);
         for cy in y0..=y1 {
             for cx in x0..=x1 {
+                let mut it = self.head[cy * self.nx + cx];
+                while it != NONE {
+                    if hit(it) {
+                        return true;
+                    }
+                    it = self.nodes[it as usize].next;
+                }
+            }
+        }
+        false
+    }
+
+    /// [`Grid::any_in_box`] when some top cells have children.
+    fn any_in_tree(
+        &self,
+        lo: DVec2,
+        hi: DVec2,
+        reach: f64,
+        hit: &mut impl FnMut(u32) -> bool,
+    ) -> bool {
+        // A child's loose box reaches a quarter of a top cell beyond it.
+        let r = DVec2::splat(reach.max(0.25 * self.cell));
+        let (x0, y0) = self.coords(lo - r);
+        let (x1, y1) = self.coords(hi + r);
+        for cy in y0..=y1 {
+            for cx in x0..=x1 {
                 let c = cy * self.nx + cx;
-                if self.scan(c, &mut hit) {
+                if self.scan(c, hit) {
                     return true;
                 }
-                if !self.kids.is_empty() && self.kids[c] != NONE {
+                if self.kids[c] != NONE {
                     let corner = self.lo + DVec2::new(cx as f64, cy as f64) * self.cell;
-                    if self.any_below(c, corner, self.cell, (lo, hi), &mut hit) {
+                    if self.any_below(c, corner, self.cell, (lo, hi), hit) {
                         return true;
                     }
                 }
