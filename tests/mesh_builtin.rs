@@ -28,7 +28,13 @@ fn builtins_are_valid_triangulations() {
 #[test]
 fn step_log_adds_up() {
     let d = Domain::builtin("annulus", 0.1).unwrap();
-    let out = mesh_polygon(&d, &audited(0.1)).unwrap();
+    // The log is the front's own steps: cleanup's insertions (the graded
+    // field makes some on the annulus) are not in it.
+    let opts = MeshOptions {
+        cleanup: false,
+        ..audited(0.1)
+    };
+    let out = mesh_polygon(&d, &opts).unwrap();
     let (mut v, mut e, mut f) = (0i64, 0i64, 0i64);
     for s in &out.steps {
         v += s.dv as i64;
