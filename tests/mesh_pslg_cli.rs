@@ -78,15 +78,13 @@ fn triangle_files_describe_the_mesh() {
             }
         }
     }
-    // The .poly lists the subdivided segments: 7 of length 1, each in k
-    // equal parts, k ≥ 12 as the left region's area limit asks (h ≤ 0.09).
+    // The .poly lists the subdivided segments: 7 of length 1, those round
+    // the left region finer (its area limit is local, issue #16), the
+    // right region's outer sides at h = 0.2 (5 parts each, 15 in all).
     let poly = rows(&out("poly"));
     assert_eq!(poly[0], ["0", "2", "0", "1"]);
     let n_seg: usize = poly[1][0].parse().unwrap();
-    assert!(
-        n_seg.is_multiple_of(7) && n_seg >= 7 * 12,
-        "{n_seg} segments"
-    );
+    assert!((7 * 5..7 * 12).contains(&n_seg), "{n_seg} segments");
     let edges = rows(&out("edge"));
     let edge_set: std::collections::BTreeSet<(String, String)> = edges[1..]
         .iter()

@@ -165,7 +165,9 @@ fn mesh_layout(layout: &Layout, s: u32) -> Result<SquareMesh, SurfaceError> {
     const MESHER: &str = "advancing front";
     let domain = Domain::from_loops(vec![layout.corners.clone()])
         .map_err(|e| SurfaceError::Internal(format!("the word's polygon is not a domain: {e}")))?;
-    let options = MeshOptions::new(layout.side() * (1.0 + 1e-9) / f64::from(s));
+    let mut options = MeshOptions::new(layout.side() * (1.0 + 1e-9) / f64::from(s));
+    // Boundary node k must be vertex k: equal parts, no feature grading.
+    options.sizing.grade = 1.0;
     let out = mesh_polygon(&domain, &options).map_err(|e| SurfaceError::Mesher {
         mesher: MESHER,
         message: e.to_string(),

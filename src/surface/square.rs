@@ -108,6 +108,8 @@ impl SquareMesher for FrontMesher {
         use crate::front::{mesh_polygon, Domain, MeshOptions};
         let mut options = MeshOptions::new(front_h(n));
         options.smooth = self.smooth;
+        // Gluing needs the lattice k/n on every side: no feature grading.
+        options.sizing.grade = 1.0;
         let out =
             mesh_polygon(&Domain::square(1.0), &options).map_err(|e| SurfaceError::Mesher {
                 mesher: self.name(),
