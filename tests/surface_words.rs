@@ -20,6 +20,8 @@ struct Expected {
     orientable: Option<bool>,
     boundary_loops: Option<usize>,
     homology_z: [String; 3],
+    /// dim ker ∂₂ over Z/2: 1 when every name's net exponent is even.
+    b2_mod_2: usize,
 }
 
 /// The expectations of a word given as (name, inverse) per side.
@@ -100,6 +102,7 @@ fn expected(sides: &[(u8, bool)]) -> Expected {
         orientable,
         boundary_loops,
         homology_z: ["Z".into(), h1, h2.into()],
+        b2_mod_2: usize::from(g % 2 == 0),
     }
 }
 
@@ -174,6 +177,14 @@ fn check(sides: &[(u8, bool)]) -> Result<(), TestCaseError> {
     if let Err(e) = topology_support::cycles::check_generators(&glued.mesh, &r, &g) {
         return Err(TestCaseError::fail(format!("{word}: {e}")));
     }
+    // H₂ from the presentation, not from the report the checker trusts.
+    let b2 = usize::from(want.homology_z[2] == "Z");
+    prop_assert_eq!(
+        (g.h2.z.len(), g.h2.z2.len()),
+        (b2, want.b2_mod_2),
+        "{}",
+        word
+    );
     Ok(())
 }
 
@@ -255,6 +266,8 @@ fn generator_json_snapshots() {
         ("klein-abaB", "abaB"),
         ("sphere-aA", "aA"),
         ("mobius-xaya", "xaya"),
+        ("dunce-hat-aaA", "aaA"),
+        ("non-manifold-aaAA", "aaAA"),
     ] {
         let word = Word::parse(text).unwrap();
         let h = match build_word(&word, 1.0) {

@@ -94,9 +94,9 @@ pub fn summary(mesh: &Mesh, g: &Generators) -> String {
         orders.join(", ")
     ));
     text.push_str(&format!(
-        "  H2: {} fundamental classes ({} over Z)\n",
-        g.h2.len(),
-        g.h2.iter().filter(|h| h.oriented.is_some()).count()
+        "  H2: {} classes over Z/2, {} over Z\n",
+        g.h2.z2.len(),
+        g.h2.z.len()
     ));
     text
 }

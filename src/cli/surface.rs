@@ -77,7 +77,10 @@ enum Request {
 }
 
 fn request(args: &Args) -> Result<Request, CliError> {
-    let word_error = |e: surface::WordError| refuse(e.to_string());
+    let word_error = |e: surface::WordError| match e {
+        surface::WordError::BadPreset(_) => refuse(format!("{e} (--word W)")),
+        _ => refuse(e.to_string()),
+    };
     let word = match (&args.word, args.kind.as_deref()) {
         (Some(w), _) => Word::parse(w).map_err(word_error)?,
         (None, Some("connected-sum")) => {
@@ -108,6 +111,14 @@ fn request(args: &Args) -> Result<Request, CliError> {
     word.with_boundary(args.boundary)
         .map(Request::Word)
         .map_err(word_error)
+}
+
+/// The library's errors name no flag; the one about h is about `--h` here.
+fn surface_error(e: surface::SurfaceError) -> CliError {
+    match e {
+        surface::SurfaceError::InvalidH { .. } => refuse(format!("--{e}")),
+        _ => refuse(e.to_string()),
+    }
 }
 
 fn no_operands(args: &Args) -> Result<(), CliError> {
@@ -142,7 +153,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
             flat: args.flat,
         },
     )
-    .map_err(|e| refuse(e.to_string()))?;
+    .map_err(surface_error)?;
     let mut out = Stdout::lock();
     print_summary(&mut out, &built, args.h)?;
     let mut doc = Document::from_mesh(&built.mesh);
@@ -185,7 +196,7 @@ fn run_word(
         let what = format!("h = {} ({:.3e} triangles)", args.h, estimate.triangles);
         args.max_memory.check(&what, estimate.bytes)?;
     }
-    let built = surface::build_word(word, args.h).map_err(|e| refuse(e.to_string()))?;
+    let built = surface::build_word(word, args.h).map_err(surface_error)?;
     let mut out = Stdout::lock();
     print_word_summary(&mut out, &built, args.h)?;
     let mut doc = Document::from_mesh(&built.mesh);

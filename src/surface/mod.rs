@@ -56,7 +56,7 @@ pub(crate) const COARSE_LIMIT: u32 = 64;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum SurfaceError {
-    #[error("--h must be a finite number with {MIN_H} <= h, got {h}")]
+    #[error("h must be a finite number with {MIN_H} <= h, got {h}")]
     InvalidH { h: f64 },
     #[error(
         "h = {h} ({n} segments per side) is too coarse for the {title}: {defect}; {advice}",

@@ -44,7 +44,7 @@ pub enum WordError {
     },
     #[error("byte {byte} of the word `{word}`: `^` must be followed by `-1`")]
     BadExponent { word: String, byte: usize },
-    #[error("unknown surface `{0}`: expected one of disk, cylinder, mobius, torus, klein, rp2, sphere, genus-G, crosscaps-K, connected-sum X Y (or --word W)")]
+    #[error("unknown surface `{0}`: expected one of disk, cylinder, mobius, torus, klein, rp2, sphere, genus-G, crosscaps-K, connected-sum X Y, or a polygon word")]
     BadPreset(String),
     #[error("the word has {0} letters; at most {MAX_LETTERS} are supported")]
     TooLong(usize),
@@ -351,6 +351,19 @@ mod tests {
             Err(WordError::BadPreset(_))
         ));
         assert_eq!(Word::from_spec("donut").unwrap().letters.len(), 5);
+    }
+
+    #[test]
+    fn library_errors_name_no_command_line_flag() {
+        // The CLI adds its flags (#19): the library is used without one.
+        let messages = [
+            Word::preset("genus-x").unwrap_err().to_string(),
+            crate::surface::SurfaceError::InvalidH { h: 0.0 }.to_string(),
+            Word::parse("ab+").unwrap_err().to_string(),
+        ];
+        for m in messages {
+            assert!(!m.contains("--"), "{m}");
+        }
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! An independent check of homology generators: the boundary matrices
 //! rebuilt from the faces, ranks by dense Gaussian elimination over GF(p).
 
+use chimesh::topology::generators::FaceCycle;
 use chimesh::topology::{AbelianGroup, Generators, TopologyReport};
 use chimesh::Mesh;
 
@@ -140,20 +141,58 @@ pub fn check_generators(mesh: &Mesh, r: &TopologyReport, g: &Generators) -> Resu
             }
         }
     }
-    // H₂: each fundamental class is a cycle.
-    for h in &g.h2 {
-        if let Some(oriented) = &h.oriented {
-            let mut sum = vec![0i64; n];
-            for &(f, s) in oriented {
-                for (x, b) in sum.iter_mut().zip(&boundaries[f.index()]) {
-                    *x += s * b;
-                }
+    check_h2(mesh, r, g, &boundaries)
+}
+
+/// H₂ = ker ∂₂: over Z each class an integer cycle, over Z/2 a cycle mod 2;
+/// as many as b₂ over Q (resp. Z/2), independent. The Z classes are
+/// checked independent mod 2 and mod 3, which holds for a basis of the
+/// whole kernel (a direct summand of Z^F) and for no proper sublattice of
+/// index divisible by 2 or 3.
+fn check_h2(
+    mesh: &Mesh,
+    r: &TopologyReport,
+    g: &Generators,
+    boundaries: &[Vec<i64>],
+) -> Result<(), String> {
+    let dense = |cycle: &FaceCycle| {
+        let mut v = vec![0i64; mesh.n_faces()];
+        cycle.faces.iter().for_each(|&(f, c)| v[f.index()] = c);
+        v
+    };
+    let boundary = |v: &[i64]| {
+        let mut sum = vec![0i64; mesh.n_edges()];
+        for (f, &c) in v.iter().enumerate().filter(|(_, c)| **c != 0) {
+            for (x, b) in sum.iter_mut().zip(&boundaries[f]) {
+                *x += c * b;
             }
-            if sum.iter().any(|&x| x != 0) {
-                return Err(format!(
-                    "the class of component {} is not a cycle",
-                    h.component
-                ));
+        }
+        sum
+    };
+    for (over, classes, p, b2) in [
+        ("Z", &g.h2.z, None, r.betti_q[2]),
+        ("Z/2", &g.h2.z2, Some(2), r.betti_z2[2]),
+    ] {
+        let vectors: Vec<Vec<i64>> = classes.iter().map(dense).collect();
+        for (i, v) in vectors.iter().enumerate() {
+            let reduced = |x: &i64| p.map_or(*x, |p| x.rem_euclid(p));
+            if boundary(v).iter().map(reduced).any(|x| x != 0) {
+                return Err(format!("H2 class {i} over {over} is not a cycle"));
+            }
+            if classes[i].faces.is_empty() {
+                return Err(format!("H2 class {i} over {over} is empty"));
+            }
+        }
+        if vectors.len() as u64 != b2 {
+            return Err(format!(
+                "{} H2 classes over {over}, b2 = {b2}",
+                vectors.len()
+            ));
+        }
+        for q in p.map_or(vec![2u64, 3], |p| vec![p as u64]) {
+            let m: Vec<Vec<u64>> = vectors.iter().map(|v| modp(v, q)).collect();
+            if rank(m, q) != vectors.len() {
+                return Err(format!("H2 classes over {over} dependent mod {q}"));
             }
         }
     }

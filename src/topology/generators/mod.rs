@@ -1,6 +1,6 @@
 //! Homology generators as cycles on the mesh (issue 18): a basis of
 //! H₁(·; Z/2) as edge cycles, generators of H₁(·; Z) with their orders, and
-//! a fundamental class per closed surface component.
+//! a basis of H₂ over Z/2 and Z as face cycles.
 //!
 //! Manifold meshes go through tree–cotree ([`tree_cotree`], O(n α(n))); on
 //! an orientable surface the same cycles, oriented, are a basis over Z too.
@@ -46,18 +46,29 @@ pub struct IntegerGenerator {
     pub chain: Vec<(EdgeId, i64)>,
 }
 
-/// The fundamental class of a closed surface component.
+/// A 2-cycle: faces with coefficients whose boundary vanishes (over Z, or
+/// mod 2 for the classes of [`H2Basis::z2`], whose coefficients are all 1).
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct FundamentalClass {
+pub struct FaceCycle {
+    /// The component holding every face of the cycle.
     pub component: usize,
-    /// Over Z/2: every face of the component.
-    pub faces: Vec<FaceId>,
-    /// Over Z, when the component is orientable: each face with +1 where
-    /// its winding agrees with one orientation, −1 where it does not.
-    pub oriented: Option<Vec<(FaceId, i64)>>,
+    /// Faces ascending, each once, with a nonzero coefficient. On a closed
+    /// orientable surface ±1: +1 where the winding agrees with one
+    /// orientation.
+    pub faces: Vec<(FaceId, i64)>,
 }
 
-/// Generators of H₁ over Z/2 and Z, and of H₂ where a fundamental class exists.
+/// A basis of H₂ = ker ∂₂ (a 2-complex has no 3-cells, so no quotient), by
+/// component: over Z/2 `betti_z2[2]` classes, over Z `betti_q[2]`. On a
+/// manifold mesh these are the fundamental classes of the closed
+/// components (the orientable ones over Z).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct H2Basis {
+    pub z2: Vec<FaceCycle>,
+    pub z: Vec<FaceCycle>,
+}
+
+/// Generators of H₁ over Z/2 and Z, and a basis of H₂ over both.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Generators {
     pub method: GeneratorMethod,
@@ -65,7 +76,7 @@ pub struct Generators {
     pub z2: Vec<Vec<EdgeId>>,
     /// Free generators first, then torsion by ascending order.
     pub z: Vec<IntegerGenerator>,
-    pub h2: Vec<FundamentalClass>,
+    pub h2: H2Basis,
 }
 
 /// The generators of `mesh`'s complex.
@@ -76,12 +87,12 @@ pub fn generators(mesh: &Mesh) -> Result<Generators, HomologyOverflow> {
     let components = Components::of(mesh);
     let (colour, orientable) = face_orientation(mesh, &components);
     if !is_manifold(mesh) {
-        let (z2, z) = exact_generators(mesh)?;
+        let (z2, z, h2) = exact_generators(mesh, &components, true)?;
         return Ok(Generators {
             method: GeneratorMethod::Exact,
             z2,
             z,
-            h2: Vec::new(),
+            h2,
         });
     }
     let (forest, leftover) = tree_cotree::tree_cotree(mesh, &components);
@@ -100,7 +111,7 @@ pub fn generators(mesh: &Mesh) -> Result<Generators, HomologyOverflow> {
         (z, GeneratorMethod::TreeCotree)
     } else {
         (
-            exact_generators(mesh)?.1,
+            exact_generators(mesh, &components, false)?.1,
             GeneratorMethod::TreeCotreeAndExact,
         )
     };
@@ -123,12 +134,36 @@ pub(crate) fn is_manifold(mesh: &Mesh) -> bool {
         && d.isolated_vertices == 0
 }
 
-/// Both bases from the exact elimination, as cycles on the mesh.
+type ExactGenerators = (Vec<Vec<EdgeId>>, Vec<IntegerGenerator>, H2Basis);
+
+/// Both bases of H₁ from the exact elimination, as cycles on the mesh, and
+/// with `h2` the kernel of ∂₂ as face cycles (else an empty basis).
 fn exact_generators(
     mesh: &Mesh,
-) -> Result<(Vec<Vec<EdgeId>>, Vec<IntegerGenerator>), HomologyOverflow> {
+    components: &Components,
+    h2: bool,
+) -> Result<ExactGenerators, HomologyOverflow> {
     let in_forest = spanning_forest(mesh);
-    let basis = exact_basis(mesh, &in_forest)?;
+    let basis = exact_basis(mesh, &in_forest, h2)?;
+    let face_cycles = |classes: Vec<Vec<(u32, i64)>>| {
+        let mut cycles: Vec<FaceCycle> = classes
+            .into_iter()
+            .filter_map(|faces| face_cycle(mesh, components, faces))
+            .collect();
+        // Stable: within a component the elimination's column order stays.
+        cycles.sort_by_key(|c| c.component);
+        cycles
+    };
+    let h2 = H2Basis {
+        z2: face_cycles(
+            basis
+                .h2_z2
+                .into_iter()
+                .map(|v| v.into_iter().map(|f| (f, 1)).collect())
+                .collect(),
+        ),
+        z: face_cycles(basis.h2_z),
+    };
     let forest = RootedForest::bfs(mesh, |e| in_forest[e.index()]);
     let mut builder = ChainBuilder::new(mesh.n_edges());
     let mut z2 = Vec::with_capacity(basis.z2.len());
@@ -147,7 +182,21 @@ fn exact_generators(
         });
     }
     z.sort_by_key(|g| g.order);
-    Ok((z2, z))
+    Ok((z2, z, h2))
+}
+
+/// A kernel vector of ∂₂ (face indices ascending) as a cycle of its
+/// component; `None` only for an empty vector, which a kernel basis never
+/// holds.
+fn face_cycle(mesh: &Mesh, components: &Components, faces: Vec<(u32, i64)>) -> Option<FaceCycle> {
+    let first = FaceId::new(faces.first()?.0 as usize);
+    Some(FaceCycle {
+        component: components.of_vertex(mesh.origin(mesh.face_halfedge(first))),
+        faces: faces
+            .into_iter()
+            .map(|(f, c)| (FaceId::new(f as usize), c))
+            .collect(),
+    })
 }
 
 /// The edges with odd coefficient: the chain mod 2.
@@ -159,13 +208,14 @@ fn edges_of(chain: &[(EdgeId, i64)]) -> Vec<EdgeId> {
         .collect()
 }
 
-/// One class per closed component (no free edge) with faces.
+/// One class per closed component (no free edge) with faces, over Z only
+/// where the component is orientable: on a manifold, a basis of ker ∂₂.
 fn fundamental_classes(
     mesh: &Mesh,
     components: &Components,
     colour: &[u8],
     orientable: &[bool],
-) -> Vec<FundamentalClass> {
+) -> H2Basis {
     let component_of = |f: FaceId| components.of_vertex(mesh.origin(mesh.face_halfedge(f)));
     let mut bordered = vec![false; components.count()];
     for h in mesh.halfedges().filter(|&h| mesh.is_boundary(h)) {
@@ -175,21 +225,26 @@ fn fundamental_classes(
     for f in mesh.faces() {
         faces[component_of(f)].push(f);
     }
-    faces
-        .into_iter()
-        .enumerate()
-        .filter(|(c, f)| !bordered[*c] && !f.is_empty())
-        .map(|(component, faces)| FundamentalClass {
-            component,
-            oriented: orientable[component].then(|| {
-                faces
+    let mut basis = H2Basis::default();
+    for (component, faces) in faces.into_iter().enumerate() {
+        if bordered[component] || faces.is_empty() {
+            continue;
+        }
+        if orientable[component] {
+            basis.z.push(FaceCycle {
+                component,
+                faces: faces
                     .iter()
                     .map(|&f| (f, if colour[f.index()] == 0 { 1 } else { -1 }))
-                    .collect()
-            }),
-            faces,
-        })
-        .collect()
+                    .collect(),
+            });
+        }
+        basis.z2.push(FaceCycle {
+            component,
+            faces: faces.into_iter().map(|f| (f, 1)).collect(),
+        });
+    }
+    basis
 }
 
 /// The JSON form of issue 18: vertex ids of the file.
@@ -199,7 +254,7 @@ pub struct GeneratorsJson {
     /// Each cycle as its edges `[u, v]`, u < v.
     pub z2: Vec<Vec<[u32; 2]>>,
     pub z: Vec<IntegerJson>,
-    pub h2: Vec<FundamentalJson>,
+    pub h2: H2Json,
 }
 
 #[derive(Clone, Debug, serde::Serialize)]
@@ -209,12 +264,17 @@ pub struct IntegerJson {
     pub edges: Vec<(u32, u32, i64)>,
 }
 
+/// H₂'s basis: over Z/2 each class its faces, over Z its `[face, c]`.
 #[derive(Clone, Debug, serde::Serialize)]
-pub struct FundamentalJson {
+pub struct H2Json {
+    pub z2: Vec<FaceCycleJson<u32>>,
+    pub z: Vec<FaceCycleJson<(u32, i64)>>,
+}
+
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct FaceCycleJson<T> {
     pub component: usize,
-    pub z2: Vec<u32>,
-    /// `[face, sign]`, or null on a non-orientable component.
-    pub z: Option<Vec<(u32, i64)>>,
+    pub faces: Vec<T>,
 }
 
 impl Generators {
@@ -245,19 +305,27 @@ impl Generators {
                         .collect(),
                 })
                 .collect(),
-            h2: self
-                .h2
-                .iter()
-                .map(|h| FundamentalJson {
-                    component: h.component,
-                    z2: h.faces.iter().map(|f| f.index() as u32).collect(),
-                    z: h.oriented
-                        .as_ref()
-                        .map(|o| o.iter().map(|&(f, s)| (f.index() as u32, s)).collect()),
-                })
-                .collect(),
+            h2: H2Json {
+                z2: cycles_json(&self.h2.z2, |f, _| f),
+                z: cycles_json(&self.h2.z, |f, c| (f, c)),
+            },
         }
     }
+}
+
+/// Each cycle's faces as file ids, each term through `term`.
+fn cycles_json<T>(cycles: &[FaceCycle], term: impl Fn(u32, i64) -> T) -> Vec<FaceCycleJson<T>> {
+    cycles
+        .iter()
+        .map(|c| FaceCycleJson {
+            component: c.component,
+            faces: c
+                .faces
+                .iter()
+                .map(|&(f, k)| term(f.index() as u32, k))
+                .collect(),
+        })
+        .collect()
 }
 
 #[cfg(test)]

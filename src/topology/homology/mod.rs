@@ -8,7 +8,7 @@
 //! checked `i64`, redone in `i128` in the (never yet seen) case of overflow.
 
 pub(crate) mod basis;
-mod chain;
+pub(crate) mod chain;
 mod group;
 mod ring;
 mod sparse;

@@ -56,31 +56,48 @@ pub(crate) fn diagonalize<R: Ring>(matrix: &SparseMatrix<R>) -> Result<Vec<R>, O
     Ok(e.diagonal)
 }
 
-/// A diagonalization with what it did to the rows: enough to name the
-/// cokernel's generators in the matrix's own row basis.
+/// A diagonalization with what it did to the rows and columns: enough to
+/// name the cokernel's generators in the matrix's own row basis and the
+/// kernel's in its column basis.
 #[derive(Clone, Debug)]
 pub(crate) struct Elimination<R> {
-    /// Each nonzero diagonal entry with the row it ended in.
+    /// Each nonzero diagonal entry with the row and the column it ended in.
     pub pivots: Vec<(u32, R)>,
+    pub pivot_cols: Vec<u32>,
     /// The row operations in order: `(t, q, r)` is `row[t] −= q · row[r]`.
     pub row_ops: Vec<(u32, R, u32)>,
+    /// The column operations in order: `(j, q, c)` is `col[j] −= q · col[c]`.
+    pub col_ops: Vec<(u32, R, u32)>,
     pub n_rows: usize,
+    pub n_cols: usize,
 }
 
-/// [`diagonalize`], recording the pivot rows and, with `log`, every row
-/// operation (over a field the pivot rows alone name the generators).
+/// Which operations [`diagonalize_logged`] records: the rows name the
+/// cokernel's generators (over a field the pivot rows alone do), the
+/// columns the kernel's.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Logs {
+    pub rows: bool,
+    pub cols: bool,
+}
+
+/// [`diagonalize`], recording the pivots and the operations `logs` asks for.
 pub(crate) fn diagonalize_logged<R: Ring>(
     matrix: &SparseMatrix<R>,
-    log: bool,
+    logs: Logs,
 ) -> Result<Elimination<R>, Overflow> {
     let mut e = Eliminator::new(matrix);
-    e.log = log.then(Vec::new);
+    e.log = logs.rows.then(Vec::new);
+    e.col_log = logs.cols.then(Vec::new);
     e.run(true)?;
     e.run(false)?;
     Ok(Elimination {
         pivots: e.pivot_rows.into_iter().zip(e.diagonal).collect(),
+        pivot_cols: e.pivot_cols,
         row_ops: e.log.unwrap_or_default(),
+        col_ops: e.col_log.unwrap_or_default(),
         n_rows: matrix.rows.len(),
+        n_cols: matrix.n_cols,
     })
 }
 
@@ -99,10 +116,12 @@ struct Eliminator<R> {
     /// Live rows by length; stale keys are skipped when popped.
     queue: BinaryHeap<Reverse<(u32, u32)>>,
     diagonal: Vec<R>,
-    /// The row each diagonal entry ended in.
+    /// The row and column each diagonal entry ended in.
     pivot_rows: Vec<u32>,
-    /// Row operations, when asked for ([`diagonalize_logged`]).
+    pivot_cols: Vec<u32>,
+    /// Row and column operations, when asked for ([`diagonalize_logged`]).
     log: Option<Vec<(u32, R, u32)>>,
+    col_log: Option<Vec<(u32, R, u32)>>,
     scratch: Vec<(u32, R)>,
 }
 
@@ -124,7 +143,9 @@ impl<R: Ring> Eliminator<R> {
             queue: BinaryHeap::new(),
             diagonal: Vec::new(),
             pivot_rows: Vec::new(),
+            pivot_cols: Vec::new(),
             log: None,
+            col_log: None,
             scratch: Vec::new(),
         }
     }
@@ -208,6 +229,7 @@ impl<R: Ring> Eliminator<R> {
             let a = self.get(r, c).expect("the pivot entry is live");
             self.diagonal.push(a);
             self.pivot_rows.push(r);
+            self.pivot_cols.push(c);
             self.rows[r as usize].clear();
             self.row_alive[r as usize] = false;
             self.col_count[c as usize] = 0;
@@ -291,7 +313,15 @@ impl<R: Ring> Eliminator<R> {
             if *j == c || result.is_err() {
                 return true;
             }
-            match R::div_rem(*v, a) {
+            let quotient = R::div_rem(*v, a);
+            // The operation is col[j] −= q·col[c]; it touches row r alone
+            // because column c holds only the pivot.
+            if let (Ok((q, _)), Some(log)) = (&quotient, &mut self.col_log) {
+                if !q.is_zero() {
+                    log.push((*j, *q, c));
+                }
+            }
+            match quotient {
                 Ok((_, rem)) if rem.is_zero() => {
                     self.col_count[*j as usize] -= 1;
                     false
