@@ -15,6 +15,13 @@ and holes (our boundary loops, for meshes both call manifold), on triangle
 meshes without degenerate or duplicate faces (MeshLab triangulates polygons
 and deletes degenerate faces on load). MeshLab's genus is printed
 next to ours where they differ: its formula assumes orientability.
+
+Words (issue 18): `chimesh surface` builds a set of polygon words and
+presets (non-manifold `aaa`, `aab`, `aaAA`, the dunce hat `aaA`, genus 2,
+crosscaps 3, connected sums, boundary circles) as OBJ files; each is
+compared with Gudhi over Z/2 and Z/3, and `info --generators` must give as
+many Z/2 cycles as Gudhi's b1(Z/2) and as many Z/2 classes of H2 as its
+b2(Z/2).
 """
 import importlib.machinery
 import json
@@ -119,6 +126,70 @@ def write_generated():
     return paths
 
 
+# (file name, `chimesh surface` arguments): words and presets with every
+# kind of side: free, glued, three or four times.
+WORDS = [
+    ("aaa", ["--word", "aaa"]),
+    ("aab", ["--word", "aab"]),
+    ("aaAA", ["--word", "aaAA"]),
+    ("dunce-hat-aaA", ["--word", "aaA"]),
+    ("abab", ["--word", "abab"]),
+    ("abcABc", ["--word", "abcABc"]),
+    ("genus-2", ["genus-2"]),
+    ("crosscaps-3", ["crosscaps-3"]),
+    ("torus-sum-rp2", ["connected-sum", "torus", "rp2"]),
+    ("klein-sum-aaa", ["connected-sum", "klein", "aaa"]),
+    ("genus-1-boundary-2", ["genus-1", "--boundary", "2"]),
+    ("crosscaps-2-boundary-1", ["crosscaps-2", "--boundary", "1"]),
+]
+
+
+def gudhi_diffs(ours, nv, tris):
+    """Where chimesh's Betti numbers over Z/2 and Z/3 differ from Gudhi's,
+    and Gudhi's over Z/2."""
+    diffs, z2 = [], None
+    for field, key in [(2, "betti_z2"), (3, "betti_z3")]:
+        theirs = gudhi_betti(nv, tris, field)
+        z2 = theirs if field == 2 else z2
+        if theirs != ours[key]:
+            diffs.append(f"{key}: chimesh {ours[key]} gudhi {theirs}")
+    return diffs, z2
+
+
+def check_words(chimesh):
+    """Builds WORDS, compares each with Gudhi; returns the number that disagree."""
+    os.makedirs(GENERATED, exist_ok=True)
+    failures = 0
+    for name, args in WORDS:
+        path = os.path.join(GENERATED, f"word-{name}.obj")
+        built = subprocess.run([chimesh, "surface", *args, "--h", "0.1", "-o", path], capture_output=True, text=True)
+        out = built if built.returncode else subprocess.run(
+            [chimesh, "info", "--json", "--generators", path], capture_output=True, text=True)
+        if out.returncode != 0:
+            print(f"FAIL word {name}: chimesh exited {out.returncode}: {out.stderr.strip()}")
+            failures += 1
+            continue
+        ours = json.loads(out.stdout)
+        nv, faces = read_faces(path)
+        tris = simplicial_triangles(faces)
+        if tris is None:
+            print(f"FAIL word {name}: the glued mesh is not a simplicial complex")
+            failures += 1
+            continue
+        diffs, b = gudhi_diffs(ours, nv, tris)
+        g = ours["generators"]
+        if len(g["z2"]) != b[1]:
+            diffs.append(f"{len(g['z2'])} Z/2 cycles, gudhi b1(Z/2) = {b[1]}")
+        if len(g["h2"]["z2"]) != b[2]:
+            diffs.append(f"{len(g['h2']['z2'])} Z/2 classes of H2, gudhi b2(Z/2) = {b[2]}")
+        failures += bool(diffs)
+        status = "FAIL" if diffs else "ok  "
+        detail = "; ".join(diffs) or (f"gudhi Z/2 {b} Z/3 {ours['betti_z3']} agree, "
+                                      f"{len(g['z2'])} + {len(g['h2']['z2'])} generators over Z/2, H = {ours['homology_z']}")
+        print(f"{status} word {name} ({' '.join(args)}): {detail}")
+    return failures
+
+
 def main():
     chimesh = sys.argv[1]
     files = sorted(os.path.join(FIXTURES, f) for f in os.listdir(FIXTURES) if f.endswith((".ply", ".obj")))
@@ -138,10 +209,7 @@ def main():
         if tris is None:
             notes.append("gudhi skipped (not a simplicial complex: duplicate or degenerate faces)")
         else:
-            for field, key in [(2, "betti_z2"), (3, "betti_z3")]:
-                theirs = gudhi_betti(nv, tris, field)
-                if theirs != ours[key]:
-                    diffs.append(f"{key}: chimesh {ours[key]} gudhi {theirs}")
+            diffs += gudhi_diffs(ours, nv, tris)[0]
             notes.append(f"gudhi Z/2 {ours['betti_z2']} Z/3 {ours['betti_z3']} agree" if not diffs else "")
         m = meshlab_measures(path)
         if ours["degenerate_faces"] or ours["duplicate_faces"]:
@@ -175,7 +243,9 @@ def main():
         status = "FAIL" if diffs else "ok  "
         failures += bool(diffs)
         print(f"{status} {name}: " + "; ".join(d for d in diffs + notes if d))
-    print(f"{len(files)} files, {failures} disagreements")
+    word_failures = check_words(chimesh)
+    failures += word_failures
+    print(f"{len(files)} files and {len(WORDS)} words, {failures} disagreements")
     sys.exit(1 if failures else 0)
 
 
