@@ -189,6 +189,41 @@ fn a_colormap_index_is_a_quirk_and_strict_refuses_it() {
 
 /// Each fixture written as OFF and read back is the same document: what
 /// OFF carries survives bit-exactly, twice-written bytes are equal.
+/// MeshLab writes `NCOFF` (its prefixes N, C, ST) with each vertex's colour
+/// before its normal; Geomview's `CNOFF` has them the other way round. Read
+/// as MeshLab meant it, with a warning; strict reading refuses it.
+#[test]
+fn meshlab_ncoff_gives_each_vertex_its_colour_then_its_normal() {
+    let doc = read("peers/meshlab-torus.off");
+    let source = read("openmesh-torus-normals-colors-binary.ply");
+    assert_eq!(doc.faces, source.faces);
+    let colours = channels(&doc, Semantic::Color, false);
+    assert_eq!(colours.len(), 4, "RGBA");
+    assert_eq!(colours[..3], channels(&source, Semantic::Color, false)[..3]);
+    assert_eq!(colours[3], Column::U8(vec![255; 96]));
+    let normals = |d: &Document| -> Vec<Vec<f64>> {
+        channels(d, Semantic::Normal, false)
+            .iter()
+            .map(|c| (0..c.len()).map(|i| c.get_f64(i)).collect())
+            .collect()
+    };
+    for (a, b) in normals(&doc).iter().zip(normals(&source)) {
+        for (x, y) in a.iter().zip(b) {
+            // MeshLab prints six significant digits.
+            assert!((x - y).abs() < 1e-5, "{x} vs {y}");
+        }
+    }
+    let kinds: Vec<_> = doc.warnings.iter().map(|w| w.kind).collect();
+    assert_eq!(kinds, [io::WarningKind::OffPrefixOrder]);
+    let strict = io::ReadOptions::default().strict(true);
+    let err = io::read_with(&fixture("peers/meshlab-torus.off"), &strict).unwrap_err();
+    assert!(
+        err.to_string()
+            .contains("line 1: expected an OFF keyword with its prefixes in Geomview's order"),
+        "{err}"
+    );
+}
+
 #[test]
 fn off_fixtures_round_trip_exactly() {
     for name in [

@@ -204,5 +204,42 @@ mod tests {
             let body = mutate((vertices.concat() + &faces.concat()).into_bytes(), &edits);
             agree(read_ply, &[header.as_bytes(), &body].concat());
         }
+
+        #[test]
+        fn off_quick_and_general_paths_agree(
+            keyword in prop::sample::select(vec!["OFF", "COFF", "NOFF", "STOFF", "4OFF"]),
+            vertices in prop::collection::vec(off_record(false), 1..6),
+            faces in prop::collection::vec(off_record(true), 1..6),
+            edits in edits(),
+        ) {
+            let header = format!("{keyword}\n{} {} 0\n", vertices.len(), faces.len());
+            let body = mutate((vertices.concat() + &faces.concat()).into_bytes(), &edits);
+            agree(read_off, &[header.as_bytes(), &body].concat());
+        }
+    }
+
+    fn read_off(b: &[u8], file: &str) -> Result<crate::io::Document, crate::io::IoError> {
+        crate::io::off::read_off_with(b, file, &crate::io::ReadOptions::default())
+    }
+
+    /// An OFF vertex record (3 to 9 numbers: any header's values, or
+    /// colour ones) or face record (a degree, indices, maybe a colour),
+    /// with blanks, comments and line ends as files have them.
+    fn off_record(face: bool) -> impl Strategy<Value = String> {
+        let body = if face {
+            (
+                prop_oneof![8 => Just("3".to_string()), 1 => (0u8..6).prop_map(|n| n.to_string())],
+                fields(index(), 0..=4),
+                prop_oneof![4 => Just(String::new()), 1 => fields(number(), 1..=4)],
+            )
+                .prop_map(|(n, rest, colour)| format!("{n}{rest}{colour}"))
+                .boxed()
+        } else {
+            (number(), fields(number(), 2..=8))
+                .prop_map(|(x, rest)| format!("{x}{rest}"))
+                .boxed()
+        };
+        let comment = prop_oneof![6 => Just(""), 1 => Just(" # note"), 1 => Just("#")];
+        (body, comment, line_end()).prop_map(|(b, c, end)| format!("{b}{c}{end}"))
     }
 }

@@ -63,6 +63,9 @@ pub enum WarningKind {
     NonFiniteCoordinate,
     /// Binary OFF in little-endian byte order (as OpenMesh writes it).
     LittleEndianOff,
+    /// An OFF keyword with its prefixes out of Geomview's order (MeshLab's
+    /// `NCOFF`, `CSTOFF`), read in the writer's value order.
+    OffPrefixOrder,
 }
 
 impl WarningKind {
@@ -125,6 +128,10 @@ impl WarningKind {
                 "binary OFF in little-endian byte order (as OpenMesh writes it), read so"
                     .to_string()
             }
+            WarningKind::OffPrefixOrder => "the OFF keyword's prefixes are not in Geomview's \
+                 order [ST][C][N][4][n] (MeshLab writes N, C, ST); each vertex's values were \
+                 read in the keyword's order (colour before normal when C follows N)"
+                .to_string(),
         };
         match self {
             WarningKind::UnknownStatement | WarningKind::ShortFace => {
@@ -133,9 +140,10 @@ impl WarningKind {
             WarningKind::MissingTexcoord | WarningKind::MissingNormal => {
                 format!("dropped {count} {what}")
             }
-            WarningKind::Utf16 | WarningKind::HeaderCrLineEnds | WarningKind::LittleEndianOff => {
-                what
-            }
+            WarningKind::Utf16
+            | WarningKind::HeaderCrLineEnds
+            | WarningKind::LittleEndianOff
+            | WarningKind::OffPrefixOrder => what,
             _ => format!("{count} {what}"),
         }
     }

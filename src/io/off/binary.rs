@@ -13,7 +13,7 @@
 
 use glam::DVec3;
 
-use super::read::{Colors, Faces, Layout, Vertices};
+use super::read::{value_order, Colors, Faces, Layout, Part, Vertices};
 use crate::io::error::{IoError, Location};
 use crate::io::warning::Quirks;
 use crate::io::WarningKind;
@@ -187,14 +187,21 @@ fn vertices(w: &mut Words, n: usize, layout: Layout, colours: usize) -> Result<V
         if h.homogeneous {
             v.w.push(w.float(&what)?);
         }
-        if h.normals {
-            for axis in &mut v.normals {
-                axis.push(w.float(&what)?);
+        for part in value_order(h) {
+            match part {
+                Part::Normal if h.normals => {
+                    for axis in &mut v.normals {
+                        axis.push(w.float(&what)?);
+                    }
+                }
+                Part::Normal => {}
+                Part::Colour => {
+                    for _ in 0..colours {
+                        let x = w.float(&what)?;
+                        v.colors.push(b"0.0", x, 0);
+                    }
+                }
             }
-        }
-        for _ in 0..colours {
-            let x = w.float(&what)?;
-            v.colors.push(b"0.0", x, 0);
         }
         if h.texcoords {
             for axis in &mut v.texcoords {

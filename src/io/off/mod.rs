@@ -30,6 +30,12 @@ pub struct Header {
     pub homogeneous: bool,
     /// `n`: a dimension line before the counts.
     pub dimension: bool,
+    /// Each vertex's colour comes before its normal: MeshLab writes its
+    /// prefixes as `N`, `C`, `ST` (`NCOFF`, `NCSTOFF`) and the values in
+    /// that keyword's colour-then-normal order (its own reader then takes
+    /// the colour for the normal: chimesh reads what the writer meant).
+    /// Never written: chimesh writes Geomview's order.
+    pub colour_first: bool,
 }
 
 impl Header {

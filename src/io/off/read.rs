@@ -10,9 +10,9 @@
 //! OFF number, since the text says nothing of a narrower type).
 
 use glam::DVec3;
+use nom::branch::alt;
 use nom::bytes::complete::tag;
-use nom::character::complete::char;
-use nom::combinator::opt;
+use nom::multi::many0;
 use nom::{IResult, Parser};
 
 use super::Header;
@@ -29,35 +29,53 @@ use crate::FaceList;
 const KEYWORD: &str =
     "an OFF header keyword (`OFF`, `COFF`, `NOFF`, `CNOFF`, `STOFF`, `4OFF`, `nOFF`, …)";
 
-fn keyword(s: &[u8]) -> IResult<&[u8], Header> {
-    (
-        opt(tag(&b"ST"[..])),
-        opt(char('C')),
-        opt(char('N')),
-        opt(char('4')),
-        opt(char('n')),
-        tag(&b"OFF"[..]),
-    )
-        .map(|(st, c, n, four, dim, _)| Header {
-            texcoords: st.is_some(),
-            colors: c.is_some(),
-            normals: n.is_some(),
-            homogeneous: four.is_some(),
-            dimension: dim.is_some(),
-        })
-        .parse(s)
+/// The header keyword's prefixes in any order, each at most once, then
+/// `OFF`; whether they were in Geomview's order `[ST][C][N][4][n]`.
+fn keyword(s: &[u8]) -> IResult<&[u8], (Header, bool)> {
+    let prefix = alt((tag(&b"ST"[..]), tag("C"), tag("N"), tag("4"), tag("n")));
+    let (rest, (prefixes, _)) = (many0(prefix), tag(&b"OFF"[..])).parse(s)?;
+    let rank = |p: &[u8]| GEOMVIEW_ORDER.iter().position(|&q| q == p);
+    let ranks: Vec<Option<usize>> = prefixes.iter().map(|p| rank(p)).collect();
+    let mut seen = [false; 5];
+    for r in ranks.iter().flatten() {
+        if std::mem::replace(&mut seen[*r], true) {
+            // A prefix twice (`CCOFF`) is no header at all.
+            return Err(nom::Err::Error(nom::error::Error::new(
+                s,
+                nom::error::ErrorKind::Verify,
+            )));
+        }
+    }
+    let at = |p: &[u8]| prefixes.iter().position(|&q| q == p);
+    let header = Header {
+        texcoords: seen[0],
+        colors: seen[1],
+        normals: seen[2],
+        homogeneous: seen[3],
+        dimension: seen[4],
+        colour_first: matches!((at(b"N"), at(b"C")), (Some(n), Some(c)) if n < c),
+    };
+    Ok((rest, (header, ranks.is_sorted())))
 }
+
+/// Geomview's prefixes, in the order its documentation writes them.
+const GEOMVIEW_ORDER: [&[u8]; 5] = [b"ST", b"C", b"N", b"4", b"n"];
 
 /// The keyword at the start of `text` and the rest of its line; a keyword
 /// must end at a blank, a digit (counts fused to it: `OFF8 6 12`) or the
 /// line's end, so that `OFFSET` is not OFF.
-fn header_keyword(text: &[u8]) -> Option<(&[u8], Header)> {
-    let (rest, header) = keyword(text).ok()?;
+fn header_keyword(text: &[u8]) -> Option<(&[u8], Header, bool)> {
+    let (rest, (header, in_order)) = keyword(text).ok()?;
     match rest.first() {
-        None => Some((rest, header)),
-        Some(b) if b.is_ascii_whitespace() || b.is_ascii_digit() => Some((rest, header)),
+        None => Some((rest, header, in_order)),
+        Some(b) if b.is_ascii_whitespace() || b.is_ascii_digit() => Some((rest, header, in_order)),
         Some(_) => None,
     }
+}
+
+/// The length of the keyword at the start of `first`.
+fn header_len(first: &[u8]) -> usize {
+    memchr::memmem::find(first, b"OFF").map_or(first.len(), |n| n + 3)
 }
 
 /// Whether the first bytes of a stream begin an OFF file: the keyword is
@@ -92,19 +110,35 @@ impl<'a> Lines<'a> {
 
     /// The next line with content, trimmed, its comment (kept) cut off.
     fn record(&mut self) -> Option<&'a [u8]> {
+        self.record_span()
+            .map(|(start, end)| &self.bytes[start..end])
+    }
+
+    /// Where the next line with content starts and ends in the file,
+    /// trimmed, its comment (kept) cut off. One search finds the line's
+    /// end or its comment, whichever comes first: most lines have none.
+    #[inline]
+    fn record_span(&mut self) -> Option<(usize, usize)> {
         while self.next < self.bytes.len() {
-            let rest = &self.bytes[self.next..];
-            let end = memchr::memchr(b'\n', rest).unwrap_or(rest.len());
-            self.next += end + 1;
+            let start = self.next;
+            let rest = &self.bytes[start..];
+            let stop = memchr::memchr2(b'\n', b'#', rest).unwrap_or(rest.len());
+            let end = match rest.get(stop) {
+                Some(b'#') => {
+                    let eol = memchr::memchr(b'\n', &rest[stop..]).map_or(rest.len(), |n| stop + n);
+                    self.comment(&rest[stop + 1..eol]);
+                    self.next = start + eol + 1;
+                    stop
+                }
+                _ => {
+                    self.next = start + stop + 1;
+                    stop
+                }
+            };
             self.line += 1;
-            let mut text = &rest[..end];
-            if let Some(hash) = memchr::memchr(b'#', text) {
-                self.comment(&text[hash + 1..]);
-                text = &text[..hash];
-            }
-            let text = text.trim_ascii();
-            if !text.is_empty() {
-                return Some(text);
+            let (from, to) = trimmed(&rest[..end]);
+            if from < to {
+                return Some((start + from, start + to));
             }
         }
         None
@@ -128,6 +162,20 @@ impl<'a> Lines<'a> {
     fn left(&self) -> usize {
         self.bytes.len().saturating_sub(self.next)
     }
+}
+
+/// The bounds of `text` without its leading and trailing blanks.
+#[inline]
+fn trimmed(text: &[u8]) -> (usize, usize) {
+    let from = text
+        .iter()
+        .position(|b| !b.is_ascii_whitespace())
+        .unwrap_or(text.len());
+    let to = text
+        .iter()
+        .rposition(|b| !b.is_ascii_whitespace())
+        .map_or(from, |n| n + 1);
+    (from, to)
 }
 
 fn fields(text: &[u8]) -> impl Iterator<Item = &[u8]> {
@@ -182,8 +230,19 @@ impl<'a> Reader<'a, '_> {
 
     /// The next record, or an error naming what was `expected` there.
     fn record(&mut self, expected: impl FnOnce() -> String) -> Result<&'a [u8], IoError> {
-        match self.lines.record() {
-            Some(text) => Ok(text),
+        let (start, end) = self.record_span(expected)?;
+        Ok(&self.lines.bytes[start..end])
+    }
+
+    /// Where the next record starts and ends, or an error naming what was
+    /// `expected` there.
+    #[inline]
+    fn record_span(
+        &mut self,
+        expected: impl FnOnce() -> String,
+    ) -> Result<(usize, usize), IoError> {
+        match self.lines.record_span() {
+            Some(span) => Ok(span),
             None => {
                 self.lines.line += 1;
                 Err(self.syntax(expected(), "the end of the file".into()))
@@ -220,9 +279,12 @@ impl<'a> Reader<'a, '_> {
 
     fn header(&mut self) -> Result<Layout, IoError> {
         let first = self.record(|| KEYWORD.to_string())?;
-        let Some((rest, header)) = header_keyword(first) else {
+        let Some((rest, header, in_order)) = header_keyword(first) else {
             return Err(self.syntax(KEYWORD, excerpt(first)));
         };
+        if !in_order {
+            self.prefix_order(first)?;
+        }
         let mut tokens: Vec<&[u8]> = fields(rest).collect();
         if tokens.first() == Some(&&b"BINARY"[..]) {
             // Counts and records follow the line end in big-endian binary.
@@ -277,6 +339,26 @@ impl<'a> Reader<'a, '_> {
             faces: faces as usize,
             ..layout
         })
+    }
+
+    /// A keyword whose prefixes are not in Geomview's order (MeshLab's
+    /// `NCOFF`, `CSTOFF`): read, and said.
+    fn prefix_order(&mut self, first: &[u8]) -> Result<(), IoError> {
+        let at = Some(self.lines.at());
+        let (file, line) = (self.file, self.lines.at());
+        let keyword = &first[..header_len(first)];
+        let found = excerpt(keyword);
+        self.quirks
+            .note(WarningKind::OffPrefixOrder, at, Some(keyword), || {
+                IoError::Syntax {
+                    file: file.to_string(),
+                    at: line,
+                    expected: "an OFF keyword with its prefixes in Geomview's order, \
+                           [ST][C][N][4][n]OFF"
+                        .into(),
+                    found,
+                }
+            })
     }
 
     /// Refuses counts the bytes left cannot hold, before anything is
@@ -392,10 +474,23 @@ impl<'a> Reader<'a, '_> {
         let plain = layout.plain_values();
         let mut first_line = 0;
         let mut tokens: Vec<&'a [u8]> = Vec::with_capacity(16);
+        let mut parsed: Vec<(&'a [u8], f64)> = Vec::with_capacity(16);
+        let bytes = self.lines.bytes;
         for i in 0..n {
-            let text = self.record(|| format!("vertex {i} of the {n} the header declares"))?;
+            let (start, end) =
+                self.record_span(|| format!("vertex {i} of the {n} the header declares"))?;
+            // The first line decides the colour channels; after it, a line
+            // of plain numbers is read in one pass, anything else token by
+            // token (which also says what is wrong with it).
+            let expected = plain + v.colors.channels;
+            let quick = i > 0 && crate::io::quick::enabled();
+            if quick && plain_numbers(bytes, start, end, expected, &mut parsed) {
+                let mut values = parsed.iter().copied();
+                self.vertex(|_| Ok(values.next().unwrap_or_default()), h, &mut v)?;
+                continue;
+            }
             tokens.clear();
-            tokens.extend(fields(text));
+            tokens.extend(fields(&bytes[start..end]));
             if i == 0 {
                 first_line = self.lines.line;
                 v.colors.channels = match (h.colors, tokens.len().checked_sub(plain)) {
@@ -420,20 +515,28 @@ impl<'a> Reader<'a, '_> {
                     format!("{} values", tokens.len()),
                 ));
             }
-            self.vertex(&tokens, h, &mut v)?;
+            let mut tokens = tokens.iter();
+            self.vertex(
+                |r| {
+                    let t = tokens.next().copied().unwrap_or_default();
+                    r.number(t).map(|x| (t, x))
+                },
+                h,
+                &mut v,
+            )?;
         }
         Ok(v)
     }
 
     /// One vertex line, in Geomview's order: coordinates (and `w`), normal,
-    /// colour, texture coordinates.
-    fn vertex(&self, tokens: &[&[u8]], h: Header, v: &mut Vertices) -> Result<(), IoError> {
-        let mut at = 0;
-        let mut next = |r: &Self| {
-            let t = tokens[at];
-            at += 1;
-            r.number(t).map(|x| (t, x))
-        };
+    /// colour, texture coordinates; `next` gives each value with its text,
+    /// or the error of a token that is not a number.
+    fn vertex(
+        &self,
+        mut next: impl FnMut(&Self) -> Result<(&'a [u8], f64), IoError>,
+        h: Header,
+        v: &mut Vertices,
+    ) -> Result<(), IoError> {
         let mut p = [0.0; 3];
         for c in &mut p {
             let (t, x) = next(self)?;
@@ -446,14 +549,22 @@ impl<'a> Reader<'a, '_> {
         if h.homogeneous {
             v.w.push(next(self)?.1);
         }
-        if h.normals {
-            for axis in &mut v.normals {
-                axis.push(next(self)?.1);
+        let line = self.lines.line;
+        for part in value_order(h) {
+            match part {
+                Part::Normal if h.normals => {
+                    for axis in &mut v.normals {
+                        axis.push(next(self)?.1);
+                    }
+                }
+                Part::Normal => {}
+                Part::Colour => {
+                    for _ in 0..v.colors.channels {
+                        let (t, x) = next(self)?;
+                        v.colors.push(t, x, line);
+                    }
+                }
             }
-        }
-        for _ in 0..v.colors.channels {
-            let (t, x) = next(self)?;
-            v.colors.push(t, x, self.lines.line);
         }
         if h.texcoords {
             for axis in &mut v.texcoords {
@@ -461,6 +572,82 @@ impl<'a> Reader<'a, '_> {
             }
         }
         Ok(())
+    }
+}
+
+/// Reads the record `bytes[start..end]` into `out` when it is exactly
+/// `count` numbers separated by spaces or tabs; false for anything else,
+/// which the token-by-token path then reads or refuses. Numbers are parsed
+/// from the whole rest of the file, so that the 8-byte digit reads of
+/// `number` apply up to the line's end (a number never runs past a blank).
+#[inline]
+fn plain_numbers<'a>(
+    bytes: &'a [u8],
+    start: usize,
+    end: usize,
+    count: usize,
+    out: &mut Vec<(&'a [u8], f64)>,
+) -> bool {
+    out.clear();
+    let mut i = start;
+    for k in 0..count {
+        if k > 0 {
+            if !matches!(bytes.get(i), Some(b' ' | b'\t')) {
+                return false;
+            }
+            i = skip_blanks(bytes, i);
+        }
+        let Some((x, len)) = number::parse_partial::<f64>(&bytes[i..]) else {
+            return false;
+        };
+        let stop = i + len;
+        if len == 0 || stop > end {
+            return false;
+        }
+        out.push((&bytes[i..stop], x));
+        i = stop;
+    }
+    i == end
+}
+
+/// The vertex indices of the face record `bytes[start..end]` into
+/// `corners`, when they are whole numbers separated by spaces or tabs;
+/// where they end, or `None` for anything else (read token by token).
+#[inline]
+fn plain_face(bytes: &[u8], start: usize, end: usize, corners: &mut Vec<u32>) -> Option<usize> {
+    let (degree, mut i) = number::short_uint(bytes, start)?;
+    corners.clear();
+    for _ in 0..degree {
+        if !matches!(bytes.get(i), Some(b' ' | b'\t')) {
+            return None;
+        }
+        let (index, stop) = number::short_uint(bytes, skip_blanks(bytes, i))?;
+        corners.push(index);
+        i = stop;
+    }
+    (i == end || (i < end && matches!(bytes[i], b' ' | b'\t'))).then_some(i)
+}
+
+#[inline]
+fn skip_blanks(bytes: &[u8], mut i: usize) -> usize {
+    while matches!(bytes.get(i), Some(b' ' | b'\t')) {
+        i += 1;
+    }
+    i
+}
+
+/// The normal and the colour of a vertex record.
+#[derive(Clone, Copy)]
+pub(super) enum Part {
+    Normal,
+    Colour,
+}
+
+/// Which of normal and colour a vertex record gives first.
+pub(super) fn value_order(h: Header) -> [Part; 2] {
+    match h.colour_first {
+        true => [Part::Colour, Part::Normal],
+        false => [Part::Normal, Part::Colour],
     }
 }
 
@@ -488,24 +675,27 @@ impl<'a> Reader<'a, '_> {
         };
         let mut corners: Vec<u32> = Vec::with_capacity(16);
         let mut tokens: Vec<&'a [u8]> = Vec::with_capacity(16);
+        let bytes = self.lines.bytes;
         for i in 0..n {
-            let text = self.record(|| format!("face {i} of the {n} the header declares"))?;
+            let (start, end) =
+                self.record_span(|| format!("face {i} of the {n} the header declares"))?;
             tokens.clear();
-            tokens.extend(fields(text));
-            let degree = self.index(tokens[0], "the number of the face's vertices")?;
-            let given = tokens.len() - 1;
-            if given < degree as usize {
-                return Err(self.syntax(
-                    format!("{degree} vertex indices (the face's first number)"),
-                    format!("{given}"),
-                ));
+            let plain = crate::io::quick::enabled()
+                .then(|| plain_face(bytes, start, end, &mut corners))
+                .flatten();
+            match plain {
+                // Whole-number indices, read in one pass; a colour after them
+                // is read token by token.
+                Some(after) if after == end => {}
+                Some(after) => tokens.extend(fields(&bytes[after..end])),
+                None => {
+                    tokens.extend(fields(&bytes[start..end]));
+                    let colour = self.face_tokens(&tokens, &mut corners)?;
+                    tokens.drain(..tokens.len() - colour);
+                }
             }
-            let degree = degree as usize;
-            corners.clear();
-            for t in &tokens[1..=degree] {
-                corners.push(self.index(t, "a vertex index")?);
-            }
-            self.face_color(&tokens[1 + degree..], i, &mut faces)?;
+            self.face_color(&tokens, i, &mut faces)?;
+            let degree = corners.len();
             if degree < 3 {
                 let at = Some(self.lines.at());
                 let file = self.file;
@@ -528,6 +718,25 @@ impl<'a> Reader<'a, '_> {
             }
         }
         Ok(faces)
+    }
+
+    /// A face record's degree and indices, token by token, into `corners`;
+    /// how many tokens follow them (its colour).
+    fn face_tokens(&self, tokens: &[&[u8]], corners: &mut Vec<u32>) -> Result<usize, IoError> {
+        let degree = self.index(tokens[0], "the number of the face's vertices")?;
+        let given = tokens.len() - 1;
+        if given < degree as usize {
+            return Err(self.syntax(
+                format!("{degree} vertex indices (the face's first number)"),
+                format!("{given}"),
+            ));
+        }
+        let degree = degree as usize;
+        corners.clear();
+        for t in &tokens[1..=degree] {
+            corners.push(self.index(t, "a vertex index")?);
+        }
+        Ok(given - degree)
     }
 
     /// The colour after face `i`'s indices: none, a colormap index (which
@@ -743,15 +952,24 @@ mod tests {
 
     #[test]
     fn keyword_prefixes_in_geomview_order() {
-        let (rest, h) = header_keyword(b"STCN4nOFF 3 1 2 0").unwrap();
+        let (rest, h, in_order) = header_keyword(b"STCN4nOFF 3 1 2 0").unwrap();
+        assert!(in_order && !h.colour_first);
         assert_eq!(rest, b" 3 1 2 0");
         assert!(h.texcoords && h.colors && h.normals && h.homogeneous && h.dimension);
         assert_eq!(h.keyword(), "STCN4nOFF");
-        let (rest, h) = header_keyword(b"OFF8 6 12").unwrap();
-        assert_eq!((rest, h), (&b"8 6 12"[..], Header::default()));
+        let (rest, h, in_order) = header_keyword(b"OFF8 6 12").unwrap();
+        assert_eq!(
+            (rest, h, in_order),
+            (&b"8 6 12"[..], Header::default(), true)
+        );
+        // MeshLab's orders: prefixes N, C, ST; a colour before the normal.
+        let (_, h, in_order) = header_keyword(b"NCSTOFF").unwrap();
+        assert!(!in_order && h.colour_first && h.normals && h.colors && h.texcoords);
+        let (_, h, in_order) = header_keyword(b"CSTOFF").unwrap();
+        assert!(!in_order && !h.colour_first);
         // Not OFF: a word that starts like it, the prefixes out of order.
         assert!(header_keyword(b"OFFSET").is_none());
-        assert!(header_keyword(b"NCOFF").is_none());
+        assert!(header_keyword(b"CCOFF").is_none() && header_keyword(b"NCOF").is_none());
     }
 
     #[test]

@@ -165,6 +165,7 @@ fn plan<'t>(
             normals: normal.is_some(),
             homogeneous: w.is_some(),
             dimension: false,
+            colour_first: false,
         },
         normal,
         color,

@@ -1,11 +1,12 @@
 //! Reads and writes a 2-million-triangle torus in every encoding with
-//! chimesh, tobj (OBJ) and ply-rs-bw (PLY), printing medians in MB per
+//! chimesh, tobj (OBJ), ply-rs-bw (PLY) and trimesh/meshio (OFF), printing medians in MB per
 //! CPU-second, chimesh's in both [`Memory`] conditions, and the ratios.
 //! Files go to the directory given as the first argument. For profilers:
 //! `--probe FILE N [warm]` reads FILE N times, `--probe-mesh FILE N [warm]`
 //! also builds the half-edge mesh, each printing its times. STL (read, read
 //! and weld, write, through `chimesh::io::stl` directly) is timed last, beside
-//! numpy-stl, trimesh and meshio (`stl_peers.py`); `--stl [DIR]` times only it.
+//! numpy-stl, trimesh and meshio (`python_peers.py`, which also times OFF with
+//! trimesh and meshio); `--stl [DIR]` times only it.
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -377,19 +378,20 @@ fn main() {
         (
             Format::PlyBinaryLe,
             "torus-le.ply",
-            Some(ply_rs_bw::ply::Encoding::BinaryLittleEndian),
+            Reference::PlyRs(ply_rs_bw::ply::Encoding::BinaryLittleEndian),
         ),
         (
             Format::PlyBinaryBe,
             "torus-be.ply",
-            Some(ply_rs_bw::ply::Encoding::BinaryBigEndian),
+            Reference::PlyRs(ply_rs_bw::ply::Encoding::BinaryBigEndian),
         ),
         (
             Format::PlyAscii,
             "torus-ascii.ply",
-            Some(ply_rs_bw::ply::Encoding::Ascii),
+            Reference::PlyRs(ply_rs_bw::ply::Encoding::Ascii),
         ),
-        (Format::Obj, "torus.obj", None),
+        (Format::Obj, "torus.obj", Reference::Tobj),
+        (Format::Off, "torus.off", Reference::Python("off")),
     ];
     let mut rows = Vec::new();
     let peers = external_readers();
@@ -404,7 +406,7 @@ fn main() {
         f.sync_all().unwrap();
         sizes.push(bytes.len());
     }
-    for ((format, name, ply_rs_encoding), n) in encodings.into_iter().zip(sizes) {
+    for ((format, name, reference), n) in encodings.into_iter().zip(sizes) {
         let path = dir.join(name);
         let write = both(|| {
             std::hint::black_box(io::to_bytes(&doc, format).unwrap());
@@ -422,12 +424,12 @@ fn main() {
             let mesh = Mesh::from_faces(d.positions, &d.faces).unwrap();
             mesh_faces = mesh.n_faces();
         });
-        let (read_peer, write_peer) = match ply_rs_encoding {
-            Some(e) => (
-                ("ply-rs-bw", median(Memory::Warm, || ply_rs_read(&path))),
+        let (read_peer, write_peer) = match reference {
+            Reference::PlyRs(e) => (
+                Some(("ply-rs-bw", median(Memory::Warm, || ply_rs_read(&path)))),
                 Some(("ply-rs-bw", ply_rs_write(&path, e))),
             ),
-            None => {
+            Reference::Tobj => {
                 let options = tobj::LoadOptions {
                     triangulate: false,
                     single_index: false,
@@ -436,7 +438,12 @@ fn main() {
                 let tobj_read = median(Memory::Warm, || {
                     let _ = std::hint::black_box(tobj::load_obj(&path, &options).unwrap());
                 });
-                (("tobj", tobj_read), None)
+                (Some(("tobj", tobj_read)), None)
+            }
+            Reference::Python(encoding) => {
+                let peers = python_peers(&path, encoding);
+                let fastest = |op: &str| peers.iter().find(|p| p.1 == op).map(|p| (p.0, p.2));
+                (fastest("read"), fastest("write"))
             }
         };
         let label = format.name();
@@ -450,7 +457,7 @@ fn main() {
             what: format!("read {label} -> face arrays"),
             bytes: n,
             ours: read,
-            peer: Some(read_peer),
+            peer: read_peer,
         });
         rows.push(Row {
             what: format!("read {label} -> half-edge mesh"),
@@ -493,7 +500,7 @@ fn stl_input(doc: &Document) -> (Vec<[f32; 3]>, Vec<[u32; 3]>) {
 }
 
 /// STL binary and ASCII through `chimesh::io::stl` directly (read, read and
-/// weld, write), beside the Python peers of `stl_peers.py` when tools/.venv
+/// weld, write), beside the Python peers of `python_peers.py` when tools/.venv
 /// exists. Peers are timed in their own process, warm, as CPU time.
 fn stl_bench(doc: &Document, dir: &Path) {
     let (positions, triangles) = stl_input(doc);
@@ -515,7 +522,7 @@ fn stl_bench(doc: &Document, dir: &Path) {
     let mut rows = Vec::new();
     for (label, name, bytes) in &files {
         let path = dir.join(name);
-        let peers = stl_peers(&path, label);
+        let peers = python_peers(&path, label);
         let peer = |op: &str| peers.iter().find(|p| p.1 == op).map(|p| (p.0, p.2));
         let read = both(|| {
             let d = stl::read(bytes, name, &options).unwrap();
@@ -560,14 +567,23 @@ fn stl_bench(doc: &Document, dir: &Path) {
     print(&rows);
 }
 
+/// What a format's read and write are compared with.
+#[derive(Clone, Copy)]
+enum Reference {
+    PlyRs(ply_rs_bw::ply::Encoding),
+    Tobj,
+    /// The Python peers of `python_peers.py` for this encoding.
+    Python(&'static str),
+}
+
 /// (library, operation, CPU time) per operation the Python peers time on
-/// `path` (`read-soup`, `read-weld`, `write`), fastest peer first; empty
-/// without tools/.venv.
-fn stl_peers(path: &Path, encoding: &str) -> Vec<(&'static str, String, Timing)> {
+/// `path` (STL: `read-soup`, `read-weld`, `write`; OFF: `read`, `write`),
+/// fastest peer first; empty without tools/.venv.
+fn python_peers(path: &Path, encoding: &str) -> Vec<(&'static str, String, Timing)> {
     let Ok(python) = std::env::var("BENCH_IO_PYTHON") else {
         return Vec::new();
     };
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("stl_peers.py");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("python_peers.py");
     let out = std::process::Command::new(python)
         .arg(script)
         .arg(path)
@@ -578,7 +594,7 @@ fn stl_peers(path: &Path, encoding: &str) -> Vec<(&'static str, String, Timing)>
     };
     if !out.status.success() {
         eprintln!(
-            "stl_peers.py failed: {}",
+            "python_peers.py failed: {}",
             String::from_utf8_lossy(&out.stderr)
         );
     }

@@ -1,6 +1,7 @@
-"""Times the Python STL peers on one file for tools/bench-io (src/main.rs, stl_peers).
+"""Times the Python peers on one STL or OFF file for tools/bench-io (src/main.rs,
+python_peers).
 
-usage: stl_peers.py FILE binary|ascii
+usage: python_peers.py FILE binary|ascii|off   (binary and ascii: STL)
 
 Prints "LIBRARY OPERATION CPU_SECONDS" lines, the median of up to three runs
 (one when a run takes over two seconds), for the operations
@@ -8,6 +9,9 @@ Prints "LIBRARY OPERATION CPU_SECONDS" lines, the median of up to three runs
   read-weld  a shared-vertex mesh (trimesh's default load, which merges vertices;
              meshio, whose reader merges points; numpy-stl followed by np.unique)
   write      the same encoding, to memory where the library allows it
+and, for OFF (trimesh and meshio),
+  read       the file into the library's mesh (trimesh with process=False)
+  write      OFF, to memory where the library allows it
 A library that is not installed, or fails, is skipped with a note on stderr.
 """
 
@@ -65,15 +69,41 @@ def meshio_peer(path, binary, report):
         report("write", lambda: meshio.write(out, m, binary=binary))
 
 
+def trimesh_off(path, report):
+    import trimesh
+
+    report("read", lambda: trimesh.load(path, process=False))
+    m = trimesh.load(path, process=False)
+    report("write", lambda: m.export(file_type="off"))
+
+
+def meshio_off(path, report):
+    import meshio
+
+    report("read", lambda: meshio.read(path))
+    m = meshio.read(path)
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "out.off")
+        report("write", lambda: meshio.write(out, m))
+
+
 def main():
     path, encoding = sys.argv[1], sys.argv[2]
     binary = encoding == "binary"
-    for name, peer in [("numpy-stl", numpy_stl), ("trimesh", trimesh_peer), ("meshio", meshio_peer)]:
+    if encoding == "off":
+        peers = [("trimesh", trimesh_off), ("meshio", meshio_off)]
+    else:
+        peers = [
+            ("numpy-stl", lambda p, r: numpy_stl(p, binary, r)),
+            ("trimesh", lambda p, r: trimesh_peer(p, binary, r)),
+            ("meshio", lambda p, r: meshio_peer(p, binary, r)),
+        ]
+    for name, peer in peers:
         def report(op, f, name=name):
             print(f"{name} {op} {timed(f):.6f}", flush=True)
 
         try:
-            peer(path, binary, report)
+            peer(path, report)
         except Exception as e:  # a peer that cannot do it is skipped, not fatal
             print(f"{name}: {type(e).__name__}: {e}", file=sys.stderr)
 
