@@ -640,15 +640,15 @@ fn split_vertices_keeps_flat_normals_and_seams_in_ply() {
     assert_eq!(faces, [[0, 2, 3], [1, 4, 5]]);
     assert_eq!(ply.positions.len(), 6);
     // Every corner keeps the normal and texture coordinate it had.
-    let vertex = ply.ply.element("vertex").unwrap();
+    let vertex = ply.attributes.element("vertex").unwrap();
     let col = |name: &str| match &vertex.property(name).unwrap().data {
-        chimesh::io::ply::PropertyData::Scalar(c) => c.clone(),
+        chimesh::io::attributes::PropertyData::Scalar(c) => c.clone(),
         other => panic!("{other:?}"),
     };
     let (nx, u) = (col("nx"), col("texture_u"));
     for (c, &v) in ply.faces.indices().iter().enumerate() {
-        let n = obj.obj.normals[obj.obj.corner_normals[c] as usize];
-        let t = obj.obj.texcoords[obj.obj.corner_texcoords[c] as usize];
+        let n = obj.extras.obj.normals[obj.extras.obj.corner_normals[c] as usize];
+        let t = obj.extras.obj.texcoords[obj.extras.obj.corner_texcoords[c] as usize];
         // `-0.4472136` is an f32's shortest digits: the normal is a PLY float.
         assert_eq!(nx.get_f64(v as usize), f64::from(n.x as f32), "corner {c}");
         assert_eq!(u.get_f64(v as usize) as f32, t.uvw[0] as f32, "corner {c}");

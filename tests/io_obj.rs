@@ -42,7 +42,7 @@ fn colours_mixed_with_plain_vertices() {
     let doc = read("mixed-colored-and-plain-vertices.obj");
     assert_eq!(doc.positions.len(), 4);
     assert_eq!(
-        doc.obj.colors,
+        doc.extras.obj.colors,
         [Some([1., 0., 0.]), None, Some([0., 0.5, 1.]), None]
     );
     assert_eq!(faces(&doc), [vec![0, 1, 2, 3]]);
@@ -58,12 +58,15 @@ fn all_four_corner_forms() {
     );
     let n = NO_INDEX;
     assert_eq!(
-        doc.obj.corner_texcoords,
+        doc.extras.obj.corner_texcoords,
         [n, n, n, 0, 2, 1, n, n, n, 1, 2, 0]
     );
-    assert_eq!(doc.obj.corner_normals, [n, n, n, n, n, n, 0, 0, 0, 0, 0, 0]);
     assert_eq!(
-        doc.obj.texcoords[2],
+        doc.extras.obj.corner_normals,
+        [n, n, n, n, n, n, 0, 0, 0, 0, 0, 0]
+    );
+    assert_eq!(
+        doc.extras.obj.texcoords[2],
         TexCoord {
             uvw: [1., 1., 0.],
             dims: 2
@@ -75,7 +78,7 @@ fn all_four_corner_forms() {
 fn relative_indices_count_from_the_line_they_are_on() {
     let doc = read("negative-indices-interleaved.obj");
     assert_eq!(faces(&doc), [vec![0, 1, 2], vec![1, 3, 2], vec![4, 3, 1]]);
-    assert_eq!(&doc.obj.corner_texcoords[6..], [0, 0, 0]);
+    assert_eq!(&doc.extras.obj.corner_texcoords[6..], [0, 0, 0]);
 }
 
 #[test]
@@ -83,12 +86,15 @@ fn polygons_lines_groups_and_materials_survive() {
     let doc = read("polygons-lines-groups-materials.obj");
     assert_eq!(faces(&doc), [vec![0, 1, 2, 3], vec![1, 4, 2]]);
     assert_eq!(
-        doc.obj.lines.iter().collect::<Vec<_>>(),
+        doc.extras.obj.lines.iter().collect::<Vec<_>>(),
         [&[0, 1, 4][..], &[3, 2]]
     );
-    assert_eq!(doc.obj.line_texcoords, [NO_INDEX, NO_INDEX, NO_INDEX, 0, 0]);
-    assert_eq!(doc.obj.points.iter().collect::<Vec<_>>(), [&[4][..]]);
-    assert_eq!(doc.obj.mtllibs, ["missing.mtl"]);
+    assert_eq!(
+        doc.extras.obj.line_texcoords,
+        [NO_INDEX, NO_INDEX, NO_INDEX, 0, 0]
+    );
+    assert_eq!(doc.extras.obj.points.iter().collect::<Vec<_>>(), [&[4][..]]);
+    assert_eq!(doc.extras.obj.mtllibs, ["missing.mtl"]);
     let state = |o: &str, g: &str, s: &str, m: &str| ObjState {
         object: Some(o.into()),
         group: Some(g.into()),
@@ -99,9 +105,9 @@ fn polygons_lines_groups_and_materials_survive() {
         state("thing", "left", "1", "red"),
         state("thing", "right", "off", "blue"),
     ];
-    assert_eq!(doc.obj.states, [ObjState::default(), left, right]);
-    assert_eq!(doc.obj.face_states, [1, 2]);
-    assert_eq!(doc.obj.line_states, [2, 2]);
+    assert_eq!(doc.extras.obj.states, [ObjState::default(), left, right]);
+    assert_eq!(doc.extras.obj.face_states, [1, 2]);
+    assert_eq!(doc.extras.obj.line_states, [2, 2]);
     assert_eq!(doc.warnings.len(), 1);
     assert!(doc.warnings[0]
         .to_string()
@@ -124,7 +130,10 @@ fn files_written_by_openmesh_and_meshlab() {
     }
     let om = read("openmesh-torus-normals.obj");
     assert_eq!(
-        (om.obj.normals.len(), om.obj.corner_normals.len()),
+        (
+            om.extras.obj.normals.len(),
+            om.extras.obj.corner_normals.len()
+        ),
         (96, 576)
     );
     assert_eq!(read("meshlab-cube-quads.obj").faces.face(0), [3, 2, 1, 0]);
@@ -149,7 +158,7 @@ fn crlf_blank_lines_and_trailing_comments() {
 fn a_uv_seam_does_not_cut_the_surface() {
     let doc = read("uv-seam-cube.obj");
     assert_eq!(doc.positions.len(), 8);
-    assert_eq!(doc.obj.texcoords.len(), 5);
+    assert_eq!(doc.extras.obj.texcoords.len(), 5);
     let mesh = doc.to_mesh().unwrap();
     assert_eq!(
         (mesh.n_vertices(), mesh.n_edges(), mesh.n_faces()),
@@ -162,13 +171,13 @@ fn a_uv_seam_does_not_cut_the_surface() {
 #[test]
 fn vertex_weights_default_to_one() {
     let doc = read("vertex-w-weights.obj");
-    assert_eq!(doc.obj.weights, [0.5, 1.0, 2.0]);
+    assert_eq!(doc.extras.obj.weights, [0.5, 1.0, 2.0]);
 }
 
 #[test]
 fn free_form_statements_are_kept_verbatim() {
     let doc = read("free-form-statements-kept.obj");
-    assert_eq!(doc.obj.other, ["vp 0.5 0.5", "cstype bezier"]);
+    assert_eq!(doc.extras.obj.other, ["vp 0.5 0.5", "cstype bezier"]);
 }
 
 #[test]
@@ -201,7 +210,7 @@ fn obj_extras_cross_to_ply_and_back() {
     // Per-vertex colours and a texture seam: colours become float vertex
     // properties, the seam a per-corner `texcoord` face list.
     let mut doc = read("uv-seam-cube.obj");
-    doc.obj.colors = (0..8).map(|i| Some([i as f64 / 7.0, 0.5, 1.0])).collect();
+    doc.extras.obj.colors = (0..8).map(|i| Some([i as f64 / 7.0, 0.5, 1.0])).collect();
     let (ply, report) = io::to_bytes(&doc, Format::PlyBinaryLe).unwrap();
     assert!(report.dropped.is_empty(), "{:?}", report.dropped);
     let via_ply = io::read_bytes(&ply, "seam.ply", None).unwrap();
@@ -210,12 +219,13 @@ fn obj_extras_cross_to_ply_and_back() {
     let back = io::read_bytes(&obj, "seam.obj", Some(Format::Obj)).unwrap();
     assert_eq!(back.positions, doc.positions);
     assert_eq!(back.faces, doc.faces);
-    assert_eq!(back.obj.colors, doc.obj.colors);
+    assert_eq!(back.extras.obj.colors, doc.extras.obj.colors);
     let uv = |d: &Document| {
-        d.obj
+        d.extras
+            .obj
             .corner_texcoords
             .iter()
-            .map(|&t| d.obj.texcoords[t as usize].uvw)
+            .map(|&t| d.extras.obj.texcoords[t as usize].uvw)
             .collect::<Vec<_>>()
     };
     assert_eq!(uv(&back), uv(&doc));
@@ -244,7 +254,7 @@ fn corner_coordinates(doc: &Document) -> Vec<Vec<[f32; 3]>> {
     };
     doc.faces
         .iter()
-        .chain(doc.obj.lines.iter().filter(|l| l.len() > 2))
+        .chain(doc.extras.obj.lines.iter().filter(|l| l.len() > 2))
         .map(coords)
         .collect()
 }
@@ -382,13 +392,13 @@ fn triangle_with_extras() -> Document {
         faces,
         ..Document::default()
     };
-    doc.obj.texcoords = vec![TexCoord {
+    doc.extras.obj.texcoords = vec![TexCoord {
         uvw: [0.5, 0.5, 0.0],
         dims: 2,
     }];
-    doc.obj.normals = vec![DVec3::Z];
-    doc.obj.corner_texcoords = vec![0; 3];
-    doc.obj.corner_normals = vec![0; 3];
+    doc.extras.obj.normals = vec![DVec3::Z];
+    doc.extras.obj.corner_texcoords = vec![0; 3];
+    doc.extras.obj.corner_normals = vec![0; 3];
     doc
 }
 
@@ -397,11 +407,11 @@ fn inconsistent_documents_are_refused_by_every_writer_and_nothing_is_written() {
     type Spoil = fn(&mut Document);
     let cases: [(Spoil, &str); 5] = [
         (
-            |d| d.obj.corner_normals[2] = 1,
+            |d| d.extras.obj.corner_normals[2] = 1,
             "face 0 corner 2 refers to normal 1, but there are only 1 normals",
         ),
         (
-            |d| d.obj.corner_texcoords[1] = 4,
+            |d| d.extras.obj.corner_texcoords[1] = 4,
             "face 0 corner 1 refers to texture coordinate 4, but there are only 1 texture coordinates",
         ),
         (
@@ -409,11 +419,11 @@ fn inconsistent_documents_are_refused_by_every_writer_and_nothing_is_written() {
             "face 0 corner 2 refers to vertex 2, but there are only 2 vertices",
         ),
         (
-            |d| d.obj.corner_normals.truncate(2),
+            |d| d.extras.obj.corner_normals.truncate(2),
             "obj corner normals has 2 entries for 3 face corners",
         ),
         (
-            |d| d.obj.texcoords[0].dims = 7,
+            |d| d.extras.obj.texcoords[0].dims = 7,
             "texture coordinate 0 has 7 coordinates (1 to 3 allowed)",
         ),
     ];
@@ -472,10 +482,10 @@ fn corners_ending_in_a_slash_read_without_it() {
     let (doc, w, err) = lenient_and_strict("quirk-corner-trailing-slash.obj");
     assert_eq!(faces(&doc), [[0, 1, 2], [2, 1, 0]]);
     assert_eq!(
-        doc.obj.corner_texcoords,
+        doc.extras.obj.corner_texcoords,
         [0, 1, 2, NO_INDEX, NO_INDEX, NO_INDEX]
     );
-    assert!(doc.obj.corner_normals.is_empty());
+    assert!(doc.extras.obj.corner_normals.is_empty());
     assert_eq!(
         suffix(&w),
         ["quirk-corner-trailing-slash.obj: line 7: 6 face corners ending in `/`, read without it"]
@@ -493,10 +503,10 @@ fn references_to_undefined_texcoords_and_normals_are_dropped() {
     let (doc, w, err) = lenient_and_strict("quirk-undefined-texcoord-normal.obj");
     assert_eq!(faces(&doc), [[0, 1, 2], [0, 2, 1]]);
     assert_eq!(
-        doc.obj.corner_texcoords,
+        doc.extras.obj.corner_texcoords,
         [0, NO_INDEX, NO_INDEX, NO_INDEX, NO_INDEX, NO_INDEX]
     );
-    assert!(doc.obj.corner_normals.is_empty());
+    assert!(doc.extras.obj.corner_normals.is_empty());
     assert_eq!(
         suffix(&w),
         [
@@ -526,7 +536,10 @@ fn faces_of_fewer_than_three_corners_are_skipped() {
 fn text_that_is_not_utf8_is_read_lossily() {
     let (doc, w, err) = lenient_and_strict("quirk-windows-1252-name.obj");
     assert_eq!(doc.comments, ["caf\u{fffd}"]);
-    assert_eq!(doc.obj.states[1].group.as_deref(), Some("caf\u{fffd}"));
+    assert_eq!(
+        doc.extras.obj.states[1].group.as_deref(),
+        Some("caf\u{fffd}")
+    );
     assert_eq!(
         suffix(&w),
         ["quirk-windows-1252-name.obj: line 4: 2 lines of text that is not UTF-8, read lossily"]
@@ -562,7 +575,7 @@ fn a_utf8_bom_is_accepted_silently_and_utf16_is_decoded() {
 #[test]
 fn mtllib_names_several_files_each_missing_one_warned() {
     let (doc, w, err) = lenient_and_strict("quirk-mtllib-three-files.obj");
-    assert_eq!(doc.obj.mtllibs, ["a.mtl", "b.mtl", "c.mtl"]);
+    assert_eq!(doc.extras.obj.mtllibs, ["a.mtl", "b.mtl", "c.mtl"]);
     assert_eq!(
         suffix(&w),
         ["quirk-mtllib-three-files.obj: line 1: 2 material libraries not found; material names are kept (`a.mtl`, `c.mtl`)"]
@@ -640,7 +653,7 @@ proptest::proptest! {
         let read: Vec<f64> = back
             .positions
             .iter()
-            .zip(&back.obj.normals)
+            .zip(&back.extras.obj.normals)
             .flat_map(|(p, q)| p.to_array().into_iter().chain(q.to_array()))
             .collect();
         let bits = |v: &[f64]| v.iter().map(|&x| (x as f32).to_bits()).collect::<Vec<_>>();
@@ -672,20 +685,23 @@ fn splitting_vertices_makes_every_corner_agree_and_is_idempotent() {
             "corner {c}"
         );
     }
-    assert_eq!(split.obj.corner_texcoords, doc.obj.corner_texcoords);
+    assert_eq!(
+        split.extras.obj.corner_texcoords,
+        doc.extras.obj.corner_texcoords
+    );
 }
 
 #[test]
 fn objects_and_groups_without_faces_survive_obj_to_obj() {
     let doc = read("empty-objects.obj");
     assert_eq!(
-        doc.obj.unused_states,
+        doc.extras.obj.unused_states,
         [
             (0, "o before".to_string()),
             (0, "g empty-group".to_string())
         ]
     );
-    assert_eq!(doc.obj.trailing, ["o lamp"]);
+    assert_eq!(doc.extras.obj.trailing, ["o lamp"]);
     let (bytes, report) = io::to_bytes(&doc, Format::Obj).unwrap();
     assert!(report.dropped.is_empty(), "{:?}", report.dropped);
     let text = String::from_utf8(bytes.clone()).unwrap();
@@ -711,8 +727,8 @@ fn objects_and_groups_without_faces_survive_obj_to_obj() {
 #[test]
 fn vertex_colours_with_alpha_cross_to_ply_and_back() {
     let doc = read("vertex-colors-alpha.obj");
-    assert_eq!(doc.obj.alphas, [0.5, 1.0, 1.0, 1.0]);
-    assert_eq!(doc.obj.colors[3], None);
+    assert_eq!(doc.extras.obj.alphas, [0.5, 1.0, 1.0, 1.0]);
+    assert_eq!(doc.extras.obj.colors[3], None);
     let (ply, report) = io::to_bytes(&doc, Format::PlyAscii).unwrap();
     let text = String::from_utf8(ply.clone()).unwrap();
     assert!(text.contains("property float alpha\n"), "{text}");
@@ -723,7 +739,7 @@ fn vertex_colours_with_alpha_cross_to_ply_and_back() {
     let obj = String::from_utf8(obj).unwrap();
     assert!(obj.contains("v 0.0 0.0 0.0 1.0 0.0 0.0 0.5\n"), "{obj}");
     let again = io::read_bytes(obj.as_bytes(), "a.obj", None).unwrap();
-    assert_eq!(again.obj.alphas, [0.5, 1.0, 1.0, 1.0]);
+    assert_eq!(again.extras.obj.alphas, [0.5, 1.0, 1.0, 1.0]);
 }
 
 /// A PLY's `obj_info` lines, kept by OBJ as `# obj_info …` comments, are
@@ -731,7 +747,7 @@ fn vertex_colours_with_alpha_cross_to_ply_and_back() {
 #[test]
 fn obj_info_survives_ply_to_obj_to_ply() {
     let ply = io::read(&fixture("texture-file.ply")).unwrap();
-    assert_eq!(ply.ply.obj_info, ["scanned by hand"]);
+    assert_eq!(ply.extras.ply.obj_info, ["scanned by hand"]);
     let (obj, _) = io::to_bytes(&ply, Format::Obj).unwrap();
     let obj = io::read_bytes(&obj, "t.obj", None).unwrap();
     let (back, _) = io::to_bytes(&obj, Format::PlyAscii).unwrap();
@@ -758,7 +774,7 @@ fn materials_carried_as_texture_files_are_not_reported_dropped() {
     );
     // Groups are still named when the file has them besides materials.
     let mut grouped = doc.clone();
-    grouped.obj.states[1].group = Some("g1".into());
+    grouped.extras.obj.states[1].group = Some("g1".into());
     let (_, report) = io::to_bytes(&grouped, Format::PlyBinaryLe).unwrap();
     assert!(
         report
@@ -774,10 +790,10 @@ fn materials_carried_as_texture_files_are_not_reported_dropped() {
 /// `float` again in the PLY written from that OBJ, bit for bit.
 #[test]
 fn float_normals_come_back_float_through_obj() {
-    use chimesh::io::ply::{Column, PropertyData};
+    use chimesh::io::attributes::{Column, PropertyData};
     let ply = io::read(&fixture("openmesh-torus-normals-colors-binary.ply")).unwrap();
     let nx = |d: &Document| match &d
-        .ply
+        .attributes
         .element("vertex")
         .unwrap()
         .property("nx")

@@ -6,8 +6,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
+use chimesh::io::attributes::Column;
 use chimesh::io::attributes::{Attributes, Semantic};
-use chimesh::io::ply::Column;
 use chimesh::io::{self, Document, Format};
 use proptest::prelude::*;
 
@@ -28,7 +28,7 @@ fn chimesh(args: &[&str]) -> Output {
 }
 
 fn attributes(doc: &Document) -> Attributes {
-    Attributes::of(&doc.ply)
+    Attributes::of(&doc.attributes)
 }
 
 fn channels(doc: &Document, s: Semantic, per_face: bool) -> Vec<Column> {
@@ -82,7 +82,12 @@ fn every_header_variant_reads_its_attributes() {
 
     let four = read("4off-homogeneous.off");
     assert_eq!(four.positions[1].x, 2.0);
-    assert!(four.ply.element("vertex").unwrap().property("w").is_some());
+    assert!(four
+        .attributes
+        .element("vertex")
+        .unwrap()
+        .property("w")
+        .is_some());
     assert_eq!(read("noff-dimension-line.off").faces.len(), 1);
 }
 

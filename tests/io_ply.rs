@@ -4,7 +4,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use chimesh::io::ply::{Column, PropertyData, PropertyKind, Scalar, TypeName};
+use chimesh::io::attributes::{Column, PropertyData, PropertyKind, Scalar, TypeName};
 use chimesh::io::{self, BadCorner, Document, Format, IoError};
 use chimesh::mesh::BuildError;
 use glam::DVec3;
@@ -26,7 +26,7 @@ fn faces(doc: &Document) -> Vec<Vec<u32>> {
 
 fn column<'a>(doc: &'a Document, element: &str, property: &str) -> &'a Column {
     match &doc
-        .ply
+        .attributes
         .element(element)
         .unwrap()
         .property(property)
@@ -142,7 +142,12 @@ fn every_type_and_alias_keeps_its_range_and_spelling() {
         column(&doc, "vertex", "f"),
         &Column::U32(vec![u32::MAX, 0, 1])
     );
-    let y = doc.ply.element("vertex").unwrap().property("y").unwrap();
+    let y = doc
+        .attributes
+        .element("vertex")
+        .unwrap()
+        .property("y")
+        .unwrap();
     assert_eq!(
         y.kind,
         PropertyKind::Scalar(TypeName {
@@ -159,7 +164,7 @@ fn ushort_and_uint_list_counts_are_accepted() {
     let doc = read("list-counts-ushort-uint.ply");
     assert_eq!(faces(&doc), [vec![0, 1, 2], vec![0, 2, 3]]);
     let weights = &doc
-        .ply
+        .attributes
         .element("face")
         .unwrap()
         .property("weights")
@@ -245,7 +250,12 @@ fn mixed_polygons_and_reordered_coordinates() {
 #[test]
 fn custom_elements_keep_their_order_and_data() {
     let doc = read("custom-elements.ply");
-    let names: Vec<&str> = doc.ply.elements.iter().map(|e| e.name.as_str()).collect();
+    let names: Vec<&str> = doc
+        .attributes
+        .elements
+        .iter()
+        .map(|e| e.name.as_str())
+        .collect();
     assert_eq!(names, ["material", "vertex", "face", "edge"]);
     assert_eq!(
         column(&doc, "material", "shininess"),
@@ -266,7 +276,7 @@ fn point_cloud_has_no_faces() {
     let doc = read("point-cloud-no-faces.ply");
     assert_eq!(doc.positions, [DVec3::ZERO, DVec3::new(1., 2., 3.)]);
     assert!(doc.faces.is_empty());
-    assert!(doc.ply.element("face").is_none());
+    assert!(doc.attributes.element("face").is_none());
 }
 
 #[test]
@@ -509,7 +519,7 @@ fn ply_rs_bw_reads_our_binary_output_of_every_fixture() {
 #[test]
 fn a_column_of_the_wrong_length_is_refused_by_every_writer() {
     let mut doc = read("cube-quads-colors.ply");
-    let vertex = doc.ply.element_mut("vertex").unwrap();
+    let vertex = doc.attributes.element_mut("vertex").unwrap();
     let quality = vertex.properties.iter_mut().find(|p| p.name == "quality");
     let Some(PropertyData::Scalar(Column::F32(values))) = quality.map(|p| &mut p.data) else {
         panic!("cube-quads-colors.ply has a float quality");
@@ -698,8 +708,8 @@ fn tristrips_are_decoded_in_every_encoding_and_with_degenerate_stitches() {
             GRID_STRIP_TRIANGLES.map(|t| t.to_vec()),
             "{name}"
         );
-        assert!(doc.ply.element("tristrips").is_none(), "{name}");
-        let strips = doc.ply.strips.as_ref().unwrap();
+        assert!(doc.attributes.element("tristrips").is_none(), "{name}");
+        let strips = doc.extras.ply.strips.as_ref().unwrap();
         let degenerate = if name.contains("degenerate") { 4 } else { 0 };
         assert_eq!(
             (strips.strips, strips.triangles, strips.degenerate),
@@ -732,7 +742,7 @@ fn faces_come_before_strip_triangles_and_their_properties_are_padded() {
         flags,
         &Column::I32([1, 2, 3].into_iter().chain([0; 12]).collect())
     );
-    let strips = doc.ply.strips.as_ref().unwrap();
+    let strips = doc.extras.ply.strips.as_ref().unwrap();
     assert_eq!(
         (strips.first_face, strips.padded.clone()),
         (3, vec!["flags".to_string()])
@@ -758,7 +768,7 @@ fn converting_strips_writes_faces_and_says_so() {
     assert_eq!(report.dropped, ["tristrips property `material` (uchar)"]);
     let back = io::read_bytes(&bytes, "back.ply", Some(Format::PlyAscii)).unwrap();
     assert_eq!(faces(&back), faces(&doc));
-    assert!(back.ply.strips.is_none() && back.ply.element("tristrips").is_none());
+    assert!(back.extras.ply.strips.is_none() && back.attributes.element("tristrips").is_none());
     let (_, report) = io::to_bytes(&read("tristrips-binary-le.ply"), Format::Obj).unwrap();
     assert_eq!(
         report.converted,
@@ -825,7 +835,7 @@ fn every_face_gets_a_full_texcoord_list_when_only_some_have_uvs() {
         ["the absence of `vt` on corners of 1 faces (written as texture coordinate 0 0)"]
     );
     let ply = io::read_bytes(&bytes, "p.ply", None).unwrap();
-    let face = ply.ply.element("face").unwrap();
+    let face = ply.attributes.element("face").unwrap();
     let Some(PropertyData::List { offsets, values }) = face.property("texcoord").map(|p| &p.data)
     else {
         panic!("no texcoord list");
@@ -863,17 +873,18 @@ fn obj_materials_with_images_become_texture_file_comments_and_texnumber() {
     assert!(report.dropped.is_empty(), "{:?}", report.dropped);
     let back = io::read(&path).unwrap();
     assert_eq!(
-        back.obj.textures,
+        back.extras.obj.textures,
         [
             ("material_0".to_string(), "wood.png".to_string()),
             ("material_1".to_string(), "textures/stone.png".to_string())
         ]
     );
     let materials: Vec<_> = back
+        .extras
         .obj
         .face_states
         .iter()
-        .map(|&s| back.obj.states[s as usize].material.clone().unwrap())
+        .map(|&s| back.extras.obj.states[s as usize].material.clone().unwrap())
         .collect();
     assert_eq!(materials, ["material_0", "material_1"]);
 }

@@ -1,10 +1,11 @@
 //! Property tests: random documents with random PLY property sets survive
 //! every encoding bit for bit, and no byte sequence makes a reader panic.
 
-use chimesh::io::ply::{
-    Column, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind, Scalar, TypeName,
+use chimesh::io::attributes::{
+    AttributeTable, Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
 };
-use chimesh::io::{self, Document, Format};
+use chimesh::io::ply::PlyExtras;
+use chimesh::io::{self, Document, Extras, Format};
 use chimesh::FaceList;
 use glam::DVec3;
 use proptest::collection::vec;
@@ -39,9 +40,9 @@ fn type_name(choices: &[Scalar]) -> impl Strategy<Value = TypeName> {
 }
 
 /// A scalar or list property over `n` elements, named later.
-fn property(n: usize) -> BoxedStrategy<PlyProperty> {
+fn property(n: usize) -> BoxedStrategy<Property> {
     let scalar = type_name(&Scalar::ALL).prop_flat_map(move |t| {
-        column(t.scalar, n).prop_map(move |c| PlyProperty {
+        column(t.scalar, n).prop_map(move |c| Property {
             name: String::new(),
             kind: PropertyKind::Scalar(t),
             data: PropertyData::Scalar(c),
@@ -60,7 +61,7 @@ fn property(n: usize) -> BoxedStrategy<PlyProperty> {
                     *acc += l as u32;
                     Some(*acc)
                 }));
-                PlyProperty {
+                Property {
                     name: String::new(),
                     kind: PropertyKind::List { count, item },
                     data: PropertyData::List {
@@ -73,7 +74,7 @@ fn property(n: usize) -> BoxedStrategy<PlyProperty> {
     prop_oneof![scalar, list].boxed()
 }
 
-fn properties(n: usize, prefix: &'static str) -> impl Strategy<Value = Vec<PlyProperty>> {
+fn properties(n: usize, prefix: &'static str) -> impl Strategy<Value = Vec<Property>> {
     vec(property(n), 0..3).prop_map(move |mut ps| {
         for (i, p) in ps.iter_mut().enumerate() {
             p.name = format!("{prefix}{i}");
@@ -139,37 +140,37 @@ fn document() -> impl Strategy<Value = Document> {
 fn build(
     positions: Vec<DVec3>,
     pt: TypeName,
-    vprops: Vec<PlyProperty>,
+    vprops: Vec<Property>,
     fs: Vec<Vec<u32>>,
-    fprops: Vec<PlyProperty>,
+    fprops: Vec<Property>,
     count: TypeName,
     item: TypeName,
     k: usize,
-    cprops: Vec<PlyProperty>,
+    cprops: Vec<Property>,
     comments: Vec<String>,
 ) -> Document {
-    let axis = |name: &str, a| PlyProperty {
+    let axis = |name: &str, a| Property {
         name: name.into(),
         kind: PropertyKind::Scalar(pt),
         data: PropertyData::Position(a),
     };
-    let mut vertex = PlyElement {
+    let mut vertex = Element {
         name: "vertex".into(),
         count: positions.len(),
         properties: vec![axis("x", 0), axis("y", 1), axis("z", 2)],
     };
     vertex.properties.extend(vprops);
-    let mut face = PlyElement {
+    let mut face = Element {
         name: "face".into(),
         count: fs.len(),
-        properties: vec![PlyProperty {
+        properties: vec![Property {
             name: "vertex_indices".into(),
             kind: PropertyKind::List { count, item },
             data: PropertyData::FaceIndices,
         }],
     };
     face.properties.extend(fprops);
-    let custom = PlyElement {
+    let custom = Element {
         name: "custom".into(),
         count: k,
         properties: cprops,
@@ -180,10 +181,15 @@ fn build(
         positions,
         faces: list,
         comments,
-        ply: PlyTable {
+        attributes: AttributeTable {
             elements: vec![custom, vertex, face],
-            obj_info: vec!["made by proptest".into()],
-            ..PlyTable::default()
+        },
+        extras: Extras {
+            ply: PlyExtras {
+                obj_info: vec!["made by proptest".into()],
+                ..PlyExtras::default()
+            },
+            ..Extras::default()
         },
         ..Document::default()
     }
@@ -214,19 +220,23 @@ fn same(a: &Document, b: &Document) -> bool {
             .flat_map(|p| p.to_array().map(f64::to_bits))
             .collect::<Vec<_>>()
     };
-    let elements = a.ply.elements.len() == b.ply.elements.len()
-        && a.ply.elements.iter().zip(&b.ply.elements).all(|(x, y)| {
-            x.name == y.name
-                && x.count == y.count
-                && x.properties.len() == y.properties.len()
-                && x.properties.iter().zip(&y.properties).all(|(p, q)| {
-                    p.name == q.name && p.kind == q.kind && same_data(&p.data, &q.data)
-                })
-        });
+    let elements = a.attributes.elements.len() == b.attributes.elements.len()
+        && a.attributes
+            .elements
+            .iter()
+            .zip(&b.attributes.elements)
+            .all(|(x, y)| {
+                x.name == y.name
+                    && x.count == y.count
+                    && x.properties.len() == y.properties.len()
+                    && x.properties.iter().zip(&y.properties).all(|(p, q)| {
+                        p.name == q.name && p.kind == q.kind && same_data(&p.data, &q.data)
+                    })
+            });
     bits(a) == bits(b)
         && a.faces == b.faces
         && a.comments == b.comments
-        && a.ply.obj_info == b.ply.obj_info
+        && a.extras.ply.obj_info == b.extras.ply.obj_info
         && elements
 }
 

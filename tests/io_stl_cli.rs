@@ -4,8 +4,8 @@
 
 use std::path::{Path, PathBuf};
 
+use chimesh::io::attributes::Column;
 use chimesh::io::attributes::{Attributes, Semantic};
-use chimesh::io::ply::Column;
 use chimesh::io::stl::{self, StlMesh};
 use chimesh::io::{self, Document, Format, ReadOptions};
 use proptest::prelude::*;
@@ -46,7 +46,7 @@ fn info_counts(out: &std::process::Output) -> (usize, usize) {
 fn stl_documents_hold_welded_positions_normals_and_colours() {
     let cube = read("stl-ascii-cube.stl");
     assert_eq!((cube.positions.len(), cube.faces.len()), (8, 12));
-    let a = Attributes::of(&cube.ply);
+    let a = Attributes::of(&cube.attributes);
     let normals = &a.face(Semantic::Normal).expect("facet normals").channels;
     let bytes = std::fs::read(fixture("stl-ascii-cube.stl")).unwrap();
     let data = stl::read(&bytes, "c.stl", &ReadOptions::default()).unwrap();
@@ -57,7 +57,7 @@ fn stl_documents_hold_welded_positions_normals_and_colours() {
     assert_eq!(cube.comments, ["stl solid 0..12 cube"]);
 
     let viscam = read("stl-binary-colours-viscam.stl");
-    let a = Attributes::of(&viscam.ply);
+    let a = Attributes::of(&viscam.attributes);
     let colour = &a.face(Semantic::Color).expect("colours").channels;
     // Four facets have no colour (bit 15 clear): alpha 0 says so.
     assert_eq!(colour.len(), 4);
@@ -68,7 +68,7 @@ fn stl_documents_hold_welded_positions_normals_and_colours() {
     assert_eq!(a.extras, ["face property `stl_attribute` (ushort)"]);
 
     let materialise = read("stl-binary-colours-materialise.stl");
-    let a = Attributes::of(&materialise.ply);
+    let a = Attributes::of(&materialise.attributes);
     assert_eq!(a.face(Semantic::Color).unwrap().channels.len(), 3);
 
     let multi = read("stl-multi-solid.stl");

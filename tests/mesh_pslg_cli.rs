@@ -195,9 +195,14 @@ fn ply_output_carries_markers_regions_and_segments() {
     );
     let doc = chimesh::io::read(&path("ply")).unwrap();
     let column = |element: &str, name: &str| -> Vec<f64> {
-        let p = doc.ply.element(element).unwrap().property(name).unwrap();
+        let p = doc
+            .attributes
+            .element(element)
+            .unwrap()
+            .property(name)
+            .unwrap();
         match &p.data {
-            chimesh::io::ply::PropertyData::Scalar(c) => {
+            chimesh::io::attributes::PropertyData::Scalar(c) => {
                 (0..c.len()).map(|i| c.get_f64(i)).collect()
             }
             other => panic!("{element} {name}: {other:?}"),

@@ -302,18 +302,19 @@ fn cli_presets_cycles_and_refusals() {
     ]);
     let obj = chimesh::io::read(std::path::Path::new(&obj_cycles)).unwrap();
     assert!(
-        obj.obj.lines.len() >= 4,
+        obj.extras.obj.lines.len() >= 4,
         "one closed walk or more per cycle"
     );
     assert!(obj
+        .extras
         .obj
         .lines
         .iter()
         .all(|l| l.len() >= 4 && l.first() == l.last()));
     let doc = chimesh::io::read(std::path::Path::new(&ply_cycles)).unwrap();
-    let edge = doc.ply.element("edge").expect("an edge element");
+    let edge = doc.attributes.element("edge").expect("an edge element");
     let cycle = edge.property("cycle").expect("a cycle property");
-    let chimesh::io::ply::PropertyData::Scalar(column) = &cycle.data else {
+    let chimesh::io::attributes::PropertyData::Scalar(column) = &cycle.data else {
         panic!("cycle is a scalar property");
     };
     let max = (0..column.len())

@@ -5,8 +5,8 @@ use std::fmt::Write as _;
 
 use super::text::float_text;
 use super::{Column, MeshTable};
+use crate::io::attributes::{Column as Values, Element, PropertyData, PropertyKind};
 use crate::io::obj::{ObjData, NO_INDEX};
-use crate::io::ply::{Column as Values, PlyElement, PropertyData, PropertyKind};
 use crate::io::Document;
 
 /// The canonical text of a read file, with a counts-and-topology header.
@@ -54,7 +54,7 @@ impl MeshTable {
             faces: doc.faces.clone(),
             ..MeshTable::default()
         };
-        for element in &doc.ply.elements {
+        for element in &doc.attributes.elements {
             if element.holds_positions() {
                 table.vertex_columns.extend(element_columns(element));
             } else if element.holds_faces() {
@@ -70,7 +70,7 @@ impl MeshTable {
         }
         // A strip's triangles are faces like any other (a file of strips
         // equals its conversion to faces); only per-strip properties remain.
-        if let Some(rest) = doc.ply.strips.as_ref().map(|s| &s.rest) {
+        if let Some(rest) = doc.extras.ply.strips.as_ref().map(|s| &s.rest) {
             if !rest.properties.is_empty() {
                 table.notes.push(format!(
                     "element {} ({}) with {}",
@@ -80,12 +80,12 @@ impl MeshTable {
                 ));
             }
         }
-        add_obj_columns(&mut table, &doc.obj);
+        add_obj_columns(&mut table, &doc.extras.obj);
         table
     }
 }
 
-fn property_names(element: &PlyElement) -> String {
+fn property_names(element: &Element) -> String {
     let names: Vec<String> = element
         .properties
         .iter()
@@ -110,7 +110,7 @@ fn value_text(values: &Values, i: usize) -> String {
     }
 }
 
-fn element_columns(element: &PlyElement) -> Vec<Column> {
+fn element_columns(element: &Element) -> Vec<Column> {
     element
         .properties
         .iter()

@@ -11,8 +11,8 @@
 use super::text::float_text;
 use super::{Column, MeshTable};
 use crate::io::attributes::{full_scale, scalar_group, Semantic as Meaning, CROSSWALK};
+use crate::io::attributes::{Element, PropertyData, PropertyKind, Scalar};
 use crate::io::obj::{ObjData, NO_INDEX};
-use crate::io::ply::{PlyElement, PropertyData, PropertyKind, Scalar};
 use crate::io::Document;
 use crate::FaceList;
 
@@ -35,7 +35,7 @@ impl SemanticView {
             color_steps: None,
             f32_positions: false,
         };
-        let vertex = doc.ply.elements.iter().find(|e| e.holds_positions());
+        let vertex = doc.attributes.elements.iter().find(|e| e.holds_positions());
         if let Some(e) = vertex {
             view.ply_vertex(e);
             view.f32_positions = e.properties.iter().all(|p| {
@@ -43,16 +43,16 @@ impl SemanticView {
                     || matches!(p.kind, PropertyKind::Scalar(t) if t.scalar == Scalar::F32)
             });
         }
-        if let Some(e) = doc.ply.elements.iter().find(|e| e.holds_faces()) {
+        if let Some(e) = doc.attributes.elements.iter().find(|e| e.holds_faces()) {
             ply_corners(&mut view.table, e, &doc.faces);
         }
-        obj_semantics(&mut view.table, &doc.obj, &doc.faces);
+        obj_semantics(&mut view.table, &doc.extras.obj, &doc.faces);
         view
     }
 
     /// Each meaning's first complete group of scalar vertex properties
     /// becomes one column in place of the group's own.
-    fn ply_vertex(&mut self, e: &PlyElement) {
+    fn ply_vertex(&mut self, e: &Element) {
         for row in &CROSSWALK {
             let meaning = row.semantic;
             let found = row
@@ -116,7 +116,7 @@ fn semantic(meaning: Meaning, channels: usize, values: Vec<String>) -> Column {
 
 /// MeshLab's per-corner face list (u v per corner, or an empty list) as
 /// a corner column.
-fn ply_corners(table: &mut MeshTable, e: &PlyElement, faces: &FaceList) {
+fn ply_corners(table: &mut MeshTable, e: &Element, faces: &FaceList) {
     for row in &CROSSWALK {
         let meaning = row.semantic;
         let Some(p) = row.ply_corner_list.and_then(|name| e.property(name)) else {

@@ -381,8 +381,8 @@ fn short_obj_colours_and_weights_are_filled() {
         ..crate::io::Document::default()
     };
     doc.faces.push(&[0, 1, 2]);
-    doc.obj.colors = vec![None, Some([1.0, 0.0, 0.0])];
-    doc.obj.weights = vec![0.5];
+    doc.extras.obj.colors = vec![None, Some([1.0, 0.0, 0.0])];
+    doc.extras.obj.weights = vec![0.5];
     let text = document_text(&doc, DEFAULT_PRECISION);
     assert!(text.contains("\n0 0 0 | - 0.5\n"), "{text}");
     assert!(text.contains("\n0 1 0 | - 1\n"), "{text}");

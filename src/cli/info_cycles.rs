@@ -5,8 +5,8 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use chimesh::io::attributes::Family;
-use chimesh::io::ply::{
-    Column, PlyElement, PlyProperty, PropertyData, PropertyKind, Scalar, TypeName,
+use chimesh::io::attributes::{
+    Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
 };
 use chimesh::io::{self, Document, Format};
 use chimesh::topology::generators::shortest::shortest_basis;
@@ -129,7 +129,7 @@ pub fn write(
     ));
     // `output_formats` let through only the two families that hold edges.
     if format.family() == Family::Ply {
-        doc.ply.elements.push(edge_element(mesh, cycles));
+        doc.attributes.elements.push(edge_element(mesh, cycles));
     } else {
         let mut lines = FaceList::new();
         for cycle in cycles {
@@ -137,13 +137,13 @@ pub fn write(
                 lines.push(&walk);
             }
         }
-        doc.obj.lines = lines;
+        doc.extras.obj.lines = lines;
     }
     io::write(path, &doc, format)?;
     Ok(())
 }
 
-fn edge_element(mesh: &Mesh, cycles: &[Vec<EdgeId>]) -> PlyElement {
+fn edge_element(mesh: &Mesh, cycles: &[Vec<EdgeId>]) -> Element {
     let (mut v1, mut v2, mut which) = (Vec::new(), Vec::new(), Vec::new());
     for (k, cycle) in cycles.iter().enumerate() {
         for &e in cycle {
@@ -153,12 +153,12 @@ fn edge_element(mesh: &Mesh, cycles: &[Vec<EdgeId>]) -> PlyElement {
             which.push(k as i32);
         }
     }
-    let int = |name: &str, values: Vec<i32>| PlyProperty {
+    let int = |name: &str, values: Vec<i32>| Property {
         name: name.into(),
         kind: PropertyKind::Scalar(TypeName::new(Scalar::I32)),
         data: PropertyData::Scalar(Column::I32(values)),
     };
-    PlyElement {
+    Element {
         name: "edge".into(),
         count: which.len(),
         properties: vec![int("vertex1", v1), int("vertex2", v2), int("cycle", which)],

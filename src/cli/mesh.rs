@@ -319,8 +319,8 @@ fn output_formats(outputs: &[PathBuf]) -> Result<Vec<Output>, CliError> {
 /// of the segments (`vertex1 vertex2 marker`). Formats without properties
 /// name them under `dropped:`.
 fn pslg_document(mesh: &chimesh::Mesh, files: &front::TriangleFiles) -> io::Document {
-    use io::ply::{Column, PlyElement, PlyProperty, PropertyData, PropertyKind, Scalar, TypeName};
-    let scalar = |name: &str, column: Column| PlyProperty {
+    use io::attributes::{Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName};
+    let scalar = |name: &str, column: Column| Property {
         name: name.into(),
         kind: PropertyKind::Scalar(TypeName::new(column.scalar())),
         data: PropertyData::Scalar(column),
@@ -331,22 +331,22 @@ fn pslg_document(mesh: &chimesh::Mesh, files: &front::TriangleFiles) -> io::Docu
         Ok(ints) => Column::I32(ints),
         Err(_) => Column::F64(m.into_iter().map(|v| v as f64).collect()),
     };
-    let axis = |name: &str, a| PlyProperty {
+    let axis = |name: &str, a| Property {
         name: name.into(),
         kind: PropertyKind::Scalar(TypeName::new(Scalar::F64)),
         data: PropertyData::Position(a),
     };
-    let mut vertex = PlyElement {
+    let mut vertex = Element {
         name: "vertex".into(),
         count: 0,
         properties: vec![axis("x", 0), axis("y", 1), axis("z", 2)],
     };
     let markers = markers_column(files.vertex_markers());
     vertex.properties.push(scalar("marker", markers));
-    let mut face = PlyElement {
+    let mut face = Element {
         name: "face".into(),
         count: 0,
-        properties: vec![PlyProperty {
+        properties: vec![Property {
             name: "vertex_indices".into(),
             kind: PropertyKind::List {
                 count: TypeName::new(Scalar::U8),
@@ -361,7 +361,7 @@ fn pslg_document(mesh: &chimesh::Mesh, files: &front::TriangleFiles) -> io::Docu
     }
     let segments = files.segments();
     let end = |k: usize| Column::I32(segments.iter().map(|(v, _)| v[k] as i32).collect());
-    let edge = PlyElement {
+    let edge = Element {
         name: "edge".into(),
         count: segments.len(),
         properties: vec![
@@ -374,7 +374,7 @@ fn pslg_document(mesh: &chimesh::Mesh, files: &front::TriangleFiles) -> io::Docu
         ],
     };
     let mut doc = io::Document::from_mesh(mesh);
-    doc.ply.elements = vec![vertex, face, edge];
+    doc.attributes.elements = vec![vertex, face, edge];
     doc
 }
 

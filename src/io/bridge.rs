@@ -7,11 +7,11 @@ use std::borrow::Cow;
 use glam::DVec3;
 
 use super::attributes::{describe, full_scale, scalar_group, Semantic};
-use super::obj::{ObjData, TexCoord, NO_INDEX};
-use super::ply::{
-    complete_table, Column, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind, Scalar,
-    TypeName,
+use super::attributes::{
+    AttributeTable, Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
 };
+use super::obj::{ObjData, TexCoord, NO_INDEX};
+use super::ply::complete_table;
 use super::Document;
 use crate::FaceList;
 
@@ -20,22 +20,45 @@ fn texcoord_names() -> &'static [&'static [&'static str]] {
     Semantic::Texcoord.row().ply
 }
 
-/// The PLY table to write `doc` with, what OBJ data it could not carry,
-/// and the header comments (the document's, less the `obj_info` lines
-/// lifted into the table, and `TextureFile` lines for OBJ textures).
-pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>, Vec<String>) {
-    let mut table = complete_table(doc);
-    let mut comments = doc.comments.clone();
-    if doc.ply.is_empty() {
-        lift_obj_info(&mut table, &mut comments);
+/// What a writer of a format with elements and properties (PLY), or of
+/// one that reads them through [`Attributes::of`](super::attributes::Attributes::of)
+/// (OFF, STL), writes.
+pub(crate) struct Tabled<'a> {
+    /// The complete table: every OBJ meaning landed under its crosswalk names.
+    pub table: Cow<'a, AttributeTable>,
+    /// What OBJ data it could not carry.
+    pub dropped: Vec<String>,
+    /// The header comments: the document's, less the `obj_info` lines
+    /// lifted into `obj_info`, and `TextureFile` lines for OBJ textures.
+    pub comments: Vec<String>,
+    /// PLY's `obj_info` lines.
+    pub obj_info: Cow<'a, [String]>,
+}
+
+/// The table to write `doc` with (see [`Tabled`]).
+pub(crate) fn ply_table(doc: &Document) -> Tabled<'_> {
+    let mut out = Tabled {
+        table: complete_table(doc),
+        dropped: Vec::new(),
+        comments: doc.comments.clone(),
+        obj_info: Cow::Borrowed(&doc.extras.ply.obj_info),
+    };
+    if doc.attributes.is_empty() && doc.extras.ply.is_empty() {
+        out.obj_info = Cow::Owned(lift_obj_info(&mut out.comments));
     }
-    if doc.obj.is_empty() {
-        return (table, Vec::new(), comments);
+    if doc.extras.obj.is_empty() {
+        return out;
     }
+    let Tabled {
+        table,
+        mut comments,
+        obj_info,
+        ..
+    } = out;
     let mut table = table.into_owned();
     let mut dropped = Vec::new();
-    let obj = &doc.obj;
-    if let Some(vi) = table.elements.iter().position(PlyElement::holds_positions) {
+    let obj = &doc.extras.obj;
+    if let Some(vi) = table.elements.iter().position(Element::holds_positions) {
         let vertex = &mut table.elements[vi];
         colors_to_ply(vertex, obj, &mut dropped);
         normals_to_ply(vertex, doc, &mut dropped);
@@ -77,13 +100,18 @@ pub(crate) fn ply_table(doc: &Document) -> (Cow<'_, PlyTable>, Vec<String>, Vec<
             obj.other[0]
         ));
     }
-    (Cow::Owned(table), dropped, comments)
+    Tabled {
+        table: Cow::Owned(table),
+        dropped,
+        comments,
+        obj_info,
+    }
 }
 
 /// The OBJ materials whose images a PLY (or OFF) header carries as
 /// `TextureFile` comments, for the `converted` report.
 pub(crate) fn textures_converted(doc: &Document) -> Vec<String> {
-    let n = doc.obj.textures.len();
+    let n = doc.extras.obj.textures.len();
     match n {
         0 => Vec::new(),
         _ => vec![format!(
@@ -99,11 +127,11 @@ const OBJ_INFO: &str = "obj_info ";
 /// `# obj_info …` comments of a document that did not come from PLY (an
 /// OBJ written from a PLY keeps its `obj_info` lines so) become `obj_info`
 /// lines again, in order.
-fn lift_obj_info(table: &mut Cow<'_, PlyTable>, comments: &mut Vec<String>) {
+fn lift_obj_info(comments: &mut Vec<String>) -> Vec<String> {
+    let mut info = Vec::new();
     if !comments.iter().any(|c| c.starts_with(OBJ_INFO)) {
-        return;
+        return info;
     }
-    let info = &mut table.to_mut().obj_info;
     comments.retain(|c| match c.strip_prefix(OBJ_INFO) {
         Some(i) => {
             info.push(i.to_string());
@@ -111,6 +139,7 @@ fn lift_obj_info(table: &mut Cow<'_, PlyTable>, comments: &mut Vec<String>) {
         }
         None => true,
     });
+    info
 }
 
 /// Names the OBJ states PLY cannot hold. Materials whose images became
@@ -142,8 +171,8 @@ fn states_report(obj: &ObjData, dropped: &mut Vec<String>) {
 /// a face `int texnumber` (the image's place among the comments; -1 for a
 /// face whose material has no image). An image already named in a
 /// `TextureFile` comment is not repeated.
-fn textures_to_ply(table: &mut PlyTable, doc: &Document) -> Vec<String> {
-    let obj = &doc.obj;
+fn textures_to_ply(table: &mut AttributeTable, doc: &Document) -> Vec<String> {
+    let obj = &doc.extras.obj;
     let mut files: Vec<&str> = Vec::new();
     for (_, file) in &obj.textures {
         if !files.contains(&file.as_str()) {
@@ -171,7 +200,7 @@ fn textures_to_ply(table: &mut PlyTable, doc: &Document) -> Vec<String> {
     let face = table.elements.iter_mut().find(|e| e.holds_faces());
     if let (true, Some(face)) = (used.len() > 1, face) {
         if face.property("texnumber").is_none() {
-            face.properties.push(PlyProperty {
+            face.properties.push(Property {
                 name: "texnumber".into(),
                 kind: PropertyKind::Scalar(TypeName::new(Scalar::I32)),
                 data: PropertyData::Scalar(Column::I32(texnumber)),
@@ -210,15 +239,23 @@ pub(crate) fn obj_data<'a>(
     doc: &'a Document,
     mtl_name: Option<&str>,
 ) -> (Cow<'a, ObjData>, Single, Vec<String>, Option<String>) {
-    if doc.ply.is_empty() && !doc.comments.iter().any(|c| c.starts_with(TEXTURE_FILE)) {
-        return (Cow::Borrowed(&doc.obj), Single::default(), Vec::new(), None);
+    if doc.attributes.is_empty()
+        && doc.extras.ply.is_empty()
+        && !doc.comments.iter().any(|c| c.starts_with(TEXTURE_FILE))
+    {
+        return (
+            Cow::Borrowed(&doc.extras.obj),
+            Single::default(),
+            Vec::new(),
+            None,
+        );
     }
-    let mut obj = doc.obj.clone();
+    let mut obj = doc.extras.obj.clone();
     let mut single = Single::default();
     let mut dropped = Vec::new();
-    for e in &doc.ply.elements {
+    for e in &doc.attributes.elements {
         if e.holds_positions() {
-            single = vertex_singles(e, &doc.obj);
+            single = vertex_singles(e, &doc.extras.obj);
             vertex_to_obj(e, doc, &mut obj, &mut dropped);
         } else if e.holds_faces() {
             single.texcoord |= face_to_obj(e, doc, &mut obj, &mut dropped);
@@ -235,8 +272,13 @@ pub(crate) fn obj_data<'a>(
         }
     }
     // `obj_info` has no OBJ statement; a comment keeps it readable.
-    obj.comments
-        .extend(doc.ply.obj_info.iter().map(|i| format!("{OBJ_INFO}{i}")));
+    obj.comments.extend(
+        doc.extras
+            .ply
+            .obj_info
+            .iter()
+            .map(|i| format!("{OBJ_INFO}{i}")),
+    );
     let mtl = texture_files_to_obj(doc, &mut obj, mtl_name, &mut dropped);
     (Cow::Owned(obj), single, dropped, mtl)
 }
@@ -276,7 +318,7 @@ fn texture_files_to_obj(
         return None;
     };
     let texnumber = doc
-        .ply
+        .attributes
         .elements
         .iter()
         .find(|e| e.holds_faces())
@@ -302,19 +344,19 @@ fn texture_files_to_obj(
 
 /// Whether every named property of `e` is declared `float` (or, for
 /// positions, whether x, y and z are).
-fn all_f32(e: &PlyElement, names: &[&str]) -> bool {
+fn all_f32(e: &Element, names: &[&str]) -> bool {
     names
         .iter()
         .all(|n| e.property(n).is_some_and(declared_f32))
 }
 
-fn declared_f32(p: &PlyProperty) -> bool {
+fn declared_f32(p: &Property) -> bool {
     matches!(p.kind, PropertyKind::Scalar(t) if t.scalar == Scalar::F32)
 }
 
 /// The [`Single`] flags of the arrays `vertex_to_obj` fills from `e`
 /// (an array the document's OBJ data already holds stays f64).
-fn vertex_singles(e: &PlyElement, obj: &ObjData) -> Single {
+fn vertex_singles(e: &Element, obj: &ObjData) -> Single {
     let positions = e
         .properties
         .iter()
@@ -339,7 +381,7 @@ pub(crate) fn strips_report(
     target: &str,
     dropped: &mut Vec<String>,
 ) -> Vec<String> {
-    let Some(s) = &doc.ply.strips else {
+    let Some(s) = &doc.extras.ply.strips else {
         return Vec::new();
     };
     dropped.extend(s.rest.properties.iter().map(|p| describe(&s.rest.name, p)));
@@ -352,7 +394,7 @@ pub(crate) fn strips_report(
 }
 
 /// The scalar columns named `names`, if the element has all of them.
-fn columns<'a, const N: usize>(e: &'a PlyElement, names: [&str; N]) -> Option<[&'a Column; N]> {
+fn columns<'a, const N: usize>(e: &'a Element, names: [&str; N]) -> Option<[&'a Column; N]> {
     let found: Vec<&Column> = names
         .iter()
         .filter_map(|n| match e.property(n).map(|p| &p.data) {
@@ -377,7 +419,7 @@ fn unused_vertices(doc: &Document) -> usize {
     used.iter().filter(|&&u| !u).count()
 }
 
-fn vertex_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mut Vec<String>) {
+fn vertex_to_obj(e: &Element, doc: &Document, obj: &mut ObjData, dropped: &mut Vec<String>) {
     let mut used: Vec<&str> = Vec::new();
     let unused = unused_vertices(doc);
     let mut unattached = |what: &str| {
@@ -432,12 +474,7 @@ fn vertex_to_obj(e: &PlyElement, doc: &Document, obj: &mut ObjData, dropped: &mu
 
 /// Carries the face element's properties; true when per-corner texture
 /// coordinates came from a `float` list.
-fn face_to_obj(
-    e: &PlyElement,
-    doc: &Document,
-    obj: &mut ObjData,
-    dropped: &mut Vec<String>,
-) -> bool {
+fn face_to_obj(e: &Element, doc: &Document, obj: &mut ObjData, dropped: &mut Vec<String>) -> bool {
     let mut single = false;
     for p in &e.properties {
         match &p.data {
@@ -495,7 +532,7 @@ fn wedge_texcoords_to_obj(
     true
 }
 
-fn edges_to_obj(e: &PlyElement, obj: &mut ObjData, dropped: &mut Vec<String>) {
+fn edges_to_obj(e: &Element, obj: &mut ObjData, dropped: &mut Vec<String>) {
     let Some([a, b]) = columns(e, ["vertex1", "vertex2"]) else {
         dropped.push(format!(
             "element `edge` ({} elements without vertex1/vertex2)",
@@ -543,7 +580,7 @@ fn f32_text(x: f64) -> bool {
 
 /// Adds scalar properties to `vertex` unless one of the names is taken.
 fn add_columns(
-    vertex: &mut PlyElement,
+    vertex: &mut Element,
     names: &[&str],
     columns: Vec<Column>,
     what: &str,
@@ -555,7 +592,7 @@ fn add_columns(
     }
     for (name, data) in names.iter().zip(columns) {
         let kind = PropertyKind::Scalar(TypeName::new(data.scalar()));
-        vertex.properties.push(PlyProperty {
+        vertex.properties.push(Property {
             name: name.to_string(),
             kind,
             data: PropertyData::Scalar(data),
@@ -565,7 +602,7 @@ fn add_columns(
 
 /// OBJ vertex colours (with alpha when some `v` line has one) as PLY
 /// `red green blue [alpha]`: `uchar` when every value is a whole 255th.
-fn colors_to_ply(vertex: &mut PlyElement, obj: &ObjData, dropped: &mut Vec<String>) {
+fn colors_to_ply(vertex: &mut Element, obj: &ObjData, dropped: &mut Vec<String>) {
     let colors = &obj.colors;
     if colors.is_empty() {
         return;
@@ -633,8 +670,8 @@ fn absent<T>(per: &[Option<T>], what: &str, zero: &str, dropped: &mut Vec<String
     }
 }
 
-fn normals_to_ply(vertex: &mut PlyElement, doc: &Document, dropped: &mut Vec<String>) {
-    let obj = &doc.obj;
+fn normals_to_ply(vertex: &mut Element, doc: &Document, dropped: &mut Vec<String>) {
+    let obj = &doc.extras.obj;
     if obj.corner_normals.is_empty() {
         if !obj.normals.is_empty() {
             dropped.push(format!(
@@ -657,8 +694,13 @@ fn normals_to_ply(vertex: &mut PlyElement, doc: &Document, dropped: &mut Vec<Str
     }
 }
 
-fn texcoords_to_ply(table: &mut PlyTable, vi: usize, doc: &Document, dropped: &mut Vec<String>) {
-    let obj = &doc.obj;
+fn texcoords_to_ply(
+    table: &mut AttributeTable,
+    vi: usize,
+    doc: &Document,
+    dropped: &mut Vec<String>,
+) {
+    let obj = &doc.extras.obj;
     if obj.corner_texcoords.is_empty() {
         if !obj.texcoords.is_empty() {
             dropped.push(format!(
@@ -685,7 +727,7 @@ fn texcoords_to_ply(table: &mut PlyTable, vi: usize, doc: &Document, dropped: &m
                 dropped,
             );
         }
-        Err(_) => match table.elements.iter().position(PlyElement::holds_faces) {
+        Err(_) => match table.elements.iter().position(Element::holds_faces) {
             Some(fi) => wedge_texcoords_to_ply(&mut table.elements[fi], doc, &uv, dropped),
             None => dropped.push("`vt` texture coordinates (no face element)".into()),
         },
@@ -697,7 +739,7 @@ fn texcoords_to_ply(table: &mut PlyTable, vi: usize, doc: &Document, dropped: &m
 /// and MeshLab size the list from the face's degree and misread the rest
 /// of the file after an empty one.
 fn wedge_texcoords_to_ply(
-    face: &mut PlyElement,
+    face: &mut Element,
     doc: &Document,
     uv: &[[f64; 2]],
     dropped: &mut Vec<String>,
@@ -708,7 +750,7 @@ fn wedge_texcoords_to_ply(
         );
         return;
     }
-    let refs = &doc.obj.corner_texcoords;
+    let refs = &doc.extras.obj.corner_texcoords;
     let (mut offsets, mut values) = (vec![0u32], Vec::with_capacity(2 * refs.len()));
     let mut lacking = 0;
     for w in doc.faces.offsets().windows(2) {
@@ -735,14 +777,14 @@ fn wedge_texcoords_to_ply(
         count: TypeName::new(count),
         item: TypeName::new(values.scalar()),
     };
-    face.properties.push(PlyProperty {
+    face.properties.push(Property {
         name: "texcoord".into(),
         kind,
         data: PropertyData::List { offsets, values },
     });
 }
 
-fn lines_to_ply(table: &mut PlyTable, obj: &ObjData, dropped: &mut Vec<String>) {
+fn lines_to_ply(table: &mut AttributeTable, obj: &ObjData, dropped: &mut Vec<String>) {
     if obj.lines.is_empty() {
         return;
     }
@@ -763,13 +805,13 @@ fn lines_to_ply(table: &mut PlyTable, obj: &ObjData, dropped: &mut Vec<String>) 
     if !obj.line_texcoords.is_empty() {
         dropped.push("texture coordinates of `l` lines".into());
     }
-    let prop = |name: &str, v: Vec<i32>| PlyProperty {
+    let prop = |name: &str, v: Vec<i32>| Property {
         name: name.into(),
         kind: PropertyKind::Scalar(TypeName::new(Scalar::I32)),
         data: PropertyData::Scalar(Column::I32(v)),
     };
     let count = a.len();
-    table.elements.push(PlyElement {
+    table.elements.push(Element {
         name: "edge".into(),
         count,
         properties: vec![prop("vertex1", a), prop("vertex2", b)],

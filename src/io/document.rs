@@ -3,8 +3,9 @@
 
 use glam::DVec3;
 
+use super::attributes::AttributeTable;
 use super::obj::ObjData;
-use super::ply::PlyTable;
+use super::ply::PlyExtras;
 use crate::mesh::BuildError;
 use crate::{FaceList, Mesh};
 
@@ -28,18 +29,30 @@ impl BadCorner {
     }
 }
 
-/// A mesh file's contents. Positions alone define connectivity; the PLY
-/// table and the OBJ data keep the rest so that writing back loses nothing.
+/// What one format alone holds, kept for that format's writer (and
+/// reported as dropped or converted by the others).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Extras {
+    pub ply: PlyExtras,
+    /// OBJ texture coordinates, normals, per-corner indices, lines, groups, materials.
+    pub obj: ObjData,
+}
+
+/// A mesh file's contents. Positions alone define connectivity; the
+/// attribute table keeps every other element and property with its
+/// meaning, and the extras what only one format holds, so that writing
+/// back loses nothing.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Document {
     pub positions: Vec<DVec3>,
     pub faces: FaceList,
     /// PLY `comment` lines or OBJ `#` lines, without the marker.
     pub comments: Vec<String>,
-    /// All PLY elements and properties with their declared types.
-    pub ply: PlyTable,
-    /// OBJ texture coordinates, normals, per-corner indices, lines, groups, materials.
-    pub obj: ObjData,
+    /// Every element and property with its declared type, meanings under
+    /// their crosswalk names.
+    pub attributes: AttributeTable,
+    /// Each format's own extras.
+    pub extras: Extras,
     /// Quirks read past (a missing `.mtl` file, trailing bytes, unknown
     /// OBJ statements, …), one per kind, in [`WarningKind`](super::WarningKind) order.
     pub warnings: Vec<super::Warning>,

@@ -38,7 +38,7 @@ mod warning;
 use std::path::Path;
 
 pub use atomic::write_atomic;
-pub use document::{BadCorner, Document};
+pub use document::{BadCorner, Document, Extras};
 pub use error::{IoError, Location};
 pub use gzip::Compression;
 pub use locate::{face_location, locate_face, placed};
@@ -200,9 +200,10 @@ pub fn read_input(
     // Standard input's libraries are looked for where a relative path starts.
     let dir = input.path().and_then(Path::parent).unwrap_or(Path::new(""));
     let mut quirks = warning::Quirks::new(&name, options);
-    for lib in &doc.obj.mtllibs {
+    for lib in &doc.extras.obj.mtllibs {
         match std::fs::read(dir.join(lib)) {
             Ok(text) => doc
+                .extras
                 .obj
                 .textures
                 .extend(obj::diffuse_maps(&String::from_utf8_lossy(&text))),
@@ -466,7 +467,12 @@ fn to_bytes_named(
             return Ok((bytes, report, None));
         }
     };
-    let (table, mut dropped, comments) = bridge::ply_table(doc);
+    let bridge::Tabled {
+        table,
+        mut dropped,
+        comments,
+        obj_info,
+    } = bridge::ply_table(doc);
     let mut converted = bridge::strips_report(doc, "element face", &mut dropped);
     converted.extend(bridge::textures_converted(doc));
     let report = WriteReport {
@@ -474,7 +480,7 @@ fn to_bytes_named(
         converted,
         ..WriteReport::default()
     };
-    let bytes = ply::write_ply(doc, &table, &comments, encoding, name)?;
+    let bytes = ply::write_ply(doc, &table, &comments, &obj_info, encoding, name)?;
     Ok((bytes, report, None))
 }
 

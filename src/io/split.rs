@@ -9,8 +9,8 @@
 
 use std::collections::HashMap;
 
+use super::attributes::{Column, Element, PropertyData};
 use super::obj::NO_INDEX;
-use super::ply::{Column, PlyElement, PropertyData};
 use super::Document;
 use crate::FaceList;
 
@@ -47,7 +47,7 @@ fn value_ids<T, K: std::hash::Hash + Eq>(
 }
 
 fn plan(doc: &Document) -> Plan {
-    let obj = &doc.obj;
+    let obj = &doc.extras.obj;
     let corners = doc.faces.n_corners();
     let normal = value_ids(&obj.corner_normals, &obj.normals, |n| {
         n.to_array().map(f64::to_bits)
@@ -82,7 +82,7 @@ fn plan(doc: &Document) -> Plan {
 /// How many vertices `split_vertices` would copy (those whose corners use
 /// more than one normal/texture-coordinate pair).
 pub fn vertices_to_split(doc: &Document) -> usize {
-    if doc.obj.corner_normals.is_empty() && doc.obj.corner_texcoords.is_empty() {
+    if doc.extras.obj.corner_normals.is_empty() && doc.extras.obj.corner_texcoords.is_empty() {
         return 0;
     }
     let p = plan(doc);
@@ -117,23 +117,23 @@ pub fn split_vertices(doc: &Document) -> Document {
         .collect();
     out.faces = FaceList::from_parts(doc.faces.offsets().to_vec(), indices)
         .expect("same offsets as a valid face list");
-    let obj = &mut out.obj;
+    let obj = &mut out.extras.obj;
     if !obj.colors.is_empty() {
-        obj.colors = source.iter().map(|&v| doc.obj.colors[v]).collect();
+        obj.colors = source.iter().map(|&v| doc.extras.obj.colors[v]).collect();
     }
     if !obj.weights.is_empty() {
-        obj.weights = source.iter().map(|&v| doc.obj.weights[v]).collect();
+        obj.weights = source.iter().map(|&v| doc.extras.obj.weights[v]).collect();
     }
     if !obj.alphas.is_empty() {
-        obj.alphas = source.iter().map(|&v| doc.obj.alphas[v]).collect();
+        obj.alphas = source.iter().map(|&v| doc.extras.obj.alphas[v]).collect();
     }
     let first = |list: &FaceList| {
         let idx = list.indices().iter().map(|&v| p.base[v as usize]).collect();
         FaceList::from_parts(list.offsets().to_vec(), idx).expect("same offsets")
     };
-    obj.lines = first(&doc.obj.lines);
-    obj.points = first(&doc.obj.points);
-    for e in &mut out.ply.elements {
+    obj.lines = first(&doc.extras.obj.lines);
+    obj.points = first(&doc.extras.obj.points);
+    for e in &mut out.attributes.elements {
         split_element(e, &source, &p.base);
     }
     out
@@ -141,7 +141,7 @@ pub fn split_vertices(doc: &Document) -> Document {
 
 /// The vertex element's columns follow the copies; an `edge` element's
 /// vertex1/vertex2 name the first copy.
-fn split_element(e: &mut PlyElement, source: &[usize], base: &[u32]) {
+fn split_element(e: &mut Element, source: &[usize], base: &[u32]) {
     if e.holds_positions() {
         for prop in &mut e.properties {
             match &mut prop.data {

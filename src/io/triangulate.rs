@@ -8,7 +8,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::ply::{PlyElement, PropertyData};
+use super::attributes::{Element, PropertyData};
 use super::Document;
 use crate::geom;
 use crate::mesh::BuildError;
@@ -45,14 +45,14 @@ pub fn triangulate(doc: &Document) -> Result<Document, BuildError> {
     let mut out = doc.clone();
     out.faces = faces;
     remap_obj(&mut out, &source_face, &source_corner);
-    if let Some(e) = out.ply.elements.iter_mut().find(|e| e.holds_faces()) {
+    if let Some(e) = out.attributes.elements.iter_mut().find(|e| e.holds_faces()) {
         remap_face_element(e, [&doc.faces, &out.faces], &source_face, &source_corner);
     }
     Ok(out)
 }
 
 fn remap_obj(doc: &mut Document, source_face: &[usize], source_corner: &[usize]) {
-    let obj = &mut doc.obj;
+    let obj = &mut doc.extras.obj;
     let gather = |v: &[u32], picks: &[usize]| picks.iter().map(|&i| v[i]).collect::<Vec<_>>();
     if !obj.corner_texcoords.is_empty() {
         obj.corner_texcoords = gather(&obj.corner_texcoords, source_corner);
@@ -69,7 +69,7 @@ fn remap_obj(doc: &mut Document, source_face: &[usize], source_corner: &[usize])
 /// per corner (MeshLab's `texcoord`) follows the corners; other lists are
 /// repeated per triangle.
 fn remap_face_element(
-    e: &mut PlyElement,
+    e: &mut Element,
     [old, new]: [&FaceList; 2],
     source_face: &[usize],
     source_corner: &[usize],

@@ -5,8 +5,8 @@
 //! refuses (or one that misreads silently elsewhere); `canon` can call it
 //! before trusting a document built in memory.
 
+use super::attributes::{Element, PropertyData, PropertyKind};
 use super::obj::{ObjData, NO_INDEX};
-use super::ply::{PlyElement, PropertyData, PropertyKind};
 use super::Document;
 use crate::FaceList;
 
@@ -102,8 +102,8 @@ impl Document {
             Referent::Vertex,
             n,
         )?;
-        check_obj(&self.obj, &self.faces, n)?;
-        self.ply
+        check_obj(&self.extras.obj, &self.faces, n)?;
+        self.attributes
             .elements
             .iter()
             .try_for_each(|e| check_element(self, e))
@@ -235,7 +235,7 @@ fn states(owner: &'static str, ids: &[u32], count: usize) -> Result<(), Document
 
 /// Every column has one entry per record, every list's offsets run from 0
 /// to its values' end without going back, and data matches its declared kind.
-pub(crate) fn check_element(doc: &Document, e: &PlyElement) -> Result<(), DocumentError> {
+pub(crate) fn check_element(doc: &Document, e: &Element) -> Result<(), DocumentError> {
     let (n, of) = if e.holds_positions() {
         (doc.positions.len(), "vertices")
     } else if e.holds_faces() {
@@ -288,7 +288,7 @@ fn list_problem(offsets: &[u32], values: usize, n: usize, of: &str) -> Option<St
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::io::ply::{Column, PlyProperty, Scalar, TypeName};
+    use crate::io::attributes::{Column, Property, Scalar, TypeName};
     use glam::DVec3;
 
     fn triangle() -> Document {
@@ -304,14 +304,14 @@ mod tests {
     #[test]
     fn lines_points_and_states_are_checked() {
         let mut d = triangle();
-        d.obj.lines.push(&[0, 3]);
+        d.extras.obj.lines.push(&[0, 3]);
         assert_eq!(
             d.check().unwrap_err().to_string(),
             "line 0 corner 1 refers to vertex 3, but there are only 3 vertices"
         );
         let mut d = triangle();
-        d.obj.face_states = vec![1];
-        d.obj.states = vec![Default::default()];
+        d.extras.obj.face_states = vec![1];
+        d.extras.obj.states = vec![Default::default()];
         assert_eq!(
             d.check().unwrap_err().to_string(),
             "face 0 has state 1, but there are only 1 states"
@@ -321,10 +321,10 @@ mod tests {
     #[test]
     fn ply_lists_must_cover_their_values() {
         let mut d = triangle();
-        d.ply.elements.push(PlyElement {
+        d.attributes.elements.push(Element {
             name: "thing".into(),
             count: 1,
-            properties: vec![PlyProperty {
+            properties: vec![Property {
                 name: "l".into(),
                 kind: PropertyKind::List {
                     count: TypeName::new(Scalar::U8),

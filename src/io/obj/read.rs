@@ -264,7 +264,7 @@ impl Reader<'_> {
             b"mtllib" => self.mtllib(rest),
             k if KEPT_VERBATIM.contains(&k) => {
                 let text = self.text(line)?;
-                self.doc.obj.other.push(text);
+                self.doc.extras.obj.other.push(text);
                 Ok(())
             }
             // Control bytes in a keyword mean binary data, not a statement.
@@ -295,7 +295,7 @@ impl Reader<'_> {
     fn mtllib(&mut self, rest: &[u8]) -> Result<(), IoError> {
         for name in rest.split(|&b| is_blank(b)).filter(|t| !t.is_empty()) {
             let name = self.text(name)?;
-            self.doc.obj.mtllibs.push(name);
+            self.doc.extras.obj.mtllibs.push(name);
         }
         Ok(())
     }
@@ -389,7 +389,7 @@ impl Reader<'_> {
         }
         // As add_face does for corners without texture coordinates or normals.
         let added = self.face_indices.len() - before;
-        let obj = &mut self.doc.obj;
+        let obj = &mut self.doc.extras.obj;
         for refs in [&mut obj.corner_texcoords, &mut obj.corner_normals] {
             if !refs.is_empty() {
                 refs.resize(refs.len() + added, NO_INDEX);
@@ -411,7 +411,7 @@ impl Reader<'_> {
 
     /// A `v` line's position, and its `w` or colour when it has 4, 6 or 7 values.
     fn add_vertex<const N: usize>(&mut self, v: [f64; N], n: usize) {
-        let obj = &mut self.doc.obj;
+        let obj = &mut self.doc.extras.obj;
         let k = self.doc.positions.len();
         match n {
             4 => backfill(&mut obj.weights, k, 1.0).push(v[3]),
@@ -437,7 +437,11 @@ impl Reader<'_> {
         if n == 0 {
             return Err(self.error("`vt u [v [w]]`", rest));
         }
-        self.doc.obj.texcoords.push(TexCoord { uvw, dims: n as u8 });
+        self.doc
+            .extras
+            .obj
+            .texcoords
+            .push(TexCoord { uvw, dims: n as u8 });
         Ok(())
     }
 
@@ -446,7 +450,7 @@ impl Reader<'_> {
         if n != 3 {
             return Err(self.error("`vn x y z`", rest));
         }
-        self.doc.obj.normals.push(DVec3::from_array(v));
+        self.doc.extras.obj.normals.push(DVec3::from_array(v));
         Ok(())
     }
 
@@ -492,8 +496,8 @@ impl Reader<'_> {
             };
             let counts = (
                 self.doc.positions.len(),
-                self.doc.obj.texcoords.len(),
-                self.doc.obj.normals.len(),
+                self.doc.extras.obj.texcoords.len(),
+                self.doc.extras.obj.normals.len(),
             );
             let opt = |x: Option<i64>, count, what| {
                 x.map(|x| self.resolve(x, count, what, token)).transpose()
@@ -531,7 +535,7 @@ impl Reader<'_> {
 
     fn add_face(&mut self, corners: &[Corner]) {
         let before = self.face_indices.len();
-        let obj = &mut self.doc.obj;
+        let obj = &mut self.doc.extras.obj;
         let with_t = keep(
             &mut obj.corner_texcoords,
             before,
@@ -559,7 +563,7 @@ impl Reader<'_> {
         self.face_offsets.push(self.face_indices.len() as u32);
         if !self.state_ids.is_empty() {
             let id = self.state_id();
-            self.doc.obj.face_states.push(id);
+            self.doc.extras.obj.face_states.push(id);
         }
     }
 
@@ -569,8 +573,8 @@ impl Reader<'_> {
         if corners.iter().any(|c| c.n != NO_INDEX) {
             return Err(self.error(form, rest));
         }
-        let before = self.doc.obj.lines.n_corners();
-        let obj = &mut self.doc.obj;
+        let before = self.doc.extras.obj.lines.n_corners();
+        let obj = &mut self.doc.extras.obj;
         if keep(
             &mut obj.line_texcoords,
             before,
@@ -582,7 +586,7 @@ impl Reader<'_> {
             .push(&corners.iter().map(|c| c.v).collect::<Vec<_>>());
         if !self.state_ids.is_empty() {
             let id = self.state_id();
-            self.doc.obj.line_states.push(id);
+            self.doc.extras.obj.line_states.push(id);
         }
         Ok(())
     }
@@ -594,6 +598,7 @@ impl Reader<'_> {
             return Err(self.error(form, rest));
         }
         self.doc
+            .extras
             .obj
             .points
             .push(&corners.iter().map(|c| c.v).collect::<Vec<_>>());
@@ -604,9 +609,9 @@ impl Reader<'_> {
         if self.state_ids.is_empty() {
             // The first state statement: everything so far had the default state.
             self.state_ids.insert(ObjState::default(), 0);
-            self.doc.obj.states.push(ObjState::default());
-            self.doc.obj.face_states = vec![0; self.face_offsets.len() - 1];
-            self.doc.obj.line_states = vec![0; self.doc.obj.lines.len()];
+            self.doc.extras.obj.states.push(ObjState::default());
+            self.doc.extras.obj.face_states = vec![0; self.face_offsets.len() - 1];
+            self.doc.extras.obj.line_states = vec![0; self.doc.extras.obj.lines.len()];
         }
         let text = self.text(rest)?;
         let counts = self.element_counts();
@@ -621,7 +626,11 @@ impl Reader<'_> {
         let same_kind = |p: &String| p.split(' ').next() == Some(&*keyword_text);
         if let Some(at) = pending.iter().position(same_kind) {
             let faces = counts.0 as u32;
-            self.doc.obj.unused_states.push((faces, pending.remove(at)));
+            self.doc
+                .extras
+                .obj
+                .unused_states
+                .push((faces, pending.remove(at)));
         }
         pending.push(if text.is_empty() {
             keyword_text.into_owned()
@@ -640,22 +649,22 @@ impl Reader<'_> {
 
     /// How many faces and lines were read so far.
     fn element_counts(&self) -> (usize, usize) {
-        (self.face_offsets.len() - 1, self.doc.obj.lines.len())
+        (self.face_offsets.len() - 1, self.doc.extras.obj.lines.len())
     }
 
     fn state_id(&mut self) -> u32 {
         if let Some(&id) = self.state_ids.get(&self.state) {
             return id;
         }
-        let id = self.doc.obj.states.len() as u32;
-        self.doc.obj.states.push(self.state.clone());
+        let id = self.doc.extras.obj.states.len() as u32;
+        self.doc.extras.obj.states.push(self.state.clone());
         self.state_ids.insert(self.state.clone(), id);
         id
     }
 
     fn finish(mut self, bytes: &[u8]) -> Result<Document, IoError> {
         if self.pending_states.0 == self.element_counts() {
-            self.doc.obj.trailing = std::mem::take(&mut self.pending_states.1);
+            self.doc.extras.obj.trailing = std::mem::take(&mut self.pending_states.1);
         }
         self.doc.faces = FaceList::from_parts(
             std::mem::take(&mut self.face_offsets),
@@ -677,8 +686,11 @@ impl Reader<'_> {
     /// last one the file defines become [`NO_INDEX`] (positions stand), one
     /// quirk per reference; strict, the first is the error naming its line.
     fn drop_missing_references(&mut self, bytes: &[u8]) -> Result<(), IoError> {
-        let (n_texcoords, n_normals) = (self.doc.obj.texcoords.len(), self.doc.obj.normals.len());
-        let obj = &mut self.doc.obj;
+        let (n_texcoords, n_normals) = (
+            self.doc.extras.obj.texcoords.len(),
+            self.doc.extras.obj.normals.len(),
+        );
+        let obj = &mut self.doc.extras.obj;
         let checks = [
             (
                 &mut obj.corner_texcoords,
@@ -840,8 +852,8 @@ mod tests {
         );
         // Lenient: the reference is dropped, the line stands.
         let doc = read_obj(b, "l.obj").unwrap();
-        assert_eq!(doc.obj.lines.len(), 2);
-        assert!(doc.obj.line_texcoords.is_empty());
+        assert_eq!(doc.extras.obj.lines.len(), 2);
+        assert!(doc.extras.obj.line_texcoords.is_empty());
         assert_eq!(
             doc.warnings[0].to_string(),
             "l.obj: line 8: dropped 1 reference to a texture coordinate the file does not define"

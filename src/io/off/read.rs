@@ -17,10 +17,11 @@ use nom::{IResult, Parser};
 
 use super::Header;
 use crate::io::attributes::{land, Attribute, Semantic};
-use crate::io::error::{excerpt, IoError, Location};
-use crate::io::ply::{
-    complete_table, Column, PlyElement, PlyProperty, PropertyData, PropertyKind, Scalar, TypeName,
+use crate::io::attributes::{
+    Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
 };
+use crate::io::error::{excerpt, IoError, Location};
+use crate::io::ply::complete_table;
 use crate::io::warning::Quirks;
 use crate::io::{number, Document, ReadOptions, WarningKind};
 use crate::FaceList;
@@ -716,13 +717,13 @@ fn document(
     ) {
         land(face, c);
     }
-    doc.ply = table;
+    doc.attributes = table;
     Ok(doc)
 }
 
 /// 4OFF's homogeneous coordinate, as the vertex property `w`.
-fn push_w(e: &mut PlyElement, values: Column) {
-    e.properties.push(PlyProperty {
+fn push_w(e: &mut Element, values: Column) {
+    e.properties.push(Property {
         name: "w".into(),
         kind: PropertyKind::Scalar(TypeName::new(values.scalar())),
         data: PropertyData::Scalar(values),
@@ -767,7 +768,7 @@ mod tests {
         assert!(!is_integer_text(b"1.0") && !is_integer_text(b"1e2") && !is_integer_text(b"-"));
         // Whole numbers no greater than 1 are fractions, as Geomview reads them.
         let doc = read("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 1 0 1\n", false).unwrap();
-        let a = crate::io::attributes::Attributes::of(&doc.ply);
+        let a = crate::io::attributes::Attributes::of(&doc.attributes);
         assert_eq!(
             a.face(Semantic::Color).unwrap().channels[0],
             Column::F64(vec![1.0])

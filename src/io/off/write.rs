@@ -6,8 +6,8 @@
 
 use super::Header;
 use crate::io::attributes::{element_note, Attribute, Attributes, Semantic};
+use crate::io::attributes::{AttributeTable, Column, Element, PropertyData, PropertyKind, Scalar};
 use crate::io::error::IoError;
-use crate::io::ply::{Column, PlyElement, PlyTable, PropertyData, PropertyKind, Scalar};
 use crate::io::{bridge, number, Document, WriteReport};
 
 /// What the document's table gives an OFF file.
@@ -77,7 +77,12 @@ pub(crate) fn write_off(doc: &Document, name: &str) -> Result<(Vec<u8>, WriteRep
         });
     }
     // OBJ data reach the table through the bridge, with what it cannot map.
-    let (table, mut dropped, comments) = bridge::ply_table(doc);
+    let bridge::Tabled {
+        table,
+        mut dropped,
+        comments,
+        obj_info,
+    } = bridge::ply_table(doc);
     let mut converted = bridge::strips_report(doc, "OFF faces", &mut dropped);
     converted.extend(bridge::textures_converted(doc));
     let attributes = Attributes::of(&table);
@@ -99,7 +104,7 @@ pub(crate) fn write_off(doc: &Document, name: &str) -> Result<(Vec<u8>, WriteRep
     // They go after the last face: OpenMesh's reader takes a comment line
     // before the counts for the counts (and reads no vertices), and readers
     // that stop after the last face never see them.
-    let obj_info = table.obj_info.iter().map(|i| format!("obj_info {i}"));
+    let obj_info = obj_info.iter().map(|i| format!("obj_info {i}"));
     for c in comments.into_iter().chain(obj_info) {
         // A comment is one line: a line end inside it would start a record.
         let c = c.replace(['\n', '\r'], " ");
@@ -119,7 +124,7 @@ pub(crate) fn write_off(doc: &Document, name: &str) -> Result<(Vec<u8>, WriteRep
 /// Which attributes OFF takes, and what it drops: every property without
 /// a meaning OFF holds, every element besides vertices and faces.
 fn plan<'t>(
-    table: &'t PlyTable,
+    table: &'t AttributeTable,
     attributes: &'t Attributes,
     dropped: &mut Vec<String>,
     converted: &mut Vec<String>,
@@ -175,7 +180,7 @@ fn plan<'t>(
     }
 }
 
-fn positions_f32(e: &PlyElement) -> bool {
+fn positions_f32(e: &Element) -> bool {
     e.properties
         .iter()
         .filter(|p| matches!(p.data, PropertyData::Position(_)))

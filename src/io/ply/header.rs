@@ -8,7 +8,8 @@ use nom::combinator::{all_consuming, eof, rest, value};
 use nom::sequence::preceded;
 use nom::{IResult, Parser};
 
-use super::{Encoding, PropertyKind, TypeName};
+use super::Encoding;
+use crate::io::attributes::{PropertyKind, TypeName};
 use std::borrow::Cow;
 
 use crate::io::error::{excerpt, IoError, Location};
@@ -296,7 +297,7 @@ fn property_line(line: &str) -> Result<Statement<'_>, Expected<'_>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::io::ply::Scalar;
+    use crate::io::attributes::Scalar;
     use crate::io::ReadOptions;
 
     fn parse(text: &str) -> Result<Header, String> {

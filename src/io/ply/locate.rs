@@ -6,7 +6,8 @@
 use super::header::{parse_header, Header, PropertyDecl};
 use super::read::{raw_i64, read_elements};
 use super::strips::{self, ELEMENT};
-use super::{Encoding, PropertyKind};
+use super::Encoding;
+use crate::io::attributes::PropertyKind;
 use crate::io::error::Location;
 use crate::io::warning::Quirks;
 use crate::io::ReadOptions;

@@ -11,15 +11,16 @@ mod plain;
 
 use glam::DVec3;
 
-use super::column::{Column, Scalar, TypeName};
 use super::header::{parse_header, ElementDecl, Header};
 use super::strips;
-use super::{Encoding, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind};
+use super::{Encoding, PlyExtras};
 use crate::huge;
+use crate::io::attributes::{AttributeTable, Element, Property, PropertyData, PropertyKind};
+use crate::io::attributes::{Column, Scalar, TypeName};
 use crate::io::error::{excerpt, IoError, Location};
 use crate::io::warning::{refusal, Quirks};
 use crate::io::{number, quick};
-use crate::io::{Document, ReadOptions, WarningKind};
+use crate::io::{Document, Extras, ReadOptions, WarningKind};
 use crate::FaceList;
 
 /// Parses a whole PLY file leniently.
@@ -43,7 +44,7 @@ pub(crate) fn read_ply_with(
 
 /// The elements of a PLY file as stored, before strips are decoded (for
 /// finding an error's place again).
-pub(crate) fn read_elements(bytes: &[u8]) -> Option<(Vec<PlyElement>, usize)> {
+pub(crate) fn read_elements(bytes: &[u8]) -> Option<(Vec<Element>, usize)> {
     let mut quirks = Quirks::new("", &ReadOptions::default());
     let (body, _, elements) = read_body(bytes, "", &mut quirks).ok()?;
     Some((elements, body.offsets.len() - 1))
@@ -53,7 +54,7 @@ fn read_body<'a>(
     bytes: &'a [u8],
     file: &'a str,
     quirks: &mut Quirks,
-) -> Result<(Body<'a>, Header, Vec<PlyElement>), IoError> {
+) -> Result<(Body<'a>, Header, Vec<Element>), IoError> {
     let header = parse_header(bytes, file, quirks)?;
     let mut body = Body {
         bytes,
@@ -236,12 +237,12 @@ impl<'a> Body<'a> {
             .collect()
     }
 
-    fn finish_element(decl: &ElementDecl, count: usize, sinks: Vec<Sink>) -> PlyElement {
+    fn finish_element(decl: &ElementDecl, count: usize, sinks: Vec<Sink>) -> Element {
         let properties = decl
             .properties
             .iter()
             .zip(sinks)
-            .map(|(p, sink)| PlyProperty {
+            .map(|(p, sink)| Property {
                 name: p.name.clone(),
                 kind: p.kind,
                 data: match sink {
@@ -252,7 +253,7 @@ impl<'a> Body<'a> {
                 },
             })
             .collect();
-        PlyElement {
+        Element {
             name: decl.name.clone(),
             count,
             properties,
@@ -262,10 +263,10 @@ impl<'a> Body<'a> {
     fn finish(
         mut self,
         header: Header,
-        mut elements: Vec<PlyElement>,
+        mut elements: Vec<Element>,
         mut quirks: Quirks,
     ) -> Result<Document, IoError> {
-        let face = elements.iter().position(PlyElement::holds_faces);
+        let face = elements.iter().position(Element::holds_faces);
         let strips = strips::decode(&mut elements, face, &mut self.offsets, &mut self.indices);
         let trailing = &self.bytes[self.pos..];
         let ignorable =
@@ -286,13 +287,15 @@ impl<'a> Body<'a> {
             positions: self.positions,
             faces,
             comments: header.comments,
-            ply: PlyTable {
-                elements,
-                obj_info: header.obj_info,
-                strips,
+            attributes: AttributeTable { elements },
+            extras: Extras {
+                ply: PlyExtras {
+                    obj_info: header.obj_info,
+                    strips,
+                },
+                ..Extras::default()
             },
             warnings: quirks.finish(),
-            ..Document::default()
         })
     }
 }
@@ -308,11 +311,7 @@ fn list_offset_overflow(file: &str) -> IoError {
 }
 
 impl<'a> Body<'a> {
-    fn binary_element(
-        &mut self,
-        decl: &ElementDecl,
-        roles: &[Role],
-    ) -> Result<PlyElement, IoError> {
+    fn binary_element(&mut self, decl: &ElementDecl, roles: &[Role]) -> Result<Element, IoError> {
         let min_bytes: usize = decl
             .properties
             .iter()
@@ -702,7 +701,7 @@ pub(super) fn raw_i64(s: Scalar, b: &[u8], big: bool) -> i64 {
 // ----------------------------------------------------------------- ascii
 
 impl Body<'_> {
-    fn ascii_element(&mut self, decl: &ElementDecl, roles: &[Role]) -> Result<PlyElement, IoError> {
+    fn ascii_element(&mut self, decl: &ElementDecl, roles: &[Role]) -> Result<Element, IoError> {
         // Each value takes at least one digit and one separator.
         let count = self.check_count(decl, 2 * decl.properties.len())?;
         let mut sinks = self.sinks(decl, roles, count);

@@ -5,8 +5,8 @@
 //! element's faces, in a separate pass that runs only when the element
 //! exists, so the binary fast paths stay as they are.
 
-use super::column::{Column, Scalar};
-use super::{PlyElement, PlyProperty, PropertyData, PropertyKind};
+use crate::io::attributes::{Column, Scalar};
+use crate::io::attributes::{Element, Property, PropertyData, PropertyKind};
 
 /// The element name and list property that hold triangle strips.
 pub(crate) const ELEMENT: &str = "tristrips";
@@ -27,7 +27,7 @@ pub struct Strips {
     pub degenerate: usize,
     /// The element without its `vertex_indices`: per-strip properties a
     /// triangle cannot carry.
-    pub rest: PlyElement,
+    pub rest: Element,
     /// Properties of the `face` element that got a zero (or an empty list)
     /// for each strip triangle, so that every face has a value.
     pub padded: Vec<String>,
@@ -50,7 +50,7 @@ impl Strips {
 }
 
 /// Whether `p` is the strip list: integer items named `vertex_indices`.
-fn is_strip_list(p: &PlyProperty) -> bool {
+fn is_strip_list(p: &Property) -> bool {
     p.name == INDICES
         && matches!(p.kind, PropertyKind::List { item, .. } if !item.scalar.is_float())
 }
@@ -115,7 +115,7 @@ fn decode_list(
 
 /// Every triangle of the element's strip list, with the record it is in.
 pub(crate) fn each_triangle(
-    element: &PlyElement,
+    element: &Element,
     mut emit: impl FnMut(usize, StripTriangle),
 ) -> Option<()> {
     let p = element.properties.iter().find(|p| is_strip_list(p))?;
@@ -136,7 +136,7 @@ pub(crate) fn each_triangle(
 /// `indices`), and pads the other properties of the face element at
 /// `face` (if any) so every face has a value.
 pub(crate) fn decode(
-    elements: &mut Vec<PlyElement>,
+    elements: &mut Vec<Element>,
     face: Option<usize>,
     offsets: &mut Vec<u32>,
     indices: &mut Vec<u32>,
@@ -172,7 +172,7 @@ pub(crate) fn decode(
 
 /// Gives each face property besides the indices `n` more values: 0 for a
 /// scalar, an empty list for a list. Returns the properties padded.
-fn pad(face: &mut PlyElement, n: usize) -> Vec<String> {
+fn pad(face: &mut Element, n: usize) -> Vec<String> {
     let mut names = Vec::new();
     for p in &mut face.properties {
         match &mut p.data {

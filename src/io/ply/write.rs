@@ -4,9 +4,10 @@
 
 use std::borrow::Cow;
 
-use super::column::{each_column, Column, Scalar, TypeName};
-use super::{Encoding, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind};
+use super::Encoding;
 use crate::huge;
+use crate::io::attributes::{each_column, Column, Scalar, TypeName};
+use crate::io::attributes::{AttributeTable, Element, Property, PropertyData, PropertyKind};
 use crate::io::error::IoError;
 use crate::io::{validate, Document};
 
@@ -15,8 +16,9 @@ use crate::io::{validate, Document};
 /// and texture links from OBJ).
 pub(crate) fn write_ply(
     doc: &Document,
-    table: &PlyTable,
+    table: &AttributeTable,
     comments: &[String],
+    obj_info: &[String],
     encoding: Encoding,
     file: &str,
 ) -> Result<Vec<u8>, IoError> {
@@ -38,7 +40,7 @@ pub(crate) fn write_ply(
             message,
         })?;
     }
-    let header = header(table, comments, &counts, encoding);
+    let header = header(table, comments, obj_info, &counts, encoding);
     let mut out = huge::vec_with_capacity(header.len() + estimate_body(doc));
     out.extend_from_slice(header.as_bytes());
     for (e, &n) in table.elements.iter().zip(&counts) {
@@ -54,36 +56,38 @@ pub(crate) fn write_ply(
 /// The table a writer uses: `doc.ply`, plus a `double x y z` vertex element
 /// and a `list uchar|uint int vertex_indices` face element where the table
 /// has none for the document's positions or faces.
-pub(crate) fn complete_table(doc: &Document) -> Cow<'_, PlyTable> {
-    let has_positions = doc.ply.elements.iter().any(PlyElement::holds_positions);
-    let has_faces = doc.ply.elements.iter().any(PlyElement::holds_faces);
+pub(crate) fn complete_table(doc: &Document) -> Cow<'_, AttributeTable> {
+    let has_positions = doc.attributes.elements.iter().any(Element::holds_positions);
+    let has_faces = doc.attributes.elements.iter().any(Element::holds_faces);
     let need_vertex = !has_positions && (!doc.positions.is_empty() || !has_faces);
     let need_face = !has_faces && !doc.faces.is_empty();
     if !need_vertex && !need_face {
-        return Cow::Borrowed(&doc.ply);
+        return Cow::Borrowed(&doc.attributes);
     }
-    let mut table = doc.ply.clone();
+    let mut table = doc.attributes.clone();
     if need_vertex {
-        table.elements.insert(0, default_vertex_element(&doc.ply));
+        table
+            .elements
+            .insert(0, default_vertex_element(&doc.attributes));
     }
     if need_face {
         let at = table
             .elements
             .iter()
-            .position(PlyElement::holds_positions)
+            .position(Element::holds_positions)
             .map_or(0, |i| i + 1);
         table.elements.insert(at, default_face_element(doc));
     }
     Cow::Owned(table)
 }
 
-fn default_vertex_element(table: &PlyTable) -> PlyElement {
-    let axis = |name: &str, a| PlyProperty {
+fn default_vertex_element(table: &AttributeTable) -> Element {
+    let axis = |name: &str, a| Property {
         name: name.into(),
         kind: PropertyKind::Scalar(TypeName::new(Scalar::F64)),
         data: PropertyData::Position(a),
     };
-    let mut e = PlyElement {
+    let mut e = Element {
         name: "vertex".into(),
         count: 0,
         properties: vec![axis("x", 0), axis("y", 1), axis("z", 2)],
@@ -95,17 +99,17 @@ fn default_vertex_element(table: &PlyTable) -> PlyElement {
     e
 }
 
-fn default_face_element(doc: &Document) -> PlyElement {
+fn default_face_element(doc: &Document) -> Element {
     let max_degree = doc.faces.iter().map(<[u32]>::len).max().unwrap_or(0);
     let count = if max_degree > 255 {
         Scalar::U32
     } else {
         Scalar::U8
     };
-    PlyElement {
+    Element {
         name: "face".into(),
         count: 0,
-        properties: vec![PlyProperty {
+        properties: vec![Property {
             name: "vertex_indices".into(),
             kind: PropertyKind::List {
                 count: TypeName::new(count),
@@ -116,7 +120,7 @@ fn default_face_element(doc: &Document) -> PlyElement {
     }
 }
 
-fn record_count(doc: &Document, e: &PlyElement) -> usize {
+fn record_count(doc: &Document, e: &Element) -> usize {
     if e.holds_positions() {
         doc.positions.len()
     } else if e.holds_faces() {
@@ -129,7 +133,7 @@ fn record_count(doc: &Document, e: &PlyElement) -> usize {
 /// Every list length and face index fits its declared type. (That columns
 /// and lists match their element and declaration, `Document::check` has
 /// made sure before any writer runs.)
-fn check_element(doc: &Document, e: &PlyElement) -> Result<(), String> {
+fn check_element(doc: &Document, e: &Element) -> Result<(), String> {
     for p in &e.properties {
         let what = || format!("{} property `{}`", e.name, p.name);
         match (&p.data, p.kind) {
@@ -189,13 +193,19 @@ fn index_value(s: Scalar, v: u32) -> i64 {
     }
 }
 
-fn header(table: &PlyTable, comments: &[String], counts: &[usize], encoding: Encoding) -> String {
+fn header(
+    table: &AttributeTable,
+    comments: &[String],
+    obj_info: &[String],
+    counts: &[usize],
+    encoding: Encoding,
+) -> String {
     let mut h = format!("ply\nformat {} 1.0\n", encoding.keyword());
     for c in comments {
         // A line break would end the comment and corrupt the header.
         h += &format!("comment {}\n", c.replace(['\n', '\r'], " "));
     }
-    for c in &table.obj_info {
+    for c in obj_info {
         h += &format!("obj_info {c}\n");
     }
     for (e, n) in table.elements.iter().zip(counts) {
@@ -228,11 +238,11 @@ trait Encoder {
     fn integer(&mut self, s: Scalar, x: i64);
     fn end_record(&mut self);
     /// A fast loop for this element's whole body, if its layout has one.
-    fn fast(&mut self, _doc: &Document, _e: &PlyElement) -> bool {
+    fn fast(&mut self, _doc: &Document, _e: &Element) -> bool {
         false
     }
 
-    fn element(&mut self, doc: &Document, e: &PlyElement, n: usize) {
+    fn element(&mut self, doc: &Document, e: &Element, n: usize) {
         if self.fast(doc, e) {
             return;
         }
@@ -244,7 +254,7 @@ trait Encoder {
         }
     }
 
-    fn property(&mut self, doc: &Document, p: &PlyProperty, i: usize) {
+    fn property(&mut self, doc: &Document, p: &Property, i: usize) {
         match (&p.data, p.kind) {
             (PropertyData::Scalar(c), _) => self.column(c, i),
             (PropertyData::Position(a), PropertyKind::Scalar(t)) => {
@@ -361,7 +371,7 @@ impl<const BIG: bool> Encoder for Binary<'_, BIG> {
     fn end_record(&mut self) {}
 
     /// `float|double x y z` vertices and `list uchar int|uint` faces.
-    fn fast(&mut self, doc: &Document, e: &PlyElement) -> bool {
+    fn fast(&mut self, doc: &Document, e: &Element) -> bool {
         let kinds: Vec<_> = e.properties.iter().map(|p| (&p.data, p.kind)).collect();
         let scalar = |t: TypeName| t.scalar;
         match kinds.as_slice() {

@@ -25,10 +25,11 @@ use glam::DVec3;
 
 use super::{facet_colours, soup, weld, ColourConvention, FacetColours, Solid, StlData};
 use crate::io::attributes::{land, Attribute, Semantic};
-use crate::io::error::IoError;
-use crate::io::ply::{
-    complete_table, Column, PlyElement, PlyProperty, PropertyData, PropertyKind, Scalar, TypeName,
+use crate::io::attributes::{
+    Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
 };
+use crate::io::error::IoError;
+use crate::io::ply::complete_table;
 use crate::io::{Document, ReadOptions};
 use crate::FaceList;
 
@@ -73,7 +74,7 @@ pub(crate) fn read_stl_with(
         comments: solid_comments(&data.solids),
         ..Document::default()
     };
-    doc.ply = table(&doc, &data);
+    doc.attributes = table(&doc, &data);
     if let Some(h) = data.header.filter(|_| materialise(&data)) {
         let hex: String = h.iter().map(|b| format!("{b:02x}")).collect();
         doc.comments.push(format!("{HEADER_COMMENT}{hex}"));
@@ -157,7 +158,7 @@ fn parse_solid(text: &str) -> Option<Solid> {
 }
 
 /// The table: `float` positions, the face normals, colours and attribute field.
-fn table(doc: &Document, data: &StlData) -> crate::io::ply::PlyTable {
+fn table(doc: &Document, data: &StlData) -> crate::io::attributes::AttributeTable {
     let mut table = complete_table(doc).into_owned();
     if let Some(vertex) = table.elements.iter_mut().find(|e| e.holds_positions()) {
         vertex
@@ -203,8 +204,8 @@ fn colour_attribute(c: &FacetColours) -> Attribute {
     }
 }
 
-fn push_attribute(face: &mut PlyElement, values: Vec<u16>) {
-    face.properties.push(PlyProperty {
+fn push_attribute(face: &mut Element, values: Vec<u16>) {
+    face.properties.push(Property {
         name: ATTRIBUTE.into(),
         kind: PropertyKind::Scalar(TypeName::new(Scalar::U16)),
         data: PropertyData::Scalar(Column::U16(values)),

@@ -13,8 +13,8 @@
 use super::document::{header_from_comment, solids_from_comments, ATTRIBUTE};
 use super::{write_ascii, write_binary, StlMesh};
 use crate::io::attributes::{element_note, Attribute, Attributes, Semantic};
+use crate::io::attributes::{AttributeTable, Column, PropertyData};
 use crate::io::error::IoError;
-use crate::io::ply::{Column, PlyTable, PropertyData};
 use crate::io::{bridge, Document, WriteReport};
 
 /// VisCAM's "this facet has a colour" bit.
@@ -47,7 +47,12 @@ pub(crate) fn write_stl(
     } else {
         doc
     };
-    let (table, mut dropped, comments) = bridge::ply_table(doc);
+    let bridge::Tabled {
+        table,
+        mut dropped,
+        comments,
+        ..
+    } = bridge::ply_table(doc);
     report
         .converted
         .extend(bridge::strips_report(doc, "STL facets", &mut dropped));
@@ -152,7 +157,7 @@ struct Plan<'t> {
 }
 
 impl<'t> Plan<'t> {
-    fn new(table: &PlyTable, kept: &'t [usize], dropped: &mut Vec<String>) -> Plan<'t> {
+    fn new(table: &AttributeTable, kept: &'t [usize], dropped: &mut Vec<String>) -> Plan<'t> {
         let found = Attributes::of(table);
         for a in &found.vertex {
             dropped.push(format!(

@@ -10,8 +10,8 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use chimesh::io::ply::{
-    PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind, Scalar, TypeName,
+use chimesh::io::attributes::{
+    AttributeTable, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
 };
 use chimesh::io::stl::{self, StlMesh};
 use chimesh::io::{self, Document, Format, ReadOptions};
@@ -137,7 +137,7 @@ fn torus(n: u32, m: u32) -> Document {
         }
     }
     let float = PropertyKind::Scalar(TypeName::new(Scalar::F32));
-    let axis = |name: &str, a| PlyProperty {
+    let axis = |name: &str, a| Property {
         name: name.into(),
         kind: float,
         data: PropertyData::Position(a),
@@ -146,30 +146,28 @@ fn torus(n: u32, m: u32) -> Document {
         count: TypeName::new(Scalar::U8),
         item: TypeName::new(Scalar::I32),
     };
-    let ply = PlyTable {
-        strips: None,
+    let attributes = AttributeTable {
         elements: vec![
-            PlyElement {
+            Element {
                 name: "vertex".into(),
                 count: 0,
                 properties: vec![axis("x", 0), axis("y", 1), axis("z", 2)],
             },
-            PlyElement {
+            Element {
                 name: "face".into(),
                 count: 0,
-                properties: vec![PlyProperty {
+                properties: vec![Property {
                     name: "vertex_indices".into(),
                     kind: list,
                     data: PropertyData::FaceIndices,
                 }],
             },
         ],
-        ..PlyTable::default()
     };
     Document {
         positions,
         faces,
-        ply,
+        attributes,
         ..Document::default()
     }
 }

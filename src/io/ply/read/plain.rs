@@ -14,10 +14,10 @@
 //! line, a long count) and leaves that one to the per-record paths.
 
 use super::{int_token, number_token, Body, Role, Sink};
+use crate::io::attributes::PropertyKind;
+use crate::io::attributes::Scalar;
 use crate::io::number;
-use crate::io::ply::column::Scalar;
 use crate::io::ply::header::ElementDecl;
-use crate::io::ply::PropertyKind;
 
 /// Beyond this many scalars per record, the general path reads them.
 const MAX_SCALARS: usize = 16;
@@ -272,7 +272,7 @@ mod tests {
         let b = read_ply(irregular.as_bytes(), "b.ply").unwrap();
         assert_eq!(a.positions, b.positions);
         assert_eq!(a.faces, b.faces);
-        assert_eq!(a.ply, b.ply);
+        assert_eq!(a.attributes, b.attributes);
         assert_eq!(a.faces.face(1), [2, 1, 0, 1]);
     }
 

@@ -1,19 +1,10 @@
-//! The format-neutral attribute layer: what a column *means*, and the one
-//! crosswalk table of where each format keeps that meaning.
-//!
-//! A document's attributes live in one typed store, the element/property
-//! table ([`PlyTable`]: columns keep their declared scalar type, so a
-//! `uchar` colour stays a byte and a `float` stays an f32). Every meaning
-//! is stored there under the first PLY names of its [`CROSSWALK`] row,
-//! whichever format the file was: the OFF reader lands its colours,
-//! normals and texture coordinates there ([`land`]), the OBJ bridge maps
-//! `vn`/`vt`/`v … r g b` to and from the same rows, and [`Attributes::of`]
-//! reads any table back as semantic attributes for a writer of a format
-//! without properties of its own (OFF; STL is one more row of
-//! [`Carries`]). `canon`'s diff compares through the same table.
+//! What a column *means*, and the one crosswalk table of where each format
+//! keeps that meaning: [`CROSSWALK`] (one [`Row`] per [`Semantic`]),
+//! [`land`] (store a meaning under its names) and [`Attributes::of`] (read
+//! a table back as meanings).
 
-use super::ply::{
-    Column, PlyElement, PlyProperty, PlyTable, PropertyData, PropertyKind, Scalar, TypeName,
+use super::{
+    AttributeTable, Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
 };
 
 /// A meaning a column can have.
@@ -181,7 +172,7 @@ pub struct Attributes {
 impl Attributes {
     /// The semantic attributes of `table`'s vertex and face elements, in
     /// crosswalk order; every other property of theirs under `extras`.
-    pub fn of(table: &PlyTable) -> Attributes {
+    pub fn of(table: &AttributeTable) -> Attributes {
         let mut out = Attributes::default();
         for e in &table.elements {
             if e.holds_positions() {
@@ -201,7 +192,7 @@ impl Attributes {
         self.face.iter().find(|a| a.semantic == s)
     }
 
-    fn collect(&mut self, e: &PlyElement) -> Vec<Attribute> {
+    fn collect(&mut self, e: &Element) -> Vec<Attribute> {
         let mut used: Vec<&str> = Vec::new();
         let mut found = Vec::new();
         for row in &CROSSWALK {
@@ -232,7 +223,7 @@ impl Attributes {
 }
 
 /// The scalar columns named `names`, if the element has all of them.
-pub(crate) fn scalar_group<'a>(e: &'a PlyElement, names: &[&str]) -> Option<Vec<&'a Column>> {
+pub(crate) fn scalar_group<'a>(e: &'a Element, names: &[&str]) -> Option<Vec<&'a Column>> {
     names
         .iter()
         .map(|n| match e.property(n).map(|p| &p.data) {
@@ -243,7 +234,7 @@ pub(crate) fn scalar_group<'a>(e: &'a PlyElement, names: &[&str]) -> Option<Vec<
 }
 
 /// `vertex property `quality` (float)`: how reports name a property.
-pub(crate) fn describe(element: &str, p: &PlyProperty) -> String {
+pub(crate) fn describe(element: &str, p: &Property) -> String {
     let ty = match p.kind {
         PropertyKind::Scalar(t) => t.as_str().to_string(),
         PropertyKind::List { count, item } => format!("list {} {}", count.as_str(), item.as_str()),
@@ -253,7 +244,7 @@ pub(crate) fn describe(element: &str, p: &PlyProperty) -> String {
 
 /// `element `edge` (12 elements: …)`: how a format without other
 /// elements names one it drops.
-pub(crate) fn element_note(e: &PlyElement) -> String {
+pub(crate) fn element_note(e: &Element) -> String {
     let names: Vec<String> = e.properties.iter().map(|p| describe(&e.name, p)).collect();
     format!(
         "element `{}` ({} elements: {})",
@@ -266,7 +257,7 @@ pub(crate) fn element_note(e: &PlyElement) -> String {
 /// Stores `attribute` in `element` under its crosswalk names, each
 /// channel with its own declared type; `false` (and nothing stored) when
 /// the meaning has no names for that many channels or one is taken.
-pub(crate) fn land(element: &mut PlyElement, attribute: Attribute) -> bool {
+pub(crate) fn land(element: &mut Element, attribute: Attribute) -> bool {
     let Some(names) = attribute.semantic.row().ply_names(attribute.channels.len()) else {
         return false;
     };
@@ -274,7 +265,7 @@ pub(crate) fn land(element: &mut PlyElement, attribute: Attribute) -> bool {
         return false;
     }
     for (name, data) in names.iter().zip(attribute.channels) {
-        element.properties.push(PlyProperty {
+        element.properties.push(Property {
             name: (*name).to_string(),
             kind: PropertyKind::Scalar(TypeName::new(data.scalar())),
             data: PropertyData::Scalar(data),
@@ -287,11 +278,11 @@ pub(crate) fn land(element: &mut PlyElement, attribute: Attribute) -> bool {
 mod tests {
     use super::*;
 
-    fn element(name: &str) -> PlyElement {
-        PlyElement {
+    fn element(name: &str) -> Element {
+        Element {
             name: name.into(),
             count: 2,
-            properties: vec![PlyProperty {
+            properties: vec![Property {
                 name: "x".into(),
                 kind: PropertyKind::Scalar(TypeName::new(Scalar::F64)),
                 data: PropertyData::Position(0),
@@ -321,15 +312,12 @@ mod tests {
             channels: vec![Column::F32(vec![0.5, 1.0]); 3],
         };
         assert!(land(&mut e, normal.clone()));
-        e.properties.push(PlyProperty {
+        e.properties.push(Property {
             name: "quality".into(),
             kind: PropertyKind::Scalar(TypeName::new(Scalar::F32)),
             data: PropertyData::Scalar(Column::F32(vec![0.0, 1.0])),
         });
-        let table = PlyTable {
-            elements: vec![e],
-            ..PlyTable::default()
-        };
+        let table = AttributeTable { elements: vec![e] };
         let a = Attributes::of(&table);
         assert_eq!(a.vertex, vec![normal, rgba]);
         assert_eq!(a.extras, vec!["vertex property `quality` (float)"]);

@@ -1,0 +1,27 @@
+//! The format-neutral attribute layer: the one typed store every reader
+//! fills and every writer reads ([`table`]), and the one crosswalk table
+//! of what each column *means* and where each format keeps that meaning
+//! ([`crosswalk`]).
+//!
+//! A document's attributes live in one [`AttributeTable`]: elements
+//! (`vertex`, `face`, and any other a file declares, such as PLY's `edge`)
+//! of named properties whose columns keep their declared scalar type, so a
+//! `uchar` colour stays a byte and a `float` stays an f32. Every meaning is
+//! stored under the first PLY names of its [`CROSSWALK`] row, whichever
+//! format the file was: PLY fills the table natively, OFF and STL land
+//! their colours, normals and texture coordinates there ([`land`]), and
+//! [`Attributes::of`] reads any table back as semantic attributes for a
+//! writer of a format without properties of its own. `canon`'s diff
+//! compares through the same rows. What belongs to one format only (PLY's
+//! `obj_info` and strips, OBJ's groups and statements) is that format's
+//! extras, beside the table in [`Document::extras`](super::Document).
+
+mod column;
+mod crosswalk;
+mod table;
+
+pub(crate) use column::each_column;
+pub use column::{Column, Scalar, TypeName};
+pub(crate) use crosswalk::{describe, element_note, land, scalar_group};
+pub use crosswalk::{full_scale, Attribute, Attributes, Carries, Family, Row, Semantic, CROSSWALK};
+pub use table::{AttributeTable, Element, Property, PropertyData, PropertyKind};

@@ -1,0 +1,79 @@
+//! The typed store every reader fills and every writer reads: elements
+//! (`vertex`, `face`, and any other a file declares) of named properties,
+//! each column kept with its declared scalar type.
+
+use super::column::{Column, TypeName};
+
+/// A property's declared type.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PropertyKind {
+    Scalar(TypeName),
+    List { count: TypeName, item: TypeName },
+}
+
+/// Where a property's values live.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PropertyData {
+    /// One value per element.
+    Scalar(Column),
+    /// A list per element: element `i` owns `values[offsets[i]..offsets[i + 1]]`.
+    List { offsets: Vec<u32>, values: Column },
+    /// Coordinate `axis` (0 = x, 1 = y, 2 = z) of `Document::positions`.
+    Position(usize),
+    /// The corner list of `Document::faces`.
+    FaceIndices,
+}
+
+/// One named property of an element.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Property {
+    pub name: String,
+    pub kind: PropertyKind,
+    pub data: PropertyData,
+}
+
+/// One element with its data. For the element holding positions (or
+/// faces) the count is `positions.len()` (or `faces.len()`) at write time.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Element {
+    pub name: String,
+    pub count: usize,
+    pub properties: Vec<Property>,
+}
+
+impl Element {
+    pub fn property(&self, name: &str) -> Option<&Property> {
+        self.properties.iter().find(|p| p.name == name)
+    }
+    pub(crate) fn holds_positions(&self) -> bool {
+        self.properties
+            .iter()
+            .any(|p| matches!(p.data, PropertyData::Position(_)))
+    }
+    pub(crate) fn holds_faces(&self) -> bool {
+        self.properties
+            .iter()
+            .any(|p| matches!(p.data, PropertyData::FaceIndices))
+    }
+}
+
+/// All elements of a document in file order (for PLY, header order).
+/// Empty for a document whose file had nothing beyond positions and faces:
+/// the PLY writer then uses `double x, y, z` and `list uchar int
+/// vertex_indices` (uint counts for polygons of more than 255 corners).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct AttributeTable {
+    pub elements: Vec<Element>,
+}
+
+impl AttributeTable {
+    pub fn element(&self, name: &str) -> Option<&Element> {
+        self.elements.iter().find(|e| e.name == name)
+    }
+    pub fn element_mut(&mut self, name: &str) -> Option<&mut Element> {
+        self.elements.iter_mut().find(|e| e.name == name)
+    }
+    pub fn is_empty(&self) -> bool {
+        self.elements.is_empty()
+    }
+}
