@@ -6,8 +6,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-use chimesh::io::attributes::Column;
-use chimesh::io::attributes::{Attributes, Semantic};
+use chimesh::io::attributes::{Attributes, Column, Semantic};
 use chimesh::io::{self, Document, Format};
 use proptest::prelude::*;
 

@@ -4,8 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use chimesh::io::attributes::Column;
-use chimesh::io::attributes::{Attributes, Semantic};
+use chimesh::io::attributes::{Attributes, Column, Semantic};
 use chimesh::io::stl::{self, StlMesh};
 use chimesh::io::{self, Document, Format, ReadOptions};
 use proptest::prelude::*;

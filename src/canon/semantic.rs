@@ -10,8 +10,10 @@
 
 use super::text::float_text;
 use super::{Column, MeshTable};
-use crate::io::attributes::{full_scale, scalar_group, Semantic as Meaning, CROSSWALK};
-use crate::io::attributes::{Element, PropertyData, PropertyKind, Scalar};
+use crate::io::attributes::{
+    full_scale, scalar_group, Element, PropertyData, PropertyKind, Scalar, Semantic as Meaning,
+    CROSSWALK,
+};
 use crate::io::obj::{ObjData, NO_INDEX};
 use crate::io::Document;
 use crate::FaceList;

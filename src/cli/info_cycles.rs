@@ -4,9 +4,8 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use chimesh::io::attributes::Family;
 use chimesh::io::attributes::{
-    Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
+    Column, Element, Family, Property, PropertyData, PropertyKind, Scalar, TypeName,
 };
 use chimesh::io::{self, Document, Format};
 use chimesh::topology::generators::shortest::shortest_basis;

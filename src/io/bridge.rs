@@ -6,9 +6,9 @@ use std::borrow::Cow;
 
 use glam::DVec3;
 
-use super::attributes::{describe, full_scale, scalar_group, Semantic};
 use super::attributes::{
-    AttributeTable, Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
+    describe, full_scale, land, scalar_group, Attribute, AttributeTable, Column, Element, Property,
+    PropertyData, PropertyKind, Scalar, Semantic, TypeName,
 };
 use super::obj::{ObjData, TexCoord, NO_INDEX};
 use super::ply::complete_table;
@@ -395,14 +395,7 @@ pub(crate) fn strips_report(
 
 /// The scalar columns named `names`, if the element has all of them.
 fn columns<'a, const N: usize>(e: &'a Element, names: [&str; N]) -> Option<[&'a Column; N]> {
-    let found: Vec<&Column> = names
-        .iter()
-        .filter_map(|n| match e.property(n).map(|p| &p.data) {
-            Some(PropertyData::Scalar(c)) => Some(c),
-            _ => None,
-        })
-        .collect();
-    found.try_into().ok()
+    scalar_group(e, &names)?.try_into().ok()
 }
 
 // ------------------------------------------------------------- PLY → OBJ
@@ -578,26 +571,21 @@ fn f32_text(x: f64) -> bool {
     f.is_normal() && ryu::Buffer::new().format(f).parse::<f64>() == Ok(x)
 }
 
-/// Adds scalar properties to `vertex` unless one of the names is taken.
+/// Lands `channels` of `semantic` in `vertex` under its crosswalk names,
+/// unless one of them is taken (then names `what` as dropped).
 fn add_columns(
     vertex: &mut Element,
-    names: &[&str],
-    columns: Vec<Column>,
+    semantic: Semantic,
+    channels: Vec<Column>,
     what: &str,
     dropped: &mut Vec<String>,
 ) {
+    let names = semantic.row().ply_names(channels.len()).unwrap_or_default();
     if let Some(taken) = names.iter().find(|n| vertex.property(n).is_some()) {
         dropped.push(format!("{what} (the vertex element already has `{taken}`)"));
         return;
     }
-    for (name, data) in names.iter().zip(columns) {
-        let kind = PropertyKind::Scalar(TypeName::new(data.scalar()));
-        vertex.properties.push(Property {
-            name: name.to_string(),
-            kind,
-            data: PropertyData::Scalar(data),
-        });
-    }
+    land(vertex, Attribute { semantic, channels });
 }
 
 /// OBJ vertex colours (with alpha when some `v` line has one) as PLY
@@ -629,8 +617,7 @@ fn colors_to_ply(vertex: &mut Element, obj: &ObjData, dropped: &mut Vec<String>)
             "the absence of a colour on {plain} plain `v` lines (written as black)"
         ));
     }
-    let names = Semantic::Color.row().ply_names(n).unwrap_or_default();
-    add_columns(vertex, names, columns, "vertex colours", dropped);
+    add_columns(vertex, Semantic::Color, columns, "vertex colours", dropped);
 }
 
 /// One value per vertex from per-corner references, if no two corners of a
@@ -686,7 +673,7 @@ fn normals_to_ply(vertex: &mut Element, doc: &Document, dropped: &mut Vec<String
             absent(&normals, "a normal", "0 0 0", dropped);
             let axis = |k: usize| normals.iter().map(move |n| n.map_or(0.0, |n| n[k]));
             let columns = (0..3).map(|k| float_column(axis(k))).collect();
-            add_columns(vertex, &["nx", "ny", "nz"], columns, "`vn` normals", dropped);
+            add_columns(vertex, Semantic::Normal, columns, "`vn` normals", dropped);
         }
         Err(n) => dropped.push(format!(
             "per-corner normals (`vn`): {n} corners disagree with another corner of their vertex, and PLY holds one normal per vertex"
@@ -721,7 +708,7 @@ fn texcoords_to_ply(
             let columns = (0..2).map(|k| float_column(channel(k))).collect();
             add_columns(
                 &mut table.elements[vi],
-                texcoord_names()[0],
+                Semantic::Texcoord,
                 columns,
                 "`vt` texture coordinates",
                 dropped,

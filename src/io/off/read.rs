@@ -16,9 +16,9 @@ use nom::combinator::opt;
 use nom::{IResult, Parser};
 
 use super::Header;
-use crate::io::attributes::{land, Attribute, Semantic};
 use crate::io::attributes::{
-    Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
+    land, Attribute, Column, Element, Property, PropertyData, PropertyKind, Scalar, Semantic,
+    TypeName,
 };
 use crate::io::error::{excerpt, IoError, Location};
 use crate::io::ply::complete_table;

@@ -5,8 +5,10 @@
 //! `float` data), `uchar` colours whole numbers 0–255.
 
 use super::Header;
-use crate::io::attributes::{element_note, Attribute, Attributes, Semantic};
-use crate::io::attributes::{AttributeTable, Column, Element, PropertyData, PropertyKind, Scalar};
+use crate::io::attributes::{
+    element_note, Attribute, AttributeTable, Attributes, Column, Element, PropertyData,
+    PropertyKind, Scalar, Semantic,
+};
 use crate::io::error::IoError;
 use crate::io::{bridge, number, Document, WriteReport};
 

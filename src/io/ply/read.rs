@@ -15,8 +15,9 @@ use super::header::{parse_header, ElementDecl, Header};
 use super::strips;
 use super::{Encoding, PlyExtras};
 use crate::huge;
-use crate::io::attributes::{AttributeTable, Element, Property, PropertyData, PropertyKind};
-use crate::io::attributes::{Column, Scalar, TypeName};
+use crate::io::attributes::{
+    AttributeTable, Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
+};
 use crate::io::error::{excerpt, IoError, Location};
 use crate::io::warning::{refusal, Quirks};
 use crate::io::{number, quick};

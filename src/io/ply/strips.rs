@@ -5,8 +5,7 @@
 //! element's faces, in a separate pass that runs only when the element
 //! exists, so the binary fast paths stay as they are.
 
-use crate::io::attributes::{Column, Scalar};
-use crate::io::attributes::{Element, Property, PropertyData, PropertyKind};
+use crate::io::attributes::{Column, Element, Property, PropertyData, PropertyKind, Scalar};
 
 /// The element name and list property that hold triangle strips.
 pub(crate) const ELEMENT: &str = "tristrips";

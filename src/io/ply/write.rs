@@ -6,8 +6,10 @@ use std::borrow::Cow;
 
 use super::Encoding;
 use crate::huge;
-use crate::io::attributes::{each_column, Column, Scalar, TypeName};
-use crate::io::attributes::{AttributeTable, Element, Property, PropertyData, PropertyKind};
+use crate::io::attributes::{
+    each_column, AttributeTable, Column, Element, Property, PropertyData, PropertyKind, Scalar,
+    TypeName,
+};
 use crate::io::error::IoError;
 use crate::io::{validate, Document};
 

@@ -24,9 +24,9 @@
 use glam::DVec3;
 
 use super::{facet_colours, soup, weld, ColourConvention, FacetColours, Solid, StlData};
-use crate::io::attributes::{land, Attribute, Semantic};
 use crate::io::attributes::{
-    Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
+    land, Attribute, Column, Element, Property, PropertyData, PropertyKind, Scalar, Semantic,
+    TypeName,
 };
 use crate::io::error::IoError;
 use crate::io::ply::complete_table;

@@ -12,8 +12,9 @@
 
 use super::document::{header_from_comment, solids_from_comments, ATTRIBUTE};
 use super::{write_ascii, write_binary, StlMesh};
-use crate::io::attributes::{element_note, Attribute, Attributes, Semantic};
-use crate::io::attributes::{AttributeTable, Column, PropertyData};
+use crate::io::attributes::{
+    element_note, Attribute, AttributeTable, Attributes, Column, PropertyData, Semantic,
+};
 use crate::io::error::IoError;
 use crate::io::{bridge, Document, WriteReport};
 

@@ -14,8 +14,7 @@
 //! line, a long count) and leaves that one to the per-record paths.
 
 use super::{int_token, number_token, Body, Role, Sink};
-use crate::io::attributes::PropertyKind;
-use crate::io::attributes::Scalar;
+use crate::io::attributes::{PropertyKind, Scalar};
 use crate::io::number;
 use crate::io::ply::header::ElementDecl;
 
