@@ -5,7 +5,6 @@ use std::cmp::Ordering;
 use std::collections::BTreeMap;
 
 use glam::DVec3;
-use serde::Serialize;
 
 use super::nearest::NearestFree;
 use super::order::{min_rotation, rotated};
@@ -35,14 +34,16 @@ impl Default for DiffOptions {
 }
 
 /// A vertex of one side with no partner on the other (canonical index).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct VertexMismatch {
     pub index: u32,
     pub position: [f64; 3],
 }
 
 /// Everything [`diff`] found; `same` is true when nothing differs.
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DiffReport {
     pub same: bool,
     pub vertices: [usize; 2],

@@ -18,7 +18,8 @@ use crate::mesh::{FaceId, HalfEdgeId, Mesh};
 pub const THIN_DEGREES: f64 = 30.0;
 
 /// What [`clean_thin_triangles`] did.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct CleanupCounts {
     /// Diagonal flips.
     pub flips: usize,

@@ -48,7 +48,8 @@ use crate::mesh::{FaceId, Mesh, VertexId};
 /// uses 90° and 180°; on a straight front its second case makes two right
 /// triangles, so the default moves the second threshold to 150°, where a
 /// new point on the bisector gives near-equilateral pairs.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct CaseThresholds {
     /// At or below: close one triangle from the two adjacent front edges.
     pub close_max: f64,

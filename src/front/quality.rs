@@ -1,14 +1,14 @@
 //! The quality report of a planar triangle mesh.
 
 use glam::DVec2;
-use serde::Serialize;
 
 use crate::geom::{self, AngleTerms};
 use crate::mesh::{FaceId, HalfEdgeId, Mesh};
 use crate::render::Histogram;
 
 /// Shape and size statistics; angles in degrees.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct QualityReport {
     pub triangles: usize,
     pub vertices: usize,
@@ -28,7 +28,7 @@ pub struct QualityReport {
     pub area: f64,
     /// Triangles by smallest angle in 5° bins (the same bins as
     /// [`crate::render::min_angle_histogram`], measured in the plane).
-    #[serde(skip)]
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub min_angle_histogram: Histogram,
 }
 

@@ -2,11 +2,10 @@
 //! of the complex "mesh ∪ front" (front edges count as edges from the start,
 //! as in the paper, where the discretized boundary is the initial edge set).
 
-use serde::Serialize;
-
 /// One kind of front step.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum StepKind {
     /// The paper's first case: one triangle from two adjacent front edges.
     Close,
@@ -67,7 +66,8 @@ impl StepKind {
 }
 
 /// One logged step: its kind and the counts of the complex after it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StepRecord {
     pub kind: StepKind,
     pub dv: i8,
@@ -95,7 +95,8 @@ impl StepRecord {
 }
 
 /// How many steps of each kind a run took.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StepCounts {
     pub close: u64,
     pub advance_two: u64,

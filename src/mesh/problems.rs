@@ -3,7 +3,8 @@
 use super::{EdgeId, FaceId, Mesh, VertexId};
 
 /// A face whose vertex set equals an earlier face's.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DuplicateFace {
     pub face: FaceId,
     pub same_as: FaceId,
@@ -11,7 +12,8 @@ pub struct DuplicateFace {
 
 /// Everything about a mesh that is legal to store but that a user should
 /// know about. Each list is in id order.
-#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct MeshProblems {
     /// Faces with fewer than 3 corners or a repeated vertex.
     pub degenerate_faces: Vec<FaceId>,

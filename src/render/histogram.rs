@@ -47,7 +47,8 @@ pub fn min_corner_angle(pts: &[DVec3]) -> Option<f64> {
 /// (5i°, 5(i+1)°], except that bin 0 also holds exactly 0°: a right
 /// isosceles triangle (45°) counts in 40–45° and an equilateral one in
 /// 55–60°, however the last bit of rounding falls.
-#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Histogram {
     pub counts: Vec<u64>,
     /// Faces whose angle is undefined (zero-length side, non-finite coordinate).

@@ -33,8 +33,9 @@ use crate::Mesh;
 use census::ComponentCensus;
 
 /// How the homology in a report was computed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum HomologyMethod {
     ClosedForm,
     Exact,
@@ -43,7 +44,8 @@ pub enum HomologyMethod {
 /// Everything `chimesh info` reports. Serializes with exactly the keys of
 /// issue 4's table, in its order, then the extras (`betti_z3`,
 /// `homology_method`).
-#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct TopologyReport {
     pub vertices: usize,
     pub edges: usize,

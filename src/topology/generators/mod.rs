@@ -23,8 +23,9 @@ use super::HomologyOverflow;
 use forest::{ChainBuilder, RootedForest};
 
 /// How the generators were found.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 #[non_exhaustive]
 pub enum GeneratorMethod {
     /// Tree–cotree over Z/2 (and Z on orientable surfaces).
@@ -193,7 +194,8 @@ fn fundamental_classes(
 }
 
 /// The JSON form of issue 18: vertex ids of the file.
-#[derive(Clone, Debug, serde::Serialize)]
+#[derive(Clone, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct GeneratorsJson {
     pub method: GeneratorMethod,
     /// Each cycle as its edges `[u, v]`, u < v.
@@ -202,14 +204,16 @@ pub struct GeneratorsJson {
     pub h2: Vec<FundamentalJson>,
 }
 
-#[derive(Clone, Debug, serde::Serialize)]
+#[derive(Clone, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct IntegerJson {
     pub order: u128,
     /// `[u, v, c]`: coefficient c on the edge oriented u → v.
     pub edges: Vec<(u32, u32, i64)>,
 }
 
-#[derive(Clone, Debug, serde::Serialize)]
+#[derive(Clone, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct FundamentalJson {
     pub component: usize,
     pub z2: Vec<u32>,
