@@ -97,7 +97,10 @@ impl ReadArgs {
     pub fn read(&self, input: &Input) -> Result<Document, CliError> {
         let options = ReadOptions::default()
             .strict(self.strict)
-            .no_weld(self.no_weld);
+            .no_weld(self.no_weld)
+            // A command-line run reads files nobody rewrites under it, and
+            // mapping saves a third of a big binary read.
+            .mmap(true);
         let doc = io::read_input(input, self.from, &options)?;
         doc.warnings.iter().for_each(warn);
         Ok(doc)

@@ -29,7 +29,9 @@ pub fn face_location(input: &Input, face: usize) -> Option<Location> {
     if !std::fs::metadata(input.path()?).ok()?.is_file() {
         return None;
     }
-    locate_face(&super::load(input, "", None).ok()?, face)
+    // Read, never mapped: the error path has no caller to promise the file
+    // stays unchanged.
+    locate_face(&super::load(input, "", None, false).ok()?, face)
 }
 
 /// `error`, from building the mesh of the file `input`, as an

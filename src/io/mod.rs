@@ -195,7 +195,7 @@ pub fn read_input(
 ) -> Result<Document, IoError> {
     let name = input.to_string();
     let hint = from.or_else(|| input.path().and_then(Format::hint_from_path));
-    let bytes = load(input, &name, hint)?;
+    let bytes = load(input, &name, hint, options.mmap)?;
     let mut doc = read_bytes_with(&bytes, &name, hint, options)?;
     // Standard input's libraries are looked for where a relative path starts.
     let dir = input.path().and_then(Path::parent).unwrap_or(Path::new(""));
@@ -223,8 +223,14 @@ pub fn read_input(
 }
 
 /// The bytes of `input`, decompressed if they are gzip, each stream judged
-/// by its first bytes (see [`sniff`]) before it is read on.
-fn load(input: &Input, name: &str, hint: Option<Format>) -> Result<source::Source, IoError> {
+/// by its first bytes (see [`sniff`]) before it is read on; a large regular
+/// file is memory-mapped when `mmap` says so (see [`ReadOptions::mmap`]).
+fn load(
+    input: &Input,
+    name: &str,
+    hint: Option<Format>,
+    mmap: bool,
+) -> Result<source::Source, IoError> {
     // gzip's own bytes say nothing of the format: the decompressed head is
     // judged instead.
     let sniff_raw = |head: &[u8]| {
@@ -236,7 +242,10 @@ fn load(input: &Input, name: &str, hint: Option<Format>) -> Result<source::Sourc
     };
     let (raw, named) = match input {
         Input::Stdin => (source::stdin(name, sniff_raw)?, Compression::None),
-        Input::File(p) => (source::load(p, name, sniff_raw)?, Compression::from_path(p)),
+        Input::File(p) => (
+            source::load(p, name, mmap, sniff_raw)?,
+            Compression::from_path(p),
+        ),
     };
     gzip::decoded(raw, name, named, |head| sniff(head, name, hint))
 }

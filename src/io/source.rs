@@ -1,15 +1,18 @@
-//! The bytes of an input file: memory-mapped when it is a large regular
-//! file, read into memory otherwise (pipes, devices, small files). A
-//! stream has no length to check, and may never end (`/dev/zero`): its
-//! first bytes are read and judged first, and only a stream that looks
-//! like a mesh file is read on to its end.
+//! The bytes of an input file: read into memory, or memory-mapped when the
+//! caller opted in ([`ReadOptions::mmap`](super::ReadOptions::mmap)) and it
+//! is a large regular file. A stream (pipe, device) has no length to
+//! check, and may never end (`/dev/zero`): its first bytes are read and
+//! judged first, and only a stream that looks like a mesh file is read on
+//! to its end.
 //!
 //! Mapping skips the kernel's copy into a fresh buffer and the page faults
 //! on that buffer, which were a third of the time of a binary PLY read.
-//! The price: a file truncated by another process *while* it is being
-//! parsed makes the process fault (SIGBUS) instead of reporting an error;
-//! every mesh reader that maps its input (ripgrep, most PLY loaders) accepts
-//! this, and reading a file that is being rewritten was never meaningful.
+//! The price: the mapped bytes are only valid while no one truncates or
+//! rewrites the file; if another process does so *while* it is parsed, the
+//! process faults (SIGBUS) or sees the bytes change under it, instead of
+//! getting an error. Nothing in this library can guarantee that for an
+//! arbitrary path, so mapping is the caller's choice, as in ripgrep's
+//! searcher: the `chimesh` binary opts in, the library's default reads.
 
 use std::ffi::OsString;
 use std::fmt;
@@ -120,12 +123,14 @@ fn read_stream(
     Ok(Source::Read(bytes))
 }
 
-/// The contents of `path` (called `name` in errors). When it is not a
-/// regular file, `sniff` judges its first [`HEAD`] bytes (fewer if it ends
-/// sooner) before the rest is read, and its error is returned as it is.
+/// The contents of `path` (called `name` in errors), mapped when `mmap`
+/// allows it (see the module docs). When it is not a regular file, `sniff`
+/// judges its first [`HEAD`] bytes (fewer if it ends sooner) before the
+/// rest is read, and its error is returned as it is.
 pub(crate) fn load(
     path: &Path,
     name: &str,
+    mmap: bool,
     sniff: impl Fn(&[u8]) -> Result<(), IoError>,
 ) -> Result<Source, IoError> {
     let err = read_error(name);
@@ -134,14 +139,16 @@ pub(crate) fn load(
     if !meta.is_file() && !meta.is_dir() {
         return read_stream(file, name, sniff);
     }
-    read_file(file, &meta).map_err(err)
+    read_file(file, &meta, mmap).map_err(err)
 }
 
-/// A regular file (or a directory, whose read fails).
-fn read_file(mut file: File, meta: &std::fs::Metadata) -> std::io::Result<Source> {
-    if meta.is_file() && meta.len() >= MAP_THRESHOLD {
-        // SAFETY: the map is read-only and private to this call; see the
-        // module comment for the one way another process can break it.
+/// A regular file (or a directory, whose read fails), mapped if `mmap`.
+fn read_file(mut file: File, meta: &std::fs::Metadata, mmap: bool) -> std::io::Result<Source> {
+    if mmap && meta.is_file() && meta.len() >= MAP_THRESHOLD {
+        // SAFETY: memmap2's contract is that the file is not modified or
+        // truncated while the map lives (until the Source is dropped, after
+        // parsing). This function cannot ensure that; the caller accepted
+        // it by setting `ReadOptions::mmap` (see the module docs).
         let map = unsafe { memmap2::MmapOptions::new().populate().map(&file) };
         if let Ok(map) = map {
             return Ok(Source::Mapped(map));
@@ -158,14 +165,14 @@ mod tests {
     use super::*;
 
     #[test]
-    fn large_files_are_mapped_small_ones_read_both_whole() {
+    fn large_files_are_mapped_only_when_asked_small_ones_read_both_whole() {
         let dir = tempfile::tempdir().unwrap();
         let small = dir.path().join("small");
         let large = dir.path().join("large");
         std::fs::write(&small, b"ply\n").unwrap();
         let big: Vec<u8> = (0..MAP_THRESHOLD as usize + 7).map(|i| i as u8).collect();
         std::fs::write(&large, &big).unwrap();
-        let load = |p: &Path| load(p, "f", |_| Ok(()));
+        let load = |p: &Path| load(p, "f", true, |_| Ok(()));
         let s = load(&small).unwrap();
         assert!(matches!(s, Source::Read(_)));
         assert_eq!(&*s, b"ply\n");
@@ -173,6 +180,10 @@ mod tests {
         assert!(matches!(l, Source::Mapped(_)));
         assert_eq!(&*l, &big[..]);
         assert!(load(dir.path()).is_err(), "a directory is not a mesh file");
+        // Without the opt-in even a large file is read.
+        let read = super::load(&large, "f", false, |_| Ok(())).unwrap();
+        assert!(matches!(read, Source::Read(_)));
+        assert_eq!(&*read, &big[..]);
     }
 
     #[test]

@@ -6,14 +6,22 @@ use std::fmt;
 
 use super::error::{IoError, Location};
 
-/// How lenient a read is.
+/// How lenient a read is, and how the file's bytes are loaded. Built from
+/// `ReadOptions::default()` and the setters.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct ReadOptions {
     /// Refuse the first quirk (the error it was before quirks were read).
     pub strict: bool,
     /// STL: keep the triangle soup (every corner its own vertex) instead of
     /// welding corners at equal positions into shared vertices.
     pub no_weld: bool,
+    /// Memory-map large regular files instead of reading them (off by
+    /// default). Faster for big binary files, but the file must not be
+    /// truncated or rewritten by anyone while it is read: the process would
+    /// fault (SIGBUS) rather than get an error, and the library cannot
+    /// prevent that, so the caller decides (the `chimesh` binary opts in).
+    pub mmap: bool,
 }
 
 impl ReadOptions {
@@ -24,6 +32,12 @@ impl ReadOptions {
 
     pub fn no_weld(mut self, no_weld: bool) -> Self {
         self.no_weld = no_weld;
+        self
+    }
+
+    /// Sets [`ReadOptions::mmap`].
+    pub fn mmap(mut self, mmap: bool) -> Self {
+        self.mmap = mmap;
         self
     }
 }

@@ -321,13 +321,19 @@ fn print_mesh_reads(label: &str, faces: usize, ours: [Timing; 2], peers: &[Exter
     }
 }
 
+/// `path` read as the binary reads it: a large file memory-mapped (the
+/// library's default reads it into memory).
+fn read_mapped(path: &Path) -> Document {
+    io::read_with(path, &ReadOptions::default().mmap(true)).unwrap()
+}
+
 /// `bench-io --probe FILE N`: reads FILE N times (for a profiler);
 /// `--probe-mesh FILE N` also builds the half-edge mesh each time; a last
 /// argument `warm` runs them in warm memory.
 fn probe(path: &Path, n: usize, mesh: bool) {
     for _ in 0..n {
         let t = Instant::now();
-        let d = io::read(path).unwrap();
+        let d = read_mapped(path);
         let read = t.elapsed();
         let faces = d.faces.len();
         if mesh {
@@ -413,12 +419,12 @@ fn main() {
             std::hint::black_box(std::fs::read(&path).unwrap());
         });
         let read = both(|| {
-            let d = io::read(&path).unwrap();
+            let d = read_mapped(&path);
             assert_eq!(d.faces.len(), doc.faces.len());
         });
         let mut mesh_faces = 0;
         let to_mesh = both(|| {
-            let d = io::read(&path).unwrap();
+            let d = read_mapped(&path);
             let mesh = Mesh::from_faces(d.positions, &d.faces).unwrap();
             mesh_faces = mesh.n_faces();
         });
@@ -511,7 +517,8 @@ fn stl_bench(doc: &Document, dir: &Path) {
         std::io::Write::write_all(&mut f, bytes).unwrap();
         f.sync_all().unwrap();
     }
-    let options = ReadOptions::default();
+    // What the binary does: large files mapped.
+    let options = ReadOptions::default().mmap(true);
     let mut rows = Vec::new();
     for (label, name, bytes) in &files {
         let path = dir.join(name);
