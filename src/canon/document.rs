@@ -8,42 +8,84 @@ use super::{Column, MeshTable};
 use crate::io::obj::{ObjData, NO_INDEX};
 use crate::io::ply::{Column as Values, PlyElement, PropertyData, PropertyKind};
 use crate::io::Document;
+use crate::Mesh;
 
 /// The canonical text of a read file, with a counts-and-topology header.
+///
+/// ```
+/// let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+/// let doc = chimesh::io::read_bytes(text.as_bytes(), "t.obj", None)?;
+/// let canon = chimesh::canon::document_text(&doc, chimesh::canon::DEFAULT_PRECISION);
+/// assert!(canon.contains("euler_characteristic: 1"));
+/// # Ok::<(), chimesh::io::IoError>(())
+/// ```
 pub fn document_text(doc: &Document, precision: u32) -> String {
     let table = MeshTable::from_document(doc);
-    super::canonical_text(&super::canonicalize(&table, precision), &summary(doc))
-}
-
-fn summary(doc: &Document) -> Vec<(String, String)> {
-    let mut lines = vec![
-        ("vertices".to_string(), doc.positions.len().to_string()),
-        ("faces".to_string(), doc.faces.len().to_string()),
-    ];
+    let mut lines = counts(doc.positions.len(), doc.faces.len());
     match doc.to_mesh() {
-        Ok(mesh) => {
-            let t = crate::topology::report(&mesh);
-            let opt = |v: Option<String>| v.unwrap_or_else(|| "n/a".into());
-            lines.extend([
-                ("edges".into(), t.edges.to_string()),
-                (
-                    "euler_characteristic".into(),
-                    t.euler_characteristic.to_string(),
-                ),
-                ("components".into(), t.components.to_string()),
-                ("boundary_loops".into(), t.boundary_loops.to_string()),
-                ("manifold".into(), t.manifold.to_string()),
-                (
-                    "orientable".into(),
-                    opt(t.orientable.map(|o| o.to_string())),
-                ),
-                ("surface".into(), opt(t.surface.map(|s| s.join("; ")))),
-                ("homology_z".into(), t.homology_z.join(", ")),
-            ]);
-        }
+        Ok(mesh) => lines.extend(topology_lines(&mesh)),
         Err(e) => lines.push(("topology".into(), format!("unavailable: {e}"))),
     }
-    lines
+    super::canonical_text(&super::canonicalize(&table, precision), &lines)
+}
+
+/// The canonical text of a half-edge mesh's positions and faces, with the
+/// same header as [`document_text`]: equal to the text of the mesh written
+/// to a file and read back. (The mesh's [`MeshData`](crate::mesh::MeshData)
+/// is not part of it: no file format carries it in general.)
+///
+/// ```
+/// use chimesh::{FaceList, Mesh};
+/// use glam::DVec3;
+///
+/// let square = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)];
+/// let positions: Vec<DVec3> = square.iter().map(|&(x, y)| DVec3::new(x, y, 0.0)).collect();
+/// // The same two triangles, listed in another order and rotated.
+/// let a = Mesh::from_faces(positions.clone(), &FaceList::from_triangles(&[[0, 1, 2], [0, 2, 3]]))?;
+/// let b = Mesh::from_faces(positions, &FaceList::from_triangles(&[[3, 0, 2], [1, 2, 0]]))?;
+/// let text = chimesh::canon::mesh_text(&a, chimesh::canon::DEFAULT_PRECISION);
+/// assert_eq!(text, chimesh::canon::mesh_text(&b, chimesh::canon::DEFAULT_PRECISION));
+/// # Ok::<(), chimesh::mesh::BuildError>(())
+/// ```
+pub fn mesh_text(mesh: &Mesh, precision: u32) -> String {
+    let table = MeshTable {
+        positions: mesh.positions().to_vec(),
+        faces: mesh.to_face_list(),
+        ..MeshTable::default()
+    };
+    let mut lines = counts(mesh.n_vertices(), mesh.n_faces());
+    lines.extend(topology_lines(mesh));
+    super::canonical_text(&super::canonicalize(&table, precision), &lines)
+}
+
+/// The header's first lines: element counts as the file has them.
+fn counts(vertices: usize, faces: usize) -> Vec<(String, String)> {
+    vec![
+        ("vertices".to_string(), vertices.to_string()),
+        ("faces".to_string(), faces.to_string()),
+    ]
+}
+
+/// The header's topology lines, from the report of `mesh`.
+fn topology_lines(mesh: &Mesh) -> Vec<(String, String)> {
+    let t = crate::topology::report(mesh);
+    let opt = |v: Option<String>| v.unwrap_or_else(|| "n/a".into());
+    vec![
+        ("edges".into(), t.edges.to_string()),
+        (
+            "euler_characteristic".into(),
+            t.euler_characteristic.to_string(),
+        ),
+        ("components".into(), t.components.to_string()),
+        ("boundary_loops".into(), t.boundary_loops.to_string()),
+        ("manifold".into(), t.manifold.to_string()),
+        (
+            "orientable".into(),
+            opt(t.orientable.map(|o| o.to_string())),
+        ),
+        ("surface".into(), opt(t.surface.map(|s| s.join("; ")))),
+        ("homology_z".into(), t.homology_z.join(", ")),
+    ]
 }
 
 impl MeshTable {

@@ -24,7 +24,7 @@ mod semantic;
 mod text;
 
 pub use diff::{diff, diff_documents, DiffOptions, DiffReport, VertexMismatch};
-pub use document::document_text;
+pub use document::{document_text, mesh_text};
 pub use order::{canonicalize, Canonical};
 pub use semantic::{align, SemanticView};
 pub use text::canonical_text;

@@ -102,6 +102,18 @@ pub struct MeshData {
     pub region: FaceData<u32>,
 }
 
+impl MeshData {
+    /// Whether the mesh carries no data at all: no constraint, fixed
+    /// vertex, marker or region (a mesh read from a file, a glued surface).
+    pub fn is_empty(&self) -> bool {
+        self.constraint.is_default()
+            && self.edge_marker.is_default()
+            && self.fixed.is_default()
+            && self.vertex_marker.is_default()
+            && self.region.is_default()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
