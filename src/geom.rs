@@ -108,6 +108,7 @@ pub struct Sector {
 }
 
 impl Sector {
+    /// The sector at `v` turning anticlockwise from direction `from` to `to`.
     pub fn new(v: DVec2, from: DVec2, to: DVec2) -> Sector {
         Sector {
             v,
@@ -123,6 +124,7 @@ impl Sector {
         self.turn == 0 && (self.from - self.v).dot(self.to - self.v) > 0.0
     }
 
+    /// Whether the point `d` lies in the closed sector (see [`in_sector`]).
     pub fn contains(&self, d: DVec2) -> bool {
         let Sector { v, from, to, turn } = *self;
         match turn {
@@ -247,6 +249,7 @@ pub struct AngleTerms {
 }
 
 impl AngleTerms {
+    /// The terms of triangle `abc` (any orientation).
     #[inline]
     pub fn of(a: DVec2, b: DVec2, c: DVec2) -> AngleTerms {
         let (la, lb, lc) = (
@@ -261,10 +264,12 @@ impl AngleTerms {
             x_max: sum - 2.0 * la.max(lb).max(lc),
         }
     }
+    /// The smallest angle, in radians.
     #[inline]
     pub fn min_angle(&self) -> f64 {
         self.y.atan2(self.x_min)
     }
+    /// The largest angle, in radians.
     #[inline]
     pub fn max_angle(&self) -> f64 {
         self.y.atan2(self.x_max)

@@ -68,7 +68,7 @@
 //!
 //! The library never prints; the `chimesh` binary does.
 
-// MISSING_DOCS_PLACEHOLDER
+#![warn(missing_docs)]
 #![deny(rustdoc::broken_intra_doc_links)]
 
 mod api;

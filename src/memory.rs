@@ -49,7 +49,9 @@ impl fmt::Display for Limit {
 /// The memory this process may still allocate, and the limit that says so.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Available {
+    /// Bytes that may still be allocated.
     pub bytes: u64,
+    /// Which limit gave [`Available::bytes`].
     pub limited_by: Limit,
 }
 

@@ -37,7 +37,9 @@ impl Default for DiffOptions {
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct VertexMismatch {
+    /// Its index in its side's canonical order.
     pub index: u32,
+    /// Its position.
     pub position: [f64; 3],
 }
 
@@ -45,22 +47,35 @@ pub struct VertexMismatch {
 #[derive(Clone, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DiffReport {
+    /// Nothing differs.
     pub same: bool,
+    /// Vertex counts of A and B.
     pub vertices: [usize; 2],
+    /// Face counts of A and B.
     pub faces: [usize; 2],
+    /// Vertices of A and of B without a partner on the other side.
     pub unmatched_vertices: [usize; 2],
+    /// A's unmatched vertices (the first few).
     pub unmatched_vertices_a: Vec<VertexMismatch>,
+    /// B's unmatched vertices (the first few).
     pub unmatched_vertices_b: Vec<VertexMismatch>,
     /// Faces of A (canonical indices of A) that B lacks, flipped ones excluded.
     pub faces_only_in_a: Vec<Vec<u32>>,
+    /// How many faces of A B lacks (the list may be cut short).
     pub faces_only_in_a_count: usize,
+    /// Faces of B (canonical indices of B) that A lacks, flipped ones excluded.
     pub faces_only_in_b: Vec<Vec<u32>>,
+    /// How many faces of B A lacks.
     pub faces_only_in_b_count: usize,
     /// Faces of A that B holds with the opposite winding.
     pub flipped_faces: Vec<Vec<u32>>,
+    /// How many faces B holds with the opposite winding.
     pub flipped_faces_count: usize,
+    /// Properties only A has, by name.
     pub properties_only_in_a: Vec<String>,
+    /// Properties only B has, by name.
     pub properties_only_in_b: Vec<String>,
+    /// Properties both have whose values differ, one line each.
     pub property_differences: Vec<String>,
 }
 

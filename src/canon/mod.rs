@@ -41,8 +41,11 @@ pub const DEFAULT_PRECISION: u32 = 9;
 /// value as text (lists as space-separated values).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Column {
+    /// The property's name as the file declares it.
     pub name: String,
+    /// Its declared type (`float`, `list uchar int`, `obj rgb`, …).
     pub type_name: String,
+    /// One value per element, in element order.
     pub values: Vec<String>,
 }
 
@@ -50,9 +53,13 @@ pub struct Column {
 /// per-vertex and per-face properties besides positions and indices.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct MeshTable {
+    /// Vertex positions.
     pub positions: Vec<DVec3>,
+    /// Faces as vertex indices.
     pub faces: FaceList,
+    /// Per-vertex properties.
     pub vertex_columns: Vec<Column>,
+    /// Per-face properties.
     pub face_columns: Vec<Column>,
     /// One value per face corner, aligned with `faces.indices()`; rotates
     /// with its face.

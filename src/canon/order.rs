@@ -8,6 +8,7 @@ use crate::FaceList;
 /// A mesh table in canonical order, with the permutations that produced it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Canonical {
+    /// The table, vertices and faces reordered and faces rotated.
     pub table: MeshTable,
     /// `vertex_rank[old] = new`.
     pub vertex_rank: Vec<u32>,

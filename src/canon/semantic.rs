@@ -20,6 +20,7 @@ use crate::FaceList;
 /// ones they came from, and the colour resolution of each side.
 #[derive(Clone, Debug)]
 pub struct SemanticView {
+    /// The file's table with semantic columns (`normal`, `color`, `texcoord`) in place of the stored ones.
     pub table: MeshTable,
     /// Steps per unit of the colour channels (255 for uchar), `None` for floats.
     pub color_steps: Option<f64>,
@@ -29,6 +30,7 @@ pub struct SemanticView {
 }
 
 impl SemanticView {
+    /// The view of a read file.
     pub fn of(doc: &Document) -> SemanticView {
         let mut view = SemanticView {
             table: MeshTable::from_document(doc),

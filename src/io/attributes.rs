@@ -6,7 +6,7 @@
 //! `uchar` colour stays a byte and a `float` stays an f32). Every meaning
 //! is stored there under the first PLY names of its [`CROSSWALK`] row,
 //! whichever format the file was: the OFF reader lands its colours,
-//! normals and texture coordinates there ([`land`]), the OBJ bridge maps
+//! normals and texture coordinates there (`land`), the OBJ bridge maps
 //! `vn`/`vt`/`v … r g b` to and from the same rows, and [`Attributes::of`]
 //! reads any table back as semantic attributes for a writer of a format
 //! without properties of its own (OFF; STL is one more row of

@@ -4,7 +4,7 @@
 //! [`FaceList`](crate::FaceList) for the mesh layer, plus every other thing
 //! the file held (all PLY elements and properties with their declared types;
 //! OBJ texture coordinates, normals, per-corner indices, lines, groups,
-//! materials and comments). [`write`] puts it back, atomically. Converting
+//! materials and comments). [`write`](fn@write) puts it back, atomically. Converting
 //! between the formats maps normals, colours and texture coordinates and
 //! names whatever the target cannot carry in [`WriteReport::dropped`].
 //!
@@ -542,10 +542,10 @@ pub fn write(path: &Path, doc: &Document, format: Format) -> Result<WriteReport,
     write_with(path, doc, format, Compression::from_path(path))
 }
 
-/// [`write`] with the compression given rather than taken from the name.
+/// [`write`](fn@write) with the compression given rather than taken from the name.
 ///
 /// # Errors
-/// As [`write`].
+/// As [`write`](fn@write).
 pub fn write_with(
     path: &Path,
     doc: &Document,

@@ -17,17 +17,30 @@ use crate::huge;
 /// Why a face list cannot become a mesh.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum BuildError {
+    /// A corner names a vertex past the last one.
     #[error("face {face} corner {corner} refers to vertex {index}, but there are only {vertices} vertices")]
     IndexOutOfRange {
+        /// The face, by index in the list.
         face: usize,
+        /// The corner, by position in its face.
         corner: usize,
+        /// The vertex index it holds.
         index: u32,
+        /// How many vertices there are.
         vertices: usize,
     },
+    /// A face without corners.
     #[error("face {face} has no vertices")]
-    EmptyFace { face: usize },
+    EmptyFace {
+        /// Its index in the list.
+        face: usize,
+    },
+    /// More elements than `u32` handles can number.
     #[error("the mesh is too large: {what} exceeds the 2^32 - 1 limit of chimesh's u32 handles")]
-    TooLarge { what: &'static str },
+    TooLarge {
+        /// Which elements.
+        what: &'static str,
+    },
 }
 
 impl Mesh {

@@ -26,6 +26,7 @@ pub type FaceData<T> = ElementData<FaceId, T>;
 
 /// An element id as an array index.
 pub trait ElementIndex: Copy {
+    /// The element's index into per-element arrays.
     fn element_index(self) -> usize;
 }
 

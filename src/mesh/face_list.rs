@@ -16,6 +16,7 @@ impl Default for FaceList {
 }
 
 impl FaceList {
+    /// An empty list.
     pub fn new() -> Self {
         Self {
             offsets: vec![0],
@@ -23,6 +24,7 @@ impl FaceList {
         }
     }
 
+    /// An empty list with room for `faces` faces of `corners` corners in all.
     pub fn with_capacity(faces: usize, corners: usize) -> Self {
         let mut offsets = Vec::with_capacity(faces + 1);
         offsets.push(0);
@@ -50,6 +52,13 @@ impl FaceList {
     }
 
     /// Triangles, three indices each.
+    ///
+    /// ```
+    /// let faces = chimesh::FaceList::from_triangles(&[[0, 1, 2], [0, 2, 3]]);
+    /// assert_eq!((faces.len(), faces.n_corners()), (2, 6));
+    /// assert_eq!(faces.face(1), [0, 2, 3]);
+    /// assert_eq!(faces.offsets(), [0, 3, 6]);
+    /// ```
     pub fn from_triangles(triangles: &[[u32; 3]]) -> Self {
         let mut list = Self::with_capacity(triangles.len(), 3 * triangles.len());
         for t in triangles {
@@ -58,6 +67,7 @@ impl FaceList {
         list
     }
 
+    /// Appends one face (any number of corners, empty too).
     pub fn push(&mut self, face: &[u32]) {
         self.indices.extend_from_slice(face);
         self.offsets.push(self.indices.len() as u32);
@@ -68,6 +78,7 @@ impl FaceList {
         self.offsets.len() - 1
     }
 
+    /// Whether there are no faces.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
@@ -77,24 +88,32 @@ impl FaceList {
         self.indices.len()
     }
 
+    /// The vertex indices of face `i`.
+    ///
+    /// # Panics
+    /// When `i` is not below [`FaceList::len`].
     pub fn face(&self, i: usize) -> &[u32] {
         &self.indices[self.offsets[i] as usize..self.offsets[i + 1] as usize]
     }
 
+    /// The faces in order, each as its vertex indices.
     pub fn iter(&self) -> impl ExactSizeIterator<Item = &[u32]> + '_ {
         self.offsets
             .windows(2)
             .map(|w| &self.indices[w[0] as usize..w[1] as usize])
     }
 
+    /// Face `i`'s corners are `indices()[offsets()[i]..offsets()[i + 1]]`; one more offset than faces, starting at 0.
     pub fn offsets(&self) -> &[u32] {
         &self.offsets
     }
 
+    /// Every face's corners, face after face.
     pub fn indices(&self) -> &[u32] {
         &self.indices
     }
 
+    /// The corners, to renumber vertices in place (the offsets stay).
     pub fn indices_mut(&mut self) -> &mut [u32] {
         &mut self.indices
     }

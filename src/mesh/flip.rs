@@ -8,18 +8,26 @@ use super::{HalfEdgeId, Mesh, VertexId};
 /// Why an edge cannot be flipped.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum FlipError {
+    /// The edge has a free side.
     #[error("half-edge {0} does not have a face on both sides")]
     NotInterior(HalfEdgeId),
+    /// The edge is non-manifold or its twins are flipped.
     #[error("half-edge {0} is on a non-manifold or orientation-reversing edge")]
     NotOrdinary(HalfEdgeId),
+    /// The edge is a constraint (see [`MeshData::constraint`](super::MeshData::constraint)).
     #[error("half-edge {0} is on a constraint edge")]
     Constrained(HalfEdgeId),
+    /// A face beside it has more than three sides.
     #[error("a face beside half-edge {0} is not a triangle")]
     NotTriangles(HalfEdgeId),
+    /// The other diagonal is already an edge.
     #[error("flipping half-edge {h} would duplicate the edge {c}-{d}")]
     EdgeExists {
+        /// The half-edge asked to flip.
         h: HalfEdgeId,
+        /// One end of the other diagonal.
         c: VertexId,
+        /// The other end.
         d: VertexId,
     },
 }

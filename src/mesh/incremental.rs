@@ -21,14 +21,19 @@ type Corners<T> = SmallVec<[T; 6]>;
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum AddFaceError {
+    /// Fewer than three corners (how many).
     #[error("a face needs at least 3 vertices, got {0}")]
     TooFewVertices(usize),
+    /// A corner names a vertex the mesh does not have.
     #[error("vertex {0} is not in the mesh")]
     NoSuchVertex(VertexId),
+    /// A vertex occurs twice in the face.
     #[error("vertex {0} appears twice in the face")]
     RepeatedVertex(VertexId),
+    /// The vertex is surrounded by faces: no gap is left for the new one.
     #[error("vertex {0} is interior: no boundary gap is left for a new face")]
     ComplexVertex(VertexId),
+    /// The edge already has a face on the side the new face needs.
     #[error("edge {0}-{1} already has a face on the side the new face needs")]
     ComplexEdge(VertexId, VertexId),
     /// The side runs along a non-manifold edge, which is stored cut open:
@@ -42,10 +47,17 @@ pub enum AddFaceError {
     /// the re-linking assumes an oriented neighbourhood without loops.
     #[error("the faces round vertex {0} are glued orientation-reversingly or along a self-loop: add_face cannot re-link there")]
     TwistedVertex(VertexId),
+    /// The fans round the vertex cannot be reordered to make room.
     #[error("the faces around vertex {0} cannot be re-linked to fit the new face")]
     PatchRelinkFailed(VertexId),
+    /// The gap hint is not a boundary half-edge leaving the vertex.
     #[error("gap hint {hint} for vertex {vertex} is not a boundary half-edge leaving it")]
-    BadGap { vertex: VertexId, hint: HalfEdgeId },
+    BadGap {
+        /// The vertex the face needs a gap at.
+        vertex: VertexId,
+        /// The half-edge given as its gap.
+        hint: HalfEdgeId,
+    },
 }
 
 impl Mesh {

@@ -112,6 +112,27 @@ impl HalfEdgeRecord {
 
 /// A polygon mesh in half-edge form. See the [module docs](self) for the
 /// representation and its invariants.
+///
+/// Built in bulk from a face list ([`Mesh::from_faces`]) or face by face
+/// ([`Mesh::add_face`]); read through handles.
+///
+/// ```
+/// use chimesh::{glam::DVec3, FaceList, Mesh};
+///
+/// // A square of two triangles.
+/// let positions = vec![DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y];
+/// let faces = FaceList::from_triangles(&[[0, 1, 2], [0, 2, 3]]);
+/// let mesh = Mesh::from_faces(positions, &faces)?;
+/// assert!(mesh.validate().is_ok());
+/// assert_eq!((mesh.n_vertices(), mesh.n_edges(), mesh.n_faces()), (4, 5, 2));
+/// assert_eq!(mesh.euler_characteristic(), 1);
+/// // The diagonal is the one edge with two faces.
+/// let inner: Vec<_> = mesh.edges().filter(|&e| mesh.edge_face_count(e) == 2).collect();
+/// assert_eq!(inner.len(), 1);
+/// let (a, b) = mesh.edge_vertices(inner[0]);
+/// assert_eq!((a.index().min(b.index()), a.index().max(b.index())), (0, 2));
+/// # Ok::<(), chimesh::mesh::BuildError>(())
+/// ```
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {
     positions: Vec<DVec3>,
@@ -173,13 +194,16 @@ impl Mesh {
     pub fn data(&self) -> &MeshData {
         &self.data
     }
+    /// The per-element data, to change it.
     pub fn data_mut(&mut self) -> &mut MeshData {
         &mut self.data
     }
 
+    /// How many vertices, isolated ones included.
     pub fn n_vertices(&self) -> usize {
         self.positions.len()
     }
+    /// How many faces.
     pub fn n_faces(&self) -> usize {
         self.face_start.len()
     }
@@ -187,6 +211,7 @@ impl Mesh {
     pub fn n_edges(&self) -> usize {
         self.edge_rep.len()
     }
+    /// How many half-edges, free ones included (see the [module docs](self) for how sides pair up).
     pub fn n_halfedges(&self) -> usize {
         self.halfedges.len()
     }
@@ -196,15 +221,19 @@ impl Mesh {
         self.n_vertices() as i64 - self.n_edges() as i64 + self.n_faces() as i64
     }
 
+    /// The position of `v`.
     pub fn position(&self, v: VertexId) -> DVec3 {
         self.positions[v.index()]
     }
+    /// Moves `v` to `p`.
     pub fn set_position(&mut self, v: VertexId, p: DVec3) {
         self.positions[v.index()] = p;
     }
+    /// Every position, by vertex id.
     pub fn positions(&self) -> &[DVec3] {
         &self.positions
     }
+    /// Every position, to move vertices in place.
     pub fn positions_mut(&mut self) -> &mut [DVec3] {
         &mut self.positions
     }
@@ -214,6 +243,7 @@ impl Mesh {
         &self.halfedges[h.index()]
     }
 
+    /// The vertex `h` leaves.
     #[inline]
     pub fn origin(&self, h: HalfEdgeId) -> VertexId {
         VertexId(self.he(h).origin)
@@ -223,14 +253,17 @@ impl Mesh {
     pub fn dest(&self, h: HalfEdgeId) -> VertexId {
         self.origin(self.next(h))
     }
+    /// The next half-edge round `h`'s face (or boundary loop).
     #[inline]
     pub fn next(&self, h: HalfEdgeId) -> HalfEdgeId {
         HalfEdgeId(self.he(h).next)
     }
+    /// The previous half-edge round `h`'s face (or boundary loop).
     #[inline]
     pub fn prev(&self, h: HalfEdgeId) -> HalfEdgeId {
         HalfEdgeId(self.he(h).prev)
     }
+    /// The half-edge on the other side of `h`'s edge.
     #[inline]
     pub fn twin(&self, h: HalfEdgeId) -> HalfEdgeId {
         HalfEdgeId(self.he(h).twin)
@@ -240,6 +273,7 @@ impl Mesh {
     pub fn face(&self, h: HalfEdgeId) -> Option<FaceId> {
         FaceId::from_raw(self.he(h).face)
     }
+    /// The edge `h` is a side of.
     #[inline]
     pub fn edge(&self, h: HalfEdgeId) -> EdgeId {
         EdgeId(self.he(h).edge)
@@ -272,6 +306,7 @@ impl Mesh {
     pub fn vertex_halfedge(&self, v: VertexId) -> Option<HalfEdgeId> {
         HalfEdgeId::from_raw(self.vertex_out[v.index()])
     }
+    /// One half-edge of `e`.
     pub fn edge_halfedge(&self, e: EdgeId) -> HalfEdgeId {
         HalfEdgeId(self.edge_rep[e.index()])
     }
@@ -296,15 +331,19 @@ impl Mesh {
         self.non_manifold.keys().map(|&e| EdgeId(e))
     }
 
+    /// Every vertex id, in order.
     pub fn vertices(&self) -> impl ExactSizeIterator<Item = VertexId> + Clone {
         (0..self.n_vertices() as u32).map(VertexId)
     }
+    /// Every face id, in order.
     pub fn faces(&self) -> impl ExactSizeIterator<Item = FaceId> + Clone {
         (0..self.n_faces() as u32).map(FaceId)
     }
+    /// Every edge id, in order.
     pub fn edges(&self) -> impl ExactSizeIterator<Item = EdgeId> + Clone {
         (0..self.n_edges() as u32).map(EdgeId)
     }
+    /// Every half-edge id, in order.
     pub fn halfedges(&self) -> impl ExactSizeIterator<Item = HalfEdgeId> + Clone {
         (0..self.n_halfedges() as u32).map(HalfEdgeId)
     }

@@ -6,7 +6,9 @@ use super::{EdgeId, FaceId, Mesh, VertexId};
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DuplicateFace {
+    /// The later face.
     pub face: FaceId,
+    /// The earlier face with the same vertex set.
     pub same_as: FaceId,
 }
 

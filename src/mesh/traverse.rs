@@ -66,13 +66,16 @@ impl Iterator for Outgoing<'_> {
 /// One closed loop of free half-edges.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct BoundaryLoop {
+    /// The loop's free half-edges, each followed by its `next`.
     pub halfedges: Vec<HalfEdgeId>,
 }
 
 impl BoundaryLoop {
+    /// How many half-edges (and vertex visits) the loop has.
     pub fn len(&self) -> usize {
         self.halfedges.len()
     }
+    /// Whether the loop has no half-edges (never, for a loop the mesh returns).
     pub fn is_empty(&self) -> bool {
         self.halfedges.is_empty()
     }
@@ -80,6 +83,17 @@ impl BoundaryLoop {
 
 impl Mesh {
     /// The sides of `f`, starting at its first side.
+    ///
+    /// ```
+    /// use chimesh::{glam::DVec3, FaceId, Mesh};
+    ///
+    /// let mesh = Mesh::from_triangles(vec![DVec3::ZERO, DVec3::X, DVec3::Y], &[[0, 1, 2]])?;
+    /// let f = FaceId::new(0);
+    /// let origins: Vec<usize> = mesh.face_halfedges(f).map(|h| mesh.origin(h).index()).collect();
+    /// assert_eq!(origins, [0, 1, 2]);
+    /// assert!(mesh.face_halfedges(f).all(|h| mesh.face(h) == Some(f)));
+    /// # Ok::<(), chimesh::mesh::BuildError>(())
+    /// ```
     pub fn face_halfedges(&self, f: FaceId) -> FaceHalfEdges<'_> {
         self.loop_from(self.face_halfedge(f))
     }
@@ -98,12 +112,29 @@ impl Mesh {
         self.face_halfedges(f).map(|h| self.origin(h))
     }
 
+    /// How many sides (and corners) face `f` has.
     pub fn face_degree(&self, f: FaceId) -> usize {
         self.face_halfedges(f).count()
     }
 
     /// Half-edges leaving `v`, starting at its anchor (a boundary one when
     /// `v` is on the boundary). Empty for an isolated vertex.
+    ///
+    /// ```
+    /// use chimesh::{glam::DVec3, FaceList, Mesh, VertexId};
+    ///
+    /// // A fan of three triangles round vertex 0, open between 1 and 4.
+    /// let positions = vec![DVec3::ZERO, DVec3::X, DVec3::Y, -DVec3::X, -DVec3::Y];
+    /// let faces = FaceList::from_triangles(&[[0, 1, 2], [0, 2, 3], [0, 3, 4]]);
+    /// let mesh = Mesh::from_faces(positions, &faces)?;
+    /// let centre = VertexId::new(0);
+    /// // One half-edge per corner: three faces and the boundary gap.
+    /// let out: Vec<_> = mesh.outgoing(centre).collect();
+    /// assert_eq!(out.len(), 4);
+    /// assert!(out.iter().all(|&h| mesh.origin(h) == centre));
+    /// assert_eq!(out.iter().filter(|&&h| mesh.is_boundary(h)).count(), 1);
+    /// # Ok::<(), chimesh::mesh::BuildError>(())
+    /// ```
     pub fn outgoing(&self, v: VertexId) -> Outgoing<'_> {
         let start = self.vertex_halfedge(v).map(|h| (h, true));
         Outgoing {
@@ -147,6 +178,17 @@ impl Mesh {
     /// The boundary loops of the surface: loops of free half-edges that
     /// contain at least one true boundary half-edge (loops made only of cut
     /// sides of non-manifold edges are not boundary).
+    ///
+    /// ```
+    /// use chimesh::SurfaceKind;
+    ///
+    /// // A cylinder has two boundary circles, a torus none.
+    /// let cylinder = chimesh::glue(SurfaceKind::Cylinder, 0.25)?;
+    /// assert_eq!(cylinder.boundary_loops().len(), 2);
+    /// let torus = chimesh::glue(SurfaceKind::Torus, 0.25)?;
+    /// assert!(torus.boundary_loops().is_empty());
+    /// # Ok::<(), chimesh::Error>(())
+    /// ```
     pub fn boundary_loops(&self) -> Vec<BoundaryLoop> {
         let mut loops = self.free_loops();
         loops.retain(|l| l.halfedges.iter().any(|&h| self.is_boundary(h)));

@@ -8,7 +8,9 @@ use super::{Mesh, CUT, FLIPPED};
 /// One broken invariant (numbered as in the [module docs](super)).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct InvariantViolation {
+    /// The invariant's number.
     pub invariant: u8,
+    /// What was found, naming the elements.
     pub message: String,
 }
 
@@ -21,10 +23,12 @@ impl fmt::Display for InvariantViolation {
 /// What [`Mesh::validate`] found; empty when the structure is sound.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct ValidationReport {
+    /// Every violation found, in invariant order.
     pub violations: Vec<InvariantViolation>,
 }
 
 impl ValidationReport {
+    /// Whether no invariant is broken.
     pub fn is_ok(&self) -> bool {
         self.violations.is_empty()
     }

@@ -8,7 +8,9 @@ use std::fmt::Write as _;
 pub struct Rgb(pub u8, pub u8, pub u8);
 
 impl Rgb {
+    /// Black.
     pub const BLACK: Rgb = Rgb(0, 0, 0);
+    /// White.
     pub const WHITE: Rgb = Rgb(255, 255, 255);
 
     /// `#rrggbb`.
@@ -18,6 +20,7 @@ impl Rgb {
         s
     }
 
+    /// Appends `#rrggbb` to `out`.
     pub fn write_hex(self, out: &mut String) {
         let _ = write!(out, "#{:02x}{:02x}{:02x}", self.0, self.1, self.2);
     }
@@ -81,9 +84,11 @@ impl Scale {
         &self.stops
     }
 
+    /// The lowest stop's value.
     pub fn min(&self) -> f64 {
         self.stops[0].0
     }
+    /// The highest stop's value.
     pub fn max(&self) -> f64 {
         self.stops[self.stops.len() - 1].0
     }

@@ -62,24 +62,46 @@ pub struct FrameInfo {
 /// Why frame data does not fit its mesh, or a schedule cannot be made.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum FrameError {
+    /// Not one step kind per face.
     #[error("the frame has {cases} face cases but the mesh has {faces} faces")]
-    CaseCountMismatch { cases: usize, faces: usize },
+    CaseCountMismatch {
+        /// Step kinds given.
+        cases: usize,
+        /// Faces in the mesh.
+        faces: usize,
+    },
+    /// A vertex id past the mesh's vertices.
     #[error("the frame's {what} refers to vertex {vertex}, but the mesh has {vertices} vertices")]
     VertexOutOfRange {
+        /// Which frame data held it.
         what: &'static str,
+        /// The vertex id.
         vertex: usize,
+        /// How many vertices the mesh has.
         vertices: usize,
     },
+    /// The frame's first new face is past the mesh's faces.
     #[error("first new face {first} is past the mesh's {faces} faces")]
-    FirstNewFaceOutOfRange { first: usize, faces: usize },
+    FirstNewFaceOutOfRange {
+        /// The first new face.
+        first: usize,
+        /// Faces in the mesh.
+        faces: usize,
+    },
+    /// The step log's face counts do not add up to the mesh's.
     #[error("step {step} leaves {faces} faces, but there were {before} before it and the mesh has {mesh_faces}")]
     BadStepLog {
+        /// The step, from 0.
         step: usize,
+        /// Faces the log says the step leaves.
         faces: usize,
+        /// Faces before it.
         before: usize,
+        /// Faces the mesh has.
         mesh_faces: usize,
     },
-    #[error("a frame every 0 steps: --every must be at least 1")]
+    /// A schedule with 0 steps between frames.
+    #[error("a frame every 0 steps: frames must be at least 1 step apart")]
     ZeroInterval,
 }
 
@@ -258,6 +280,7 @@ impl FrameSchedule {
         Ok(FrameSchedule { every })
     }
 
+    /// Steps between frames.
     pub fn every(&self) -> usize {
         self.every
     }
@@ -273,6 +296,7 @@ impl FrameSchedule {
         !self.captures_after(total)
     }
 
+    /// Frames a run of `total` steps gets: the first, one every [`FrameSchedule::every`] steps, and the final one.
     pub fn frame_count(&self, total: usize) -> usize {
         total.div_ceil(self.every) + 1
     }
@@ -313,7 +337,9 @@ pub struct FrameRecorder {
 /// A rendered frame: its file name (see [`frame_file_name`]) and SVG.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Frame {
+    /// Its file name.
     pub file_name: String,
+    /// Its SVG text.
     pub svg: String,
 }
 
@@ -342,6 +368,7 @@ impl FrameRecorder {
             .extend(std::iter::repeat_n(case, faces_added));
     }
 
+    /// Steps recorded so far.
     pub fn steps(&self) -> usize {
         self.steps
     }
@@ -482,6 +509,7 @@ impl FrameReplay<'_> {
         self.frame_steps.len()
     }
 
+    /// Whether the replay yields no frame.
     pub fn is_empty(&self) -> bool {
         self.frame_steps.is_empty()
     }

@@ -34,21 +34,27 @@ fn numbered_anticlockwise(side: Side) -> bool {
 /// Which pair of glued sides an arrow belongs to: one arrowhead or two.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ArrowGroup {
+    /// One arrowhead: the first glued pair.
     Single,
+    /// Two arrowheads: the second glued pair.
     Double,
 }
 
 /// The way an arrow points relative to the side's anticlockwise direction.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SideDirection {
+    /// Anticlockwise, as the square's boundary runs.
     Along,
+    /// Clockwise.
     Against,
 }
 
 /// The arrow drawn on a glued side.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SideArrow {
+    /// Which glued pair the side belongs to.
     pub group: ArrowGroup,
+    /// Which way the arrow points.
     pub direction: SideDirection,
 }
 
@@ -72,7 +78,13 @@ pub enum GluingError {
     #[error(
         "the diagram has {classes} vertex classes entries but the mesh has {vertices} vertices"
     )]
-    ClassCountMismatch { classes: usize, vertices: usize },
+    /// Not one class per vertex.
+    ClassCountMismatch {
+        /// Class entries given.
+        classes: usize,
+        /// Vertices in the mesh.
+        vertices: usize,
+    },
 }
 
 /// The arrows of side maps: the first map's sides get one arrowhead, the
@@ -188,13 +200,16 @@ pub struct PolygonDiagram {
     pub sides: Vec<Option<PolygonSide>>,
     /// As [`GluingDiagram::vertex_classes`].
     pub vertex_classes: Option<Vec<u32>>,
+    /// A title for the legend, e.g. the word.
     pub title: Option<String>,
+    /// Lines of explanation for the legend.
     pub notes: Vec<String>,
 }
 
 /// A glued side of a [`PolygonDiagram`].
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct PolygonSide {
+    /// The letter's name (`a`, `b2`).
     pub letter: String,
     /// The side is walked clockwise (the letter's inverse).
     pub inverse: bool,
@@ -204,10 +219,17 @@ pub struct PolygonSide {
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum PolygonDiagramError {
+    /// The vertex classes do not fit the mesh.
     #[error(transparent)]
     Gluing(#[from] GluingError),
+    /// Not as many sides as corners, or fewer than three.
     #[error("the diagram has {sides} sides but {corners} corners (need equal counts, at least 3)")]
-    SideCountMismatch { sides: usize, corners: usize },
+    SideCountMismatch {
+        /// Sides given.
+        sides: usize,
+        /// Corners given.
+        corners: usize,
+    },
 }
 
 /// The polygon diagram over its mesh (the polygon meshed, z ignored). One

@@ -50,12 +50,14 @@ pub fn min_corner_angle(pts: &[DVec3]) -> Option<f64> {
 #[derive(Clone, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Histogram {
+    /// Faces per 5° bin of minimum angle, from 0–5°.
     pub counts: Vec<u64>,
     /// Faces whose angle is undefined (zero-length side, non-finite coordinate).
     pub degenerate: u64,
 }
 
 impl Histogram {
+    /// A histogram with every bin at 0.
     pub fn empty() -> Self {
         Histogram {
             counts: vec![0; N_BINS],
@@ -80,6 +82,7 @@ impl Histogram {
         self.counts[bin.min(N_BINS - 1)] += 1;
     }
 
+    /// Counts one face by its smallest angle in degrees; `None` counts as degenerate.
     pub fn add(&mut self, angle: Option<f64>) {
         match angle {
             Some(a) => self.counts[Self::bin_of(a)] += 1,

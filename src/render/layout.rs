@@ -16,7 +16,9 @@ pub const MARGIN: f64 = 30.0;
 /// An axis-aligned box in the plane (the x, y of the positions).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Bounds {
+    /// The lower-left corner.
     pub min: DVec2,
+    /// The upper-right corner.
     pub max: DVec2,
 }
 
@@ -46,6 +48,7 @@ impl Bounds {
         })
     }
 
+    /// Width and height.
     pub fn size(&self) -> DVec2 {
         self.max - self.min
     }

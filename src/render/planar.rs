@@ -20,7 +20,9 @@ pub const LABEL_FACE_LIMIT: usize = 2000;
 /// Space between the mesh and the legend, room for labels on the right side.
 const LEGEND_GAP: f64 = 2.0 * MARGIN;
 
+/// The colour of interior edges.
 pub const EDGE_COLOUR: Rgb = Rgb(0x30, 0x30, 0x30);
+/// The colour of boundary edges.
 pub const BOUNDARY_COLOUR: Rgb = Rgb(0x10, 0x10, 0x10);
 
 /// What to draw besides the faces.

@@ -13,7 +13,7 @@ use super::colour::Rgb;
 /// wide, so this is far below a pixel.
 const DECIMALS: usize = 3;
 
-/// Appends `x` with at most [`DECIMALS`] decimals, no trailing zeros, and no
+/// Appends `x` with at most 3 decimals, no trailing zeros, and no
 /// `-0`. A non-finite value is written as `0` so the document stays valid;
 /// the callers warn about such input in the picture itself.
 pub fn num(out: &mut String, x: f64) {
@@ -75,8 +75,11 @@ pub fn escape(out: &mut String, text: &str) {
 /// An attribute value.
 #[derive(Clone, Copy, Debug)]
 pub enum Val<'a> {
+    /// A number, written shortest.
     Num(f64),
+    /// Text, escaped.
     Str(&'a str),
+    /// A colour, as `#rrggbb`.
     Colour(Rgb),
 }
 
@@ -99,8 +102,11 @@ impl From<Rgb> for Val<'_> {
 /// Horizontal text anchor.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Anchor {
+    /// The text starts at the point.
     Start,
+    /// The text is centred on the point.
     Middle,
+    /// The text ends at the point.
     End,
 }
 
@@ -176,6 +182,7 @@ impl Svg {
         self.open_groups += 1;
     }
 
+    /// Closes the innermost open `<g>` (nothing when none is open).
     pub fn close_group(&mut self) {
         if self.open_groups > 0 {
             self.open_groups -= 1;
@@ -254,6 +261,7 @@ impl Svg {
         self.shape_end(fixed, attrs);
     }
 
+    /// A line from `a` to `b`.
     pub fn line(&mut self, a: [f64; 2], b: [f64; 2], attrs: &[(&str, Val<'_>)]) {
         let geometry = [
             ("x1", a[0].into()),
@@ -264,11 +272,13 @@ impl Svg {
         self.shape("line", &geometry, attrs);
     }
 
+    /// A circle of centre `c` and radius `r`.
     pub fn circle(&mut self, c: [f64; 2], r: f64, attrs: &[(&str, Val<'_>)]) {
         let geometry = [("cx", c[0].into()), ("cy", c[1].into()), ("r", r.into())];
         self.shape("circle", &geometry, attrs);
     }
 
+    /// A rectangle from `corner` (top left) of `size` (width, height).
     pub fn rect(&mut self, corner: [f64; 2], size: [f64; 2], attrs: &[(&str, Val<'_>)]) {
         let geometry = [
             ("x", corner[0].into()),

@@ -14,14 +14,17 @@ use crate::{FaceId, Mesh};
 /// How points are projected.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Projection {
+    /// Perspective from the camera's distance.
     #[default]
     Perspective,
+    /// Parallel projection.
     Orthographic,
 }
 
 /// Camera and drawing options.
 #[derive(Clone, Debug)]
 pub struct ViewStyle {
+    /// Perspective or parallel.
     pub projection: Projection,
     /// Draw every face's edges.
     pub wireframe: bool,

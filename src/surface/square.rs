@@ -1,7 +1,7 @@
 //! The meshed unit square the surfaces are glued from, the contract a
 //! square mesher must meet, and the structured mesher used as a fallback.
 //!
-//! The contract: a triangulation of [0,1]², every triangle counter-clockwise,
+//! The contract: a triangulation of \[0,1\]², every triangle counter-clockwise,
 //! whose boundary nodes on each side are exactly the `n + 1` points `k/n`.
 //! [`BoundaryNodes::locate`] checks the last part and reads every boundary
 //! node's lattice index, so gluing is exact index arithmetic, never a

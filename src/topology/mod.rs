@@ -6,7 +6,7 @@
 //! the faces with their boundary cycles as stored.
 //!
 //! Two ways to the homology, with the same answers (tests check it):
-//! - **closed forms** ([`closed_form`]) when every component is a surface or
+//! - **closed forms** (`closed_form`) when every component is a surface or
 //!   a point: χ, boundary loops and orientability per component classify it,
 //!   and the classification gives H₀, H₁, H₂ in O(1). Linear time overall.
 //! - **exact** ([`homology::exact`]) for everything else (non-manifold edges

@@ -2,11 +2,11 @@
 //! H₁(·; Z/2) as edge cycles, generators of H₁(·; Z) with their orders, and
 //! a fundamental class per closed surface component.
 //!
-//! Manifold meshes go through tree–cotree ([`tree_cotree`], O(n α(n))); on
+//! Manifold meshes go through tree–cotree (`tree_cotree`, O(n α(n))); on
 //! an orientable surface the same cycles, oriented, are a basis over Z too.
 //! Non-orientable surfaces get their integer generators, and every other
 //! complex both, from the exact path's elimination with its row operations
-//! recorded ([`crate::topology::homology::basis`]). Like the rest of the
+//! recorded (`topology::homology::basis`). Like the rest of the
 //! report this never reads positions; [`shortest`] takes edge lengths.
 
 mod forest;
