@@ -16,6 +16,18 @@ fn coord(p: DVec2) -> Coord<f64> {
 /// Exact sign of the area of `a, b, c`: positive when anticlockwise (c left
 /// of a→b), negative when clockwise, zero exactly when collinear. The
 /// magnitude is twice the area (approximately).
+///
+/// ```
+/// use chimesh::{geom::orient2d, glam::DVec2};
+///
+/// let (a, b) = (DVec2::ZERO, DVec2::new(1.0, 1.0));
+/// assert!(orient2d(a, b, DVec2::new(0.0, 1.0)) > 0.0);
+/// assert!(orient2d(a, b, DVec2::new(1.0, 0.0)) < 0.0);
+/// // Exactly zero on the line; a point off it by one ulp is seen as off it.
+/// assert_eq!(orient2d(a, b, DVec2::new(0.5, 0.5)), 0.0);
+/// let next = f64::from_bits(0.5_f64.to_bits() + 1);
+/// assert!(orient2d(a, b, DVec2::new(0.5, next)) > 0.0);
+/// ```
 #[inline]
 pub fn orient2d(a: DVec2, b: DVec2, c: DVec2) -> f64 {
     robust::orient2d(coord(a), coord(b), coord(c))
@@ -49,6 +61,16 @@ fn on_collinear_segment(a: DVec2, b: DVec2, c: DVec2) -> bool {
 
 /// True when the closed segments `p0p1` and `q0q1` share at least one point
 /// (exact).
+///
+/// ```
+/// use chimesh::{geom::segments_intersect, glam::DVec2};
+///
+/// let p = |x, y| DVec2::new(x, y);
+/// assert!(segments_intersect(p(0.0, 0.0), p(2.0, 2.0), p(0.0, 2.0), p(2.0, 0.0)));
+/// // Touching at an end point counts; parallel and apart does not.
+/// assert!(segments_intersect(p(0.0, 0.0), p(1.0, 0.0), p(1.0, 0.0), p(1.0, 1.0)));
+/// assert!(!segments_intersect(p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0), p(1.0, 1.0)));
+/// ```
 pub fn segments_intersect(p0: DVec2, p1: DVec2, q0: DVec2, q1: DVec2) -> bool {
     // Disjoint boxes, or both ends of one segment strictly on one side of
     // the other's line, settle it early (both tests are exact).

@@ -70,6 +70,11 @@ pub fn available() -> Option<Available> {
 }
 
 /// A byte count for messages: "512 B", "3.8 KiB", "42.5 GiB", "2.1e6 TiB".
+///
+/// ```
+/// assert_eq!(chimesh::memory::human(512.0), "512 B");
+/// assert_eq!(chimesh::memory::human(3.0 * 1024.0 * 1024.0), "3.0 MiB");
+/// ```
 pub fn human(bytes: f64) -> String {
     const UNITS: [&str; 5] = ["B", "KiB", "MiB", "GiB", "TiB"];
     let mut v = bytes;

@@ -90,6 +90,25 @@ pub fn diff_documents(a: &Document, b: &Document, options: &DiffOptions) -> Diff
 }
 
 /// Compares `a` and `b`; see [`DiffReport`].
+///
+/// ```
+/// use chimesh::canon::{diff, DiffOptions, MeshTable};
+/// use chimesh::{glam::DVec3, FaceList};
+///
+/// let positions = vec![DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::ONE];
+/// let table = |t: &[[u32; 3]]| MeshTable {
+///     positions: positions.clone(),
+///     faces: FaceList::from_triangles(t),
+///     ..MeshTable::default()
+/// };
+/// // Same faces in another order and rotation: the same mesh.
+/// let a = table(&[[0, 1, 2], [1, 3, 2]]);
+/// assert!(diff(&a, &table(&[[2, 1, 3], [0, 1, 2]]), &DiffOptions::default()).same);
+/// // One face wound the other way.
+/// let report = diff(&a, &table(&[[0, 2, 1], [1, 3, 2]]), &DiffOptions::default());
+/// assert!(!report.same);
+/// assert_eq!(report.flipped_faces_count, 1);
+/// ```
 pub fn diff(a: &MeshTable, b: &MeshTable, options: &DiffOptions) -> DiffReport {
     let ca = canonicalize(a, options.precision).table;
     let cb = canonicalize(b, options.precision).table;
