@@ -531,7 +531,7 @@ mod properties {
             let h = min_angle_histogram(&mesh);
             prop_assert_eq!(h.total() as usize, mesh.n_faces());
             for f in mesh.faces() {
-                let a = chimesh::render::histogram::face_min_angle(&mesh, f).unwrap();
+                let a = chimesh::mesh::quality::face_min_angle(&mesh, f).unwrap();
                 let bin = chimesh::render::Histogram::bin_of(a);
                 prop_assert!(a >= 5.0 * bin as f64 - 1e-6 && a <= 5.0 * (bin + 1) as f64 + 1e-6);
             }

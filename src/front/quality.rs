@@ -3,8 +3,8 @@
 use glam::DVec2;
 
 use crate::geom::{self, AngleTerms};
+use crate::mesh::quality::Histogram;
 use crate::mesh::{FaceId, HalfEdgeId, Mesh};
-use crate::render::Histogram;
 
 /// Shape and size statistics; angles in degrees.
 #[derive(Clone, Debug, PartialEq)]
@@ -27,7 +27,7 @@ pub struct QualityReport {
     /// Sum of the triangle areas.
     pub area: f64,
     /// Triangles by smallest angle in 5° bins (the same bins as
-    /// [`crate::render::min_angle_histogram`], measured in the plane).
+    /// [`crate::mesh::quality::min_angle_histogram`], measured in the plane).
     #[cfg_attr(feature = "serde", serde(skip))]
     pub min_angle_histogram: Histogram,
 }

@@ -65,6 +65,7 @@ mod ids;
 mod incremental;
 mod link;
 mod problems;
+pub mod quality;
 mod split;
 mod traverse;
 mod validate;

@@ -2,8 +2,8 @@
 //! min-angle histogram drawn as bars.
 
 use super::colour::{Rgb, Scale};
-use super::histogram::{Histogram, BIN_DEGREES};
 use super::svg::{Anchor, Svg, Val};
+use crate::mesh::quality::{Histogram, BIN_DEGREES};
 
 /// Width of the legend column in canvas units.
 pub const WIDTH: f64 = 300.0;

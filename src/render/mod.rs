@@ -9,13 +9,13 @@ pub mod colour;
 pub mod cycles;
 pub mod front_frames;
 pub mod gluing;
-pub mod histogram;
 mod layout;
 mod legend;
 pub mod planar;
 pub mod svg;
 pub mod view3d;
 
+pub use crate::mesh::quality::{min_angle_histogram, Histogram};
 pub use cycles::{cycle_colour, cycles_svg};
 pub use front_frames::{
     frame_file_name, frame_steps, frames_index_html, front_frame, front_from_free_loops,
@@ -25,7 +25,6 @@ pub use gluing::{
     gluing_svg, polygon_gluing_svg, ArrowGroup, GluingDiagram, GluingError, PolygonDiagram,
     PolygonDiagramError, PolygonSide, SideArrow, SideDirection,
 };
-pub use histogram::{min_angle_histogram, Histogram};
 pub use layout::Bounds;
 pub use planar::{planar_svg, PlanarStyle};
 pub use view3d::{view3d_svg, Projection, ViewStyle};

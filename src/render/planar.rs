@@ -3,10 +3,10 @@
 //! legend with the colour scale and the min-angle histogram.
 
 use super::colour::{Rgb, Scale};
-use super::histogram::{face_min_angle, Histogram};
 use super::layout::{self, Bounds, Strokes, Viewport, MARGIN};
 use super::legend::{self, Column};
 use super::svg::Svg;
+use crate::mesh::quality::{face_min_angle, Histogram};
 use crate::Mesh;
 
 /// Extra drawing over a picture: the SVG, the map from a mesh position to

@@ -1,5 +1,6 @@
 //! Face quality: the minimum interior angle of each face, and its
-//! histogram in 5° bins, as data and as plain text.
+//! histogram in 5° bins, as data and as plain text. It lives here, below
+//! both, because the mesher's quality report and the SVG legend both use it.
 
 use std::fmt::Write as _;
 
