@@ -5,7 +5,6 @@ use std::cmp::Ordering;
 use std::collections::BTreeMap;
 
 use glam::DVec3;
-use serde::Serialize;
 
 use super::nearest::NearestFree;
 use super::order::{min_rotation, rotated};
@@ -35,31 +34,48 @@ impl Default for DiffOptions {
 }
 
 /// A vertex of one side with no partner on the other (canonical index).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct VertexMismatch {
+    /// Its index in its side's canonical order.
     pub index: u32,
+    /// Its position.
     pub position: [f64; 3],
 }
 
 /// Everything [`diff`] found; `same` is true when nothing differs.
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DiffReport {
+    /// Nothing differs.
     pub same: bool,
+    /// Vertex counts of A and B.
     pub vertices: [usize; 2],
+    /// Face counts of A and B.
     pub faces: [usize; 2],
+    /// Vertices of A and of B without a partner on the other side.
     pub unmatched_vertices: [usize; 2],
+    /// A's unmatched vertices (the first few).
     pub unmatched_vertices_a: Vec<VertexMismatch>,
+    /// B's unmatched vertices (the first few).
     pub unmatched_vertices_b: Vec<VertexMismatch>,
     /// Faces of A (canonical indices of A) that B lacks, flipped ones excluded.
     pub faces_only_in_a: Vec<Vec<u32>>,
+    /// How many faces of A B lacks (the list may be cut short).
     pub faces_only_in_a_count: usize,
+    /// Faces of B (canonical indices of B) that A lacks, flipped ones excluded.
     pub faces_only_in_b: Vec<Vec<u32>>,
+    /// How many faces of B A lacks.
     pub faces_only_in_b_count: usize,
     /// Faces of A that B holds with the opposite winding.
     pub flipped_faces: Vec<Vec<u32>>,
+    /// How many faces B holds with the opposite winding.
     pub flipped_faces_count: usize,
+    /// Properties only A has, by name.
     pub properties_only_in_a: Vec<String>,
+    /// Properties only B has, by name.
     pub properties_only_in_b: Vec<String>,
+    /// Properties both have whose values differ, one line each.
     pub property_differences: Vec<String>,
 }
 
@@ -74,6 +90,25 @@ pub fn diff_documents(a: &Document, b: &Document, options: &DiffOptions) -> Diff
 }
 
 /// Compares `a` and `b`; see [`DiffReport`].
+///
+/// ```
+/// use chimesh::canon::{diff, DiffOptions, MeshTable};
+/// use chimesh::{glam::DVec3, FaceList};
+///
+/// let positions = vec![DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::ONE];
+/// let table = |t: &[[u32; 3]]| MeshTable {
+///     positions: positions.clone(),
+///     faces: FaceList::from_triangles(t),
+///     ..MeshTable::default()
+/// };
+/// // Same faces in another order and rotation: the same mesh.
+/// let a = table(&[[0, 1, 2], [1, 3, 2]]);
+/// assert!(diff(&a, &table(&[[2, 1, 3], [0, 1, 2]]), &DiffOptions::default()).same);
+/// // One face wound the other way.
+/// let report = diff(&a, &table(&[[0, 2, 1], [1, 3, 2]]), &DiffOptions::default());
+/// assert!(!report.same);
+/// assert_eq!(report.flipped_faces_count, 1);
+/// ```
 pub fn diff(a: &MeshTable, b: &MeshTable, options: &DiffOptions) -> DiffReport {
     let ca = canonicalize(a, options.precision).table;
     let cb = canonicalize(b, options.precision).table;

@@ -3,10 +3,10 @@
 //! legend with the colour scale and the min-angle histogram.
 
 use super::colour::{Rgb, Scale};
-use super::histogram::{face_min_angle, Histogram};
 use super::layout::{self, Bounds, Strokes, Viewport, MARGIN};
 use super::legend::{self, Column};
 use super::svg::Svg;
+use crate::mesh::quality::{face_min_angle, Histogram};
 use crate::Mesh;
 
 /// Extra drawing over a picture: the SVG, the map from a mesh position to
@@ -20,7 +20,9 @@ pub const LABEL_FACE_LIMIT: usize = 2000;
 /// Space between the mesh and the legend, room for labels on the right side.
 const LEGEND_GAP: f64 = 2.0 * MARGIN;
 
+/// The colour of interior edges.
 pub const EDGE_COLOUR: Rgb = Rgb(0x30, 0x30, 0x30);
+/// The colour of boundary edges.
 pub const BOUNDARY_COLOUR: Rgb = Rgb(0x10, 0x10, 0x10);
 
 /// What to draw besides the faces.

@@ -2,11 +2,11 @@
 //! H₁(·; Z/2) as edge cycles, generators of H₁(·; Z) with their orders, and
 //! a basis of H₂ over Z/2 and Z as face cycles.
 //!
-//! Manifold meshes go through tree–cotree ([`tree_cotree`], O(n α(n))); on
+//! Manifold meshes go through tree–cotree (`tree_cotree`, O(n α(n))); on
 //! an orientable surface the same cycles, oriented, are a basis over Z too.
 //! Non-orientable surfaces get their integer generators, and every other
 //! complex both, from the exact path's elimination with its row operations
-//! recorded ([`crate::topology::homology::basis`]). Like the rest of the
+//! recorded (`topology::homology::basis`). Like the rest of the
 //! report this never reads positions; [`shortest`] takes edge lengths.
 
 mod forest;
@@ -23,8 +23,9 @@ use super::HomologyOverflow;
 use forest::{ChainBuilder, RootedForest};
 
 /// How the generators were found.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 #[non_exhaustive]
 pub enum GeneratorMethod {
     /// Tree–cotree over Z/2 (and Z on orientable surfaces).
@@ -248,7 +249,8 @@ fn fundamental_classes(
 }
 
 /// The JSON form of issue 18: vertex ids of the file.
-#[derive(Clone, Debug, serde::Serialize)]
+#[derive(Clone, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct GeneratorsJson {
     pub method: GeneratorMethod,
     /// Each cycle as its edges `[u, v]`, u < v.
@@ -257,7 +259,8 @@ pub struct GeneratorsJson {
     pub h2: H2Json,
 }
 
-#[derive(Clone, Debug, serde::Serialize)]
+#[derive(Clone, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct IntegerJson {
     pub order: u128,
     /// `[u, v, c]`: coefficient c on the edge oriented u → v.
@@ -265,13 +268,15 @@ pub struct IntegerJson {
 }
 
 /// H₂'s basis: over Z/2 each class its faces, over Z its `[face, c]`.
-#[derive(Clone, Debug, serde::Serialize)]
+#[derive(Clone, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct H2Json {
     pub z2: Vec<FaceCycleJson<u32>>,
     pub z: Vec<FaceCycleJson<(u32, i64)>>,
 }
 
-#[derive(Clone, Debug, serde::Serialize)]
+#[derive(Clone, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct FaceCycleJson<T> {
     pub component: usize,
     pub faces: Vec<T>,
