@@ -87,6 +87,16 @@ fn triangle_files_describe_the_mesh() {
         n_seg.is_multiple_of(7) && n_seg >= 7 * 12,
         "{n_seg} segments"
     );
+    // Then the hole list (none) and the regional attribute list, as read.
+    assert_eq!(
+        poly[2 + n_seg..],
+        [
+            vec!["0"],
+            vec!["2"],
+            vec!["0", "0.5", "0.5", "1", "0.005"],
+            vec!["1", "1.5", "0.5", "2", "-1"]
+        ]
+    );
     let edges = rows(&out("edge"));
     let edge_set: std::collections::BTreeSet<(String, String)> = edges[1..]
         .iter()
@@ -210,10 +220,53 @@ fn ply_output_carries_markers_regions_and_segments() {
     assert_eq!(column("vertex", "marker"), field(&node[1..], 3));
     let tris = rows(&path("ele"));
     assert_eq!(column("face", "region"), field(&tris[1..], 4));
-    // The .poly: a vertex header, a segment header, the segments, a hole count.
+    // The .poly: a vertex header, a segment header, the segments, then the
+    // holes and regions.
     let segs = rows(&path("poly"));
-    let segs = &segs[2..segs.len() - 1];
+    let n_seg: usize = segs[1][0].parse().unwrap();
+    let segs = &segs[2..2 + n_seg];
     assert_eq!(column("edge", "marker"), field(segs, 3));
     assert_eq!(column("edge", "vertex1"), field(segs, 1));
     assert_eq!(column("edge", "vertex2"), field(segs, 2));
+}
+
+/// The `.poly` output keeps the input's hole points, numbered from its base,
+/// and has no regional list when the input had none (as Triangle writes it).
+#[test]
+fn the_poly_output_lists_the_holes() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("m.poly");
+    let o = out.display().to_string();
+    chimesh_ok(&["mesh", &fx("square_hole.poly"), "--h", "0.5", "-o", &o]);
+    let poly = rows(&out);
+    let n_seg: usize = poly[1][0].parse().unwrap();
+    assert_eq!(poly[2 + n_seg..], [vec!["1"], vec!["1", "2", "2"]]);
+}
+
+/// `--min-angle` is reported in `--json` and refused above the maximum.
+#[test]
+fn min_angle_is_reported_and_bounded() {
+    let out = chimesh_ok(&[
+        "mesh",
+        &fx("slit.poly"),
+        "--h",
+        "0.2",
+        "--min-angle",
+        "25",
+        "--json",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(v["min_angle_target"], 25.0);
+    assert!(
+        v["quality"]["min_angle"].as_f64().unwrap() >= 25.0,
+        "{text}"
+    );
+    let out = chimesh(&["mesh", "square", "--min-angle", "35"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = stderr(&out);
+    assert!(
+        err.contains("at most 34") && err.contains("got 35"),
+        "{err}"
+    );
 }

@@ -17,20 +17,32 @@ import numpy as np
 import triangle
 
 H = 0.05
-# (fixture, Triangle switches beyond pq30, chimesh flags)
+# (fixture, Triangle switches beyond pq<DEG>, chimesh flags, DEG, the smallest
+# angle chimesh must reach: DEG, or the input's smallest corner where that is
+# smaller; None: reported only, as for the airfoil gap, whose sizes are
+# issue #17's graded sizing)
 CASES = [
-    ("slit.poly", "", []),
-    ("tjunction.poly", "", []),
-    ("star8.poly", "", []),
-    ("island.poly", "", []),
-    ("two_parts.poly", "", []),
-    ("regions.poly", "A", []),
-    ("companion.poly", "", []),
-    ("duplicates.poly", "", []),
-    ("crossing.poly", "", []),
-    ("points.node", "c", ["--convex-hull"]),
-    ("open.poly", "c", ["--convex-hull"]),
-    ("square_hole.poly", "", []),
+    ("slit.poly", "", [], 30, 30),
+    ("tjunction.poly", "", [], 30, 30),
+    ("star8.poly", "", [], 30, 30),
+    ("island.poly", "", [], 30, 30),
+    ("two_parts.poly", "", [], 30, 30),
+    ("regions.poly", "A", [], 30, 30),
+    ("companion.poly", "", [], 30, 30),
+    ("duplicates.poly", "", [], 30, 30),
+    ("crossing.poly", "", [], 30, 30),
+    ("points.node", "c", ["--convex-hull"], 30, 30),
+    ("open.poly", "c", ["--convex-hull"], 30, 30),
+    ("square_hole.poly", "", [], 30, 30),
+    ("square_hole.poly", "", ["--min-angle", "20"], 20, 20),
+    ("square_hole.poly", "", ["--min-angle", "25"], 25, 25),
+    ("square_hole.poly", "", ["--min-angle", "33"], 33, 33),
+    ("wedge4.poly", "", [], 30, 4),
+    ("wedge10.poly", "", [], 30, 10),
+    ("wedge20.poly", "", [], 30, 20),
+    ("star_small.poly", "", [], 30, 8),
+    ("slit_angle.poly", "", [], 30, 10),
+    ("airfoil_gap.poly", "", [], 30, None),
 ]
 
 
@@ -106,9 +118,9 @@ def covered(a, b, pts, seg):
 def main():
     chimesh, fixtures = sys.argv[1], sys.argv[2]
     failures = 0
-    print(f"h = {H}; Triangle: pq30 + max area √3/4·h² (+ regional areas, -A, -c as the fixture needs)")
-    print(f"{'fixture':18} {'tris chimesh':>12} {'Triangle':>9} {'min° ch':>8} {'min° Tr':>8} {'ms ch':>7} {'ms Tr':>6}  checks")
-    for name, extra, flags in CASES:
+    print(f"h = {H}; Triangle: pq<DEG> + max area √3/4·h² (+ regional areas, -A, -c as the fixture needs)")
+    print(f"{'fixture':18} {'DEG':>3} {'tris chimesh':>12} {'Triangle':>9} {'min° ch':>8} {'min° Tr':>8} {'ms ch':>7} {'ms Tr':>6}  checks")
+    for name, extra, flags, deg, expect in CASES:
         path = os.path.join(fixtures, name)
         stem_in = os.path.splitext(name)[0]
         with tempfile.TemporaryDirectory() as tmp:
@@ -118,7 +130,7 @@ def main():
                                capture_output=True, text=True)
             t_ch = 1e3 * (time.perf_counter() - t0)
             if r.returncode != 0:
-                print(f"{name:18} chimesh failed: {r.stderr.strip()}")
+                print(f"{name:18} {deg:3} chimesh failed: {r.stderr.strip()}")
                 failures += 1
                 continue
             pts, tris, attrs, seg = read_mesh(out)
@@ -130,7 +142,7 @@ def main():
         else:
             data.pop("regions", None)
         area = math.sqrt(3) / 4 * H * H
-        sw = "pq30" + extra + f"a{area:.10f}" + ("a" if "regions" in data else "")
+        sw = f"pq{deg}" + extra + f"a{area:.10f}" + ("a" if "regions" in data else "")
         if name.endswith(".node"):
             sw = sw.replace("p", "", 1)
         t0 = time.perf_counter()
@@ -163,10 +175,10 @@ def main():
             if limit > 0 and attrs is not None and (ar_ch[attrs == attr] > limit).any():
                 checks.append(f"region {attr}: a triangle above {limit}")
         m_ch, m_tr = min_angle(pts, tris), min_angle(tr["vertices"], tr["triangles"])
-        if m_ch < 30.0 - 1e-9:
-            checks.append(f"min angle {m_ch:.2f}° < 30°")
+        if expect is not None and m_ch < expect - 1e-9:
+            checks.append(f"min angle {m_ch:.2f}° < {expect}°")
         failures += bool(checks)
-        print(f"{name:18} {len(tris):12} {len(tr['triangles']):9} {m_ch:8.2f} {m_tr:8.2f} {t_ch:7.1f} {t_tr:6.1f}  {'; '.join(checks) or 'ok'}")
+        print(f"{name:18} {deg:3} {len(tris):12} {len(tr['triangles']):9} {m_ch:8.2f} {m_tr:8.2f} {t_ch:7.1f} {t_tr:6.1f}  {'; '.join(checks) or 'ok'}")
     sys.exit(1 if failures else 0)
 
 

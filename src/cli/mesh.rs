@@ -67,6 +67,11 @@ pub struct Args {
     /// Largest triangle area anywhere (regions of a .poly may ask for less).
     #[arg(long, value_name = "A")]
     pub max_area: Option<f64>,
+    /// Smallest angle to aim for, in degrees (Triangle's -q): the front's
+    /// acceptance and the cleanup target it; at most 34. Where the input
+    /// has a smaller corner, no angle is made below that corner's.
+    #[arg(long, value_name = "DEG", default_value_t = front::THIN_DEGREES)]
+    pub min_angle: f64,
 }
 
 /// Whether the domain argument names a file rather than a built-in domain.
@@ -107,6 +112,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         audit: args.audit,
         record_steps: args.steps.is_some() || args.frames.is_some(),
         cleanup: !(args.no_cleanup || args.frames.is_some()),
+        min_angle: args.min_angle,
         ..MeshOptions::new(args.h)
     };
     let out = mesh_with_progress(&domain, &opts).map_err(|e| match (e, &budget) {
@@ -216,6 +222,7 @@ fn run_pslg(
         audit: args.audit,
         record_steps: args.steps.is_some() || args.frames.is_some(),
         cleanup: !(args.no_cleanup || args.frames.is_some()),
+        min_angle: args.min_angle,
         ..MeshOptions::new(args.h)
     };
     opts.strict = args.strict;
@@ -450,6 +457,7 @@ fn summary_json(args: &Args, out: &MeshOutput) -> String {
     let v = serde_json::json!({
         "domain": args.domain,
         "h": args.h,
+        "min_angle_target": args.min_angle,
         "smooth": args.smooth,
         "steps": out.counts,
         "quality": out.quality,
@@ -504,7 +512,7 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
         "cleanup    {} flips, {} point insertions around triangles below {}°\n",
         out.cleanup_flips,
         out.cleanup_insertions,
-        front::THIN_DEGREES
+        front::num(args.min_angle)
     ));
     if args.smooth > 0 {
         s.push_str("before smoothing:\n");

@@ -26,13 +26,18 @@ pub struct CleanupCounts {
     pub insertions: usize,
 }
 
-/// Repairs every triangle thinner than [`THIN_DEGREES`]: flips the side
+/// Repairs every triangle thinner than [`THIN_DEGREES`] ([`clean_below`] at the default).
+pub fn clean_thin_triangles(mesh: &mut Mesh) -> CleanupCounts {
+    clean_below(mesh, THIN_DEGREES)
+}
+
+/// Repairs every triangle with an angle below `degrees` (at most 60): flips the side
 /// whose flip raises the pair's smallest angle most, and where no flip
 /// helps, inserts Steiner points (see the `insert` module). Each step raises the
 /// smallest angle of the triangles it replaces, so this ends; the work
 /// bound is a second guard. Boundary edges and vertices are never touched.
-pub fn clean_thin_triangles(mesh: &mut Mesh) -> CleanupCounts {
-    let cos_thin = THIN_DEGREES.to_radians().cos();
+pub fn clean_below(mesh: &mut Mesh, degrees: f64) -> CleanupCounts {
+    let cos_thin = degrees.to_radians().cos();
     let thin = |mesh: &Mesh, f: FaceId| {
         let [a, b, c] = triangle_corners(mesh, f);
         !geom::min_angle_at_least(a, b, c, cos_thin)
@@ -56,7 +61,7 @@ pub fn clean_thin_triangles(mesh: &mut Mesh) -> CleanupCounts {
                 work.extend(other);
                 work.push(f);
             }
-        } else if let Some(made) = insert::insert_points(mesh, f) {
+        } else if let Some(made) = insert::insert_points(mesh, f, degrees) {
             counts.insertions += made.len();
             for v in made {
                 let star: Vec<FaceId> = mesh.outgoing(v).filter_map(|h| mesh.face(h)).collect();

@@ -222,14 +222,16 @@ impl Domain {
         Ok(normalise(outer, holes))
     }
 
-    /// Reads a Triangle `.poly` file.
+    /// Reads a Triangle `.poly` file (its vertices from the `.node` file of
+    /// the same name when it lists none) whose segments form closed loops.
     pub fn read_poly(path: &Path) -> Result<Domain, DomainError> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| DomainError::Io {
-            path: name.clone(),
-            source,
-        })?;
-        Domain::parse_poly(&text, &name)
+        match super::pslg::Pslg::read(path)? {
+            (g, super::pslg_read::PslgKind::Poly) => super::poly::from_pslg(&g, &name),
+            (_, super::pslg_read::PslgKind::PointSet) => Err(DomainError::Pslg(format!(
+                "{name}: a .node file is a point set, not a domain of loops (mesh it with `chimesh mesh FILE`, which meshes its convex hull)"
+            ))),
+        }
     }
 
     /// Parses the text of a Triangle `.poly` file; `source_name` labels errors.

@@ -6,6 +6,7 @@ use glam::DVec2;
 use super::arrange::{walk, Arrangement};
 use super::discretize::{parts, split_point};
 use super::pslg::Cleaned;
+use crate::geom;
 
 /// One discretized piece of an input segment.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -32,6 +33,32 @@ pub(crate) struct FrontInput {
 }
 
 impl FrontInput {
+    /// The smallest angle the input forces on the mesh, in degrees: its
+    /// smallest corner (measured inside the meshed face, a slit's tip
+    /// excepted) when that is below `target`, else a third of `target`
+    /// (the mesher's lowest ordinary level). Points inside segments are
+    /// straight, so this is the smallest angle of the input graph.
+    pub(crate) fn floor_degrees(&self, target: f64) -> f64 {
+        let mut smallest = f64::INFINITY;
+        for l in &self.loops {
+            let n = l.len();
+            for i in 0..n {
+                let p = |k: usize| self.points[l[k % n] as usize];
+                let (u, v, w) = (p(i + n - 1), p(i), p(i + 1));
+                // Anticlockwise from v→w to v→u: the inside, on the loop's left.
+                let corner = geom::sweep_angle(v, w, u).to_degrees();
+                if corner > 0.0 {
+                    smallest = smallest.min(corner);
+                }
+            }
+        }
+        if smallest < target {
+            smallest
+        } else {
+            target / 3.0
+        }
+    }
+
     /// Closed loops numbered one after another (the outer-plus-holes domain).
     pub(crate) fn from_loops(boundary: &[Vec<DVec2>], chi: i64) -> FrontInput {
         let mut f = FrontInput {

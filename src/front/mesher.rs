@@ -30,37 +30,77 @@ struct Corner {
 /// What a proposal must meet beyond validity: the worst triangle shape, and
 /// the smallest front angle it leaves behind (a front corner of φ can only
 /// be filled by triangles with an angle below φ, so small corners are never
-/// made while there is any other choice). Relaxed as an edge keeps failing.
+/// made while there is any other choice). Relaxed as an edge keeps failing,
+/// but never below the floor (see [`Accept::ladder`]) until the very last try.
 #[derive(Clone, Copy, Debug)]
 struct Accept {
     min_front: f64,
     /// cos(min_front), for the atan2-free comparison.
     min_front_cos: f64,
     min_q: f64,
+    /// cos of the floor: the smallest angle the triangle that will close a
+    /// leftover corner below 90° may have (1: any).
+    floor_cos: f64,
+    /// cos of the smallest angle the triangle itself may have: the floor,
+    /// or 1 when `min_q` already implies it (see [`q_of_fattest`]).
+    shape_cos: f64,
 }
+
+/// Tries per edge at the relaxed levels of [`Accept::ladder`]: levels 0 and
+/// 1 are the target, then four steps down, the floor, the lowest step
+/// without the floor, and anything.
+const LEVELS: usize = MAX_FAILS as usize + 1;
 
 impl Accept {
     const ANY: Accept = Accept {
         min_front: 0.0,
         min_front_cos: 1.0,
         min_q: 0.0,
+        floor_cos: 1.0,
+        shape_cos: 1.0,
     };
 
-    fn for_fails(fails: u8) -> Accept {
-        let (deg, q) = match fails {
-            0 | 1 => (30.0f64, 0.5),
-            2 => (25.0, 0.4),
-            3 => (20.0, 0.3),
-            4 => (15.0, 0.2),
-            5 => (10.0, 0.1),
-            _ => return Accept::ANY,
+    /// The acceptance for each failure count (the last for any count
+    /// beyond): leftover front angles from `target` (degrees, the asked
+    /// minimum angle) down to a third of it in steps, with shape limits
+    /// from q 0.5 down to 0.1, each also holding the triangle's own angles
+    /// and the close of the corners it leaves to `floor`, the smallest
+    /// angle the input forces (its smallest corner if below `target`, else target/3);
+    /// then the floor alone, so a thin wedge is closed across rather than
+    /// split by points that make thinner corners. Only then the lowest step
+    /// without the floor (where nothing meets it, as in a gap far narrower
+    /// than the boundary's pieces, that does better than anything), and
+    /// anything, so the front always closes.
+    fn ladder(target: f64, floor: f64) -> [Accept; LEVELS] {
+        let level = |deg: f64, q: f64, floor: f64| {
+            let min_front = deg.max(floor).to_radians();
+            let floor_cos = floor.to_radians().cos();
+            Accept {
+                min_front,
+                min_front_cos: min_front.cos(),
+                min_q: q,
+                floor_cos,
+                // Most proposals meet a q that already rules thinner ones
+                // out: the common path then makes no extra test.
+                shape_cos: if q >= q_of_fattest(floor) {
+                    1.0
+                } else {
+                    floor_cos
+                },
+            }
         };
-        let min_front = deg.to_radians();
-        Accept {
-            min_front,
-            min_front_cos: min_front.cos(),
-            min_q: q,
-        }
+        let t = target;
+        [
+            level(t, 0.5, floor),
+            level(t, 0.5, floor),
+            level(t * 5.0 / 6.0, 0.4, floor),
+            level(t * 4.0 / 6.0, 0.3, floor),
+            level(t * 3.0 / 6.0, 0.2, floor),
+            level(t * 2.0 / 6.0, 0.1, floor),
+            level(floor, 0.0, floor),
+            level(t * 2.0 / 6.0, 0.1, 0.0),
+            Accept::ANY,
+        ]
     }
 }
 
@@ -142,6 +182,8 @@ pub(crate) struct Mesher<'o> {
     /// The case thresholds as [`geom::sweep_pseudo`] values.
     case_pseudo: (f64, f64),
     refusals: Refusals,
+    /// The acceptance at each failure count ([`Accept::ladder`]).
+    accepts: [Accept; LEVELS],
 }
 
 impl<'o> Mesher<'o> {
@@ -220,11 +262,17 @@ impl<'o> Mesher<'o> {
                 geom::pseudo_angle(opts.thresholds.two_max.to_radians()),
             ),
             refusals: Refusals::default(),
+            accepts: Accept::ladder(opts.min_angle, input.floor_degrees(opts.min_angle)),
         };
         for e in 0..m.front.edges.len() as u32 {
             m.push(e);
         }
         m
+    }
+
+    /// The acceptance for an edge that failed `fails` times.
+    fn accept(&self, fails: u8) -> Accept {
+        self.accepts[(fails as usize).min(LEVELS - 1)]
     }
 
     /// Queue key: length in bins 14–25% wide (an f32's exponent and two
@@ -402,7 +450,7 @@ impl<'o> Mesher<'o> {
         } else if len <= 5 {
             // A bad fan is refused until the edge has failed a few times: the
             // general step may still place a better point inside.
-            let acc = Accept::for_fails(self.front.e(e).fails);
+            let acc = self.accept(self.front.e(e).fails);
             if let Some(k) = self.try_small_loop(e, acc)? {
                 return Ok(Some(k));
             }
@@ -419,7 +467,7 @@ impl<'o> Mesher<'o> {
         let (ang_a, ang_b) = (corner_pseudo(pa, pb, pz), corner_pseudo(pb, pc, pa));
         let (close_max, two_max) = self.case_pseudo;
         let fails = f.e(e).fails;
-        let acc = Accept::for_fails(fails);
+        let acc = self.accept(fails);
         // Ends in order of smaller front angle (ties: the end at b).
         let ends = if ang_b <= ang_a {
             [(true, ang_b), (false, ang_a)]
@@ -797,7 +845,11 @@ impl<'o> Mesher<'o> {
 
     /// Shape and leftover-front-angle criteria (see [`Accept`]).
     fn admits(&self, t: &Tri, acc: Accept) -> bool {
-        if acc.min_q > 0.0 && geom::triangle_quality(t.p[0], t.p[1], t.p[2]) < acc.min_q {
+        let [p0, p1, p2] = t.p;
+        if acc.min_q > 0.0 && geom::triangle_quality(p0, p1, p2) < acc.min_q {
+            return false;
+        }
+        if acc.shape_cos < 1.0 && !geom::min_angle_at_least(p0, p1, p2, acc.shape_cos) {
             return false;
         }
         if acc.min_front <= 0.0 {
@@ -809,10 +861,8 @@ impl<'o> Mesher<'o> {
             let (j, k) = ((i + 1) % 3, (i + 2) % 3);
             let x = t.p[i];
             let (out_end, in_end) = (f.dest(c.out), f.origin(c.inc));
-            let before = out_end == t.v[j]
-                || geom::sweep_at_least(x, f.pos(out_end), t.p[j], acc.min_front_cos);
-            let after = in_end == t.v[k]
-                || geom::sweep_at_least(x, t.p[k], f.pos(in_end), acc.min_front_cos);
+            let before = out_end == t.v[j] || leftover_closes(x, f.pos(out_end), t.p[j], acc);
+            let after = in_end == t.v[k] || leftover_closes(x, t.p[k], f.pos(in_end), acc);
             before && after
         })
     }
@@ -1018,6 +1068,36 @@ fn corner_pseudo(v: DVec2, from: DVec2, to: DVec2) -> f64 {
     }
 }
 
+/// The largest q = 4√3·area/Σℓ² of a triangle whose smallest angle is
+/// `deg`: the isosceles one with that apex, √3 sin θ / (1 + 2 sin²(θ/2)).
+/// A triangle of q at least this has no angle below `deg`.
+fn q_of_fattest(deg: f64) -> f64 {
+    let t = deg.to_radians();
+    3f64.sqrt() * t.sin() / (1.0 + 2.0 * (t / 2.0).sin().powi(2))
+}
+
+/// Whether the front corner a triangle leaves at `x`, swept from `x→from`
+/// to `x→to`, is at least `acc`'s leftover angle and, when it is below
+/// 90° (the close case will fill it with the triangle x, from, to),
+/// whether that triangle's angles are all at least the floor. A corner of
+/// 26° whose sides are h and h/4 long passes the plain angle test, and its
+/// close then makes a 7.8° angle at the far end: in a thin wedge, where
+/// the shortest edge is the one across it, that is how angles below the
+/// wedge's own were made. Holding the close to the floor rather than to
+/// the level's angle leaves ordinary fronts as they were (at the level's
+/// angle, collisions ran out of choices and took far worse ones).
+#[inline]
+fn leftover_closes(x: DVec2, from: DVec2, to: DVec2, acc: Accept) -> bool {
+    let (a, b) = (from - x, to - x);
+    let (cross, dot) = (a.perp_dot(b), a.dot(b));
+    if cross < 0.0 || dot <= 0.0 {
+        // 90° or more: at least θ, and not closed as it is.
+        return true;
+    }
+    dot <= acc.min_front_cos * (a.length_squared() * b.length_squared()).sqrt()
+        && (acc.floor_cos >= 1.0 || geom::min_angle_at_least(x, from, to, acc.floor_cos))
+}
+
 /// Squared distance from `p` to the segment `ab`.
 fn segment_distance_sq(p: DVec2, a: DVec2, b: DVec2) -> f64 {
     let ab = b - a;
@@ -1048,6 +1128,24 @@ fn conflicts(s0: (u32, DVec2), s1: (u32, DVec2), x: (u32, DVec2), y: (u32, DVec2
 mod tests {
     use super::*;
     use crate::front::{discretize, Domain};
+
+    /// q_of_fattest is the q of the isosceles triangle with that apex, and
+    /// every other triangle with that smallest angle has a lower q.
+    #[test]
+    fn the_fattest_triangle_with_a_smallest_angle_bounds_q() {
+        for deg in [4.0f64, 10.0, 20.0, 33.0] {
+            let t = deg.to_radians();
+            let apex = |t: f64| DVec2::new((t / 2.0).cos(), (t / 2.0).sin());
+            let (o, a, b) = (DVec2::ZERO, apex(-t), apex(t));
+            let q = geom::triangle_quality(o, a, b);
+            assert!((q - q_of_fattest(deg)).abs() < 1e-12, "{deg}: {q}");
+            // The same angle at o with the far side tilted: q only falls.
+            for k in [1.1, 1.5, 3.0] {
+                let q2 = geom::triangle_quality(o, a, b * k);
+                assert!(q2 < q, "{deg}, ×{k}: {q2} ≥ {q}");
+            }
+        }
+    }
 
     /// A stuck edge's message says how its candidates were refused.
     #[test]

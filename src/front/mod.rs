@@ -30,7 +30,7 @@ mod smooth;
 mod step;
 mod triangle_out;
 
-pub use cleanup::{clean_thin_triangles, CleanupCounts, THIN_DEGREES};
+pub use cleanup::{clean_below, clean_thin_triangles, CleanupCounts, THIN_DEGREES};
 pub use discretize::{discretize, parts};
 pub use domain::{Domain, DomainError, SegmentRef};
 pub use pslg::{Pslg, PslgSegment, PslgSource, PslgVertex, PslgWarning, Region};
@@ -92,7 +92,16 @@ pub struct MeshOptions {
     /// bytes exceed this, before anything is allocated; `None`: no check
     /// (the binary passes [`crate::memory::available`] unless told otherwise).
     pub memory_budget: Option<u64>,
+    /// The smallest angle (degrees) the mesher aims for, as Triangle's `-q`:
+    /// the front's acceptance starts from it and the cleanup repairs
+    /// triangles below it. In (0, [`MAX_MIN_ANGLE`]]; default 30.
+    pub min_angle: f64,
 }
+
+/// The largest `min_angle` accepted. Above about 34° refinement by
+/// insertion no longer terminates in theory (Triangle's practical limit,
+/// Shewchuk), and here the cleanup's repairs stop clearing the target.
+pub const MAX_MIN_ANGLE: f64 = 34.0;
 
 impl MeshOptions {
     pub fn new(h: f64) -> MeshOptions {
@@ -104,6 +113,7 @@ impl MeshOptions {
             thresholds: CaseThresholds::QUALITY,
             cleanup: true,
             memory_budget: None,
+            min_angle: THIN_DEGREES,
         }
     }
 }
@@ -148,6 +158,8 @@ impl MeshOutput {
 pub enum MeshError {
     #[error("h must be a positive finite number, got {0}")]
     BadSize(f64),
+    #[error("the minimum angle must be a number of degrees above 0 and at most {MAX_MIN_ANGLE} (above about 34° quality refinement no longer terminates), got {0}")]
+    BadMinAngle(f64),
     #[error("h = {} is larger than the domain itself (bounding-box diagonal {s}): use h ≤ {s}", num(*h), s = num(*size))]
     SizeAboveDomain { h: f64, size: f64 },
     #[error("h = {} is too fine for coordinates as large as {}: points h apart would be closer than 2^-40 of their magnitude, where doubles cannot place them reliably", num(*h), num(*magnitude))]
@@ -198,6 +210,7 @@ impl MeshError {
         matches!(
             self,
             MeshError::BadSize(_)
+                | MeshError::BadMinAngle(_)
                 | MeshError::SizeAboveDomain { .. }
                 | MeshError::SizeBelowPrecision { .. }
                 | MeshError::CoordinateRange { .. }
@@ -362,6 +375,7 @@ pub fn mesh_polygon_with_progress(
     if !(h.is_finite() && h > 0.0) {
         return Err(MeshError::BadSize(h));
     }
+    check_min_angle(opts.min_angle)?;
     let frame = frame::Frame::for_domain(domain);
     let unit = frame
         .unit_domain(domain)
@@ -375,6 +389,15 @@ pub fn mesh_polygon_with_progress(
     let estimate = check_job(frame, &unit, h, &unit_opts)?;
     let out = mesh_unit(&unit, &unit_opts, estimate, progress).map_err(|e| e.unscaled(frame))?;
     Ok(unscale_output(out, frame))
+}
+
+/// Refuses a minimum angle outside (0, [`MAX_MIN_ANGLE`]] (NaN included).
+fn check_min_angle(deg: f64) -> Result<(), MeshError> {
+    if deg > 0.0 && deg <= MAX_MIN_ANGLE {
+        Ok(())
+    } else {
+        Err(MeshError::BadMinAngle(deg))
+    }
 }
 
 /// The output of a run in `frame`'s unit frame, taken back to the domain's own.
@@ -480,7 +503,7 @@ fn mesh_front(
     }
     mark_constraints(&mut mesh, input)?;
     let cleanup = if opts.cleanup {
-        clean_thin_triangles(&mut mesh)
+        cleanup::clean_below(&mut mesh, opts.min_angle)
     } else {
         CleanupCounts::default()
     };

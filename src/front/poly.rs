@@ -15,6 +15,7 @@
 use glam::DVec2;
 
 use super::domain::{check_and_classify, normalise, unit_loops, Domain, DomainError, SegmentRef};
+use super::pslg::Pslg;
 use crate::geom;
 
 pub(super) struct Lines<'a> {
@@ -123,108 +124,43 @@ impl<'a> Lines<'a> {
     }
 }
 
+/// A `.poly` read by the PSLG reader (one parser for both), then traced
+/// into the closed loops of an outer-boundary-plus-holes [`Domain`].
 pub(super) fn parse(text: &str, source: &str) -> Result<Domain, DomainError> {
-    let mut lines = Lines::new(text, source);
-    if text
-        .split('\n')
-        .all(|l| l.split('#').next().unwrap_or("").trim().is_empty())
-    {
-        return Err(DomainError::Empty(source.to_string()));
+    let no_companion = || {
+        Err(DomainError::Pslg(format!(
+            "{source}: vertex count 0: the vertices are in a .node file (read the file with Domain::read_poly, which finds it)"
+        )))
+    };
+    from_pslg(&Pslg::parse_poly_with(text, source, &no_companion)?, source)
+}
+
+/// The domain of a PSLG read from `source` whose segments form closed
+/// loops: one outer boundary and holes, each with a hole point inside.
+pub(super) fn from_pslg(g: &Pslg, source: &str) -> Result<Domain, DomainError> {
+    if !g.regions.is_empty() {
+        return Err(DomainError::Pslg(format!(
+            "{source}: a domain of loops has no regions, and this file lists {} regional attribute(s): mesh it as a planar straight-line graph (`chimesh mesh FILE`, `Pslg::read`)",
+            g.regions.len()
+        )));
     }
-    let (vertices, base) = read_vertices(&mut lines)?;
-    let segments = read_segments(&mut lines, vertices.len(), base)?;
-    let hole_points = read_holes(&mut lines)?;
+    let vertices: Vec<DVec2> = g.vertices.iter().map(|v| v.p).collect();
+    // Numbers as written: the reader checked that they run from the base.
+    let segments: Vec<(usize, usize, usize)> = (g.segments.iter().enumerate())
+        .map(|(k, s)| (k + g.base, s.a, s.b))
+        .collect();
+    let hole_points: Vec<(usize, DVec2)> = (g.holes.iter().enumerate())
+        .map(|(k, &p)| (k + g.base, p))
+        .collect();
     // Geometric errors name segments and vertices; say which file they are in.
     let named = |e: DomainError| DomainError::InFile {
         path: source.to_string(),
         source: Box::new(e),
     };
-    let (loops, refs) = trace_loops(&vertices, &segments, base).map_err(named)?;
+    let (loops, refs) = trace_loops(&vertices, &segments, g.base).map_err(named)?;
     let (outer, holes) = check_and_classify(loops, &refs).map_err(named)?;
     check_hole_points(&holes, &hole_points).map_err(named)?;
     Ok(normalise(outer, holes))
-}
-
-fn read_vertices(lines: &mut Lines) -> Result<(Vec<DVec2>, usize), DomainError> {
-    let (line, head) = lines.next(
-        "the vertex header `<#vertices> 2 <#attributes> <#markers>`",
-        1,
-    )?;
-    let n = lines.int(line, head[0], "the vertex count")?;
-    if n == 0 {
-        return Err(lines.err(
-            line,
-            "vertex count 0: vertices in a separate .node file are not supported",
-        ));
-    }
-    if let Some(dim) = head.get(1) {
-        if lines.int(line, dim, "the dimension")? != 2 {
-            return Err(lines.err(line, format!("dimension must be 2, found {dim}")));
-        }
-    }
-    let mut vertices = Vec::with_capacity(n.min(1 << 20));
-    let mut base = 0;
-    for i in 0..n {
-        let (line, toks) = lines.next("a vertex line `<#> <x> <y>`", 3)?;
-        base = lines.vertex_number(line, toks[0], i, base)?;
-        vertices.push(DVec2::new(
-            lines.float(line, toks[1], "x")?,
-            lines.float(line, toks[2], "y")?,
-        ));
-    }
-    Ok((vertices, base))
-}
-
-/// Segments as (file number, first endpoint index, second endpoint index), 0-based indices.
-fn read_segments(
-    lines: &mut Lines,
-    n_vertices: usize,
-    base: usize,
-) -> Result<Vec<(usize, usize, usize)>, DomainError> {
-    let (line, head) = lines.next("the segment header `<#segments> <#markers>`", 1)?;
-    let n = lines.int(line, head[0], "the segment count")?;
-    let mut segments = Vec::with_capacity(n.min(1 << 20));
-    for _ in 0..n {
-        let (line, toks) = lines.next("a segment line `<#> <endpoint> <endpoint>`", 3)?;
-        let id = lines.int(line, toks[0], "the segment number")?;
-        let end = |tok: &str| -> Result<usize, DomainError> {
-            let k = lines.int(line, tok, "a vertex number")?;
-            if k < base || k - base >= n_vertices {
-                return Err(lines.err(
-                    line,
-                    format!(
-                        "segment {id} names vertex {k}, but vertices run {base}..{}",
-                        base + n_vertices - 1
-                    ),
-                ));
-            }
-            Ok(k - base)
-        };
-        let (a, b) = (end(toks[1])?, end(toks[2])?);
-        segments.push((id, a, b));
-    }
-    Ok(segments)
-}
-
-/// Hole points with their numbers as written.
-fn read_holes(lines: &mut Lines) -> Result<Vec<(usize, DVec2)>, DomainError> {
-    let Ok((line, head)) = lines.next("the hole header `<#holes>`", 1) else {
-        // Triangle requires the hole count, but a file that stops after its
-        // segments plainly has no holes.
-        return Ok(Vec::new());
-    };
-    let n = lines.int(line, head[0], "the hole count")?;
-    let mut points = Vec::with_capacity(n.min(1 << 16));
-    for _ in 0..n {
-        let (line, toks) = lines.next("a hole line `<#> <x> <y>`", 3)?;
-        let id = lines.int(line, toks[0], "the hole number")?;
-        let p = DVec2::new(
-            lines.float(line, toks[1], "x")?,
-            lines.float(line, toks[2], "y")?,
-        );
-        points.push((id, p));
-    }
-    Ok(points)
 }
 
 type Loops = (Vec<Vec<DVec2>>, Vec<Vec<SegmentRef>>);

@@ -46,6 +46,8 @@ pub struct PslgOutput {
     pub out: MeshOutput,
     pub warnings: Vec<PslgWarning>,
     pub regions: Vec<Region>,
+    /// The input's hole points (in holes of the mesh too), for the `.poly` output.
+    pub holes: Vec<DVec2>,
     /// The h the front was run at (the asked h, or less where an area limit needs it).
     pub h_used: f64,
 }
@@ -79,6 +81,7 @@ pub fn mesh_pslg(g: &Pslg, opts: &PslgOptions) -> Result<PslgOutput, PslgError> 
     if !(h.is_finite() && h > 0.0) {
         return Err(MeshError::BadSize(h).into());
     }
+    super::check_min_angle(opts.mesh.min_angle)?;
     if let Some(a) = opts.max_area {
         if !(a.is_finite() && a > 0.0) {
             return Err(DomainError::BadParameter {
@@ -178,6 +181,7 @@ pub fn mesh_pslg(g: &Pslg, opts: &PslgOptions) -> Result<PslgOutput, PslgError> 
             out: super::unscale_output(out, frame),
             warnings,
             regions,
+            holes: g.holes.clone(),
             h_used: frame.unscale(hu),
         });
     }

@@ -2,7 +2,8 @@
 //! boundary markers), `.ele` (triangles, with one attribute column when the
 //! domain has regional attributes, as Triangle's `-A`), `.poly` (the mesh's
 //! segments: every constraint edge, with its marker, vertices in the
-//! `.node`), `.edge` (every edge with its marker) and `.neigh` (the three
+//! `.node`, then the input's hole points and regional attribute list, as
+//! Triangle writes them), `.edge` (every edge with its marker) and `.neigh` (the three
 //! neighbours of each triangle, −1 across the boundary). Numbers follow
 //! the input's first index. Floats are written shortest-round-trip.
 
@@ -137,7 +138,19 @@ impl<'a> TriangleFiles<'a> {
             let base = self.base;
             let _ = writeln!(s, "{} {} {} {marker}", i + base, a + base, b + base);
         }
-        s.push_str("0\n");
+        let _ = writeln!(s, "{}", self.out.holes.len());
+        for (i, p) in self.out.holes.iter().enumerate() {
+            let _ = writeln!(s, "{} {} {}", i + self.base, num(p.x), num(p.y));
+        }
+        // Triangle writes the regional list only when there is one.
+        if !self.out.regions.is_empty() {
+            let _ = writeln!(s, "{}", self.out.regions.len());
+            for (i, r) in self.out.regions.iter().enumerate() {
+                let (x, y) = (num(r.p.x), num(r.p.y));
+                let (a, m) = (num(r.attribute), num(r.max_area));
+                let _ = writeln!(s, "{} {x} {y} {a} {m}", i + self.base);
+            }
+        }
         s
     }
 

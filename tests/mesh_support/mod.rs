@@ -191,3 +191,117 @@ pub fn check_area_limits(out: &chimesh::front::PslgOutput, global: Option<f64>) 
         }
     }
 }
+
+/// The corners of the PSLG `g` inside the meshed area of `mesh`: at each
+/// input vertex, the angles between consecutive segments round it whose
+/// bisector points into a triangle (a slit's tip, one segment, is no
+/// corner). Returned as (vertex position, corner angle in degrees).
+#[allow(dead_code)]
+pub fn input_corners(g: &chimesh::front::Pslg, mesh: &Mesh) -> Vec<(DVec2, f64)> {
+    let tris: Vec<[DVec2; 3]> = mesh
+        .faces()
+        .map(|f| {
+            let v: Vec<DVec2> = mesh.face_vertices(f).map(|v| pos(mesh, v)).collect();
+            [v[0], v[1], v[2]]
+        })
+        .collect();
+    let inside = |p: DVec2| {
+        tris.iter().any(|&[a, b, c]| {
+            geom::orient2d(a, b, p) > 0.0
+                && geom::orient2d(b, c, p) > 0.0
+                && geom::orient2d(c, a, p) > 0.0
+        })
+    };
+    let mut corners = Vec::new();
+    for (i, v) in g.vertices.iter().enumerate() {
+        let mut dirs: Vec<f64> = g
+            .segments
+            .iter()
+            .filter_map(|s| match (s.a == i, s.b == i) {
+                (true, false) => Some(g.vertices[s.b].p),
+                (false, true) => Some(g.vertices[s.a].p),
+                _ => None,
+            })
+            .map(|q| (q.y - v.p.y).atan2(q.x - v.p.x))
+            .collect();
+        if dirs.len() < 2 {
+            continue;
+        }
+        dirs.sort_by(f64::total_cmp);
+        for k in 0..dirs.len() {
+            let (from, to) = (dirs[k], dirs[(k + 1) % dirs.len()]);
+            let mut gap = to - from;
+            if gap <= 0.0 {
+                gap += std::f64::consts::TAU;
+            }
+            let mid = from + 0.5 * gap;
+            // Close enough to stay in the first ring of triangles round v.
+            let probe = v.p + DVec2::new(mid.cos(), mid.sin()) * 1e-7;
+            if inside(probe) {
+                corners.push((v.p, gap.to_degrees()));
+            }
+        }
+    }
+    corners
+}
+
+/// What [`check_min_angles`] measured.
+#[allow(dead_code)]
+#[derive(Debug)]
+pub struct AngleFigures {
+    /// The smallest input corner (degrees; 360 if there is none).
+    pub input_min: f64,
+    /// The smallest triangle angle anywhere.
+    pub mesh_min: f64,
+    /// The smallest triangle angle among triangles with no vertex within
+    /// the given radius of a corner smaller than the target.
+    pub far_min: f64,
+}
+
+/// Panics unless no triangle angle of `out` is below the smallest input
+/// corner (when that is below `target`) or below `target` otherwise, and
+/// every triangle with an angle below `target` lies near a corner smaller
+/// than `target`: a vertex within `reach(corner angle)` of it.
+#[allow(dead_code)]
+pub fn check_min_angles(
+    g: &chimesh::front::Pslg,
+    out: &chimesh::front::PslgOutput,
+    target: f64,
+    reach: &dyn Fn(f64) -> f64,
+) -> AngleFigures {
+    let mesh = &out.out.mesh;
+    let corners = input_corners(g, mesh);
+    let input_min = corners.iter().map(|c| c.1).fold(360.0, f64::min);
+    let small: Vec<(DVec2, f64)> = corners.iter().copied().filter(|c| c.1 < target).collect();
+    let (mut mesh_min, mut far_min) = (f64::INFINITY, f64::INFINITY);
+    // Angles are computed, not exact: a close of an input corner of α makes
+    // α up to rounding.
+    let bound = input_min.min(target) - 1e-9;
+    for f in mesh.faces() {
+        let v: Vec<DVec2> = mesh.face_vertices(f).map(|v| pos(mesh, v)).collect();
+        let a = geom::triangle_min_angle(v[0], v[1], v[2]).to_degrees();
+        mesh_min = mesh_min.min(a);
+        assert!(
+            a >= bound,
+            "face {f} ({:?}) has a {a:.3}° angle, below the bound {bound:.3}° (input corners from {input_min:.3}°)",
+            v
+        );
+        let near = v.iter().any(|&p| {
+            small
+                .iter()
+                .any(|&(c, alpha)| p.distance(c) <= reach(alpha))
+        });
+        if !near {
+            far_min = far_min.min(a);
+            assert!(
+                a >= target - 1e-9,
+                "face {f} ({v:?}), far from every corner below {target}°, has a {a:.3}° angle"
+            );
+        }
+    }
+    AngleFigures {
+        input_min,
+        mesh_min,
+        far_min,
+    }
+}

@@ -8,7 +8,6 @@
 
 use glam::DVec2;
 
-use super::THIN_DEGREES;
 use crate::front::quality::triangle_corners;
 use crate::geom;
 use crate::mesh::{FaceId, HalfEdgeId, Mesh, VertexId};
@@ -56,11 +55,12 @@ struct Verdict {
 }
 
 /// Tries Steiner points for thin triangle `f`: candidates for `f` first;
-/// unless one of them clears [`THIN_DEGREES`] with regular valences (see
+/// unless one of them clears `degrees` (the cleanup's target) with regular valences (see
 /// [`Rank`]), each of them followed by a second point for the worst
 /// triangle it made. Applies the best that helps (see [`Rank`]; ties to
 /// the first tried) and returns the new vertices.
-pub(super) fn insert_points(mesh: &mut Mesh, f: FaceId) -> Option<Vec<VertexId>> {
+pub(super) fn insert_points(mesh: &mut Mesh, f: FaceId, degrees: f64) -> Option<Vec<VertexId>> {
+    let clear = degrees.to_radians();
     let patch = gather(mesh, f)?;
     let mut old = triangles(&patch.local);
     let thin = *old.first()?;
@@ -75,7 +75,7 @@ pub(super) fn insert_points(mesh: &mut Mesh, f: FaceId) -> Option<Vec<VertexId>>
     for p in candidates(corners_of(&start.mesh, thin)) {
         if let Some(t) = insert(&start, p) {
             if let Some(v) = judge(&old, thin, &t.mesh) {
-                consider(&mut best, &t, &v, n_old);
+                consider(&mut best, &t, &v, n_old, clear);
                 firsts.push((t, v.worst));
             }
         }
@@ -85,7 +85,7 @@ pub(super) fn insert_points(mesh: &mut Mesh, f: FaceId) -> Option<Vec<VertexId>>
             for p in candidates(corners_of(&t.mesh, *worst)) {
                 if let Some(t2) = insert(t, p) {
                     if let Some(v) = judge(&old, thin, &t2.mesh) {
-                        consider(&mut best, &t2, &v, n_old);
+                        consider(&mut best, &t2, &v, n_old, clear);
                     }
                 }
             }
@@ -96,7 +96,7 @@ pub(super) fn insert_points(mesh: &mut Mesh, f: FaceId) -> Option<Vec<VertexId>>
 }
 
 /// How good a helpful trial is, compared in field order (larger is better):
-/// whether it clears [`THIN_DEGREES`], whether its new vertices all have
+/// whether it clears the cleanup's target, whether its new vertices all have
 /// five neighbours or more (a four-valent vertex has right angles round it,
 /// and even smoothing leaves its star near 41°), then its smallest angle.
 #[derive(Clone, Copy, Debug, PartialEq, PartialOrd)]
@@ -107,14 +107,15 @@ struct Rank {
 }
 
 /// Keeps `t` if it helps more than the best so far (ties: the first).
-fn consider(best: &mut Option<(Rank, Vec<Op>)>, t: &Trial, v: &Verdict, n_old: usize) {
+/// `clear` is the target angle in radians.
+fn consider(best: &mut Option<(Rank, Vec<Op>)>, t: &Trial, v: &Verdict, n_old: usize, clear: f64) {
     if !v.improved {
         return;
     }
     let regular =
         (n_old..t.mesh.n_vertices()).all(|i| t.mesh.outgoing(VertexId::new(i)).count() >= 5);
     let rank = Rank {
-        clears: v.score >= THIN_DEGREES.to_radians(),
+        clears: v.score >= clear,
         regular,
         score: v.score,
     };

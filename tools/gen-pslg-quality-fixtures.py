@@ -1,0 +1,156 @@
+#!/usr/bin/env python3
+"""Writes the small-angle and tiny-feature PSLG fixtures of issue #16's
+quality items into fixtures/front/ (or the directory given): wedges of 4°,
+10° and 20°, a star of segments with small angles at one junction, a slit
+meeting the boundary at 10°, and two airfoil elements 0.002 apart in a
+unit box. Coordinates are computed, so they are printed with repr (round
+trip exact). `--check` compares instead of writing (exit 1 on a difference).
+
+Usage: gen-pslg-quality-fixtures.py [--check] [DIR]"""
+import math
+import os
+import sys
+
+
+def poly(comment, points, segments, holes=()):
+    """A .poly text numbered from 1: points [(x, y)], segments [(i, j)] 0-based."""
+    out = [f"# {line}" for line in comment.splitlines()]
+    out.append(f"{len(points)} 2 0 0")
+    out += [f"{i + 1} {x!r} {y!r}" for i, (x, y) in enumerate(points)]
+    out.append(f"{len(segments)} 0")
+    out += [f"{k + 1} {a + 1} {b + 1}" for k, (a, b) in enumerate(segments)]
+    out.append(f"{len(holes)}")
+    out += [f"{k + 1} {x!r} {y!r}" for k, (x, y) in enumerate(holes)]
+    return "\n".join(out) + "\n"
+
+
+def ring(n, first=0):
+    return [(first + i, first + (i + 1) % n) for i in range(n)]
+
+
+def wedge(deg):
+    a = math.radians(deg)
+    pts = [(0.0, 0.0), (1.0, 0.0), (math.cos(a), math.sin(a))]
+    return poly(f"A {deg} degree wedge: apex at the origin, both long sides of length 1\n"
+                "(tools/gen-pslg-quality-fixtures.py).", pts, ring(3))
+
+
+def star_small():
+    """Unit square; a junction at (0.5, 0.5) with dangling segments of length
+    0.35 at 0°, 8°, 20°, 35°, 135° and 250°: corners of 8°, 12° and 15°."""
+    pts = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (0.5, 0.5)]
+    segs = ring(4)
+    for deg in (0, 8, 20, 35, 135, 250):
+        a = math.radians(deg)
+        pts.append((0.5 + 0.35 * math.cos(a), 0.5 + 0.35 * math.sin(a)))
+        segs.append((4, len(pts) - 1))
+    return poly("Unit square, six dangling segments from a junction at (0.5, 0.5) at 0, 8, 20,\n"
+                "35, 135 and 250 degrees: corners of 8, 12 and 15 degrees between them\n"
+                "(tools/gen-pslg-quality-fixtures.py).", pts, segs)
+
+
+def slit_angle():
+    """Unit square; a slit from (0.2, 0) on the bottom side into the square
+    at 10° to it, 0.6 long: a 10° corner between slit and boundary."""
+    a = math.radians(10)
+    pts = [(0.0, 0.0), (0.2, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0),
+           (0.2 + 0.6 * math.cos(a), 0.6 * math.sin(a))]
+    segs = ring(5) + [(1, 5)]
+    return poly("Unit square with a slit from (0.2, 0) at 10 degrees to the bottom side, 0.6 long:\n"
+                "a 10 degree corner between slit and boundary (tools/gen-pslg-quality-fixtures.py).",
+                pts, segs)
+
+
+def naca0012(chord, n):
+    """Closed NACA 0012 outline (sharp trailing edge), anticlockwise from the
+    trailing edge, cosine-spaced: 2n - 2 points, leading edge at the origin."""
+    xs = [0.5 * (1 - math.cos(math.pi * i / (n - 1))) for i in range(n)]
+
+    def t(x):
+        return 0.6 * (0.2969 * math.sqrt(x) - 0.1260 * x - 0.3516 * x * x
+                      + 0.2843 * x ** 3 - 0.1036 * x ** 4)
+    lower = [(x * chord, -t(x) * chord) for x in reversed(xs)]  # TE → LE
+    upper = [(x * chord, t(x) * chord) for x in xs[1:-1]]       # LE → TE, no repeats
+    # lower runs TE→LE along y < 0 and upper LE→TE along y > 0: clockwise; reverse.
+    return list(reversed(lower + upper))
+
+
+def place(outline, angle_deg, dx, dy):
+    a = math.radians(angle_deg)
+    c, s = math.cos(a), math.sin(a)
+    return [(dx + c * x + s * y, dy - s * x + c * y) for x, y in outline]
+
+
+def seg_dist(p, a, b):
+    ab = (b[0] - a[0], b[1] - a[1])
+    ap = (p[0] - a[0], p[1] - a[1])
+    t = max(0.0, min(1.0, (ap[0] * ab[0] + ap[1] * ab[1]) / (ab[0] ** 2 + ab[1] ** 2)))
+    q = (a[0] + t * ab[0], a[1] + t * ab[1])
+    return math.hypot(p[0] - q[0], p[1] - q[1])
+
+
+def gap(p, q):
+    """Smallest distance between the outlines p and q (vertex to segment, both ways)."""
+    d = min(seg_dist(x, q[i], q[(i + 1) % len(q)]) for x in p for i in range(len(q)))
+    return min(d, min(seg_dist(x, p[i], p[(i + 1) % len(p)]) for x in q for i in range(len(p))))
+
+
+def airfoil_gap():
+    """A main element (chord 0.5) and a flap (chord 0.2, 25° down) under its
+    trailing edge, the flap lowered until the two are 0.002 apart."""
+    main = place(naca0012(0.5, 60), 0.0, 0.2, 0.55)
+    flap0 = naca0012(0.2, 30)
+    lo, hi = 0.0, 0.2
+    for _ in range(100):
+        # Bisect the flap's drop below the main trailing edge for a gap of 0.002.
+        mid = 0.5 * (lo + hi)
+        flap = place(flap0, 25.0, 0.63, 0.55 - mid)
+        if gap(main, flap) < 0.002:
+            lo = mid
+        else:
+            hi = mid
+    flap = place(flap0, 25.0, 0.63, 0.55 - hi)
+    box = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]
+    pts = box + main + flap
+    segs = ring(4) + ring(len(main), 4) + ring(len(flap), 4 + len(main))
+    # Points on each chord line, at a third of the chord: inside both outlines.
+    holes = [place([(0.17, 0.0)], 0.0, 0.2, 0.55)[0], place([(0.06, 0.0)], 25.0, 0.63, 0.55 - hi)[0]]
+    return poly(f"Two NACA 0012 elements in a unit box, holes: a main element (chord 0.5, {len(main)} points)\n"
+                f"and a flap (chord 0.2, 25 degrees down, {len(flap)} points) whose smallest distance\n"
+                f"to it is 0.002 (gap {gap(main, flap):.6f}; tools/gen-pslg-quality-fixtures.py).",
+                pts, segs, holes)
+
+
+FIXTURES = {
+    "wedge4.poly": lambda: wedge(4),
+    "wedge10.poly": lambda: wedge(10),
+    "wedge20.poly": lambda: wedge(20),
+    "star_small.poly": star_small,
+    "slit_angle.poly": slit_angle,
+    "airfoil_gap.poly": airfoil_gap,
+}
+
+
+def main():
+    args = sys.argv[1:]
+    check = "--check" in args
+    args = [a for a in args if a != "--check"]
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    out_dir = args[0] if args else os.path.join(root, "fixtures", "front")
+    bad = 0
+    for name, make in FIXTURES.items():
+        path = os.path.join(out_dir, name)
+        text = make()
+        if check:
+            old = open(path).read() if os.path.exists(path) else None
+            if old != text:
+                print(f"{path}: differs from what the generator writes")
+                bad += 1
+        else:
+            with open(path, "w") as f:
+                f.write(text)
+    sys.exit(1 if bad else 0)
+
+
+if __name__ == "__main__":
+    main()
