@@ -78,6 +78,11 @@ pub struct Args {
     /// limits and the graded feature size wins.
     #[arg(long, value_name = "BG")]
     pub size: Option<PathBuf>,
+    /// Smallest angle to aim for, in degrees (Triangle's -q): the front's
+    /// acceptance and the cleanup target it; at most 34. Where the input
+    /// has a smaller corner, no angle is made below that corner's.
+    #[arg(long, value_name = "DEG", default_value_t = front::THIN_DEGREES)]
+    pub min_angle: f64,
 }
 
 /// The size field options of `args`, the background read.
@@ -142,6 +147,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         record_steps: args.steps.is_some() || args.frames.is_some(),
         cleanup: !(args.no_cleanup || args.frames.is_some()),
         sizing: sizing(&args)?,
+        min_angle: args.min_angle,
         ..MeshOptions::new(args.h)
     };
     let out = mesh_with_progress(&domain, &opts).map_err(|e| match (e, &budget) {
@@ -252,6 +258,7 @@ fn run_pslg(
         record_steps: args.steps.is_some() || args.frames.is_some(),
         cleanup: !(args.no_cleanup || args.frames.is_some()),
         sizing: sizing(args)?,
+        min_angle: args.min_angle,
         ..MeshOptions::new(args.h)
     };
     opts.strict = args.strict;
@@ -355,8 +362,8 @@ fn output_formats(outputs: &[PathBuf]) -> Result<Vec<Output>, CliError> {
 /// of the segments (`vertex1 vertex2 marker`). Formats without properties
 /// name them under `dropped:`.
 fn pslg_document(mesh: &chimesh::Mesh, files: &front::TriangleFiles) -> io::Document {
-    use io::ply::{Column, PlyElement, PlyProperty, PropertyData, PropertyKind, Scalar, TypeName};
-    let scalar = |name: &str, column: Column| PlyProperty {
+    use io::attributes::{Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName};
+    let scalar = |name: &str, column: Column| Property {
         name: name.into(),
         kind: PropertyKind::Scalar(TypeName::new(column.scalar())),
         data: PropertyData::Scalar(column),
@@ -367,22 +374,22 @@ fn pslg_document(mesh: &chimesh::Mesh, files: &front::TriangleFiles) -> io::Docu
         Ok(ints) => Column::I32(ints),
         Err(_) => Column::F64(m.into_iter().map(|v| v as f64).collect()),
     };
-    let axis = |name: &str, a| PlyProperty {
+    let axis = |name: &str, a| Property {
         name: name.into(),
         kind: PropertyKind::Scalar(TypeName::new(Scalar::F64)),
         data: PropertyData::Position(a),
     };
-    let mut vertex = PlyElement {
+    let mut vertex = Element {
         name: "vertex".into(),
         count: 0,
         properties: vec![axis("x", 0), axis("y", 1), axis("z", 2)],
     };
     let markers = markers_column(files.vertex_markers());
     vertex.properties.push(scalar("marker", markers));
-    let mut face = PlyElement {
+    let mut face = Element {
         name: "face".into(),
         count: 0,
-        properties: vec![PlyProperty {
+        properties: vec![Property {
             name: "vertex_indices".into(),
             kind: PropertyKind::List {
                 count: TypeName::new(Scalar::U8),
@@ -397,7 +404,7 @@ fn pslg_document(mesh: &chimesh::Mesh, files: &front::TriangleFiles) -> io::Docu
     }
     let segments = files.segments();
     let end = |k: usize| Column::I32(segments.iter().map(|(v, _)| v[k] as i32).collect());
-    let edge = PlyElement {
+    let edge = Element {
         name: "edge".into(),
         count: segments.len(),
         properties: vec![
@@ -410,7 +417,7 @@ fn pslg_document(mesh: &chimesh::Mesh, files: &front::TriangleFiles) -> io::Docu
         ],
     };
     let mut doc = io::Document::from_mesh(mesh);
-    doc.ply.elements = vec![vertex, face, edge];
+    doc.attributes.elements = vec![vertex, face, edge];
     doc
 }
 
@@ -486,6 +493,7 @@ fn summary_json(args: &Args, out: &MeshOutput) -> String {
     let v = serde_json::json!({
         "domain": args.domain,
         "h": args.h,
+        "min_angle_target": args.min_angle,
         "smooth": args.smooth,
         "steps": out.counts,
         "quality": out.quality,
@@ -550,7 +558,7 @@ fn summary_text(args: &Args, out: &MeshOutput) -> String {
         "cleanup    {} flips, {} point insertions around triangles below {}°\n",
         out.cleanup_flips,
         out.cleanup_insertions,
-        front::THIN_DEGREES
+        front::num(args.min_angle)
     ));
     if args.smooth > 0 {
         s.push_str("before smoothing:\n");

@@ -32,7 +32,7 @@ mod smooth;
 mod step;
 mod triangle_out;
 
-pub use cleanup::{clean_thin_triangles, CleanupCounts, THIN_DEGREES};
+pub use cleanup::{clean_below, clean_thin_triangles, CleanupCounts, THIN_DEGREES};
 pub use discretize::{discretize, parts};
 pub use domain::{Domain, DomainError, SegmentRef};
 pub use pslg::{Pslg, PslgSegment, PslgSource, PslgVertex, PslgWarning, Region};
@@ -52,7 +52,8 @@ use crate::mesh::{FaceId, Mesh, VertexId};
 /// uses 90° and 180°; on a straight front its second case makes two right
 /// triangles, so the default moves the second threshold to 150°, where a
 /// new point on the bisector gives near-equilateral pairs.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct CaseThresholds {
     /// At or below: close one triangle from the two adjacent front edges.
     pub close_max: f64,
@@ -99,7 +100,16 @@ pub struct MeshOptions {
     /// The size field beyond h: gradation by local feature size and a
     /// background field ([`Sizing::default`]: graded by 1.3, no background).
     pub sizing: Sizing,
+    /// The smallest angle (degrees) the mesher aims for, as Triangle's `-q`:
+    /// the front's acceptance starts from it and the cleanup repairs
+    /// triangles below it. In (0, [`MAX_MIN_ANGLE`]]; default 30.
+    pub min_angle: f64,
 }
+
+/// The largest `min_angle` accepted. Above about 34° refinement by
+/// insertion no longer terminates in theory (Triangle's practical limit,
+/// Shewchuk), and here the cleanup's repairs stop clearing the target.
+pub const MAX_MIN_ANGLE: f64 = 34.0;
 
 impl MeshOptions {
     pub fn new(h: f64) -> MeshOptions {
@@ -112,6 +122,7 @@ impl MeshOptions {
             cleanup: true,
             memory_budget: None,
             sizing: Sizing::default(),
+            min_angle: THIN_DEGREES,
         }
     }
 }
@@ -158,6 +169,8 @@ impl MeshOutput {
 pub enum MeshError {
     #[error("h must be a positive finite number, got {0}")]
     BadSize(f64),
+    #[error("the minimum angle must be a number of degrees above 0 and at most {MAX_MIN_ANGLE} (above about 34° quality refinement no longer terminates), got {0}")]
+    BadMinAngle(f64),
     #[error("h = {} is larger than the domain itself (bounding-box diagonal {s}): use h ≤ {s}", num(*h), s = num(*size))]
     SizeAboveDomain { h: f64, size: f64 },
     #[error("h = {} is too fine for coordinates as large as {}: points h apart would be closer than 2^-40 of their magnitude, where doubles cannot place them reliably", num(*h), num(*magnitude))]
@@ -208,6 +221,7 @@ impl MeshError {
         matches!(
             self,
             MeshError::BadSize(_)
+                | MeshError::BadMinAngle(_)
                 | MeshError::SizeAboveDomain { .. }
                 | MeshError::SizeBelowPrecision { .. }
                 | MeshError::CoordinateRange { .. }
@@ -372,6 +386,7 @@ pub fn mesh_polygon_with_progress(
     if !(h.is_finite() && h > 0.0) {
         return Err(MeshError::BadSize(h));
     }
+    check_min_angle(opts.min_angle)?;
     let frame = frame::Frame::for_domain(domain);
     let unit = frame
         .unit_domain(domain)
@@ -429,6 +444,15 @@ fn domain_field(
         features: &features,
         regions: vec![(f64::INFINITY, Vec::new())],
     })
+}
+
+/// Refuses a minimum angle outside (0, [`MAX_MIN_ANGLE`]] (NaN included).
+fn check_min_angle(deg: f64) -> Result<(), MeshError> {
+    if deg > 0.0 && deg <= MAX_MIN_ANGLE {
+        Ok(())
+    } else {
+        Err(MeshError::BadMinAngle(deg))
+    }
 }
 
 /// The output of a run in `frame`'s unit frame, taken back to the domain's own.
@@ -538,7 +562,7 @@ fn mesh_front(
     }
     mark_constraints(&mut mesh, input)?;
     let cleanup = if opts.cleanup {
-        clean_thin_triangles(&mut mesh)
+        cleanup::clean_below(&mut mesh, opts.min_angle)
     } else {
         CleanupCounts::default()
     };

@@ -4,7 +4,7 @@
 //! [`FaceList`](crate::FaceList) for the mesh layer, plus every other thing
 //! the file held (all PLY elements and properties with their declared types;
 //! OBJ texture coordinates, normals, per-corner indices, lines, groups,
-//! materials and comments). [`write`] puts it back, atomically. Converting
+//! materials and comments). [`write`](fn@write) puts it back, atomically. Converting
 //! between the formats maps normals, colours and texture coordinates and
 //! names whatever the target cannot carry in [`WriteReport::dropped`].
 //!
@@ -38,7 +38,7 @@ mod warning;
 use std::path::Path;
 
 pub use atomic::write_atomic;
-pub use document::{BadCorner, Document};
+pub use document::{BadCorner, Document, Extras};
 pub use error::{IoError, Location};
 pub use gzip::Compression;
 pub use locate::{face_location, locate_face, placed};
@@ -195,14 +195,15 @@ pub fn read_input(
 ) -> Result<Document, IoError> {
     let name = input.to_string();
     let hint = from.or_else(|| input.path().and_then(Format::hint_from_path));
-    let bytes = load(input, &name, hint)?;
+    let bytes = load(input, &name, hint, options.mmap)?;
     let mut doc = read_bytes_with(&bytes, &name, hint, options)?;
     // Standard input's libraries are looked for where a relative path starts.
     let dir = input.path().and_then(Path::parent).unwrap_or(Path::new(""));
     let mut quirks = warning::Quirks::new(&name, options);
-    for lib in &doc.obj.mtllibs {
+    for lib in &doc.extras.obj.mtllibs {
         match std::fs::read(dir.join(lib)) {
             Ok(text) => doc
+                .extras
                 .obj
                 .textures
                 .extend(obj::diffuse_maps(&String::from_utf8_lossy(&text))),
@@ -223,8 +224,14 @@ pub fn read_input(
 }
 
 /// The bytes of `input`, decompressed if they are gzip, each stream judged
-/// by its first bytes (see [`sniff`]) before it is read on.
-fn load(input: &Input, name: &str, hint: Option<Format>) -> Result<source::Source, IoError> {
+/// by its first bytes (see [`sniff`]) before it is read on; a large regular
+/// file is memory-mapped when `mmap` says so (see [`ReadOptions::mmap`]).
+fn load(
+    input: &Input,
+    name: &str,
+    hint: Option<Format>,
+    mmap: bool,
+) -> Result<source::Source, IoError> {
     // gzip's own bytes say nothing of the format: the decompressed head is
     // judged instead.
     let sniff_raw = |head: &[u8]| {
@@ -236,7 +243,10 @@ fn load(input: &Input, name: &str, hint: Option<Format>) -> Result<source::Sourc
     };
     let (raw, named) = match input {
         Input::Stdin => (source::stdin(name, sniff_raw)?, Compression::None),
-        Input::File(p) => (source::load(p, name, sniff_raw)?, Compression::from_path(p)),
+        Input::File(p) => (
+            source::load(p, name, mmap, sniff_raw)?,
+            Compression::from_path(p),
+        ),
     };
     gzip::decoded(raw, name, named, |head| sniff(head, name, hint))
 }
@@ -466,7 +476,12 @@ fn to_bytes_named(
             return Ok((bytes, report, None));
         }
     };
-    let (table, mut dropped, comments) = bridge::ply_table(doc);
+    let bridge::Tabled {
+        table,
+        mut dropped,
+        comments,
+        obj_info,
+    } = bridge::ply_table(doc);
     let mut converted = bridge::strips_report(doc, "element face", &mut dropped);
     converted.extend(bridge::textures_converted(doc));
     let report = WriteReport {
@@ -474,7 +489,7 @@ fn to_bytes_named(
         converted,
         ..WriteReport::default()
     };
-    let bytes = ply::write_ply(doc, &table, &comments, encoding, name)?;
+    let bytes = ply::write_ply(doc, &table, &comments, &obj_info, encoding, name)?;
     Ok((bytes, report, None))
 }
 
@@ -533,10 +548,10 @@ pub fn write(path: &Path, doc: &Document, format: Format) -> Result<WriteReport,
     write_with(path, doc, format, Compression::from_path(path))
 }
 
-/// [`write`] with the compression given rather than taken from the name.
+/// [`write`](fn@write) with the compression given rather than taken from the name.
 ///
 /// # Errors
-/// As [`write`].
+/// As [`write`](fn@write).
 pub fn write_with(
     path: &Path,
     doc: &Document,

@@ -6,14 +6,22 @@ use std::fmt;
 
 use super::error::{IoError, Location};
 
-/// How lenient a read is.
+/// How lenient a read is, and how the file's bytes are loaded. Built from
+/// `ReadOptions::default()` and the setters.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct ReadOptions {
     /// Refuse the first quirk (the error it was before quirks were read).
     pub strict: bool,
     /// STL: keep the triangle soup (every corner its own vertex) instead of
     /// welding corners at equal positions into shared vertices.
     pub no_weld: bool,
+    /// Memory-map large regular files instead of reading them (off by
+    /// default). Faster for big binary files, but the file must not be
+    /// truncated or rewritten by anyone while it is read: the process would
+    /// fault (SIGBUS) rather than get an error, and the library cannot
+    /// prevent that, so the caller decides (the `chimesh` binary opts in).
+    pub mmap: bool,
 }
 
 impl ReadOptions {
@@ -26,11 +34,18 @@ impl ReadOptions {
         self.no_weld = no_weld;
         self
     }
+
+    /// Sets [`ReadOptions::mmap`].
+    pub fn mmap(mut self, mmap: bool) -> Self {
+        self.mmap = mmap;
+        self
+    }
 }
 
 /// A kind of quirk. The declaration order is the order warnings are listed in.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 #[non_exhaustive]
 pub enum WarningKind {
     /// A UTF-16 file, decoded to UTF-8 before reading.
@@ -63,6 +78,9 @@ pub enum WarningKind {
     NonFiniteCoordinate,
     /// Binary OFF in little-endian byte order (as OpenMesh writes it).
     LittleEndianOff,
+    /// An OFF keyword with its prefixes out of Geomview's order (MeshLab's
+    /// `NCOFF`, `CSTOFF`), read in the writer's value order.
+    OffPrefixOrder,
 }
 
 impl WarningKind {
@@ -125,6 +143,10 @@ impl WarningKind {
                 "binary OFF in little-endian byte order (as OpenMesh writes it), read so"
                     .to_string()
             }
+            WarningKind::OffPrefixOrder => "the OFF keyword's prefixes are not in Geomview's \
+                 order [ST][C][N][4][n] (MeshLab writes N, C, ST); each vertex's values were \
+                 read in the keyword's order (colour before normal when C follows N)"
+                .to_string(),
         };
         match self {
             WarningKind::UnknownStatement | WarningKind::ShortFace => {
@@ -133,9 +155,10 @@ impl WarningKind {
             WarningKind::MissingTexcoord | WarningKind::MissingNormal => {
                 format!("dropped {count} {what}")
             }
-            WarningKind::Utf16 | WarningKind::HeaderCrLineEnds | WarningKind::LittleEndianOff => {
-                what
-            }
+            WarningKind::Utf16
+            | WarningKind::HeaderCrLineEnds
+            | WarningKind::LittleEndianOff
+            | WarningKind::OffPrefixOrder => what,
             _ => format!("{count} {what}"),
         }
     }
@@ -146,16 +169,17 @@ pub const MAX_DETAIL: usize = 3;
 
 /// One kind of quirk in one file: where it first occurred, how often, and
 /// the first few distinct details (unknown keywords, library names).
-#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Warning {
     pub kind: WarningKind,
     pub file: String,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub line: Option<usize>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub byte: Option<usize>,
     pub count: usize,
-    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Vec::is_empty"))]
     pub detail: Vec<String>,
 }
 

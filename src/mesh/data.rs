@@ -26,6 +26,7 @@ pub type FaceData<T> = ElementData<FaceId, T>;
 
 /// An element id as an array index.
 pub trait ElementIndex: Copy {
+    /// The element's index into per-element arrays.
     fn element_index(self) -> usize;
 }
 
@@ -100,6 +101,18 @@ pub struct MeshData {
     pub vertex_marker: VertexData<i64>,
     /// Region index per face (0 when the domain has no regions).
     pub region: FaceData<u32>,
+}
+
+impl MeshData {
+    /// Whether the mesh carries no data at all: no constraint, fixed
+    /// vertex, marker or region (a mesh read from a file, a glued surface).
+    pub fn is_empty(&self) -> bool {
+        self.constraint.is_default()
+            && self.edge_marker.is_default()
+            && self.fixed.is_default()
+            && self.vertex_marker.is_default()
+            && self.region.is_default()
+    }
 }
 
 #[cfg(test)]

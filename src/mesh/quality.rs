@@ -1,5 +1,6 @@
 //! Face quality: the minimum interior angle of each face, and its
-//! histogram in 5° bins, as data and as plain text.
+//! histogram in 5° bins, as data and as plain text. It lives here, below
+//! both, because the mesher's quality report and the SVG legend both use it.
 
 use std::fmt::Write as _;
 
@@ -47,14 +48,17 @@ pub fn min_corner_angle(pts: &[DVec3]) -> Option<f64> {
 /// (5i°, 5(i+1)°], except that bin 0 also holds exactly 0°: a right
 /// isosceles triangle (45°) counts in 40–45° and an equilateral one in
 /// 55–60°, however the last bit of rounding falls.
-#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Histogram {
+    /// Faces per 5° bin of minimum angle, from 0–5°.
     pub counts: Vec<u64>,
     /// Faces whose angle is undefined (zero-length side, non-finite coordinate).
     pub degenerate: u64,
 }
 
 impl Histogram {
+    /// A histogram with every bin at 0.
     pub fn empty() -> Self {
         Histogram {
             counts: vec![0; N_BINS],
@@ -79,6 +83,7 @@ impl Histogram {
         self.counts[bin.min(N_BINS - 1)] += 1;
     }
 
+    /// Counts one face by its smallest angle in degrees; `None` counts as degenerate.
     pub fn add(&mut self, angle: Option<f64>) {
         match angle {
             Some(a) => self.counts[Self::bin_of(a)] += 1,
