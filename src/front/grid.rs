@@ -208,6 +208,8 @@ impl Grid {
         mut hit: impl FnMut(u32) -> bool,
     ) -> bool {
         if !self.kids.is_empty() {
+            // Out of line and through `dyn`: the flat loop below stays small
+            // enough to be inlined with `hit` into the mesher's checks.
             return self.any_in_tree(lo, hi, reach, &mut hit);
         }
         // The flat grid's loop, written out: called through `scan` it is
@@ -230,12 +232,13 @@ impl Grid {
     }
 
     /// [`Grid::any_in_box`] when some top cells have children.
+    #[inline(never)]
     fn any_in_tree(
         &self,
         lo: DVec2,
         hi: DVec2,
         reach: f64,
-        hit: &mut impl FnMut(u32) -> bool,
+        hit: &mut dyn FnMut(u32) -> bool,
     ) -> bool {
         // A child's loose box reaches a quarter of a top cell beyond it.
         let r = DVec2::splat(reach.max(0.25 * self.cell));
@@ -259,7 +262,7 @@ impl Grid {
     }
 
     #[inline]
-    fn scan(&self, c: usize, hit: &mut impl FnMut(u32) -> bool) -> bool {
+    fn scan(&self, c: usize, hit: &mut dyn FnMut(u32) -> bool) -> bool {
         let mut it = self.head[c];
         while it != NONE {
             if hit(it) {
@@ -278,7 +281,7 @@ impl Grid {
         corner: DVec2,
         size: f64,
         (lo, hi): (DVec2, DVec2),
-        hit: &mut impl FnMut(u32) -> bool,
+        hit: &mut dyn FnMut(u32) -> bool,
     ) -> bool {
         let first = self.kids[c] as usize;
         let half = 0.5 * size;

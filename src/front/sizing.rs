@@ -490,14 +490,19 @@ impl SizeField {
     pub(crate) fn report(&self, mesh: &crate::mesh::Mesh) -> SizeReport {
         let mut ratios = Vec::with_capacity(mesh.n_edges());
         let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+        // Without region caps every region's target is the same.
+        let capped = self.region_cap.iter().any(|c| c.is_finite());
         for e in mesh.edges() {
             let h = mesh.edge_halfedge(e);
-            let region = [h, mesh.twin(h)]
-                .iter()
-                .filter_map(|&x| mesh.face(x))
-                .map(|f| *mesh.data().region.get(f))
-                .max()
-                .unwrap_or(0);
+            let region = match capped {
+                false => 0,
+                true => [h, mesh.twin(h)]
+                    .iter()
+                    .filter_map(|&x| mesh.face(x))
+                    .map(|f| *mesh.data().region.get(f))
+                    .max()
+                    .unwrap_or(0),
+            };
             let (u, v) = mesh.edge_vertices(e);
             let (pu, pv) = (mesh.position(u).truncate(), mesh.position(v).truncate());
             let target = self.at(0.5 * (pu + pv), region);
@@ -506,12 +511,13 @@ impl SizeField {
         }
         let empty = ratios.is_empty();
         let mean = ratios.iter().sum::<f64>() / ratios.len().max(1) as f64;
-        ratios.sort_by(f64::total_cmp);
-        let pct = |q: f64| {
+        // Two selections, not a sort: the report stays linear in the edges.
+        let mut pct = |q: f64| {
             if empty {
                 0.0
             } else {
-                ratios[((ratios.len() - 1) as f64 * q).round() as usize]
+                let k = ((ratios.len() - 1) as f64 * q).round() as usize;
+                *ratios.select_nth_unstable_by(k, f64::total_cmp).1
             }
         };
         SizeReport {
