@@ -1,7 +1,7 @@
 //! The format-neutral attribute layer: the one typed store every reader
-//! fills and every writer reads ([`table`]), and the one crosswalk table
+//! fills and every writer reads (`table.rs`), and the one crosswalk table
 //! of what each column *means* and where each format keeps that meaning
-//! ([`crosswalk`]).
+//! (`crosswalk.rs`).
 //!
 //! A document's attributes live in one [`AttributeTable`]: elements
 //! (`vertex`, `face`, and any other a file declares, such as PLY's `edge`)
@@ -9,7 +9,7 @@
 //! `uchar` colour stays a byte and a `float` stays an f32. Every meaning is
 //! stored under the first PLY names of its [`CROSSWALK`] row, whichever
 //! format the file was: PLY fills the table natively, OFF and STL land
-//! their colours, normals and texture coordinates there ([`land`]), and
+//! their colours, normals and texture coordinates there (`land`), and
 //! [`Attributes::of`] reads any table back as semantic attributes for a
 //! writer of a format without properties of its own. `canon`'s diff
 //! compares through the same rows. What belongs to one format only (PLY's
