@@ -532,7 +532,8 @@ impl SizeField {
 
 /// The size field over a mesh's edges: the field's range at their
 /// midpoints, and edge length / field there.
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SizeReport {
     pub min: f64,
     pub max: f64,
