@@ -259,14 +259,10 @@ fn read_segments(lines: &mut Lines, g: &mut Pslg) -> Result<(), DomainError> {
 }
 
 fn read_holes(lines: &mut Lines, g: &mut Pslg) -> Result<(), DomainError> {
-    let Some((line, head)) = optional(lines, "the hole header `<#holes>`")? else {
-        // Triangle requires the hole count, but a file that stops after its
-        // segments plainly has no holes.
-        return Ok(());
-    };
-    exact(lines, line, &head, 1, "the hole header `<#holes>`")?;
-    let n = lines.int(line, head[0], "the hole count")?;
-    for _ in 0..n {
+    // Triangle requires the hole count, but a file that stops after its
+    // segments plainly has no holes.
+    let header = ("the hole header `<#holes>`", "the hole count");
+    optional_section(lines, header, |lines| {
         let (line, toks) = lines.next("a hole line `<#> <x> <y>`", 3)?;
         exact(lines, line, &toks, 3, "a hole line `<#> <x> <y>`")?;
         lines.int(line, toks[0], "the hole number")?;
@@ -275,17 +271,13 @@ fn read_holes(lines: &mut Lines, g: &mut Pslg) -> Result<(), DomainError> {
             lines.float(line, toks[2], "y")?,
         ));
         g.source.hole_lines.push(line);
-    }
-    Ok(())
+        Ok(())
+    })
 }
 
 fn read_regions(lines: &mut Lines, g: &mut Pslg) -> Result<(), DomainError> {
-    let Some((line, head)) = optional(lines, "the region header `<#regions>`")? else {
-        return Ok(());
-    };
-    exact(lines, line, &head, 1, "the region header `<#regions>`")?;
-    let n = lines.int(line, head[0], "the region count")?;
-    for _ in 0..n {
+    let header = ("the region header `<#regions>`", "the region count");
+    optional_section(lines, header, |lines| {
         let what = "a region line `<#> <x> <y> <attribute> <maximum area>`";
         let (line, toks) = lines.next(what, 5)?;
         exact(lines, line, &toks, 5, what)?;
@@ -299,6 +291,25 @@ fn read_regions(lines: &mut Lines, g: &mut Pslg) -> Result<(), DomainError> {
             max_area: lines.float(line, toks[4], "the maximum area")?,
         });
         g.source.region_lines.push(line);
+        Ok(())
+    })
+}
+
+/// A section that may be missing at the end of the file: a header line
+/// holding one count (`header` = what the header and the count are), then
+/// that many lines, each read by `item`.
+fn optional_section<'a>(
+    lines: &mut Lines<'a>,
+    (header, count): (&str, &str),
+    mut item: impl FnMut(&mut Lines<'a>) -> Result<(), DomainError>,
+) -> Result<(), DomainError> {
+    let Some((line, head)) = optional(lines, header)? else {
+        return Ok(());
+    };
+    exact(lines, line, &head, 1, header)?;
+    let n = lines.int(line, head[0], count)?;
+    for _ in 0..n {
+        item(lines)?;
     }
     Ok(())
 }
