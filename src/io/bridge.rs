@@ -35,6 +35,19 @@ pub(crate) struct Tabled<'a> {
     pub obj_info: Cow<'a, [String]>,
 }
 
+/// [`ply_table`] for a writer that keeps comments (PLY, OFF), and what
+/// it converted: tristrips into `faces_as`, OBJ textures into
+/// `TextureFile` comments.
+pub(crate) fn ply_table_converted<'a>(
+    doc: &'a Document,
+    faces_as: &str,
+) -> (Tabled<'a>, Vec<String>) {
+    let mut tabled = ply_table(doc);
+    let mut converted = strips_report(doc, faces_as, &mut tabled.dropped);
+    converted.extend(textures_converted(doc));
+    (tabled, converted)
+}
+
 /// The table to write `doc` with (see [`Tabled`]).
 pub(crate) fn ply_table(doc: &Document) -> Tabled<'_> {
     let mut out = Tabled {

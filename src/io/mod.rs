@@ -476,14 +476,13 @@ fn to_bytes_named(
             return Ok((bytes, report, None));
         }
     };
+    let (tabled, converted) = bridge::ply_table_converted(doc, "element face");
     let bridge::Tabled {
         table,
-        mut dropped,
+        dropped,
         comments,
         obj_info,
-    } = bridge::ply_table(doc);
-    let mut converted = bridge::strips_report(doc, "element face", &mut dropped);
-    converted.extend(bridge::textures_converted(doc));
+    } = tabled;
     let report = WriteReport {
         dropped,
         converted,

@@ -79,14 +79,13 @@ pub(crate) fn write_off(doc: &Document, name: &str) -> Result<(Vec<u8>, WriteRep
         });
     }
     // OBJ data reach the table through the bridge, with what it cannot map.
+    let (tabled, mut converted) = bridge::ply_table_converted(doc, "OFF faces");
     let bridge::Tabled {
         table,
         mut dropped,
         comments,
         obj_info,
-    } = bridge::ply_table(doc);
-    let mut converted = bridge::strips_report(doc, "OFF faces", &mut dropped);
-    converted.extend(bridge::textures_converted(doc));
+    } = tabled;
     let attributes = Attributes::of(&table);
     let plan = plan(&table, &attributes, &mut dropped, &mut converted);
     let short = doc.faces.iter().filter(|f| f.len() < 3).count();
