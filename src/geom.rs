@@ -107,6 +107,9 @@ pub fn point_on_segment(a: DVec2, b: DVec2, c: DVec2) -> bool {
 
 /// Two segments sharing the endpoint `s` (`p = s→p1`, `q = s→q1`) overlap
 /// beyond it exactly when they leave `s` in the same direction.
+/// Inlined: the mesher's crossing test calls it per front edge near a
+/// proposal (out of line it cost 2% of the uniform square's instructions).
+#[inline]
 pub fn same_direction(s: DVec2, p1: DVec2, q1: DVec2) -> bool {
     sign(s, p1, q1) == 0 && (p1 - s).dot(q1 - s) > 0.0
 }
@@ -229,11 +232,18 @@ pub fn sweep_at_least(v: DVec2, from: DVec2, to: DVec2, cos_theta: f64) -> bool 
 /// the shortest side, so one law-of-cosines test decides, with no atan2.
 #[inline]
 pub fn min_angle_at_least(a: DVec2, b: DVec2, c: DVec2, cos_theta: f64) -> bool {
-    let (la, lb, lc) = (
+    min_angle_at_least_sq(
         b.distance_squared(c),
         c.distance_squared(a),
         a.distance_squared(b),
-    );
+        cos_theta,
+    )
+}
+
+/// [`min_angle_at_least`] given the squared sides opposite a, b and c (for
+/// callers that already have two of them).
+#[inline]
+pub fn min_angle_at_least_sq(la: f64, lb: f64, lc: f64, cos_theta: f64) -> bool {
     let (short, x, y) = if la <= lb && la <= lc {
         (la, lb, lc)
     } else if lb <= lc {

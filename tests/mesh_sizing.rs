@@ -222,3 +222,102 @@ fn bad_sizing_arguments_are_refused_naming_what() {
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("no/such.node"), "{}", stderr(&out));
 }
+
+/// The background's own value at `p`: linear inside the triangle holding
+/// it (barycentric, computed here, not by the library), `None` outside.
+fn background_at(bg: &chimesh::front::Background, p: DVec2) -> Option<f64> {
+    bg.triangles.iter().find_map(|t| {
+        let [a, b, c] = t.map(|v| bg.points[v as usize]);
+        let area = (b - a).perp_dot(c - a);
+        let w = [
+            (c - b).perp_dot(p - b) / area,
+            (a - c).perp_dot(p - c) / area,
+            (b - a).perp_dot(p - a) / area,
+        ];
+        w.iter().all(|&x| x >= -1e-12).then(|| {
+            let s = t.map(|v| bg.sizes[v as usize]);
+            w[0] * s[0] + w[1] * s[1] + w[2] * s[2]
+        })
+    })
+}
+
+/// The two background checks on the unit square under
+/// bg_cone.ply (a cone rising 0.2 per unit, less than the default
+/// grading's 0.3, so the field is the background itself, capped at h):
+/// each triangle's longest edge is at most about 1.5× the field at its
+/// centroid (all but 1% within 1.5×, none beyond 1.8×), and the count is within 2.5× of ∫ dA / (0.433 s²) (midpoint rule).
+#[test]
+fn a_ply_background_field_is_followed() {
+    use chimesh::front::{mesh_polygon, read_background, Domain, MeshOptions};
+    let bg = read_background(std::path::Path::new(&fx("bg_cone.ply"))).unwrap();
+    let h = 0.1;
+    let field = |p: DVec2| background_at(&bg, p).map_or(h, |s| s.min(h));
+    let mut opts = MeshOptions::new(h);
+    opts.sizing.background = Some(std::sync::Arc::new(bg.clone()));
+    let out = mesh_polygon(&Domain::square(1.0), &opts).unwrap();
+    mesh_support::check_triangulation(&Domain::square(1.0), &out);
+    assert!(out.quality.min_angle >= 28.0, "{}", out.quality.min_angle);
+    let m = &out.mesh;
+    let mut worst = (0.0f64, DVec2::ZERO);
+    let mut over = 0usize;
+    for f in m.faces() {
+        let p: Vec<DVec2> = m
+            .face_vertices(f)
+            .map(|v| m.position(v).truncate())
+            .collect();
+        let longest = (0..3)
+            .map(|i| p[i].distance(p[(i + 1) % 3]))
+            .fold(0.0, f64::max);
+        let c = (p[0] + p[1] + p[2]) / 3.0;
+        over += usize::from(longest > 1.5 * field(c));
+        if longest / field(c) > worst.0 {
+            worst = (longest / field(c), c);
+        }
+    }
+    // "About 1.5×": where the front runs into the cone's fine tip from
+    // its coarse side a few triangles keep the coarser layer's base edge
+    // (6 of 792, the worst 1.73× at the last measurement).
+    let n_faces = m.n_faces();
+    assert!(
+        worst.0 <= 1.8 && over * 100 <= n_faces,
+        "longest edge / field at the centroid: worst {} at {}; {over} of {n_faces} over 1.5",
+        worst.0,
+        worst.1
+    );
+    let n = 400;
+    let cell = 1.0 / n as f64;
+    let ideal: f64 = (0..n * n)
+        .map(|k| {
+            let c = DVec2::new((k % n) as f64 + 0.5, (k / n) as f64 + 0.5) * cell;
+            cell * cell / (0.433 * field(c).powi(2))
+        })
+        .sum();
+    let ratio = m.n_faces() as f64 / ideal;
+    assert!(
+        (1.0 / 2.5..=2.5).contains(&ratio),
+        "{} triangles, ideal {ideal:.0}: {ratio:.2}×",
+        m.n_faces()
+    );
+}
+
+/// The CLI reads the same field from PLY and from OBJ (`v x y z size`)
+/// and meshes the same; a mesh without sizes is refused, naming the file.
+#[test]
+fn the_cli_reads_ply_and_obj_backgrounds() {
+    let run = |bg: &str| {
+        let out = chimesh_ok(&["mesh", "square", "--h", "0.1", "--size", &fx(bg), "--json"]);
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["quality"]["triangles"].as_u64().unwrap()
+    };
+    let (ply, obj) = (run("bg_cone.ply"), run("bg_cone.obj"));
+    assert_eq!(ply, obj);
+    // Far more than the uniform h = 0.1's (about 130).
+    assert!(ply > 500, "{ply}");
+    let dir = tempfile::tempdir().unwrap();
+    let plain = dir.path().join("plain.obj");
+    std::fs::write(&plain, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    let out = chimesh(&["mesh", "square", "--size", plain.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = stderr(&out);
+    assert!(err.contains("plain.obj: no size per vertex"), "{err}");
+}

@@ -108,15 +108,16 @@ def main():
               f"  {per_region(attrs)}{' | Triangle ' + tr_regions if tr_regions else ''}")
         if m_ch < 28.0:
             bad = 1
-    # The background field: chimesh only (Triangle has no background sizes).
-    ch, t_ch, err = run_chimesh(chimesh, ["square", "--h", "0.1", "--size", os.path.join(fixtures, "bg.ele")], tmp)
-    if ch is None:
-        print(f"background     chimesh failed: {err}")
-        bad = 1
-    else:
+    # The background fields: chimesh only (Triangle has no background sizes).
+    for name, bg in [("background", "bg.ele"), ("bg_cone.ply", "bg_cone.ply")]:
+        ch, t_ch, err = run_chimesh(chimesh, ["square", "--h", "0.1", "--size", os.path.join(fixtures, bg)], tmp)
+        if ch is None:
+            print(f"{name:14} chimesh failed: {err}")
+            bad = 1
+            continue
         summary, tris, _ = ch
         z = summary["size_field"]
-        print(f"background     {len(tris):9} {'':>9} {'':>9} {'':>6} {summary['quality']['min_angle']:6.2f}"
+        print(f"{name:14} {len(tris):9} {'':>9} {'':>9} {'':>6} {summary['quality']['min_angle']:6.2f}"
               f" {'':>7} {t_ch:6.2f} {'':>6}  field {z['min']:.3g}–{z['max']:.3g},"
               f" edge/target {z['edge_over_target']['mean']:.2f} {z['edge_over_target']['p5']:.2f}"
               f" {z['edge_over_target']['p95']:.2f}")

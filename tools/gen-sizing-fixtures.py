@@ -14,6 +14,11 @@ Usage: tools/gen-sizing-fixtures.py [--check]
 - bg.node + bg.ele: a background size field over the unit square (its
   four corners and its centre, four triangles): size 0.01 at the centre,
   0.08 at the corners.
+- bg_cone.ply + bg_cone.obj: the same background as a mesh (a 9 × 9 grid
+  of the unit square, 128 triangles) whose vertex property `size` (OBJ:
+  `v x y z size`) is 0.006 + 0.2·|p − (0.3, 0.4)|: a cone, so its linear
+  interpolant rises by less than 0.3 per unit and the default grading
+  leaves it as it is.
 
 --check compares instead of writing (exit 1 on a difference).
 """
@@ -101,6 +106,31 @@ def files():
         "# The four triangles of bg.node round its centre.\n"
         "4 3 0\n1 1 2 5\n2 2 3 5\n3 3 4 5\n4 4 1 5\n"
     )
+    yield from cone_background()
+
+
+def cone_background(n=8):
+    """The bg_cone fixtures: the grid's vertices and two triangles per cell."""
+    pts = [(i / n, j / n) for j in range(n + 1) for i in range(n + 1)]
+    size = [0.006 + 0.2 * math.hypot(x - 0.3, y - 0.4) for x, y in pts]
+    tris = []
+    for j in range(n):
+        for i in range(n):
+            a = j * (n + 1) + i
+            b, c, d = a + 1, a + n + 2, a + n + 1
+            tris += [(a, b, c), (a, c, d)]
+    comment = ("Background size field over the unit square: size 0.006 + 0.2*|p - (0.3, 0.4)| "
+               "per vertex. tools/gen-sizing-fixtures.py")
+    ply = ["ply", "format ascii 1.0", f"comment {comment}", f"element vertex {len(pts)}",
+           "property double x", "property double y", "property double z", "property double size",
+           f"element face {len(tris)}", "property list uchar int vertex_indices", "end_header"]
+    ply += [f"{x!r} {y!r} 0 {s!r}" for (x, y), s in zip(pts, size)]
+    ply += [f"3 {a} {b} {c}" for a, b, c in tris]
+    yield "bg_cone.ply", "\n".join(ply) + "\n"
+    obj = [f"# {comment} The size is w of each v line."]
+    obj += [f"v {x!r} {y!r} 0 {s!r}" for (x, y), s in zip(pts, size)]
+    obj += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in tris]
+    yield "bg_cone.obj", "\n".join(obj) + "\n"
 
 
 def main():

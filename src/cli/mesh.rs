@@ -73,9 +73,11 @@ pub struct Args {
     #[arg(long, value_name = "G", default_value_t = chimesh::front::sizing::DEFAULT_GRADE)]
     pub grade: f64,
     /// A background size field: a Triangle .node/.ele pair (name either)
-    /// whose first vertex attribute is the target edge length, linear
-    /// inside its triangles, h outside; the smallest of it, h, the area
-    /// limits and the graded feature size wins.
+    /// whose first vertex attribute is the target edge length, or a
+    /// triangle mesh in the plane z = 0 (PLY, OBJ, …) with the vertex
+    /// property `size` (OBJ: `v x y z size`); linear inside its triangles,
+    /// h outside; the smallest of it, h, the area limits and the graded
+    /// feature size wins.
     #[arg(long, value_name = "BG")]
     pub size: Option<PathBuf>,
     /// Smallest angle to aim for, in degrees (Triangle's -q): the front's

@@ -169,7 +169,9 @@ impl Grid {
     }
 
     /// The deepest cell below top cell `c` (at `cx`, `cy`) holding `p`
-    /// whose size is at least `len`.
+    /// whose size is at least `len`. Out of line: a flat grid's insert
+    /// stays as small as it was before the quadtree.
+    #[inline(never)]
     fn descend(&self, mut c: usize, cx: usize, cy: usize, p: DVec2, len: f64) -> usize {
         let mut size = self.cell;
         let mut corner = self.lo + DVec2::new(cx as f64, cy as f64) * size;
@@ -198,7 +200,8 @@ impl Grid {
 
     /// Whether `hit` holds for some item that may come within the box
     /// `[lo, hi]`, given that items filed in a top cell reach at most
-    /// `reach` beyond it; stops at the first.
+    /// `reach` beyond it; stops at the first. (Hot callers use the
+    /// [`any_in_box!`] macro instead, which inlines `hit` on both paths.)
     #[inline]
     pub(crate) fn any_in_box(
         &self,
@@ -207,13 +210,30 @@ impl Grid {
         reach: f64,
         mut hit: impl FnMut(u32) -> bool,
     ) -> bool {
-        if !self.kids.is_empty() {
-            // Out of line and through `dyn`: the flat loop below stays small
-            // enough to be inlined with `hit` into the mesher's checks.
-            return self.any_in_tree(lo, hi, reach, &mut hit);
+        if self.is_flat() {
+            self.any_in_flat(lo, hi, reach, hit)
+        } else {
+            self.any_in_tree(lo, hi, reach, &mut hit)
         }
-        // The flat grid's loop, written out: called through `scan` it is
-        // not inlined into the mesher's checks, +16% instructions on the square.
+    }
+
+    /// Whether no top cell has children (a uniform field's grid).
+    #[inline]
+    pub(crate) fn is_flat(&self) -> bool {
+        self.kids.is_empty()
+    }
+
+    /// [`Grid::any_in_box`] of a flat grid: its loop written out, so that
+    /// `hit` is inlined into it (called through a shared helper it was not
+    /// inlined into the mesher's checks: +16% instructions on the square).
+    #[inline]
+    pub(crate) fn any_in_flat(
+        &self,
+        lo: DVec2,
+        hi: DVec2,
+        reach: f64,
+        mut hit: impl FnMut(u32) -> bool,
+    ) -> bool {
         let r = DVec2::splat(reach);
         let (x0, y0) = self.coords(lo - r);
         let (x1, y1) = self.coords(hi + r);
@@ -231,14 +251,15 @@ impl Grid {
         false
     }
 
-    /// [`Grid::any_in_box`] when some top cells have children.
+    /// [`Grid::any_in_box`] when some top cells have children (out of
+    /// line: the flat path stays small).
     #[inline(never)]
-    fn any_in_tree(
+    pub(crate) fn any_in_tree<F: FnMut(u32) -> bool>(
         &self,
         lo: DVec2,
         hi: DVec2,
         reach: f64,
-        hit: &mut dyn FnMut(u32) -> bool,
+        hit: &mut F,
     ) -> bool {
         // A child's loose box reaches a quarter of a top cell beyond it.
         let r = DVec2::splat(reach.max(0.25 * self.cell));
@@ -262,7 +283,7 @@ impl Grid {
     }
 
     #[inline]
-    fn scan(&self, c: usize, hit: &mut dyn FnMut(u32) -> bool) -> bool {
+    fn scan<F: FnMut(u32) -> bool>(&self, c: usize, hit: &mut F) -> bool {
         let mut it = self.head[c];
         while it != NONE {
             if hit(it) {
@@ -275,13 +296,13 @@ impl Grid {
 
     /// [`Grid::any_in_box`] over the children of cell `c` (at `corner`,
     /// `size` wide) whose loose boxes meet the query box.
-    fn any_below(
+    fn any_below<F: FnMut(u32) -> bool>(
         &self,
         c: usize,
         corner: DVec2,
         size: f64,
         (lo, hi): (DVec2, DVec2),
-        hit: &mut dyn FnMut(u32) -> bool,
+        hit: &mut F,
     ) -> bool {
         let first = self.kids[c] as usize;
         let half = 0.5 * size;
@@ -312,6 +333,23 @@ impl Grid {
         });
     }
 }
+
+/// [`Grid::any_in_box`] with the closure `hit` written out once per path
+/// (flat grid, quadtree). A closure called from two places is compiled on
+/// its own and called per item; each copy here has one caller and is
+/// inlined into its loop. On the uniform square the shared closure cost
+/// 8% more instructions than the grid before the quadtree.
+macro_rules! any_in_box {
+    ($grid:expr, $lo:expr, $hi:expr, $reach:expr, $hit:expr) => {{
+        let (grid, lo, hi, reach) = (&$grid, $lo, $hi, $reach);
+        if grid.is_flat() {
+            grid.any_in_flat(lo, hi, reach, $hit)
+        } else {
+            grid.any_in_tree(lo, hi, reach, &mut $hit)
+        }
+    }};
+}
+pub(crate) use any_in_box;
 
 #[cfg(test)]
 mod tests {

@@ -8,7 +8,7 @@ use std::cell::Cell;
 use glam::{DVec2, DVec3};
 
 use super::audit::Auditor;
-use super::grid::Grid;
+use super::grid::{any_in_box, Grid};
 use super::input::FrontInput;
 use super::loops::{Front, NONE};
 use super::queue::EdgeQueue;
@@ -609,7 +609,7 @@ impl<'o> Mesher<'o> {
                 f.pos(v).distance_squared(p) < rv * rv
             });
         !near_free
-            && !f.grid.any_in_box(p - r0, p + r0, reach, |i| {
+            && !any_in_box!(f.grid, p - r0, p + r0, reach, |i: u32| {
                 let o = f.origin(i);
                 let q = f.pos(o);
                 (!skip.contains(&o) && q.distance_squared(p) < rv * rv)
@@ -818,7 +818,7 @@ impl<'o> Mesher<'o> {
         let existing = |i: usize| t.corner[i].is_some_and(|c| f.dest(c.out) == t.v[(i + 1) % 3]);
         let new_sides: [bool; 3] = [!existing(0), !existing(1), !existing(2)];
         let (tlo, thi) = (p0.min(p1).min(p2), p0.max(p1).max(p2));
-        let blocked = f.grid.any_in_box(tlo, thi, f.reach(), |g| {
+        let blocked = any_in_box!(f.grid, tlo, thi, f.reach(), |g: u32| {
             let (x, y) = (f.origin(g), f.dest(g));
             let (px, py) = (f.pos(x), f.pos(y));
             // Neither a crossing nor a vertex inside is possible off the triangle's box.
@@ -1121,8 +1121,11 @@ fn leftover_closes(x: DVec2, from: DVec2, to: DVec2, acc: Accept) -> bool {
         // 90° or more: at least θ, and not closed as it is.
         return true;
     }
-    dot <= acc.min_front_cos * (a.length_squared() * b.length_squared()).sqrt()
-        && (acc.floor_cos >= 1.0 || geom::min_angle_at_least(x, from, to, acc.floor_cos))
+    let (la, lb) = (a.length_squared(), b.length_squared());
+    // The close's sides are from–to, to–x (b) and x–from (a): two known.
+    dot <= acc.min_front_cos * (la * lb).sqrt()
+        && (acc.floor_cos >= 1.0
+            || geom::min_angle_at_least_sq(from.distance_squared(to), lb, la, acc.floor_cos))
 }
 
 /// Squared distance from `p` to the segment `ab`.
@@ -1133,7 +1136,11 @@ fn segment_distance_sq(p: DVec2, a: DVec2, b: DVec2) -> f64 {
 }
 
 /// Whether a new side s0–s1 may not coexist with front edge x→y: they meet
-/// anywhere but at one shared vertex (exact).
+/// anywhere but at one shared vertex (exact). Always inlined: it runs per
+/// side per front edge near a proposal, and the two copies of the caller's
+/// closure (see [`any_in_box!`]) would otherwise call it (+3.6%
+/// instructions on the uniform square).
+#[inline(always)]
 fn conflicts(s0: (u32, DVec2), s1: (u32, DVec2), x: (u32, DVec2), y: (u32, DVec2)) -> bool {
     let shared_x = x.0 == s0.0 || x.0 == s1.0;
     let shared_y = y.0 == s0.0 || y.0 == s1.0;

@@ -577,7 +577,7 @@ fn mesh_front(
     } else {
         quality_raw.clone()
     };
-    let sizes = field.report(&mesh);
+    let sizes = field.report(&mesh, &quality, h);
     let boundary_ids = input
         .loops
         .iter()

@@ -34,6 +34,7 @@ pub struct QualityReport {
 
 /// The corners of triangle `f` in the plane, from its first vertex (the
 /// mesher's faces are all triangles).
+#[inline]
 pub(crate) fn triangle_corners(mesh: &Mesh, f: FaceId) -> [DVec2; 3] {
     let p = |x: HalfEdgeId| mesh.position(mesh.origin(x)).truncate();
     let h = mesh.face_halfedge(f);
@@ -114,7 +115,7 @@ impl QualityReport {
 const TOP_BIN: usize = 11;
 
 /// The nearest-rank percentile (deterministic; reorders `xs`).
-fn percentile(xs: &mut [f64], p: f64) -> f64 {
+pub(crate) fn percentile(xs: &mut [f64], p: f64) -> f64 {
     if xs.is_empty() {
         return 0.0;
     }

@@ -486,8 +486,28 @@ impl SizeField {
         total
     }
 
-    /// How the edges of `mesh` (unit frame, regions set) met the field.
-    pub(crate) fn report(&self, mesh: &crate::mesh::Mesh) -> SizeReport {
+    /// How the edges of `mesh` (unit frame, regions set) met the field;
+    /// `quality` is its quality report against `h`. A uniform field is
+    /// the cap everywhere, so the quality report's edge/h already is the
+    /// ratio (scaled by h/cap): no second pass over the edges (it was 4%
+    /// of the uniform square's instructions).
+    pub(crate) fn report(
+        &self,
+        mesh: &crate::mesh::Mesh,
+        quality: &super::quality::QualityReport,
+        h: f64,
+    ) -> SizeReport {
+        if self.is_uniform() {
+            let k = h / self.cap;
+            let cap = if mesh.n_edges() == 0 { 0.0 } else { self.cap };
+            return SizeReport {
+                min: cap,
+                max: cap,
+                ratio_mean: quality.edge_mean * k,
+                ratio_p5: quality.edge_p5 * k,
+                ratio_p95: quality.edge_p95 * k,
+            };
+        }
         let mut ratios = Vec::with_capacity(mesh.n_edges());
         let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
         // Without region caps every region's target is the same.
@@ -509,23 +529,18 @@ impl SizeField {
             (lo, hi) = (lo.min(target), hi.max(target));
             ratios.push(pu.distance(pv) / target);
         }
-        let empty = ratios.is_empty();
         let mean = ratios.iter().sum::<f64>() / ratios.len().max(1) as f64;
-        // Two selections, not a sort: the report stays linear in the edges.
-        let mut pct = |q: f64| {
-            if empty {
-                0.0
-            } else {
-                let k = ((ratios.len() - 1) as f64 * q).round() as usize;
-                *ratios.select_nth_unstable_by(k, f64::total_cmp).1
-            }
-        };
+        // The quality report's percentiles (two selections, not a sort).
+        let (p5, p95) = (
+            super::quality::percentile(&mut ratios, 0.05),
+            super::quality::percentile(&mut ratios, 0.95),
+        );
         SizeReport {
-            min: if empty { 0.0 } else { lo },
+            min: if ratios.is_empty() { 0.0 } else { lo },
             max: hi,
             ratio_mean: mean,
-            ratio_p5: pct(0.05),
-            ratio_p95: pct(0.95),
+            ratio_p5: p5,
+            ratio_p95: p95,
         }
     }
 }

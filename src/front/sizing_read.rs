@@ -1,6 +1,9 @@
-//! Reading a background size field: Triangle's `.node`/`.ele` pair whose
-//! first vertex attribute is the target edge length (`--size BG`, either
-//! file named; the other is found beside it).
+//! Reading a background size field (`--size BG`): Triangle's `.node`/`.ele`
+//! pair whose first vertex attribute is the target edge length (either
+//! file named; the other is found beside it), or any triangle mesh chimesh
+//! reads in the plane z = 0 with the size per vertex: the PLY vertex
+//! property `size`, or the fourth number of OBJ's `v x y z w` (OBJ has no
+//! named vertex properties).
 
 use std::path::{Path, PathBuf};
 
@@ -28,8 +31,27 @@ pub enum BackgroundReadError {
         path: PathBuf,
         source: super::sizing::BackgroundError,
     },
-    #[error("{}: a background size field is a Triangle .node/.ele pair (name either file)", path.display())]
-    Format { path: PathBuf },
+    #[error("{}: {source}", path.display())]
+    Mesh {
+        path: PathBuf,
+        source: crate::io::IoError,
+    },
+    #[error("{}: no size per vertex: a background mesh gives the target edge length as the vertex property `size` (PLY) or as w in `v x y z w` (OBJ)", path.display())]
+    NoSize { path: PathBuf },
+    #[error("{}: {}face {face} has {corners} corners: a background mesh is made of triangles", path.display(), at.map(|a| format!("{a}: ")).unwrap_or_default())]
+    NotTriangle {
+        path: PathBuf,
+        /// Where the face starts in the file, when it can be found again.
+        at: Option<crate::io::Location>,
+        face: usize,
+        corners: usize,
+    },
+    #[error("{}: vertex {vertex} is at z = {z}: a background mesh lies in the plane z = 0", path.display())]
+    NotPlanar {
+        path: PathBuf,
+        vertex: usize,
+        z: f64,
+    },
 }
 
 /// The non-blank, non-comment lines of a file with their line numbers,
@@ -97,13 +119,12 @@ impl Rows {
     }
 }
 
-/// Reads the pair `BG.node` + `BG.ele` named by either file.
+/// Reads a background field: the pair `BG.node` + `BG.ele` named by
+/// either file, or any other file as a mesh ([`read_mesh_background`]).
 pub fn read_background(path: &Path) -> Result<Background, BackgroundReadError> {
     let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
     if !ext.eq_ignore_ascii_case("node") && !ext.eq_ignore_ascii_case("ele") {
-        return Err(BackgroundReadError::Format {
-            path: path.to_path_buf(),
-        });
+        return read_mesh_background(path);
     }
     let (node, ele) = (path.with_extension("node"), path.with_extension("ele"));
     let (points, sizes, base) = read_node(&node)?;
@@ -116,6 +137,69 @@ pub fn read_background(path: &Path) -> Result<Background, BackgroundReadError> {
     bg.check()
         .map_err(|source| BackgroundReadError::Invalid { path: ele, source })?;
     Ok(bg)
+}
+
+/// Reads a triangle mesh in the plane z = 0 (any format chimesh reads)
+/// whose vertices carry the target edge length: the vertex property
+/// `size`, or OBJ's `w`.
+pub fn read_mesh_background(path: &Path) -> Result<Background, BackgroundReadError> {
+    let doc = crate::io::read(path).map_err(|source| BackgroundReadError::Mesh {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let sizes = vertex_sizes(&doc).ok_or_else(|| BackgroundReadError::NoSize {
+        path: path.to_path_buf(),
+    })?;
+    if let Some((vertex, p)) = doc.positions.iter().enumerate().find(|(_, p)| p.z != 0.0) {
+        return Err(BackgroundReadError::NotPlanar {
+            path: path.to_path_buf(),
+            vertex,
+            z: p.z,
+        });
+    }
+    let mut triangles = Vec::with_capacity(doc.faces.len());
+    for (face, corners) in doc.faces.iter().enumerate() {
+        let &[a, b, c] = corners else {
+            // Read again only on this error path, to say where the face is.
+            let at = std::fs::read(path)
+                .ok()
+                .and_then(|bytes| crate::io::locate_face(&bytes, face));
+            return Err(BackgroundReadError::NotTriangle {
+                path: path.to_path_buf(),
+                at,
+                face,
+                corners: corners.len(),
+            });
+        };
+        triangles.push([a, b, c]);
+    }
+    let bg = Background {
+        points: doc.positions.iter().map(|p| p.truncate()).collect(),
+        sizes,
+        triangles,
+    };
+    bg.check().map_err(|source| BackgroundReadError::Invalid {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Ok(bg)
+}
+
+/// The size of each vertex: the scalar property `size` of the element
+/// holding the positions, else OBJ's `w` of every `v` line.
+fn vertex_sizes(doc: &crate::io::Document) -> Option<Vec<f64>> {
+    use crate::io::attributes::PropertyData;
+    let from_table = doc
+        .attributes
+        .elements
+        .iter()
+        .filter(|e| e.holds_positions())
+        .find_map(|e| match &e.property("size")?.data {
+            PropertyData::Scalar(col) => Some((0..col.len()).map(|i| col.get_f64(i)).collect()),
+            _ => None,
+        });
+    let weights = &doc.extras.obj.weights;
+    from_table.or_else(|| (!weights.is_empty()).then(|| weights.clone()))
 }
 
 /// Points, their first attribute (the size) and the first vertex number.
@@ -218,9 +302,83 @@ mod tests {
         write(dir.path(), "bg.node", "3 2 0 0\n1 0 0\n");
         let err = read_background(&ele).unwrap_err().to_string();
         assert!(err.contains("bg.node:1: no vertex attributes"), "{err}");
-        let err = read_background(&dir.path().join("bg.ply"))
+    }
+
+    const PLY_HEAD: &str = "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\n\
+        property double y\nproperty double z\n";
+
+    /// A PLY with `size` per vertex reads as its triangles and sizes; OBJ's
+    /// `w` is the size there.
+    #[test]
+    fn a_ply_or_obj_mesh_with_sizes_reads() {
+        let dir = tempfile::tempdir().unwrap();
+        let body = "element face 2\nproperty list uchar int vertex_indices\nend_header\n\
+            0 0 0 0.01\n1 0 0 0.02\n1 1 0 0.03\n0 1 0 0.04\n3 0 1 2\n3 0 2 3\n";
+        let text = format!("{PLY_HEAD}property float size\n{body}");
+        let ply = write(dir.path(), "bg.ply", &text);
+        let bg = read_background(&ply).unwrap();
+        assert_eq!(bg.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+        assert_eq!(
+            bg.sizes,
+            vec![
+                0.01f32 as f64,
+                0.02f32 as f64,
+                0.03f32 as f64,
+                0.04f32 as f64
+            ]
+        );
+        assert_eq!(bg.points[2], DVec2::new(1.0, 1.0));
+        let obj = write(
+            dir.path(),
+            "bg.obj",
+            "v 0 0 0 0.1\nv 1 0 0 0.2\nv 0 1 0 0.3\nf 1 2 3\n",
+        );
+        let bg = read_background(&obj).unwrap();
+        assert_eq!(bg.sizes, vec![0.1, 0.2, 0.3]);
+        assert_eq!(bg.triangles, vec![[0, 1, 2]]);
+    }
+
+    /// Each way a mesh is not a background field has its own message,
+    /// naming the file (and the face's line where it is a face's fault).
+    #[test]
+    fn a_mesh_background_says_what_is_missing() {
+        let dir = tempfile::tempdir().unwrap();
+        let tris = "element face 2\nproperty list uchar int vertex_indices\nend_header\n";
+        let no_size = format!("{PLY_HEAD}{tris}0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n");
+        let p = write(dir.path(), "a.ply", &no_size);
+        let err = read_background(&p).unwrap_err().to_string();
+        assert!(err.contains("a.ply: no size per vertex"), "{err}");
+        let quad = format!(
+            "{PLY_HEAD}property float size\nelement face 1\n\
+             property list uchar int vertex_indices\nend_header\n\
+             0 0 0 1\n1 0 0 1\n1 1 0 1\n0 1 0 1\n4 0 1 2 3\n"
+        );
+        let p = write(dir.path(), "b.ply", &quad);
+        let err = read_background(&p).unwrap_err().to_string();
+        assert!(
+            err.ends_with(
+                "b.ply: line 15: face 0 has 4 corners: a background mesh is made of triangles"
+            ),
+            "{err}"
+        );
+        let lifted = format!(
+            "{PLY_HEAD}property float size\n{tris}0 0 0 1\n1 0 0.5 1\n1 1 0 1\n0 1 0 1\n3 0 1 2\n3 0 2 3\n"
+        );
+        let p = write(dir.path(), "c.ply", &lifted);
+        let err = read_background(&p).unwrap_err().to_string();
+        assert!(err.contains("c.ply: vertex 1 is at z = 0.5"), "{err}");
+        let bad = format!(
+            "{PLY_HEAD}property float size\n{tris}0 0 0 1\n1 0 0 -1\n1 1 0 1\n0 1 0 1\n3 0 1 2\n3 0 2 3\n"
+        );
+        let p = write(dir.path(), "d.ply", &bad);
+        let err = read_background(&p).unwrap_err().to_string();
+        assert!(
+            err.contains("d.ply: background point 1 has size -1"),
+            "{err}"
+        );
+        let err = read_background(&dir.path().join("none.ply"))
             .unwrap_err()
             .to_string();
-        assert!(err.contains("a Triangle .node/.ele pair"), "{err}");
+        assert!(err.contains("none.ply"), "{err}");
     }
 }
