@@ -120,7 +120,9 @@ impl Rows {
 }
 
 /// Reads a background field: the pair `BG.node` + `BG.ele` named by
-/// either file, or any other file as a mesh ([`read_mesh_background`]).
+/// either file, or any other file as a triangle mesh in the plane z = 0
+/// (any format chimesh reads) whose vertices carry the size: the PLY
+/// vertex property `size`, or OBJ's `v x y z size`.
 pub fn read_background(path: &Path) -> Result<Background, BackgroundReadError> {
     let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
     if !ext.eq_ignore_ascii_case("node") && !ext.eq_ignore_ascii_case("ele") {
