@@ -177,5 +177,10 @@ pub fn glue_word(word: &str, h: f64) -> Result<Mesh, Error> {
     Ok(surface::build_word(&word, h)?.mesh)
 }
 
+mod info;
+#[cfg(feature = "serde")]
+pub use info::with_warnings;
+pub use info::{info, mesh_diameter, Info};
+
 #[cfg(test)]
 mod tests;

@@ -94,6 +94,10 @@ pub use api::{
     canonical_text, glue, glue_word, homology, mesh_domain, mesh_file, read_mesh, read_mesh_with,
     topology_report, write_mesh, MeshedFile, ReadMesh,
 };
+// `chimesh info --json`'s object, shared by the binary and the Python package.
+#[cfg(feature = "serde")]
+pub use api::with_warnings;
+pub use api::{info, mesh_diameter, Info};
 pub use error::Error;
 pub use front::Domain;
 pub use glam;

@@ -5,9 +5,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use chimesh::io::{self, Input};
-use chimesh::topology::generators::GeneratorsJson;
 use chimesh::topology::{self, HomologyMethod, TopologyReport};
-use chimesh::Mesh;
 
 use super::info_cycles as cycles;
 use super::{json_with_warnings, CliError, ReadArgs, Stdout};
@@ -36,34 +34,11 @@ pub struct Args {
     pub outputs: Vec<PathBuf>,
 }
 
-/// `info --json`: the report, the mesh of K and, when asked, the generators.
-#[derive(serde::Serialize)]
-struct InfoJson<'a> {
-    #[serde(flatten)]
-    report: &'a TopologyReport,
-    mesh_diameter: f64,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    generators: Option<GeneratorsJson>,
-}
-
-/// The paper's "mesh of K", the largest diameter of a simplex: the longest
-/// edge (exactly that for a triangle mesh; for a polygon face its longest
-/// side, a lower bound of its diameter). 0 without edges.
-pub(super) fn mesh_diameter(mesh: &Mesh) -> f64 {
-    mesh.edges()
-        .map(|e| {
-            let (a, b) = mesh.edge_vertices(e);
-            mesh.position(a).distance(mesh.position(b))
-        })
-        .fold(0.0, f64::max)
-}
-
 /// Exit 0 with the report, 2 when the file cannot be read or built.
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
     let outputs = cycles::output_formats(&args.outputs)?;
     let doc = args.read.read(&args.file)?;
     let mesh = doc.to_mesh().map_err(|e| io::placed(&args.file, e))?;
-    let report = topology::report(&mesh);
     let generators = if args.generators {
         Some(cycles::generators(&mesh, args.shortest)?)
     } else {
@@ -78,11 +53,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     }
     if args.json {
         let warnings: Vec<_> = doc.warnings.iter().collect();
-        let info = InfoJson {
-            report: &report,
-            mesh_diameter: mesh_diameter(&mesh),
-            generators: generators.as_ref().map(|g| g.to_json(&mesh)),
-        };
+        let info = chimesh::info(&mesh, generators.as_ref());
         let json = json_with_warnings(&info, &warnings);
         let text = serde_json::to_string(&json).map_err(|e| CliError::Message {
             message: format!("cannot encode the report as JSON: {e}"),
@@ -90,7 +61,8 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         })?;
         writeln!(out, "{text}")?;
     } else {
-        let diameter = mesh_diameter(&mesh);
+        let report = topology::report(&mesh);
+        let diameter = chimesh::mesh_diameter(&mesh);
         out.write_str(&table(&args.file.to_string(), &report, diameter))?;
         if let Some(g) = &generators {
             out.write_str(&cycles::summary(&mesh, g))?;

@@ -512,7 +512,7 @@ fn summary_json(args: &Args, out: &MeshOutput) -> String {
                 "p95": out.sizes.ratio_p95,
             },
         },
-        "mesh_diameter": super::info::mesh_diameter(&out.mesh),
+        "mesh_diameter": chimesh::mesh_diameter(&out.mesh),
     });
     let mut s = serde_json::to_string_pretty(&v).unwrap_or_default();
     s.push('\n');

@@ -16,7 +16,9 @@ pub use output::{stderr_line, warn, write_report, Stdout};
 
 use std::process::ExitCode;
 
-use chimesh::io::{self, Document, Format, Input, ReadOptions, Warning};
+use chimesh::io::{self, Document, Format, Input, ReadOptions};
+// A report with a `warnings` key: the library builds it, for the Python package too.
+use chimesh::with_warnings as json_with_warnings;
 
 use clap::{Parser, Subcommand};
 
@@ -208,38 +210,5 @@ mod tests {
         assert!(parse_memory_budget("4X").is_err());
         assert!(parse_memory_budget("-1").is_err());
         assert!(parse_memory_budget("99999999999T").is_err());
-    }
-}
-
-/// A JSON report with a `warnings` key after its own keys (in their order).
-#[derive(serde::Serialize)]
-struct WithWarnings<'a, T> {
-    #[serde(flatten)]
-    report: &'a T,
-    warnings: Vec<WarningJson<'a>>,
-}
-
-/// A warning as JSON: `kind`, `file`, `line` or `byte`, `count`, `detail`, `message`.
-#[derive(serde::Serialize)]
-struct WarningJson<'a> {
-    #[serde(flatten)]
-    warning: &'a Warning,
-    message: String,
-}
-
-/// `report` (a JSON object) with a `warnings` key listing `warnings`.
-fn json_with_warnings<'a, T: serde::Serialize>(
-    report: &'a T,
-    warnings: &[&'a Warning],
-) -> impl serde::Serialize + 'a {
-    WithWarnings {
-        report,
-        warnings: warnings
-            .iter()
-            .map(|&warning| WarningJson {
-                warning,
-                message: warning.to_string(),
-            })
-            .collect(),
     }
 }
