@@ -178,9 +178,11 @@ pub fn glue_word(word: &str, h: f64) -> Result<Mesh, Error> {
 }
 
 mod info;
+mod pslg;
 #[cfg(feature = "serde")]
 pub use info::with_warnings;
 pub use info::{info, mesh_diameter, Info};
+pub use pslg::pslg_document;
 
 #[cfg(test)]
 mod tests;

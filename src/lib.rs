@@ -97,7 +97,7 @@ pub use api::{
 // `chimesh info --json`'s object, shared by the binary and the Python package.
 #[cfg(feature = "serde")]
 pub use api::with_warnings;
-pub use api::{info, mesh_diameter, Info};
+pub use api::{info, mesh_diameter, pslg_document, Info};
 pub use error::Error;
 pub use front::Domain;
 pub use glam;

@@ -289,7 +289,7 @@ fn run_pslg(
     }
     let files = front::TriangleFiles::new(&res, pslg.base);
     write_outputs(args, &res.out, formats, || {
-        pslg_document(&res.out.mesh, &files)
+        chimesh::pslg_document(&res.out.mesh, &files)
     })?;
     for (path, format) in args.outputs.iter().zip(formats) {
         if let Output::Triangle(ext) = format {
@@ -354,71 +354,6 @@ fn output_formats(outputs: &[PathBuf]) -> Result<Vec<Output>, CliError> {
                 })
         })
         .collect()
-}
-
-/// The mesh of a PSLG as a document whose PLY form carries what Triangle's
-/// files do: a vertex property `marker`, a face property `region` (the
-/// regional attribute, when the domain has regions) and an `edge` element
-/// of the segments (`vertex1 vertex2 marker`). Formats without properties
-/// name them under `dropped:`.
-fn pslg_document(mesh: &chimesh::Mesh, files: &front::TriangleFiles) -> io::Document {
-    use io::attributes::{Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName};
-    let scalar = |name: &str, column: Column| Property {
-        name: name.into(),
-        kind: PropertyKind::Scalar(TypeName::new(column.scalar())),
-        data: PropertyData::Scalar(column),
-    };
-    // Markers are Triangle's ints: PLY `int` when they fit, else `double`
-    // (exact to 2^53) rather than a clamped value.
-    let markers_column = |m: Vec<i64>| match m.iter().map(|&v| i32::try_from(v)).collect() {
-        Ok(ints) => Column::I32(ints),
-        Err(_) => Column::F64(m.into_iter().map(|v| v as f64).collect()),
-    };
-    let axis = |name: &str, a| Property {
-        name: name.into(),
-        kind: PropertyKind::Scalar(TypeName::new(Scalar::F64)),
-        data: PropertyData::Position(a),
-    };
-    let mut vertex = Element {
-        name: "vertex".into(),
-        count: 0,
-        properties: vec![axis("x", 0), axis("y", 1), axis("z", 2)],
-    };
-    let markers = markers_column(files.vertex_markers());
-    vertex.properties.push(scalar("marker", markers));
-    let mut face = Element {
-        name: "face".into(),
-        count: 0,
-        properties: vec![Property {
-            name: "vertex_indices".into(),
-            kind: PropertyKind::List {
-                count: TypeName::new(Scalar::U8),
-                item: TypeName::new(Scalar::I32),
-            },
-            data: PropertyData::FaceIndices,
-        }],
-    };
-    if let Some(attributes) = files.face_attributes() {
-        face.properties
-            .push(scalar("region", Column::F64(attributes)));
-    }
-    let segments = files.segments();
-    let end = |k: usize| Column::I32(segments.iter().map(|(v, _)| v[k] as i32).collect());
-    let edge = Element {
-        name: "edge".into(),
-        count: segments.len(),
-        properties: vec![
-            scalar("vertex1", end(0)),
-            scalar("vertex2", end(1)),
-            scalar(
-                "marker",
-                markers_column(segments.iter().map(|s| s.1).collect()),
-            ),
-        ],
-    };
-    let mut doc = io::Document::from_mesh(mesh);
-    doc.attributes.elements = vec![vertex, face, edge];
-    doc
 }
 
 fn write_outputs(
