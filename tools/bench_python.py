@@ -9,8 +9,10 @@ Each library does what its users would, end to end, in one process:
   pymeshlab  load_new_mesh + get_topological_measures
   meshio     meshio.read + V - E + F with numpy (unique sorted edges)
 Runs alternate between the libraries (run 1 of each, then run 2, …) so that
-a slow phase of the machine hits them all; wall-clock medians are printed
-with each peer's ratio to chimesh. A library that is not installed is skipped.
+a slow phase of the machine hits them all. Medians of the wall clock and of
+the process's CPU time (all its threads; the fairer figure on a shared
+machine, where waiting for a core inflates the wall clock) are printed with
+each one's ratio to chimesh's. A library that is not installed is skipped.
 """
 
 import os
@@ -112,22 +114,33 @@ def main():
         torus(path)
     size = os.path.getsize(path) / 1e6
     libraries = [(n, f) for n, f in LIBRARIES if available(n)]
-    times = {n: [] for n, _ in libraries}
+    wall = {n: [] for n, _ in libraries}
+    cpu = {n: [] for n, _ in libraries}
     for _ in range(runs):
         for name, run in libraries:
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             chi = run(path)
-            times[name].append(time.perf_counter() - t)
+            wall[name].append(time.perf_counter() - t)
+            cpu[name].append(time.process_time() - c)
             if chi != 0:
                 raise SystemExit(f"{name}: χ = {chi}, expected 0 (a torus)")
-    median = {n: statistics.median(t) for n, t in times.items()}
-    base = median["chimesh"]
-    print(f"{path}: {size:.0f} MB, 2,000,000 triangles; medians of {runs} alternating runs, wall clock")
+    print(f"{path}: {size:.0f} MB, 2,000,000 triangles; medians of {runs} alternating runs")
+    print(f"  {'':16} {'wall s':>8} {'× chimesh':>10} {'CPU s':>8} {'× chimesh':>10}")
+    w = {n: statistics.median(t) for n, t in wall.items()}
+    c = {n: statistics.median(t) for n, t in cpu.items()}
     for name, _ in libraries:
-        print(f"  {name:16} {median[name]:8.3f} s   {median[name] / base:6.1f} × chimesh's time")
-    peers = [median[n] for n in median if not n.startswith("chimesh")]
+        print(
+            f"  {name:16} {w[name]:8.3f} {w[name] / w['chimesh']:10.1f} "
+            f"{c[name]:8.3f} {c[name] / c['chimesh']:10.1f}"
+        )
+    peers = [n for n in w if not n.startswith("chimesh")]
     if peers:
-        print(f"fastest peer / chimesh: {min(peers) / base:.1f}×")
+        fastest_w = min(w[n] for n in peers)
+        fastest_c = min(c[n] for n in peers)
+        print(
+            f"fastest peer / chimesh: {fastest_w / w['chimesh']:.1f}× wall, "
+            f"{fastest_c / c['chimesh']:.1f}× CPU"
+        )
 
 
 if __name__ == "__main__":
