@@ -25,7 +25,7 @@ pub struct Info {
 }
 
 /// `chimesh info`'s report of `mesh`, with `generators` (computed by
-/// [`topology::generators`], or a shortest basis) in vertex numbers.
+/// [`topology::generators()`], or a shortest basis) in vertex numbers.
 ///
 /// ```
 /// let torus = chimesh::glue(chimesh::SurfaceKind::Torus, 0.25)?;
