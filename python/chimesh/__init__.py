@@ -126,14 +126,13 @@ class Mesh:
         return self._cached("faces", make)
 
     def _attributes(self):
-        return self._cached(
-            "attributes",
-            lambda: tuple(
-                {k: _frozen(v) for k, v in d.items()} if i < 3 else
-                {e: {k: _frozen(v) for k, v in p.items()} for e, p in d.items()}
-                for i, d in enumerate(self._core.attributes())
-            ),
-        )
+        def make():
+            vertex, face, corner, elements = self._core.attributes()
+            frozen = lambda d: {k: _frozen(v) for k, v in d.items()}
+            return (frozen(vertex), frozen(face), frozen(corner),
+                    {name: frozen(p) for name, p in elements.items()})
+
+        return self._cached("attributes", make)
 
     @property
     def vertex_attributes(self):
