@@ -104,3 +104,17 @@ def test_bad_domains_are_errors():
         chimesh.mesh("nowhere", h=0.1)
     with pytest.raises(chimesh.Error, match="grade"):
         chimesh.mesh("square", h=0.1, grade=0.5)
+
+
+def test_options_reach_the_mesher():
+    limited = chimesh.mesh("square", h=0.2, max_area=0.001)
+    a = areas(limited.vertices, limited.faces)
+    assert a.max() <= 0.001 and a.sum() == pytest.approx(1.0)
+    assert limited.n_faces > chimesh.mesh("square", h=0.2).n_faces
+    # A point set alone: its convex hull is meshed (Triangle's -c), a disk.
+    points = {"vertices": np.random.default_rng(1).random((30, 2))}
+    hull = chimesh.mesh(points, h=0.1, convex_hull=True)
+    assert np.all(areas(hull.vertices, hull.faces) > 0)
+    assert chimesh.info(hull)["surface"] == ["disk"]
+    from_file = chimesh.mesh(fixture("front/points.node"), h=0.1)
+    assert chimesh.info(from_file)["euler_characteristic"] == 1
