@@ -32,7 +32,7 @@ fn is_fuzz_find(path: &Path) -> bool {
 
 #[test]
 fn canon_of_every_ply_fixture() {
-    insta::glob!("../fixtures", "**/*.ply", |path| {
+    insta::glob!("../../fixtures", "**/*.ply", |path| {
         if !is_fuzz_find(path) {
             insta::assert_snapshot!(canon_or_error(path));
         }
@@ -41,7 +41,7 @@ fn canon_of_every_ply_fixture() {
 
 #[test]
 fn canon_of_every_obj_fixture() {
-    insta::glob!("../fixtures", "**/*.obj", |path| {
+    insta::glob!("../../fixtures", "**/*.obj", |path| {
         if !is_fuzz_find(path) {
             insta::assert_snapshot!(canon_or_error(path));
         }
@@ -50,7 +50,7 @@ fn canon_of_every_obj_fixture() {
 
 #[test]
 fn canon_of_every_off_fixture() {
-    insta::glob!("../fixtures", "**/*.off", |path| {
+    insta::glob!("../../fixtures", "**/*.off", |path| {
         if !is_fuzz_find(path) {
             insta::assert_snapshot!(canon_or_error(path));
         }
@@ -59,7 +59,7 @@ fn canon_of_every_off_fixture() {
 
 #[test]
 fn canon_of_every_stl_fixture() {
-    insta::glob!("../fixtures", "**/*.stl", |path| {
+    insta::glob!("../../fixtures", "**/*.stl", |path| {
         if !is_fuzz_find(path) {
             insta::assert_snapshot!(canon_or_error(path));
         }
@@ -70,7 +70,7 @@ fn canon_of_every_stl_fixture() {
 /// plain file they wrap, or the gzip error.
 #[test]
 fn canon_of_every_gzip_fixture() {
-    insta::glob!("../fixtures", "**/*.gz", |path| {
+    insta::glob!("../../fixtures", "**/*.gz", |path| {
         if !is_fuzz_find(path) {
             insta::assert_snapshot!(canon_or_error(path));
         }

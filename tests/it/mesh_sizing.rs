@@ -3,8 +3,8 @@
 //! library and CLI. Triangle's figures quoted here are from
 //! `tools/bench-sizing` (pq30a with A = 1.5·(√3/4)·h²).
 
-mod common;
-mod mesh_support;
+use crate::common;
+use crate::mesh_support;
 
 use chimesh::front::{mesh_pslg, Pslg, PslgOptions, PslgOutput};
 use common::{chimesh, chimesh_ok, stderr};

@@ -1,7 +1,7 @@
 //! `.poly` domains from fixtures/front: good ones mesh validly, bad ones get
 //! an error naming the place.
 
-mod mesh_support;
+use crate::mesh_support;
 
 use std::path::Path;
 

@@ -5,7 +5,7 @@ use std::path::Path;
 use chimesh::canon::{self, DiffOptions, MeshTable};
 use chimesh::io;
 
-mod common;
+use crate::common;
 use common::{chimesh, chimesh_ok, stderr};
 
 fn table(name: &str) -> MeshTable {

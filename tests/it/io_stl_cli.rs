@@ -9,7 +9,7 @@ use chimesh::io::stl::{self, StlMesh};
 use chimesh::io::{self, Document, Format, ReadOptions};
 use proptest::prelude::*;
 
-mod common;
+use crate::common;
 
 fn fixture(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -1,6 +1,6 @@
 //! The `chimesh mesh` command: outputs, determinism, exit codes.
 
-mod common;
+use crate::common;
 use common::{chimesh, chimesh_ok, stderr};
 
 use std::process::{Command, Output};

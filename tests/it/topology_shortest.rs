@@ -2,7 +2,7 @@
 //! against the geometry (the torus's meridian and inner equator) and the
 //! independent generator check.
 
-mod topology_support;
+use crate::topology_support;
 
 use chimesh::surface::{self, SurfaceKind, SurfaceOptions};
 use chimesh::topology::generators::shortest::{shortest_basis, ShortestError};

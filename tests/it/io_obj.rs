@@ -182,7 +182,7 @@ fn free_form_statements_are_kept_verbatim() {
 
 #[test]
 fn every_bad_file_has_a_clear_error() {
-    insta::glob!("../fixtures/io", "err-*.obj", |path| {
+    insta::glob!("../../fixtures/io", "err-*.obj", |path| {
         let name = path.file_name().unwrap().to_str().unwrap();
         let bytes = std::fs::read(path).unwrap();
         // Strict: the quirks among them are refused as they were before quirks were read.

@@ -2,7 +2,7 @@
 //! eaten up to segments, islands, several parts, regions. Every mesh is
 //! checked by `mesh_support::check_pslg_mesh`.
 
-mod mesh_support;
+use crate::mesh_support;
 
 use chimesh::front::{mesh_pslg, Pslg, PslgOptions, Region};
 use glam::DVec2;

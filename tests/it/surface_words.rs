@@ -4,8 +4,8 @@
 //! word's cellular chain complex: one vertex per corner class, one edge per
 //! name, one face whose boundary is the word).
 
-mod common;
-mod topology_support;
+use crate::common;
+use crate::topology_support;
 
 use chimesh::surface::{build_word, SurfaceError, Word, WordSurface};
 use chimesh::topology::{generators, report};

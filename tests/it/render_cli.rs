@@ -8,7 +8,7 @@ use chimesh::Mesh;
 use quick_xml::events::Event;
 use quick_xml::Reader;
 
-mod common;
+use crate::common;
 use common::{chimesh, stderr};
 
 /// Filled polygons in a document that must parse as XML.

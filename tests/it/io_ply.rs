@@ -321,7 +321,7 @@ fn a_tiny_file_declaring_billions_is_refused_before_allocating() {
 
 #[test]
 fn every_bad_file_has_a_clear_error() {
-    insta::glob!("../fixtures/io", "err-*.ply", |path| {
+    insta::glob!("../../fixtures/io", "err-*.ply", |path| {
         let name = path.file_name().unwrap().to_str().unwrap();
         let bytes = std::fs::read(path).unwrap();
         // Strict: the quirks among them are refused as they were before quirks were read.

@@ -2,7 +2,7 @@
 //! topology report (closed forms at every resolution, exact elimination at
 //! the coarser ones and at the smallest accepted grid).
 
-mod ground_truth;
+use crate::ground_truth;
 
 use chimesh::surface::{self, SurfaceKind, SurfaceOptions};
 use chimesh::topology::{report, report_exact, HomologyMethod, TopologyReport};

@@ -2,8 +2,8 @@
 //! resolution where the quotient is simplicial, through both the closed
 //! forms and the exact elimination.
 
-mod ground_truth;
-mod topology_support;
+use crate::ground_truth;
+use crate::topology_support;
 
 use chimesh::surface::SurfaceKind;
 use chimesh::topology::{report, report_exact, HomologyMethod, TopologyReport};

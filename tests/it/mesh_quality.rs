@@ -3,7 +3,7 @@
 //! and `mesh_support::check_min_angles`: no angle below the smallest input
 //! corner, and the target reached away from corners smaller than it.
 
-mod mesh_support;
+use crate::mesh_support;
 
 use chimesh::front::{mesh_pslg, Domain, MeshError, Pslg, PslgError, PslgOptions, MAX_MIN_ANGLE};
 use glam::DVec2;

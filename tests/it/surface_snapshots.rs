@@ -6,8 +6,7 @@ use std::fmt::Write;
 
 use chimesh::surface::{self, SurfaceKind, SurfaceOptions};
 
-#[path = "surface_support/mod.rs"]
-mod support;
+use crate::surface_support as support;
 
 fn canonical(kind: SurfaceKind, h: f64) -> String {
     let s = surface::build(kind, &SurfaceOptions { h, flat: true }).unwrap();

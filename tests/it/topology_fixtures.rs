@@ -6,8 +6,8 @@ use std::path::Path;
 
 use chimesh::topology::{report, report_exact, HomologyMethod, TopologyReport};
 
-mod common;
-mod topology_support;
+use crate::common;
+use crate::topology_support;
 use common::{chimesh, chimesh_ok, stderr};
 
 fn load(path: &Path) -> chimesh::Mesh {
@@ -18,7 +18,7 @@ fn load(path: &Path) -> chimesh::Mesh {
 
 #[test]
 fn fixture_reports() {
-    insta::glob!("../fixtures/topology", "*.{obj,ply}", |path| {
+    insta::glob!("../../fixtures/topology", "*.{obj,ply}", |path| {
         let mesh = load(path);
         let r = report(&mesh);
         // Whatever path the report took, the exact elimination agrees.
@@ -99,7 +99,7 @@ fn cli_unreadable_input_exits_2() {
 
 #[test]
 fn fixture_generators_are_independent_cycles_of_the_right_orders() {
-    insta::glob!("../fixtures/topology", "*.{obj,ply}", |path| {
+    insta::glob!("../../fixtures/topology", "*.{obj,ply}", |path| {
         let mesh = load(path);
         let g = chimesh::topology::generators(&mesh).unwrap();
         topology_support::cycles::check_generators(&mesh, &report(&mesh), &g)

@@ -6,7 +6,7 @@ use std::path::Path;
 use chimesh::io;
 use chimesh::surface::SurfaceKind;
 
-mod common;
+use crate::common;
 use common::{chimesh, chimesh_ok, stderr};
 
 fn read_back(path: &Path) -> chimesh::Mesh {

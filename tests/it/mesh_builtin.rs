@@ -1,6 +1,6 @@
 //! The built-in domains, audited step by step, at several sizes.
 
-mod mesh_support;
+use crate::mesh_support;
 
 use chimesh::front::{mesh_polygon, Domain, MeshOptions, StepKind};
 

@@ -7,7 +7,7 @@ use chimesh::render::{polygon_gluing_svg, PolygonDiagram, PolygonDiagramError, P
 use chimesh::surface::{build_word, Word};
 use chimesh::Mesh;
 
-mod common;
+use crate::common;
 use common::{chimesh, stderr};
 
 /// A side line, then (when glued) its arrowhead paths and its letter.

@@ -1,7 +1,7 @@
 //! Property tests: random domains must always give a valid, audited
 //! triangulation (a refusal counts as a failure here: they are bugs).
 
-mod mesh_support;
+use crate::mesh_support;
 
 use chimesh::front::{mesh_polygon, Domain, MeshOptions};
 use glam::DVec2;

@@ -11,7 +11,7 @@ use chimesh::Mesh;
 use quick_xml::events::Event;
 use quick_xml::Reader;
 
-mod common;
+use crate::common;
 use common::{chimesh, stderr};
 
 /// One generator group as parsed: its stroke and the `M` count of its

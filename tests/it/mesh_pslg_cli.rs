@@ -1,7 +1,7 @@
 //! `chimesh mesh` on planar straight-line graphs: Triangle's output files,
 //! warnings, --strict, --convex-hull, and errors naming the line.
 
-mod common;
+use crate::common;
 use common::{chimesh, chimesh_ok, stderr};
 
 fn fx(name: &str) -> String {

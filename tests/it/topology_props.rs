@@ -2,7 +2,7 @@
 //! surface; χ and orientability read off the word must match the report, and
 //! the exact homology must match the classification's closed form.
 
-mod topology_support;
+use crate::topology_support;
 
 use chimesh::topology::{report, report_exact, HomologyMethod};
 use proptest::prelude::*;

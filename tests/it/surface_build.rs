@@ -8,8 +8,7 @@ use chimesh::surface::{
     SurfaceKind, SurfaceOptions,
 };
 
-#[path = "surface_support/mod.rs"]
-mod support;
+use crate::surface_support as support;
 use glam::DVec2;
 use support::{connected, orientable};
 

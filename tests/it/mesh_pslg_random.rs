@@ -3,7 +3,7 @@
 //! dangling cracks and junctions, and interior points, meshed with the χ
 //! audit on after every step. A refusal or a stuck front is a failure.
 
-mod mesh_support;
+use crate::mesh_support;
 
 use chimesh::front::{mesh_pslg, Pslg, PslgOptions, PslgSegment, PslgVertex};
 use glam::DVec2;

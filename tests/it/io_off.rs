@@ -10,7 +10,7 @@ use chimesh::io::attributes::{Attributes, Column, Semantic};
 use chimesh::io::{self, Document, Format};
 use proptest::prelude::*;
 
-mod common;
+use crate::common;
 
 fn fixture(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
