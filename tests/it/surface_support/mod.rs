@@ -1,8 +1,6 @@
 //! Helpers shared by the surface tests: checks the half-edge core does not
 //! offer directly (until the topology report lands).
 
-#![allow(dead_code)]
-
 use std::collections::VecDeque;
 
 use chimesh::{FaceId, Mesh};

@@ -3,7 +3,6 @@
 //! truth), and random gluings of a polygon's sides.
 //!
 //! Positions are all zero: the topology report never reads them.
-#![allow(dead_code)]
 
 use chimesh::surface::square::grid_triangles;
 use chimesh::surface::SurfaceKind;
