@@ -74,20 +74,14 @@
 mod api;
 pub mod canon;
 mod error;
-// Temporary: `front`, `io`, `surface` and `topology` are being reshaped in
-// parallel work; their items get their docs once that has landed.
-#[allow(missing_docs)]
 pub mod front;
 pub mod geom;
 mod huge;
-#[allow(missing_docs)]
 pub mod io;
 pub mod memory;
 pub mod mesh;
 pub mod render;
-#[allow(missing_docs)]
 pub mod surface;
-#[allow(missing_docs)]
 pub mod topology;
 
 pub use api::{

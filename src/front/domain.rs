@@ -25,7 +25,12 @@ pub enum SegmentRef {
     /// Segment number as written in a `.poly` file.
     Poly(usize),
     /// Edge `edge` of loop `ring` (0 = the first loop given) of a polygon list.
-    Ring { ring: usize, edge: usize },
+    Ring {
+        /// The loop, from 0.
+        ring: usize,
+        /// The edge in it, from 0.
+        edge: usize,
+    },
 }
 
 impl fmt::Display for SegmentRef {
@@ -41,60 +46,128 @@ impl fmt::Display for SegmentRef {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum DomainError {
+    /// A name that is no built-in domain and no file.
     #[error("unknown built-in domain `{0}` (expected square, lshape, annulus or key, or a path to a .poly file)")]
     UnknownBuiltin(String),
+    /// A domain file that cannot be read.
     #[error("cannot read {path}: {source}")]
     Io {
+        /// The file as named.
         path: String,
+        /// The operating system's error.
         source: std::io::Error,
     },
+    /// A malformed line in a domain file.
     #[error("{source_name}:{line}: {message}")]
     Parse {
+        /// The file's name.
         source_name: String,
+        /// The line, from 1.
         line: usize,
+        /// What is wrong and what was expected.
         message: String,
     },
+    /// A domain file with nothing in it (the payload is its name).
     #[error("{0}: the file is empty (expected a .poly vertex header `<#vertices> 2 <#attributes> <#markers>`)")]
     Empty(String),
+    /// A coordinate in a file that is not a finite number.
     #[error("{source_name}:{line}: coordinate is not a finite number")]
-    NonFinite { source_name: String, line: usize },
+    NonFinite {
+        /// The file's name.
+        source_name: String,
+        /// The line, from 1.
+        line: usize,
+    },
+    /// A loop's vertex that is not finite (`ring`: the loop, `index`: the vertex in it).
     #[error("vertex {index} of loop {ring} is not finite")]
-    NonFiniteVertex { ring: usize, index: usize },
+    NonFiniteVertex {
+        /// The loop.
+        ring: usize,
+        /// The vertex in it.
+        index: usize,
+    },
+    /// A loop with fewer than three vertices (`ring`: the loop, `count`: its vertices).
     #[error("a boundary loop needs at least 3 vertices, loop {ring} has {count}")]
-    TooFewVertices { ring: usize, count: usize },
+    TooFewVertices {
+        /// The loop.
+        ring: usize,
+        /// Its vertices.
+        count: usize,
+    },
+    /// A boundary segment whose ends coincide.
     #[error("{0} has zero length")]
     ZeroLength(SegmentRef),
+    /// Two boundary segments that cross.
     #[error("{first} and {second} intersect")]
     Intersect {
+        /// The first segment.
         first: SegmentRef,
+        /// The second segment.
         second: SegmentRef,
     },
+    /// Two boundary segments that overlap along a stretch.
     #[error("{first} and {second} overlap (the boundary folds back on itself)")]
     Overlap {
+        /// The first segment.
         first: SegmentRef,
+        /// The second segment.
         second: SegmentRef,
     },
+    /// A vertex where other than two segments end (`count` of them), so the boundary is no set of loops.
     #[error("the boundary is not closed at vertex {vertex}: it ends {count} segment(s) there, a loop needs exactly 2")]
-    NotClosed { vertex: usize, count: usize },
+    NotClosed {
+        /// The vertex.
+        vertex: usize,
+        /// Segments ending there.
+        count: usize,
+    },
+    /// A vertex on no segment (the payload is its index).
     #[error("vertex {0} is on no segment (interior points are not supported)")]
     LooseVertex(usize),
+    /// Loops that are not one outer boundary around disjoint holes (the payload says which).
     #[error("the loops do not nest as one outer boundary with holes: {0}")]
     BadNesting(String),
+    /// A hole point inside no hole loop (`index`: the point, at (`x`, `y`)).
     #[error("hole point {index} at ({x}, {y}) lies in no hole")]
-    HolePointOutside { index: usize, x: f64, y: f64 },
+    HolePointOutside {
+        /// The hole point.
+        index: usize,
+        /// Its x.
+        x: f64,
+        /// Its y.
+        y: f64,
+    },
+    /// An inner loop with no hole point in it (through (`x`, `y`)).
     #[error("the inner loop through ({x}, {y}) contains no hole point (internal boundaries are not supported)")]
-    HoleWithoutPoint { x: f64, y: f64 },
+    HoleWithoutPoint {
+        /// A point of the loop, x.
+        x: f64,
+        /// Its y.
+        y: f64,
+    },
+    /// Coordinates too far apart in magnitude (largest `max`) to scale to unit size exactly.
     #[error("the coordinates span too many orders of magnitude to be tested exactly (largest {max:e}): scaled to unit size, the smallest would lose bits")]
-    CoordinateRange { max: f64 },
+    CoordinateRange {
+        /// The largest coordinate magnitude.
+        max: f64,
+    },
+    /// A size or area parameter that is not a positive finite number (`what` it is, and its `value`).
     #[error("a {what} must be a positive finite number, got {value}")]
-    BadParameter { what: &'static str, value: f64 },
+    BadParameter {
+        /// What the parameter is.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
     /// A planar straight-line graph refused (message names the file and line).
     #[error("{0}")]
     Pslg(String),
     /// A geometric error in a file's boundary, with the file named.
     #[error("{path}: {source}")]
     InFile {
+        /// The file.
         path: String,
+        /// The error in it.
         source: Box<DomainError>,
     },
 }
@@ -219,7 +292,7 @@ impl Domain {
             })
             .collect();
         let (outer, holes) = check_and_classify(loops, &refs)?;
-        Ok(normalise(outer, holes))
+        Ok(normalize(outer, holes))
     }
 
     /// Reads a Triangle `.poly` file (its vertices from the `.node` file of
@@ -267,7 +340,7 @@ fn p(x: f64, y: f64) -> DVec2 {
 /// Outer anticlockwise, holes clockwise. The signs are read in the unit
 /// frame, where areas cannot overflow (loops that passed
 /// [`check_and_classify`] scale exactly).
-pub(super) fn normalise(mut outer: Vec<DVec2>, mut holes: Vec<Vec<DVec2>>) -> Domain {
+pub(super) fn normalize(mut outer: Vec<DVec2>, mut holes: Vec<Vec<DVec2>>) -> Domain {
     let frame = Frame::for_points(outer.iter().chain(holes.iter().flatten()).copied());
     let signed_area = |l: &[DVec2]| frame.unit_loop(l).map_or(0.0, |u| geom::polygon_area(&u));
     if signed_area(&outer) < 0.0 {
@@ -482,7 +555,7 @@ mod tests {
     }
 
     #[test]
-    fn orientation_is_normalised() {
+    fn orientation_is_normalized() {
         let cw = vec![p(0.0, 0.0), p(0.0, 1.0), p(1.0, 1.0), p(1.0, 0.0)];
         let ccw_hole = vec![p(0.4, 0.4), p(0.6, 0.4), p(0.6, 0.6), p(0.4, 0.6)];
         let d = Domain::from_loops(vec![ccw_hole, cw]).unwrap();

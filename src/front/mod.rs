@@ -87,6 +87,7 @@ pub struct MeshOptions {
     /// Keep the step log in the output. It describes the front's own
     /// triangles: replay it with `cleanup` off (as `--frames` does).
     pub record_steps: bool,
+    /// When each of the paper's three cases applies (angle thresholds at a front vertex).
     pub thresholds: CaseThresholds,
     /// After the front closes, repair triangles thinner than
     /// [`THIN_DEGREES`] by flips and point insertions (see
@@ -112,6 +113,7 @@ pub struct MeshOptions {
 pub const MAX_MIN_ANGLE: f64 = 34.0;
 
 impl MeshOptions {
+    /// The defaults at target edge length `h`: no smoothing, no audit, no step log, cleanup on, no memory budget, the default [`Sizing`], a 30° target angle.
     pub fn new(h: f64) -> MeshOptions {
         MeshOptions {
             h,
@@ -135,6 +137,7 @@ pub struct MeshOutput {
     pub mesh: Mesh,
     /// The step log (empty unless `record_steps`).
     pub steps: Vec<StepRecord>,
+    /// How many steps of each kind the run took.
     pub counts: StepCounts,
     /// Quality before smoothing.
     pub quality_raw: QualityReport,
@@ -167,49 +170,104 @@ impl MeshOutput {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum MeshError {
+    /// `h` is not a positive finite number (the payload).
     #[error("h must be a positive finite number, got {0}")]
     BadSize(f64),
+    /// The target angle is outside (0, [`MAX_MIN_ANGLE`]] (the payload, in degrees).
     #[error("the minimum angle must be a number of degrees above 0 and at most {MAX_MIN_ANGLE} (above about 34° quality refinement no longer terminates), got {0}")]
     BadMinAngle(f64),
+    /// `h` exceeds the domain's bounding-box diagonal `size`.
     #[error("h = {} is larger than the domain itself (bounding-box diagonal {s}): use h ≤ {s}", num(*h), s = num(*size))]
-    SizeAboveDomain { h: f64, size: f64 },
+    SizeAboveDomain {
+        /// The target edge length.
+        h: f64,
+        /// The domain's bounding-box diagonal.
+        size: f64,
+    },
+    /// `h` is too small for coordinates of `magnitude` to place points reliably.
     #[error("h = {} is too fine for coordinates as large as {}: points h apart would be closer than 2^-40 of their magnitude, where doubles cannot place them reliably", num(*h), num(*magnitude))]
-    SizeBelowPrecision { h: f64, magnitude: f64 },
+    SizeBelowPrecision {
+        /// The target edge length.
+        h: f64,
+        /// The largest coordinate magnitude.
+        magnitude: f64,
+    },
+    /// Coordinates too far apart in magnitude (largest `max`) to scale to unit size exactly.
     #[error("the domain's coordinates span too many orders of magnitude to scale exactly (largest {max:e}); a domain is meshed scaled to unit size")]
-    CoordinateRange { max: f64 },
+    CoordinateRange {
+        /// The largest coordinate magnitude.
+        max: f64,
+    },
+    /// The job at `h` would need about `estimate` triangles, above `limit`.
     #[error("h = {} would need about {estimate:.3e} triangles (limit {limit})", num(*h))]
-    TooLarge { h: f64, estimate: f64, limit: u64 },
+    TooLarge {
+        /// The target edge length.
+        h: f64,
+        /// The estimated triangles.
+        estimate: f64,
+        /// The most triangles allowed.
+        limit: u64,
+    },
+    /// The job at `h` would need more memory than the budget.
     #[error("h = {} would need about {triangles:.3e} triangles and {} of memory; the budget is {}",
         num(*h), crate::memory::human(*needed), crate::memory::human(*budget as f64))]
     OverMemory {
+        /// The target edge length.
         h: f64,
+        /// The estimated triangles.
         triangles: f64,
+        /// The estimated bytes.
         needed: f64,
+        /// The budget in bytes ([`MeshOptions::memory_budget`]).
         budget: u64,
     },
+    /// The front could not advance from an edge.
     #[error("the front got stuck at the edge ({}, {})–({}, {}) after {attempts} attempts ({front_edges} front edges left): {reason}", num(*x0), num(*y0), num(*x1), num(*y1))]
     Stuck {
+        /// The edge's first end, x.
         x0: f64,
+        /// The edge's first end, y.
         y0: f64,
+        /// The edge's second end, x.
         x1: f64,
+        /// The edge's second end, y.
         y1: f64,
+        /// Attempts made on that edge.
         attempts: u32,
+        /// Front edges left.
         front_edges: usize,
+        /// Why the last attempt failed.
         reason: String,
     },
+    /// The mesher ran out of its step budget (a run that does not converge).
     #[error("the mesher used up its step budget of {steps} (sized for about {triangles:.0} triangles) with {front_edges} front edges left; the edge that failed most, ({}, {})–({}, {}), failed {fails} times", num(*x0), num(*y0), num(*x1), num(*y1))]
     StepLimit {
+        /// The step budget.
         steps: usize,
+        /// The triangles the budget was sized for.
         triangles: f64,
+        /// Front edges left.
         front_edges: usize,
+        /// The edge that failed most: its first end, x.
         x0: f64,
+        /// Its first end, y.
         y0: f64,
+        /// Its second end, x.
         x1: f64,
+        /// Its second end, y.
         y1: f64,
+        /// How often it failed.
         fails: u32,
     },
+    /// The Euler audit ([`MeshOptions::audit`]) found the front inconsistent after `step` (`message` says how).
     #[error("Euler audit failed at step {step}: {message}")]
-    AuditFailed { step: u64, message: String },
+    AuditFailed {
+        /// The step after which it failed.
+        step: u64,
+        /// What did not add up.
+        message: String,
+    },
+    /// A broken invariant of the mesher (a bug).
     #[error("internal mesher error (a bug): {0}")]
     Internal(String),
 }

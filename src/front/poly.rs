@@ -14,7 +14,7 @@
 
 use glam::DVec2;
 
-use super::domain::{check_and_classify, normalise, unit_loops, Domain, DomainError, SegmentRef};
+use super::domain::{check_and_classify, normalize, unit_loops, Domain, DomainError, SegmentRef};
 use super::pslg::Pslg;
 use crate::geom;
 
@@ -160,7 +160,7 @@ pub(super) fn from_pslg(g: &Pslg, source: &str) -> Result<Domain, DomainError> {
     let (loops, refs) = trace_loops(&vertices, &segments, g.base).map_err(named)?;
     let (outer, holes) = check_and_classify(loops, &refs).map_err(named)?;
     check_hole_points(&holes, &hole_points).map_err(named)?;
-    Ok(normalise(outer, holes))
+    Ok(normalize(outer, holes))
 }
 
 type Loops = (Vec<Vec<DVec2>>, Vec<Vec<SegmentRef>>);

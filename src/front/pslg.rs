@@ -13,6 +13,7 @@ use crate::geom;
 /// A vertex of the graph.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PslgVertex {
+    /// Its position.
     pub p: DVec2,
     /// Triangle's per-vertex attributes (carried, not interpreted).
     pub attributes: Vec<f64>,
@@ -23,8 +24,11 @@ pub struct PslgVertex {
 /// A segment between two vertices (0-based indices).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PslgSegment {
+    /// The first end's index.
     pub a: usize,
+    /// The second end's index.
     pub b: usize,
+    /// Boundary marker (0: none).
     pub marker: i64,
 }
 
@@ -33,8 +37,11 @@ pub struct PslgSegment {
 /// `max_area` (≤ 0: no limit).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Region {
+    /// A point inside the region.
     pub p: DVec2,
+    /// The attribute its triangles get.
     pub attribute: f64,
+    /// The largest triangle area in it (≤ 0: no limit).
     pub max_area: f64,
 }
 
@@ -42,10 +49,15 @@ pub struct Region {
 /// (empty for graphs built in code, which are then named by index).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PslgSource {
+    /// The file's name (empty for a graph built in code).
     pub name: String,
+    /// The line of each vertex.
     pub vertex_lines: Vec<usize>,
+    /// The line of each segment.
     pub segment_lines: Vec<usize>,
+    /// The line of each hole point.
     pub hole_lines: Vec<usize>,
+    /// The line of each region.
     pub region_lines: Vec<usize>,
 }
 
@@ -58,15 +70,19 @@ impl PslgSource {
             None => String::new(),
         }
     }
+    /// The message prefix placing vertex `i` ("t.poly:12: ", or "" without a file).
     pub fn vertex(&self, i: usize) -> String {
         self.at(&self.vertex_lines, i)
     }
+    /// The message prefix placing segment `i`.
     pub fn segment(&self, i: usize) -> String {
         self.at(&self.segment_lines, i)
     }
+    /// The message prefix placing hole point `i`.
     pub fn hole(&self, i: usize) -> String {
         self.at(&self.hole_lines, i)
     }
+    /// The message prefix placing region `i`.
     pub fn region(&self, i: usize) -> String {
         self.at(&self.region_lines, i)
     }
@@ -75,14 +91,19 @@ impl PslgSource {
 /// A planar straight-line graph.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Pslg {
+    /// The points, with their attributes and markers.
     pub vertices: Vec<PslgVertex>,
+    /// The constrained segments between them.
     pub segments: Vec<PslgSegment>,
+    /// A point in each hole (the hole is the region around it, bounded by segments).
     pub holes: Vec<DVec2>,
+    /// Regional attributes and area limits.
     pub regions: Vec<Region>,
     /// The first vertex number as written (0 or 1): output files follow it.
     pub base: usize,
     /// Vertex attributes per vertex, as declared.
     pub n_attributes: usize,
+    /// Where each item came from.
     pub source: PslgSource,
 }
 
@@ -90,46 +111,74 @@ pub struct Pslg {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum PslgWarning {
+    /// Two vertices at one point, merged.
     #[error("{at}vertex {second} duplicates vertex {first} at ({x}, {y}): merged")]
     Duplicate {
+        /// Where (the message prefix of [`PslgSource`]).
         at: String,
+        /// The vertex kept.
         first: usize,
+        /// The vertex merged into it.
         second: usize,
+        /// Their x.
         x: f64,
+        /// Their y.
         y: f64,
     },
+    /// Two segments that cross, both split at the crossing.
     #[error("{at}segment {first} and segment {second} cross at ({x}, {y}): both split there")]
     Crossing {
+        /// Where (the message prefix of [`PslgSource`]).
         at: String,
+        /// The first segment.
         first: usize,
+        /// The second segment.
         second: usize,
+        /// The crossing's x.
         x: f64,
+        /// The crossing's y.
         y: f64,
     },
+    /// A segment through a vertex, split there.
     #[error("{at}segment {segment} passes through vertex {vertex}: split there")]
     Through {
+        /// Where (the message prefix of [`PslgSource`]).
         at: String,
+        /// The segment.
         segment: usize,
+        /// The vertex.
         vertex: usize,
     },
+    /// A segment repeating (part of) another, kept once.
     #[error("{at}segment {second} repeats segment {first} (or a part of it): kept once")]
     Repeated {
+        /// Where (the message prefix of [`PslgSource`]).
         at: String,
+        /// The segment kept.
         first: usize,
+        /// The repeat.
         second: usize,
     },
+    /// Segments outside the meshed domain, ignored.
     #[error("{count} segment(s) lie outside the meshed domain (in a hole or outside every boundary), the first {at}segment {first}: ignored")]
     OutsideSegments {
+        /// Where the first is (the message prefix of [`PslgSource`]).
         at: String,
+        /// The first such segment.
         first: usize,
+        /// How many.
         count: usize,
     },
+    /// Vertices outside the meshed domain, ignored.
     #[error(
         "{count} vertex(es) lie outside the meshed domain, the first {at}vertex {first}: ignored"
     )]
     OutsideVertices {
+        /// Where the first is (the message prefix of [`PslgSource`]).
         at: String,
+        /// The first such vertex.
         first: usize,
+        /// How many.
         count: usize,
     },
 }

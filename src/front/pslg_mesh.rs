@@ -19,6 +19,7 @@ use crate::geom;
 /// How to mesh a PSLG, beyond [`MeshOptions`].
 #[derive(Clone, Debug)]
 pub struct PslgOptions {
+    /// The advancing front's options (`h`, smoothing, cleanup, sizing, …).
     pub mesh: MeshOptions,
     /// Refuse duplicates, crossings and repeats instead of repairing them.
     pub strict: bool,
@@ -29,6 +30,7 @@ pub struct PslgOptions {
 }
 
 impl PslgOptions {
+    /// The defaults at target edge length `h`: [`MeshOptions::new`], no convex hull.
     pub fn new(h: f64) -> PslgOptions {
         PslgOptions {
             mesh: MeshOptions::new(h),
@@ -46,7 +48,9 @@ pub struct PslgOutput {
     /// markers, fixed vertices and each face's region (index + 1 into
     /// `regions`, 0 for none).
     pub out: MeshOutput,
+    /// What was repaired or left out of the input, in the order found.
     pub warnings: Vec<PslgWarning>,
+    /// The regions, with the attribute each meshed face got.
     pub regions: Vec<Region>,
     /// The input's hole points (in holes of the mesh too), for the `.poly` output.
     pub holes: Vec<DVec2>,
@@ -58,8 +62,10 @@ pub struct PslgOutput {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum PslgError {
+    /// The graph or its file is malformed.
     #[error(transparent)]
     Input(#[from] DomainError),
+    /// The advancing front refused `h` or could not finish.
     #[error(transparent)]
     Mesh(#[from] MeshError),
 }

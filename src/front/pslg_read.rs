@@ -28,7 +28,9 @@ use super::pslg::{Pslg, PslgSegment, PslgSource, PslgVertex, Region};
 /// Whether a file read was a `.node` point set (to be meshed as its hull).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PslgKind {
+    /// A `.poly` file: vertices, segments, holes, regions.
     Poly,
+    /// A `.node` file: points only (meshed as their convex hull).
     PointSet,
 }
 

@@ -10,19 +10,27 @@ use crate::mesh::{FaceId, HalfEdgeId, Mesh};
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct QualityReport {
+    /// Triangles measured.
     pub triangles: usize,
+    /// Vertices of the mesh.
     pub vertices: usize,
+    /// χ = V − E + F.
     pub euler_characteristic: i64,
+    /// The smallest angle of any triangle, in degrees.
     pub min_angle: f64,
+    /// The largest angle of any triangle, in degrees.
     pub max_angle: f64,
     /// Fraction of triangles with an angle below 30°.
     pub below_30: f64,
     /// q = 4√3·area / Σℓ² (1 for equilateral).
     pub mean_q: f64,
+    /// The smallest q.
     pub min_q: f64,
     /// Edge length / h: mean, 5th and 95th percentile.
     pub edge_mean: f64,
+    /// The 5th percentile of edge length / h.
     pub edge_p5: f64,
+    /// The 95th percentile.
     pub edge_p95: f64,
     /// Sum of the triangle areas.
     pub area: f64,

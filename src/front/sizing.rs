@@ -38,9 +38,11 @@ pub const DEFAULT_GRADE: f64 = 1.3;
 /// vertex (Triangle's `.node`/`.ele` with the size as first attribute).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Background {
+    /// The background mesh's points.
     pub points: Vec<DVec2>,
     /// Target edge length per point.
     pub sizes: Vec<f64>,
+    /// Its triangles, as indices into `points`.
     pub triangles: Vec<[u32; 3]>,
 }
 
@@ -48,16 +50,32 @@ pub struct Background {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum BackgroundError {
+    /// A triangle naming a point the background lacks.
     #[error("background triangle {triangle} names point {point}, but there are only {points}")]
     MissingPoint {
+        /// The triangle.
         triangle: usize,
+        /// The point index it names.
         point: u32,
+        /// Points there are.
         points: usize,
     },
+    /// A size that is not a positive finite number (at `point`).
     #[error("background point {point} has size {size}: sizes must be positive and finite")]
-    BadSize { point: usize, size: f64 },
+    BadSize {
+        /// The point.
+        point: usize,
+        /// Its size.
+        size: f64,
+    },
+    /// Not one size per point.
     #[error("the background has {points} points but {sizes} sizes")]
-    Counts { points: usize, sizes: usize },
+    Counts {
+        /// Points given.
+        points: usize,
+        /// Sizes given.
+        sizes: usize,
+    },
 }
 
 impl Background {
@@ -535,10 +553,15 @@ impl SizeField {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SizeReport {
+    /// The smallest target size over the mesh's edges.
     pub min: f64,
+    /// The largest target size over the mesh's edges.
     pub max: f64,
+    /// The mean of edge length over its target size.
     pub ratio_mean: f64,
+    /// The 5th percentile of that ratio.
     pub ratio_p5: f64,
+    /// The 95th percentile of that ratio.
     pub ratio_p95: f64,
 }
 

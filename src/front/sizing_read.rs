@@ -12,24 +12,38 @@ use super::sizing::Background;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum BackgroundReadError {
+    /// The file cannot be read.
     #[error("{}: {source}", path.display())]
     Io {
+        /// The file.
         path: PathBuf,
+        /// The operating system's error.
         source: std::io::Error,
     },
+    /// A malformed line.
     #[error("{}:{line}: {message}", path.display())]
     Syntax {
+        /// The file.
         path: PathBuf,
+        /// The line, from 1.
         line: usize,
+        /// What was expected.
         message: String,
     },
+    /// A background field that does not hold together.
     #[error("{}: {source}", path.display())]
     Invalid {
+        /// The file.
         path: PathBuf,
+        /// What is wrong with it.
         source: super::sizing::BackgroundError,
     },
+    /// A file that is not a Triangle `.node`/`.ele` pair (`path` as given).
     #[error("{}: a background size field is a Triangle .node/.ele pair (name either file)", path.display())]
-    Format { path: PathBuf },
+    Format {
+        /// The file as named.
+        path: PathBuf,
+    },
 }
 
 /// The non-blank, non-comment lines of a file with their line numbers,

@@ -22,6 +22,7 @@ pub enum StepKind {
 }
 
 impl StepKind {
+    /// Every kind, in the order reports list them.
     pub const ALL: [StepKind; 6] = [
         StepKind::Close,
         StepKind::AdvanceTwo,
@@ -53,6 +54,7 @@ impl StepKind {
         }
     }
 
+    /// The kind's name in the step log and `--json` (`close`, `advance_two`, …).
     pub const fn name(self) -> &'static str {
         match self {
             StepKind::Close => "close",
@@ -69,17 +71,24 @@ impl StepKind {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StepRecord {
+    /// The case.
     pub kind: StepKind,
+    /// The step's change in V of mesh ∪ front.
     pub dv: i8,
+    /// Its change in E.
     pub de: i8,
+    /// Its change in F.
     pub df: i8,
     /// V, E, F of mesh ∪ front after the step.
     pub v: u32,
+    /// E after the step.
     pub e: u32,
+    /// F after the step.
     pub f: u32,
 }
 
 impl StepRecord {
+    /// The record of a step of `kind` leaving `v` vertices, `e` edges and `f` faces.
     pub fn new(kind: StepKind, v: usize, e: usize, f: usize) -> StepRecord {
         let (dv, de, df) = kind.deltas();
         StepRecord {
@@ -98,15 +107,22 @@ impl StepRecord {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StepCounts {
+    /// Close steps.
     pub close: u64,
+    /// Advance-two steps.
     pub advance_two: u64,
+    /// Advance-one steps.
     pub advance_one: u64,
+    /// Split steps.
     pub split: u64,
+    /// Merge steps.
     pub merge: u64,
+    /// Finish steps.
     pub finish: u64,
 }
 
 impl StepCounts {
+    /// Counts one step of `kind`.
     pub fn add(&mut self, kind: StepKind) {
         *match kind {
             StepKind::Close => &mut self.close,
@@ -118,6 +134,7 @@ impl StepCounts {
         } += 1;
     }
 
+    /// Steps of every kind.
     pub fn total(&self) -> u64 {
         self.close + self.advance_two + self.advance_one + self.split + self.merge + self.finish
     }

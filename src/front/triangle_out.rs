@@ -19,6 +19,7 @@ pub struct TriangleFiles<'a> {
 }
 
 impl<'a> TriangleFiles<'a> {
+    /// The files of `out`, with vertex numbers from `base` (0 or 1, as the input's).
     pub fn new(out: &'a PslgOutput, base: usize) -> Self {
         TriangleFiles { out, base }
     }
@@ -38,6 +39,7 @@ impl<'a> TriangleFiles<'a> {
         }
     }
 
+    /// The `.node` file: every vertex, its attributes and marker.
     pub fn node(&self) -> String {
         let mesh = self.mesh();
         let mut s = format!("{} 2 0 1\n", mesh.n_vertices());
@@ -63,6 +65,7 @@ impl<'a> TriangleFiles<'a> {
             .collect()
     }
 
+    /// The `.ele` file: every triangle and its region attribute.
     pub fn ele(&self) -> String {
         let mesh = self.mesh();
         let attributes = !self.out.regions.is_empty();
@@ -131,6 +134,7 @@ impl<'a> TriangleFiles<'a> {
         }
     }
 
+    /// The `.poly` file: the constrained segments and their markers, holes and regions.
     pub fn poly(&self) -> String {
         let segs = self.segments();
         let mut s = format!("0 2 0 1\n{} 1\n", segs.len());
@@ -154,6 +158,7 @@ impl<'a> TriangleFiles<'a> {
         s
     }
 
+    /// The `.edge` file: every edge and its marker.
     pub fn edge(&self) -> String {
         let mesh = self.mesh();
         let mut s = format!("{} 1\n", mesh.n_edges());

@@ -12,8 +12,11 @@ use crate::{FaceList, Mesh};
 /// A face corner whose vertex index is out of range.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BadCorner {
+    /// The face.
     pub face: usize,
+    /// The corner in it.
     pub corner: usize,
+    /// The out-of-range vertex index.
     pub index: u32,
 }
 
@@ -33,6 +36,7 @@ impl BadCorner {
 /// reported as dropped or converted by the others).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Extras {
+    /// What PLY alone holds: `obj_info`, decoded strips' bookkeeping.
     pub ply: PlyExtras,
     /// OBJ texture coordinates, normals, per-corner indices, lines, groups, materials.
     pub obj: ObjData,
@@ -44,7 +48,9 @@ pub struct Extras {
 /// back loses nothing.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Document {
+    /// Vertex positions (f64 whatever the file stored).
     pub positions: Vec<DVec3>,
+    /// Faces as corner lists into `positions`.
     pub faces: FaceList,
     /// PLY `comment` lines or OBJ `#` lines, without the marker.
     pub comments: Vec<String>,

@@ -25,8 +25,10 @@ const LEVEL: u32 = 6;
 /// How a file's bytes are wrapped around its format.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Compression {
+    /// Plain bytes.
     #[default]
     None,
+    /// gzip (`.gz`).
     Gzip,
 }
 

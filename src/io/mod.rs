@@ -56,13 +56,19 @@ pub use warning::{ReadOptions, Warning, WarningKind, MAX_DETAIL};
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Format {
+    /// ASCII PLY.
     PlyAscii,
+    /// Binary little-endian PLY (what `.ply` is written as).
     PlyBinaryLe,
+    /// Binary big-endian PLY.
     PlyBinaryBe,
+    /// Wavefront OBJ.
     Obj,
+    /// OFF (written as text; binary OFF is read).
     Off,
     /// Binary STL (what `.stl` is written as).
     Stl,
+    /// ASCII STL.
     StlAscii,
 }
 
@@ -115,6 +121,7 @@ impl Format {
         }
     }
 
+    /// The format's short name (`ply`, `ply-le`, `obj`, …), as [`Format::from_name`] takes it.
     pub fn name(self) -> &'static str {
         match self {
             Format::PlyAscii => "ply",
@@ -158,7 +165,9 @@ fn inner_extension(path: &Path) -> Option<String> {
 /// `tristrips` written as faces).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct WriteReport {
+    /// What the target format could not carry, by name.
     pub dropped: Vec<String>,
+    /// What it carried in another form without loss.
     pub converted: Vec<String>,
     /// Files written beside the output (a generated `.mtl`), by path.
     pub written: Vec<String>,

@@ -48,7 +48,9 @@ impl Deref for Source {
 /// command line, `<stdin>` in messages).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Input {
+    /// Standard input (named `-`).
     Stdin,
+    /// A file at this path.
     File(PathBuf),
 }
 

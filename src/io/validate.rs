@@ -13,8 +13,11 @@ use crate::FaceList;
 /// What an index refers to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Referent {
+    /// A position.
     Vertex,
+    /// An OBJ texture coordinate.
     TexCoord,
+    /// An OBJ normal.
     Normal,
 }
 
@@ -49,35 +52,59 @@ pub enum DocumentError {
         .what.plural()
     )]
     Reference {
+        /// What the corner belongs to (`face`, `line`, `point`).
         owner: &'static str,
+        /// Its index.
         item: usize,
+        /// The corner in it.
         corner: usize,
+        /// What the index refers to.
         what: Referent,
+        /// The index.
         index: u32,
+        /// How many there are.
         count: usize,
     },
+    /// A face or line whose OBJ state index is past [`ObjData::states`](super::obj::ObjData::states).
     #[error("{owner} {item} has state {index}, but there are only {count} states")]
     State {
+        /// What holds it (`face`, `line`).
         owner: &'static str,
+        /// Its index.
         item: usize,
+        /// The state index.
         index: u32,
+        /// How many states there are.
         count: usize,
     },
     /// An array that runs parallel to others has the wrong length.
     #[error("{what} has {len} entries for {expected} {of}")]
     Length {
+        /// What the array holds.
         what: String,
+        /// Its length.
         len: usize,
+        /// The length it should have.
         expected: usize,
+        /// What it runs parallel to.
         of: &'static str,
     },
+    /// An OBJ texture coordinate with no or more than three coordinates.
     #[error("texture coordinate {index} has {dims} coordinates (1 to 3 allowed)")]
-    TexCoordDims { index: usize, dims: u8 },
+    TexCoordDims {
+        /// The texture coordinate.
+        index: usize,
+        /// Its coordinates.
+        dims: u8,
+    },
     /// A PLY property whose data disagrees with its element or its declaration.
     #[error("{element} property `{property}` {problem}")]
     Ply {
+        /// The element.
         element: String,
+        /// The property.
         property: String,
+        /// What is wrong.
         problem: String,
     },
 }

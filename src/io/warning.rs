@@ -25,11 +25,13 @@ pub struct ReadOptions {
 }
 
 impl ReadOptions {
+    /// Sets strict reading (quirks become errors).
     pub fn strict(mut self, strict: bool) -> Self {
         self.strict = strict;
         self
     }
 
+    /// Keeps each STL facet's own three corners instead of welding equal positions.
     pub fn no_weld(mut self, no_weld: bool) -> Self {
         self.no_weld = no_weld;
         self
@@ -172,13 +174,19 @@ pub const MAX_DETAIL: usize = 3;
 #[derive(Clone, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Warning {
+    /// The quirk.
     pub kind: WarningKind,
+    /// The file it was found in.
     pub file: String,
+    /// The line it first occurred on (text).
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub line: Option<usize>,
+    /// The byte it first occurred at (binary).
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub byte: Option<usize>,
+    /// How many times.
     pub count: usize,
+    /// The first few distinct details, up to [`MAX_DETAIL`].
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Vec::is_empty"))]
     pub detail: Vec<String>,
 }

@@ -52,7 +52,9 @@ const MAX_FOLD_ROUNDS: usize = 3;
 /// What the treatment changed, for the report.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct CornerTreatment {
+    /// Diagonals flipped.
     pub flips: usize,
+    /// Triangles split.
     pub splits: usize,
     /// Edges split by [`repair_folds`].
     pub fold_splits: usize,

@@ -12,6 +12,7 @@ use super::kind::SurfaceKind;
 
 /// Tube radii of the torus: the cylinder's axis bent into a circle, as in the paper.
 pub const TORUS_R: f64 = 2.0;
+/// The torus's tube radius (its centre circle has radius 2).
 pub const TORUS_TUBE: f64 = 0.7;
 /// The Möbius band's half-width is 0.4 around a unit circle.
 const MOBIUS_WIDTH: f64 = 0.8;

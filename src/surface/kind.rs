@@ -26,6 +26,7 @@ pub enum Side {
 pub type Lattice = (u32, u32);
 
 impl Side {
+    /// The four sides, anticlockwise from the bottom.
     pub const ALL: [Side; 4] = [Side::Bottom, Side::Right, Side::Top, Side::Left];
 
     /// Node `k` (0 ≤ k ≤ n) of this side.
@@ -38,6 +39,7 @@ impl Side {
         }
     }
 
+    /// The side and its line, for messages (`bottom (y = 0)`, …).
     pub fn name(self) -> &'static str {
         match self {
             Side::Bottom => "bottom (y = 0)",
@@ -52,8 +54,11 @@ impl Side {
 /// `n − k` when `reversed`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Gluing {
+    /// The side whose points are sent.
     pub from: Side,
+    /// The side they land on.
     pub to: Side,
+    /// Whether the map runs the side backwards.
     pub reversed: bool,
     /// The map in unit-square coordinates, as the docs write it.
     pub formula: &'static str,
@@ -113,12 +118,19 @@ impl Gluing {
 /// The surfaces `chimesh surface` builds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum SurfaceKind {
+    /// The square itself, no gluing.
     Disk,
+    /// Left side glued to right.
     Cylinder,
+    /// Left side glued to right, reversed.
     Mobius,
+    /// Left to right and bottom to top.
     Torus,
+    /// Left to right, and bottom to top reversed.
     Klein,
+    /// Both pairs of opposite sides glued reversed.
     Rp2,
+    /// The square folded on its diagonal: bottom to left, right to top.
     Sphere,
 }
 
@@ -130,6 +142,7 @@ const BOTTOM_LEFT: Gluing = Gluing::new(Side::Bottom, Side::Left, false, "(x,0) 
 const RIGHT_TOP: Gluing = Gluing::new(Side::Right, Side::Top, false, "(1,y) ~ (y,1)");
 
 impl SurfaceKind {
+    /// Every kind, in the order the tables list them.
     pub const ALL: [SurfaceKind; 7] = [
         SurfaceKind::Disk,
         SurfaceKind::Cylinder,
@@ -140,7 +153,8 @@ impl SurfaceKind {
         SurfaceKind::Sphere,
     ];
 
-    /// The side maps of the table in issue 6.
+    /// The side maps that glue the square into this kind (the README's
+    /// table of surfaces lists them).
     pub fn gluings(self) -> &'static [Gluing] {
         match self {
             SurfaceKind::Disk => &[],

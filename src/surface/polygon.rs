@@ -1,4 +1,4 @@
-//! Any polygon word glued (issue 18): a regular polygon meshed by the
+//! Any polygon word glued: a regular polygon meshed by the
 //! advancing front, its sides identified letter by letter.
 //!
 //! The polygon has one side per letter (three sides per letter for a
@@ -46,6 +46,7 @@ const MAX_ROUNDS: usize = 3;
 /// A glued word.
 #[derive(Clone, Debug)]
 pub struct WordSurface {
+    /// The word glued.
     pub word: Word,
     /// Segments per polygon side.
     pub segments: u32,
@@ -53,7 +54,9 @@ pub struct WordSurface {
     pub sides_per_letter: u32,
     /// The polygon mesh after the repairs; face `i` of `mesh` is its triangle `i`.
     pub polygon: SquareMesh,
+    /// The vertex classes of the polygon's nodes.
     pub classes: VertexClasses,
+    /// What was repaired before gluing.
     pub repairs: CornerTreatment,
     /// The quotient, flat: vertex `i` is class `i`, at its smallest member's place.
     pub mesh: Mesh,

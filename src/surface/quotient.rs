@@ -24,14 +24,26 @@ use crate::mesh::{BuildError, Mesh};
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum SimplicialDefect {
     /// A triangle with two corners in one class.
-    PinchedFace { face: usize, class: ClassId },
+    PinchedFace {
+        /// The square's triangle.
+        face: usize,
+        /// The class.
+        class: ClassId,
+    },
     /// Two square edges, not glued to each other, on the same class pair.
     DoubleEdge {
+        /// The two classes both edges join.
         classes: (ClassId, ClassId),
+        /// The two square edges, as vertex pairs.
         edges: [(u32, u32); 2],
     },
     /// Two triangles on the same three classes.
-    DuplicateFace { face: usize, same_as: usize },
+    DuplicateFace {
+        /// The square's triangle.
+        face: usize,
+        /// The earlier triangle it repeats.
+        same_as: usize,
+    },
 }
 
 impl fmt::Display for SimplicialDefect {
@@ -66,6 +78,7 @@ pub fn simplicial_defects(
     defects
 }
 
+/// The faces of `square` that have two corners in one class under `classes`.
 pub fn pinched_faces(square: &SquareMesh, classes: &VertexClasses) -> Vec<SimplicialDefect> {
     let mut out = Vec::new();
     for (face, tri) in square.triangles.iter().enumerate() {
@@ -140,6 +153,7 @@ pub fn double_edges_glued(
     out
 }
 
+/// The faces of `square` that repeat an earlier one's classes under `classes`.
 pub fn duplicate_faces(square: &SquareMesh, classes: &VertexClasses) -> Vec<SimplicialDefect> {
     let key = |f: usize| {
         let mut k = square.triangles[f].map(|v| classes.class_of(v));
@@ -198,7 +212,8 @@ mod tests {
 
     #[test]
     fn rp2_corner_triangles_are_a_duplicate_face_without_treatment() {
-        // The pitfall of DESIGN.md: one triangle in each corner of the square.
+        // The RP² pitfall: one triangle in each corner of the square makes two
+        // faces on the same three classes.
         let sq = GridMesher.mesh_square(6).unwrap();
         let d = defects(SurfaceKind::Rp2, &sq);
         let corner_right = sq.fan(6)[0].0; // corner (1,0)

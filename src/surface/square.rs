@@ -17,7 +17,9 @@ use super::SurfaceError;
 /// A triangulated unit square with `n` segments per side.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SquareMesh {
+    /// Segments per side.
     pub n: u32,
+    /// Its points; the boundary nodes first.
     pub points: Vec<DVec2>,
     /// Counter-clockwise triangles over `points`.
     pub triangles: Vec<[u32; 3]>,
@@ -170,6 +172,7 @@ const ON_NODE: f64 = 1e-6;
 /// The boundary nodes of a square mesh by lattice point.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct BoundaryNodes {
+    /// Segments per side.
     pub n: u32,
     by_lattice: BTreeMap<Lattice, u32>,
 }

@@ -1,6 +1,5 @@
 //! Polygon words: the classical description of a surface (or 2-complex) as
-//! one polygon whose sides are labelled by letters, glued letter to letter
-//! (issue 18).
+//! one polygon whose sides are labelled by letters, glued letter to letter.
 //!
 //! A letter is an ASCII letter with optional digits (`a`, `b12`); lowercase
 //! walks its side forward (anticlockwise around the polygon), uppercase, a
@@ -27,6 +26,7 @@ pub struct Letter {
 /// A polygon word: its sides in anticlockwise order.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Word {
+    /// The letters, in order around the polygon.
     pub letters: Vec<Letter>,
 }
 
@@ -34,18 +34,31 @@ pub struct Word {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum WordError {
+    /// No letter.
     #[error("the word is empty: expected letters such as `abAB`")]
     Empty,
+    /// A character that is no letter, exponent or separator.
     #[error("byte {byte} of the word `{word}`: expected a letter, `'` or `^-1`, found `{found}`")]
     Unexpected {
+        /// The word as given.
         word: String,
+        /// The byte offset of the character.
         byte: usize,
+        /// The character.
         found: char,
     },
+    /// An exponent (`^-1`, `'`) with no letter before it.
     #[error("byte {byte} of the word `{word}`: `^` must be followed by `-1`")]
-    BadExponent { word: String, byte: usize },
+    BadExponent {
+        /// The word as given.
+        word: String,
+        /// Where.
+        byte: usize,
+    },
+    /// A preset name that is no preset (`genus-G`, `crosscaps-K`, …; the payload as given).
     #[error("unknown surface `{0}`: expected one of disk, cylinder, mobius, torus, klein, rp2, sphere, genus-G, crosscaps-K, connected-sum X Y, or a polygon word")]
     BadPreset(String),
+    /// A word longer than the limit (the payload: its letters).
     #[error("the word has {0} letters; at most {MAX_LETTERS} are supported")]
     TooLong(usize),
 }

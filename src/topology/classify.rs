@@ -10,9 +10,19 @@ pub enum SurfaceClass {
     /// An isolated vertex.
     Point,
     /// Genus g (handles) with b boundary loops.
-    Orientable { genus: u64, boundary_loops: u64 },
+    Orientable {
+        /// Its genus.
+        genus: u64,
+        /// Its boundary loops.
+        boundary_loops: u64,
+    },
     /// k ≥ 1 crosscaps with b boundary loops.
-    NonOrientable { crosscaps: u64, boundary_loops: u64 },
+    NonOrientable {
+        /// Its crosscaps (non-orientable genus).
+        crosscaps: u64,
+        /// Its boundary loops.
+        boundary_loops: u64,
+    },
 }
 
 impl SurfaceClass {
@@ -34,6 +44,7 @@ impl SurfaceClass {
         }
     }
 
+    /// The genus of an orientable class; `None` otherwise.
     pub fn genus(self) -> Option<u64> {
         match self {
             Self::Orientable { genus, .. } => Some(genus),
@@ -42,6 +53,7 @@ impl SurfaceClass {
         }
     }
 
+    /// The crosscaps of a non-orientable class; `None` otherwise.
     pub fn crosscaps(self) -> Option<u64> {
         match self {
             Self::NonOrientable { crosscaps, .. } => Some(crosscaps),

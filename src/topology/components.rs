@@ -8,6 +8,7 @@ use petgraph::unionfind::UnionFind;
 
 use crate::{Mesh, VertexId};
 
+/// The connected components of a mesh's faces and edges, as a component per vertex.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Components {
     of_vertex: Vec<u32>,
@@ -15,6 +16,7 @@ pub struct Components {
 }
 
 impl Components {
+    /// The components of `mesh` (linear time).
     pub fn of(mesh: &Mesh) -> Self {
         let mut uf = UnionFind::<u32>::new(mesh.n_vertices());
         // Half-edges in storage order: a face's sides are consecutive, so
@@ -40,6 +42,7 @@ impl Components {
         }
     }
 
+    /// How many components.
     pub fn count(&self) -> usize {
         self.count
     }

@@ -5,15 +5,22 @@ use crate::Mesh;
 /// How many of each defect the mesh has.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct DefectCounts {
+    /// Faces with a repeated vertex.
     pub degenerate_faces: usize,
+    /// Faces with the same vertex set as an earlier one.
     pub duplicate_faces: usize,
+    /// Edges on more than two faces.
     pub non_manifold_edges: usize,
+    /// Vertices whose faces form more than one fan.
     pub non_manifold_vertices: usize,
+    /// Vertices on no face.
     pub isolated_vertices: usize,
+    /// Interior edges whose two faces run the same way along it.
     pub inconsistently_oriented_edges: usize,
 }
 
 impl DefectCounts {
+    /// The counts of `mesh` (from [`Mesh::problems`](crate::Mesh::problems), linear time).
     pub fn of(mesh: &Mesh) -> Self {
         let p = mesh.problems();
         Self {
@@ -21,7 +28,7 @@ impl DefectCounts {
             duplicate_faces: p.duplicate_faces.len(),
             non_manifold_edges: p.non_manifold_edges.len(),
             non_manifold_vertices: p.non_manifold_vertices.len(),
-            isolated_vertices: p.unreferenced_vertices.len(),
+            isolated_vertices: p.isolated_vertices.len(),
             inconsistently_oriented_edges: p.inconsistently_oriented_edges.len(),
         }
     }

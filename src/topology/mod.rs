@@ -37,27 +37,42 @@ use census::ComponentCensus;
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum HomologyMethod {
+    /// From the classification (χ, orientability, boundary) of a closed or bordered surface.
     ClosedForm,
+    /// Exactly, by integer elimination on the boundary matrices.
     Exact,
 }
 
 /// Everything `chimesh info` reports. Serializes with exactly the keys of
-/// issue 4's table, in its order, then the extras (`betti_z3`,
+/// `chimesh info --json` (the README lists them), in field order: the
+/// counts, defects and invariants, then the extras (`betti_z3`,
 /// `homology_method`).
 #[derive(Clone, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct TopologyReport {
+    /// Vertices.
     pub vertices: usize,
+    /// Edges.
     pub edges: usize,
+    /// Faces.
     pub faces: usize,
+    /// Vertices on no face.
     pub isolated_vertices: usize,
+    /// χ = V − E + F.
     pub euler_characteristic: i64,
+    /// Connected components.
     pub components: usize,
+    /// Edges on one face.
     pub boundary_edges: usize,
+    /// Boundary loops.
     pub boundary_loops: usize,
+    /// Edges on more than two faces.
     pub non_manifold_edges: usize,
+    /// Vertices whose faces form more than one fan.
     pub non_manifold_vertices: usize,
+    /// Faces with a repeated vertex.
     pub degenerate_faces: usize,
+    /// Faces repeating an earlier one's vertex set.
     pub duplicate_faces: usize,
     /// No non-manifold edge or vertex, degenerate or duplicate face, or
     /// isolated vertex.
@@ -74,11 +89,15 @@ pub struct TopologyReport {
     /// Manifold: one name per component, in component order (by smallest
     /// vertex id).
     pub surface: Option<Vec<String>>,
+    /// Betti numbers over Z/2.
     pub betti_z2: [u64; 3],
+    /// Betti numbers over Q.
     pub betti_q: [u64; 3],
     /// H₀, H₁, H₂ over Z, free part first, torsion ascending.
     pub homology_z: [String; 3],
+    /// Betti numbers over Z/3.
     pub betti_z3: [u64; 3],
+    /// How `homology_z` was computed.
     pub homology_method: HomologyMethod,
 }
 

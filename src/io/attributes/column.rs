@@ -3,17 +3,26 @@
 /// The eight PLY scalar types.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Scalar {
+    /// `char` / `int8`.
     I8,
+    /// `uchar` / `uint8`.
     U8,
+    /// `short` / `int16`.
     I16,
+    /// `ushort` / `uint16`.
     U16,
+    /// `int` / `int32`.
     I32,
+    /// `uint` / `uint32`.
     U32,
+    /// `float` / `float32`.
     F32,
+    /// `double` / `float64`.
     F64,
 }
 
 impl Scalar {
+    /// Every type, smallest first.
     pub const ALL: [Scalar; 8] = [
         Scalar::I8,
         Scalar::U8,
@@ -25,6 +34,7 @@ impl Scalar {
         Scalar::F64,
     ];
 
+    /// Bytes per value.
     pub fn size(self) -> usize {
         match self {
             Scalar::I8 | Scalar::U8 => 1,
@@ -34,6 +44,7 @@ impl Scalar {
         }
     }
 
+    /// Whether the type is a floating-point one.
     pub fn is_float(self) -> bool {
         matches!(self, Scalar::F32 | Scalar::F64)
     }
@@ -69,12 +80,14 @@ impl Scalar {
 /// A declared type as spelled in the header, so it is written back the same way.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct TypeName {
+    /// The scalar type.
     pub scalar: Scalar,
     /// Spelled `int8` … `float64` rather than `char` … `double`.
     pub alias: bool,
 }
 
 impl TypeName {
+    /// The type under its classic name (`uchar`, not `uint8`).
     pub const fn new(scalar: Scalar) -> Self {
         Self {
             scalar,
@@ -82,6 +95,7 @@ impl TypeName {
         }
     }
 
+    /// The type a header spells `name` (classic or alias); `None` for no PLY type.
     pub fn parse(name: &str) -> Option<Self> {
         Scalar::ALL.into_iter().find_map(|s| {
             let (classic, alias) = s.names();
@@ -101,6 +115,7 @@ impl TypeName {
         })
     }
 
+    /// The name as the header spelled it.
     pub fn as_str(self) -> &'static str {
         let (classic, alias) = self.scalar.names();
         if self.alias {
@@ -114,13 +129,21 @@ impl TypeName {
 /// Values of one scalar type.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Column {
+    /// `char` values.
     I8(Vec<i8>),
+    /// `uchar` values.
     U8(Vec<u8>),
+    /// `short` values.
     I16(Vec<i16>),
+    /// `ushort` values.
     U16(Vec<u16>),
+    /// `int` values.
     I32(Vec<i32>),
+    /// `uint` values.
     U32(Vec<u32>),
+    /// `float` values.
     F32(Vec<f32>),
+    /// `double` values.
     F64(Vec<f64>),
 }
 
@@ -142,6 +165,7 @@ macro_rules! each_column {
 pub(crate) use each_column;
 
 impl Column {
+    /// An empty column of `scalar`, with room for `n` values.
     pub fn with_capacity(scalar: Scalar, n: usize) -> Self {
         match scalar {
             Scalar::I8 => Column::I8(Vec::with_capacity(n)),
@@ -155,6 +179,7 @@ impl Column {
         }
     }
 
+    /// The column's scalar type.
     pub fn scalar(&self) -> Scalar {
         match self {
             Column::I8(_) => Scalar::I8,
@@ -168,10 +193,12 @@ impl Column {
         }
     }
 
+    /// Values held.
     pub fn len(&self) -> usize {
         each_column!(self, v => v.len())
     }
 
+    /// Whether it holds no value.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }

@@ -11,12 +11,16 @@ use super::{
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 #[non_exhaustive]
 pub enum Semantic {
+    /// Per-vertex (or per-face) normal: `nx ny nz`.
     Normal,
+    /// Colour, with or without alpha.
     Color,
+    /// Texture coordinate.
     Texcoord,
 }
 
 impl Semantic {
+    /// The name the semantic view and messages use (`normal`, `color`, `texcoord`).
     pub fn name(self) -> &'static str {
         match self {
             Semantic::Normal => "normal",
@@ -38,8 +42,11 @@ impl Semantic {
 /// Where one format can hold one meaning: per vertex, per face, per corner.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Carries {
+    /// Per vertex.
     pub vertex: bool,
+    /// Per face.
     pub face: bool,
+    /// Per face corner.
     pub corner: bool,
 }
 
@@ -55,15 +62,20 @@ const fn carries(vertex: bool, face: bool, corner: bool) -> Carries {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Family {
+    /// PLY.
     Ply,
+    /// OBJ.
     Obj,
+    /// OFF.
     Off,
+    /// STL.
     Stl,
 }
 
 /// One meaning across the formats.
 #[derive(Clone, Copy, Debug)]
 pub struct Row {
+    /// The meaning.
     pub semantic: Semantic,
     /// PLY vertex (or face) property groups, most specific first (RGBA
     /// before RGB); the first complete group is the one a writer uses.
@@ -77,6 +89,7 @@ pub struct Row {
 }
 
 impl Row {
+    /// Where formats of `family` can hold this meaning.
     pub fn carries(&self, family: Family) -> Carries {
         self.support[family as usize]
     }
@@ -136,7 +149,9 @@ pub const CROSSWALK: [Row; 3] = [
 /// One semantic attribute: a typed column per channel, one value per element.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Attribute {
+    /// The meaning.
     pub semantic: Semantic,
+    /// One column per channel (x y z; r g b, optionally a; u v).
     pub channels: Vec<Column>,
 }
 
@@ -161,7 +176,9 @@ pub fn full_scale(s: Scalar) -> f64 {
 /// A document's attributes as meanings, and the properties that have none.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Attributes {
+    /// The vertex element's attributes, in crosswalk order.
     pub vertex: Vec<Attribute>,
+    /// The face element's attributes, in crosswalk order.
     pub face: Vec<Attribute>,
     /// Vertex and face properties without a meaning, each described as
     /// `vertex property `quality` (float)`: a format without named
@@ -184,10 +201,12 @@ impl Attributes {
         out
     }
 
+    /// The vertex attribute of meaning `s`, if any.
     pub fn vertex(&self, s: Semantic) -> Option<&Attribute> {
         self.vertex.iter().find(|a| a.semantic == s)
     }
 
+    /// The face attribute of meaning `s`, if any.
     pub fn face(&self, s: Semantic) -> Option<&Attribute> {
         self.face.iter().find(|a| a.semantic == s)
     }

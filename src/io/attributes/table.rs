@@ -7,8 +7,15 @@ use super::column::{Column, TypeName};
 /// A property's declared type.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PropertyKind {
+    /// One value per element, of this type.
     Scalar(TypeName),
-    List { count: TypeName, item: TypeName },
+    /// A list per element: its length's type and its items' type.
+    List {
+        /// The length's type.
+        count: TypeName,
+        /// The items' type.
+        item: TypeName,
+    },
 }
 
 /// Where a property's values live.
@@ -17,7 +24,12 @@ pub enum PropertyData {
     /// One value per element.
     Scalar(Column),
     /// A list per element: element `i` owns `values[offsets[i]..offsets[i + 1]]`.
-    List { offsets: Vec<u32>, values: Column },
+    List {
+        /// Where each element's list starts, one more than the elements.
+        offsets: Vec<u32>,
+        /// Every list's items, concatenated.
+        values: Column,
+    },
     /// Coordinate `axis` (0 = x, 1 = y, 2 = z) of `Document::positions`.
     Position(usize),
     /// The corner list of `Document::faces`.
@@ -27,8 +39,11 @@ pub enum PropertyData {
 /// One named property of an element.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Property {
+    /// Its name as declared.
     pub name: String,
+    /// Its declared type.
     pub kind: PropertyKind,
+    /// Its values.
     pub data: PropertyData,
 }
 
@@ -36,12 +51,16 @@ pub struct Property {
 /// faces) the count is `positions.len()` (or `faces.len()`) at write time.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Element {
+    /// Its name as declared (`vertex`, `face`, `edge`, …).
     pub name: String,
+    /// How many elements.
     pub count: usize,
+    /// Its properties, in declaration order.
     pub properties: Vec<Property>,
 }
 
 impl Element {
+    /// The property named `name`.
     pub fn property(&self, name: &str) -> Option<&Property> {
         self.properties.iter().find(|p| p.name == name)
     }
@@ -63,16 +82,20 @@ impl Element {
 /// vertex_indices` (uint counts for polygons of more than 255 corners).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct AttributeTable {
+    /// The elements in declaration order.
     pub elements: Vec<Element>,
 }
 
 impl AttributeTable {
+    /// The element named `name`.
     pub fn element(&self, name: &str) -> Option<&Element> {
         self.elements.iter().find(|e| e.name == name)
     }
+    /// The element named `name`, to change.
     pub fn element_mut(&mut self, name: &str) -> Option<&mut Element> {
         self.elements.iter_mut().find(|e| e.name == name)
     }
+    /// Whether the table has no element.
     pub fn is_empty(&self) -> bool {
         self.elements.is_empty()
     }

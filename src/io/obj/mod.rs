@@ -23,6 +23,7 @@ pub const NO_INDEX: u32 = u32::MAX;
 /// A `vt` line: one to three coordinates.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TexCoord {
+    /// u, v, w (0 where the line gave fewer).
     pub uvw: [f64; 3],
     /// How many coordinates the line gave (1 to 3).
     pub dims: u8,
@@ -32,9 +33,13 @@ pub struct TexCoord {
 /// each the statement's text as written (`None` before the first one).
 #[derive(Clone, Debug, Default, PartialEq, Eq, PartialOrd, Ord)]
 pub struct ObjState {
+    /// The last `o` statement's text.
     pub object: Option<String>,
+    /// The last `g` statement's text.
     pub group: Option<String>,
+    /// The last `s` statement's text.
     pub smoothing: Option<String>,
+    /// The last `usemtl` statement's text.
     pub material: Option<String>,
 }
 
@@ -50,7 +55,9 @@ pub struct ObjData {
     /// Alpha of each `v x y z r g b a` line (1.0 for every other line);
     /// empty when no line has one.
     pub alphas: Vec<f64>,
+    /// `vt` lines, in file order.
     pub texcoords: Vec<TexCoord>,
+    /// `vn` lines, in file order.
     pub normals: Vec<DVec3>,
     /// Per face corner: index into `texcoords`, or [`NO_INDEX`].
     pub corner_texcoords: Vec<u32>,
@@ -64,7 +71,9 @@ pub struct ObjData {
     pub points: FaceList,
     /// Distinct states; `face_states` and `line_states` index it.
     pub states: Vec<ObjState>,
+    /// Per face: index into `states`.
     pub face_states: Vec<u32>,
+    /// Per polyline: index into `states`.
     pub line_states: Vec<u32>,
     /// Comments a writer adds after the document's own (`# …` at the top):
     /// a PLY's `obj_info` lines. The OBJ reader leaves this empty.

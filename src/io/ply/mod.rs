@@ -25,12 +25,14 @@ pub(crate) use write::{complete_table, write_ply};
 /// live in the neutral [`AttributeTable`](crate::io::attributes::AttributeTable).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PlyExtras {
+    /// `obj_info` header lines, without the keyword.
     pub obj_info: Vec<String>,
     /// The `tristrips` element, decoded into triangles of the face list.
     pub strips: Option<Strips>,
 }
 
 impl PlyExtras {
+    /// Whether nothing is held.
     pub fn is_empty(&self) -> bool {
         self.obj_info.is_empty() && self.strips.is_none()
     }
@@ -39,8 +41,11 @@ impl PlyExtras {
 /// The three PLY encodings.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Encoding {
+    /// `format ascii 1.0`.
     Ascii,
+    /// `format binary_little_endian 1.0`.
     BinaryLe,
+    /// `format binary_big_endian 1.0`.
     BinaryBe,
 }
 

@@ -20,6 +20,7 @@ pub struct Strips {
     pub strips: usize,
     /// Triangles appended to the face list, starting at face `first_face`.
     pub triangles: usize,
+    /// The first face decoded from the strips (they follow the `face` element's faces).
     pub first_face: usize,
     /// Triangles with a repeated vertex, skipped (they still count for the
     /// alternation of the winding).

@@ -28,8 +28,10 @@ use super::StlData;
 pub enum ColourConvention {
     /// With the header's part colour (red, green, blue, alpha).
     Materialise {
+        /// The header's part colour.
         part: [u8; 4],
     },
+    /// VisCAM: bit 15 set marks a coloured facet, 5 bits per channel.
     VisCam,
 }
 
@@ -37,7 +39,9 @@ pub enum ColourConvention {
 /// were decoded.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct FacetColours {
+    /// How they were decoded.
     pub convention: ColourConvention,
+    /// One per facet, 8 bits per channel.
     pub colours: Vec<Option<[u8; 3]>>,
 }
 

@@ -99,7 +99,9 @@ pub use write::{facet_normal, write_ascii, write_binary, StlMesh, StlWriteError,
 /// How an STL file is encoded.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum StlEncoding {
+    /// `solid … endsolid` text.
     Ascii,
+    /// An 80-byte header, a count and 50 bytes per facet.
     Binary,
 }
 
@@ -119,6 +121,7 @@ pub struct Solid {
 pub struct StlData {
     /// The 80 header bytes of a binary file; `None` for ASCII.
     pub header: Option<[u8; 80]>,
+    /// How the file was encoded.
     pub encoding: StlEncoding,
     /// Three per facet, in file order.
     pub corners: Vec<[f32; 3]>,

@@ -24,10 +24,18 @@ pub struct Welded {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum WeldError {
+    /// Not three corners per triangle.
     #[error("{corners} corners: not three per triangle")]
-    Ragged { corners: usize },
+    Ragged {
+        /// Corners given.
+        corners: usize,
+    },
+    /// More corners than 32-bit ids can number.
     #[error("{corners} corners: more than 32-bit vertex ids can number")]
-    TooMany { corners: usize },
+    TooMany {
+        /// Corners given.
+        corners: usize,
+    },
 }
 
 fn check(corners: &[[f32; 3]]) -> Result<(), WeldError> {

@@ -22,7 +22,9 @@ pub const BINARY_HEADER: [u8; HEADER] = {
 /// be triangulated by the caller) and what STL can carry beside them.
 #[derive(Clone, Copy, Debug)]
 pub struct StlMesh<'a> {
+    /// Vertex positions.
     pub positions: &'a [[f32; 3]],
+    /// Triangles as indices into `positions`.
     pub triangles: &'a [[u32; 3]],
     /// One per triangle; `None` computes them ([`facet_normal`]).
     pub normals: Option<&'a [[f32; 3]]>,
@@ -54,31 +56,52 @@ impl<'a> StlMesh<'a> {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum StlWriteError {
+    /// A triangle names a vertex past the positions.
     #[error("triangle {triangle} names vertex {index}, but there are {vertices} vertices")]
     IndexOutOfRange {
+        /// The triangle.
         triangle: usize,
+        /// The index it names.
         index: u32,
+        /// Vertices there are.
         vertices: usize,
     },
+    /// Not one normal (or attribute) per triangle.
     #[error("{count} {what} for {triangles} triangles")]
     CountMismatch {
+        /// What was given (`normals`, `attributes`).
         what: &'static str,
+        /// How many.
         count: usize,
+        /// Triangles there are.
         triangles: usize,
     },
+    /// More triangles than binary STL's u32 count holds.
     #[error("{triangles} triangles: more than a binary STL count (u32) can hold")]
-    TooManyFacets { triangles: usize },
+    TooManyFacets {
+        /// Triangles given.
+        triangles: usize,
+    },
+    /// Solids that do not cover the triangles in order.
     #[error(
         "solid {solid} covers facets {start}..{end}, but the solids before it end at {expected}"
     )]
     SolidsNotConsecutive {
+        /// The solid.
         solid: usize,
+        /// Its first facet.
         start: u32,
+        /// One past its last facet.
         end: u32,
+        /// Where the solids before it end.
         expected: u32,
     },
+    /// A solid name with a line end in it.
     #[error("solid {solid}'s name holds a line end, which ends a name in ASCII STL")]
-    NameWithLineEnd { solid: usize },
+    NameWithLineEnd {
+        /// The solid.
+        solid: usize,
+    },
 }
 
 /// The unit normal of triangle `abc` by the right-hand rule: the cross

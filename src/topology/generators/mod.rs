@@ -1,4 +1,4 @@
-//! Homology generators as cycles on the mesh (issue 18): a basis of
+//! Homology generators as cycles on the mesh: a basis of
 //! H₁(·; Z/2) as edge cycles, generators of H₁(·; Z) with their orders, and
 //! a basis of H₂ over Z/2 and Z as face cycles.
 //!
@@ -42,6 +42,7 @@ pub enum GeneratorMethod {
 /// (0 for a free generator).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct IntegerGenerator {
+    /// The generator's order: 0 for infinite, else its torsion order.
     pub order: u128,
     /// Coefficients on edges directed from the smaller vertex id to the larger.
     pub chain: Vec<(EdgeId, i64)>,
@@ -65,18 +66,22 @@ pub struct FaceCycle {
 /// components (the orientable ones over Z).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct H2Basis {
+    /// A basis of H₁ over Z/2, one cycle per Betti number.
     pub z2: Vec<FaceCycle>,
+    /// Generators of H₁ over Z, with their orders.
     pub z: Vec<FaceCycle>,
 }
 
 /// Generators of H₁ over Z/2 and Z, and a basis of H₂ over both.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Generators {
+    /// How the integer part was computed.
     pub method: GeneratorMethod,
     /// A basis of H₁(·; Z/2): each an edge set with even degree at every vertex.
     pub z2: Vec<Vec<EdgeId>>,
     /// Free generators first, then torsion by ascending order.
     pub z: Vec<IntegerGenerator>,
+    /// A basis of H₂.
     pub h2: H2Basis,
 }
 
@@ -248,20 +253,26 @@ fn fundamental_classes(
     basis
 }
 
-/// The JSON form of issue 18: vertex ids of the file.
+/// The `generators` object of `chimesh info --json --generators`: cycles
+/// as lists of the file's vertex ids (see the README).
 #[derive(Clone, Debug)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct GeneratorsJson {
+    /// How the integer part was computed.
     pub method: GeneratorMethod,
     /// Each cycle as its edges `[u, v]`, u < v.
     pub z2: Vec<Vec<[u32; 2]>>,
+    /// Generators of H₁ over Z, with their orders.
     pub z: Vec<IntegerJson>,
+    /// The H₂ basis.
     pub h2: H2Json,
 }
 
+/// One integer generator in JSON.
 #[derive(Clone, Debug)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct IntegerJson {
+    /// Its order: 0 for infinite.
     pub order: u128,
     /// `[u, v, c]`: coefficient c on the edge oriented u → v.
     pub edges: Vec<(u32, u32, i64)>,
@@ -271,18 +282,24 @@ pub struct IntegerJson {
 #[derive(Clone, Debug)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct H2Json {
+    /// Z/2 cycles, as face lists.
     pub z2: Vec<FaceCycleJson<u32>>,
+    /// Integer cycles, as (face, coefficient) lists.
     pub z: Vec<FaceCycleJson<(u32, i64)>>,
 }
 
+/// A cycle in JSON: its component and its faces.
 #[derive(Clone, Debug)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct FaceCycleJson<T> {
+    /// The component it lies in.
     pub component: usize,
+    /// Its faces (with coefficients for integer cycles), by id.
     pub faces: Vec<T>,
 }
 
 impl Generators {
+    /// The JSON form, vertex ids as in `mesh`.
     pub fn to_json(&self, mesh: &Mesh) -> GeneratorsJson {
         let ends = |e: EdgeId| {
             let (a, b) = mesh.edge_vertices(e);

@@ -34,12 +34,24 @@ pub const MAX_VERTICES: usize = 5000;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum ShortestError {
+    /// The mesh is not a manifold surface.
     #[error("a shortest homology basis needs a manifold mesh (this one has singular edges or vertices, degenerate or duplicate faces, or isolated vertices)")]
     NotManifold,
+    /// Too many vertices for the all-pairs search.
     #[error("the mesh has {vertices} vertices; the shortest basis costs O(V·E log E) and is limited to {MAX_VERTICES}")]
-    TooLarge { vertices: usize },
+    TooLarge {
+        /// Vertices of the mesh.
+        vertices: usize,
+    },
+    /// An edge length that is not finite and non-negative.
     #[error("edge {edge} has length {length}: lengths must be finite and not negative")]
-    BadLength { edge: usize, length: f64 },
+    BadLength {
+        /// The edge.
+        edge: usize,
+        /// Its length.
+        length: f64,
+    },
+    /// Not one length per edge (lengths given, edges there are).
     #[error("{0} edge lengths for {1} edges")]
     WrongCount(usize, usize),
 }

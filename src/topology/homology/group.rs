@@ -8,6 +8,7 @@ use std::fmt;
 #[error("an invariant factor exceeds 128 bits")]
 pub struct TorsionOverflow;
 
+/// A finitely generated abelian group: Z^rank ⊕ Z/t₁ ⊕ … ⊕ Z/tₖ.
 #[derive(Clone, Debug, Default, PartialEq, Eq, Hash)]
 pub struct AbelianGroup {
     /// The free rank r.
@@ -17,6 +18,7 @@ pub struct AbelianGroup {
 }
 
 impl AbelianGroup {
+    /// Z^rank, no torsion.
     pub fn free(rank: u64) -> Self {
         Self {
             rank,

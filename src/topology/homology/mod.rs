@@ -24,6 +24,7 @@ use sparse::SparseMatrix;
 /// H₀, H₁, H₂ of a 2-complex.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Homology {
+    /// H₀, H₁, H₂.
     pub groups: [AbelianGroup; 3],
 }
 
