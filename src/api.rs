@@ -157,11 +157,7 @@ pub fn mesh_file(path: impl AsRef<Path>, h: f64) -> Result<MeshedFile, Error> {
 /// or too coarse to glue simplicially (the message names the largest `h`
 /// that works).
 pub fn glue(kind: SurfaceKind, h: f64) -> Result<Mesh, Error> {
-    let options = SurfaceOptions {
-        h,
-        ..SurfaceOptions::default()
-    };
-    Ok(surface::build(kind, &options)?.mesh)
+    Ok(surface::build(kind, &SurfaceOptions::default().h(h))?.mesh)
 }
 
 /// The surface of a polygon word (`"abAB"` a torus, `"aa"` RP²,

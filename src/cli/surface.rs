@@ -146,14 +146,8 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         let what = format!("h = {} ({:.3e} triangles)", args.h, estimate.triangles);
         args.max_memory.check(&what, estimate.bytes)?;
     }
-    let built = surface::build(
-        kind,
-        &SurfaceOptions {
-            h: args.h,
-            flat: args.flat,
-        },
-    )
-    .map_err(surface_error)?;
+    let built = surface::build(kind, &SurfaceOptions::default().h(args.h).flat(args.flat))
+        .map_err(surface_error)?;
     let mut out = Stdout::lock();
     print_summary(&mut out, &built, args.h)?;
     let mut doc = Document::from_mesh(&built.mesh);

@@ -1,6 +1,6 @@
 //! Surfaces by identification: the meshed unit square glued along its sides
 //! into a disk, cylinder, Möbius band, torus, Klein bottle, real projective
-//! plane or sphere (issue 6).
+//! plane or sphere.
 //!
 //! The pipeline, one module per step:
 //! 1. [`square`]: mesh the square with `n = ceil(1/h)` uniform segments per
@@ -9,7 +9,8 @@
 //!    trait: the advancing front ([`FrontMesher`], the default) or a
 //!    structured grid ([`GridMesher`]);
 //! 2. [`corners`]: give the corner classes of closed surfaces enough
-//!    triangles (the RP² and sphere pitfalls of DESIGN.md);
+//!    triangles (a single corner triangle of RP² or the sphere glues into a
+//!    repeated or pinched face);
 //! 3. [`classes`]: vertex classes by union-find under the side maps of [`kind`];
 //! 4. [`quotient`]: check the glued complex is simplicial, then build it with
 //!    [`Mesh::from_faces`] on class indices — every face kept, seams twinned,
@@ -56,8 +57,12 @@ pub(crate) const COARSE_LIMIT: u32 = 64;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum SurfaceError {
+    /// `h` is not finite or below [`MIN_H`].
     #[error("h must be a finite number with {MIN_H} <= h, got {h}")]
-    InvalidH { h: f64 },
+    InvalidH {
+        /// The `h` asked for.
+        h: f64,
+    },
     #[error(
         "h = {h} ({n} segments per side) is too coarse for the {title}: {defect}; {advice}",
         title = kind.title(),
@@ -66,11 +71,18 @@ pub enum SurfaceError {
             None => format!("no h down to 1/{} works either", n + SCAN),
         }
     )]
+    /// The square at `h` glues into a complex that is not simplicial.
     TooCoarse {
+        /// The surface asked for.
         kind: SurfaceKind,
+        /// The `h` asked for.
         h: f64,
+        /// Segments per side at that `h`.
         n: u32,
+        /// The first defect of the glued complex.
         defect: SimplicialDefect,
+        /// The fewest segments per side (`h = 1/m`) that glue, if any
+        /// within the scan.
         suggestion: Option<u32>,
     },
     #[error(
@@ -80,71 +92,176 @@ pub enum SurfaceError {
             None => format!("no h down to {SCAN} more segments per side works either"),
         }
     )]
+    /// A polygon word's mesh at `h` glues into a complex that is not
+    /// simplicial.
     WordTooCoarse {
+        /// The word, as written back by [`Word`]'s `Display`.
         word: String,
+        /// The `h` asked for.
         h: f64,
+        /// Segments per polygon side at that `h`.
         segments: u32,
+        /// The first defect of the glued complex.
         defect: SimplicialDefect,
+        /// The largest `h` that glues, if any within the scan.
         suggestion: Option<f64>,
     },
     #[error(
         "the {title} glued from the square mesh with {n} segments per side is not simplicial: {defect}",
         title = kind.title()
     )]
+    /// A fine square mesh (beyond the coarseness scan) still glues into a
+    /// complex that is not simplicial: the mesher's square, not `h`, is at
+    /// fault.
     NotSimplicial {
+        /// The surface asked for.
         kind: SurfaceKind,
+        /// Segments per side.
         n: u32,
+        /// The first defect of the glued complex.
         defect: SimplicialDefect,
     },
     #[error("the square mesh's edge from ({}, {}) to ({}, {}) {what}", from.0, from.1, to.0, to.1)]
+    /// A square mesh's edge is not shared by two triangles (inside) or one
+    /// (on the boundary).
     NotConforming {
+        /// The edge's first end.
         from: (f64, f64),
+        /// The edge's second end.
         to: (f64, f64),
+        /// What is wrong with it.
         what: String,
     },
     #[error("square triangle {triangle} {reason}")]
-    BadTriangle { triangle: usize, reason: String },
+    /// A square mesh's triangle is degenerate, inverted or out of range.
+    BadTriangle {
+        /// The triangle's index in the square mesh.
+        triangle: usize,
+        /// What is wrong with it.
+        reason: String,
+    },
     #[error("the mesh's triangles cover an area of {area}, not {expected} (overlap or gap)")]
-    AreaMismatch { area: f64, expected: f64 },
+    /// The square mesh's triangles do not tile the unit square.
+    AreaMismatch {
+        /// The triangles' total area.
+        area: f64,
+        /// The unit square's area.
+        expected: f64,
+    },
     #[error("square vertex {vertex} at ({x}, {y}) lies outside the unit square")]
-    OutsideSquare { vertex: u32, x: f64, y: f64 },
-    #[error("boundary vertex {vertex} at ({x}, {y}) is not at a multiple of 1/{n} along its side")]
-    OffLattice { vertex: u32, x: f64, y: f64, n: u32 },
-    #[error("square vertices {first} and {second} are both at ({x}, {y})")]
-    DuplicateNode {
-        first: u32,
-        second: u32,
+    /// A square mesh's vertex is outside [0, 1]².
+    OutsideSquare {
+        /// The vertex's index.
+        vertex: u32,
+        /// Its x coordinate.
         x: f64,
+        /// Its y coordinate.
+        y: f64,
+    },
+    #[error("boundary vertex {vertex} at ({x}, {y}) is not at a multiple of 1/{n} along its side")]
+    /// A boundary vertex is not at a multiple of 1/n, so its side map has
+    /// no partner node.
+    OffLattice {
+        /// The vertex's index.
+        vertex: u32,
+        /// Its x coordinate.
+        x: f64,
+        /// Its y coordinate.
+        y: f64,
+        /// Segments per side.
+        n: u32,
+    },
+    #[error("square vertices {first} and {second} are both at ({x}, {y})")]
+    /// Two square mesh vertices at one point.
+    DuplicateNode {
+        /// The first vertex's index.
+        first: u32,
+        /// The second vertex's index.
+        second: u32,
+        /// Their x coordinate.
+        x: f64,
+        /// Their y coordinate.
         y: f64,
     },
     #[error(
         "the side map {map} sends the boundary point ({}, {}){} to ({}, {}), where the square mesh has no node",
         at.0, at.1, partner.map(|v| format!(" (vertex {v})")).unwrap_or_default(), missing.0, missing.1
     )]
+    /// A side map sends a boundary node where the square mesh has none.
     MissingPartner {
+        /// The node's vertex index, if it is one.
         partner: Option<u32>,
+        /// The node's position.
         at: (f64, f64),
+        /// Where the side map sends it.
         missing: (f64, f64),
+        /// The side map's name.
         map: &'static str,
     },
     #[error("the square mesher ({mesher}) failed: {message}")]
+    /// The square mesher itself failed.
     Mesher {
+        /// The mesher's name.
         mesher: &'static str,
+        /// Its error's message.
         message: String,
     },
+    /// A broken invariant of this module (a bug).
     #[error("internal error (please report): {0}")]
     Internal(String),
+    /// The glued faces did not build a half-edge mesh.
     #[error("building the glued mesh: {0}")]
     Build(#[from] BuildError),
 }
 
-/// What to build.
+/// What to build: the target edge length and whether to embed, set by
+/// builder-style setters on the default (fields stay private so that new
+/// options are not a breaking change).
+///
+/// ```
+/// use chimesh::surface::{self, SurfaceKind, SurfaceOptions};
+///
+/// let options = SurfaceOptions::default().h(0.2).flat(true);
+/// let torus = surface::build(SurfaceKind::Torus, &options)?;
+/// assert_eq!(torus.n, 5); // ceil(1 / h) segments per side
+/// assert!(torus.mesh.positions().iter().all(|p| p.z == 0.0));
+/// # Ok::<(), chimesh::surface::SurfaceError>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub struct SurfaceOptions {
     /// Target edge length on the unit square.
-    pub h: f64,
+    pub(crate) h: f64,
     /// Keep the square's coordinates (z = 0) instead of embedding in R³.
-    pub flat: bool,
+    pub(crate) flat: bool,
+}
+
+impl SurfaceOptions {
+    /// Sets the target edge length on the unit square (default
+    /// [`DEFAULT_H`]); [`build`] refuses one below [`MIN_H`].
+    #[must_use]
+    pub fn h(mut self, h: f64) -> Self {
+        self.h = h;
+        self
+    }
+
+    /// Keeps the square's coordinates (z = 0) instead of embedding in R³
+    /// (default `false`).
+    #[must_use]
+    pub fn flat(mut self, flat: bool) -> Self {
+        self.flat = flat;
+        self
+    }
+
+    /// The target edge length.
+    pub fn edge_length(&self) -> f64 {
+        self.h
+    }
+
+    /// Whether the square's coordinates are kept.
+    pub fn is_flat(&self) -> bool {
+        self.flat
+    }
 }
 
 impl Default for SurfaceOptions {
@@ -159,12 +276,15 @@ impl Default for SurfaceOptions {
 /// A glued surface and how it was made.
 #[derive(Clone, Debug)]
 pub struct Surface {
+    /// The kind that was glued.
     pub kind: SurfaceKind,
     /// Segments per side of the square.
     pub n: u32,
     /// The square mesh after corner treatment; face `i` of `mesh` is its triangle `i`.
     pub square: SquareMesh,
+    /// The vertex classes the side maps make of the square's nodes.
     pub classes: VertexClasses,
+    /// What the corner treatment changed in the square before gluing.
     pub corners: CornerTreatment,
     /// The quotient: vertex `i` is class `i`.
     pub mesh: Mesh,

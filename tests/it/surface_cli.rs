@@ -37,14 +37,9 @@ fn every_kind_is_written_and_read_back_with_every_face() {
             stdout.contains(&format!("χ = {}", kind.euler_characteristic())),
             "{stdout}"
         );
-        let built = chimesh::surface::build(
-            kind,
-            &chimesh::surface::SurfaceOptions {
-                h: 0.1,
-                flat: false,
-            },
-        )
-        .unwrap();
+        let built =
+            chimesh::surface::build(kind, &chimesh::surface::SurfaceOptions::default().h(0.1))
+                .unwrap();
         for path in [&ply, &obj] {
             let m = read_back(path);
             assert_eq!(m.n_faces(), built.mesh.n_faces(), "{}", path.display());
@@ -147,8 +142,13 @@ fn svg_outputs_are_a_3d_view_or_with_flat_the_gluing_diagram() {
         diagram.to_str().unwrap(),
     ]);
     let built = |k| {
-        chimesh::surface::build(k, &chimesh::surface::SurfaceOptions { h: 0.2, flat: true })
-            .unwrap()
+        chimesh::surface::build(
+            k,
+            &chimesh::surface::SurfaceOptions::default()
+                .h(0.2)
+                .flat(true),
+        )
+        .unwrap()
     };
     for (path, faces) in [
         (&view, built(SurfaceKind::Klein).mesh.n_faces()),

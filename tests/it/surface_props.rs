@@ -65,7 +65,7 @@ proptest! {
     /// surface with the right topology, keeping every face.
     #[test]
     fn random_grids_glue_correctly(kind in kind(), n in 3u32..=12, g in grid()) {
-        let s = surface::build_with(kind, &SurfaceOptions { h: 1.0 / f64::from(n), flat: false }, &g)
+        let s = surface::build_with(kind, &SurfaceOptions::default().h(1.0 / f64::from(n)), &g)
             .map_err(|e| TestCaseError::fail(format!("{kind} n = {n}: {e}")))?;
         let r = report(&s.mesh);
         prop_assert!(s.mesh.validate().is_ok());

@@ -9,7 +9,7 @@ use chimesh::surface::{self, SurfaceKind, SurfaceOptions};
 use crate::surface_support as support;
 
 fn canonical(kind: SurfaceKind, h: f64) -> String {
-    let s = surface::build(kind, &SurfaceOptions { h, flat: true }).unwrap();
+    let s = surface::build(kind, &SurfaceOptions::default().h(h).flat(true)).unwrap();
     let m = &s.mesh;
     let seams = m
         .edges()

@@ -54,7 +54,7 @@ fn assert_matches(kind: SurfaceKind, r: &TopologyReport, ctx: &str) {
 fn the_ground_truth_table_at_every_resolution() {
     for kind in SurfaceKind::ALL {
         for h in [0.2, 0.1, 0.05, 0.02] {
-            let s = surface::build(kind, &SurfaceOptions { h, flat: false }).unwrap();
+            let s = surface::build(kind, &SurfaceOptions::default().h(h)).unwrap();
             let ctx = format!("{kind} at h = {h}");
             let r = report(&s.mesh);
             assert_eq!(r.homology_method, HomologyMethod::ClosedForm, "{ctx}");
@@ -78,20 +78,13 @@ fn exact_homology_agrees_on_the_coarsest_accepted_grids() {
     // the exact path does not trust the closed forms.
     for kind in SurfaceKind::ALL {
         for h in [1.0 / 3.0, 0.25, 0.2, 0.1] {
-            let s = surface::build(kind, &SurfaceOptions { h, flat: false }).unwrap();
+            let s = surface::build(kind, &SurfaceOptions::default().h(h)).unwrap();
             let r = report_exact(&s.mesh);
             assert_eq!(r.homology_method, HomologyMethod::Exact);
             assert_matches(kind, &r, &format!("{kind} at h = {h}, exact"));
         }
     }
-    let sphere = surface::build(
-        SurfaceKind::Sphere,
-        &SurfaceOptions {
-            h: 0.5,
-            flat: false,
-        },
-    )
-    .unwrap();
+    let sphere = surface::build(SurfaceKind::Sphere, &SurfaceOptions::default().h(0.5)).unwrap();
     assert_matches(
         SurfaceKind::Sphere,
         &report_exact(&sphere.mesh),

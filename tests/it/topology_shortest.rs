@@ -25,14 +25,7 @@ fn cycle_length(mesh: &Mesh, cycle: &[chimesh::EdgeId]) -> f64 {
 }
 
 fn embedded(kind: SurfaceKind) -> surface::Surface {
-    surface::build(
-        kind,
-        &SurfaceOptions {
-            h: 0.1,
-            flat: false,
-        },
-    )
-    .unwrap()
+    surface::build(kind, &SurfaceOptions::default().h(0.1)).unwrap()
 }
 
 #[test]
