@@ -3,7 +3,7 @@
 //! each generator's edges as one stroked `<path>` in a `<g
 //! class="generator">` of its own colour, in generator order.
 
-use super::colour::{categorical, Rgb};
+use super::color::{categorical, Rgb};
 use super::planar::{planar_svg_over, PlanarStyle};
 use super::svg::Svg;
 use super::view3d::{view3d_svg_over, ViewStyle};
@@ -34,7 +34,7 @@ pub fn cycles_svg(mesh: &Mesh, cycles: &[Vec<EdgeId>], title: Option<String>) ->
 }
 
 /// The colour of generator `k` in [`cycles_svg`].
-pub fn cycle_colour(k: usize) -> Rgb {
+pub fn cycle_color(k: usize) -> Rgb {
     categorical(k as u32)
 }
 
@@ -55,7 +55,7 @@ fn draw_cycles(
     for (k, cycle) in cycles.iter().enumerate() {
         svg.open_group(&[
             ("class", "generator".into()),
-            ("stroke", cycle_colour(k).into()),
+            ("stroke", cycle_color(k).into()),
             ("stroke-width", bold.into()),
             ("stroke-linecap", "round".into()),
             ("fill", "none".into()),

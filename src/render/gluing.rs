@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 
 use glam::DVec2;
 
-use super::colour::{categorical, Rgb};
+use super::color::{categorical, Rgb};
 use super::layout::{self, Bounds, Strokes, Viewport, MARGIN};
 use super::legend::{self, Column};
 use super::svg::Svg;
@@ -140,11 +140,11 @@ impl GluingDiagram {
     }
 }
 
-const SQUARE_COLOUR: Rgb = Rgb(0x20, 0x20, 0x20);
-const FACE_COLOUR: Rgb = Rgb(0xf1, 0xf3, 0xf6);
-const EDGE_COLOUR: Rgb = Rgb(0x9a, 0x9f, 0xa8);
+const SQUARE_COLOR: Rgb = Rgb(0x20, 0x20, 0x20);
+const FACE_COLOR: Rgb = Rgb(0xf1, 0xf3, 0xf6);
+const EDGE_COLOR: Rgb = Rgb(0x9a, 0x9f, 0xa8);
 
-fn group_colour(g: ArrowGroup) -> Rgb {
+fn group_color(g: ArrowGroup) -> Rgb {
     match g {
         ArrowGroup::Single => Rgb(0xc0, 0x28, 0x2d),
         ArrowGroup::Double => Rgb(0x1f, 0x5f, 0xb4),
@@ -170,7 +170,7 @@ pub fn gluing_svg(mesh: &Mesh, diagram: &GluingDiagram) -> Result<String, Gluing
         .iter()
         .map(|&side| {
             diagram.sides[side as usize].map(|a| DrawnSide {
-                colour: group_colour(a.group),
+                color: group_color(a.group),
                 heads: match a.group {
                     ArrowGroup::Single => 1,
                     ArrowGroup::Double => 2,
@@ -261,9 +261,9 @@ pub fn polygon_gluing_svg(
         .iter()
         .map(|side| {
             side.as_ref().map(|s| {
-                let (colour, heads) = style(rank[s.letter.as_str()]);
+                let (color, heads) = style(rank[s.letter.as_str()]);
                 DrawnSide {
-                    colour,
+                    color,
                     heads,
                     direction: if s.inverse {
                         SideDirection::Against
@@ -286,10 +286,10 @@ pub fn polygon_gluing_svg(
                 .flatten()
                 .filter(|s| s.letter == letter)
                 .count();
-            let (colour, heads) = style(k);
+            let (color, heads) = style(k);
             let plural = if heads == 1 { "" } else { "s" };
             (
-                colour,
+                color,
                 format!("{letter}: {count} sides, {heads} arrowhead{plural}, glued"),
             )
         })
@@ -320,7 +320,7 @@ struct Outline {
 
 /// An arrow as drawn: colour, arrowhead count, direction, letter.
 struct DrawnSide {
-    colour: Rgb,
+    color: Rgb,
     heads: usize,
     direction: SideDirection,
     letter: String,
@@ -355,7 +355,7 @@ fn square_swatches(diagram: &GluingDiagram) -> Vec<(Rgb, String)> {
                 "two arrowheads"
             };
             (
-                group_colour(g),
+                group_color(g),
                 format!("{}: sides with {heads}, glued", group_letter(g)),
             )
         })
@@ -393,8 +393,8 @@ fn outline_svg(mesh: &Mesh, outline: &Outline, meta: &Meta<'_>) -> Result<String
     let height = vp.bottom() + MARGIN;
     let mut svg = Svg::new(width, height);
     svg.rect([0.0, 0.0], [width, height], &[("fill", Rgb::WHITE.into())]);
-    layout::draw_faces(&mut svg, mesh, &vp, (EDGE_COLOUR, strokes.edge), |_| {
-        FACE_COLOUR
+    layout::draw_faces(&mut svg, mesh, &vp, (EDGE_COLOR, strokes.edge), |_| {
+        FACE_COLOR
     });
     let n_seam = draw_classes(&mut svg, mesh, &vp, meta.vertex_classes, strokes.unit);
     draw_sides(&mut svg, &vp, outline);
@@ -449,12 +449,12 @@ fn draw_sides(svg: &mut Svg, vp: &Viewport, outline: &Outline) {
     for (i, side) in outline.sides.iter().enumerate() {
         let (a, b) = (outline.corners[i], outline.corners[(i + 1) % n]);
         let (pa, pb) = (vp.map(a.extend(0.0)), vp.map(b.extend(0.0)));
-        let colour = side.as_ref().map_or(SQUARE_COLOUR, |x| x.colour);
+        let color = side.as_ref().map_or(SQUARE_COLOR, |x| x.color);
         svg.line(
             pa,
             pb,
             &[
-                ("stroke", colour.into()),
+                ("stroke", color.into()),
                 ("stroke-width", 4.0.into()),
                 ("stroke-linecap", "round".into()),
             ],
@@ -469,7 +469,7 @@ fn draw_sides(svg: &mut Svg, vp: &Viewport, outline: &Outline) {
         // Heads 0.8 arrow sizes apart, centred on the side's midpoint.
         for k in 0..arrow.heads {
             let t = (k as f64 - (arrow.heads - 1) as f64 / 2.0) * 0.8;
-            arrowhead(svg, mid + dir * (t * size), dir, size, colour);
+            arrowhead(svg, mid + dir * (t * size), dir, size, color);
         }
         // Outward normal on the canvas: the outline runs anticlockwise in
         // the plane, which is clockwise on the y-down canvas.
@@ -481,7 +481,7 @@ fn draw_sides(svg: &mut Svg, vp: &Viewport, outline: &Outline) {
             super::svg::Anchor::Middle,
             &arrow.letter,
             &[
-                ("fill", colour.into()),
+                ("fill", color.into()),
                 ("font-style", "italic".into()),
                 ("font-weight", "bold".into()),
             ],
@@ -490,7 +490,7 @@ fn draw_sides(svg: &mut Svg, vp: &Viewport, outline: &Outline) {
 }
 
 /// A notched arrowhead centred on `c` pointing along `dir`.
-fn arrowhead(svg: &mut Svg, c: DVec2, dir: DVec2, size: f64, colour: Rgb) {
+fn arrowhead(svg: &mut Svg, c: DVec2, dir: DVec2, size: f64, color: Rgb) {
     let n = DVec2::new(-dir.y, dir.x);
     let tip = c + dir * (size * 0.5);
     let back = c - dir * (size * 0.5);
@@ -505,8 +505,8 @@ fn arrowhead(svg: &mut Svg, c: DVec2, dir: DVec2, size: f64, colour: Rgb) {
         &pts,
         true,
         &[
-            ("fill", colour.into()),
-            ("stroke", colour.into()),
+            ("fill", color.into()),
+            ("stroke", color.into()),
             ("stroke-width", 1.0.into()),
             ("stroke-linejoin", "round".into()),
         ],
@@ -529,8 +529,8 @@ fn gluing_legend(
         col.line(svg, 15.0, n);
     }
     col.gap(6.0);
-    for (colour, text) in &outline.swatches {
-        col.swatch(svg, *colour, text);
+    for (color, text) in &outline.swatches {
+        col.swatch(svg, *color, text);
     }
     if outline.sides.iter().all(Option::is_none) {
         col.line(svg, 13.0, "no sides glued");

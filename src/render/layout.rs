@@ -3,7 +3,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::colour::Rgb;
+use super::color::Rgb;
 use super::svg::{Anchor, Svg, Val};
 use crate::mesh::BoundaryLoop;
 use crate::{FaceId, Mesh};

@@ -1,7 +1,7 @@
 //! The legend column beside a picture: lines of text, swatches, and the
 //! min-angle histogram drawn as bars.
 
-use super::colour::{Rgb, Scale};
+use super::color::{Rgb, Scale};
 use super::svg::{Anchor, Svg, Val};
 use crate::mesh::quality::{Histogram, BIN_DEGREES};
 
@@ -49,14 +49,14 @@ impl Column {
     }
 
     /// A colour square followed by a text.
-    pub fn swatch(&mut self, svg: &mut Svg, colour: Rgb, text: &str) {
+    pub fn swatch(&mut self, svg: &mut Svg, color: Rgb, text: &str) {
         let s = 14.0;
         self.y += 20.0;
         svg.rect(
             [self.x, self.y - s + 2.0],
             [s, s],
             &[
-                ("fill", colour.into()),
+                ("fill", color.into()),
                 ("stroke", TEXT.into()),
                 ("stroke-width", 0.5.into()),
             ],
@@ -117,7 +117,7 @@ impl Column {
 
     /// A horizontal colour bar for `scale` (a gradient with the scale's
     /// stops) with ticks every 10 units. `id` must be unique in the document.
-    pub fn colour_bar(&mut self, svg: &mut Svg, scale: &Scale, unit: &str, id: &str) {
+    pub fn color_bar(&mut self, svg: &mut Svg, scale: &Scale, unit: &str, id: &str) {
         let (w, h) = (240.0, 14.0);
         self.y += 8.0;
         let (lo, hi) = (scale.min(), scale.max());

@@ -5,7 +5,7 @@
 //! writes files (the CLI writes them atomically). Output is deterministic:
 //! elements in id order, numbers with a fixed number of decimals.
 
-pub mod colour;
+pub mod color;
 pub mod cycles;
 pub mod front_frames;
 pub mod gluing;
@@ -16,10 +16,10 @@ pub mod svg;
 pub mod view3d;
 
 pub use crate::mesh::quality::{min_angle_histogram, Histogram};
-pub use cycles::{cycle_colour, cycles_svg};
+pub use cycles::{cycle_color, cycles_svg};
 pub use front_frames::{
     frame_file_name, frame_steps, frames_index_html, front_frame, front_from_free_loops,
-    replay_frames, Frame, FrameError, FrameInfo, FrameRecorder, FrameSchedule,
+    replay_frames, Frame, FrameError, FrameInfo, FrameSchedule,
 };
 pub use gluing::{
     gluing_svg, polygon_gluing_svg, ArrowGroup, GluingDiagram, GluingError, PolygonDiagram,

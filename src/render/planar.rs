@@ -2,7 +2,7 @@
 //! boundary loops (outer boundary and holes) bold, optional id labels, and a
 //! legend with the colour scale and the min-angle histogram.
 
-use super::colour::{Rgb, Scale};
+use super::color::{Rgb, Scale};
 use super::layout::{self, Bounds, Strokes, Viewport, MARGIN};
 use super::legend::{self, Column};
 use super::svg::Svg;
@@ -21,9 +21,9 @@ pub const LABEL_FACE_LIMIT: usize = 2000;
 const LEGEND_GAP: f64 = 2.0 * MARGIN;
 
 /// The colour of interior edges.
-pub const EDGE_COLOUR: Rgb = Rgb(0x30, 0x30, 0x30);
+pub const EDGE_COLOR: Rgb = Rgb(0x30, 0x30, 0x30);
 /// The colour of boundary edges.
-pub const BOUNDARY_COLOUR: Rgb = Rgb(0x10, 0x10, 0x10);
+pub const BOUNDARY_COLOR: Rgb = Rgb(0x10, 0x10, 0x10);
 
 /// What to draw besides the faces.
 #[derive(Clone, Debug, Default)]
@@ -61,7 +61,7 @@ pub(crate) fn planar_svg_over(mesh: &Mesh, style: &PlanarStyle, overlay: &Overla
     let height = (vp.bottom() + MARGIN).max(if style.no_legend { 0.0 } else { 520.0 });
     let mut svg = Svg::new(width, height);
     svg.rect([0.0, 0.0], [width, height], &[("fill", Rgb::WHITE.into())]);
-    layout::draw_faces(&mut svg, mesh, &vp, (EDGE_COLOUR, strokes.edge), |f| {
+    layout::draw_faces(&mut svg, mesh, &vp, (EDGE_COLOR, strokes.edge), |f| {
         scale.at(angles[f.index()].unwrap_or(f64::NAN))
     });
     let loops = mesh.boundary_loops();
@@ -72,7 +72,7 @@ pub(crate) fn planar_svg_over(mesh: &Mesh, style: &PlanarStyle, overlay: &Overla
         &loops,
         &[
             ("fill", "none".into()),
-            ("stroke", BOUNDARY_COLOUR.into()),
+            ("stroke", BOUNDARY_COLOR.into()),
             ("stroke-width", strokes.bold.into()),
             ("stroke-linecap", "round".into()),
         ],
@@ -89,7 +89,7 @@ pub(crate) fn planar_svg_over(mesh: &Mesh, style: &PlanarStyle, overlay: &Overla
         }
         summary_lines(&mut col, &mut svg, mesh, &angles, loops.len());
         col.heading(&mut svg, 15.0, "minimum angle per face");
-        col.colour_bar(&mut svg, &scale, "°", "min-angle-scale");
+        col.color_bar(&mut svg, &scale, "°", "min-angle-scale");
         col.gap(6.0);
         col.histogram(&mut svg, &hist, &scale);
         if style.labels && !labelled {

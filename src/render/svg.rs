@@ -7,7 +7,7 @@
 
 use std::fmt::Write as _;
 
-use super::colour::Rgb;
+use super::color::Rgb;
 
 /// Decimals kept in coordinates; the drawings use a canvas about 1000 units
 /// wide, so this is far below a pixel.
@@ -80,7 +80,7 @@ pub enum Val<'a> {
     /// Text, escaped.
     Str(&'a str),
     /// A colour, as `#rrggbb`.
-    Colour(Rgb),
+    Color(Rgb),
 }
 
 impl From<f64> for Val<'_> {
@@ -95,7 +95,7 @@ impl<'a> From<&'a str> for Val<'a> {
 }
 impl From<Rgb> for Val<'_> {
     fn from(c: Rgb) -> Self {
-        Val::Colour(c)
+        Val::Color(c)
     }
 }
 
@@ -150,7 +150,7 @@ impl Svg {
             match *val {
                 Val::Num(x) => num(&mut self.buf, x),
                 Val::Str(s) => escape(&mut self.buf, s),
-                Val::Colour(c) => c.write_hex(&mut self.buf),
+                Val::Color(c) => c.write_hex(&mut self.buf),
             }
             self.buf.push('"');
         }
@@ -328,10 +328,10 @@ impl Svg {
             ("y2", 0.0.into()),
         ]);
         self.buf.push_str(">\n");
-        for &(offset, colour) in stops {
+        for &(offset, color) in stops {
             self.empty(
                 "stop",
-                &[("offset", offset.into()), ("stop-color", colour.into())],
+                &[("offset", offset.into()), ("stop-color", color.into())],
             );
         }
         self.buf.push_str("</linearGradient></defs>\n");

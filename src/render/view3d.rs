@@ -5,7 +5,7 @@
 
 use glam::DVec3;
 
-use super::colour::Rgb;
+use super::color::Rgb;
 use super::layout::{self, MARGIN};
 use super::planar::Overlay;
 use super::svg::{Anchor, Svg};
@@ -139,7 +139,7 @@ fn face_normal(pts: &[DVec3]) -> DVec3 {
 struct Shaded {
     face: FaceId,
     depth: f64,
-    colour: Rgb,
+    color: Rgb,
 }
 
 fn shade(mesh: &Mesh, cam: &Camera, style: &ViewStyle, f: FaceId, buf: &mut Vec<DVec3>) -> Shaded {
@@ -156,7 +156,7 @@ fn shade(mesh: &Mesh, cam: &Camera, style: &ViewStyle, f: FaceId, buf: &mut Vec<
     Shaded {
         face: f,
         depth,
-        colour: base.scale(AMBIENT + (1.0 - AMBIENT) * n.dot(cam.light()).abs()),
+        color: base.scale(AMBIENT + (1.0 - AMBIENT) * n.dot(cam.light()).abs()),
     }
 }
 
@@ -208,12 +208,12 @@ pub(crate) fn view3d_svg_over(mesh: &Mesh, style: &ViewStyle, overlay: &Overlay<
         let (stroke, w) = if style.wireframe {
             (WIRE, wire)
         } else {
-            (s.colour, 0.6)
+            (s.color, 0.6)
         };
         svg.polygon(
             &pts,
             &[
-                ("fill", s.colour.into()),
+                ("fill", s.color.into()),
                 ("stroke", stroke.into()),
                 ("stroke-width", w.into()),
             ],

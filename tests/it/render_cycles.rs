@@ -4,7 +4,7 @@
 
 use std::collections::BTreeSet;
 
-use chimesh::render::{cycle_colour, cycles_svg};
+use chimesh::render::{cycle_color, cycles_svg};
 use chimesh::surface::{self, SurfaceKind, SurfaceOptions};
 use chimesh::topology::generators;
 use chimesh::Mesh;
@@ -68,7 +68,7 @@ fn parse(svg: &str) -> (Vec<Group>, usize) {
 }
 
 fn built(kind: SurfaceKind, flat: bool) -> Mesh {
-    surface::build(kind, &SurfaceOptions { h: 0.25, flat })
+    surface::build(kind, &SurfaceOptions::default().h(0.25).flat(flat))
         .unwrap()
         .mesh
 }
@@ -84,10 +84,10 @@ fn assert_drawn(mesh: &Mesh, expected_cycles: usize) -> String {
     assert_eq!(groups.len(), g.z2.len());
     for (k, (group, cycle)) in groups.iter().zip(&g.z2).enumerate() {
         assert_eq!(group.segments, cycle.len(), "generator {k}");
-        assert_eq!(group.stroke, cycle_colour(k).hex());
+        assert_eq!(group.stroke, cycle_color(k).hex());
     }
-    let colours: BTreeSet<&str> = groups.iter().map(|g| g.stroke.as_str()).collect();
-    assert_eq!(colours.len(), groups.len(), "one colour per generator");
+    let colors: BTreeSet<&str> = groups.iter().map(|g| g.stroke.as_str()).collect();
+    assert_eq!(colors.len(), groups.len(), "one colour per generator");
     assert_eq!(svg, cycles_svg(mesh, &g.z2, Some("t".into())), "same bytes");
     svg
 }
@@ -115,9 +115,9 @@ fn flat_surfaces_are_drawn_in_the_plane() {
 }
 
 #[test]
-fn many_generators_keep_distinct_colours() {
-    let colours: BTreeSet<String> = (0..64).map(|k| cycle_colour(k).hex()).collect();
-    assert_eq!(colours.len(), 64);
+fn many_generators_keep_distinct_colors() {
+    let colors: BTreeSet<String> = (0..64).map(|k| cycle_color(k).hex()).collect();
+    assert_eq!(colors.len(), 64);
 }
 
 #[test]
@@ -147,10 +147,7 @@ fn info_writes_the_svg_and_names_the_formats_it_takes() {
 fn snapshot_flat_torus_cycles() {
     let mesh = surface::build(
         SurfaceKind::Torus,
-        &SurfaceOptions {
-            h: 0.34,
-            flat: true,
-        },
+        &SurfaceOptions::default().h(0.34).flat(true),
     )
     .unwrap()
     .mesh;

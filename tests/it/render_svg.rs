@@ -8,7 +8,7 @@ use chimesh::front::StepKind;
 use chimesh::glam::{dvec3, DVec3};
 use chimesh::render::{
     front_frame, front_from_free_loops, gluing_svg, min_angle_histogram, planar_svg, view3d_svg,
-    FrameInfo, FrameRecorder, GluingDiagram, PlanarStyle, Projection, ViewStyle,
+    FrameInfo, GluingDiagram, PlanarStyle, Projection, ViewStyle,
 };
 use chimesh::surface::SurfaceKind;
 use chimesh::{Mesh, VertexId};
@@ -351,6 +351,113 @@ fn gluing_diagrams_for_every_kind() {
     let bad = GluingDiagram::for_kind(SurfaceKind::Torus).with_classes(vec![0; 3]);
     assert!(gluing_svg(&mesh, &bad).is_err());
 }
+
+/// The online counterpart of [`chimesh::render::replay_frames`], kept here
+/// because only this test drives frames step by step: it checks that
+/// [`FrameSchedule`]'s rule, applied while a run goes on, gives the frames
+/// the schedule promises.
+mod recorder {
+    use chimesh::front::StepKind;
+    use chimesh::render::{
+        frame_file_name, front_frame, Bounds, Frame, FrameError, FrameInfo, FrameSchedule,
+    };
+    use chimesh::{Mesh, VertexId};
+
+    /// Follows a meshing run step by step and renders its frames on a
+    /// [`FrameSchedule`]: the mesher reports each step's case and how many
+    /// faces it added; the recorder keeps the per-face cases, knows when a
+    /// frame is due, and which faces are new since the last frame.
+    #[derive(Clone, Debug)]
+    pub struct FrameRecorder {
+        schedule: FrameSchedule,
+        steps: usize,
+        face_cases: Vec<StepKind>,
+        last_frame: Option<usize>,
+        first_new_face: usize,
+        frames: usize,
+        bounds: Option<Bounds>,
+    }
+
+    impl FrameRecorder {
+        /// A recorder taking a frame every `every` steps, all frames showing
+        /// `bounds` (pass the domain's box so frames do not jump).
+        ///
+        /// # Errors
+        /// [`FrameError::ZeroInterval`] for `every == 0`.
+        pub fn new(every: usize, bounds: Option<Bounds>) -> Result<Self, FrameError> {
+            Ok(FrameRecorder {
+                schedule: FrameSchedule::new(every)?,
+                steps: 0,
+                face_cases: Vec::new(),
+                last_frame: None,
+                first_new_face: 0,
+                frames: 0,
+                bounds,
+            })
+        }
+
+        /// Records one step that added `faces_added` faces (with the next face ids).
+        pub fn step(&mut self, case: StepKind, faces_added: usize) {
+            self.steps += 1;
+            self.face_cases
+                .extend(std::iter::repeat_n(case, faces_added));
+        }
+
+        /// Steps recorded so far.
+        pub fn steps(&self) -> usize {
+            self.steps
+        }
+
+        /// Frames rendered so far.
+        pub fn frames(&self) -> usize {
+            self.frames
+        }
+
+        /// Whether the state now is a scheduled frame not yet taken (after
+        /// 0, K, 2K, … steps).
+        pub fn due(&self) -> bool {
+            self.schedule.captures_after(self.steps) && self.last_frame != Some(self.steps)
+        }
+
+        /// Whether the run, ending now, still needs its final frame.
+        pub fn final_due(&self) -> bool {
+            self.last_frame != Some(self.steps)
+        }
+
+        /// Renders the current state as the next frame. `front` and `shortest`
+        /// as in [`FrameInfo`]; `total_steps` when known (e.g. on the final frame).
+        ///
+        /// # Errors
+        /// [`FrameError`] when the mesh's face count differs from the faces
+        /// recorded, or the front names a vertex the mesh lacks.
+        pub fn capture(
+            &mut self,
+            mesh: &Mesh,
+            front: Vec<[VertexId; 2]>,
+            shortest: Option<[VertexId; 2]>,
+            total_steps: Option<usize>,
+        ) -> Result<Frame, FrameError> {
+            let info = FrameInfo {
+                step: self.steps,
+                total_steps,
+                front,
+                shortest,
+                face_cases: std::mem::take(&mut self.face_cases),
+                first_new_face: self.first_new_face,
+                bounds: self.bounds,
+            };
+            let svg = front_frame(mesh, &info);
+            self.face_cases = info.face_cases;
+            let svg = svg?;
+            self.last_frame = Some(self.steps);
+            self.first_new_face = mesh.n_faces();
+            let file_name = frame_file_name(self.frames);
+            self.frames += 1;
+            Ok(Frame { file_name, svg })
+        }
+    }
+}
+use recorder::FrameRecorder;
 
 /// Meshes the 3×3 grid one triangle per step, taking frames with a
 /// [`FrameRecorder`] as the mesher will.
