@@ -126,8 +126,8 @@ fn print_problems(out: &mut Stdout, mesh: &Mesh, p: &MeshProblems) -> Result<(),
         ),
         (
             "unreferenced vertices",
-            p.unreferenced_vertices.len(),
-            first(p.unreferenced_vertices.iter()),
+            p.isolated_vertices.len(),
+            first(p.isolated_vertices.iter()),
         ),
         (
             "inconsistently oriented edges",

@@ -26,7 +26,7 @@ pub struct MeshProblems {
     /// Vertices whose link is not a single fan or cycle.
     pub non_manifold_vertices: Vec<VertexId>,
     /// Vertices no face uses.
-    pub unreferenced_vertices: Vec<VertexId>,
+    pub isolated_vertices: Vec<VertexId>,
     /// Interior edges whose two faces run the same way along them.
     pub inconsistently_oriented_edges: Vec<EdgeId>,
 }
@@ -38,7 +38,7 @@ impl MeshProblems {
             && self.duplicate_faces.is_empty()
             && self.non_manifold_edges.is_empty()
             && self.non_manifold_vertices.is_empty()
-            && self.unreferenced_vertices.is_empty()
+            && self.isolated_vertices.is_empty()
             && self.inconsistently_oriented_edges.is_empty()
     }
 }
@@ -53,7 +53,7 @@ impl Mesh {
             duplicate_faces: sorted.duplicates(self.n_vertices()),
             non_manifold_edges: self.non_manifold_edges().collect(),
             non_manifold_vertices: self.non_manifold_vertices(),
-            unreferenced_vertices: self.vertices().filter(|&v| self.is_isolated(v)).collect(),
+            isolated_vertices: self.vertices().filter(|&v| self.is_isolated(v)).collect(),
             inconsistently_oriented_edges: self
                 .edges()
                 .filter(|&e| {

@@ -137,7 +137,7 @@ fn degenerate_duplicate_and_isolated_are_reported_not_dropped() {
             same_as: FaceId::new(0)
         }]
     );
-    assert_eq!(p.unreferenced_vertices, vec![VertexId::new(3)]);
+    assert_eq!(p.isolated_vertices, vec![VertexId::new(3)]);
     assert_eq!(mesh.to_face_list(), faces);
 }
 

@@ -12,6 +12,7 @@ use super::SurfaceError;
 pub struct ClassId(pub u32);
 
 impl ClassId {
+    /// The class's index (the quotient mesh's vertex id).
     pub fn index(self) -> usize {
         self.0 as usize
     }
@@ -90,11 +91,13 @@ impl VertexClasses {
         }
     }
 
+    /// The class of the square's vertex `square_vertex`.
     pub fn class_of(&self, square_vertex: u32) -> ClassId {
         self.class_of[square_vertex as usize]
     }
 
-    pub fn n_classes(&self) -> usize {
+    /// How many classes.
+    pub fn count(&self) -> usize {
         self.offsets.len() - 1
     }
 
@@ -108,8 +111,9 @@ impl VertexClasses {
         self.members(c)[0]
     }
 
+    /// Every class, in index order.
     pub fn classes(&self) -> impl ExactSizeIterator<Item = ClassId> {
-        (0..self.n_classes() as u32).map(ClassId)
+        (0..self.count() as u32).map(ClassId)
     }
 }
 
@@ -164,7 +168,7 @@ mod tests {
             (SurfaceKind::Sphere, interior + 2 * (n - 1) + 3),
         ];
         for (kind, want) in expect {
-            assert_eq!(classes(kind, n).1.n_classes(), want as usize, "{kind}");
+            assert_eq!(classes(kind, n).1.count(), want as usize, "{kind}");
         }
     }
 

@@ -15,7 +15,7 @@ use support::{connected, orientable};
 const RESOLUTIONS: [f64; 4] = [0.2, 0.1, 0.05, 0.02];
 
 fn check(kind: SurfaceKind, h: f64, mesher: &dyn SquareMesher) {
-    let s = surface::build_with(kind, &SurfaceOptions { h, flat: false }, mesher)
+    let s = surface::build_with(kind, &SurfaceOptions::default().h(h), mesher)
         .unwrap_or_else(|e| panic!("{kind} at h = {h} ({}): {e}", mesher.name()));
     let m = &s.mesh;
     let ctx = format!("{kind} at h = {h} (n = {}, {})", s.n, mesher.name());
@@ -25,7 +25,7 @@ fn check(kind: SurfaceKind, h: f64, mesher: &dyn SquareMesher) {
         s.square.triangles.len(),
         "{ctx}: a face was lost"
     );
-    assert_eq!(m.n_vertices(), s.classes.n_classes(), "{ctx}");
+    assert_eq!(m.n_vertices(), s.classes.count(), "{ctx}");
     assert_eq!(
         m.euler_characteristic(),
         kind.euler_characteristic(),
@@ -59,7 +59,7 @@ fn check(kind: SurfaceKind, h: f64, mesher: &dyn SquareMesher) {
         "{ctx}: {:?}",
         p.non_manifold_vertices
     );
-    assert!(p.unreferenced_vertices.is_empty(), "{ctx}");
+    assert!(p.isolated_vertices.is_empty(), "{ctx}");
     // Flipped twins exactly where the gluing reverses orientation.
     // (Free half-edges of a Möbius band's boundary loop may carry the bit too;
     // only edges with a face on both sides are seams.)
@@ -94,7 +94,7 @@ fn boundary_loop_lengths() {
     // Disk: the square's perimeter; cylinder: two circles of n edges;
     // Möbius band: one loop of 2n edges (the two halves join up).
     for h in RESOLUTIONS {
-        let n = |k| surface::build(k, &SurfaceOptions { h, flat: false }).unwrap();
+        let n = |k| surface::build(k, &SurfaceOptions::default().h(h)).unwrap();
         let lens = |k| {
             let s = n(k);
             let mut l: Vec<usize> = s.mesh.boundary_loops().iter().map(|b| b.len()).collect();
@@ -113,14 +113,7 @@ fn boundary_loop_lengths() {
 #[test]
 fn flat_keeps_the_square_coordinates_of_the_smallest_member() {
     for kind in SurfaceKind::ALL {
-        let s = surface::build(
-            kind,
-            &SurfaceOptions {
-                h: 0.25,
-                flat: true,
-            },
-        )
-        .unwrap();
+        let s = surface::build(kind, &SurfaceOptions::default().h(0.25).flat(true)).unwrap();
         for c in s.classes.classes() {
             let p = s.square.points[s.classes.representative(c) as usize];
             assert_eq!(
@@ -149,7 +142,7 @@ fn coarse_resolutions_are_refused_with_the_largest_h_that_works() {
     for (kind, n_min) in expected_min {
         for n in 1..=40u32 {
             let h = 1.0 / f64::from(n);
-            let got = surface::build(kind, &SurfaceOptions { h, flat: false });
+            let got = surface::build(kind, &SurfaceOptions::default().h(h));
             if n >= n_min {
                 let s = got.unwrap_or_else(|e| panic!("{kind} at n = {n}: {e}"));
                 assert_eq!(s.n, n);
@@ -167,14 +160,7 @@ fn coarse_resolutions_are_refused_with_the_largest_h_that_works() {
 
 #[test]
 fn the_coarse_error_message_names_the_defect_and_the_largest_h() {
-    let err = surface::build(
-        SurfaceKind::Torus,
-        &SurfaceOptions {
-            h: 0.5,
-            flat: false,
-        },
-    )
-    .unwrap_err();
+    let err = surface::build(SurfaceKind::Torus, &SurfaceOptions::default().h(0.5)).unwrap_err();
     let text = err.to_string();
     assert!(
         text.contains("h = 0.5 (2 segments per side) is too coarse for the torus"),
@@ -197,8 +183,7 @@ fn the_coarse_error_message_names_the_defect_and_the_largest_h() {
 #[test]
 fn invalid_h_is_refused() {
     for h in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e-4] {
-        let err =
-            surface::build(SurfaceKind::Disk, &SurfaceOptions { h, flat: false }).unwrap_err();
+        let err = surface::build(SurfaceKind::Disk, &SurfaceOptions::default().h(h)).unwrap_err();
         assert!(matches!(err, SurfaceError::InvalidH { .. }), "{h}: {err:?}");
     }
 }
@@ -233,7 +218,7 @@ impl SquareMesher for CentreFan {
 
 #[test]
 fn a_mesh_no_resolution_fixes_is_refused_without_a_suggestion() {
-    let opts = |h| SurfaceOptions { h, flat: false };
+    let opts = |h| SurfaceOptions::default().h(h);
     let coarse = surface::build_with(SurfaceKind::Cylinder, &opts(0.1), &CentreFan).unwrap_err();
     assert!(
         matches!(
@@ -291,10 +276,7 @@ impl SquareMesher for HangingNodes {
 fn a_mesh_with_hanging_side_nodes_breaks_the_contract() {
     let err = surface::build_with(
         SurfaceKind::Torus,
-        &SurfaceOptions {
-            h: 0.25,
-            flat: false,
-        },
+        &SurfaceOptions::default().h(0.25),
         &HangingNodes,
     )
     .unwrap_err();
