@@ -8,7 +8,7 @@ use glam::DVec2;
 
 use super::color::{categorical, Rgb};
 use super::layout::{self, Bounds, Strokes, Viewport, MARGIN};
-use super::legend::{self, Column};
+use super::legend::{self, LegendColumn};
 use super::svg::Svg;
 use crate::surface::kind::{Gluing, Side, SurfaceKind};
 use crate::Mesh;
@@ -521,7 +521,7 @@ fn gluing_legend(
     meta: &Meta<'_>,
     n_seam: usize,
 ) {
-    let mut col = Column::new(vp.right() + MARGIN, MARGIN - 10.0);
+    let mut col = LegendColumn::new(vp.right() + MARGIN, MARGIN - 10.0);
     if let Some(t) = meta.title {
         col.heading(svg, 20.0, t);
     }

@@ -10,14 +10,14 @@ pub const WIDTH: f64 = 300.0;
 const TEXT: Rgb = Rgb(0x22, 0x22, 0x22);
 
 /// A column that grows downwards from its top-left corner.
-pub struct Column {
+pub struct LegendColumn {
     pub x: f64,
     pub y: f64,
 }
 
-impl Column {
+impl LegendColumn {
     pub fn new(x: f64, y: f64) -> Self {
-        Column { x, y }
+        LegendColumn { x, y }
     }
 
     /// A line of text, `size` units high.

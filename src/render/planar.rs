@@ -4,7 +4,7 @@
 
 use super::color::{Rgb, Scale};
 use super::layout::{self, Bounds, Strokes, Viewport, MARGIN};
-use super::legend::{self, Column};
+use super::legend::{self, LegendColumn};
 use super::svg::Svg;
 use crate::mesh::quality::{face_min_angle, Histogram};
 use crate::Mesh;
@@ -83,7 +83,7 @@ pub(crate) fn planar_svg_over(mesh: &Mesh, style: &PlanarStyle, overlay: &Overla
         layout::draw_labels(&mut svg, mesh, &vp, strokes.unit);
     }
     if !style.no_legend {
-        let mut col = Column::new(vp.right() + LEGEND_GAP, MARGIN - 10.0);
+        let mut col = LegendColumn::new(vp.right() + LEGEND_GAP, MARGIN - 10.0);
         if let Some(t) = &style.title {
             col.heading(&mut svg, 20.0, t);
         }
@@ -110,7 +110,7 @@ pub(crate) fn planar_svg_over(mesh: &Mesh, style: &PlanarStyle, overlay: &Overla
 
 /// Counts, χ and the angle extremes.
 fn summary_lines(
-    col: &mut Column,
+    col: &mut LegendColumn,
     svg: &mut Svg,
     mesh: &Mesh,
     angles: &[Option<f64>],
@@ -133,7 +133,7 @@ fn summary_lines(
 }
 
 /// A visible note when some coordinates could not be drawn.
-pub(crate) fn warn_non_finite(col: &mut Column, svg: &mut Svg, mesh: &Mesh) {
+pub(crate) fn warn_non_finite(col: &mut LegendColumn, svg: &mut Svg, mesh: &Mesh) {
     let n = layout::non_finite_vertices(mesh);
     if n > 0 {
         col.gap(6.0);

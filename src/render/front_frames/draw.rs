@@ -5,7 +5,7 @@ use super::{FrameError, FrameInfo};
 use crate::front::StepKind;
 use crate::render::color::Rgb;
 use crate::render::layout::{self, Bounds, Strokes, Viewport, MARGIN};
-use crate::render::legend::{self, Column};
+use crate::render::legend::{self, LegendColumn};
 use crate::render::planar::EDGE_COLOR;
 use crate::render::svg::Svg;
 use crate::{Mesh, VertexId};
@@ -132,7 +132,7 @@ fn draw_front(svg: &mut Svg, mesh: &Mesh, vp: &Viewport, info: &FrameInfo, strok
 }
 
 fn frame_legend(svg: &mut Svg, vp: &Viewport, mesh: &Mesh, info: &FrameInfo) {
-    let mut col = Column::new(vp.right() + MARGIN, MARGIN - 10.0);
+    let mut col = LegendColumn::new(vp.right() + MARGIN, MARGIN - 10.0);
     let step = match info.total_steps {
         Some(t) => format!("step {} of {t}", info.step),
         None => format!("step {}", info.step),
