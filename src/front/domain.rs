@@ -11,7 +11,24 @@ use super::frame::Frame;
 use crate::geom;
 
 /// A validated polygonal domain.
+///
+/// ```
+/// use chimesh::front::Domain;
+/// use chimesh::glam::dvec2;
+///
+/// // A 2×2 square with a 1×1 hole; loop order and orientation do not matter.
+/// let hole = vec![dvec2(0.5, 0.5), dvec2(0.5, 1.5), dvec2(1.5, 1.5), dvec2(1.5, 0.5)];
+/// let outer = vec![dvec2(0.0, 0.0), dvec2(2.0, 0.0), dvec2(2.0, 2.0), dvec2(0.0, 2.0)];
+/// let domain = Domain::from_loops(vec![hole, outer])?;
+/// assert_eq!(domain.area(), 3.0);
+/// assert_eq!(domain.euler_characteristic(), 0);
+///
+/// let mesh = chimesh::mesh_domain(&domain, 0.25)?;
+/// assert_eq!(mesh.euler_characteristic(), 0);
+/// # Ok::<(), chimesh::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive] // built only by the validating constructors
 pub struct Domain {
     /// Outer boundary, anticlockwise, no vertex repeated.
     pub outer: Vec<DVec2>,

@@ -46,6 +46,25 @@ pub struct Extras {
 /// attribute table keeps every other element and property with its
 /// meaning, and the extras what only one format holds, so that writing
 /// back loses nothing.
+///
+/// ```
+/// use chimesh::io::{self, Format};
+///
+/// // An OBJ quad with a texture coordinate per corner.
+/// let text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n\
+///             vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n";
+/// let doc = io::read_bytes(text.as_bytes(), "quad.obj", None)?;
+/// assert_eq!((doc.positions.len(), doc.faces.len()), (4, 1));
+/// assert_eq!(doc.extras.obj.texcoords.len(), 4);
+///
+/// // The mesh sees positions and faces only; the document keeps the rest.
+/// let mesh = doc.to_mesh()?;
+/// assert_eq!(mesh.n_faces(), 1);
+/// let dir = tempfile::tempdir()?;
+/// let report = io::write(&dir.path().join("quad.ply"), &doc, Format::PlyAscii)?;
+/// assert!(report.dropped.is_empty(), "{:?}", report.dropped);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Document {
     /// Vertex positions (f64 whatever the file stored).

@@ -16,6 +16,7 @@ use crate::huge;
 
 /// Why a face list cannot become a mesh.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum BuildError {
     /// A corner names a vertex past the last one.
     #[error("face {face} corner {corner} refers to vertex {index}, but there are only {vertices} vertices")]

@@ -7,6 +7,7 @@ use super::{HalfEdgeId, Mesh, VertexId};
 
 /// Why an edge cannot be flipped.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum FlipError {
     /// The edge has a free side.
     #[error("half-edge {0} does not have a face on both sides")]

@@ -9,6 +9,7 @@ use super::{FaceId, HalfEdgeId, HalfEdgeRecord, Mesh, VertexId};
 
 /// Why a face cannot be split.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum SplitError {
     /// Only triangles are split.
     #[error("face {0} is not a triangle")]

@@ -74,6 +74,7 @@ pub struct GluingDiagram {
 
 /// Why a gluing diagram cannot be drawn.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum GluingError {
     #[error(
         "the diagram has {classes} vertex classes entries but the mesh has {vertices} vertices"

@@ -116,6 +116,18 @@ impl Gluing {
 }
 
 /// The surfaces `chimesh surface` builds.
+///
+/// ```
+/// use chimesh::SurfaceKind;
+///
+/// let kind: SurfaceKind = "klein".parse()?;
+/// assert_eq!(kind.title(), "Klein bottle");
+/// assert!(kind.is_closed());
+/// assert_eq!(kind.gluings().len(), 2);
+/// let names: Vec<&str> = SurfaceKind::ALL.iter().map(|k| k.name()).collect();
+/// assert_eq!(names, ["disk", "cylinder", "mobius", "torus", "klein", "rp2", "sphere"]);
+/// # Ok::<(), chimesh::surface::UnknownKind>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum SurfaceKind {
     /// The square itself, no gluing.

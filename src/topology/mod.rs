@@ -47,8 +47,20 @@ pub enum HomologyMethod {
 /// `chimesh info --json` (the README lists them), in field order: the
 /// counts, defects and invariants, then the extras (`betti_z3`,
 /// `homology_method`).
+///
+/// ```
+/// use chimesh::SurfaceKind;
+///
+/// let mobius = chimesh::glue(SurfaceKind::Mobius, 0.2)?;
+/// let r = chimesh::topology_report(&mobius);
+/// assert_eq!((r.euler_characteristic, r.boundary_loops), (0, 1));
+/// assert_eq!((r.orientable, r.crosscaps), (Some(false), Some(1)));
+/// assert_eq!(r.homology_z, ["Z", "Z", "0"]);
+/// # Ok::<(), chimesh::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[non_exhaustive]
 pub struct TopologyReport {
     /// Vertices.
     pub vertices: usize,

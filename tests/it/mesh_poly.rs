@@ -85,14 +85,12 @@ fn extreme_coordinates_mesh_as_their_unit_size_copy() {
         // 2^k brings the largest coordinate (4·10^±300) into [1, 2).
         let k = -(d.outer[2].x.log2().floor() as i32);
         let scale = |x: f64| x * 2f64.powi(k / 2) * 2f64.powi(k - k / 2);
-        let unit = Domain {
-            outer: d.outer.iter().map(|p| p.map(scale)).collect(),
-            holes: d
-                .holes
-                .iter()
+        let unit = Domain::from_loops(
+            d.loops()
                 .map(|l| l.iter().map(|p| p.map(scale)).collect())
                 .collect(),
-        };
+        )
+        .unwrap_or_else(|e| panic!("{name} scaled: {e}"));
         let opts = |h: f64| MeshOptions {
             audit: true,
             ..MeshOptions::new(h)

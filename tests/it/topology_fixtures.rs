@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use chimesh::topology::{report, report_exact, HomologyMethod, TopologyReport};
+use chimesh::topology::{report, report_exact, HomologyMethod};
 
 use crate::common;
 use crate::topology_support;
@@ -23,15 +23,9 @@ fn fixture_reports() {
         let r = report(&mesh);
         // Whatever path the report took, the exact elimination agrees.
         let exact = report_exact(&mesh);
-        assert_eq!(
-            TopologyReport {
-                homology_method: HomologyMethod::Exact,
-                ..r.clone()
-            },
-            exact,
-            "{}",
-            path.display()
-        );
+        let mut as_exact = r.clone();
+        as_exact.homology_method = HomologyMethod::Exact;
+        assert_eq!(as_exact, exact, "{}", path.display());
 
         insta::assert_json_snapshot!(r);
     });

@@ -46,6 +46,7 @@ pub struct FrameInfo {
 
 /// Why frame data does not fit its mesh, or a schedule cannot be made.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum FrameError {
     /// Not one step kind per face.
     #[error("the frame has {cases} face cases but the mesh has {faces} faces")]

@@ -22,6 +22,18 @@ use ring::{Overflow, Ring};
 use sparse::SparseMatrix;
 
 /// H₀, H₁, H₂ of a 2-complex.
+///
+/// ```
+/// use chimesh::SurfaceKind;
+///
+/// let rp2 = chimesh::glue(SurfaceKind::Rp2, 0.2)?;
+/// let h = chimesh::homology(&rp2)?;
+/// assert_eq!(h.to_strings(), ["Z", "Z/2", "0"]);
+/// // Over Q the torsion vanishes; over Z/2 it shows in H₁ and H₂.
+/// assert_eq!(h.betti_q(), [1, 0, 0]);
+/// assert_eq!(h.betti_mod(2), [1, 1, 1]);
+/// # Ok::<(), chimesh::Error>(())
+/// ```
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Homology {
     /// H₀, H₁, H₂.
