@@ -7,7 +7,7 @@
 //! A descriptor closed at start (`chimesh info f >&-`) cannot be detected:
 //! Rust's runtime opens `/dev/null` on closed standard descriptors before
 //! `main`, so the output is discarded as with `>/dev/null`, and no file
-//! chimesh opens can take descriptor 1 (`tests/fault_cli.rs` checks that).
+//! chimesh opens can take descriptor 1 (`tests/it/fault_cli.rs` checks that).
 
 use std::fmt;
 use std::io::{BufWriter, StdoutLock, Write};

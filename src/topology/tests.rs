@@ -1,5 +1,5 @@
 //! The report on small hand-made complexes; the ground-truth surfaces at
-//! many resolutions are in tests/topology_surfaces.rs.
+//! many resolutions are in tests/it/topology_surfaces.rs.
 
 use glam::DVec3;
 
