@@ -15,41 +15,66 @@ use super::sizing::Background;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum BackgroundReadError {
+    /// The file cannot be read.
     #[error("{}: {source}", path.display())]
     Io {
+        /// The file.
         path: PathBuf,
+        /// The operating system's error.
         source: std::io::Error,
     },
+    /// A malformed line.
     #[error("{}:{line}: {message}", path.display())]
     Syntax {
+        /// The file.
         path: PathBuf,
+        /// The line, from 1.
         line: usize,
+        /// What was expected.
         message: String,
     },
+    /// A background field that does not hold together.
     #[error("{}: {source}", path.display())]
     Invalid {
+        /// The file.
         path: PathBuf,
+        /// What is wrong with it.
         source: super::sizing::BackgroundError,
     },
+    /// A background mesh file that chimesh cannot read.
     #[error("{}: {source}", path.display())]
     Mesh {
+        /// The file.
         path: PathBuf,
+        /// The reader's error.
         source: crate::io::IoError,
     },
+    /// A background mesh without a size per vertex.
     #[error("{}: no size per vertex: a background mesh gives the target edge length as the vertex property `size` (PLY) or as w in `v x y z w` (OBJ)", path.display())]
-    NoSize { path: PathBuf },
+    NoSize {
+        /// The file.
+        path: PathBuf,
+    },
+    /// A background mesh face that is not a triangle.
     #[error("{}: {}face {face} has {corners} corners: a background mesh is made of triangles", path.display(), at.map(|a| format!("{a}: ")).unwrap_or_default())]
     NotTriangle {
+        /// The file.
         path: PathBuf,
         /// Where the face starts in the file, when it can be found again.
         at: Option<crate::io::Location>,
+        /// The face, from 0.
         face: usize,
+        /// Its number of corners.
         corners: usize,
     },
+    /// A background mesh vertex off the plane z = 0.
     #[error("{}: vertex {vertex} is at z = {z}: a background mesh lies in the plane z = 0", path.display())]
     NotPlanar {
+        /// The file.
         path: PathBuf,
+        /// The vertex, from 0.
         vertex: usize,
+        /// Its z coordinate.
         z: f64,
     },
 }

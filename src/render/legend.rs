@@ -1,7 +1,7 @@
 //! The legend column beside a picture: lines of text, swatches, and the
 //! min-angle histogram drawn as bars.
 
-use super::colour::{Rgb, Scale};
+use super::color::{Rgb, Scale};
 use super::svg::{Anchor, Svg, Val};
 use crate::mesh::quality::{Histogram, BIN_DEGREES};
 
@@ -10,14 +10,14 @@ pub const WIDTH: f64 = 300.0;
 const TEXT: Rgb = Rgb(0x22, 0x22, 0x22);
 
 /// A column that grows downwards from its top-left corner.
-pub struct Column {
+pub struct LegendColumn {
     pub x: f64,
     pub y: f64,
 }
 
-impl Column {
+impl LegendColumn {
     pub fn new(x: f64, y: f64) -> Self {
-        Column { x, y }
+        LegendColumn { x, y }
     }
 
     /// A line of text, `size` units high.
@@ -49,14 +49,14 @@ impl Column {
     }
 
     /// A colour square followed by a text.
-    pub fn swatch(&mut self, svg: &mut Svg, colour: Rgb, text: &str) {
+    pub fn swatch(&mut self, svg: &mut Svg, color: Rgb, text: &str) {
         let s = 14.0;
         self.y += 20.0;
         svg.rect(
             [self.x, self.y - s + 2.0],
             [s, s],
             &[
-                ("fill", colour.into()),
+                ("fill", color.into()),
                 ("stroke", TEXT.into()),
                 ("stroke-width", 0.5.into()),
             ],
@@ -117,7 +117,7 @@ impl Column {
 
     /// A horizontal colour bar for `scale` (a gradient with the scale's
     /// stops) with ticks every 10 units. `id` must be unique in the document.
-    pub fn colour_bar(&mut self, svg: &mut Svg, scale: &Scale, unit: &str, id: &str) {
+    pub fn color_bar(&mut self, svg: &mut Svg, scale: &Scale, unit: &str, id: &str) {
         let (w, h) = (240.0, 14.0);
         self.y += 8.0;
         let (lo, hi) = (scale.min(), scale.max());

@@ -2,9 +2,9 @@
 //! boundary loops (outer boundary and holes) bold, optional id labels, and a
 //! legend with the colour scale and the min-angle histogram.
 
-use super::colour::{Rgb, Scale};
+use super::color::{Rgb, Scale};
 use super::layout::{self, Bounds, Strokes, Viewport, MARGIN};
-use super::legend::{self, Column};
+use super::legend::{self, LegendColumn};
 use super::svg::Svg;
 use crate::mesh::quality::{face_min_angle, Histogram};
 use crate::Mesh;
@@ -21,9 +21,9 @@ pub const LABEL_FACE_LIMIT: usize = 2000;
 const LEGEND_GAP: f64 = 2.0 * MARGIN;
 
 /// The colour of interior edges.
-pub const EDGE_COLOUR: Rgb = Rgb(0x30, 0x30, 0x30);
+pub const EDGE_COLOR: Rgb = Rgb(0x30, 0x30, 0x30);
 /// The colour of boundary edges.
-pub const BOUNDARY_COLOUR: Rgb = Rgb(0x10, 0x10, 0x10);
+pub const BOUNDARY_COLOR: Rgb = Rgb(0x10, 0x10, 0x10);
 
 /// What to draw besides the faces.
 #[derive(Clone, Debug, Default)]
@@ -61,7 +61,7 @@ pub(crate) fn planar_svg_over(mesh: &Mesh, style: &PlanarStyle, overlay: &Overla
     let height = (vp.bottom() + MARGIN).max(if style.no_legend { 0.0 } else { 520.0 });
     let mut svg = Svg::new(width, height);
     svg.rect([0.0, 0.0], [width, height], &[("fill", Rgb::WHITE.into())]);
-    layout::draw_faces(&mut svg, mesh, &vp, (EDGE_COLOUR, strokes.edge), |f| {
+    layout::draw_faces(&mut svg, mesh, &vp, (EDGE_COLOR, strokes.edge), |f| {
         scale.at(angles[f.index()].unwrap_or(f64::NAN))
     });
     let loops = mesh.boundary_loops();
@@ -72,7 +72,7 @@ pub(crate) fn planar_svg_over(mesh: &Mesh, style: &PlanarStyle, overlay: &Overla
         &loops,
         &[
             ("fill", "none".into()),
-            ("stroke", BOUNDARY_COLOUR.into()),
+            ("stroke", BOUNDARY_COLOR.into()),
             ("stroke-width", strokes.bold.into()),
             ("stroke-linecap", "round".into()),
         ],
@@ -83,13 +83,13 @@ pub(crate) fn planar_svg_over(mesh: &Mesh, style: &PlanarStyle, overlay: &Overla
         layout::draw_labels(&mut svg, mesh, &vp, strokes.unit);
     }
     if !style.no_legend {
-        let mut col = Column::new(vp.right() + LEGEND_GAP, MARGIN - 10.0);
+        let mut col = LegendColumn::new(vp.right() + LEGEND_GAP, MARGIN - 10.0);
         if let Some(t) = &style.title {
             col.heading(&mut svg, 20.0, t);
         }
         summary_lines(&mut col, &mut svg, mesh, &angles, loops.len());
         col.heading(&mut svg, 15.0, "minimum angle per face");
-        col.colour_bar(&mut svg, &scale, "°", "min-angle-scale");
+        col.color_bar(&mut svg, &scale, "°", "min-angle-scale");
         col.gap(6.0);
         col.histogram(&mut svg, &hist, &scale);
         if style.labels && !labelled {
@@ -110,7 +110,7 @@ pub(crate) fn planar_svg_over(mesh: &Mesh, style: &PlanarStyle, overlay: &Overla
 
 /// Counts, χ and the angle extremes.
 fn summary_lines(
-    col: &mut Column,
+    col: &mut LegendColumn,
     svg: &mut Svg,
     mesh: &Mesh,
     angles: &[Option<f64>],
@@ -133,7 +133,7 @@ fn summary_lines(
 }
 
 /// A visible note when some coordinates could not be drawn.
-pub(crate) fn warn_non_finite(col: &mut Column, svg: &mut Svg, mesh: &Mesh) {
+pub(crate) fn warn_non_finite(col: &mut LegendColumn, svg: &mut Svg, mesh: &Mesh) {
     let n = layout::non_finite_vertices(mesh);
     if n > 0 {
         col.gap(6.0);
