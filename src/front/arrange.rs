@@ -15,6 +15,7 @@
 
 use glam::DVec2;
 
+use super::boxes::{Aabb, BoxTree};
 use super::domain::DomainError;
 use super::pslg::{Cleaned, Pslg, Region};
 use crate::geom;
@@ -94,28 +95,30 @@ pub(crate) fn arrange(
             x = next[x];
         }
     }
-    let polygons: Vec<Vec<DVec2>> = cycles
+    let areas: Vec<f64> = cycles
         .iter()
         .map(|&d| {
-            walk(&next, d)
+            let l: Vec<DVec2> = walk(&next, d)
                 .map(|x| c.points[Arrangement::dart_ends(c, x).0])
-                .collect()
+                .collect();
+            geom::polygon_area(&l)
         })
         .collect();
     let outer: Vec<bool> = (0..cycles.len())
         .map(|k| {
             let tree = walk(&next, cycles[k]).all(|x| cycle[x ^ 1] == k);
-            !tree && geom::polygon_area(&polygons[k]) > 0.0
+            !tree && areas[k] > 0.0
         })
         .collect();
-    let areas: Vec<f64> = polygons.iter().map(|p| geom::polygon_area(p)).collect();
     let component = components(c);
     let comp_of = |k: usize| component[Arrangement::dart_ends(c, cycles[k]).0];
-    // The smallest outer cycle strictly around q, skipping those of component `skip`.
+    let locator = Locator::new(c, &cycle);
+    // The smallest outer cycle strictly around q (the first such, by
+    // index, among equals), skipping those of component `skip`.
     let around = |q: DVec2, skip: usize| -> usize {
         let mut best = UNBOUNDED;
-        for k in 0..cycles.len() {
-            if !outer[k] || comp_of(k) == skip || !geom::point_in_polygon(q, &polygons[k]) {
+        for k in locator.holding(q) {
+            if !outer[k] || comp_of(k) == skip {
                 continue;
             }
             if best == UNBOUNDED || areas[k] < areas[best] {
@@ -131,38 +134,30 @@ pub(crate) fn arrange(
             if outer[k] {
                 k
             } else {
-                around(polygons[k][0], comp_of(k))
+                let q = c.points[Arrangement::dart_ends(c, cycles[k]).0];
+                around(q, comp_of(k))
             }
         })
         .collect();
     let mut eaten = vec![false; cycles.len()];
     let mut region = vec![0u32; cycles.len()];
-    let on_segment = |q: DVec2| {
-        c.segments
-            .iter()
-            .any(|s| geom::point_on_segment(c.points[s.a], c.points[s.b], q))
-    };
+    let on_segment = |q: DVec2| locator.on_segment(q);
     for (i, &q) in holes.iter().enumerate() {
         let f = around(q, usize::MAX);
-        if on_segment(q) {
-            return Err(DomainError::Pslg(format!(
-                "{}hole {} at ({}, {}) lies on a segment: it must be inside the area it removes",
-                g.source.hole(i),
-                i + g.base,
-                g.holes[i].x,
-                g.holes[i].y
-            )));
-        }
-        if f == UNBOUNDED {
-            return Err(DomainError::Pslg(format!(
-                "{}hole point {} at ({}, {}) lies in no region bounded by segments",
-                g.source.hole(i),
-                i + g.base,
-                g.holes[i].x,
-                g.holes[i].y
-            )));
-        }
-        eaten[f] = true;
+        let problem = if on_segment(q) {
+            "lies on a segment: it must be inside the area it removes"
+        } else if f == UNBOUNDED {
+            "lies in no region bounded by segments"
+        } else {
+            eaten[f] = true;
+            continue;
+        };
+        let (x, y) = (g.holes[i].x, g.holes[i].y);
+        return Err(DomainError::Pslg(format!(
+            "{}hole point {} at ({x}, {y}) {problem}",
+            g.source.hole(i),
+            i + g.base,
+        )));
     }
     for (i, r) in regions.iter().enumerate() {
         let f = around(r.p, usize::MAX);
@@ -193,6 +188,109 @@ pub(crate) fn arrange(
         eaten,
         region,
     })
+}
+
+/// Point location over every segment at once: the cycles whose polygon
+/// holds a point, by the parity of the crossings of a ray from it (a
+/// crossing of segment k counts for the cycles of both its darts). Each
+/// query costs the segments whose boxes meet the ray, and of the four axis
+/// rays one meeting few is taken: a row of holes along x is crossed
+/// by a ray up or down, not along the row.
+///
+/// Any ray gives [`geom::point_in_polygon`]'s answer for a polygon the
+/// point is not on; the callers ask only about such polygons (a loose
+/// point or a hole or region point lies on no segment, or is refused; an
+/// inner cycle's vertex lies only on its own component, skipped).
+struct Locator<'a> {
+    c: &'a Cleaned,
+    cycle: &'a [usize],
+    tree: BoxTree,
+    /// The box of every point: where the rays end.
+    bounds: Aabb,
+}
+
+/// The four rays: along x (axis 0) or y (axis 1), towards + or −.
+const RAYS: [(usize, f64); 4] = [(0, 1.0), (0, -1.0), (1, 1.0), (1, -1.0)];
+
+impl<'a> Locator<'a> {
+    fn new(c: &'a Cleaned, cycle: &'a [usize]) -> Locator<'a> {
+        let boxes = c
+            .segments
+            .iter()
+            .map(|s| Aabb::of(c.points[s.a], c.points[s.b]))
+            .collect();
+        let (lo, hi) = super::bounding_box(c.points.iter().copied());
+        Locator {
+            c,
+            cycle,
+            tree: BoxTree::new(boxes),
+            bounds: Aabb { lo, hi },
+        }
+    }
+
+    /// The cycles (ascending) whose polygon holds `q`. The rays are tried
+    /// with a growing cap on their crossings, so the cheapest costs about
+    /// four times its own crossings, not those of a long one tried first.
+    fn holding(&self, q: DVec2) -> Vec<usize> {
+        let mut limit = 16usize;
+        let mut toggled = loop {
+            if let Some(t) = RAYS.iter().find_map(|&ray| self.crossed(q, ray, limit)) {
+                break t;
+            }
+            limit = limit.saturating_mul(4);
+        };
+        toggled.sort_unstable();
+        // Cycles toggled an odd number of times.
+        let mut odd = Vec::new();
+        for run in toggled.chunk_by(|x, y| x == y) {
+            if run.len() % 2 == 1 {
+                odd.push(run[0]);
+            }
+        }
+        odd
+    }
+
+    /// The cycles of the segments that `ray` from `q` crosses (each dart's
+    /// once), or None when they are more than `limit`.
+    fn crossed(&self, q: DVec2, (axis, sign): (usize, f64), limit: usize) -> Option<Vec<usize>> {
+        let mut end = q;
+        end[axis] = if sign > 0.0 {
+            self.bounds.hi[axis].max(q[axis])
+        } else {
+            self.bounds.lo[axis].min(q[axis])
+        };
+        let across = 1 - axis;
+        let mut toggled = Vec::new();
+        let complete = self.tree.query_while(&Aabb::of(q, end), |k| {
+            let s = self.c.segments[k];
+            let (a, b) = (self.c.points[s.a], self.c.points[s.b]);
+            if (a[across] > q[across]) != (b[across] > q[across]) {
+                let (lo, hi) = if a[across] < b[across] {
+                    (a, b)
+                } else {
+                    (b, a)
+                };
+                // Along x the segment is ahead when q is left of lo→hi;
+                // along y when q is right of it.
+                let o = geom::orient2d(lo, hi, q) * if axis == 0 { sign } else { -sign };
+                if o > 0.0 {
+                    toggled.extend([self.cycle[2 * k], self.cycle[2 * k + 1]]);
+                }
+            }
+            toggled.len() <= limit
+        });
+        complete.then_some(toggled)
+    }
+
+    /// Whether `q` lies on a segment.
+    fn on_segment(&self, q: DVec2) -> bool {
+        let mut on = false;
+        self.tree.query(&Aabb::of(q, q), |k| {
+            let s = self.c.segments[k];
+            on |= geom::point_on_segment(self.c.points[s.a], self.c.points[s.b], q);
+        });
+        on
+    }
 }
 
 /// The darts of the cycle through `d`, in order.

@@ -12,6 +12,7 @@
 
 mod arrange;
 mod audit;
+mod boxes;
 mod cleanup;
 mod discretize;
 mod domain;

@@ -7,6 +7,7 @@
 
 use glam::DVec2;
 
+use super::boxes::{Aabb, BoxTree};
 use super::domain::{Domain, DomainError};
 use crate::geom;
 
@@ -425,7 +426,7 @@ impl Pslg {
             cuts.retain(|c| matches!(c.2, Cut::Through(_)));
         }
         let mut at: Vec<Vec<usize>> = vec![Vec::new(); c.segments.len()];
-        let first_new = c.points.len();
+        let mut crossings = Crossings::default();
         for cut in &cuts {
             let (si, sj) = (c.segments[cut.0].input, c.segments[cut.1].input);
             match cut.2 {
@@ -461,12 +462,7 @@ impl Pslg {
                             ),
                         ));
                     }
-                    let v = snap(c, p, first_new).unwrap_or_else(|| {
-                        c.points.push(p);
-                        c.origin.push(NO_VERTEX);
-                        c.marker.push(0);
-                        c.points.len() - 1
-                    });
+                    let v = crossings.point(c, p);
                     if warnings.len() < 64 {
                         warnings.push(PslgWarning::Crossing {
                             at: self.source.segment(si.max(sj)),
@@ -557,10 +553,45 @@ impl Pslg {
 /// pairwise crossings that differ only by rounding.
 const SNAP: f64 = 1e-12;
 
-/// A crossing point of this round (from index `first_new`) within
-/// [`SNAP`] of `p`, to be reused.
-fn snap(c: &Cleaned, p: DVec2, first_new: usize) -> Option<usize> {
-    (first_new..c.points.len()).find(|&v| c.points[v].distance(p) <= SNAP)
+/// The crossing points of one round, by cells of side [`SNAP`], so that a
+/// new crossing finds an earlier one within [`SNAP`] without a scan of all
+/// (a grid of n × n crossing segments makes n² of them). Looked up only:
+/// nothing is ever read out of the map in its order.
+#[derive(Default)]
+struct Crossings {
+    cells: std::collections::HashMap<(i64, i64), Vec<usize>>,
+}
+
+impl Crossings {
+    fn cell(p: DVec2) -> (i64, i64) {
+        ((p.x / SNAP).floor() as i64, (p.y / SNAP).floor() as i64)
+    }
+
+    /// The first crossing point (lowest index) within [`SNAP`] of `p`: any
+    /// lies in `p`'s cell or a neighbour.
+    fn find(&self, c: &Cleaned, p: DVec2) -> Option<usize> {
+        let (x, y) = Crossings::cell(p);
+        (x.saturating_sub(1)..=x.saturating_add(1))
+            .flat_map(|i| (y.saturating_sub(1)..=y.saturating_add(1)).map(move |j| (i, j)))
+            .filter_map(|k| self.cells.get(&k))
+            .flatten()
+            .copied()
+            .filter(|&v| c.points[v].distance(p) <= SNAP)
+            .min()
+    }
+
+    /// The crossing point at `p`: an earlier one within [`SNAP`], or a new point.
+    fn point(&mut self, c: &mut Cleaned, p: DVec2) -> usize {
+        if let Some(v) = self.find(c, p) {
+            return v;
+        }
+        c.points.push(p);
+        c.origin.push(NO_VERTEX);
+        c.marker.push(0);
+        let v = c.points.len() - 1;
+        self.cells.entry(Crossings::cell(p)).or_default().push(v);
+        v
+    }
 }
 
 /// How two segments meet badly.
@@ -572,45 +603,65 @@ enum Cut {
     Cross(DVec2),
 }
 
-/// Every bad meeting of two segments, found by a sweep over x (pairs whose
-/// x-ranges overlap), plus every vertex lying inside a segment. Exact.
+/// Every bad meeting of two segments (pairs whose boxes overlap, from a
+/// [`BoxTree`]), plus every vertex lying inside a segment. Exact. The
+/// cuts come in the order of a sweep over x (segments by their least x,
+/// then index; each with its later partners in that order), which fixes
+/// the numbering of crossing points.
 fn find_cuts(c: &Cleaned) -> Vec<(usize, usize, Cut)> {
     let p = &c.points;
     let segs = &c.segments;
-    let lo = |k: usize| p[segs[k].a].x.min(p[segs[k].b].x);
-    let hi = |k: usize| p[segs[k].a].x.max(p[segs[k].b].x);
+    let boxes: Vec<Aabb> = segs.iter().map(|s| Aabb::of(p[s.a], p[s.b])).collect();
     let mut order: Vec<usize> = (0..segs.len()).collect();
-    order.sort_by(|&i, &j| lo(i).total_cmp(&lo(j)).then(i.cmp(&j)));
-    let mut cuts = Vec::new();
+    order.sort_by(|&i, &j| boxes[i].lo.x.total_cmp(&boxes[j].lo.x).then(i.cmp(&j)));
+    let mut rank = vec![0; segs.len()];
     for (w, &i) in order.iter().enumerate() {
-        for &j in &order[w + 1..] {
-            if lo(j) > hi(i) {
-                break;
+        rank[i] = w;
+    }
+    let tree = BoxTree::new(boxes.clone());
+    let mut cuts = Vec::new();
+    let mut later = Vec::new();
+    for (w, &i) in order.iter().enumerate() {
+        later.clear();
+        tree.query(&boxes[i], |j| {
+            if rank[j] > w {
+                later.push(rank[j]);
             }
-            meet(c, i, j, &mut cuts);
+        });
+        later.sort_unstable();
+        for &r in &later {
+            meet(c, i, order[r], &mut cuts);
         }
     }
-    // Isolated vertices on a segment: the segment splits there.
+    through_loose(c, &boxes, &mut cuts);
+    cuts
+}
+
+/// Isolated vertices on a segment: the segment splits there (in segment
+/// order, then by x).
+fn through_loose(c: &Cleaned, boxes: &[Aabb], cuts: &mut Vec<(usize, usize, Cut)>) {
+    let p = &c.points;
     let mut on_segment = vec![false; p.len()];
-    for s in segs {
+    for s in &c.segments {
         on_segment[s.a] = true;
         on_segment[s.b] = true;
     }
-    let mut loose: Vec<usize> = (0..p.len()).filter(|&v| !on_segment[v]).collect();
-    loose.sort_by(|&u, &v| p[u].x.total_cmp(&p[v].x).then(u.cmp(&v)));
-    for (k, s) in segs.iter().enumerate() {
-        let (a, b) = (p[s.a], p[s.b]);
-        let start = loose.partition_point(|&v| p[v].x < a.x.min(b.x));
-        for &v in &loose[start..] {
-            if p[v].x > a.x.max(b.x) {
-                break;
-            }
-            if geom::point_on_segment(a, b, p[v]) {
+    let loose: Vec<usize> = (0..p.len()).filter(|&v| !on_segment[v]).collect();
+    if loose.is_empty() {
+        return;
+    }
+    let tree = BoxTree::new(loose.iter().map(|&v| Aabb::of(p[v], p[v])).collect());
+    let mut near = Vec::new();
+    for (k, s) in c.segments.iter().enumerate() {
+        near.clear();
+        tree.query(&boxes[k], |w| near.push(loose[w]));
+        near.sort_by(|&u, &v| p[u].x.total_cmp(&p[v].x).then(u.cmp(&v)));
+        for &v in &near {
+            if geom::point_on_segment(p[s.a], p[s.b], p[v]) {
                 cuts.push((k, k, Cut::Through(v)));
             }
         }
     }
-    cuts
 }
 
 fn meet(c: &Cleaned, i: usize, j: usize, cuts: &mut Vec<(usize, usize, Cut)>) {
