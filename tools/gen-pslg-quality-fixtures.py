@@ -11,17 +11,13 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from polyfile import poly_text, write_or_check  # noqa: E402
+
 
 def poly(comment, points, segments, holes=()):
     """A .poly text numbered from 1: points [(x, y)], segments [(i, j)] 0-based."""
-    out = [f"# {line}" for line in comment.splitlines()]
-    out.append(f"{len(points)} 2 0 0")
-    out += [f"{i + 1} {x!r} {y!r}" for i, (x, y) in enumerate(points)]
-    out.append(f"{len(segments)} 0")
-    out += [f"{k + 1} {a + 1} {b + 1}" for k, (a, b) in enumerate(segments)]
-    out.append(f"{len(holes)}")
-    out += [f"{k + 1} {x!r} {y!r}" for k, (x, y) in enumerate(holes)]
-    return "\n".join(out) + "\n"
+    return poly_text(comment, points, segments, holes, base=1)
 
 
 def ring(n, first=0):
@@ -121,10 +117,21 @@ def airfoil_gap():
                 pts, segs, holes)
 
 
+def wedge4_far():
+    """A 4° corner at the origin whose domain opens into a 2 × 2 square far
+    from it: the floor the corner needs must not hold in the square."""
+    a = math.radians(4)
+    pts = [(0.0, 0.0), (3.0, 0.0), (3.0, 2.0), (1.0, 2.0), (math.cos(a), math.sin(a))]
+    return poly("A 4 degree corner at the origin (sides of length 3 and 1) opening into the\n"
+                "square [1, 3] x [0, 2]: angles away from the corner must reach the usual target\n"
+                "(tools/gen-pslg-quality-fixtures.py).", pts, ring(5))
+
+
 FIXTURES = {
     "wedge4.poly": lambda: wedge(4),
     "wedge10.poly": lambda: wedge(10),
     "wedge20.poly": lambda: wedge(20),
+    "wedge4_far.poly": wedge4_far,
     "star_small.poly": star_small,
     "slit_angle.poly": slit_angle,
     "airfoil_gap.poly": airfoil_gap,
@@ -137,20 +144,8 @@ def main():
     args = [a for a in args if a != "--check"]
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     out_dir = args[0] if args else os.path.join(root, "fixtures", "front")
-    bad = 0
-    for name, make in FIXTURES.items():
-        path = os.path.join(out_dir, name)
-        text = make()
-        if check:
-            old = open(path).read() if os.path.exists(path) else None
-            if old != text:
-                print(f"{path}: differs from what the generator writes")
-                bad += 1
-        else:
-            with open(path, "w") as f:
-                f.write(text)
-    sys.exit(1 if bad else 0)
-
+    os.makedirs(out_dir, exist_ok=True)
+    sys.exit(write_or_check(out_dir, ((name, make()) for name, make in FIXTURES.items()), check))
 
 if __name__ == "__main__":
     main()

@@ -21,6 +21,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from polyfile import poly_text, write_or_check  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = os.path.join(HERE, "..", "fixtures", "front", "sizing")
 
@@ -46,20 +49,6 @@ def poly(comment, loops, holes, regions=()):
         verts += loop
         segs += [(first + i, first + (i + 1) % len(loop)) for i in range(len(loop))]
     return poly_text(comment, verts, segs, holes, regions)
-
-
-def poly_text(comment, verts, segs, holes, regions):
-    out = [f"# {line}" for line in comment.splitlines()]
-    out.append(f"{len(verts)} 2 0 0")
-    out += [f"{i} {x!r} {y!r}" for i, (x, y) in enumerate(verts)]
-    out.append(f"{len(segs)} 0")
-    out += [f"{i} {a} {b}" for i, (a, b) in enumerate(segs)]
-    out.append(f"{len(holes)}")
-    out += [f"{i} {x!r} {y!r}" for i, (x, y) in enumerate(holes)]
-    if regions:
-        out.append(f"{len(regions)}")
-        out += [f"{i} {x!r} {y!r} {a!r} {m!r}" for i, (x, y, a, m) in enumerate(regions)]
-    return "\n".join(out) + "\n"
 
 
 def centroid(loop):
@@ -106,19 +95,7 @@ def files():
 def main():
     check = "--check" in sys.argv[1:]
     os.makedirs(OUT, exist_ok=True)
-    bad = 0
-    for name, text in files():
-        path = os.path.join(OUT, name)
-        if check:
-            old = open(path).read() if os.path.exists(path) else None
-            if old != text:
-                print(f"{path}: differs from what the generator writes")
-                bad = 1
-        else:
-            with open(path, "w") as f:
-                f.write(text)
-    sys.exit(bad)
-
+    sys.exit(write_or_check(OUT, files(), check))
 
 if __name__ == "__main__":
     main()
