@@ -156,6 +156,10 @@ fn bad_graphs_exit_2_naming_the_line() {
             "g.poly:10: hole point 0 at (3, 3) lies in no region",
         ),
         (
+            "3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n3 0\n0 0 1\n1 1 2\n2 2 0\n1\n0 0.5 0\n",
+            "g.poly:10: hole point 0 at (0.5, 0) lies on a segment",
+        ),
+        (
             "3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n3 0\n0 0 1\n1 1 2\n2 2 0\n0\n1\n0 3 3 1 0\n",
             "g.poly:11: region point 0 at (3, 3) lies outside",
         ),

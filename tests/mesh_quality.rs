@@ -122,6 +122,24 @@ fn small_input_angles_are_never_undercut() {
     }
 }
 
+/// A 4° corner opening into a square far from it: the corner's floor
+/// holds only near it (within its short side, length 1); the square
+/// reaches the 30° target.
+#[test]
+fn a_small_corner_lowers_no_angle_far_from_it() {
+    let g = fixture("wedge4_far.poly");
+    let area = ring_area(&g, 5);
+    for h in [0.1, 0.05] {
+        let a = check(&g, area, h, 30.0, &|_| 1.0);
+        assert!(
+            (a.input_min - 4.0).abs() < 1e-9,
+            "corners from {}",
+            a.input_min
+        );
+        assert!(a.far_min >= 30.0, "h {h}: {a:?}");
+    }
+}
+
 /// Two airfoil elements 0.002 apart, their outlines in pieces of about
 /// 0.005–0.02: far finer than h, so the gap is a sizing problem (issue
 /// #17's graded sizes); the mesh must still be valid and conform. Its

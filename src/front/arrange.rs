@@ -361,3 +361,55 @@ fn components(c: &Cleaned) -> Vec<usize> {
     }
     (0..c.points.len()).map(|v| find(&mut parent, v)).collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The rays' parity answers point_in_polygon for every cycle, on a
+    /// plate with a row of holes, a nested square and a slit, at points
+    /// on no segment (some on the rays through vertices).
+    #[test]
+    fn located_cycles_match_point_in_polygon() {
+        let mut pts = vec![(0.0, 0.0), (12.0, 0.0), (12.0, 4.0), (0.0, 4.0)];
+        let mut segs = vec![(0, 1), (1, 2), (2, 3), (3, 0)];
+        let mut square = |x0: f64, y0: f64, s: f64, pts: &mut Vec<(f64, f64)>| {
+            let f = pts.len();
+            pts.extend([(x0, y0), (x0 + s, y0), (x0 + s, y0 + s), (x0, y0 + s)]);
+            segs.extend([(f, f + 1), (f + 1, f + 2), (f + 2, f + 3), (f + 3, f)]);
+        };
+        for k in 0..10 {
+            square(1.0 + k as f64, 1.0, 0.5, &mut pts);
+        }
+        square(1.1, 1.1, 0.2, &mut pts);
+        let f = pts.len();
+        pts.extend([(0.5, 3.0), (11.0, 3.0)]);
+        segs.push((f, f + 1));
+        let g = Pslg::from_parts(&pts, &segs);
+        let points: Vec<DVec2> = g.vertices.iter().map(|v| v.p).collect();
+        let c = g.clean(&points, true, &mut Vec::new()).unwrap();
+        let arr = arrange(&g, &c, &[], &[]).unwrap();
+        let polygons: Vec<Vec<DVec2>> = arr
+            .cycles
+            .iter()
+            .map(|&d| {
+                walk(&arr.next, d)
+                    .map(|x| c.points[Arrangement::dart_ends(&c, x).0])
+                    .collect()
+            })
+            .collect();
+        let locator = Locator::new(&c, &arr.cycle);
+        for i in 0..97 {
+            for j in 0..33 {
+                let q = DVec2::new(-0.25 + i as f64 * 0.13, -0.25 + j as f64 * 0.15);
+                if locator.on_segment(q) {
+                    continue;
+                }
+                let want: Vec<usize> = (0..polygons.len())
+                    .filter(|&k| geom::point_in_polygon(q, &polygons[k]))
+                    .collect();
+                assert_eq!(locator.holding(q), want, "{q}");
+            }
+        }
+    }
+}
