@@ -33,7 +33,7 @@ fn built(mesh: chimesh::Mesh, comment: String, warnings: Vec<String>) -> Core {
 #[pyfunction]
 pub fn surface_kind(py: Python<'_>, kind: &str, h: f64, flat: bool) -> PyResult<Core> {
     let kind: SurfaceKind = kind.parse().map_err(py_err)?;
-    let options = SurfaceOptions { h, flat };
+    let options = SurfaceOptions::default().h(h).flat(flat);
     let s = py
         .detach(|| surface::build(kind, &options))
         .map_err(py_err)?;
