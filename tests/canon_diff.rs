@@ -308,3 +308,31 @@ fn per_corner_values_are_compared_with_per_vertex_ones_corner_by_corner() {
         "{r:?}"
     );
 }
+
+/// Normals another tool printed with six digits: `diff --tol` compares
+/// them within the tolerance (exit 0), and names them beyond it (exit 1),
+/// as it does positions.
+#[test]
+fn tol_compares_normals_within_it_and_names_them_beyond_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    let exact = format!(
+        "{triangle}vn 0.5773502691896258 0.5773502691896258 0.5773502691896258\nf 1//1 2//1 3//1\n"
+    );
+    let six = format!("{triangle}vn 0.577350 0.577350 0.577350\nf 1//1 2//1 3//1\n");
+    let (a, b) = (dir.path().join("a.obj"), dir.path().join("b.obj"));
+    std::fs::write(&a, exact).unwrap();
+    std::fs::write(&b, six).unwrap();
+    let (a, b) = (a.to_str().unwrap(), b.to_str().unwrap());
+    let o = chimesh(&["diff", a, b, "--tol", "1e-6"]);
+    assert_eq!(o.status.code(), Some(0), "{}", common::stdout(&o));
+    for tol in ["0", "1e-7"] {
+        let o = chimesh(&["diff", a, b, "--tol", tol]);
+        assert_eq!(o.status.code(), Some(1), "{}", common::stdout(&o));
+        let out = common::stdout(&o);
+        assert!(
+            out.contains("vertex property `normal`: 3 values differ"),
+            "{out}"
+        );
+    }
+}

@@ -15,7 +15,9 @@ use crate::io::Document;
 /// How [`diff`] compares.
 #[derive(Clone, Copy, Debug)]
 pub struct DiffOptions {
-    /// Largest distance at which two vertices are the same (0: bit-equal positions).
+    /// Largest distance at which two vertices are the same (0: bit-equal
+    /// positions), and largest difference, channel by channel, at which two
+    /// real-valued attribute values are the same (see [`diff`]).
     pub tol: f64,
     /// Significant digits of the canonical sort key.
     pub precision: u32,
@@ -86,10 +88,22 @@ pub struct DiffReport {
 pub fn diff_documents(a: &Document, b: &Document, options: &DiffOptions) -> DiffReport {
     let (mut va, mut vb) = (SemanticView::of(a), SemanticView::of(b));
     align(&mut va, &mut vb);
-    diff(&va.table, &vb.table, options)
+    // Aligned colours are whole steps of the coarser side: exact.
+    let values = Values {
+        tol: options.tol,
+        exact_colors: va.color_steps.is_some() || vb.color_steps.is_some(),
+    };
+    diff_with(&va.table, &vb.table, options, values)
 }
 
 /// Compares `a` and `b`; see [`DiffReport`].
+///
+/// With a tolerance, vertices match the nearest free vertex within
+/// `tol` (Euclidean distance), and a real-valued attribute value (a
+/// `float` or `double` property or list, a normal, texture coordinate,
+/// float colour as a fraction of full intensity, or OBJ `w`) equals
+/// another when every channel differs by at most `tol`. Integer
+/// properties, integer colours and text (OBJ states) compare exactly.
 ///
 /// ```
 /// use chimesh::canon::{diff, DiffOptions, MeshTable};
@@ -110,6 +124,15 @@ pub fn diff_documents(a: &Document, b: &Document, options: &DiffOptions) -> Diff
 /// assert_eq!(report.flipped_faces_count, 1);
 /// ```
 pub fn diff(a: &MeshTable, b: &MeshTable, options: &DiffOptions) -> DiffReport {
+    let values = Values {
+        tol: options.tol,
+        exact_colors: false,
+    };
+    diff_with(a, b, options, values)
+}
+
+/// [`diff`] with the rule for attribute values spelled out.
+fn diff_with(a: &MeshTable, b: &MeshTable, options: &DiffOptions, values: Values) -> DiffReport {
     let ca = canonicalize(a, options.precision).table;
     let cb = canonicalize(b, options.precision).table;
     let matching = match_vertices(&ca, &cb, options);
@@ -122,7 +145,7 @@ pub fn diff(a: &MeshTable, b: &MeshTable, options: &DiffOptions) -> DiffReport {
     let face_match = compare_faces(&mut report, &ca, &cb, &matching, options.max_listed);
     compare_columns(
         &mut report,
-        "vertex",
+        ("vertex", values),
         &ca.vertex_columns,
         &cb.vertex_columns,
         &matching,
@@ -130,12 +153,12 @@ pub fn diff(a: &MeshTable, b: &MeshTable, options: &DiffOptions) -> DiffReport {
     let face_partner: Vec<Option<u32>> = face_match.iter().map(|m| m.map(|m| m.face)).collect();
     compare_columns(
         &mut report,
-        "face",
+        ("face", values),
         &ca.face_columns,
         &cb.face_columns,
         &face_partner,
     );
-    compare_corners(&mut report, &ca, &cb, &face_match);
+    compare_corners(&mut report, &ca, &cb, &face_match, values);
     compare_notes(&mut report, &ca.notes, &cb.notes);
     report.same = report.unmatched_vertices == [0, 0]
         && report.faces_only_in_a_count == 0
@@ -418,9 +441,60 @@ fn unpaired<'c>(a: &[Column], b: &'c [Column]) -> Vec<&'c Column> {
     left_over(b, a, |c| c.name.as_str())
 }
 
+/// When two attribute values are the same: equal texts, or, with a
+/// tolerance, real values whose channels each differ by at most `tol`.
+#[derive(Clone, Copy, Debug)]
+struct Values {
+    tol: f64,
+    /// Colours are whole steps (aligned to an integer side): exact.
+    exact_colors: bool,
+}
+
+impl Values {
+    /// Whether values of a column of type `type_name` hold real numbers
+    /// a tolerance applies to.
+    fn real(self, type_name: &str) -> bool {
+        // `list uchar float`: the item type is the last word.
+        let item = type_name.rsplit(' ').next().unwrap_or(type_name);
+        match type_name {
+            "xyz" | "uv" | "obj normal" | "obj texcoord" | "obj weight" => true,
+            "rgb" | "rgba" | "obj rgb" | "obj rgba" => !self.exact_colors,
+            _ => matches!(item, "float" | "double" | "float32" | "float64"),
+        }
+    }
+
+    /// Whether `a` and `b`, values of a column of type `type_name`, are the same.
+    fn same(self, type_name: &str, a: &str, b: &str) -> bool {
+        if a == b {
+            return true;
+        }
+        if self.tol == 0.0 || !self.real(type_name) {
+            return false;
+        }
+        // Channels are separated by spaces (`0 0 1`) or commas (OBJ `vn`).
+        let (mut ca, mut cb) = (a.split([' ', ',']), b.split([' ', ',']));
+        loop {
+            match (ca.next(), cb.next()) {
+                (None, None) => return true,
+                (Some(x), Some(y)) if self.near(x, y) => {}
+                _ => return false,
+            }
+        }
+    }
+
+    /// One channel: the same text (`-`, `nan`), or numbers within `tol`.
+    fn near(self, x: &str, y: &str) -> bool {
+        x == y
+            || matches!(
+                (x.parse::<f64>(), y.parse::<f64>()),
+                (Ok(x), Ok(y)) if (x - y).abs() <= self.tol
+            )
+    }
+}
+
 fn compare_columns(
     report: &mut DiffReport,
-    element: &str,
+    (element, rule): (&str, Values),
     a: &[Column],
     b: &[Column],
     partner: &[Option<u32>],
@@ -438,7 +512,9 @@ fn compare_columns(
                     .iter()
                     .enumerate()
                     .filter_map(|(i, j)| j.map(|j| (i, j)))
-                    .filter(|&(i, j)| ca.values[i] != cb.values[j as usize])
+                    .filter(|&(i, j)| {
+                        !rule.same(&ca.type_name, &ca.values[i], &cb.values[j as usize])
+                    })
                     .collect();
                 if let Some(&(i, j)) = differing.first() {
                     report.property_differences.push(format!(
@@ -464,6 +540,7 @@ fn compare_corners(
     a: &MeshTable,
     b: &MeshTable,
     face_match: &[Option<FaceMatch>],
+    rule: Values,
 ) {
     let start = |t: &MeshTable, f: usize| t.faces.offsets()[f] as usize;
     let describe = |c: &Column| format!("corner property `{}` ({})", c.name, c.type_name);
@@ -486,7 +563,7 @@ fn compare_corners(
                     &ca.values[ra + k],
                     &cb.values[rb + (k + m.offset as usize) % n],
                 );
-                if va != vb {
+                if !rule.same(&ca.type_name, va, vb) {
                     differing += 1;
                     first.get_or_insert((i, k, va.clone(), vb.clone()));
                 }

@@ -407,3 +407,50 @@ fn mismatched_columns_are_fitted_with_a_note() {
     );
     assert!(!out.contains("extra"), "{out}");
 }
+
+/// `--tol` on attribute values: a `float` column (and a float list)
+/// within the tolerance is the same, beyond it a difference; an integer
+/// column and a missing value (`-`) stay exact whatever the tolerance.
+#[test]
+fn tolerance_applies_to_real_valued_columns_only() {
+    let column = |name: &str, type_name: &str, values: &[&str]| Column {
+        name: name.into(),
+        type_name: type_name.into(),
+        values: values.iter().map(|v| v.to_string()).collect(),
+    };
+    let with = |vertex: Vec<Column>| MeshTable {
+        vertex_columns: vertex,
+        ..cube()
+    };
+    let eight = |v: &'static str| [v; 8];
+    let a = with(vec![
+        column("quality", "float", &eight("0.1")),
+        column("weights", "list uchar double", &eight("1 2")),
+    ]);
+    let b = with(vec![
+        column("quality", "float", &eight("0.1000004")),
+        column("weights", "list uchar double", &eight("1 2.0000004")),
+    ]);
+    let options = |tol| DiffOptions {
+        tol,
+        ..DiffOptions::default()
+    };
+    assert!(diff(&a, &b, &options(1e-6)).same);
+    let r = diff(&a, &b, &options(1e-7));
+    assert_eq!(r.property_differences.len(), 2, "{r:?}");
+    assert!(
+        r.property_differences[0].starts_with("vertex property `quality`: 8 values differ"),
+        "{r:?}"
+    );
+    // cube()'s `red` is uchar: one off is a difference at any tolerance.
+    let mut c = cube();
+    c.vertex_columns[0].values[1] = "31".into();
+    assert!(!diff(&cube(), &c, &options(10.0)).same);
+    // A channel count or a missing value never matches a number.
+    let d = with(vec![
+        column("quality", "float", &eight("-")),
+        column("weights", "list uchar double", &eight("1")),
+    ]);
+    let r = diff(&a, &d, &options(10.0));
+    assert_eq!(r.property_differences.len(), 2, "{r:?}");
+}

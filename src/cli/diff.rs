@@ -15,6 +15,12 @@ pub struct Args {
     #[command(flatten)]
     pub read: ReadArgs,
     /// Largest distance at which two vertices count as the same (0: bit-equal).
+    ///
+    /// It applies to real-valued attributes too, channel by channel: two
+    /// normals, texture coordinates, float colours (as fractions of full
+    /// intensity), OBJ `w` or `float`/`double` properties are the same when
+    /// every channel differs by at most T. Integer properties, colours of a
+    /// side stored as integers, and OBJ groups/materials compare exactly.
     #[arg(long, default_value_t = 0.0)]
     pub tol: f64,
     /// One JSON object instead of text.
