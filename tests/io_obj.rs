@@ -168,10 +168,35 @@ fn a_uv_seam_does_not_cut_the_surface() {
     assert_eq!(mesh.euler_characteristic(), 2);
 }
 
+/// `v x y z w` is the vertex property `w` (double), as 4OFF's: PLY
+/// carries it as a property, OFF as `4OFF`, and both compare equal to the
+/// OBJ; all-default weights are no property at all.
 #[test]
-fn vertex_weights_default_to_one() {
+fn vertex_weights_default_to_one_and_cross_formats_as_the_property_w() {
+    use chimesh::io::attributes::Column;
     let doc = read("vertex-w-weights.obj");
-    assert_eq!(doc.extras.obj.weights, [0.5, 1.0, 2.0]);
+    let w = doc.attributes.vertex().and_then(|e| e.scalar("w"));
+    assert_eq!(w, Some(&Column::F64(vec![0.5, 1.0, 2.0])));
+    let ones =
+        io::read_bytes(b"v 0 0 0 1\nv 1 0 0\nv 0 1 0 1.0\nf 1 2 3\n", "t.obj", None).unwrap();
+    assert!(ones.attributes.is_empty(), "{:?}", ones.attributes);
+    for format in [Format::Obj, Format::PlyAscii, Format::Off] {
+        let (bytes, report) = io::to_bytes(&doc, format).unwrap();
+        assert!(
+            report.dropped.is_empty(),
+            "{format:?}: {:?}",
+            report.dropped
+        );
+        let text = String::from_utf8(bytes.clone()).unwrap();
+        let back = io::read_bytes(&bytes, "back", Some(format)).unwrap();
+        let r = chimesh::canon::diff_documents(&doc, &back, &Default::default());
+        assert!(r.same, "{format:?}: {r:?}\n{text}");
+        match format {
+            Format::Obj => assert_eq!(back, doc, "{text}"),
+            Format::Off => assert!(text.starts_with("4OFF\n"), "{text}"),
+            _ => assert!(text.contains("property double w\n"), "{text}"),
+        }
+    }
 }
 
 #[test]

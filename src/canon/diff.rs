@@ -457,7 +457,7 @@ impl Values {
         // `list uchar float`: the item type is the last word.
         let item = type_name.rsplit(' ').next().unwrap_or(type_name);
         match type_name {
-            "xyz" | "uv" | "obj normal" | "obj texcoord" | "obj weight" => true,
+            "xyz" | "uv" | "obj normal" | "obj texcoord" => true,
             "rgb" | "rgba" | "obj rgb" | "obj rgba" => !self.exact_colors,
             _ => matches!(item, "float" | "double" | "float32" | "float64"),
         }

@@ -213,15 +213,6 @@ fn add_obj_columns(table: &mut MeshTable, obj: &ObjData) {
             values,
         });
     }
-    if obj.weights.iter().any(|&w| w != 1.0) {
-        let values = obj.weights.iter().map(|&w| float_text(w)).collect();
-        let values = padded(values, n, "1");
-        table.vertex_columns.push(Column {
-            name: "w".into(),
-            type_name: "obj weight".into(),
-            values,
-        });
-    }
     // Corner attributes by value, not index: indices depend on file order.
     if !obj.corner_texcoords.is_empty() {
         let values = obj
@@ -298,7 +289,7 @@ fn add_obj_columns(table: &mut MeshTable, obj: &ObjData) {
 }
 
 /// `values` filled up to `n` with what a missing value means: the OBJ
-/// reader keeps colours and weights as long as the positions, but a
+/// reader keeps colours as long as the positions, but a
 /// document built through the library need not (`canonicalize` notes any
 /// other mismatch).
 fn padded(mut values: Vec<String>, n: usize, fill: &str) -> Vec<String> {

@@ -372,21 +372,20 @@ fn a_table_with_bad_data_equals_itself() {
     }
 }
 
-/// Colour and weight columns shorter than the positions (a document built
-/// through the library) are filled, not a panic.
+/// A colour column shorter than the positions (a document built through
+/// the library) is filled, not a panic.
 #[test]
-fn short_obj_colours_and_weights_are_filled() {
+fn short_obj_colours_are_filled() {
     let mut doc = crate::io::Document {
         positions: vec![DVec3::ZERO, DVec3::X, DVec3::Y],
         ..crate::io::Document::default()
     };
     doc.faces.push(&[0, 1, 2]);
     doc.extras.obj.colors = vec![None, Some([1.0, 0.0, 0.0])];
-    doc.extras.obj.weights = vec![0.5];
     let text = document_text(&doc, DEFAULT_PRECISION);
-    assert!(text.contains("\n0 0 0 | - 0.5\n"), "{text}");
-    assert!(text.contains("\n0 1 0 | - 1\n"), "{text}");
-    assert!(text.contains("\n1 0 0 | 1 0 0 1\n"), "{text}");
+    assert!(text.contains("\n0 0 0 | -\n"), "{text}");
+    assert!(text.contains("\n0 1 0 | -\n"), "{text}");
+    assert!(text.contains("\n1 0 0 | 1 0 0\n"), "{text}");
 }
 
 /// A table whose columns hold too few or too many values: padded and

@@ -77,12 +77,6 @@ pub(crate) fn ply_table(doc: &Document) -> Tabled<'_> {
         normals_to_ply(vertex, doc, &mut dropped);
         texcoords_to_ply(&mut table, vi, doc, &mut dropped);
     }
-    if obj.weights.iter().any(|&w| w != 1.0) {
-        dropped.push(format!(
-            "vertex coordinate `w` ({} vertices)",
-            obj.weights.iter().filter(|&&w| w != 1.0).count()
-        ));
-    }
     lines_to_ply(&mut table, obj, &mut dropped);
     if !obj.points.is_empty() {
         dropped.push(format!("{} `p` point statements", obj.points.len()));
@@ -469,6 +463,20 @@ fn vertex_to_obj(e: &Element, doc: &Document, obj: &mut ObjData, dropped: &mut V
             obj.corner_texcoords = doc.faces.indices().to_vec();
             used.extend(names.iter().copied());
             unattached("texture coordinates");
+        }
+    }
+    // `w` is OBJ's own (`v x y z w`, written from the table by the OBJ
+    // writer), but a `v` line with a colour has no room for it.
+    if let Some(w) = e.scalar("w") {
+        used.push("w");
+        let coloured = |i: usize| obj.colors.get(i).is_some_and(Option::is_some);
+        let lost = (0..w.len())
+            .filter(|&i| w.get_f64(i) != 1.0 && coloured(i))
+            .count();
+        if lost > 0 {
+            dropped.push(format!(
+                "vertex property `w` of {lost} coloured vertices (an OBJ `v` line holds a colour or a `w`)"
+            ));
         }
     }
     for p in &e.properties {

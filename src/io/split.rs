@@ -121,9 +121,6 @@ pub fn split_vertices(doc: &Document) -> Document {
     if !obj.colors.is_empty() {
         obj.colors = source.iter().map(|&v| doc.extras.obj.colors[v]).collect();
     }
-    if !obj.weights.is_empty() {
-        obj.weights = source.iter().map(|&v| doc.extras.obj.weights[v]).collect();
-    }
     if !obj.alphas.is_empty() {
         obj.alphas = source.iter().map(|&v| doc.extras.obj.alphas[v]).collect();
     }

@@ -112,8 +112,7 @@ impl Document {
 
 fn check_obj(obj: &ObjData, faces: &FaceList, n: usize) -> Result<(), DocumentError> {
     let corners = faces.n_corners();
-    let parallel: [(&str, usize, usize, &'static str); 8] = [
-        ("obj vertex weights", obj.weights.len(), n, "vertices"),
+    let parallel: [(&str, usize, usize, &'static str); 7] = [
         ("obj vertex colours", obj.colors.len(), n, "vertices"),
         ("obj vertex alphas", obj.alphas.len(), n, "vertices"),
         (

@@ -45,6 +45,21 @@ impl Element {
     pub fn property(&self, name: &str) -> Option<&Property> {
         self.properties.iter().find(|p| p.name == name)
     }
+    /// The values of the scalar property `name`, if the element has one.
+    pub fn scalar(&self, name: &str) -> Option<&Column> {
+        match self.property(name).map(|p| &p.data) {
+            Some(PropertyData::Scalar(c)) => Some(c),
+            _ => None,
+        }
+    }
+    /// Appends the scalar property `name`, declared as its column's type.
+    pub(crate) fn push_scalar(&mut self, name: &str, values: Column) {
+        self.properties.push(Property {
+            name: name.into(),
+            kind: PropertyKind::Scalar(TypeName::new(values.scalar())),
+            data: PropertyData::Scalar(values),
+        });
+    }
     pub(crate) fn holds_positions(&self) -> bool {
         self.properties
             .iter()
@@ -67,6 +82,10 @@ pub struct AttributeTable {
 }
 
 impl AttributeTable {
+    /// The element holding positions (`vertex` in every format).
+    pub fn vertex(&self) -> Option<&Element> {
+        self.elements.iter().find(|e| e.holds_positions())
+    }
     pub fn element(&self, name: &str) -> Option<&Element> {
         self.elements.iter().find(|e| e.name == name)
     }

@@ -38,13 +38,12 @@ pub struct ObjState {
     pub material: Option<String>,
 }
 
-/// OBJ data besides positions and face corners. Every per-vertex or
+/// OBJ data besides positions and face corners (a `v` line's `w` is the
+/// vertex property `w` of the attribute table, as 4OFF's). Every per-vertex or
 /// per-corner array is empty when the file gave no such value at all, and
 /// otherwise runs parallel to positions (or to `faces.indices()`).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ObjData {
-    /// `w` of each `v` line (1.0 where a line had none).
-    pub weights: Vec<f64>,
     /// Colour of each `v x y z r g b [a]` line; `None` for plain `v` lines.
     pub colors: Vec<Option<[f64; 3]>>,
     /// Alpha of each `v x y z r g b a` line (1.0 for every other line);
@@ -90,8 +89,7 @@ pub struct ObjData {
 impl ObjData {
     /// True when nothing beyond positions and faces is stored.
     pub fn is_empty(&self) -> bool {
-        self.weights.is_empty()
-            && self.colors.is_empty()
+        self.colors.is_empty()
             && self.alphas.is_empty()
             && self.texcoords.is_empty()
             && self.normals.is_empty()

@@ -13,7 +13,9 @@ use nom::sequence::preceded;
 use nom::{IResult, Parser};
 
 use super::{ObjState, TexCoord, NO_INDEX};
+use crate::io::attributes::Column;
 use crate::io::error::{excerpt, IoError, Location};
+use crate::io::ply::complete_table;
 use crate::io::warning::Quirks;
 use crate::io::{number, quick, Document, ReadOptions, WarningKind};
 use crate::FaceList;
@@ -107,6 +109,9 @@ struct Reader<'a> {
     state_ids: BTreeMap<ObjState, u32>,
     /// Reused by every face so that reading allocates nothing per face.
     corner_buf: Vec<Corner>,
+    /// `w` of each `v` line so far (1.0 where a line had none); empty
+    /// until a line has one. It becomes the vertex property `w`.
+    weights: Vec<f64>,
     /// The state statements since the last face or line, and the number of
     /// faces and lines before them; at the end of the file they become
     /// `ObjData::trailing`. Faces do not clear this (they cost nothing
@@ -414,7 +419,7 @@ impl Reader<'_> {
         let obj = &mut self.doc.extras.obj;
         let k = self.doc.positions.len();
         match n {
-            4 => backfill(&mut obj.weights, k, 1.0).push(v[3]),
+            4 => backfill(&mut self.weights, k, 1.0).push(v[3]),
             6 | 7 => backfill(&mut obj.colors, k, None).push(Some([v[3], v[4], v[5]])),
             _ => {}
         }
@@ -423,8 +428,8 @@ impl Reader<'_> {
         } else if !obj.alphas.is_empty() {
             obj.alphas.push(1.0);
         }
-        if n != 4 && !obj.weights.is_empty() {
-            obj.weights.push(1.0);
+        if n != 4 && !self.weights.is_empty() {
+            self.weights.push(1.0);
         }
         if !matches!(n, 6 | 7) && !obj.colors.is_empty() {
             obj.colors.push(None);
@@ -676,12 +681,28 @@ impl Reader<'_> {
             message: "more face corners than chimesh's u32 indices can address".into(),
         })?;
         self.drop_missing_references(bytes)?;
+        self.land_weights();
         self.doc.warnings = self.quirks.finish();
         Ok(self.doc)
     }
 }
 
 impl Reader<'_> {
+    /// `v x y z w` as the vertex property `w` (double), as 4OFF keeps it,
+    /// so that every format and `canon` see one `w`. Weights that are all
+    /// 1 (the default) are no property: the writer would omit them.
+    fn land_weights(&mut self) {
+        if self.weights.iter().all(|&w| w == 1.0) {
+            return;
+        }
+        let weights = std::mem::take(&mut self.weights);
+        let mut table = complete_table(&self.doc).into_owned();
+        if let Some(vertex) = table.elements.iter_mut().find(|e| e.holds_positions()) {
+            vertex.push_scalar("w", Column::F64(weights));
+        }
+        self.doc.attributes = table;
+    }
+
     /// Face and line references to texture coordinates or normals past the
     /// last one the file defines become [`NO_INDEX`] (positions stand), one
     /// quirk per reference; strict, the first is the error naming its line.

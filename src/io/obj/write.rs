@@ -4,6 +4,7 @@
 
 use super::{ObjData, ObjState, NO_INDEX};
 use crate::huge;
+use crate::io::attributes::Scalar;
 use crate::io::bridge::Single;
 use crate::io::Document;
 
@@ -98,20 +99,24 @@ impl Writer {
     }
 
     fn vertices(&mut self, doc: &Document, obj: &ObjData) {
+        // `v x y z w`: the vertex property `w` (OBJ's own, or 4OFF's).
+        let w = doc.attributes.vertex().and_then(|e| e.scalar("w"));
+        let w_single = w.is_some_and(|c| c.scalar() == Scalar::F32);
         for (i, p) in doc.positions.iter().enumerate() {
             self.keyword(b"v");
             let (position, color) = (self.single.position, self.single.color);
             p.to_array()
                 .into_iter()
                 .for_each(|x| self.float(x, position));
-            match (obj.colors.get(i).copied().flatten(), obj.weights.get(i)) {
+            let weight = w.filter(|c| i < c.len()).map(|c| c.get_f64(i));
+            match (obj.colors.get(i).copied().flatten(), weight) {
                 (Some(c), _) => {
                     c.into_iter().for_each(|x| self.float(x, color));
                     if let Some(&a) = obj.alphas.get(i) {
                         self.float(a, color);
                     }
                 }
-                (None, Some(&w)) if w != 1.0 => self.float(w, false),
+                (None, Some(w)) if w != 1.0 => self.float(w, w_single),
                 _ => {}
             }
             self.end();

@@ -17,8 +17,7 @@ use nom::{IResult, Parser};
 
 use super::Header;
 use crate::io::attributes::{
-    land, Attribute, Column, Element, Property, PropertyData, PropertyKind, Scalar, Semantic,
-    TypeName,
+    land, Attribute, Column, PropertyData, PropertyKind, Scalar, Semantic, TypeName,
 };
 use crate::io::error::{excerpt, IoError, Location};
 use crate::io::ply::complete_table;
@@ -916,7 +915,8 @@ fn document(
                 .for_each(|p| p.kind = PropertyKind::Scalar(TypeName::new(Scalar::F32)));
         }
         if !v.w.is_empty() {
-            push_w(vertex, float(v.w));
+            // 4OFF's homogeneous coordinate, as the vertex property `w` (as OBJ's).
+            vertex.push_scalar("w", float(v.w));
         }
     }
     let face_color = f.colors.into_attribute(file, single)?;
@@ -928,15 +928,6 @@ fn document(
     }
     doc.attributes = table;
     Ok(doc)
-}
-
-/// 4OFF's homogeneous coordinate, as the vertex property `w`.
-fn push_w(e: &mut Element, values: Column) {
-    e.properties.push(Property {
-        name: "w".into(),
-        kind: PropertyKind::Scalar(TypeName::new(values.scalar())),
-        data: PropertyData::Scalar(values),
-    });
 }
 
 #[cfg(test)]

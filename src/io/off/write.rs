@@ -131,10 +131,7 @@ fn plan<'t>(
     converted: &mut Vec<String>,
 ) -> Plan<'t> {
     let vertex = table.elements.iter().find(|e| e.holds_positions());
-    let w = vertex.and_then(|e| match e.property("w").map(|p| &p.data) {
-        Some(PropertyData::Scalar(c)) => Some(c),
-        _ => None,
-    });
+    let w = vertex.and_then(|e| e.scalar("w"));
     let normal = attributes.vertex(Semantic::Normal);
     let texcoord = attributes.vertex(Semantic::Texcoord);
     let color = attributes
