@@ -3,6 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
+use chimesh::io::attributes::Column;
 use chimesh::io::obj::{ObjState, TexCoord, NO_INDEX};
 use chimesh::io::{self, Document, Format};
 use glam::DVec3;
@@ -41,9 +42,17 @@ const GOOD: &[&str] = &[
 fn colours_mixed_with_plain_vertices() {
     let doc = read("mixed-colored-and-plain-vertices.obj");
     assert_eq!(doc.positions.len(), 4);
+    // The colours are the table's vertex `red green blue` (float: 0.5 is
+    // no whole 255th), black on plain lines, which are marked.
+    assert_eq!(doc.extras.obj.colored, [true, false, true, false]);
+    let vertex = doc.attributes.vertex().unwrap();
     assert_eq!(
-        doc.extras.obj.colors,
-        [Some([1., 0., 0.]), None, Some([0., 0.5, 1.]), None]
+        vertex.scalar("green"),
+        Some(&Column::F32(vec![0., 0., 0.5, 0.]))
+    );
+    assert_eq!(
+        vertex.scalar("blue"),
+        Some(&Column::F32(vec![0., 0., 1., 0.]))
     );
     assert_eq!(faces(&doc), [vec![0, 1, 2, 3]]);
     assert_eq!(doc.comments, ["colours on some v lines only"]);
@@ -173,7 +182,6 @@ fn a_uv_seam_does_not_cut_the_surface() {
 /// OBJ; all-default weights are no property at all.
 #[test]
 fn vertex_weights_default_to_one_and_cross_formats_as_the_property_w() {
-    use chimesh::io::attributes::Column;
     let doc = read("vertex-w-weights.obj");
     let w = doc.attributes.vertex().and_then(|e| e.scalar("w"));
     assert_eq!(w, Some(&Column::F64(vec![0.5, 1.0, 2.0])));
@@ -234,8 +242,25 @@ fn every_fixture_round_trips_through_obj() {
 fn obj_extras_cross_to_ply_and_back() {
     // Per-vertex colours and a texture seam: colours become float vertex
     // properties, the seam a per-corner `texcoord` face list.
-    let mut doc = read("uv-seam-cube.obj");
-    doc.extras.obj.colors = (0..8).map(|i| Some([i as f64 / 7.0, 0.5, 1.0])).collect();
+    let text = std::fs::read_to_string(fixture("uv-seam-cube.obj")).unwrap();
+    let mut k = 0;
+    let coloured: Vec<String> = text
+        .lines()
+        .map(|l| match l.starts_with("v ") {
+            true => {
+                k += 1;
+                format!("{l} {} 0.5 1", (k - 1) as f64 / 7.0)
+            }
+            false => l.to_string(),
+        })
+        .collect();
+    let doc = io::read_bytes(coloured.join("\n").as_bytes(), "c.obj", None).unwrap();
+    let colors = |d: &Document| {
+        let v = d.attributes.vertex().unwrap();
+        ["red", "green", "blue"].map(|n| v.scalar(n).cloned())
+    };
+    // i/7 has no f32 digits that read back as it: double.
+    assert!(matches!(colors(&doc)[0], Some(Column::F64(_))));
     let (ply, report) = io::to_bytes(&doc, Format::PlyBinaryLe).unwrap();
     assert!(report.dropped.is_empty(), "{:?}", report.dropped);
     let via_ply = io::read_bytes(&ply, "seam.ply", None).unwrap();
@@ -244,7 +269,7 @@ fn obj_extras_cross_to_ply_and_back() {
     let back = io::read_bytes(&obj, "seam.obj", Some(Format::Obj)).unwrap();
     assert_eq!(back.positions, doc.positions);
     assert_eq!(back.faces, doc.faces);
-    assert_eq!(back.extras.obj.colors, doc.extras.obj.colors);
+    assert_eq!(colors(&back), colors(&doc));
     let uv = |d: &Document| {
         d.extras
             .obj
@@ -752,8 +777,9 @@ fn objects_and_groups_without_faces_survive_obj_to_obj() {
 #[test]
 fn vertex_colours_with_alpha_cross_to_ply_and_back() {
     let doc = read("vertex-colors-alpha.obj");
-    assert_eq!(doc.extras.obj.alphas, [0.5, 1.0, 1.0, 1.0]);
-    assert_eq!(doc.extras.obj.colors[3], None);
+    let alpha = |d: &Document| d.attributes.vertex().unwrap().scalar("alpha").cloned();
+    assert_eq!(alpha(&doc), Some(Column::F32(vec![0.5, 1.0, 1.0, 1.0])));
+    assert_eq!(doc.extras.obj.colored, [true, true, true, false]);
     let (ply, report) = io::to_bytes(&doc, Format::PlyAscii).unwrap();
     let text = String::from_utf8(ply.clone()).unwrap();
     assert!(text.contains("property float alpha\n"), "{text}");
@@ -764,7 +790,7 @@ fn vertex_colours_with_alpha_cross_to_ply_and_back() {
     let obj = String::from_utf8(obj).unwrap();
     assert!(obj.contains("v 0.0 0.0 0.0 1.0 0.0 0.0 0.5\n"), "{obj}");
     let again = io::read_bytes(obj.as_bytes(), "a.obj", None).unwrap();
-    assert_eq!(again.extras.obj.alphas, [0.5, 1.0, 1.0, 1.0]);
+    assert_eq!(alpha(&again), alpha(&doc));
 }
 
 /// A PLY's `obj_info` lines, kept by OBJ as `# obj_info …` comments, are

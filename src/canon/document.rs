@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use super::text::float_text;
 use super::{Column, MeshTable};
 use crate::io::attributes::{Column as Values, Element, PropertyData, PropertyKind};
-use crate::io::obj::{ObjData, NO_INDEX};
+use crate::io::obj::{VertexColors, NO_INDEX};
 use crate::io::Document;
 use crate::Mesh;
 
@@ -122,7 +122,7 @@ impl MeshTable {
                 ));
             }
         }
-        add_obj_columns(&mut table, &doc.extras.obj);
+        add_obj_columns(&mut table, doc);
         table
     }
 }
@@ -179,7 +179,38 @@ fn element_columns(element: &Element) -> Vec<Column> {
         .collect()
 }
 
-fn add_obj_columns(table: &mut MeshTable, obj: &ObjData) {
+/// The table's vertex colours of an OBJ document as its `v` lines held
+/// them: one `color (obj rgb|rgba)` column of fractions, `-` on plain lines.
+fn obj_color_column(table: &mut MeshTable, doc: &Document) {
+    let Some(c) = VertexColors::of(doc).filter(|_| !doc.extras.obj.colored.is_empty()) else {
+        return;
+    };
+    table
+        .vertex_columns
+        .retain(|col| !c.names.contains(&col.name.as_str()));
+    let values = (0..table.positions.len())
+        .map(|i| match c.has(i) {
+            true => (0..c.channels.len())
+                .map(|k| float_text(c.fraction(k, i)))
+                .collect::<Vec<_>>()
+                .join(" "),
+            false => "-".into(),
+        })
+        .collect();
+    let type_name = if c.channels.len() == 4 {
+        "obj rgba"
+    } else {
+        "obj rgb"
+    };
+    table.vertex_columns.push(Column {
+        name: "color".into(),
+        type_name: type_name.into(),
+        values,
+    });
+}
+
+fn add_obj_columns(table: &mut MeshTable, doc: &Document) {
+    let obj = &doc.extras.obj;
     let triple = |v: [f64; 3]| {
         format!(
             "{} {} {}",
@@ -188,31 +219,7 @@ fn add_obj_columns(table: &mut MeshTable, obj: &ObjData) {
             float_text(v[2])
         )
     };
-    let n = table.positions.len();
-    if obj.colors.iter().any(Option::is_some) {
-        // `v x y z r g b a`: the alpha after the colour.
-        let alpha = |i: usize| match obj.alphas.get(i) {
-            Some(&a) => format!(" {}", float_text(a)),
-            None => String::new(),
-        };
-        let values = obj
-            .colors
-            .iter()
-            .enumerate()
-            .map(|(i, c)| c.map_or_else(|| "-".to_string(), |c| triple(c) + &alpha(i)))
-            .collect();
-        let values = padded(values, n, "-");
-        let type_name = if obj.alphas.is_empty() {
-            "obj rgb"
-        } else {
-            "obj rgba"
-        };
-        table.vertex_columns.push(Column {
-            name: "color".into(),
-            type_name: type_name.into(),
-            values,
-        });
-    }
+    obj_color_column(table, doc);
     // Corner attributes by value, not index: indices depend on file order.
     if !obj.corner_texcoords.is_empty() {
         let values = obj
@@ -286,17 +293,6 @@ fn add_obj_columns(table: &mut MeshTable, obj: &ObjData) {
             .notes
             .push(format!("{} obj polylines (l)", obj.lines.len()));
     }
-}
-
-/// `values` filled up to `n` with what a missing value means: the OBJ
-/// reader keeps colours as long as the positions, but a
-/// document built through the library need not (`canonicalize` notes any
-/// other mismatch).
-fn padded(mut values: Vec<String>, n: usize, fill: &str) -> Vec<String> {
-    if values.len() < n {
-        values.resize(n, fill.to_string());
-    }
-    values
 }
 
 fn lookup<T>(index: u32, items: &[T], text: impl Fn(&T) -> String) -> String {

@@ -11,10 +11,10 @@
 use super::text::float_text;
 use super::{Column, MeshTable};
 use crate::io::attributes::{
-    full_scale, scalar_group, Element, PropertyData, PropertyKind, Scalar, Semantic as Meaning,
-    CROSSWALK,
+    as_written, full_scale, scalar_group, Element, PropertyData, PropertyKind, Scalar,
+    Semantic as Meaning, CROSSWALK,
 };
-use crate::io::obj::{ObjData, NO_INDEX};
+use crate::io::obj::{VertexColors, NO_INDEX};
 use crate::io::Document;
 use crate::FaceList;
 
@@ -41,7 +41,8 @@ impl SemanticView {
         };
         let vertex = doc.attributes.elements.iter().find(|e| e.holds_positions());
         if let Some(e) = vertex {
-            view.ply_vertex(e);
+            // OBJ colours are the fractions their lines held, not steps.
+            view.ply_vertex(e, !doc.extras.obj.colored.is_empty());
             view.f32_positions = e.properties.iter().all(|p| {
                 !matches!(p.data, PropertyData::Position(_))
                     || matches!(p.kind, PropertyKind::Scalar(t) if t.scalar == Scalar::F32)
@@ -50,15 +51,18 @@ impl SemanticView {
         if let Some(e) = doc.attributes.elements.iter().find(|e| e.holds_faces()) {
             ply_corners(&mut view.table, e, &doc.faces);
         }
-        obj_semantics(&mut view.table, &doc.extras.obj, &doc.faces);
+        obj_semantics(&mut view.table, doc);
         view
     }
 
     /// Each meaning's first complete group of scalar vertex properties
     /// becomes one column in place of the group's own.
-    fn ply_vertex(&mut self, e: &Element) {
+    fn ply_vertex(&mut self, e: &Element, obj_colors: bool) {
         for row in &CROSSWALK {
             let meaning = row.semantic;
+            if obj_colors && meaning == Meaning::Color {
+                continue;
+            }
             let found = row
                 .ply
                 .iter()
@@ -86,16 +90,6 @@ impl SemanticView {
                 .push(semantic(meaning, names.len(), values));
         }
     }
-}
-
-/// A `float` value as a text format writes it: the f64 of the f32's
-/// shortest digits (an OBJ `vn` written from it reads back as exactly that).
-fn as_written(v: f64, s: Scalar) -> f64 {
-    if s != Scalar::F32 {
-        return v;
-    }
-    let mut buffer = ryu::Buffer::new();
-    buffer.format(v as f32).parse().unwrap_or(v)
 }
 
 fn join(values: impl Iterator<Item = f64>) -> String {
@@ -158,21 +152,21 @@ type ValueOf<'a> = &'a dyn Fn(u32) -> Option<String>;
 
 /// OBJ colours, and `vn` / `vt` per vertex where every corner of a vertex
 /// agrees (per corner otherwise), in place of `canon`'s OBJ columns.
-fn obj_semantics(table: &mut MeshTable, obj: &ObjData, faces: &FaceList) {
+fn obj_semantics(table: &mut MeshTable, doc: &Document) {
+    let (obj, faces) = (&doc.extras.obj, &doc.faces);
     let n = table.positions.len();
-    if obj.colors.iter().any(Option::is_some) {
+    let colors = VertexColors::of(doc).filter(|_| !obj.colored.is_empty());
+    if let Some(c) = colors {
         table
             .vertex_columns
             .retain(|c| !c.type_name.starts_with("obj rgb"));
-        let alpha = |i: usize| obj.alphas.get(i).copied();
-        let mut values: Vec<String> = obj
-            .colors
-            .iter()
-            .enumerate()
-            .map(|(i, c)| c.map_or_else(|| "-".into(), |c| join(c.into_iter().chain(alpha(i)))))
+        let channels = c.channels.len();
+        let values: Vec<String> = (0..n)
+            .map(|i| match c.has(i) {
+                true => join((0..channels).map(|k| c.fraction(k, i))),
+                false => "-".into(),
+            })
             .collect();
-        values.resize(n, "-".into());
-        let channels = if obj.alphas.is_empty() { 3 } else { 4 };
         table
             .vertex_columns
             .push(semantic(Meaning::Color, channels, values));

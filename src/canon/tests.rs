@@ -381,7 +381,21 @@ fn short_obj_colours_are_filled() {
         ..crate::io::Document::default()
     };
     doc.faces.push(&[0, 1, 2]);
-    doc.extras.obj.colors = vec![None, Some([1.0, 0.0, 0.0])];
+    // Colours and their marks for the first two vertices only.
+    doc.extras.obj.colored = vec![false, true];
+    let mut vertex = crate::io::ply::complete_table(&doc).into_owned().elements[0].clone();
+    use crate::io::attributes::Column as Values;
+    let channels = vec![
+        Values::U8(vec![0, 255]),
+        Values::U8(vec![0, 0]),
+        Values::U8(vec![0, 0]),
+    ];
+    let color = crate::io::attributes::Attribute {
+        semantic: crate::io::attributes::Semantic::Color,
+        channels,
+    };
+    assert!(crate::io::attributes::land(&mut vertex, color));
+    doc.attributes.elements.push(vertex);
     let text = document_text(&doc, DEFAULT_PRECISION);
     assert!(text.contains("\n0 0 0 | -\n"), "{text}");
     assert!(text.contains("\n0 1 0 | -\n"), "{text}");

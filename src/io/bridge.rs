@@ -7,10 +7,10 @@ use std::borrow::Cow;
 use glam::DVec3;
 
 use super::attributes::{
-    describe, full_scale, land, scalar_group, Attribute, AttributeTable, Column, Element, Property,
+    describe, land, scalar_group, Attribute, AttributeTable, Column, Element, Property,
     PropertyData, PropertyKind, Scalar, Semantic, TypeName,
 };
-use super::obj::{ObjData, TexCoord, NO_INDEX};
+use super::obj::{ObjData, TexCoord, VertexColors, NO_INDEX};
 use super::ply::complete_table;
 use super::Document;
 use crate::FaceList;
@@ -73,9 +73,14 @@ pub(crate) fn ply_table(doc: &Document) -> Tabled<'_> {
     let obj = &doc.extras.obj;
     if let Some(vi) = table.elements.iter().position(Element::holds_positions) {
         let vertex = &mut table.elements[vi];
-        colors_to_ply(vertex, obj, &mut dropped);
         normals_to_ply(vertex, doc, &mut dropped);
         texcoords_to_ply(&mut table, vi, doc, &mut dropped);
+    }
+    let plain = obj.colored.iter().filter(|&&c| !c).count();
+    if plain > 0 {
+        dropped.push(format!(
+            "the absence of a colour on {plain} plain `v` lines (written as black)"
+        ));
     }
     lines_to_ply(&mut table, obj, &mut dropped);
     if !obj.points.is_empty() {
@@ -235,7 +240,6 @@ pub(crate) struct Single {
     pub position: bool,
     pub texcoord: bool,
     pub normal: bool,
-    pub color: bool,
 }
 
 /// The OBJ data to write `doc` with, which of its arrays are f32 data,
@@ -376,7 +380,6 @@ fn vertex_singles(e: &Element, obj: &ObjData) -> Single {
                 .find(|n| scalar_group(e, n).is_some())
                 .is_some_and(|n| all_f32(e, n)),
         normal: obj.normals.is_empty() && all_f32(e, &["nx", "ny", "nz"]),
-        color: obj.colors.is_empty() && all_f32(e, &["red", "green", "blue"]),
     }
 }
 
@@ -437,17 +440,16 @@ fn vertex_to_obj(e: &Element, doc: &Document, obj: &mut ObjData, dropped: &mut V
         used.extend(["nx", "ny", "nz"]);
         unattached("normals");
     }
-    if let (Some(c), true) = (columns(e, ["red", "green", "blue"]), obj.colors.is_empty()) {
-        let unit = |col: &Column, i: usize| col.get_f64(i) / full_scale(col.scalar());
-        obj.colors = (0..c[0].len())
-            .map(|i| Some(c.map(|col| unit(col, i))))
-            .collect();
-        used.extend(["red", "green", "blue"]);
-        // PLY alpha is the fourth value of OBJ's `v x y z r g b a`.
-        if let Some([a]) = columns(e, ["alpha"]) {
-            obj.alphas = (0..a.len()).map(|i| unit(a, i)).collect();
-            used.push("alpha");
-        }
+    // The OBJ writer reads colours from the table (`VertexColors`); PLY
+    // alpha is the fourth value of OBJ's `v x y z r g b a`.
+    let colors = VertexColors::of(doc);
+    if let Some(names) = Semantic::Color
+        .row()
+        .ply
+        .iter()
+        .find(|g| scalar_group(e, g).is_some())
+    {
+        used.extend(names.iter().copied());
     }
     let found = texcoord_names()
         .iter()
@@ -469,7 +471,7 @@ fn vertex_to_obj(e: &Element, doc: &Document, obj: &mut ObjData, dropped: &mut V
     // writer), but a `v` line with a colour has no room for it.
     if let Some(w) = e.scalar("w") {
         used.push("w");
-        let coloured = |i: usize| obj.colors.get(i).is_some_and(Option::is_some);
+        let coloured = |i: usize| colors.as_ref().is_some_and(|c| c.has(i));
         let lost = (0..w.len())
             .filter(|&i| w.get_f64(i) != 1.0 && coloured(i))
             .count();
@@ -609,36 +611,32 @@ fn add_columns(
     land(vertex, Attribute { semantic, channels });
 }
 
-/// OBJ vertex colours (with alpha when some `v` line has one) as PLY
-/// `red green blue [alpha]`: `uchar` when every value is a whole 255th.
-fn colors_to_ply(vertex: &mut Element, obj: &ObjData, dropped: &mut Vec<String>) {
-    let colors = &obj.colors;
-    if colors.is_empty() {
-        return;
-    }
+/// OBJ vertex colours (with alpha when some `v` line has one; black and
+/// alpha 1 on plain lines) as the columns of `red green blue [alpha]`:
+/// `uchar` when every value is exactly k/255, otherwise per channel
+/// `float` when the f32's shortest digits read back as every value, else
+/// `double`. Each value is so recovered exactly ([`VertexColors`]).
+pub(crate) fn color_columns(colors: &[Option<[f64; 3]>], alphas: &[f64]) -> Vec<Column> {
     let channel = |k: usize| {
         colors.iter().enumerate().map(move |(i, c)| match (k, c) {
-            (3, _) => obj.alphas.get(i).copied().unwrap_or(1.0),
+            (3, _) => alphas.get(i).copied().unwrap_or(1.0),
             (_, c) => c.map_or(0.0, |c| c[k]),
         })
     };
-    let n = if obj.alphas.is_empty() { 3 } else { 4 };
-    let is_byte =
-        |x: f64| (0.0..=1.0).contains(&x) && ((x * 255.0).round() / 255.0 - x).abs() < 1e-12;
-    let columns: Vec<Column> = if (0..n).all(|k| channel(k).all(is_byte)) {
-        (0..n)
+    let n = if alphas.is_empty() { 3 } else { 4 };
+    let is_byte = |x: f64| (0.0..=1.0).contains(&x) && (x * 255.0).round() / 255.0 == x;
+    if (0..n).all(|k| channel(k).all(is_byte)) {
+        return (0..n)
             .map(|k| Column::U8(channel(k).map(|x| (x * 255.0).round() as u8).collect()))
-            .collect()
-    } else {
-        (0..n).map(|k| float_column(channel(k))).collect()
-    };
-    let plain = colors.iter().filter(|c| c.is_none()).count();
-    if plain > 0 {
-        dropped.push(format!(
-            "the absence of a colour on {plain} plain `v` lines (written as black)"
-        ));
+            .collect();
     }
-    add_columns(vertex, Semantic::Color, columns, "vertex colours", dropped);
+    let digits = |x: f64| ryu::Buffer::new().format(x as f32).parse::<f64>() == Ok(x);
+    (0..n)
+        .map(|k| match channel(k).all(digits) {
+            true => Column::F32(channel(k).map(|x| x as f32).collect()),
+            false => Column::F64(channel(k).collect()),
+        })
+        .collect()
 }
 
 /// One value per vertex from per-corner references, if no two corners of a

@@ -118,11 +118,8 @@ pub fn split_vertices(doc: &Document) -> Document {
     out.faces = FaceList::from_parts(doc.faces.offsets().to_vec(), indices)
         .expect("same offsets as a valid face list");
     let obj = &mut out.extras.obj;
-    if !obj.colors.is_empty() {
-        obj.colors = source.iter().map(|&v| doc.extras.obj.colors[v]).collect();
-    }
-    if !obj.alphas.is_empty() {
-        obj.alphas = source.iter().map(|&v| doc.extras.obj.alphas[v]).collect();
+    if !obj.colored.is_empty() {
+        obj.colored = source.iter().map(|&v| doc.extras.obj.colored[v]).collect();
     }
     let first = |list: &FaceList| {
         let idx = list.indices().iter().map(|&v| p.base[v as usize]).collect();

@@ -112,9 +112,8 @@ impl Document {
 
 fn check_obj(obj: &ObjData, faces: &FaceList, n: usize) -> Result<(), DocumentError> {
     let corners = faces.n_corners();
-    let parallel: [(&str, usize, usize, &'static str); 7] = [
-        ("obj vertex colours", obj.colors.len(), n, "vertices"),
-        ("obj vertex alphas", obj.alphas.len(), n, "vertices"),
+    let parallel: [(&str, usize, usize, &'static str); 6] = [
+        ("obj vertex colour marks", obj.colored.len(), n, "vertices"),
         (
             "obj corner texture coordinates",
             obj.corner_texcoords.len(),

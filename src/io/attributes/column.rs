@@ -111,6 +111,17 @@ impl TypeName {
     }
 }
 
+/// A `float` value as a text format writes it: the f64 of the f32's
+/// shortest digits (an OBJ `vn` written from it reads back as exactly
+/// that); any other type's value as it is.
+pub(crate) fn as_written(v: f64, s: Scalar) -> f64 {
+    if s != Scalar::F32 {
+        return v;
+    }
+    let mut buffer = ryu::Buffer::new();
+    buffer.format(v as f32).parse().unwrap_or(v)
+}
+
 /// Values of one scalar type.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Column {

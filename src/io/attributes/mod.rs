@@ -26,7 +26,7 @@ mod column;
 mod crosswalk;
 mod table;
 
-pub(crate) use column::each_column;
+pub(crate) use column::{as_written, each_column};
 pub use column::{Column, Scalar, TypeName};
 pub(crate) use crosswalk::{describe, element_note, land, scalar_group};
 pub use crosswalk::{full_scale, Attribute, Attributes, Carries, Family, Row, Semantic, CROSSWALK};

@@ -9,6 +9,8 @@ mod write;
 
 use glam::DVec3;
 
+use super::attributes::{as_written, full_scale, scalar_group, Column, Semantic};
+use super::Document;
 use crate::FaceList;
 
 pub(crate) use mtl::diffuse_maps;
@@ -44,11 +46,12 @@ pub struct ObjState {
 /// otherwise runs parallel to positions (or to `faces.indices()`).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ObjData {
-    /// Colour of each `v x y z r g b [a]` line; `None` for plain `v` lines.
-    pub colors: Vec<Option<[f64; 3]>>,
-    /// Alpha of each `v x y z r g b a` line (1.0 for every other line);
-    /// empty when no line has one.
-    pub alphas: Vec<f64>,
+    /// Per vertex, whether its `v` line had a colour (`v x y z r g b
+    /// [a]`); empty when no line had one. The colours themselves are the
+    /// vertex element's `red green blue [alpha]` in the attribute table
+    /// (black, alpha 1, on plain lines); this says which lines were plain,
+    /// for `canon` and the OBJ writer.
+    pub colored: Vec<bool>,
     pub texcoords: Vec<TexCoord>,
     pub normals: Vec<DVec3>,
     /// Per face corner: index into `texcoords`, or [`NO_INDEX`].
@@ -89,8 +92,7 @@ pub struct ObjData {
 impl ObjData {
     /// True when nothing beyond positions and faces is stored.
     pub fn is_empty(&self) -> bool {
-        self.colors.is_empty()
-            && self.alphas.is_empty()
+        self.colored.is_empty()
             && self.texcoords.is_empty()
             && self.normals.is_empty()
             && self.corner_texcoords.is_empty()
@@ -105,5 +107,46 @@ impl ObjData {
             && self.other.is_empty()
             && self.unused_states.is_empty()
             && self.trailing.is_empty()
+    }
+}
+
+/// A document's vertex colours as OBJ's `v x y z r g b [a]` holds them:
+/// the vertex element's colour group (RGBA before RGB), each value read
+/// as the fraction it stands for, and which vertices have one.
+pub(crate) struct VertexColors<'a> {
+    /// The group's PLY names (`red green blue [alpha]`).
+    pub names: &'static [&'static str],
+    pub channels: Vec<&'a Column>,
+    /// [`ObjData::colored`]: empty when every vertex has its colour.
+    colored: &'a [bool],
+}
+
+impl<'a> VertexColors<'a> {
+    pub(crate) fn of(doc: &'a Document) -> Option<Self> {
+        let vertex = doc.attributes.vertex()?;
+        let (names, channels) = Semantic::Color
+            .row()
+            .ply
+            .iter()
+            .find_map(|g| scalar_group(vertex, g).map(|c| (*g, c)))?;
+        Some(Self {
+            names,
+            channels,
+            colored: &doc.extras.obj.colored,
+        })
+    }
+
+    /// Whether vertex `i` has a colour (a plain `v` line has none).
+    pub(crate) fn has(&self, i: usize) -> bool {
+        let marked = self.colored.get(i).copied();
+        marked.unwrap_or(self.colored.is_empty()) && self.channels.iter().all(|c| i < c.len())
+    }
+
+    /// Channel `k` of vertex `i` as the fraction an OBJ line holds: k/255
+    /// for `uchar`, the value of a `float`'s shortest digits, a `double`.
+    pub(crate) fn fraction(&self, k: usize, i: usize) -> f64 {
+        let c = self.channels[k];
+        let s = c.scalar();
+        as_written(c.get_f64(i), s) / full_scale(s)
     }
 }

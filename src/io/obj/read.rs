@@ -13,7 +13,8 @@ use nom::sequence::preceded;
 use nom::{IResult, Parser};
 
 use super::{ObjState, TexCoord, NO_INDEX};
-use crate::io::attributes::Column;
+use crate::io::attributes::{land, Attribute, Column, Semantic};
+use crate::io::bridge::color_columns;
 use crate::io::error::{excerpt, IoError, Location};
 use crate::io::ply::complete_table;
 use crate::io::warning::Quirks;
@@ -112,6 +113,11 @@ struct Reader<'a> {
     /// `w` of each `v` line so far (1.0 where a line had none); empty
     /// until a line has one. It becomes the vertex property `w`.
     weights: Vec<f64>,
+    /// Colour of each `v` line so far (`None` on plain lines); empty until
+    /// a line has one. They become the vertex `red green blue [alpha]`.
+    colors: Vec<Option<[f64; 3]>>,
+    /// Alpha of each `v` line so far (1.0 without one); empty until a line has one.
+    alphas: Vec<f64>,
     /// The state statements since the last face or line, and the number of
     /// faces and lines before them; at the end of the file they become
     /// `ObjData::trailing`. Faces do not clear this (they cost nothing
@@ -416,23 +422,22 @@ impl Reader<'_> {
 
     /// A `v` line's position, and its `w` or colour when it has 4, 6 or 7 values.
     fn add_vertex<const N: usize>(&mut self, v: [f64; N], n: usize) {
-        let obj = &mut self.doc.extras.obj;
         let k = self.doc.positions.len();
         match n {
             4 => backfill(&mut self.weights, k, 1.0).push(v[3]),
-            6 | 7 => backfill(&mut obj.colors, k, None).push(Some([v[3], v[4], v[5]])),
+            6 | 7 => backfill(&mut self.colors, k, None).push(Some([v[3], v[4], v[5]])),
             _ => {}
         }
         if n == 7 {
-            backfill(&mut obj.alphas, k, 1.0).push(v[6]);
-        } else if !obj.alphas.is_empty() {
-            obj.alphas.push(1.0);
+            backfill(&mut self.alphas, k, 1.0).push(v[6]);
+        } else if !self.alphas.is_empty() {
+            self.alphas.push(1.0);
         }
         if n != 4 && !self.weights.is_empty() {
             self.weights.push(1.0);
         }
-        if !matches!(n, 6 | 7) && !obj.colors.is_empty() {
-            obj.colors.push(None);
+        if !matches!(n, 6 | 7) && !self.colors.is_empty() {
+            self.colors.push(None);
         }
         self.doc.positions.push(DVec3::new(v[0], v[1], v[2]));
     }
@@ -681,24 +686,41 @@ impl Reader<'_> {
             message: "more face corners than chimesh's u32 indices can address".into(),
         })?;
         self.drop_missing_references(bytes)?;
-        self.land_weights();
+        self.land_vertex_properties();
         self.doc.warnings = self.quirks.finish();
         Ok(self.doc)
     }
 }
 
 impl Reader<'_> {
+    /// `v … r g b [a]` as the vertex `red green blue [alpha]` (typed by
+    /// [`color_columns`]), which lines had one in `ObjData::colored`; and
     /// `v x y z w` as the vertex property `w` (double), as 4OFF keeps it,
-    /// so that every format and `canon` see one `w`. Weights that are all
-    /// 1 (the default) are no property: the writer would omit them.
-    fn land_weights(&mut self) {
-        if self.weights.iter().all(|&w| w == 1.0) {
+    /// so that every format and `canon` see one colour and one `w`.
+    /// Weights that are all 1 (the default) are no property: the writer
+    /// would omit them.
+    fn land_vertex_properties(&mut self) {
+        let weights = self.weights.iter().any(|&w| w != 1.0);
+        if self.colors.is_empty() && !weights {
             return;
         }
-        let weights = std::mem::take(&mut self.weights);
         let mut table = complete_table(&self.doc).into_owned();
-        if let Some(vertex) = table.elements.iter_mut().find(|e| e.holds_positions()) {
-            vertex.push_scalar("w", Column::F64(weights));
+        let Some(vertex) = table.elements.iter_mut().find(|e| e.holds_positions()) else {
+            return;
+        };
+        if !self.colors.is_empty() {
+            self.doc.extras.obj.colored = self.colors.iter().map(Option::is_some).collect();
+            let channels = color_columns(&self.colors, &self.alphas);
+            land(
+                vertex,
+                Attribute {
+                    semantic: Semantic::Color,
+                    channels,
+                },
+            );
+        }
+        if weights {
+            vertex.push_scalar("w", Column::F64(std::mem::take(&mut self.weights)));
         }
         self.doc.attributes = table;
     }

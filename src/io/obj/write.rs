@@ -2,7 +2,7 @@
 //! `vn`, then faces, lines and points with the state statements in force,
 //! then the statements kept verbatim. Floats are shortest-round-trip.
 
-use super::{ObjData, ObjState, NO_INDEX};
+use super::{ObjData, ObjState, VertexColors, NO_INDEX};
 use crate::huge;
 use crate::io::attributes::Scalar;
 use crate::io::bridge::Single;
@@ -19,7 +19,7 @@ pub(crate) fn write_obj(doc: &Document, obj: &ObjData, single: Single) -> Vec<u8
     for m in &obj.mtllibs {
         w.line(&["mtllib", m]);
     }
-    w.vertices(doc, obj);
+    w.vertices(doc);
     for t in &obj.texcoords {
         w.keyword(b"vt");
         let f32s = w.single.texcoord;
@@ -98,22 +98,23 @@ impl Writer {
         }
     }
 
-    fn vertices(&mut self, doc: &Document, obj: &ObjData) {
+    fn vertices(&mut self, doc: &Document) {
         // `v x y z w`: the vertex property `w` (OBJ's own, or 4OFF's).
         let w = doc.attributes.vertex().and_then(|e| e.scalar("w"));
         let w_single = w.is_some_and(|c| c.scalar() == Scalar::F32);
+        // `v x y z r g b [a]`: the table's colours, as the fractions read.
+        let colors = VertexColors::of(doc);
         for (i, p) in doc.positions.iter().enumerate() {
             self.keyword(b"v");
-            let (position, color) = (self.single.position, self.single.color);
+            let position = self.single.position;
             p.to_array()
                 .into_iter()
                 .for_each(|x| self.float(x, position));
             let weight = w.filter(|c| i < c.len()).map(|c| c.get_f64(i));
-            match (obj.colors.get(i).copied().flatten(), weight) {
+            match (colors.as_ref().filter(|c| c.has(i)), weight) {
                 (Some(c), _) => {
-                    c.into_iter().for_each(|x| self.float(x, color));
-                    if let Some(&a) = obj.alphas.get(i) {
-                        self.float(a, color);
+                    for k in 0..c.channels.len() {
+                        self.float(c.fraction(k, i), false);
                     }
                 }
                 (None, Some(w)) if w != 1.0 => self.float(w, w_single),
