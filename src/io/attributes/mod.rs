@@ -16,9 +16,10 @@
 //! `obj_info` and strips, OBJ's groups and statements) is that format's
 //! extras, beside the table in [`Document::extras`](super::Document).
 //!
-//! OBJ's `v x y z w` is the vertex property `w`, as 4OFF's. Not yet
-//! neutral: OBJ's per-corner `vn`/`vt` pools and its `v … r g b [a]`
-//! colours are still kept in the OBJ extras
+//! OBJ's `v x y z w` is the vertex property `w`, as 4OFF's, and its
+//! `v … r g b [a]` colours the vertex `red green blue [alpha]` (the OBJ
+//! extras mark the plain lines). Not yet neutral: OBJ's per-corner
+//! `vn`/`vt` pools are still kept in the OBJ extras
 //! ([`ObjData`](super::obj::ObjData)) and mapped to and from these rows by
 //! the bridge; the table has no per-corner kind besides PLY face lists.
 
