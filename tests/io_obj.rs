@@ -861,3 +861,28 @@ fn float_normals_come_back_float_through_obj() {
     let back = io::read_bytes(&back, "t.ply", None).unwrap();
     assert!(nx(&back).same_bits(&nx(&ply)));
 }
+
+/// The storage rule of OBJ colours: `uchar` only when every value is
+/// exactly k/255, `float` only when the f32's shortest digits read back
+/// as every value, else `double`; each comes back as the text it was.
+#[test]
+fn obj_colours_are_stored_in_the_narrowest_type_that_gives_them_back() {
+    type StoredAs = fn(&Column) -> bool;
+    let cases: [(&str, StoredAs); 3] = [
+        ("0.2 0.4 1", |c| matches!(c, Column::U8(v) if v[0] == 51)),
+        ("0.3 0.4 1", |c| matches!(c, Column::F32(_))),
+        ("0.30000001 0.4 1", |c| matches!(c, Column::F64(_))),
+    ];
+    for (rgb, stored_as) in cases {
+        let text = format!("v 0 0 0 {rgb}\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        let doc = io::read_bytes(text.as_bytes(), "c.obj", None).unwrap();
+        let red = doc.attributes.vertex().and_then(|e| e.scalar("red"));
+        assert!(red.is_some_and(stored_as), "{rgb}: {red:?}");
+        let canon = chimesh::canon::document_text(&doc, chimesh::canon::DEFAULT_PRECISION);
+        assert!(canon.contains(&format!("0 0 0 | {rgb}\n")), "{canon}");
+        assert!(canon.contains("1 0 0 | -\n"), "{canon}");
+        let (bytes, _) = io::to_bytes(&doc, Format::Obj).unwrap();
+        let back = io::read_bytes(&bytes, "back.obj", None).unwrap();
+        assert_eq!(back, doc, "{}", String::from_utf8_lossy(&bytes));
+    }
+}
