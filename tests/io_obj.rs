@@ -805,6 +805,12 @@ fn obj_info_survives_ply_to_obj_to_ply() {
     let back = String::from_utf8(back).unwrap();
     assert!(back.contains("\nobj_info scanned by hand\n"), "{back}");
     assert!(!back.contains("comment obj_info"), "{back}");
+    // Also from an OBJ whose colours are table columns.
+    let coloured = "# obj_info scanned\nv 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0\nf 1 2 3\n";
+    let obj = io::read_bytes(coloured.as_bytes(), "c.obj", None).unwrap();
+    let (back, _) = io::to_bytes(&obj, Format::PlyAscii).unwrap();
+    let back = String::from_utf8(back).unwrap();
+    assert!(back.contains("\nobj_info scanned\n"), "{back}");
 }
 
 /// Materials whose images become `TextureFile` comments are carried: the

@@ -56,7 +56,10 @@ pub(crate) fn ply_table(doc: &Document) -> Tabled<'_> {
         comments: doc.comments.clone(),
         obj_info: Cow::Borrowed(&doc.extras.ply.obj_info),
     };
-    if doc.attributes.is_empty() && doc.extras.ply.is_empty() {
+    // Not read from PLY: no table, or OBJ data beside it (OBJ colours and
+    // `w` are table columns).
+    let not_ply = doc.attributes.is_empty() || !doc.extras.obj.is_empty();
+    if not_ply && doc.extras.ply.is_empty() {
         out.obj_info = Cow::Owned(lift_obj_info(&mut out.comments));
     }
     if doc.extras.obj.is_empty() {
