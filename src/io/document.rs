@@ -79,6 +79,12 @@ impl Document {
     /// Every face corner referring past the last vertex, in face order.
     pub fn out_of_range_corners(&self) -> Vec<BadCorner> {
         let n = self.positions.len();
+        // The common case, every corner in range, by one maximum (which
+        // vectorizes) instead of a walk of every face: `convert` asks first.
+        let largest = self.faces.indices().iter().copied().max();
+        if largest.is_none_or(|m| (m as usize) < n) {
+            return Vec::new();
+        }
         self.faces
             .iter()
             .enumerate()
