@@ -372,21 +372,34 @@ fn a_table_with_bad_data_equals_itself() {
     }
 }
 
-/// Colour and weight columns shorter than the positions (a document built
-/// through the library) are filled, not a panic.
+/// A colour column shorter than the positions (a document built through
+/// the library) is filled, not a panic.
 #[test]
-fn short_obj_colours_and_weights_are_filled() {
+fn short_obj_colours_are_filled() {
     let mut doc = crate::io::Document {
         positions: vec![DVec3::ZERO, DVec3::X, DVec3::Y],
         ..crate::io::Document::default()
     };
     doc.faces.push(&[0, 1, 2]);
-    doc.extras.obj.colors = vec![None, Some([1.0, 0.0, 0.0])];
-    doc.extras.obj.weights = vec![0.5];
+    // Colours and their marks for the first two vertices only.
+    doc.extras.obj.colored = vec![false, true];
+    let mut vertex = crate::io::ply::complete_table(&doc).into_owned().elements[0].clone();
+    use crate::io::attributes::Column as Values;
+    let channels = vec![
+        Values::U8(vec![0, 255]),
+        Values::U8(vec![0, 0]),
+        Values::U8(vec![0, 0]),
+    ];
+    let color = crate::io::attributes::Attribute {
+        semantic: crate::io::attributes::Semantic::Color,
+        channels,
+    };
+    assert!(crate::io::attributes::land(&mut vertex, color));
+    doc.attributes.elements.push(vertex);
     let text = document_text(&doc, DEFAULT_PRECISION);
-    assert!(text.contains("\n0 0 0 | - 0.5\n"), "{text}");
-    assert!(text.contains("\n0 1 0 | - 1\n"), "{text}");
-    assert!(text.contains("\n1 0 0 | 1 0 0 1\n"), "{text}");
+    assert!(text.contains("\n0 0 0 | -\n"), "{text}");
+    assert!(text.contains("\n0 1 0 | -\n"), "{text}");
+    assert!(text.contains("\n1 0 0 | 1 0 0\n"), "{text}");
 }
 
 /// A table whose columns hold too few or too many values: padded and
@@ -406,4 +419,51 @@ fn mismatched_columns_are_fitted_with_a_note() {
         "{out}"
     );
     assert!(!out.contains("extra"), "{out}");
+}
+
+/// `--tol` on attribute values: a `float` column (and a float list)
+/// within the tolerance is the same, beyond it a difference; an integer
+/// column and a missing value (`-`) stay exact whatever the tolerance.
+#[test]
+fn tolerance_applies_to_real_valued_columns_only() {
+    let column = |name: &str, type_name: &str, values: &[&str]| Column {
+        name: name.into(),
+        type_name: type_name.into(),
+        values: values.iter().map(|v| v.to_string()).collect(),
+    };
+    let with = |vertex: Vec<Column>| MeshTable {
+        vertex_columns: vertex,
+        ..cube()
+    };
+    let eight = |v: &'static str| [v; 8];
+    let a = with(vec![
+        column("quality", "float", &eight("0.1")),
+        column("weights", "list uchar double", &eight("1 2")),
+    ]);
+    let b = with(vec![
+        column("quality", "float", &eight("0.1000004")),
+        column("weights", "list uchar double", &eight("1 2.0000004")),
+    ]);
+    let options = |tol| DiffOptions {
+        tol,
+        ..DiffOptions::default()
+    };
+    assert!(diff(&a, &b, &options(1e-6)).same);
+    let r = diff(&a, &b, &options(1e-7));
+    assert_eq!(r.property_differences.len(), 2, "{r:?}");
+    assert!(
+        r.property_differences[0].starts_with("vertex property `quality`: 8 values differ"),
+        "{r:?}"
+    );
+    // cube()'s `red` is uchar: one off is a difference at any tolerance.
+    let mut c = cube();
+    c.vertex_columns[0].values[1] = "31".into();
+    assert!(!diff(&cube(), &c, &options(10.0)).same);
+    // A channel count or a missing value never matches a number.
+    let d = with(vec![
+        column("quality", "float", &eight("-")),
+        column("weights", "list uchar double", &eight("1")),
+    ]);
+    let r = diff(&a, &d, &options(10.0));
+    assert_eq!(r.property_differences.len(), 2, "{r:?}");
 }

@@ -213,20 +213,12 @@ pub fn read_mesh_background(path: &Path) -> Result<Background, BackgroundReadErr
 }
 
 /// The size of each vertex: the scalar property `size` of the element
-/// holding the positions, else OBJ's `w` of every `v` line.
+/// holding the positions, else its `w` (OBJ's `v x y z w`, 4OFF's fourth
+/// coordinate; the readers store both as the vertex property `w`).
 fn vertex_sizes(doc: &crate::io::Document) -> Option<Vec<f64>> {
-    use crate::io::attributes::PropertyData;
-    let from_table = doc
-        .attributes
-        .elements
-        .iter()
-        .filter(|e| e.holds_positions())
-        .find_map(|e| match &e.property("size")?.data {
-            PropertyData::Scalar(col) => Some((0..col.len()).map(|i| col.get_f64(i)).collect()),
-            _ => None,
-        });
-    let weights = &doc.extras.obj.weights;
-    from_table.or_else(|| (!weights.is_empty()).then(|| weights.clone()))
+    let vertex = doc.attributes.vertex()?;
+    let col = vertex.scalar("size").or_else(|| vertex.scalar("w"))?;
+    Some((0..col.len()).map(|i| col.get_f64(i)).collect())
 }
 
 /// Points, their first attribute (the size) and the first vertex number.

@@ -3,6 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
+use chimesh::io::attributes::Column;
 use chimesh::io::obj::{ObjState, TexCoord, NO_INDEX};
 use chimesh::io::{self, Document, Format};
 use glam::DVec3;
@@ -41,9 +42,17 @@ const GOOD: &[&str] = &[
 fn colours_mixed_with_plain_vertices() {
     let doc = read("mixed-colored-and-plain-vertices.obj");
     assert_eq!(doc.positions.len(), 4);
+    // The colours are the table's vertex `red green blue` (float: 0.5 is
+    // no whole 255th), black on plain lines, which are marked.
+    assert_eq!(doc.extras.obj.colored, [true, false, true, false]);
+    let vertex = doc.attributes.vertex().unwrap();
     assert_eq!(
-        doc.extras.obj.colors,
-        [Some([1., 0., 0.]), None, Some([0., 0.5, 1.]), None]
+        vertex.scalar("green"),
+        Some(&Column::F32(vec![0., 0., 0.5, 0.]))
+    );
+    assert_eq!(
+        vertex.scalar("blue"),
+        Some(&Column::F32(vec![0., 0., 1., 0.]))
     );
     assert_eq!(faces(&doc), [vec![0, 1, 2, 3]]);
     assert_eq!(doc.comments, ["colours on some v lines only"]);
@@ -168,10 +177,34 @@ fn a_uv_seam_does_not_cut_the_surface() {
     assert_eq!(mesh.euler_characteristic(), 2);
 }
 
+/// `v x y z w` is the vertex property `w` (double), as 4OFF's: PLY
+/// carries it as a property, OFF as `4OFF`, and both compare equal to the
+/// OBJ; all-default weights are no property at all.
 #[test]
-fn vertex_weights_default_to_one() {
+fn vertex_weights_default_to_one_and_cross_formats_as_the_property_w() {
     let doc = read("vertex-w-weights.obj");
-    assert_eq!(doc.extras.obj.weights, [0.5, 1.0, 2.0]);
+    let w = doc.attributes.vertex().and_then(|e| e.scalar("w"));
+    assert_eq!(w, Some(&Column::F64(vec![0.5, 1.0, 2.0])));
+    let ones =
+        io::read_bytes(b"v 0 0 0 1\nv 1 0 0\nv 0 1 0 1.0\nf 1 2 3\n", "t.obj", None).unwrap();
+    assert!(ones.attributes.is_empty(), "{:?}", ones.attributes);
+    for format in [Format::Obj, Format::PlyAscii, Format::Off] {
+        let (bytes, report) = io::to_bytes(&doc, format).unwrap();
+        assert!(
+            report.dropped.is_empty(),
+            "{format:?}: {:?}",
+            report.dropped
+        );
+        let text = String::from_utf8(bytes.clone()).unwrap();
+        let back = io::read_bytes(&bytes, "back", Some(format)).unwrap();
+        let r = chimesh::canon::diff_documents(&doc, &back, &Default::default());
+        assert!(r.same, "{format:?}: {r:?}\n{text}");
+        match format {
+            Format::Obj => assert_eq!(back, doc, "{text}"),
+            Format::Off => assert!(text.starts_with("4OFF\n"), "{text}"),
+            _ => assert!(text.contains("property double w\n"), "{text}"),
+        }
+    }
 }
 
 #[test]
@@ -209,8 +242,25 @@ fn every_fixture_round_trips_through_obj() {
 fn obj_extras_cross_to_ply_and_back() {
     // Per-vertex colours and a texture seam: colours become float vertex
     // properties, the seam a per-corner `texcoord` face list.
-    let mut doc = read("uv-seam-cube.obj");
-    doc.extras.obj.colors = (0..8).map(|i| Some([i as f64 / 7.0, 0.5, 1.0])).collect();
+    let text = std::fs::read_to_string(fixture("uv-seam-cube.obj")).unwrap();
+    let mut k = 0;
+    let coloured: Vec<String> = text
+        .lines()
+        .map(|l| match l.starts_with("v ") {
+            true => {
+                k += 1;
+                format!("{l} {} 0.5 1", (k - 1) as f64 / 7.0)
+            }
+            false => l.to_string(),
+        })
+        .collect();
+    let doc = io::read_bytes(coloured.join("\n").as_bytes(), "c.obj", None).unwrap();
+    let colors = |d: &Document| {
+        let v = d.attributes.vertex().unwrap();
+        ["red", "green", "blue"].map(|n| v.scalar(n).cloned())
+    };
+    // i/7 has no f32 digits that read back as it: double.
+    assert!(matches!(colors(&doc)[0], Some(Column::F64(_))));
     let (ply, report) = io::to_bytes(&doc, Format::PlyBinaryLe).unwrap();
     assert!(report.dropped.is_empty(), "{:?}", report.dropped);
     let via_ply = io::read_bytes(&ply, "seam.ply", None).unwrap();
@@ -219,7 +269,7 @@ fn obj_extras_cross_to_ply_and_back() {
     let back = io::read_bytes(&obj, "seam.obj", Some(Format::Obj)).unwrap();
     assert_eq!(back.positions, doc.positions);
     assert_eq!(back.faces, doc.faces);
-    assert_eq!(back.extras.obj.colors, doc.extras.obj.colors);
+    assert_eq!(colors(&back), colors(&doc));
     let uv = |d: &Document| {
         d.extras
             .obj
@@ -727,8 +777,9 @@ fn objects_and_groups_without_faces_survive_obj_to_obj() {
 #[test]
 fn vertex_colours_with_alpha_cross_to_ply_and_back() {
     let doc = read("vertex-colors-alpha.obj");
-    assert_eq!(doc.extras.obj.alphas, [0.5, 1.0, 1.0, 1.0]);
-    assert_eq!(doc.extras.obj.colors[3], None);
+    let alpha = |d: &Document| d.attributes.vertex().unwrap().scalar("alpha").cloned();
+    assert_eq!(alpha(&doc), Some(Column::F32(vec![0.5, 1.0, 1.0, 1.0])));
+    assert_eq!(doc.extras.obj.colored, [true, true, true, false]);
     let (ply, report) = io::to_bytes(&doc, Format::PlyAscii).unwrap();
     let text = String::from_utf8(ply.clone()).unwrap();
     assert!(text.contains("property float alpha\n"), "{text}");
@@ -739,7 +790,7 @@ fn vertex_colours_with_alpha_cross_to_ply_and_back() {
     let obj = String::from_utf8(obj).unwrap();
     assert!(obj.contains("v 0.0 0.0 0.0 1.0 0.0 0.0 0.5\n"), "{obj}");
     let again = io::read_bytes(obj.as_bytes(), "a.obj", None).unwrap();
-    assert_eq!(again.extras.obj.alphas, [0.5, 1.0, 1.0, 1.0]);
+    assert_eq!(alpha(&again), alpha(&doc));
 }
 
 /// A PLY's `obj_info` lines, kept by OBJ as `# obj_info …` comments, are
@@ -754,6 +805,12 @@ fn obj_info_survives_ply_to_obj_to_ply() {
     let back = String::from_utf8(back).unwrap();
     assert!(back.contains("\nobj_info scanned by hand\n"), "{back}");
     assert!(!back.contains("comment obj_info"), "{back}");
+    // Also from an OBJ whose colours are table columns.
+    let coloured = "# obj_info scanned\nv 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0\nf 1 2 3\n";
+    let obj = io::read_bytes(coloured.as_bytes(), "c.obj", None).unwrap();
+    let (back, _) = io::to_bytes(&obj, Format::PlyAscii).unwrap();
+    let back = String::from_utf8(back).unwrap();
+    assert!(back.contains("\nobj_info scanned\n"), "{back}");
 }
 
 /// Materials whose images become `TextureFile` comments are carried: the
@@ -809,4 +866,29 @@ fn float_normals_come_back_float_through_obj() {
     let (back, _) = io::to_bytes(&obj, Format::PlyBinaryLe).unwrap();
     let back = io::read_bytes(&back, "t.ply", None).unwrap();
     assert!(nx(&back).same_bits(&nx(&ply)));
+}
+
+/// The storage rule of OBJ colours: `uchar` only when every value is
+/// exactly k/255, `float` only when the f32's shortest digits read back
+/// as every value, else `double`; each comes back as the text it was.
+#[test]
+fn obj_colours_are_stored_in_the_narrowest_type_that_gives_them_back() {
+    type StoredAs = fn(&Column) -> bool;
+    let cases: [(&str, StoredAs); 3] = [
+        ("0.2 0.4 1", |c| matches!(c, Column::U8(v) if v[0] == 51)),
+        ("0.3 0.4 1", |c| matches!(c, Column::F32(_))),
+        ("0.30000001 0.4 1", |c| matches!(c, Column::F64(_))),
+    ];
+    for (rgb, stored_as) in cases {
+        let text = format!("v 0 0 0 {rgb}\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        let doc = io::read_bytes(text.as_bytes(), "c.obj", None).unwrap();
+        let red = doc.attributes.vertex().and_then(|e| e.scalar("red"));
+        assert!(red.is_some_and(stored_as), "{rgb}: {red:?}");
+        let canon = chimesh::canon::document_text(&doc, chimesh::canon::DEFAULT_PRECISION);
+        assert!(canon.contains(&format!("0 0 0 | {rgb}\n")), "{canon}");
+        assert!(canon.contains("1 0 0 | -\n"), "{canon}");
+        let (bytes, _) = io::to_bytes(&doc, Format::Obj).unwrap();
+        let back = io::read_bytes(&bytes, "back.obj", None).unwrap();
+        assert_eq!(back, doc, "{}", String::from_utf8_lossy(&bytes));
+    }
 }

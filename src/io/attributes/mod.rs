@@ -16,8 +16,10 @@
 //! `obj_info` and strips, OBJ's groups and statements) is that format's
 //! extras, beside the table in [`Document::extras`](super::Document).
 //!
-//! Not yet neutral: OBJ's per-corner `vn`/`vt` pools and its `v … r g b
-//! [a]` colours are still kept in the OBJ extras
+//! OBJ's `v x y z w` is the vertex property `w`, as 4OFF's, and its
+//! `v … r g b [a]` colours the vertex `red green blue [alpha]` (the OBJ
+//! extras mark the plain lines). Not yet neutral: OBJ's per-corner
+//! `vn`/`vt` pools are still kept in the OBJ extras
 //! ([`ObjData`](super::obj::ObjData)) and mapped to and from these rows by
 //! the bridge; the table has no per-corner kind besides PLY face lists.
 
@@ -25,7 +27,7 @@ mod column;
 mod crosswalk;
 mod table;
 
-pub(crate) use column::each_column;
+pub(crate) use column::{as_written, each_column};
 pub use column::{Column, Scalar, TypeName};
 pub(crate) use crosswalk::{describe, element_note, land, scalar_group};
 pub use crosswalk::{full_scale, Attribute, Attributes, Carries, Family, Row, Semantic, CROSSWALK};
