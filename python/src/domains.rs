@@ -126,17 +126,15 @@ impl Options {
             .max_memory
             .or_else(|| chimesh::memory::available().map(|a| a.bytes));
         let mut options = PslgOptions::new(h);
-        options.mesh = MeshOptions {
-            smooth: self.smooth,
-            cleanup: self.cleanup,
-            min_angle: self.min_angle,
-            memory_budget: budget,
-            sizing: Sizing {
+        options.mesh = MeshOptions::new(h)
+            .smooth(self.smooth)
+            .cleanup(self.cleanup)
+            .min_angle(self.min_angle)
+            .memory_budget(budget)
+            .sizing(Sizing {
                 grade: self.grade,
                 background,
-            },
-            ..MeshOptions::new(h)
-        };
+            });
         options.strict = self.strict;
         options.convex_hull = self.convex_hull || point_set;
         options.max_area = self.max_area;

@@ -87,6 +87,20 @@ pub struct Args {
     pub min_angle: f64,
 }
 
+/// The mesher's options from `args` (both routes, plain and PSLG), with
+/// the memory budget the caller settled.
+fn mesh_options(args: &Args, memory_budget: Option<u64>) -> Result<MeshOptions, CliError> {
+    let framed = args.frames.is_some();
+    Ok(MeshOptions::new(args.h)
+        .memory_budget(memory_budget)
+        .smooth(args.smooth)
+        .audit(args.audit)
+        .record_steps(args.steps.is_some() || framed)
+        .cleanup(!(args.no_cleanup || framed))
+        .sizing(sizing(args)?)
+        .min_angle(args.min_angle))
+}
+
 /// The size field options of `args`, the background read.
 fn sizing(args: &Args) -> Result<front::Sizing, CliError> {
     if !(args.grade.is_finite() && args.grade >= 1.0) {
@@ -142,16 +156,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         message: e.to_string(),
         code: 2,
     })?;
-    let opts = MeshOptions {
-        memory_budget: budget.as_ref().map(|b| b.0),
-        smooth: args.smooth,
-        audit: args.audit,
-        record_steps: args.steps.is_some() || args.frames.is_some(),
-        cleanup: !(args.no_cleanup || args.frames.is_some()),
-        sizing: sizing(&args)?,
-        min_angle: args.min_angle,
-        ..MeshOptions::new(args.h)
-    };
+    let opts = mesh_options(&args, budget.as_ref().map(|b| b.0))?;
     let out = mesh_with_progress(&domain, &opts).map_err(|e| match (e, &budget) {
         (MeshMessage::OverMemory { triangles, needed }, Some((bytes, source))) => {
             CliError::Message {
@@ -196,7 +201,7 @@ enum MeshMessage {
 }
 
 fn mesh_with_progress(domain: &Domain, opts: &MeshOptions) -> Result<MeshOutput, MeshMessage> {
-    let estimate = front::estimate_triangles(domain, opts.h);
+    let estimate = front::estimate_triangles(domain, opts.edge_length());
     let bar = (estimate > PROGRESS_MIN_TRIANGLES && std::io::stderr().is_terminal()).then(|| {
         let bar = indicatif::ProgressBar::new(estimate as u64);
         bar.set_style(
@@ -253,16 +258,7 @@ fn run_pslg(
         (front::Pslg::from_domain(&d), front::PslgKind::Poly)
     };
     let mut opts = front::PslgOptions::new(args.h);
-    opts.mesh = MeshOptions {
-        memory_budget: budget.map(|b| b.0),
-        smooth: args.smooth,
-        audit: args.audit,
-        record_steps: args.steps.is_some() || args.frames.is_some(),
-        cleanup: !(args.no_cleanup || args.frames.is_some()),
-        sizing: sizing(args)?,
-        min_angle: args.min_angle,
-        ..MeshOptions::new(args.h)
-    };
+    opts.mesh = mesh_options(args, budget.map(|b| b.0))?;
     opts.strict = args.strict;
     opts.convex_hull = args.convex_hull || kind == front::PslgKind::PointSet;
     opts.max_area = args.max_area;

@@ -76,36 +76,47 @@ impl CaseThresholds {
     };
 }
 
-/// How to mesh.
+/// How to mesh: [`MeshOptions::new`] at a target edge length, then
+/// builder-style setters for what differs from the defaults.
+///
+/// ```
+/// use chimesh::front::{mesh_polygon, Domain, MeshOptions};
+///
+/// let options = MeshOptions::new(0.1).smooth(2).min_angle(25.0);
+/// let out = mesh_polygon(&Domain::square(1.0), &options)?;
+/// assert!(out.mesh.n_faces() > 0 && out.quality.min_angle >= 25.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug)]
+#[non_exhaustive]
 pub struct MeshOptions {
     /// Target edge length.
-    pub h: f64,
+    pub(crate) h: f64,
     /// Laplacian smoothing passes after meshing.
-    pub smooth: u32,
+    pub(crate) smooth: u32,
     /// Run the Euler audit after every step (O(front) each; for tests).
-    pub audit: bool,
+    pub(crate) audit: bool,
     /// Keep the step log in the output. It describes the front's own
     /// triangles: replay it with `cleanup` off (as `--frames` does).
-    pub record_steps: bool,
+    pub(crate) record_steps: bool,
     /// When each of the paper's three cases applies (angle thresholds at a front vertex).
-    pub thresholds: CaseThresholds,
+    pub(crate) thresholds: CaseThresholds,
     /// After the front closes, repair triangles thinner than
     /// [`THIN_DEGREES`] by flips and point insertions (see
     /// [`clean_thin_triangles`]). On by default;
     /// off gives the front's own triangles.
-    pub cleanup: bool,
+    pub(crate) cleanup: bool,
     /// Refuse ([`MeshError::OverMemory`]) a job whose [`estimate_job`]
     /// bytes exceed this, before anything is allocated; `None`: no check
     /// (the binary passes [`crate::memory::available`] unless told otherwise).
-    pub memory_budget: Option<u64>,
+    pub(crate) memory_budget: Option<u64>,
     /// The size field beyond h: gradation by local feature size and a
     /// background field ([`Sizing::default`]: graded by 1.3, no background).
-    pub sizing: Sizing,
+    pub(crate) sizing: Sizing,
     /// The smallest angle (degrees) the mesher aims for, as Triangle's `-q`:
     /// the front's acceptance starts from it and the cleanup repairs
     /// triangles below it. In (0, [`MAX_MIN_ANGLE`]]; default 30.
-    pub min_angle: f64,
+    pub(crate) min_angle: f64,
 }
 
 /// The largest `min_angle` accepted. Above about 34° refinement by
@@ -127,6 +138,54 @@ impl MeshOptions {
             sizing: Sizing::default(),
             min_angle: THIN_DEGREES,
         }
+    }
+
+    /// Laplacian smoothing passes after meshing (default 0).
+    pub fn smooth(mut self, passes: u32) -> Self {
+        self.smooth = passes;
+        self
+    }
+    /// Run the Euler audit after every step (default off; O(front) each).
+    pub fn audit(mut self, on: bool) -> Self {
+        self.audit = on;
+        self
+    }
+    /// Keep the step log in the output (default off).
+    pub fn record_steps(mut self, on: bool) -> Self {
+        self.record_steps = on;
+        self
+    }
+    /// The angle thresholds of the three cases (default
+    /// [`CaseThresholds::QUALITY`]).
+    pub fn thresholds(mut self, thresholds: CaseThresholds) -> Self {
+        self.thresholds = thresholds;
+        self
+    }
+    /// Repair thin triangles after the front closes (default on).
+    pub fn cleanup(mut self, on: bool) -> Self {
+        self.cleanup = on;
+        self
+    }
+    /// Refuse a job whose estimated bytes exceed `bytes` (default `None`: no
+    /// check).
+    pub fn memory_budget(mut self, bytes: Option<u64>) -> Self {
+        self.memory_budget = bytes;
+        self
+    }
+    /// The size field beyond h (default [`Sizing::default`]).
+    pub fn sizing(mut self, sizing: Sizing) -> Self {
+        self.sizing = sizing;
+        self
+    }
+    /// The smallest angle aimed for, in degrees (default 30; in (0,
+    /// [`MAX_MIN_ANGLE`]]).
+    pub fn min_angle(mut self, degrees: f64) -> Self {
+        self.min_angle = degrees;
+        self
+    }
+    /// The target edge length.
+    pub fn edge_length(&self) -> f64 {
+        self.h
     }
 }
 

@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use chimesh::io::stl::{self, ColourConvention, StlData, StlEncoding, StlMesh};
+use chimesh::io::stl::{self, ColorConvention, StlData, StlEncoding, StlMesh};
 use chimesh::io::{IoError, ReadOptions, WarningKind};
 use proptest::prelude::*;
 
@@ -98,14 +98,14 @@ fn a_binary_header_starting_with_solid_is_binary() {
     assert!(d.header.unwrap().starts_with(b"solid cube"));
     assert_eq!(d.attributes, [0; 12]);
     assert_cube(&d);
-    assert_eq!(stl::facet_colours(&d), None);
+    assert_eq!(stl::facet_colors(&d), None);
 }
 
 #[test]
 fn viscam_colours_decode_where_bit_15_is_set() {
     let d = read("stl-binary-colours-viscam.stl");
-    let c = stl::facet_colours(&d).unwrap();
-    assert_eq!(c.convention, ColourConvention::VisCam);
+    let c = stl::facet_colors(&d).unwrap();
+    assert_eq!(c.convention, ColorConvention::VisCam);
     let grey = Some([132, 132, 132]);
     let expected = [
         Some([255, 0, 0]),
@@ -128,9 +128,9 @@ fn viscam_colours_decode_where_bit_15_is_set() {
 #[test]
 fn materialise_colours_decode_by_the_header() {
     let d = read("stl-binary-colours-materialise.stl");
-    let c = stl::facet_colours(&d).unwrap();
+    let c = stl::facet_colors(&d).unwrap();
     let part = [10, 20, 30, 255];
-    assert_eq!(c.convention, ColourConvention::Materialise { part });
+    assert_eq!(c.convention, ColorConvention::Materialise { part });
     assert_eq!(
         &c.colours[..4],
         [[255, 0, 0], [0, 255, 0], [0, 0, 255], [255, 255, 255]].map(Some)
@@ -270,18 +270,18 @@ fn peer_written_stl_welds_to_the_torus() {
 #[test]
 fn meshlab_colours_agree_across_the_two_conventions() {
     let materialise =
-        stl::facet_colours(&peer("meshlab-torus-colours-materialise-binary.stl")).unwrap();
-    let viscam = stl::facet_colours(&peer("meshlab-torus-colours-viscam-binary.stl")).unwrap();
+        stl::facet_colors(&peer("meshlab-torus-colours-materialise-binary.stl")).unwrap();
+    let viscam = stl::facet_colors(&peer("meshlab-torus-colours-viscam-binary.stl")).unwrap();
     assert!(matches!(
         materialise.convention,
-        ColourConvention::Materialise { .. }
+        ColorConvention::Materialise { .. }
     ));
-    assert_eq!(viscam.convention, ColourConvention::VisCam);
+    assert_eq!(viscam.convention, ColorConvention::VisCam);
     assert_eq!(materialise.colours, viscam.colours);
     assert!(viscam.colours.iter().all(Option::is_some));
     // The first face's colour is (13, 10, 241) in MeshLab's OFF: 5 bits kept.
     assert_eq!(viscam.colours[0], Some([8, 8, 247]));
-    assert_eq!(stl::facet_colours(&peer("meshlab-torus-binary.stl")), None);
+    assert_eq!(stl::facet_colors(&peer("meshlab-torus-binary.stl")), None);
 }
 
 /// A finite f32 (no NaN, whose bits a round trip need not keep, and no
@@ -363,7 +363,7 @@ proptest! {
             if let Ok(d) = stl::read(&bytes, "m.stl", &ReadOptions::default().strict(strict)) {
                 let w = stl::weld(&d.corners).unwrap();
                 prop_assert_eq!(w.triangles.len(), d.facet_count());
-                let _ = stl::facet_colours(&d);
+                let _ = stl::facet_colors(&d);
             }
         }
     }

@@ -5,11 +5,7 @@ use crate::mesh_support;
 use chimesh::front::{mesh_polygon, Domain, MeshOptions, StepKind};
 
 fn audited(h: f64) -> MeshOptions {
-    MeshOptions {
-        audit: true,
-        record_steps: true,
-        ..MeshOptions::new(h)
-    }
+    MeshOptions::new(h).audit(true).record_steps(true)
 }
 
 #[test]
@@ -30,10 +26,7 @@ fn step_log_adds_up() {
     let d = Domain::builtin("annulus", 0.1).unwrap();
     // The log is the front's own steps: cleanup's insertions (the graded
     // field makes some on the annulus) are not in it.
-    let opts = MeshOptions {
-        cleanup: false,
-        ..audited(0.1)
-    };
+    let opts = audited(0.1).cleanup(false);
     let out = mesh_polygon(&d, &opts).unwrap();
     let (mut v, mut e, mut f) = (0i64, 0i64, 0i64);
     for s in &out.steps {

@@ -23,14 +23,7 @@ fn good_poly_files_mesh() {
         assert_eq!(d.holes.len(), holes);
         assert!((d.area() - area).abs() < 1e-12, "{name}: area {}", d.area());
         for h in [0.5, 0.2, 0.1] {
-            let out = mesh_polygon(
-                &d,
-                &MeshOptions {
-                    audit: true,
-                    ..MeshOptions::new(h)
-                },
-            )
-            .unwrap();
+            let out = mesh_polygon(&d, &MeshOptions::new(h).audit(true)).unwrap();
             mesh_support::check_triangulation(&d, &out);
             // Meshed in a unit frame (factor 1/4 here), reported in its own.
             assert!(
@@ -91,10 +84,7 @@ fn extreme_coordinates_mesh_as_their_unit_size_copy() {
                 .collect(),
         )
         .unwrap_or_else(|e| panic!("{name} scaled: {e}"));
-        let opts = |h: f64| MeshOptions {
-            audit: true,
-            ..MeshOptions::new(h)
-        };
+        let opts = |h: f64| MeshOptions::new(h).audit(true);
         let out = mesh_polygon(&d, &opts(h)).unwrap_or_else(|e| panic!("{name}: {e}"));
         let reference = mesh_polygon(&unit, &opts(scale(h))).unwrap();
         mesh_support::check_triangulation(&unit, &reference);

@@ -24,7 +24,7 @@ fn square_with(extra_pts: &[(f64, f64)], extra: &[(usize, usize)]) -> Pslg {
 
 fn opts(h: f64) -> PslgOptions {
     let mut o = PslgOptions::new(h);
-    o.mesh.audit = true;
+    o.mesh = o.mesh.audit(true);
     o
 }
 

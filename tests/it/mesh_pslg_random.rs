@@ -76,7 +76,7 @@ proptest! {
     ) {
         let g = graph(&segs, &points);
         let mut o = PslgOptions::new(0.08);
-        o.mesh.audit = true;
+        o.mesh = o.mesh.audit(true);
         let out = mesh_pslg(&g, &o).map_err(|e| TestCaseError::fail(format!("{e} for {segs:?} {points:?}")))?;
         mesh_support::check_pslg_mesh(&g, &out, 1.0, 1);
     }
@@ -91,7 +91,7 @@ proptest! {
         let segs: Vec<_> = ends.iter().map(|&k| (mids[k as usize], junction)).collect();
         let g = graph(&segs, &[]);
         let mut o = PslgOptions::new(0.08);
-        o.mesh.audit = true;
+        o.mesh = o.mesh.audit(true);
         let out = mesh_pslg(&g, &o).map_err(|e| TestCaseError::fail(format!("{e} for {segs:?}")))?;
         mesh_support::check_pslg_mesh(&g, &out, 1.0, 1);
     }

@@ -16,8 +16,8 @@ fn fixture(name: &str) -> Pslg {
 
 fn opts(h: f64, min_angle: f64) -> PslgOptions {
     let mut o = PslgOptions::new(h);
-    o.mesh.audit = true;
-    o.mesh.min_angle = min_angle;
+    o.mesh = o.mesh.audit(true);
+    o.mesh = o.mesh.min_angle(min_angle);
     o
 }
 

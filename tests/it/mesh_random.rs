@@ -8,10 +8,7 @@ use glam::DVec2;
 use proptest::prelude::*;
 
 fn audited(h: f64) -> MeshOptions {
-    MeshOptions {
-        audit: true,
-        ..MeshOptions::new(h)
-    }
+    MeshOptions::new(h).audit(true)
 }
 
 fn mesh_ok(d: &Domain, h: f64) -> Result<(), TestCaseError> {

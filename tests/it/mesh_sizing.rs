@@ -6,7 +6,7 @@
 use crate::common;
 use crate::mesh_support;
 
-use chimesh::front::{mesh_pslg, Pslg, PslgOptions, PslgOutput};
+use chimesh::front::{mesh_pslg, Pslg, PslgOptions, PslgOutput, Sizing};
 use common::{chimesh, chimesh_ok, stderr};
 use glam::DVec2;
 
@@ -23,7 +23,10 @@ fn read(name: &str) -> Pslg {
 
 fn mesh(g: &Pslg, h: f64, grade: f64) -> PslgOutput {
     let mut o = PslgOptions::new(h);
-    o.mesh.sizing.grade = grade;
+    o.mesh = o.mesh.sizing(Sizing {
+        grade,
+        ..Sizing::default()
+    });
     mesh_pslg(g, &o).unwrap_or_else(|e| panic!("{e}"))
 }
 
@@ -252,8 +255,10 @@ fn a_ply_background_field_is_followed() {
     let bg = read_background(std::path::Path::new(&fx("bg_cone.ply"))).unwrap();
     let h = 0.1;
     let field = |p: DVec2| background_at(&bg, p).map_or(h, |s| s.min(h));
-    let mut opts = MeshOptions::new(h);
-    opts.sizing.background = Some(std::sync::Arc::new(bg.clone()));
+    let opts = MeshOptions::new(h).sizing(Sizing {
+        background: Some(std::sync::Arc::new(bg.clone())),
+        ..Sizing::default()
+    });
     let out = mesh_polygon(&Domain::square(1.0), &opts).unwrap();
     mesh_support::check_triangulation(&Domain::square(1.0), &out);
     assert!(out.quality.min_angle >= 28.0, "{}", out.quality.min_angle);

@@ -12,12 +12,8 @@ fn run(domain: &str, h: f64) -> MeshOutput {
     let d = Domain::from_spec(domain, h).unwrap();
     front::mesh_polygon(
         &d,
-        &MeshOptions {
-            record_steps: true,
-            // The step log describes the front's own triangles (as `--frames`).
-            cleanup: false,
-            ..MeshOptions::new(h)
-        },
+        // The step log describes the front's own triangles (as `--frames`).
+        &MeshOptions::new(h).record_steps(true).cleanup(false),
     )
     .unwrap()
 }

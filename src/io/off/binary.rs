@@ -195,7 +195,7 @@ fn vertices(w: &mut Words, n: usize, layout: Layout, colours: usize) -> Result<V
                     }
                 }
                 Part::Normal => {}
-                Part::Colour => {
+                Part::Color => {
                     for _ in 0..colours {
                         let x = w.float(&what)?;
                         v.colors.push(b"0.0", x, 0);

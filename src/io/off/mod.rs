@@ -35,7 +35,7 @@ pub struct Header {
     /// that keyword's colour-then-normal order (its own reader then takes
     /// the colour for the normal: chimesh reads what the writer meant).
     /// Never written: chimesh writes Geomview's order.
-    pub colour_first: bool,
+    pub color_first: bool,
 }
 
 impl Header {

@@ -53,7 +53,7 @@ fn keyword(s: &[u8]) -> IResult<&[u8], (Header, bool)> {
         normals: seen[2],
         homogeneous: seen[3],
         dimension: seen[4],
-        colour_first: matches!((at(b"N"), at(b"C")), (Some(n), Some(c)) if n < c),
+        color_first: matches!((at(b"N"), at(b"C")), (Some(n), Some(c)) if n < c),
     };
     Ok((rest, (header, ranks.is_sorted())))
 }
@@ -558,7 +558,7 @@ impl<'a> Reader<'a, '_> {
                     }
                 }
                 Part::Normal => {}
-                Part::Colour => {
+                Part::Color => {
                     for _ in 0..v.colors.channels {
                         let (t, x) = next(self)?;
                         v.colors.push(t, x, line);
@@ -640,14 +640,14 @@ fn skip_blanks(bytes: &[u8], mut i: usize) -> usize {
 #[derive(Clone, Copy)]
 pub(super) enum Part {
     Normal,
-    Colour,
+    Color,
 }
 
 /// Which of normal and colour a vertex record gives first.
 pub(super) fn value_order(h: Header) -> [Part; 2] {
-    match h.colour_first {
-        true => [Part::Colour, Part::Normal],
-        false => [Part::Normal, Part::Colour],
+    match h.color_first {
+        true => [Part::Color, Part::Normal],
+        false => [Part::Normal, Part::Color],
     }
 }
 
@@ -945,7 +945,7 @@ mod tests {
     #[test]
     fn keyword_prefixes_in_geomview_order() {
         let (rest, h, in_order) = header_keyword(b"STCN4nOFF 3 1 2 0").unwrap();
-        assert!(in_order && !h.colour_first);
+        assert!(in_order && !h.color_first);
         assert_eq!(rest, b" 3 1 2 0");
         assert!(h.texcoords && h.colors && h.normals && h.homogeneous && h.dimension);
         assert_eq!(h.keyword(), "STCN4nOFF");
@@ -956,9 +956,9 @@ mod tests {
         );
         // MeshLab's orders: prefixes N, C, ST; a colour before the normal.
         let (_, h, in_order) = header_keyword(b"NCSTOFF").unwrap();
-        assert!(!in_order && h.colour_first && h.normals && h.colors && h.texcoords);
+        assert!(!in_order && h.color_first && h.normals && h.colors && h.texcoords);
         let (_, h, in_order) = header_keyword(b"CSTOFF").unwrap();
-        assert!(!in_order && !h.colour_first);
+        assert!(!in_order && !h.color_first);
         // Not OFF: a word that starts like it, the prefixes out of order.
         assert!(header_keyword(b"OFFSET").is_none());
         assert!(header_keyword(b"CCOFF").is_none() && header_keyword(b"NCOF").is_none());

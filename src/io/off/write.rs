@@ -168,7 +168,7 @@ fn plan<'t>(
             normals: normal.is_some(),
             homogeneous: w.is_some(),
             dimension: false,
-            colour_first: false,
+            color_first: false,
         },
         normal,
         color,

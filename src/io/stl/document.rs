@@ -5,7 +5,7 @@
 //! - positions: the welded vertices (or the soup, `--no-weld`), declared
 //!   `float` in the vertex element, as STL stores them;
 //! - the facet normals: a face attribute (`nx ny nz`, `float`);
-//! - face colours, when [`facet_colours`] finds a convention: `uchar`
+//! - face colours, when [`facet_colors`] finds a convention: `uchar`
 //!   `red green blue`, or `red green blue alpha` when some facets have no
 //!   colour (VisCAM's bit 15 clear): those get alpha 0, the others 255;
 //! - the raw attribute field: the face property [`ATTRIBUTE`] (`ushort`),
@@ -23,7 +23,7 @@
 
 use glam::DVec3;
 
-use super::{facet_colours, soup, weld, ColourConvention, FacetColours, Solid, StlData};
+use super::{facet_colors, soup, weld, ColorConvention, FacetColors, Solid, StlData};
 use crate::io::attributes::{
     land, Attribute, Column, Element, Property, PropertyData, PropertyKind, Scalar, Semantic,
     TypeName,
@@ -84,8 +84,7 @@ pub(crate) fn read_stl_with(
 }
 
 fn materialise(data: &StlData) -> bool {
-    facet_colours(data)
-        .is_some_and(|c| matches!(c.convention, ColourConvention::Materialise { .. }))
+    facet_colors(data).is_some_and(|c| matches!(c.convention, ColorConvention::Materialise { .. }))
 }
 
 /// The header a [`HEADER_COMMENT`] keeps, if `comment` is one.
@@ -177,8 +176,8 @@ fn table(doc: &Document, data: &StlData) -> crate::io::attributes::AttributeTabl
             channels: (0..3).map(axis).collect(),
         },
     );
-    if let Some(colours) = facet_colours(data) {
-        land(face, colour_attribute(&colours));
+    if let Some(colours) = facet_colors(data) {
+        land(face, color_attribute(&colours));
     }
     if data.attributes.iter().any(|&a| a != 0) {
         push_attribute(face, data.attributes.clone());
@@ -187,7 +186,7 @@ fn table(doc: &Document, data: &StlData) -> crate::io::attributes::AttributeTabl
 }
 
 /// RGB bytes, with an alpha channel (0: no colour) when some facet has none.
-fn colour_attribute(c: &FacetColours) -> Attribute {
+fn color_attribute(c: &FacetColors) -> Attribute {
     let channel = |k: usize| Column::U8(c.colours.iter().map(|x| x.map_or(0, |x| x[k])).collect());
     let mut channels: Vec<Column> = (0..3).map(channel).collect();
     if c.colours.iter().any(Option::is_none) {

@@ -54,7 +54,7 @@
 //!   order of first occurrence, so the result depends only on the file.
 //!   NaN coordinates weld only with the same NaN bits. [`soup`] is the
 //!   unwelded form (`--no-weld`).
-//! - **Colours** ([`facet_colours`]): see there for the two conventions.
+//! - **Colours** ([`facet_colors`]): see there for the two conventions.
 //!   The raw attribute bytes are always kept in [`StlData::attributes`].
 //!
 //! # Example
@@ -78,7 +78,7 @@
 
 mod ascii;
 mod binary;
-mod colour;
+mod color;
 mod document;
 mod export;
 mod weld;
@@ -89,7 +89,7 @@ use std::ops::Range;
 use super::error::{self, IoError};
 use super::warning::{Quirks, ReadOptions, Warning};
 
-pub use colour::{facet_colours, ColourConvention, FacetColours};
+pub use color::{facet_colors, ColorConvention, FacetColors};
 pub(crate) use document::read_stl_with;
 pub use document::{ATTRIBUTE, SOLID_COMMENT};
 pub(crate) use export::write_stl;

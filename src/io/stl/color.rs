@@ -25,7 +25,7 @@ use super::StlData;
 
 /// Which convention the colours were decoded by.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ColourConvention {
+pub enum ColorConvention {
     /// With the header's part colour (red, green, blue, alpha).
     Materialise {
         /// The header's part colour.
@@ -38,9 +38,9 @@ pub enum ColourConvention {
 /// One colour per facet (`None` for a facet without one), and how they
 /// were decoded.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct FacetColours {
+pub struct FacetColors {
     /// How they were decoded.
-    pub convention: ColourConvention,
+    pub convention: ColorConvention,
     /// One per facet, 8 bits per channel.
     pub colours: Vec<Option<[u8; 3]>>,
 }
@@ -49,12 +49,12 @@ const VALID: u16 = 1 << 15;
 
 /// The facet colours of a binary file, by the convention its header and
 /// attributes indicate (see the module docs); `None` when it has none.
-pub fn facet_colours(data: &StlData) -> Option<FacetColours> {
+pub fn facet_colors(data: &StlData) -> Option<FacetColors> {
     let attributes = &data.attributes;
     if attributes.iter().all(|&a| a == 0) {
         return None;
     }
-    if let Some(part) = data.header.as_ref().and_then(materialise_colour) {
+    if let Some(part) = data.header.as_ref().and_then(materialise_color) {
         let colour = |a: u16| {
             if a == VALID {
                 rgb(part)
@@ -62,8 +62,8 @@ pub fn facet_colours(data: &StlData) -> Option<FacetColours> {
                 channels(a, 0, 10)
             }
         };
-        return Some(FacetColours {
-            convention: ColourConvention::Materialise { part },
+        return Some(FacetColors {
+            convention: ColorConvention::Materialise { part },
             colours: attributes.iter().map(|&a| Some(colour(a))).collect(),
         });
     }
@@ -74,8 +74,8 @@ pub fn facet_colours(data: &StlData) -> Option<FacetColours> {
         .iter()
         .map(|&a| (a & VALID != 0).then(|| channels(a, 10, 0)))
         .collect();
-    Some(FacetColours {
-        convention: ColourConvention::VisCam,
+    Some(FacetColors {
+        convention: ColorConvention::VisCam,
         colours,
     })
 }
@@ -85,7 +85,7 @@ fn rgb(c: [u8; 4]) -> [u8; 3] {
 }
 
 /// The four bytes after `COLOR=` in a header that also holds `MATERIAL=`.
-fn materialise_colour(header: &[u8; 80]) -> Option<[u8; 4]> {
+fn materialise_color(header: &[u8; 80]) -> Option<[u8; 4]> {
     let find = |tag: &[u8]| header.windows(tag.len()).position(|w| w == tag);
     find(b"MATERIAL=")?;
     let at = find(b"COLOR=")? + b"COLOR=".len();
@@ -126,8 +126,8 @@ mod tests {
         let red = VALID | 31 << 10;
         let teal = VALID | 16 << 5 | 31;
         let d = data(b"plain", vec![red, teal, 31 << 10]);
-        let c = facet_colours(&d).unwrap();
-        assert_eq!(c.convention, ColourConvention::VisCam);
+        let c = facet_colors(&d).unwrap();
+        assert_eq!(c.convention, ColorConvention::VisCam);
         assert_eq!(c.colours, [Some([255, 0, 0]), Some([0, 132, 255]), None]);
     }
 
@@ -137,27 +137,27 @@ mod tests {
         header.extend_from_slice(&[10, 20, 30, 255]);
         header.extend_from_slice(b",MATERIAL=");
         let d = data(&header, vec![31, 31 << 10, VALID, VALID | 31 << 5]);
-        let c = facet_colours(&d).unwrap();
+        let c = facet_colors(&d).unwrap();
         let part = [10, 20, 30, 255];
-        assert_eq!(c.convention, ColourConvention::Materialise { part });
+        assert_eq!(c.convention, ColorConvention::Materialise { part });
         let expected = [[255, 0, 0], [0, 0, 255], [10, 20, 30], [0, 255, 0]];
         assert_eq!(c.colours, expected.map(Some));
         // Without `MATERIAL=` the header is not Materialise's.
         let d = data(b"COLOR=abcd", vec![VALID | 31]);
-        let c = facet_colours(&d).unwrap();
-        assert_eq!(c.convention, ColourConvention::VisCam);
+        let c = facet_colors(&d).unwrap();
+        assert_eq!(c.convention, ColorConvention::VisCam);
     }
 
     #[test]
     fn no_valid_bit_and_no_header_tag_means_no_colours() {
-        assert_eq!(facet_colours(&data(b"solid x", vec![0, 1234])), None);
+        assert_eq!(facet_colors(&data(b"solid x", vec![0, 1234])), None);
         assert_eq!(
-            facet_colours(&data(b"COLOR=abcdMATERIAL=", vec![0, 0])),
+            facet_colors(&data(b"COLOR=abcdMATERIAL=", vec![0, 0])),
             None
         );
         let mut ascii = data(b"", vec![]);
         ascii.header = None;
-        assert_eq!(facet_colours(&ascii), None);
+        assert_eq!(facet_colors(&ascii), None);
     }
 
     #[test]
@@ -167,8 +167,8 @@ mod tests {
         h[..9].copy_from_slice(b"MATERIAL=");
         h[74..80].copy_from_slice(b"COLOR=");
         assert_eq!(
-            facet_colours(&d).unwrap().convention,
-            ColourConvention::VisCam
+            facet_colors(&d).unwrap().convention,
+            ColorConvention::VisCam
         );
     }
 }
