@@ -598,6 +598,13 @@ pub(crate) struct FieldInput<'a> {
 /// of 3/4: a piece is split while it is longer than half its midpoint's
 /// feature distance.
 const PIECE_RATIO: f64 = 0.5;
+/// A piece longer than this many times its midpoint's feature distance
+/// would cost that many pieces of the rule above (quadratic on a comb of
+/// long slits): it is tried whole first, see [`flat_piece`].
+const LONG_PIECE: f64 = 8.0;
+/// A whole long piece's value is at least this share of the feature
+/// distance anywhere on it (the short pieces' rule gives 3/5).
+const FLAT_RATIO: f64 = 0.75;
 /// Splits of one input segment stop this deep (2^-40 of its length).
 const MAX_PIECE_DEPTH: u32 = 40;
 
@@ -661,31 +668,45 @@ impl SizeField {
 
 /// The local feature size as sources: every point at its distance to the
 /// nearest feature not through it, every segment in pieces at (a lower
-/// bound of) theirs.
+/// bound of) theirs: short pieces at their midpoint's distance less half
+/// their length, long pieces whose distance is nearly constant (a slit
+/// beside a parallel slit) whole, at their least distance, so the source
+/// count follows the input, not its length over its feature size.
 fn lfs_sources(input: &FieldInput, out: &mut Vec<Source>) {
     let pts = input.points;
     let feats = input.features;
+    let ends = |f: &Feature| (pts[f.a as usize], pts[f.b as usize]);
     let boxes: Vec<(DVec2, DVec2, f64)> = feats
         .iter()
         .map(|f| {
-            let (a, b) = (pts[f.a as usize], pts[f.b as usize]);
+            let (a, b) = ends(f);
             (a.min(b), a.max(b), 0.0)
         })
         .collect();
     let tree = Bvh::build(&boxes);
-    // Distance from p to the nearest feature `keep` admits.
-    let nearest = |p: DVec2, keep: &dyn Fn(&Feature) -> bool| {
+    // The least distance from segment p0–p1 (a point when equal) to a
+    // feature `keep` admits, and that feature.
+    let nearest = |p0: DVec2, p1: DVec2, keep: &dyn Fn(&Feature) -> bool| {
+        let (lo, hi) = (p0.min(p1), p0.max(p1));
+        let mut which = None;
+        let mut best = f64::INFINITY;
         tree.least(
             f64::INFINITY,
-            |n| box_distance(p, n.lo, n.hi),
+            |n| box_box_distance(lo, hi, n.lo, n.hi),
             |i| {
                 let f = &feats[i as usize];
                 if !keep(f) {
                     return f64::INFINITY;
                 }
-                segment_distance(p, pts[f.a as usize], pts[f.b as usize])
+                let (a, b) = ends(f);
+                let d = segment_segment_distance(p0, p1, a, b);
+                if d < best {
+                    (best, which) = (d, Some(i));
+                }
+                d
             },
-        )
+        );
+        (best, which)
     };
     let mut used = vec![false; pts.len()];
     for f in feats {
@@ -697,7 +718,7 @@ fn lfs_sources(input: &FieldInput, out: &mut Vec<Source>) {
         if !used[v as usize] {
             continue;
         }
-        let d = nearest(p, &|f| f.a != v && f.b != v);
+        let (d, _) = nearest(p, p, &|f| f.a != v && f.b != v);
         if d < input.h {
             out.push(Source::Segment {
                 a: p,
@@ -708,30 +729,67 @@ fn lfs_sources(input: &FieldInput, out: &mut Vec<Source>) {
     }
     for f in feats.iter().filter(|f| f.a != f.b) {
         let adjacent = |g: &Feature| [g.a, g.b].iter().any(|x| *x == f.a || *x == f.b);
-        let (a, b) = (pts[f.a as usize], pts[f.b as usize]);
+        let keep = |g: &Feature| !adjacent(g);
+        let (a, b) = ends(f);
         let mut stack = vec![(0.0f64, 1.0f64, 0u32)];
         while let Some((t0, t1, depth)) = stack.pop() {
             let (p0, p1) = (a.lerp(b, t0), a.lerp(b, t1));
             let len = p0.distance(p1);
-            let d = nearest(0.5 * (p0 + p1), &|g| !adjacent(g));
+            let mid = 0.5 * (p0 + p1);
+            let (d, witness) = nearest(mid, mid, &keep);
+            // The feature distance is 1-Lipschitz: nothing on the piece is
+            // nearer than this.
             let lower = d - 0.5 * len;
             if lower >= input.h {
                 continue;
             }
-            if len <= PIECE_RATIO * d || depth >= MAX_PIECE_DEPTH {
-                let s = lower.max(f64::MIN_POSITIVE);
-                out.push(Source::Segment {
+            let s = if len <= PIECE_RATIO * d || depth >= MAX_PIECE_DEPTH {
+                Some(lower)
+            } else if len > LONG_PIECE * d {
+                flat_piece(p0, p1, witness.map(|g| ends(&feats[g as usize])), &|| {
+                    nearest(p0, p1, &keep).0
+                })
+            } else {
+                None
+            };
+            match s {
+                Some(s) if s < input.h => out.push(Source::Segment {
                     a: p0,
                     b: p1,
-                    s: [s; 2],
-                });
-                continue;
+                    s: [s.max(f64::MIN_POSITIVE); 2],
+                }),
+                Some(_) => {}
+                None => {
+                    let tm = 0.5 * (t0 + t1);
+                    stack.push((tm, t1, depth + 1));
+                    stack.push((t0, tm, depth + 1));
+                }
             }
-            let tm = 0.5 * (t0 + t1);
-            stack.push((tm, t1, depth + 1));
-            stack.push((t0, tm, depth + 1));
         }
     }
+}
+
+/// The value of a long piece p0–p1 as one source, when its feature
+/// distance is nearly constant: the least distance from the piece to a
+/// feature (`least`), if that is at least [`FLAT_RATIO`] of an upper bound
+/// of the distance anywhere on it. The bound is the distance to the
+/// midpoint's nearest feature `witness`: convex along the piece, so its
+/// larger end value.
+fn flat_piece(
+    p0: DVec2,
+    p1: DVec2,
+    witness: Option<(DVec2, DVec2)>,
+    least: &dyn Fn() -> f64,
+) -> Option<f64> {
+    let (ga, gb) = witness?;
+    let most = segment_distance(p0, ga, gb).max(segment_distance(p1, ga, gb));
+    let least = least();
+    (least >= FLAT_RATIO * most).then_some(least)
+}
+
+/// The distance between boxes [alo, ahi] and [blo, bhi] (0 when they meet).
+fn box_box_distance(alo: DVec2, ahi: DVec2, blo: DVec2, bhi: DVec2) -> f64 {
+    (blo - ahi).max(alo - bhi).max(DVec2::ZERO).length()
 }
 
 fn segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
@@ -742,6 +800,23 @@ fn segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
     }
     let t = ((p - a).dot(ab) / l2).clamp(0.0, 1.0);
     p.distance(a + ab * t)
+}
+
+/// The distance between segments a–b and c–d (either may be a point): 0
+/// when they cross (exact orientation signs), else the least of the four
+/// end-to-segment distances (touching and overlapping cases give 0 there).
+fn segment_segment_distance(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
+    let sides = |p: DVec2, q: DVec2, r: DVec2, s: DVec2| {
+        let (x, y) = (geom::orient2d(p, q, r), geom::orient2d(p, q, s));
+        (x > 0.0 && y < 0.0) || (x < 0.0 && y > 0.0)
+    };
+    if sides(a, b, c, d) && sides(c, d, a, b) {
+        return 0.0;
+    }
+    segment_distance(a, c, d)
+        .min(segment_distance(b, c, d))
+        .min(segment_distance(c, a, b))
+        .min(segment_distance(d, a, b))
 }
 
 /// Points splitting segment a→b so that each part is about the field's
