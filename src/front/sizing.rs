@@ -255,13 +255,15 @@ impl Bvh {
         t
     }
 
-    /// Builds the node over items[start..end] (median split on the longer
-    /// axis of the centres); returns its id.
+    /// Builds the node over items[start..end] (median split on the axis
+    /// the centres spread most along); returns its id.
     fn node(&mut self, boxes: &[(DVec2, DVec2, f64)], start: usize, end: usize) -> u32 {
         let (mut lo, mut hi, mut min) = (DVec2::INFINITY, DVec2::NEG_INFINITY, f64::INFINITY);
+        let (mut clo, mut chi) = (DVec2::INFINITY, DVec2::NEG_INFINITY);
         for &i in &self.items[start..end] {
             let (l, h, m) = boxes[i as usize];
             (lo, hi, min) = (lo.min(l), hi.max(h), min.min(m));
+            (clo, chi) = (clo.min(l + h), chi.max(l + h));
         }
         let id = self.nodes.len() as u32;
         self.nodes.push(BvhNode {
@@ -276,7 +278,10 @@ impl Bvh {
         if end - start <= LEAF_SIZE {
             return id;
         }
-        let axis = usize::from((hi - lo).y > (hi - lo).x);
+        // Split across the centres' spread, not the boxes': long boxes
+        // sharing one x-range (a comb of slits) have equal centres in x,
+        // and a median split on ties separates nothing.
+        let axis = usize::from((chi - clo).y > (chi - clo).x);
         let centre = |i: &u32| {
             let (l, h, _) = boxes[*i as usize];
             (l + h)[axis]
@@ -304,7 +309,9 @@ impl Bvh {
         if self.nodes.is_empty() {
             return best;
         }
-        let mut stack = vec![0u32];
+        // Median splits keep the depth, and so this depth-first stack,
+        // within log2(items) + 1: inline, no allocation per query.
+        let mut stack: smallvec::SmallVec<[u32; 64]> = smallvec::smallvec![0u32];
         while let Some(n) = stack.pop() {
             let node = &self.nodes[n as usize];
             if bound(node) >= best {
@@ -437,6 +444,14 @@ impl SizeField {
     /// A lower bound of the field over the box [lo, hi] (for sizing the
     /// front grid's cells; never above the true least).
     pub(crate) fn lower_bound(&self, lo: DVec2, hi: DVec2) -> f64 {
+        self.lower_bound_with(lo, hi, &|| self.at(0.5 * (lo + hi), 0))
+    }
+
+    /// [`SizeField::lower_bound`] given the field's value at the box's
+    /// centre in region 0, `at_centre()` (asked only when graded; the region caps meeting the box
+    /// are at most region 0's, so the least of them and `at_centre` is the
+    /// graded query from that least, bit for bit).
+    fn lower_bound_with(&self, lo: DVec2, hi: DVec2, at_centre: &dyn Fn() -> f64) -> f64 {
         let mut best = self.cap;
         for (r, &(rlo, rhi)) in self.region_box.iter().enumerate() {
             if rlo.cmple(hi).all() && rhi.cmpge(lo).all() {
@@ -448,9 +463,8 @@ impl SizeField {
         }
         if self.slope > 0.0 {
             // Lipschitz: nothing in the box is below the centre's value minus slope·radius.
-            let c = 0.5 * (lo + hi);
             let r = 0.5 * lo.distance(hi);
-            return best.min((self.graded(c, best) - self.slope * r).max(0.0));
+            return best.min((best.min(at_centre()) - self.slope * r).max(0.0));
         }
         let sources = &self.sources;
         let meets = |l: DVec2, h: DVec2| l.cmple(hi).all() && h.cmpge(lo).all();
@@ -490,7 +504,10 @@ impl SizeField {
         let mut stack = vec![(lo, hi, 0u32)];
         while let Some((lo, hi, depth)) = stack.pop() {
             let ext = hi - lo;
-            if depth < 30 && self.lower_bound(lo, hi) < 0.5 * ext.max_element() {
+            // The centre's value serves both the box's lower bound and,
+            // at a leaf, its size (one graded query, not two).
+            let s = self.at(0.5 * (lo + hi), 0);
+            if depth < 30 && self.lower_bound_with(lo, hi, &|| s) < 0.5 * ext.max_element() {
                 let mid = 0.5 * (lo + hi);
                 stack.push((lo, mid, depth + 1));
                 stack.push((DVec2::new(mid.x, lo.y), DVec2::new(hi.x, mid.y), depth + 1));
@@ -498,7 +515,6 @@ impl SizeField {
                 stack.push((mid, hi, depth + 1));
                 continue;
             }
-            let s = self.at(0.5 * (lo + hi), 0);
             total += ext.x * ext.y * (1.0 / (EQUILATERAL * s * s) - base).max(0.0);
         }
         total
@@ -998,7 +1014,98 @@ mod tests {
         ));
     }
 
+    /// Near-horizontal slits (ends and tilts from `rows`) in the unit
+    /// square: long pieces beside parallel ones, and short ones.
+    fn slits(rows: &[(f64, f64, f64, f64)]) -> (Vec<DVec2>, Vec<Feature>) {
+        let (mut pts, mut feats) = (Vec::new(), Vec::new());
+        for &(x0, len, y, tilt) in rows {
+            let n = pts.len() as u32;
+            pts.push(DVec2::new(x0, y));
+            pts.push(DVec2::new(x0 + len, y + tilt));
+            feats.push(Feature { a: n, b: n + 1 });
+        }
+        (pts, feats)
+    }
+
+    fn field_of(pts: &[DVec2], feats: &[Feature], grade: f64, h: f64) -> SizeField {
+        let sizing = Sizing {
+            grade,
+            background: None,
+        };
+        SizeField::build(&FieldInput {
+            h,
+            sizing: &sizing,
+            background: None,
+            points: pts,
+            features: feats,
+            regions: vec![(f64::INFINITY, vec![])],
+        })
+    }
+
+    #[test]
+    fn a_comb_of_slits_has_a_source_count_linear_in_its_slits() {
+        for n in [64u32, 256] {
+            let rows: Vec<_> = (0..n)
+                .map(|k| (0.05, 0.9, (f64::from(k) + 0.5) / f64::from(n), 0.0))
+                .collect();
+            let (pts, feats) = slits(&rows);
+            let f = field_of(&pts, &feats, 1.3, 0.05);
+            // One source per slit and per slit end (the outer two slits
+            // have one neighbour: a few pieces each).
+            let count = f.sources.len();
+            assert!(count <= 3 * n as usize + 64, "{n} slits: {count} sources");
+            // Between two slits: the spacing, graded by the half gap.
+            let at = f.at(DVec2::new(0.5, 0.5), 0);
+            let gap = 1.0 / f64::from(n);
+            assert!((at - 1.15 * gap).abs() < 1e-9 * gap, "{at} vs {gap}");
+        }
+    }
+
     proptest! {
+        /// The tree's branch-and-bound search is the least over every
+        /// source, bit for bit (the least of floats is exact, whatever the
+        /// order the search visits them in).
+        #[test]
+        fn the_search_is_the_least_over_all_sources(
+            rows in prop::collection::vec(
+                (0.0f64..0.5, 0.001f64..0.5, 0.0f64..1.0, -0.01f64..0.01), 1..24),
+            grade in 1.05f64..2.0,
+            queries in prop::collection::vec((-0.2f64..1.2, -0.2f64..1.2), 1..16),
+        ) {
+            let (pts, feats) = slits(&rows);
+            let f = field_of(&pts, &feats, grade, 0.1);
+            for (x, y) in queries {
+                let p = DVec2::new(x, y);
+                let brute = f
+                    .sources
+                    .iter()
+                    .map(|s| s.graded_at(p, f.slope))
+                    .fold(f.cap, f64::min);
+                prop_assert_eq!(f.at(p, 0).to_bits(), brute.to_bits(), "at {}", p);
+            }
+        }
+
+        /// On a feature, the field is at most the distance to the nearest
+        /// feature not adjacent to it (every piece, whole or split, is a
+        /// lower bound of that distance).
+        #[test]
+        fn pieces_are_below_the_feature_distance(
+            rows in prop::collection::vec(
+                (0.0f64..0.5, 0.001f64..0.5, 0.0f64..1.0, -0.01f64..0.01), 2..24),
+            on in 0usize..24, t in 0.0f64..1.0,
+        ) {
+            let (pts, feats) = slits(&rows);
+            let f = field_of(&pts, &feats, 1.3, 0.1);
+            let which = feats[on % feats.len()];
+            let p = pts[which.a as usize].lerp(pts[which.b as usize], t);
+            let lfs = feats
+                .iter()
+                .filter(|g| [g.a, g.b].iter().all(|x| *x != which.a && *x != which.b))
+                .map(|g| segment_distance(p, pts[g.a as usize], pts[g.b as usize]))
+                .fold(f.cap, f64::min);
+            prop_assert!(f.at(p, 0) <= lfs * (1.0 + 1e-12), "{} > {} at {}", f.at(p, 0), lfs, p);
+        }
+
         /// The gradation rule holds between any two points, for any grade.
         #[test]
         fn the_field_is_graded(
