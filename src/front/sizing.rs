@@ -255,13 +255,15 @@ impl Bvh {
         t
     }
 
-    /// Builds the node over items[start..end] (median split on the longer
-    /// axis of the centres); returns its id.
+    /// Builds the node over items[start..end] (median split on the axis
+    /// the centres spread most along); returns its id.
     fn node(&mut self, boxes: &[(DVec2, DVec2, f64)], start: usize, end: usize) -> u32 {
         let (mut lo, mut hi, mut min) = (DVec2::INFINITY, DVec2::NEG_INFINITY, f64::INFINITY);
+        let (mut clo, mut chi) = (DVec2::INFINITY, DVec2::NEG_INFINITY);
         for &i in &self.items[start..end] {
             let (l, h, m) = boxes[i as usize];
             (lo, hi, min) = (lo.min(l), hi.max(h), min.min(m));
+            (clo, chi) = (clo.min(l + h), chi.max(l + h));
         }
         let id = self.nodes.len() as u32;
         self.nodes.push(BvhNode {
@@ -276,7 +278,10 @@ impl Bvh {
         if end - start <= LEAF_SIZE {
             return id;
         }
-        let axis = usize::from((hi - lo).y > (hi - lo).x);
+        // Split across the centres' spread, not the boxes': long boxes
+        // sharing one x-range (a comb of slits) have equal centres in x,
+        // and a median split on ties separates nothing.
+        let axis = usize::from((chi - clo).y > (chi - clo).x);
         let centre = |i: &u32| {
             let (l, h, _) = boxes[*i as usize];
             (l + h)[axis]
@@ -304,7 +309,9 @@ impl Bvh {
         if self.nodes.is_empty() {
             return best;
         }
-        let mut stack = vec![0u32];
+        // Median splits keep the depth, and so this depth-first stack,
+        // within log2(items) + 1: inline, no allocation per query.
+        let mut stack: smallvec::SmallVec<[u32; 64]> = smallvec::smallvec![0u32];
         while let Some(n) = stack.pop() {
             let node = &self.nodes[n as usize];
             if bound(node) >= best {
@@ -437,6 +444,14 @@ impl SizeField {
     /// A lower bound of the field over the box [lo, hi] (for sizing the
     /// front grid's cells; never above the true least).
     pub(crate) fn lower_bound(&self, lo: DVec2, hi: DVec2) -> f64 {
+        self.lower_bound_with(lo, hi, &|| self.at(0.5 * (lo + hi), 0))
+    }
+
+    /// [`SizeField::lower_bound`] given the field's value at the box's
+    /// centre in region 0, `at_centre()` (asked only when graded; the region caps meeting the box
+    /// are at most region 0's, so the least of them and `at_centre` is the
+    /// graded query from that least, bit for bit).
+    fn lower_bound_with(&self, lo: DVec2, hi: DVec2, at_centre: &dyn Fn() -> f64) -> f64 {
         let mut best = self.cap;
         for (r, &(rlo, rhi)) in self.region_box.iter().enumerate() {
             if rlo.cmple(hi).all() && rhi.cmpge(lo).all() {
@@ -448,9 +463,8 @@ impl SizeField {
         }
         if self.slope > 0.0 {
             // Lipschitz: nothing in the box is below the centre's value minus slope·radius.
-            let c = 0.5 * (lo + hi);
             let r = 0.5 * lo.distance(hi);
-            return best.min((self.graded(c, best) - self.slope * r).max(0.0));
+            return best.min((best.min(at_centre()) - self.slope * r).max(0.0));
         }
         let sources = &self.sources;
         let meets = |l: DVec2, h: DVec2| l.cmple(hi).all() && h.cmpge(lo).all();
@@ -490,7 +504,10 @@ impl SizeField {
         let mut stack = vec![(lo, hi, 0u32)];
         while let Some((lo, hi, depth)) = stack.pop() {
             let ext = hi - lo;
-            if depth < 30 && self.lower_bound(lo, hi) < 0.5 * ext.max_element() {
+            // The centre's value serves both the box's lower bound and,
+            // at a leaf, its size (one graded query, not two).
+            let s = self.at(0.5 * (lo + hi), 0);
+            if depth < 30 && self.lower_bound_with(lo, hi, &|| s) < 0.5 * ext.max_element() {
                 let mid = 0.5 * (lo + hi);
                 stack.push((lo, mid, depth + 1));
                 stack.push((DVec2::new(mid.x, lo.y), DVec2::new(hi.x, mid.y), depth + 1));
@@ -498,7 +515,6 @@ impl SizeField {
                 stack.push((mid, hi, depth + 1));
                 continue;
             }
-            let s = self.at(0.5 * (lo + hi), 0);
             total += ext.x * ext.y * (1.0 / (EQUILATERAL * s * s) - base).max(0.0);
         }
         total
@@ -598,6 +614,13 @@ pub(crate) struct FieldInput<'a> {
 /// of 3/4: a piece is split while it is longer than half its midpoint's
 /// feature distance.
 const PIECE_RATIO: f64 = 0.5;
+/// A piece longer than this many times its midpoint's feature distance
+/// would cost that many pieces of the rule above (quadratic on a comb of
+/// long slits): it is tried whole first, see [`flat_piece`].
+const LONG_PIECE: f64 = 8.0;
+/// A whole long piece's value is at least this share of the feature
+/// distance anywhere on it (the short pieces' rule gives 3/5).
+const FLAT_RATIO: f64 = 0.75;
 /// Splits of one input segment stop this deep (2^-40 of its length).
 const MAX_PIECE_DEPTH: u32 = 40;
 
@@ -661,31 +684,45 @@ impl SizeField {
 
 /// The local feature size as sources: every point at its distance to the
 /// nearest feature not through it, every segment in pieces at (a lower
-/// bound of) theirs.
+/// bound of) theirs: short pieces at their midpoint's distance less half
+/// their length, long pieces whose distance is nearly constant (a slit
+/// beside a parallel slit) whole, at their least distance, so the source
+/// count follows the input, not its length over its feature size.
 fn lfs_sources(input: &FieldInput, out: &mut Vec<Source>) {
     let pts = input.points;
     let feats = input.features;
+    let ends = |f: &Feature| (pts[f.a as usize], pts[f.b as usize]);
     let boxes: Vec<(DVec2, DVec2, f64)> = feats
         .iter()
         .map(|f| {
-            let (a, b) = (pts[f.a as usize], pts[f.b as usize]);
+            let (a, b) = ends(f);
             (a.min(b), a.max(b), 0.0)
         })
         .collect();
     let tree = Bvh::build(&boxes);
-    // Distance from p to the nearest feature `keep` admits.
-    let nearest = |p: DVec2, keep: &dyn Fn(&Feature) -> bool| {
+    // The least distance from segment p0–p1 (a point when equal) to a
+    // feature `keep` admits, and that feature.
+    let nearest = |p0: DVec2, p1: DVec2, keep: &dyn Fn(&Feature) -> bool| {
+        let (lo, hi) = (p0.min(p1), p0.max(p1));
+        let mut which = None;
+        let mut best = f64::INFINITY;
         tree.least(
             f64::INFINITY,
-            |n| box_distance(p, n.lo, n.hi),
+            |n| box_box_distance(lo, hi, n.lo, n.hi),
             |i| {
                 let f = &feats[i as usize];
                 if !keep(f) {
                     return f64::INFINITY;
                 }
-                segment_distance(p, pts[f.a as usize], pts[f.b as usize])
+                let (a, b) = ends(f);
+                let d = segment_segment_distance(p0, p1, a, b);
+                if d < best {
+                    (best, which) = (d, Some(i));
+                }
+                d
             },
-        )
+        );
+        (best, which)
     };
     let mut used = vec![false; pts.len()];
     for f in feats {
@@ -697,7 +734,7 @@ fn lfs_sources(input: &FieldInput, out: &mut Vec<Source>) {
         if !used[v as usize] {
             continue;
         }
-        let d = nearest(p, &|f| f.a != v && f.b != v);
+        let (d, _) = nearest(p, p, &|f| f.a != v && f.b != v);
         if d < input.h {
             out.push(Source::Segment {
                 a: p,
@@ -708,30 +745,67 @@ fn lfs_sources(input: &FieldInput, out: &mut Vec<Source>) {
     }
     for f in feats.iter().filter(|f| f.a != f.b) {
         let adjacent = |g: &Feature| [g.a, g.b].iter().any(|x| *x == f.a || *x == f.b);
-        let (a, b) = (pts[f.a as usize], pts[f.b as usize]);
+        let keep = |g: &Feature| !adjacent(g);
+        let (a, b) = ends(f);
         let mut stack = vec![(0.0f64, 1.0f64, 0u32)];
         while let Some((t0, t1, depth)) = stack.pop() {
             let (p0, p1) = (a.lerp(b, t0), a.lerp(b, t1));
             let len = p0.distance(p1);
-            let d = nearest(0.5 * (p0 + p1), &|g| !adjacent(g));
+            let mid = 0.5 * (p0 + p1);
+            let (d, witness) = nearest(mid, mid, &keep);
+            // The feature distance is 1-Lipschitz: nothing on the piece is
+            // nearer than this.
             let lower = d - 0.5 * len;
             if lower >= input.h {
                 continue;
             }
-            if len <= PIECE_RATIO * d || depth >= MAX_PIECE_DEPTH {
-                let s = lower.max(f64::MIN_POSITIVE);
-                out.push(Source::Segment {
+            let s = if len <= PIECE_RATIO * d || depth >= MAX_PIECE_DEPTH {
+                Some(lower)
+            } else if len > LONG_PIECE * d {
+                flat_piece(p0, p1, witness.map(|g| ends(&feats[g as usize])), &|| {
+                    nearest(p0, p1, &keep).0
+                })
+            } else {
+                None
+            };
+            match s {
+                Some(s) if s < input.h => out.push(Source::Segment {
                     a: p0,
                     b: p1,
-                    s: [s; 2],
-                });
-                continue;
+                    s: [s.max(f64::MIN_POSITIVE); 2],
+                }),
+                Some(_) => {}
+                None => {
+                    let tm = 0.5 * (t0 + t1);
+                    stack.push((tm, t1, depth + 1));
+                    stack.push((t0, tm, depth + 1));
+                }
             }
-            let tm = 0.5 * (t0 + t1);
-            stack.push((tm, t1, depth + 1));
-            stack.push((t0, tm, depth + 1));
         }
     }
+}
+
+/// The value of a long piece p0–p1 as one source, when its feature
+/// distance is nearly constant: the least distance from the piece to a
+/// feature (`least`), if that is at least [`FLAT_RATIO`] of an upper bound
+/// of the distance anywhere on it. The bound is the distance to the
+/// midpoint's nearest feature `witness`: convex along the piece, so its
+/// larger end value.
+fn flat_piece(
+    p0: DVec2,
+    p1: DVec2,
+    witness: Option<(DVec2, DVec2)>,
+    least: &dyn Fn() -> f64,
+) -> Option<f64> {
+    let (ga, gb) = witness?;
+    let most = segment_distance(p0, ga, gb).max(segment_distance(p1, ga, gb));
+    let least = least();
+    (least >= FLAT_RATIO * most).then_some(least)
+}
+
+/// The distance between boxes [alo, ahi] and [blo, bhi] (0 when they meet).
+fn box_box_distance(alo: DVec2, ahi: DVec2, blo: DVec2, bhi: DVec2) -> f64 {
+    (blo - ahi).max(alo - bhi).max(DVec2::ZERO).length()
 }
 
 fn segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
@@ -742,6 +816,23 @@ fn segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
     }
     let t = ((p - a).dot(ab) / l2).clamp(0.0, 1.0);
     p.distance(a + ab * t)
+}
+
+/// The distance between segments a–b and c–d (either may be a point): 0
+/// when they cross (exact orientation signs), else the least of the four
+/// end-to-segment distances (touching and overlapping cases give 0 there).
+fn segment_segment_distance(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
+    let sides = |p: DVec2, q: DVec2, r: DVec2, s: DVec2| {
+        let (x, y) = (geom::orient2d(p, q, r), geom::orient2d(p, q, s));
+        (x > 0.0 && y < 0.0) || (x < 0.0 && y > 0.0)
+    };
+    if sides(a, b, c, d) && sides(c, d, a, b) {
+        return 0.0;
+    }
+    segment_distance(a, c, d)
+        .min(segment_distance(b, c, d))
+        .min(segment_distance(c, a, b))
+        .min(segment_distance(d, a, b))
 }
 
 /// Points splitting segment a→b so that each part is about the field's
@@ -923,7 +1014,98 @@ mod tests {
         ));
     }
 
+    /// Near-horizontal slits (ends and tilts from `rows`) in the unit
+    /// square: long pieces beside parallel ones, and short ones.
+    fn slits(rows: &[(f64, f64, f64, f64)]) -> (Vec<DVec2>, Vec<Feature>) {
+        let (mut pts, mut feats) = (Vec::new(), Vec::new());
+        for &(x0, len, y, tilt) in rows {
+            let n = pts.len() as u32;
+            pts.push(DVec2::new(x0, y));
+            pts.push(DVec2::new(x0 + len, y + tilt));
+            feats.push(Feature { a: n, b: n + 1 });
+        }
+        (pts, feats)
+    }
+
+    fn field_of(pts: &[DVec2], feats: &[Feature], grade: f64, h: f64) -> SizeField {
+        let sizing = Sizing {
+            grade,
+            background: None,
+        };
+        SizeField::build(&FieldInput {
+            h,
+            sizing: &sizing,
+            background: None,
+            points: pts,
+            features: feats,
+            regions: vec![(f64::INFINITY, vec![])],
+        })
+    }
+
+    #[test]
+    fn a_comb_of_slits_has_a_source_count_linear_in_its_slits() {
+        for n in [64u32, 256] {
+            let rows: Vec<_> = (0..n)
+                .map(|k| (0.05, 0.9, (f64::from(k) + 0.5) / f64::from(n), 0.0))
+                .collect();
+            let (pts, feats) = slits(&rows);
+            let f = field_of(&pts, &feats, 1.3, 0.05);
+            // One source per slit and per slit end (the outer two slits
+            // have one neighbour: a few pieces each).
+            let count = f.sources.len();
+            assert!(count <= 3 * n as usize + 64, "{n} slits: {count} sources");
+            // Between two slits: the spacing, graded by the half gap.
+            let at = f.at(DVec2::new(0.5, 0.5), 0);
+            let gap = 1.0 / f64::from(n);
+            assert!((at - 1.15 * gap).abs() < 1e-9 * gap, "{at} vs {gap}");
+        }
+    }
+
     proptest! {
+        /// The tree's branch-and-bound search is the least over every
+        /// source, bit for bit (the least of floats is exact, whatever the
+        /// order the search visits them in).
+        #[test]
+        fn the_search_is_the_least_over_all_sources(
+            rows in prop::collection::vec(
+                (0.0f64..0.5, 0.001f64..0.5, 0.0f64..1.0, -0.01f64..0.01), 1..24),
+            grade in 1.05f64..2.0,
+            queries in prop::collection::vec((-0.2f64..1.2, -0.2f64..1.2), 1..16),
+        ) {
+            let (pts, feats) = slits(&rows);
+            let f = field_of(&pts, &feats, grade, 0.1);
+            for (x, y) in queries {
+                let p = DVec2::new(x, y);
+                let brute = f
+                    .sources
+                    .iter()
+                    .map(|s| s.graded_at(p, f.slope))
+                    .fold(f.cap, f64::min);
+                prop_assert_eq!(f.at(p, 0).to_bits(), brute.to_bits(), "at {}", p);
+            }
+        }
+
+        /// On a feature, the field is at most the distance to the nearest
+        /// feature not adjacent to it (every piece, whole or split, is a
+        /// lower bound of that distance).
+        #[test]
+        fn pieces_are_below_the_feature_distance(
+            rows in prop::collection::vec(
+                (0.0f64..0.5, 0.001f64..0.5, 0.0f64..1.0, -0.01f64..0.01), 2..24),
+            on in 0usize..24, t in 0.0f64..1.0,
+        ) {
+            let (pts, feats) = slits(&rows);
+            let f = field_of(&pts, &feats, 1.3, 0.1);
+            let which = feats[on % feats.len()];
+            let p = pts[which.a as usize].lerp(pts[which.b as usize], t);
+            let lfs = feats
+                .iter()
+                .filter(|g| [g.a, g.b].iter().all(|x| *x != which.a && *x != which.b))
+                .map(|g| segment_distance(p, pts[g.a as usize], pts[g.b as usize]))
+                .fold(f.cap, f64::min);
+            prop_assert!(f.at(p, 0) <= lfs * (1.0 + 1e-12), "{} > {} at {}", f.at(p, 0), lfs, p);
+        }
+
         /// The gradation rule holds between any two points, for any grade.
         #[test]
         fn the_field_is_graded(
