@@ -517,8 +517,15 @@ pub fn mesh_polygon_with_progress(
     };
     let background = unit_background(frame, &opts.sizing);
     let field = domain_field(&unit, &unit_opts, background.as_ref());
-    let mut estimate = check_job(frame, &unit, h, &unit_opts)?;
-    estimate.triangles += field.extra_triangles(bounding_box(unit.loops().flatten().copied()));
+    let bbox = bounding_box(unit.loops().flatten().copied());
+    let estimate = check_graded(
+        frame,
+        bbox,
+        h,
+        &unit_opts,
+        estimate_job(&unit, unit_opts.h),
+        &field,
+    )?;
     let out =
         mesh_unit(&unit, &unit_opts, &field, estimate, progress).map_err(|e| e.unscaled(frame))?;
     Ok(unscale_output(out, frame))
@@ -591,18 +598,32 @@ fn unscale_output(mut out: MeshOutput, frame: frame::Frame) -> MeshOutput {
 }
 
 /// Refuses what cannot or should not be meshed, before anything is
-/// allocated: `unit` is the domain in `frame`, `opts.h` scaled with it.
-fn check_job(
+/// allocated: [`check_size`] of `estimate` (unit frame), then of it with
+/// the size field's triangles beyond h added (their bytes too). The
+/// field's integral stops once the bytes are over the budget: past it the
+/// job is refused whatever the rest would add, so a refusal stays cheap
+/// however fine the field (on a comb of n slits the graded mesh, and so
+/// the integral, is Θ(n²)).
+pub(crate) fn check_graded(
     frame: frame::Frame,
-    unit: &Domain,
+    bbox: (glam::DVec2, glam::DVec2),
     h: f64,
     opts: &MeshOptions,
+    estimate: JobEstimate,
+    field: &sizing::SizeField,
 ) -> Result<JobEstimate, MeshError> {
-    let bbox = bounding_box(unit.loops().flatten().copied());
-    check_size(frame, bbox, h, opts, estimate_job(unit, opts.h))
+    let mut estimate = check_size(frame, bbox, h, opts, estimate)?;
+    let room = opts.memory_budget.map_or(f64::INFINITY, |b| {
+        (b as f64 - estimate.bytes) / BYTES_PER_TRIANGLE
+    });
+    let extra = field.extra_triangles(bbox, room);
+    estimate.triangles += extra;
+    estimate.bytes += BYTES_PER_TRIANGLE * extra;
+    check_size(frame, bbox, h, opts, estimate)
 }
 
-/// [`check_job`] given the bounding box and the estimate (unit frame).
+/// The domain and budget checks of a job on the bounding box `bbox` with
+/// `estimate` (unit frame).
 fn check_size(
     frame: frame::Frame,
     (lo, hi): (glam::DVec2, glam::DVec2),

@@ -12,7 +12,7 @@ use super::input::FrontInput;
 use super::pslg::{Pslg, PslgWarning, Region};
 use super::sizing::{h_for_area, split_by_field, Feature, FieldInput, SizeField};
 use super::{
-    bounding_box, check_size, estimate_from, mesh_front, MeshError, MeshOptions, MeshOutput,
+    bounding_box, check_graded, estimate_from, mesh_front, MeshError, MeshOptions, MeshOutput,
 };
 use crate::geom;
 
@@ -175,10 +175,9 @@ pub fn mesh_pslg(g: &Pslg, opts: &PslgOptions) -> Result<PslgOutput, PslgError> 
         );
         // Sized from the graph before any segment is divided: an absurd h
         // must be refused, not allocated.
-        let mut estimate = estimate_graph(&c, &arr, hu, &|r| field.region_cap(r));
+        let estimate = estimate_graph(&c, &arr, hu, &|r| field.region_cap(r));
         let bbox = bounding_box(c.points.iter().copied());
-        estimate.triangles += field.extra_triangles(bbox);
-        check_size(frame, bbox, frame.unscale(hu), &unit_opts, estimate)?;
+        let estimate = check_graded(frame, bbox, frame.unscale(hu), &unit_opts, estimate, &field)?;
         let mut input =
             FrontInput::from_arrangement(&c, &arr, &|k| split_segment(&c, &arr, &field, k));
         input.add_interior(&interior);

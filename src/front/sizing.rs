@@ -493,8 +493,9 @@ impl SizeField {
     /// count there: ∫ 1/(√3/4·s²) − 1/(√3/4·cap²) dA, summed over boxes
     /// split until each is at most twice the field's lower bound in it. It
     /// counts the box, not the domain, so it errs high (the job estimate
-    /// and step budget build on it).
-    pub(crate) fn extra_triangles(&self, (lo, hi): (DVec2, DVec2)) -> f64 {
+    /// and step budget build on it). Stops once the sum is over `limit`
+    /// (the caller refuses the job then; `f64::INFINITY`: no limit).
+    pub(crate) fn extra_triangles(&self, (lo, hi): (DVec2, DVec2), limit: f64) -> f64 {
         if self.sources.is_empty() || !(lo.cmple(hi).all()) {
             return 0.0;
         }
@@ -516,6 +517,9 @@ impl SizeField {
                 continue;
             }
             total += ext.x * ext.y * (1.0 / (EQUILATERAL * s * s) - base).max(0.0);
+            if total > limit {
+                break;
+            }
         }
         total
     }
@@ -1059,6 +1063,21 @@ mod tests {
             let gap = 1.0 / f64::from(n);
             assert!((at - 1.15 * gap).abs() < 1e-9 * gap, "{at} vs {gap}");
         }
+    }
+
+    #[test]
+    fn the_triangle_integral_stops_past_its_limit() {
+        let rows: Vec<_> = (0..256)
+            .map(|k| (0.05, 0.9, (f64::from(k) + 0.5) / 256.0, 0.0))
+            .collect();
+        let (pts, feats) = slits(&rows);
+        let f = field_of(&pts, &feats, 1.3, 0.05);
+        let bbox = (DVec2::ZERO, DVec2::ONE);
+        let full = f.extra_triangles(bbox, f64::INFINITY);
+        // Slits 1/256 apart: the graded mesh is ~n² triangles.
+        assert!(full > 1e5, "{full}");
+        let cut = f.extra_triangles(bbox, 1000.0);
+        assert!(cut > 1000.0 && cut < full / 10.0, "{cut} of {full}");
     }
 
     proptest! {
