@@ -127,6 +127,61 @@ def wedge4_far():
                 "(tools/gen-pslg-quality-fixtures.py).", pts, ring(5))
 
 
+class Lcg:
+    """Numerical Recipes' 32-bit LCG (as tools/gen-bench-domains.py): the
+    same numbers on every Python."""
+
+    def __init__(self, seed):
+        self.state = seed
+
+    def uniform(self, lo, hi):
+        self.state = (1664525 * self.state + 1013904223) % 2**32
+        return lo + (hi - lo) * self.state / 2**32
+
+
+def notched_island(rng, cx, cy, r):
+    """A disk of 32 rim points (radius r·0.93..1) with two or three notches:
+    a point sunk between two neighbouring rim points so the lake's corner
+    there is 15°–20° (half-angle β: depth d with sin δ / (cos δ − 1 + d) = tan β,
+    δ half the rim spacing). Clockwise, as a hole's boundary is listed."""
+    n, delta = 32, math.pi / 32
+    rim = [r * rng.uniform(0.93, 1.0) for _ in range(n)]
+    notches = {int(rng.uniform(0, n)) for _ in range(3)}
+    pts = []
+    for i in range(n):
+        t = 2 * math.pi * i / n
+        pts.append((cx + rim[i] * math.cos(t), cy + rim[i] * math.sin(t)))
+        if i in notches:
+            beta = math.radians(rng.uniform(15.0, 20.0) / 2)
+            rr = min(rim[i], rim[(i + 1) % n])
+            d = math.sin(delta) / math.tan(beta) - math.cos(delta) + 1
+            pts.append((cx + rr * (1 - d) * math.cos(t + delta), cy + rr * (1 - d) * math.sin(t + delta)))
+    return list(reversed(pts))
+
+
+def sharp_islands():
+    """The unit square holding 12 notched islands (holes, radius 0.04–0.08,
+    at least 0.02 apart and from the sides): the lake has corners of
+    15°–20° at the notches, the islands' sharp rim points are reflex."""
+    rng = Lcg(16)
+    box = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]
+    loops, holes = [box], []
+    while len(holes) < 12:
+        r = rng.uniform(0.04, 0.08)
+        cx, cy = rng.uniform(r + 0.02, 1 - r - 0.02), rng.uniform(r + 0.02, 1 - r - 0.02)
+        if any(math.hypot(cx - x, cy - y) < r + s + 0.02 for x, y, s in holes):
+            continue
+        loops.append(notched_island(rng, cx, cy, r))
+        holes.append((cx, cy, r))
+    pts, segs = [], []
+    for loop in loops:
+        segs += ring(len(loop), len(pts))
+        pts += loop
+    return poly("The unit square with 12 notched islands (holes): lake corners of 15-20 degrees\n"
+                "at the notches, issue #16's angle floor near islands (tools/gen-pslg-quality-fixtures.py).",
+                pts, segs, [(x, y) for x, y, _ in holes])
+
+
 FIXTURES = {
     "wedge4.poly": lambda: wedge(4),
     "wedge10.poly": lambda: wedge(10),
@@ -135,6 +190,7 @@ FIXTURES = {
     "star_small.poly": star_small,
     "slit_angle.poly": slit_angle,
     "airfoil_gap.poly": airfoil_gap,
+    "sharp_islands.poly": sharp_islands,
 }
 
 

@@ -5,6 +5,7 @@
 
 use crate::mesh_support;
 
+use chimesh::front::sizing::DEFAULT_GRADE;
 use chimesh::front::{mesh_pslg, Domain, MeshError, Pslg, PslgError, PslgOptions, MAX_MIN_ANGLE};
 use glam::DVec2;
 use proptest::prelude::*;
@@ -137,6 +138,31 @@ fn a_small_corner_lowers_no_angle_far_from_it() {
             a.input_min
         );
         assert!(a.far_min >= 30.0, "h {h}: {a:?}");
+    }
+}
+
+/// Twelve notched islands: lake corners of 15°–20° in narrow wedges whose
+/// sides are in pieces growing away from the tip (graded field) or of h
+/// (grade 1). Closing such a wedge across leaves a strip triangle thinner
+/// than the corner (13.98° by a 15.1° corner at the default grade before
+/// the cleanup tried points just across a side); no angle may be below the
+/// smallest corner, at either field.
+#[test]
+fn notched_islands_never_undercut_their_corners() {
+    let g = fixture("sharp_islands.poly");
+    // The islands are clockwise: every ring's signed area, summed, is the lake's.
+    let area = ring_area(&g, g.segments.len());
+    for (h, grade) in [(0.05, 1.0), (0.03, 1.0), (0.03, DEFAULT_GRADE)] {
+        let mut o = opts(h, 30.0);
+        o.mesh.sizing.grade = grade;
+        let out = mesh_pslg(&g, &o).unwrap_or_else(|e| panic!("h {h}, grade {grade}: {e}"));
+        mesh_support::check_pslg_mesh(&g, &out, area, -11);
+        let a = mesh_support::check_min_angles(&g, &out, 30.0, &narrow(h, 3.0));
+        assert!(
+            a.input_min > 14.9 && a.input_min < 15.0,
+            "h {h}, grade {grade}: corners from {}",
+            a.input_min
+        );
     }
 }
 

@@ -206,24 +206,32 @@ fn gather(mesh: &Mesh, f: FaceId) -> Option<Patch> {
 /// circumcentre (Ruppert), points on the inner bisector of its shortest
 /// side at several heights (Üngör's off-centres; one gives an equilateral
 /// triangle on that side), its centroid, and points just across each side
-/// (into the neighbour there).
+/// (into the neighbour there), then points nearer across each side: in a
+/// narrow wedge (a small input corner) the neighbour is a thin strip the
+/// first ones overshoot, and a point just across the shared side splits
+/// the strip into two fatter pairs. Last, so they win only when better.
 fn candidates(t: [DVec2; 3]) -> Vec<DVec2> {
-    let mut out = Vec::with_capacity(12);
+    // The point k side lengths from side i's midpoint along its normal; the
+    // triangle is anticlockwise, so k > 0 is inside (left of the side).
+    let at = |i: usize, k: f64| {
+        let (u, w) = (t[i], t[(i + 1) % 3]);
+        0.5 * (u + w) + (w - u).perp() * k
+    };
+    let mut out = Vec::with_capacity(18);
     out.extend(circumcentre(t));
     let side = |i: usize| t[i].distance_squared(t[(i + 1) % 3]);
     let s = (0..3).fold(0, |k, i| if side(i) < side(k) { i } else { k });
-    for (i, heights) in [(s, &[0.6, 0.75, 0.866, 1.0, 1.2][..])]
-        .into_iter()
-        .chain((0..3).map(|i| (i, &[-0.3][..])))
-    {
-        let (u, w) = (t[i], t[(i + 1) % 3]);
-        // Inward: the triangle is anticlockwise, so its inside is left of u→w.
-        let n = (w - u).perp();
-        out.extend(heights.iter().map(|&k| 0.5 * (u + w) + n * k));
-    }
+    out.extend([0.6, 0.75, 0.866, 1.0, 1.2].map(|k| at(s, k)));
+    out.extend((0..3).map(|i| at(i, -0.3)));
     out.push((t[0] + t[1] + t[2]) / 3.0);
+    for i in 0..3 {
+        out.extend(ACROSS_NEAR.map(|k| at(i, k)));
+    }
     out
 }
+
+/// Heights (in side lengths, negative: across) of the near-across candidates.
+const ACROSS_NEAR: [f64; 2] = [-0.05, -0.15];
 
 fn circumcentre([a, b, c]: [DVec2; 3]) -> Option<DVec2> {
     let (b, c) = (b - a, c - a);
