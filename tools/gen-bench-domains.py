@@ -21,6 +21,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from polyfile import poly_text, write_or_check  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = os.path.join(HERE, "..", "fixtures", "front", "bench")
 
@@ -43,20 +46,16 @@ def star(rng, cx, cy, r, n):
              cy + r * rng.uniform(0.88, 1.0) * math.sin(2 * math.pi * i / n)) for i in range(n)]
 
 
-def poly_text(comment, loops, holes):
+def loops_poly(comment, loops, holes):
+    """The .poly text of closed loops (each its own segment chain) and hole
+    points; coordinates rounded to 12 digits, so the files stay short."""
+    r12 = lambda p: (float(f"{p[0]:.12g}"), float(f"{p[1]:.12g}"))  # noqa: E731
     verts, segs = [], []
     for loop in loops:
         first = len(verts)
-        verts += loop
+        verts += [r12(p) for p in loop]
         segs += [(first + i, first + (i + 1) % len(loop)) for i in range(len(loop))]
-    out = [f"# {line}" for line in comment.splitlines()]
-    out.append(f"{len(verts)} 2 0 0")
-    out += [f"{i} {x:.12g} {y:.12g}" for i, (x, y) in enumerate(verts)]
-    out.append(f"{len(segs)} 0")
-    out += [f"{i} {a} {b}" for i, (a, b) in enumerate(segs)]
-    out.append(f"{len(holes)}")
-    out += [f"{i} {x:.12g} {y:.12g}" for i, (x, y) in enumerate(holes)]
-    return "\n".join(out) + "\n"
+    return poly_text(comment, verts, segs, [r12(p) for p in holes])
 
 
 def archipelago():
@@ -76,7 +75,7 @@ def archipelago():
         n = int(rng.uniform(12, 41))
         islands.append(star(rng, cx, cy, r, n))
         holes.append((cx, cy, r))
-    return poly_text(
+    return loops_poly(
         "A lake with 30 islands (holes) for issue #17's speed benchmark. tools/gen-bench-domains.py",
         [shore] + islands, [(x, y) for x, y, _ in holes])
 
@@ -98,7 +97,7 @@ def slot(angle, r0=0.62, r1=0.86, w=0.09, arc=9):
 def rotor():
     slots = [slot(2 * math.pi * k / 10) for k in range(10)]
     centres = [(0.74 * math.cos(2 * math.pi * k / 10), 0.74 * math.sin(2 * math.pi * k / 10)) for k in range(10)]
-    return poly_text(
+    return loops_poly(
         "A rotor: disc of radius 1, shaft hole of radius 0.2, 10 slots (holes), for issue #17's\n"
         "speed benchmark. tools/gen-bench-domains.py",
         [circle(1.0, 256), circle(0.2, 64)] + slots, [(0.0, 0.0)] + centres)
@@ -110,20 +109,8 @@ def files():
 
 
 def main():
-    check = "--check" in sys.argv[1:]
     os.makedirs(OUT, exist_ok=True)
-    bad = 0
-    for name, text in files():
-        path = os.path.join(OUT, name)
-        if check:
-            old = open(path).read() if os.path.exists(path) else None
-            if old != text:
-                print(f"{path}: differs from what the generator writes")
-                bad = 1
-        else:
-            with open(path, "w") as f:
-                f.write(text)
-    sys.exit(bad)
+    sys.exit(write_or_check(OUT, files(), "--check" in sys.argv[1:]))
 
 
 if __name__ == "__main__":

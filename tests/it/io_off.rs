@@ -3,7 +3,6 @@
 //! bit-exactly) and across PLY, OBJ and OFF, and the CLI on `.off`,
 //! `.off.gz` and standard input.
 
-use std::path::{Path, PathBuf};
 use std::process::Output;
 
 use chimesh::io::attributes::{Attributes, Column, Semantic};
@@ -12,15 +11,7 @@ use proptest::prelude::*;
 
 use crate::common;
 
-fn fixture(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("fixtures/io")
-        .join(name)
-}
-
-fn read(name: &str) -> Document {
-    io::read(&fixture(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
-}
+use common::{io_fixture as fixture, read_io_fixture as read};
 
 fn chimesh(args: &[&str]) -> Output {
     common::chimesh_in(&fixture(""), args)

@@ -2,7 +2,7 @@
 //! command on `.stl`, `.stl.gz` and standard input; `--no-weld`,
 //! `--strict`; round trips STL ↔ PLY ↔ OBJ ↔ OFF; the peers' OFF files.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use chimesh::io::attributes::{Attributes, Column, Semantic};
 use chimesh::io::stl::{self, StlMesh};
@@ -11,15 +11,7 @@ use proptest::prelude::*;
 
 use crate::common;
 
-fn fixture(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("fixtures/io")
-        .join(name)
-}
-
-fn read(name: &str) -> Document {
-    io::read(&fixture(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
-}
+use common::{io_fixture as fixture, read_io_fixture as read};
 
 fn chimesh(args: &[&str]) -> std::process::Output {
     common::chimesh_in(&fixture(""), args)

@@ -6,7 +6,9 @@
 use crate::mesh_support;
 
 use chimesh::front::sizing::DEFAULT_GRADE;
-use chimesh::front::{mesh_pslg, Domain, MeshError, Pslg, PslgError, PslgOptions, MAX_MIN_ANGLE};
+use chimesh::front::{
+    mesh_pslg, Domain, MeshError, Pslg, PslgError, PslgOptions, Sizing, MAX_MIN_ANGLE,
+};
 use glam::DVec2;
 use proptest::prelude::*;
 
@@ -154,7 +156,10 @@ fn notched_islands_never_undercut_their_corners() {
     let area = ring_area(&g, g.segments.len());
     for (h, grade) in [(0.05, 1.0), (0.03, 1.0), (0.03, DEFAULT_GRADE)] {
         let mut o = opts(h, 30.0);
-        o.mesh.sizing.grade = grade;
+        o.mesh = o.mesh.sizing(Sizing {
+            grade,
+            ..Sizing::default()
+        });
         let out = mesh_pslg(&g, &o).unwrap_or_else(|e| panic!("h {h}, grade {grade}: {e}"));
         mesh_support::check_pslg_mesh(&g, &out, area, -11);
         let a = mesh_support::check_min_angles(&g, &out, 30.0, &narrow(h, 3.0));

@@ -65,3 +65,16 @@ pub fn chimesh_piped_in(dir: &Path, args: &[&str], input: &[u8]) -> Output {
     writer.join().unwrap();
     out
 }
+
+/// A file of `fixtures/io`.
+pub fn io_fixture(name: &str) -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fixtures/io")
+        .join(name)
+}
+
+/// The document of a file of `fixtures/io` (the test fails naming it when
+/// it does not read).
+pub fn read_io_fixture(name: &str) -> chimesh::io::Document {
+    chimesh::io::read(&io_fixture(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
