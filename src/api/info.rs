@@ -53,10 +53,7 @@ pub fn info(mesh: &Mesh, generators: Option<&Generators>) -> Info {
 /// ```
 pub fn mesh_diameter(mesh: &Mesh) -> f64 {
     mesh.edges()
-        .map(|e| {
-            let (a, b) = mesh.edge_vertices(e);
-            mesh.position(a).distance(mesh.position(b))
-        })
+        .map(|e| mesh.edge_length(e))
         .fold(0.0, f64::max)
 }
 

@@ -64,12 +64,7 @@ pub fn generators(mesh: &Mesh, shortest: bool) -> Result<Generators, CliError> {
 }
 
 fn edge_lengths(mesh: &Mesh) -> Vec<f64> {
-    mesh.edges().map(|e| length(mesh, e)).collect()
-}
-
-fn length(mesh: &Mesh, e: EdgeId) -> f64 {
-    let (a, b) = mesh.edge_vertices(e);
-    mesh.position(a).distance(mesh.position(b))
+    mesh.edges().map(|e| mesh.edge_length(e)).collect()
 }
 
 /// The table lines: counts, lengths and orders.
@@ -77,7 +72,7 @@ pub fn summary(mesh: &Mesh, g: &Generators) -> String {
     let lengths: Vec<String> =
         g.z2.iter()
             .map(|c| {
-                let total: f64 = c.iter().map(|&e| length(mesh, e)).sum();
+                let total: f64 = c.iter().map(|&e| mesh.edge_length(e)).sum();
                 format!("{} edges, length {total:.6}", c.len())
             })
             .collect();

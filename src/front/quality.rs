@@ -89,13 +89,7 @@ impl QualityReport {
         }
         let min_a = smallest.map_or(0.0, |(_, t)| t.min_angle());
         let max_a = largest.map_or(0.0, |(_, t)| t.max_angle());
-        let mut lens: Vec<f64> = mesh
-            .edges()
-            .map(|e| {
-                let (u, v) = mesh.edge_vertices(e);
-                mesh.position(u).distance(mesh.position(v)) / h
-            })
-            .collect();
+        let mut lens: Vec<f64> = mesh.edges().map(|e| mesh.edge_length(e) / h).collect();
         let nf = mesh.n_faces().max(1) as f64;
         let ne = lens.len().max(1) as f64;
         let edge_mean = lens.iter().sum::<f64>() / ne;

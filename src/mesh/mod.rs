@@ -380,6 +380,12 @@ impl Mesh {
         let (a, b) = (self.origin(h), self.dest(h));
         (a.min(b), a.max(b))
     }
+
+    /// The length of `e`: the distance between its two end vertices.
+    pub fn edge_length(&self, e: EdgeId) -> f64 {
+        let (a, b) = self.edge_vertices(e);
+        self.position(a).distance(self.position(b))
+    }
 }
 
 #[cfg(test)]
