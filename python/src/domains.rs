@@ -57,7 +57,7 @@ pub fn surface_word(
 ) -> PyResult<Core> {
     let word = match (word, spec) {
         (Some(w), _) => Word::parse(w).map_err(py_err)?,
-        (None, Some("connected-sum")) => connected_sum(&operands)?,
+        (None, Some("connected-sum")) => Word::connected_sum(&operands).map_err(py_err)?,
         (None, Some(spec)) if operands.is_empty() => Word::preset(spec).map_err(py_err)?,
         (None, Some(_)) => {
             return Err(refuse(
@@ -79,17 +79,6 @@ pub fn surface_word(
         s.segments
     );
     Ok(built(s.mesh, comment, Vec::new()))
-}
-
-fn connected_sum(operands: &[String]) -> PyResult<Word> {
-    let [x, y] = operands else {
-        return Err(refuse(format!(
-            "connected-sum takes two surfaces (kinds, presets or words), got {}",
-            operands.len()
-        )));
-    };
-    let (x, y) = (Word::from_spec(x), Word::from_spec(y));
-    x.and_then(|x| x.concat(&y?)).map_err(py_err)
 }
 
 /// `chimesh mesh`'s options (the PSLG route, which every domain here takes).

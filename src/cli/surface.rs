@@ -83,18 +83,7 @@ fn request(args: &Args) -> Result<Request, CliError> {
     };
     let word = match (&args.word, args.kind.as_deref()) {
         (Some(w), _) => Word::parse(w).map_err(word_error)?,
-        (None, Some("connected-sum")) => {
-            let [x, y] = &args.operands[..] else {
-                return Err(refuse(format!(
-                    "connected-sum takes two surfaces (kinds, presets or words), got {}",
-                    args.operands.len()
-                )));
-            };
-            let (x, y) = (Word::from_spec(x), Word::from_spec(y));
-            x.map_err(word_error)?
-                .concat(&y.map_err(word_error)?)
-                .map_err(word_error)?
-        }
+        (None, Some("connected-sum")) => Word::connected_sum(&args.operands).map_err(word_error)?,
         (None, Some(spec)) => {
             if let (Ok(kind), 0) = (spec.parse::<SurfaceKind>(), args.boundary) {
                 return no_operands(args).map(|()| Request::Kind(kind));

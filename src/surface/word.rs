@@ -58,6 +58,9 @@ pub enum WordError {
     /// A preset name that is no preset (`genus-G`, `crosscaps-K`, …; the payload as given).
     #[error("unknown surface `{0}`: expected one of disk, cylinder, mobius, torus, klein, rp2, sphere, genus-G, crosscaps-K, connected-sum X Y, or a polygon word")]
     BadPreset(String),
+    /// `connected-sum` given other than two surfaces (the payload: how many).
+    #[error("connected-sum takes two surfaces (kinds, presets or words), got {0}")]
+    ConnectedSumArity(usize),
     /// A word longer than the limit (the payload: its letters).
     #[error("the word has {0} letters; at most {MAX_LETTERS} are supported")]
     TooLong(usize),
@@ -163,6 +166,26 @@ impl Word {
             Err(WordError::BadPreset(_)) if !spec.contains('-') => Word::parse(spec),
             other => other,
         }
+    }
+
+    /// `connected-sum X Y`: the two specs ([`Word::from_spec`]) concatenated
+    /// ([`Word::concat`]).
+    ///
+    /// ```
+    /// use chimesh::surface::Word;
+    /// let sum = Word::connected_sum(&["torus", "rp2"])?;
+    /// assert_eq!(sum.to_string(), "a b A B a1 b1 a1 b1");
+    /// # Ok::<(), chimesh::surface::WordError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`WordError::ConnectedSumArity`] unless there are two; else the first
+    /// spec's error, then the second's, then the concatenation's.
+    pub fn connected_sum(operands: &[impl AsRef<str>]) -> Result<Word, WordError> {
+        let [x, y] = operands else {
+            return Err(WordError::ConnectedSumArity(operands.len()));
+        };
+        Word::from_spec(x.as_ref())?.concat(&Word::from_spec(y.as_ref())?)
     }
 
     /// A kind name, `genus-G` or `crosscaps-K`.
