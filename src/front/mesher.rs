@@ -520,10 +520,40 @@ impl<'o> Mesher<'o> {
         if let Some(k) = self.try_candidates(e, ideal, radius, acc)? {
             return Ok(Some(k));
         }
-        if !clean {
+        // The last resort: a point too near the front, unless it would
+        // leave some front edge only thin triangles (see `encroaches`).
+        if !clean && !self.encroaches(ideal, e, acc) {
             return self.try_point(e, ideal, acc);
         }
         Ok(None)
+    }
+
+    /// Whether `p` lies on the left of a front edge x→y other than `e`
+    /// where both base angles (at x and at y) are below `acc`'s leftover
+    /// angle. A triangle on x→y that does not contain `p` then has an angle
+    /// at x or at y no larger than p's there, so x→y could only ever get a
+    /// triangle thinner than the level allows; on a boundary or constraint
+    /// edge no flip of the cleanup can repair it (a point 0.002 off a shore
+    /// edge of 0.03 gave the archipelago a 7.8° triangle). Only the last
+    /// resort of [`Mesher::general_step`] asks: clean points are farther
+    /// from every front edge than such a lens reaches.
+    #[cold]
+    fn encroaches(&self, p: DVec2, e: u32, acc: Accept) -> bool {
+        if acc.min_front <= 0.0 {
+            return false;
+        }
+        let f = &self.front;
+        let tan = acc.min_front.tan();
+        // A point in the lens is within half the edge of its midpoint.
+        any_in_box!(f.grid, p, p, f.reach(), |g: u32| {
+            let (x, y) = (f.pos(f.origin(g)), f.pos(f.dest(g)));
+            let base = |from: DVec2, to: DVec2| {
+                let (u, w) = (to - from, p - from);
+                let (cross, dot) = (u.perp_dot(w).abs(), u.dot(w));
+                dot > 0.0 && cross < tan * dot
+            };
+            g != e && geom::orient2d(x, y, p) > 0.0 && base(x, y) && base(y, x)
+        })
     }
 
     /// Target size of a triangle built on an edge of length `l` at `p` of
