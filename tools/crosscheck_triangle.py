@@ -3,7 +3,8 @@ PyPI package) on every PSLG fixture: the same input file, the same h (as
 Triangle's max area √3/4·h²), the same regional areas. Checks chimesh's
 output (Triangle files) for conformity to every input segment, region
 attributes matching Triangle's by area, area limits; prints triangle counts,
-min angles and times side by side. Exit 1 on any failed check.
+min angles and times side by side; compares boundary markers with
+Triangle's on the fixtures of MARKER_CASES. Exit 1 on any failed check.
 
 Usage: crosscheck_triangle.py CHIMESH FIXTURES_DIR"""
 import math
@@ -115,9 +116,93 @@ def covered(a, b, pts, seg):
     return total
 
 
+# Fixtures whose boundary markers are compared with Triangle's (see check_markers).
+MARKER_CASES = ["markers.poly", "square_hole.poly", "slit.poly"]
+
+
+def read_markers(stem):
+    """chimesh's output markers: points and their markers from the .node,
+    edges (0-based vertex pairs) and their markers from the .edge."""
+    node = read_rows(stem + ".node")
+    base = int(node[1][0])
+    pts = np.array([[float(r[1]), float(r[2])] for r in node[1:]])
+    vm = [int(r[-1]) for r in node[1:]]
+    edge = read_rows(stem + ".edge")
+    edges = [(int(r[1]) - base, int(r[2]) - base) for r in edge[1:]]
+    em = [int(r[3]) for r in edge[1:]]
+    return pts, vm, edges, em
+
+
+def on_segment(a, b, x, inner):
+    """Whether x lies on segment a–b (strictly between its ends if `inner`)."""
+    ab = b - a
+    t = np.dot(x - a, ab) / np.dot(ab, ab)
+    lo, hi = (1e-9, 1 - 1e-9) if inner else (-1e-9, 1 + 1e-9)
+    return lo < t < hi and np.linalg.norm(a + t * ab - x) <= 1e-9 * max(1.0, np.linalg.norm(ab))
+
+
+def marker_classes(pts, vm, edges, em, data):
+    """Markers by place: each input vertex's (by index), the set of markers of
+    the vertices strictly inside each input segment and of the edges along
+    it, and the set of markers of everything on no segment."""
+    v, segs = data["vertices"], data.get("segments", [])
+    at_input = {}
+    for i, q in enumerate(v):
+        hits = [k for k in range(len(pts)) if np.linalg.norm(pts[k] - q) <= 1e-12]
+        if hits:
+            at_input[i] = vm[hits[0]]
+    inner, along, off = {}, {}, set()
+    for k in range(len(pts)):
+        ks = [s for s, (i, j) in enumerate(segs) if on_segment(v[i], v[j], pts[k], True)]
+        for s in ks:
+            inner.setdefault(s, set()).add(vm[k])
+        if not ks and not any(np.linalg.norm(pts[k] - q) <= 1e-12 for q in v):
+            off.add(("vertex", vm[k]))
+    for (a, b), m in zip(edges, em):
+        ks = [s for s, (i, j) in enumerate(segs)
+              if on_segment(v[i], v[j], pts[a], False) and on_segment(v[i], v[j], pts[b], False)]
+        for s in ks:
+            along.setdefault(s, set()).add(m)
+        if not ks:
+            off.add(("edge", m))
+    return at_input, inner, along, off
+
+
+def check_markers(chimesh, fixtures, name):
+    """chimesh's .node and .edge markers against Triangle's (`-e`) on the same
+    input: every input vertex, the vertices inside and the edges along each
+    input segment, and everything on no segment (0). Returns the problems."""
+    path = os.path.join(fixtures, name)
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "m")
+        r = subprocess.run([chimesh, "mesh", path, "--h", str(H), "-o", out + ".ele", "-o", out + ".edge"],
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            return [f"chimesh failed: {r.stderr.strip()}"]
+        mine = marker_classes(*read_markers(out), triangle.load(fixtures, os.path.splitext(name)[0]))
+    data = triangle.load(fixtures, os.path.splitext(name)[0])
+    data.pop("regions", None)
+    tr = triangle.triangulate(data, f"pq30a{math.sqrt(3) / 4 * H * H:.10f}e")
+    theirs = marker_classes(tr["vertices"], list(tr["vertex_markers"].ravel()), [tuple(e) for e in tr["edges"]],
+                            list(tr["edge_markers"].ravel()), data)
+    problems = []
+    for what, m, t in zip(("input vertex", "inside segment", "along segment"), mine[:3], theirs[:3]):
+        for k in sorted(set(m) | set(t)):
+            if m.get(k) != t.get(k):
+                problems.append(f"{what} {k}: {m.get(k)} vs Triangle {t.get(k)}")
+    if mine[3] - theirs[3]:
+        problems.append(f"off the segments: {sorted(mine[3] - theirs[3])} vs Triangle {sorted(theirs[3])}")
+    return problems
+
+
 def main():
     chimesh, fixtures = sys.argv[1], sys.argv[2]
     failures = 0
+    print("boundary markers (.node, .edge) against Triangle's -e:")
+    for name in MARKER_CASES:
+        problems = check_markers(chimesh, fixtures, name)
+        failures += bool(problems)
+        print(f"  {name:18} {'; '.join(problems) or 'ok'}")
     print(f"h = {H}; Triangle: pq<DEG> + max area √3/4·h² (+ regional areas, -A, -c as the fixture needs)")
     print(f"{'fixture':18} {'DEG':>3} {'tris chimesh':>12} {'Triangle':>9} {'min° ch':>8} {'min° Tr':>8} {'ms ch':>7} {'ms Tr':>6}  checks")
     for name, extra, flags, deg, expect in CASES:

@@ -58,8 +58,10 @@ def loops_poly(comment, loops, holes):
     return poly_text(comment, verts, segs, [r12(p) for p in holes])
 
 
-def archipelago():
-    rng = Lcg(17)
+def archipelago(seed=17, comment="A lake with 30 islands (holes) for issue #17's speed benchmark. tools/gen-bench-domains.py"):
+    """The lake and its islands from LCG seed `seed` (17: the benchmark's;
+    tools/gen-pslg-quality-fixtures.py writes other seeds)."""
+    rng = Lcg(seed)
     # The shore: radius 0.47..0.5 round (0.5, 0.5).
     shore = [(0.5 + 0.5 * (0.94 + 0.06 * math.sin(5 * t) * math.cos(3 * t)) * math.cos(t),
               0.5 + 0.5 * (0.94 + 0.06 * math.sin(5 * t) * math.cos(3 * t)) * math.sin(t))
@@ -76,7 +78,7 @@ def archipelago():
         islands.append(star(rng, cx, cy, r, n))
         holes.append((cx, cy, r))
     return loops_poly(
-        "A lake with 30 islands (holes) for issue #17's speed benchmark. tools/gen-bench-domains.py",
+        comment,
         [shore] + islands, [(x, y) for x, y, _ in holes])
 
 

@@ -7,6 +7,7 @@ unit box. Coordinates are computed, so they are printed with repr (round
 trip exact). `--check` compares instead of writing (exit 1 on a difference).
 
 Usage: gen-pslg-quality-fixtures.py [--check] [DIR]"""
+import importlib.util
 import math
 import os
 import sys
@@ -182,6 +183,46 @@ def sharp_islands():
                 pts, segs, [(x, y) for x, y, _ in holes])
 
 
+def markers():
+    """Triangle's boundary-marker rules on one domain: the unit square whose
+    sides carry segment markers 2 and 3 (the bottom, split at (0.5, 0)),
+    5 (right) and none (top, left); a corner with its own vertex marker 7;
+    a square hole with one side marked 4; a slit inside (marker 6), an
+    unmarked inner segment, a marked segment (8) hanging from the bottom's
+    middle vertex (three segments meet there) and an interior point with
+    its own marker 9."""
+    pts = [((0.0, 0.0), 0), ((1.0, 0.0), 0), ((1.0, 1.0), 7), ((0.0, 1.0), 0), ((0.5, 0.0), 0),
+           ((0.6, 0.6), 0), ((0.8, 0.6), 0), ((0.8, 0.8), 0), ((0.6, 0.8), 0),
+           ((0.2, 0.2), 0), ((0.4, 0.4), 0), ((0.2, 0.6), 0), ((0.4, 0.8), 0),
+           ((0.3, 0.1), 9), ((0.5, 0.3), 0)]
+    segs = [(0, 4, 2), (4, 1, 3), (1, 2, 5), (2, 3, 0), (3, 0, 0),
+            (5, 6, 0), (6, 7, 4), (7, 8, 0), (8, 5, 0),
+            (9, 10, 6), (11, 12, 0), (4, 14, 8)]
+    comment = ("Boundary markers as Triangle assigns them: sides marked 2, 3, 5 and unmarked, a\n"
+               "corner marked 7, a hole with one side marked 4, a slit marked 6, an unmarked inner\n"
+               "segment, a segment marked 8 from the bottom's middle vertex and an interior point\n"
+               "marked 9 (tools/gen-pslg-quality-fixtures.py).")
+    out = [f"# {line}" for line in comment.splitlines()]
+    out.append(f"{len(pts)} 2 0 1")
+    out += [f"{i + 1} {x!r} {y!r} {m}" for i, ((x, y), m) in enumerate(pts)]
+    out.append(f"{len(segs)} 1")
+    out += [f"{k + 1} {a + 1} {b + 1} {m}" for k, (a, b, m) in enumerate(segs)]
+    out += ["1", "1 0.7 0.7"]
+    return "\n".join(out) + "\n"
+
+
+def archipelago(seed):
+    """tools/gen-bench-domains.py's lake of 30 islands from another LCG seed."""
+    spec = importlib.util.spec_from_file_location(
+        "gen_bench_domains", os.path.join(os.path.dirname(os.path.abspath(__file__)), "gen-bench-domains.py"))
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    return bench.archipelago(seed, (
+        f"tools/gen-bench-domains.py's lake of 30 islands (holes) from LCG seed {seed}: no lake corner\n"
+        "below 120 degrees, islands 0.01 from each other and the shore; issue #16's 30 degree promise\n"
+        "(tools/gen-pslg-quality-fixtures.py)."))
+
+
 FIXTURES = {
     "wedge4.poly": lambda: wedge(4),
     "wedge10.poly": lambda: wedge(10),
@@ -191,6 +232,9 @@ FIXTURES = {
     "slit_angle.poly": slit_angle,
     "airfoil_gap.poly": airfoil_gap,
     "sharp_islands.poly": sharp_islands,
+    "markers.poly": markers,
+    "archipelago_s2.poly": lambda: archipelago(2),
+    "archipelago_s8.poly": lambda: archipelago(8),
 }
 
 

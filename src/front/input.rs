@@ -4,8 +4,28 @@
 use glam::DVec2;
 
 use super::arrange::{walk, Arrangement};
-use super::pslg::Cleaned;
+use super::pslg::{CleanSegment, Cleaned};
 use crate::geom;
+
+/// Each point's boundary marker as Triangle assigns it: its own when
+/// nonzero, else that of the first segment ending there (in input order)
+/// whose marker is nonzero, else 0 (the output gives boundary vertices 1).
+/// Three segments marked 2, 3 and 8 meeting at a vertex give it 2, as
+/// Triangle does, whichever of them the front's loops reach first.
+fn end_markers(c: &Cleaned) -> Vec<i64> {
+    let mut marker = c.marker.clone();
+    let mut order: Vec<&CleanSegment> = c.segments.iter().collect();
+    // Stable: the pieces of one input segment keep their order.
+    order.sort_by_key(|s| s.input);
+    for s in order {
+        for u in [s.a, s.b] {
+            if marker[u] == 0 {
+                marker[u] = s.marker;
+            }
+        }
+    }
+    marker
+}
 
 /// One discretized piece of an input segment.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -91,6 +111,7 @@ impl FrontInput {
         split: &dyn Fn(usize) -> Vec<DVec2>,
     ) -> FrontInput {
         let mut f = FrontInput::default();
+        let ends = end_markers(c);
         let mut id_of = vec![u32::MAX; c.points.len()];
         // Interior point ids of each segment, from a to b; None: not kept.
         let mut inner: Vec<Option<Vec<u32>>> = vec![None; c.segments.len()];
@@ -108,12 +129,7 @@ impl FrontInput {
                 let (u, _) = Arrangement::dart_ends(c, d);
                 let s = c.segments[d / 2];
                 if id_of[u] == u32::MAX {
-                    let m = if c.marker[u] != 0 {
-                        c.marker[u]
-                    } else {
-                        s.marker
-                    };
-                    id_of[u] = point(&mut f, c.points[u], m);
+                    id_of[u] = point(&mut f, c.points[u], ends[u]);
                 }
                 ids.push(id_of[u]);
                 if inner[d / 2].is_none() {

@@ -277,3 +277,73 @@ fn min_angle_is_reported_and_bounded() {
         "{err}"
     );
 }
+
+/// Boundary markers as Triangle assigns them (`markers.poly`; the values
+/// are Triangle's own output for this file, `tools/crosscheck-triangle`
+/// compares them on every run): a vertex keeps its nonzero input marker,
+/// else takes the first (in input order) nonzero-marked segment ending
+/// there, else 1 on the boundary; points inside a segment and edges along
+/// it take its marker, or 1 on the boundary when it has none; everything
+/// else is 0. The bottom's middle vertex ends segments marked 2, 3 and 8: 2.
+#[test]
+fn markers_follow_triangles_rules() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = |ext: &str| dir.path().join(format!("m.{ext}"));
+    let (ele, edge) = (path("ele"), path("edge"));
+    let (ele, edge) = (ele.to_str().unwrap(), edge.to_str().unwrap());
+    chimesh_ok(&[
+        "mesh",
+        &fx("markers.poly"),
+        "--h",
+        "0.1",
+        "-o",
+        ele,
+        "-o",
+        edge,
+    ]);
+    let input = rows(std::path::Path::new(&fx("markers.poly")));
+    let pt = |r: &[String], k: usize| -> (f64, f64) {
+        (r[k].parse().unwrap(), r[k + 1].parse().unwrap())
+    };
+    let verts: Vec<(f64, f64)> = input[1..16].iter().map(|r| pt(r, 1)).collect();
+    let segs: Vec<(usize, usize)> = input[17..29]
+        .iter()
+        .map(|r| {
+            (
+                r[1].parse::<usize>().unwrap() - 1,
+                r[2].parse::<usize>().unwrap() - 1,
+            )
+        })
+        .collect();
+    let at_vertex = [2, 3, 7, 1, 2, 1, 4, 4, 1, 6, 6, 0, 0, 9, 8];
+    let along = [2, 3, 5, 1, 1, 1, 4, 1, 1, 6, 0, 8];
+    // The segment a point lies on (ends included), by exact collinearity
+    // and bounds: the mesh's points on a segment are computed on it.
+    let on = |p: (f64, f64), s: (usize, usize)| {
+        let (a, b) = (verts[s.0], verts[s.1]);
+        let cross = (b.0 - a.0) * (p.1 - a.1) - (b.1 - a.1) * (p.0 - a.0);
+        let within = |x: f64, u: f64, w: f64| x >= u.min(w) - 1e-12 && x <= u.max(w) + 1e-12;
+        cross.abs() < 1e-12 && within(p.0, a.0, b.0) && within(p.1, a.1, b.1)
+    };
+    let node = rows(&path("node"));
+    let points: Vec<((f64, f64), i64)> = node[1..]
+        .iter()
+        .map(|r| (pt(r, 1), r[3].parse().unwrap()))
+        .collect();
+    for &(p, m) in &points {
+        let expected = match verts.iter().position(|&v| v == p) {
+            Some(i) => at_vertex[i],
+            None => segs.iter().position(|&s| on(p, s)).map_or(0, |k| along[k]),
+        };
+        assert_eq!(m, expected, "vertex at {p:?}");
+    }
+    for r in &rows(&path("edge"))[1..] {
+        let end = |k: usize| points[r[k].parse::<usize>().unwrap() - 1].0;
+        let (p, q) = (end(1), end(2));
+        let expected = segs
+            .iter()
+            .position(|&s| on(p, s) && on(q, s))
+            .map_or(0, |k| along[k]);
+        assert_eq!(r[3].parse::<i64>().unwrap(), expected, "edge {p:?}–{q:?}");
+    }
+}
