@@ -171,6 +171,35 @@ fn notched_islands_never_undercut_their_corners() {
     }
 }
 
+/// Archipelago variants (tools/gen-bench-domains.py's lake of 30 islands
+/// from LCG seeds 2 and 8): no lake corner below 120°, islands 0.01 from
+/// each other and from the shore. Seed 8 at the default grade keeps the
+/// 30° promise (28.43° while the front's last-resort point could land
+/// next to a front edge: no flip repairs a triangle on a shore edge whose
+/// apex is that close). Seed 2 at grade 1, where the 0.01 gaps are far
+/// narrower than the shore's 0.03 pieces (a sizing case, as the airfoil
+/// gap), got 7.81° from such a point, 0.002 off a shore edge; 19.01° now.
+#[test]
+fn archipelago_variants_keep_clear_of_shore_edges() {
+    for (name, grade, bound) in [
+        ("archipelago_s8.poly", DEFAULT_GRADE, 30.0),
+        ("archipelago_s2.poly", 1.0, 15.0),
+    ] {
+        let g = fixture(name);
+        let area = ring_area(&g, 96);
+        let mut o = opts(0.03, 30.0);
+        o.mesh = o.mesh.sizing(Sizing {
+            grade,
+            ..Sizing::default()
+        });
+        let out = mesh_pslg(&g, &o).unwrap_or_else(|e| panic!("{name}: {e}"));
+        mesh_support::check_pslg_mesh(&g, &out, area, -29);
+        let a = mesh_support::check_min_angles(&g, &out, bound, &|_| 0.0);
+        assert!(a.input_min > 120.0, "{name}: corners from {}", a.input_min);
+        assert!(a.mesh_min >= bound, "{name}: {a:?}");
+    }
+}
+
 /// Two airfoil elements 0.002 apart, their outlines in pieces of about
 /// 0.005–0.02: far finer than h, so the gap is a sizing problem (issue
 /// #17's graded sizes); the mesh must still be valid and conform. Its
