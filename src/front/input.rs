@@ -35,6 +35,46 @@ pub(crate) struct Piece {
     pub marker: i64,
 }
 
+/// How far from a small corner its angle stays the floor, in lengths of
+/// its longer side piece over sin(angle): the stretch of the wedge
+/// narrower than four pieces, where closing it across makes angles near
+/// the corner's (the quality tests find none below 30° beyond three).
+const FLOOR_REACH: f64 = 4.0;
+
+/// An input corner below the far floor (see [`Floors`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SmallCorner {
+    pub p: DVec2,
+    pub degrees: f64,
+    /// The floor is `degrees` within this distance of `p`.
+    pub reach: f64,
+}
+
+/// The smallest angle the front may make, by place: `far` except within
+/// a small corner's reach, where it is that corner's angle (the least of
+/// them where reaches overlap). A 4° wedge then lowers nothing far from
+/// it: with one floor for the whole domain it did.
+#[derive(Clone, Debug)]
+pub(crate) struct Floors {
+    pub far: f64,
+    /// Sorted by x (then y), for [`Floors::at`].
+    pub corners: Vec<SmallCorner>,
+    pub max_reach: f64,
+}
+
+impl Floors {
+    /// The floor for a front edge with midpoint `mid` and half-length `half`.
+    pub(crate) fn at(&self, mid: DVec2, half: f64) -> f64 {
+        let lo = mid.x - half - self.max_reach;
+        let first = self.corners.partition_point(|c| c.p.x < lo);
+        self.corners[first..]
+            .iter()
+            .take_while(|c| c.p.x <= mid.x + half + self.max_reach)
+            .filter(|c| c.p.distance(mid) - half <= c.reach)
+            .fold(self.far, |f, c| f.min(c.degrees))
+    }
+}
+
 #[derive(Clone, Debug, Default)]
 pub(crate) struct FrontInput {
     pub points: Vec<DVec2>,
@@ -52,13 +92,14 @@ pub(crate) struct FrontInput {
 }
 
 impl FrontInput {
-    /// The smallest angle the input forces on the mesh, in degrees: its
-    /// smallest corner (measured inside the meshed face, a slit's tip
-    /// excepted) when that is below `target`, else a third of `target`
-    /// (the mesher's lowest ordinary level). Points inside segments are
-    /// straight, so this is the smallest angle of the input graph.
-    pub(crate) fn floor_degrees(&self, target: f64) -> f64 {
-        let mut smallest = f64::INFINITY;
+    /// The floors the front holds its triangles to (see [`Floors`]). The
+    /// far floor is the input's smallest corner (measured inside the meshed
+    /// face, a slit's tip excepted) when that is below `target`, but no
+    /// lower than a third of it (the mesher's lowest ordinary level); else
+    /// a third of `target`. Points inside segments are straight, so these
+    /// are the input graph's corners.
+    pub(crate) fn floors(&self, target: f64) -> Floors {
+        let mut all = Vec::new();
         for l in &self.loops {
             let n = l.len();
             for i in 0..n {
@@ -67,14 +108,31 @@ impl FrontInput {
                 // Anticlockwise from v→w to v→u: the inside, on the loop's left.
                 let corner = geom::sweep_angle(v, w, u).to_degrees();
                 if corner > 0.0 {
-                    smallest = smallest.min(corner);
+                    all.push((v, corner, v.distance(u).max(v.distance(w))));
                 }
             }
         }
-        if smallest < target {
-            smallest
+        let smallest = all.iter().map(|c| c.1).fold(f64::INFINITY, f64::min);
+        let far = if smallest < target {
+            smallest.max(target / 3.0)
         } else {
             target / 3.0
+        };
+        let mut corners: Vec<SmallCorner> = all
+            .into_iter()
+            .filter(|c| c.1 < far)
+            .map(|(p, degrees, piece)| SmallCorner {
+                p,
+                degrees,
+                reach: FLOOR_REACH * piece / degrees.to_radians().sin(),
+            })
+            .collect();
+        corners.sort_by(|a, b| a.p.x.total_cmp(&b.p.x).then(a.p.y.total_cmp(&b.p.y)));
+        let max_reach = corners.iter().map(|c| c.reach).fold(0.0, f64::max);
+        Floors {
+            far,
+            corners,
+            max_reach,
         }
     }
 
@@ -178,5 +236,56 @@ impl FrontInput {
             self.points.push(p);
             self.marker.push(marker);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The closed polygon through `corners`, each side in pieces of at most `piece`.
+    fn subdivided(corners: &[DVec2], piece: f64) -> Vec<DVec2> {
+        let n = corners.len();
+        let mut out = Vec::new();
+        for i in 0..n {
+            let (a, b) = (corners[i], corners[(i + 1) % n]);
+            let k = (a.distance(b) / piece).ceil().max(1.0) as usize;
+            out.extend((0..k).map(|j| a.lerp(b, j as f64 / k as f64)));
+        }
+        out
+    }
+
+    /// A 4° corner (wedge4_far.poly's shape, pieces of 0.05): the floor is
+    /// 4° within its reach (4 · 0.05 / sin 4° ≈ 2.87) and a third of the
+    /// target beyond; a 15° corner, above that third, is the far floor
+    /// itself (no corner lists); a square has neither.
+    #[test]
+    fn a_small_corner_sets_the_floor_near_it_only() {
+        let a = 4f64.to_radians();
+        let shape = [
+            (0.0, 0.0),
+            (3.0, 0.0),
+            (3.0, 2.0),
+            (1.0, 2.0),
+            (a.cos(), a.sin()),
+        ];
+        let loops = [subdivided(&shape.map(|(x, y)| DVec2::new(x, y)), 0.05)];
+        let f = FrontInput::from_loops(&loops, 1).floors(30.0);
+        assert_eq!(f.far, 10.0);
+        assert_eq!(f.corners.len(), 1, "{f:?}");
+        assert!((f.corners[0].degrees - 4.0).abs() < 1e-9);
+        assert!((f.corners[0].reach - 0.2 / a.sin()).abs() < 1e-9, "{f:?}");
+        assert!((f.at(DVec2::new(0.5, 0.01), 0.025) - 4.0).abs() < 1e-9);
+        assert!((f.at(DVec2::new(2.8, 0.05), 0.025) - 4.0).abs() < 1e-9);
+        assert_eq!(f.at(DVec2::new(2.95, 1.95), 0.025), 10.0);
+
+        let b = 15f64.to_radians();
+        let wedge = [DVec2::ZERO, DVec2::X, DVec2::new(b.cos(), b.sin())];
+        let f = FrontInput::from_loops(&[subdivided(&wedge, 0.05)], 1).floors(30.0);
+        assert!((f.far - 15.0).abs() < 1e-9 && f.corners.is_empty(), "{f:?}");
+
+        let square = [DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y];
+        let f = FrontInput::from_loops(&[subdivided(&square, 0.1)], 1).floors(30.0);
+        assert!(f.far == 10.0 && f.corners.is_empty(), "{f:?}");
     }
 }

@@ -9,7 +9,7 @@ use glam::{DVec2, DVec3};
 
 use super::audit::Auditor;
 use super::grid::{any_in_box, Grid};
-use super::input::FrontInput;
+use super::input::{Floors, FrontInput};
 use super::loops::{Front, NONE};
 use super::queue::EdgeQueue;
 use super::sizing::SizeField;
@@ -66,14 +66,19 @@ impl Accept {
     /// minimum angle) down to a third of it in steps, with shape limits
     /// from q 0.5 down to 0.1, each also holding the triangle's own angles
     /// and the close of the corners it leaves to `floor`, the smallest
-    /// angle the input forces (its smallest corner if below `target`, else target/3);
+    /// angle the input forces there (see [`Floors`]);
     /// then the floor alone, so a thin wedge is closed across rather than
     /// split by points that make thinner corners. Only then the lowest step
     /// without the floor (where nothing meets it, as in a gap far narrower
     /// than the boundary's pieces, that does better than anything), and
     /// anything, so the front always closes.
     fn ladder(target: f64, floor: f64) -> [Accept; LEVELS] {
-        let level = |deg: f64, q: f64, floor: f64| {
+        std::array::from_fn(|i| Accept::level(target, floor, i))
+    }
+
+    /// Level `i` of [`Accept::ladder`].
+    fn level(target: f64, floor: f64, i: usize) -> Accept {
+        let at = |deg: f64, q: f64, floor: f64| {
             let min_front = deg.max(floor).to_radians();
             let floor_cos = floor.to_radians().cos();
             Accept {
@@ -91,17 +96,16 @@ impl Accept {
             }
         };
         let t = target;
-        [
-            level(t, 0.5, floor),
-            level(t, 0.5, floor),
-            level(t * 5.0 / 6.0, 0.4, floor),
-            level(t * 4.0 / 6.0, 0.3, floor),
-            level(t * 3.0 / 6.0, 0.2, floor),
-            level(t * 2.0 / 6.0, 0.1, floor),
-            level(floor, 0.0, floor),
-            level(t * 2.0 / 6.0, 0.1, 0.0),
-            Accept::ANY,
-        ]
+        match i {
+            0 | 1 => at(t, 0.5, floor),
+            2 => at(t * 5.0 / 6.0, 0.4, floor),
+            3 => at(t * 4.0 / 6.0, 0.3, floor),
+            4 => at(t * 3.0 / 6.0, 0.2, floor),
+            5 => at(t * 2.0 / 6.0, 0.1, floor),
+            6 => at(floor, 0.0, floor),
+            7 => at(t * 2.0 / 6.0, 0.1, 0.0),
+            _ => Accept::ANY,
+        }
     }
 }
 
@@ -189,8 +193,10 @@ pub(crate) struct Mesher<'o> {
     /// The case thresholds as [`geom::sweep_pseudo`] values.
     case_pseudo: (f64, f64),
     refusals: Refusals,
-    /// The acceptance at each failure count ([`Accept::ladder`]).
+    /// The acceptance at each failure count ([`Accept::ladder`]) at the far floor.
     accepts: [Accept; LEVELS],
+    /// The floor by place: `accepts` holds except near small corners.
+    floors: Floors,
 }
 
 impl<'o> Mesher<'o> {
@@ -257,6 +263,7 @@ impl<'o> Mesher<'o> {
         }
         front.n_free = input.interior.len();
         let auditor = opts.audit.then(|| Auditor::new(chi_domain));
+        let floors = input.floors(opts.min_angle);
         let mut m = Mesher {
             mesh,
             front,
@@ -278,7 +285,8 @@ impl<'o> Mesher<'o> {
                 geom::pseudo_angle(opts.thresholds.two_max.to_radians()),
             ),
             refusals: Refusals::default(),
-            accepts: Accept::ladder(opts.min_angle, input.floor_degrees(opts.min_angle)),
+            accepts: Accept::ladder(opts.min_angle, floors.far),
+            floors,
         };
         for e in 0..m.front.edges.len() as u32 {
             m.push(e);
@@ -286,9 +294,28 @@ impl<'o> Mesher<'o> {
         m
     }
 
-    /// The acceptance for an edge that failed `fails` times.
-    fn accept(&self, fails: u8) -> Accept {
-        self.accepts[(fails as usize).min(LEVELS - 1)]
+    /// The acceptance for front edge `e` after `fails` failures: the
+    /// ladder at the far floor, or near a small corner at that corner's.
+    #[inline]
+    fn accept(&self, e: u32, fails: u8) -> Accept {
+        let level = (fails as usize).min(LEVELS - 1);
+        if self.floors.corners.is_empty() {
+            self.accepts[level]
+        } else {
+            self.accept_near_corners(e, level)
+        }
+    }
+
+    /// [`Mesher::accept`] where the input has corners below the far floor.
+    #[cold]
+    fn accept_near_corners(&self, e: u32, level: usize) -> Accept {
+        let [a, b] = self.edge_ends(e);
+        let floor = self.floors.at(0.5 * (a + b), 0.5 * a.distance(b));
+        if floor < self.floors.far {
+            Accept::level(self.opts.min_angle, floor, level)
+        } else {
+            self.accepts[level]
+        }
     }
 
     /// Queue key: length in bins 14–25% wide (an f32's exponent and two
@@ -466,7 +493,7 @@ impl<'o> Mesher<'o> {
         } else if len <= 5 {
             // A bad fan is refused until the edge has failed a few times: the
             // general step may still place a better point inside.
-            let acc = self.accept(self.front.e(e).fails);
+            let acc = self.accept(e, self.front.e(e).fails);
             if let Some(k) = self.try_small_loop(e, acc)? {
                 return Ok(Some(k));
             }
@@ -483,7 +510,7 @@ impl<'o> Mesher<'o> {
         let (ang_a, ang_b) = (corner_pseudo(pa, pb, pz), corner_pseudo(pb, pc, pa));
         let (close_max, two_max) = self.case_pseudo;
         let fails = f.e(e).fails;
-        let acc = self.accept(fails);
+        let acc = self.accept(e, fails);
         // Ends in order of smaller front angle (ties: the end at b).
         let ends = if ang_b <= ang_a {
             [(true, ang_b), (false, ang_a)]
