@@ -174,11 +174,12 @@ fn notched_islands_never_undercut_their_corners() {
 /// Archipelago variants (tools/gen-bench-domains.py's lake of 30 islands
 /// from LCG seeds 2 and 8): no lake corner below 120°, islands 0.01 from
 /// each other and from the shore. Seed 8 at the default grade keeps the
-/// 30° promise (28.43° while the front's last-resort point could land
-/// next to a front edge: no flip repairs a triangle on a shore edge whose
-/// apex is that close). Seed 2 at grade 1, where the 0.01 gaps are far
-/// narrower than the shore's 0.03 pieces (a sizing case, as the airfoil
-/// gap), got 7.81° from such a point, 0.002 off a shore edge; 19.01° now.
+/// 30° promise (a guard: 28.43° in a build from before session 7's
+/// merges). Seed 2 at grade 1, where the 0.01 gaps are far narrower
+/// than the shore's 0.03 pieces (a sizing case, as the airfoil gap), got
+/// 7.81° while the front's last-resort point could land 0.002 off a shore
+/// edge (no flip repairs a triangle on a boundary edge whose apex is that
+/// close); 19.01° now.
 #[test]
 fn archipelago_variants_keep_clear_of_shore_edges() {
     for (name, grade, bound) in [
