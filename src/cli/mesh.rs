@@ -85,6 +85,13 @@ pub struct Args {
     /// has a smaller corner, no angle is made below that corner's.
     #[arg(long, value_name = "DEG", default_value_t = front::THIN_DEGREES)]
     pub min_angle: f64,
+    /// Mesh in N parts on N threads (the domain cut by straight lines
+    /// balanced by area, the parts merged; the cuts do not show). The
+    /// output is the same on every run for a given N; a domain too small
+    /// to cut is meshed whole (`"parts": 1` in --json). Implies the PSLG
+    /// route for built-in domains.
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=256))]
+    pub threads: u32,
 }
 
 /// The mesher's options from `args` (both routes, plain and PSLG), with
@@ -98,7 +105,8 @@ fn mesh_options(args: &Args, memory_budget: Option<u64>) -> Result<MeshOptions, 
         .record_steps(args.steps.is_some() || framed)
         .cleanup(!(args.no_cleanup || framed))
         .sizing(sizing(args)?)
-        .min_angle(args.min_angle))
+        .min_angle(args.min_angle)
+        .threads(args.threads as usize))
 }
 
 /// The size field options of `args`, the background read.
@@ -148,6 +156,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         || args.strict
         || args.convex_hull
         || args.max_area.is_some()
+        || args.threads > 1
         || formats.iter().any(|f| matches!(f, Output::Triangle(_)));
     if wants_pslg {
         return run_pslg(&args, &formats, budget.as_ref());
@@ -183,7 +192,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         write_frames(dir, &out, args.every)?;
     }
     let text = if args.json {
-        summary_json(&args, &out)
+        pretty(&summary_json(&args, &out))
     } else {
         summary_text(&args, &out)
     };
@@ -298,7 +307,12 @@ fn run_pslg(
         write_frames(dir, &res.out, args.every)?;
     }
     let text = if args.json {
-        summary_json(args, &res.out)
+        let mut json = summary_json(args, &res.out);
+        if args.threads > 1 {
+            json["threads"] = args.threads.into();
+            json["parts"] = res.parts.into();
+        }
+        pretty(&json)
     } else {
         summary_text(args, &res.out)
     };
@@ -422,8 +436,8 @@ fn steps_jsonl(out: &MeshOutput) -> Vec<u8> {
     buf
 }
 
-fn summary_json(args: &Args, out: &MeshOutput) -> String {
-    let v = serde_json::json!({
+fn summary_json(args: &Args, out: &MeshOutput) -> serde_json::Value {
+    serde_json::json!({
         "domain": args.domain,
         "h": args.h,
         "min_angle_target": args.min_angle,
@@ -446,8 +460,11 @@ fn summary_json(args: &Args, out: &MeshOutput) -> String {
             },
         },
         "mesh_diameter": chimesh::mesh_diameter(&out.mesh),
-    });
-    let mut s = serde_json::to_string_pretty(&v).unwrap_or_default();
+    })
+}
+
+fn pretty(v: &serde_json::Value) -> String {
+    let mut s = serde_json::to_string_pretty(v).unwrap_or_default();
     s.push('\n');
     s
 }

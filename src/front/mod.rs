@@ -21,6 +21,7 @@ mod grid;
 mod input;
 mod loops;
 mod mesher;
+mod parallel;
 mod poly;
 mod pslg;
 mod pslg_mesh;
@@ -117,6 +118,9 @@ pub struct MeshOptions {
     /// the front's acceptance starts from it and the cleanup repairs
     /// triangles below it. In (0, [`MAX_MIN_ANGLE`]]; default 30.
     pub(crate) min_angle: f64,
+    /// Parts meshed in parallel on the PSLG route (see the `parallel`
+    /// module); 1 (the default) meshes the domain whole.
+    pub(crate) threads: usize,
 }
 
 /// The largest `min_angle` accepted. Above about 34° refinement by
@@ -137,6 +141,7 @@ impl MeshOptions {
             memory_budget: None,
             sizing: Sizing::default(),
             min_angle: THIN_DEGREES,
+            threads: 1,
         }
     }
 
@@ -181,6 +186,16 @@ impl MeshOptions {
     /// [`MAX_MIN_ANGLE`]]).
     pub fn min_angle(mut self, degrees: f64) -> Self {
         self.min_angle = degrees;
+        self
+    }
+    /// Mesh a PSLG ([`mesh_pslg`]) in `n` parts on `n` threads (default
+    /// 1: whole). The domain is cut by straight lines balanced by area, the
+    /// cuts discretized once and shared, the parts meshed in parallel and
+    /// merged, the cuts then unconstrained; the output is the same for a
+    /// given `n` on every run. A domain too small or without room for a cut
+    /// is meshed whole ([`PslgOutput::parts`] says which). 0 counts as 1.
+    pub fn threads(mut self, n: usize) -> Self {
+        self.threads = n.max(1);
         self
     }
     /// The target edge length.
@@ -684,7 +699,6 @@ fn mesh_front(
     estimate: usize,
     progress: &mut dyn FnMut(usize),
 ) -> Result<MeshOutput, MeshError> {
-    let h = opts.h;
     let mut m = mesher::Mesher::from_input(input, opts, field, estimate);
     m.run(progress)?;
     m.finish_audit()?;
@@ -705,6 +719,23 @@ fn mesh_front(
     } else {
         CleanupCounts::default()
     };
+    let mut out = finish(mesh, input, opts, field, m.counts, m.steps);
+    out.cleanup_flips = cleanup.flips;
+    out.cleanup_insertions = cleanup.insertions;
+    Ok(out)
+}
+
+/// The output around a meshed and cleaned `mesh` of `input`: quality,
+/// smoothing, the size report, the boundary; no cleanup counts.
+fn finish(
+    mut mesh: Mesh,
+    input: &input::FrontInput,
+    opts: &MeshOptions,
+    field: &sizing::SizeField,
+    counts: StepCounts,
+    steps: Vec<StepRecord>,
+) -> MeshOutput {
+    let h = opts.h;
     let quality_raw = QualityReport::measure(&mesh, h);
     let smoothing_moves = if opts.smooth > 0 {
         smooth(&mut mesh, opts.smooth)
@@ -727,19 +758,19 @@ fn mesh_front(
         .iter()
         .map(|l| l.iter().map(|&v| input.points[v as usize]).collect())
         .collect();
-    Ok(MeshOutput {
+    MeshOutput {
         mesh,
-        steps: m.steps,
-        counts: m.counts,
+        steps,
+        counts,
         quality_raw,
         quality,
         boundary,
         smoothing_moves,
-        cleanup_flips: cleanup.flips,
-        cleanup_insertions: cleanup.insertions,
+        cleanup_flips: 0,
+        cleanup_insertions: 0,
         boundary_ids,
         sizes,
-    })
+    }
 }
 
 /// Every segment piece is a mesh edge (the mesh conforms): flags it as a

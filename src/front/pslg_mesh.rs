@@ -56,6 +56,9 @@ pub struct PslgOutput {
     pub holes: Vec<DVec2>,
     /// The h the front was run at (the asked h, or less where an area limit needs it).
     pub h_used: f64,
+    /// The parts meshed in parallel and merged ([`MeshOptions::threads`];
+    /// 1 when meshed whole).
+    pub parts: usize,
 }
 
 /// Why a PSLG could not be meshed.
@@ -178,17 +181,28 @@ pub fn mesh_pslg(g: &Pslg, opts: &PslgOptions) -> Result<PslgOutput, PslgError> 
         let estimate = estimate_graph(&c, &arr, hu, &|r| field.region_cap(r));
         let bbox = bounding_box(c.points.iter().copied());
         let estimate = check_graded(frame, bbox, frame.unscale(hu), &unit_opts, estimate, &field)?;
-        let mut input =
-            FrontInput::from_arrangement(&c, &arr, &|k| split_segment(&c, &arr, &field, k));
-        input.add_interior(&interior);
-        let out = mesh_front(
-            &input,
-            &unit_opts,
-            &field,
-            estimate.triangles as usize,
-            &mut |_| {},
-        )
-        .map_err(|e| e.unscaled(frame))?;
+        let job = super::parallel::Job {
+            g,
+            c: &c,
+            arr: &arr,
+            holes: &holes,
+            regions: &regions,
+            field: &field,
+            opts: &unit_opts,
+            estimate: estimate.triangles as usize,
+            split: &|c, arr, k| split_segment(c, arr, &field, k),
+        };
+        let (out, parts) = match super::parallel::mesh_in_parts(&job) {
+            Ok(Some(done)) => done,
+            Ok(None) => {
+                let mut input =
+                    FrontInput::from_arrangement(&c, &arr, &|k| split_segment(&c, &arr, &field, k));
+                input.add_interior(&interior);
+                let out = mesh_front(&input, &unit_opts, &field, job.estimate, &mut |_| {});
+                (out.map_err(|e| e.unscaled(frame))?, 1)
+            }
+            Err(e) => return Err(e.unscaled(frame).into()),
+        };
         if let Some(worst) = over_area(&out, &limit_of) {
             if worst > 1.0 {
                 area_scale *= 0.9 / worst.sqrt();
@@ -206,6 +220,7 @@ pub fn mesh_pslg(g: &Pslg, opts: &PslgOptions) -> Result<PslgOutput, PslgError> 
             regions,
             holes: g.holes.clone(),
             h_used: h,
+            parts,
         });
     }
     Err(MeshError::Internal(format!(
