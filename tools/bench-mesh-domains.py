@@ -1,4 +1,4 @@
-"""Driver for tools/bench-mesh-domains: issue #17's one-thread speed
+"""Driver for tools/bench-mesh-domains: issue #17's one- and two-thread speed
 comparison on real domains (fixtures/front/bench/, from
 tools/gen-bench-domains.py) and the unit square, at about 10⁵ and 10⁶
 triangles.
@@ -14,12 +14,16 @@ shared: wall ratios from alternated runs are fair between the two, but
 absolute figures move with the load; instruction counts (cachegrind) are
 the figure for A/B comparisons of chimesh alone.
 
+Each case also runs chimesh with `--threads T` (default 2) in the same
+alternation; its ratio to Triangle is the one the issue asks about on
+wall time (Triangle is one thread). `B/tri` is the child's peak RSS
+(wait4's ru_maxrss) over its triangles.
+
 Usage: bench-mesh-domains.py CHIMESH FIXTURES_DIR [--quick] [--repeats N]
-(--quick: 10⁵ triangles only)."""
+[--threads T] (--quick: 10⁵ triangles only)."""
 import json
 import math
 import os
-import resource
 import statistics
 import subprocess
 import sys
@@ -87,18 +91,21 @@ def write_poly(path, pts, segs, holes):
         f.writelines(f"{i} {x!r} {y!r}\n" for i, (x, y) in enumerate(holes))
 
 
-def child_cpu():
-    r = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return r.ru_utime + r.ru_stime
-
-
-def run_chimesh(chimesh, path, h):
-    cmd = [chimesh, "mesh", path, "--h", repr(h), "--grade", "1", "--json"]
-    c0, w0 = child_cpu(), time.perf_counter()
-    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-    wall, cpu = time.perf_counter() - w0, child_cpu() - c0
-    q = json.loads(out)["quality"]
-    return q["triangles"], cpu, wall, q["min_angle"]
+def run_chimesh(chimesh, path, h, threads):
+    """(triangles, CPU s, wall s, min angle, mean q, peak RSS bytes) of one run."""
+    cmd = [chimesh, "mesh", path, "--h", repr(h), "--grade", "1", "--json", "--threads", str(threads)]
+    w0 = time.perf_counter()
+    with tempfile.TemporaryFile() as out:
+        child = subprocess.Popen(cmd, stdout=out)
+        _, status, usage = os.wait4(child.pid, 0)
+        wall = time.perf_counter() - w0
+        if status != 0:
+            raise SystemExit(f"{' '.join(cmd)} failed ({status})")
+        out.seek(0)
+        summary = json.loads(out.read())
+    q = summary["quality"]
+    cpu = usage.ru_utime + usage.ru_stime
+    return q["triangles"], cpu, wall, q["min_angle"], q["mean_q"], usage.ru_maxrss * 1024
 
 
 def run_triangle(data, h):
@@ -113,16 +120,20 @@ def main():
     quick = "--quick" in sys.argv[3:]
     repeats = 5
     if "--repeats" in sys.argv:
-        repeats = max(5, int(sys.argv[sys.argv.index("--repeats") + 1]))
+        repeats = max(3, int(sys.argv[sys.argv.index("--repeats") + 1]))
+    threads = 2
+    if "--threads" in sys.argv:
+        threads = int(sys.argv[sys.argv.index("--threads") + 1])
     square = ([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)], [(0, 1), (1, 2), (2, 3), (3, 0)], [])
     domains = [("square", square)]
     for name in ["archipelago", "rotor"]:
         domains.append((name, read_poly(os.path.join(fixtures, f"{name}.poly"))))
     targets = [1e5] if quick else [1e5, 1e6]
     tmp = tempfile.mkdtemp()
-    print(f"medians of {repeats} alternated runs; CPU s and wall s; tris/s from CPU")
-    print(f"{'case':20} {'chimesh':>9} {'cpu':>7} {'wall':>7} {'tris/s':>10} {'min°':>6}"
-          f" {'Triangle':>9} {'cpu':>7} {'wall':>7} {'tris/s':>10}  {'ratio cpu':>9} {'wall':>6}")
+    print(f"medians of {repeats} alternated runs; CPU s and wall s; tris/s from CPU; "
+          f"ratios are chimesh tris/s over Triangle's (CPU, wall)")
+    print(f"{'case':24} {'triangles':>9} {'cpu':>7} {'wall':>7} {'tris/s':>10} {'min°':>6} {'q̄':>7}"
+          f" {'B/tri':>6}  {'ratio cpu':>9} {'wall':>6}")
     for target in targets:
         for name, (verts, segs, holes) in domains:
             h = math.sqrt(area(verts, segs) / (target * math.sqrt(3) / 4))
@@ -132,17 +143,23 @@ def main():
             data = {"vertices": np.array(pts), "segments": np.array(dsegs)}
             if holes:
                 data["holes"] = np.array(holes)
-            ch, tr = [], []
+            runs = {1: [], threads: []}
+            tr = []
             for _ in range(repeats):
-                ch.append(run_chimesh(chimesh, path, h))
+                for t in runs:
+                    runs[t].append(run_chimesh(chimesh, path, h, t))
                 tr.append(run_triangle(data, h))
             med = lambda rows, k: statistics.median(r[k] for r in rows)
-            (nc, cc, wc), (nt, ct, wt) = (ch[0][0], med(ch, 1), med(ch, 2)), (tr[0][0], med(tr, 1), med(tr, 2))
-            rc, rw = (nc / cc) / (nt / ct), (nc / wc) / (nt / wt)
+            nt, ct, wt = tr[0][0], med(tr, 1), med(tr, 2)
             label = f"{name} ~{target:.0e}"
-            print(f"{label:20} {nc:9} {cc:7.3f} {wc:7.3f} {nc / cc:10,.0f} {ch[0][3]:6.2f}"
-                  f" {nt:9} {ct:7.3f} {wt:7.3f} {nt / ct:10,.0f}  {rc:9.3f} {rw:6.3f}")
-
+            for t, rows in runs.items():
+                nc, cc, wc = rows[0][0], med(rows, 1), med(rows, 2)
+                rc, rw = (nc / cc) / (nt / ct), (nc / wc) / (nt / wt)
+                case = f"{label} chimesh -t{t}"
+                print(f"{case:24} {nc:9} {cc:7.3f} {wc:7.3f} {nc / cc:10,.0f} {rows[0][3]:6.2f}"
+                      f" {rows[0][4]:7.4f} {med(rows, 5) / nc:6.0f}  {rc:9.3f} {rw:6.3f}")
+            case = f"{label} Triangle"
+            print(f"{case:24} {nt:9} {ct:7.3f} {wt:7.3f} {nt / ct:10,.0f}")
 
 if __name__ == "__main__":
     main()

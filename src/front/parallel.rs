@@ -342,7 +342,8 @@ fn crossings(
 /// passes instead ([`Crossing::snap`]): the cut then bends by less than
 /// that distance, inside the wedge between the segment and the line, which
 /// no other segment enters (it would cross the line between two crossings
-/// or end near the line).
+/// or end near the line), unless that end is a junction of two crossed
+/// segments: then the line is refused.
 fn clear_of_vertices(
     c: &Cleaned,
     local: &[f64],
@@ -351,14 +352,22 @@ fn clear_of_vertices(
     found: &[Crossing],
     used: &[bool],
 ) -> bool {
-    let mut on_crossed = vec![false; c.points.len()];
+    let mut on_crossed = vec![0u32; c.points.len()];
     for x in found {
         let s = c.segments[x.seg];
-        on_crossed[s.a] = true;
-        on_crossed[s.b] = true;
+        on_crossed[s.a] += 1;
+        on_crossed[s.b] += 1;
+    }
+    // A cut through a vertex that ends another crossed segment too (a
+    // junction astride the line) could meet itself there.
+    if found
+        .iter()
+        .any(|x| x.snap.is_some_and(|v| on_crossed[v] > 1))
+    {
+        return false;
     }
     (0..c.points.len())
-        .filter(|&v| used[v] && !on_crossed[v])
+        .filter(|&v| used[v] && on_crossed[v] == 0)
         .all(|v| (c.points[v][axis] - t).abs() >= CLEARANCE * local[v])
 }
 

@@ -28,6 +28,7 @@ mod mesh_pslg_random;
 mod mesh_quality;
 mod mesh_random;
 mod mesh_sizing;
+mod mesh_threads;
 mod render_cli;
 mod render_cycles;
 mod render_frames;
