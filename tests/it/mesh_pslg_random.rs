@@ -19,9 +19,9 @@ fn vertex(x: f64, y: f64) -> PslgVertex {
 
 /// The unit square plus `segs` (grid coordinates in 1..16, /16) and `points`.
 /// A grid point, coordinates in sixteenths.
-type Cell = (u8, u8);
+pub(crate) type Cell = (u8, u8);
 
-fn graph(segs: &[(Cell, Cell)], points: &[Cell]) -> Pslg {
+pub(crate) fn graph(segs: &[(Cell, Cell)], points: &[Cell]) -> Pslg {
     let mut g = Pslg::default();
     for (x, y) in [(0., 0.), (1., 0.), (1., 1.), (0., 1.)] {
         g.vertices.push(vertex(x, y));
@@ -60,7 +60,7 @@ fn cases(default: u32) -> u32 {
         .unwrap_or(default)
 }
 
-fn coord() -> impl Strategy<Value = (u8, u8)> {
+pub(crate) fn coord() -> impl Strategy<Value = (u8, u8)> {
     (1u8..16, 1u8..16)
 }
 

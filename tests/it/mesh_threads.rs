@@ -4,6 +4,7 @@
 //! than 0.5° / 0.002), and for determinism (the same bytes twice).
 
 use crate::common;
+use crate::mesh_pslg_random;
 use crate::mesh_support;
 
 use chimesh::front::{mesh_pslg, Domain, Pslg, PslgOptions, PslgOutput, Region};
@@ -224,56 +225,21 @@ fn the_cli_is_deterministic_and_reports_parts() {
     assert_eq!(bad.status.code(), Some(2));
 }
 
-fn vertex(x: f64, y: f64) -> chimesh::front::PslgVertex {
-    chimesh::front::PslgVertex {
-        p: DVec2::new(x, y),
-        attributes: vec![],
-        marker: 0,
-    }
-}
-
-/// The unit square plus random segments and points on a grid of
-/// sixteenths (as `mesh_pslg_random`).
-fn random_graph(segs: &[((u8, u8), (u8, u8))], points: &[(u8, u8)]) -> Pslg {
-    let mut g = Pslg::from_domain(&Domain::square(1.0));
-    let at = |c: u8| c as f64 / 16.0;
-    for &((ax, ay), (bx, by)) in segs {
-        if (ax, ay) == (bx, by) {
-            continue;
-        }
-        let a = g.vertices.len();
-        g.vertices.push(vertex(at(ax), at(ay)));
-        g.vertices.push(vertex(at(bx), at(by)));
-        g.segments.push(chimesh::front::PslgSegment {
-            a,
-            b: a + 1,
-            marker: 2,
-        });
-    }
-    g.vertices
-        .extend(points.iter().map(|&(x, y)| vertex(at(x), at(y))));
-    g
-}
-
-fn coord() -> impl Strategy<Value = (u8, u8)> {
-    (1u8..16, 1u8..16)
-}
-
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(12),
         ..ProptestConfig::default()
     })]
 
-    /// Random segments and points in the square, two threads, the χ audit
+    /// Random segments and points in the square (`mesh_pslg_random`'s graphs), two threads, the χ audit
     /// after every step of every part: a valid conforming mesh of the
     /// square with χ 1, whether or not a cut was found.
     #[test]
     fn random_graphs_in_two_parts(
-        segs in proptest::collection::vec((coord(), coord()), 1..6),
-        points in proptest::collection::vec(coord(), 0..4),
+        segs in proptest::collection::vec((mesh_pslg_random::coord(), mesh_pslg_random::coord()), 1..6),
+        points in proptest::collection::vec(mesh_pslg_random::coord(), 0..4),
     ) {
-        let g = random_graph(&segs, &points);
+        let g = mesh_pslg_random::graph(&segs, &points);
         let mut o = options(0.04, 2);
         o.mesh = o.mesh.audit(true);
         let out = mesh_pslg(&g, &o)
