@@ -699,6 +699,30 @@ fn mesh_front(
     estimate: usize,
     progress: &mut dyn FnMut(usize),
 ) -> Result<MeshOutput, MeshError> {
+    let front = front_mesh(input, opts, field, estimate, progress)?;
+    let mut out = finish(front.mesh, input, opts, field, front.counts, front.steps);
+    out.cleanup_flips = front.cleanup.flips;
+    out.cleanup_insertions = front.cleanup.insertions;
+    Ok(out)
+}
+
+/// A front's mesh, cleaned, before any report is measured.
+struct FrontMesh {
+    mesh: Mesh,
+    counts: StepCounts,
+    steps: Vec<StepRecord>,
+    cleanup: CleanupCounts,
+}
+
+/// The advancing front on `input`, the χ check, the constraint and marker
+/// data, the cleanup.
+fn front_mesh(
+    input: &input::FrontInput,
+    opts: &MeshOptions,
+    field: &sizing::SizeField,
+    estimate: usize,
+    progress: &mut dyn FnMut(usize),
+) -> Result<FrontMesh, MeshError> {
     let mut m = mesher::Mesher::from_input(input, opts, field, estimate);
     m.run(progress)?;
     m.finish_audit()?;
@@ -719,10 +743,12 @@ fn mesh_front(
     } else {
         CleanupCounts::default()
     };
-    let mut out = finish(mesh, input, opts, field, m.counts, m.steps);
-    out.cleanup_flips = cleanup.flips;
-    out.cleanup_insertions = cleanup.insertions;
-    Ok(out)
+    Ok(FrontMesh {
+        mesh,
+        counts: m.counts,
+        steps: m.steps,
+        cleanup,
+    })
 }
 
 /// The output around a meshed and cleaned `mesh` of `input`: quality,

@@ -9,8 +9,9 @@
 //! whole (bisection on the clipped shoelace area of the meshed cycles, holes
 //! counting negative), then moves within a window of ±4% of the extent to
 //! the candidate position that keeps clear of the graph: no vertex closer
-//! than [`CLEARANCE`] × its local size (the shortest segment at it, at
-//! most h), crossings with segments at least that far apart along the cut,
+//! than [`VERTEX_CLEARANCE`] × the size field there (a crossing near a
+//! segment's end goes through that end instead, [`SNAP`]), crossings at
+//! least [`CLEARANCE`] × their local size apart along the cut,
 //! and, among those, the steepest smallest crossing angle (a shallow
 //! crossing makes a thin corner on one side). A line that cannot be placed
 //! so falls back to one part ([`PslgOutput::parts`](super::PslgOutput)).
@@ -29,7 +30,8 @@
 //! a boundary of both parts beside it, with the same points.
 //!
 //! **Meshing and merging.** The parts are meshed by the ordinary front
-//! ([`super::mesh_front`], with its audit and cleanup), in a `rayon` pool
+//! (`front_mesh`, with its audit and cleanup; the reports are measured
+//! once, on the merged mesh), in a `rayon` pool
 //! of N threads. Results are collected in part order, so nothing depends
 //! on scheduling. The merged mesh has the whole input's points first (the
 //! same ids in every part), then each part's own vertices in part order;
@@ -53,9 +55,14 @@ use crate::mesh::{FaceList, Mesh, VertexId};
 /// the merged mesh.
 pub(crate) const CUT: i64 = i64::MIN;
 
-/// How far (in local sizes) a cut keeps from every vertex and between its
-/// crossings.
+/// How far (in local sizes) a cut keeps between its crossings.
 const CLEARANCE: f64 = 0.3;
+
+/// How far (in sizes of the field) a cut keeps from every vertex but the
+/// ends of the segments it crosses: the cut is divided at the field's
+/// size, and a vertex nearer than half of it leaves a strip of thin
+/// triangles between them.
+const VERTEX_CLEARANCE: f64 = 0.5;
 
 /// A crossing closer than this (in local sizes) to an end of its segment
 /// moves to that end: splitting there would leave a short piece, which the
@@ -133,18 +140,14 @@ pub(crate) fn mesh_in_parts(job: &Job) -> Result<Option<(MeshOutput, usize)>, Me
     if parts.iter().any(|p| p.input.loops.is_empty()) {
         return Ok(None);
     }
-    let part_opts = MeshOptions {
-        smooth: 0,
-        ..job.opts.clone()
-    };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(n)
         .build()
         .map_err(|e| MeshError::Internal(format!("cannot start {n} threads: {e}")))?;
-    let outs: Vec<Result<MeshOutput, MeshError>> = pool.install(|| {
+    let outs: Vec<Result<super::FrontMesh, MeshError>> = pool.install(|| {
         parts
             .par_iter()
-            .map(|p| super::mesh_front(&p.input, &part_opts, job.field, p.estimate, &mut |_| {}))
+            .map(|p| super::front_mesh(&p.input, job.opts, job.field, p.estimate, &mut |_| {}))
             .collect()
     });
     let outs = outs.into_iter().collect::<Result<Vec<_>, _>>()?;
@@ -168,7 +171,7 @@ fn cut_graph(job: &Job, n: usize) -> Option<CutGraph> {
     if total.is_nan() || total <= 0.0 {
         return None;
     }
-    let local = local_sizes(c, arr, job.field.cap());
+    let local = local_sizes(c, arr, job.field);
     let (u0, u1) = (lo[axis], hi[axis]);
     let mut cuts = Vec::with_capacity(n - 1);
     for i in 1..n {
@@ -230,17 +233,25 @@ fn area_below(polygons: &[Vec<DVec2>], axis: usize, t: f64) -> f64 {
     total
 }
 
-/// Each point's local size: the shortest kept segment at it, at most `cap`.
-fn local_sizes(c: &Cleaned, arr: &Arrangement, cap: f64) -> Vec<f64> {
-    let mut size = vec![cap; c.points.len()];
+/// Sizes at each point of the graph.
+struct Local {
+    /// The shortest kept segment at it, at most h.
+    seg: Vec<f64>,
+    /// The size field there (what the cut is divided at nearby).
+    field: Vec<f64>,
+}
+
+fn local_sizes(c: &Cleaned, arr: &Arrangement, field: &SizeField) -> Local {
+    let mut seg = vec![field.cap(); c.points.len()];
     for k in (0..c.segments.len()).filter(|&k| kept(arr, k)) {
         let s = c.segments[k];
         let len = c.points[s.a].distance(c.points[s.b]);
         for v in [s.a, s.b] {
-            size[v] = size[v].min(len);
+            seg[v] = seg[v].min(len);
         }
     }
-    size
+    let field = c.points.iter().map(|&p| field.at(p, 0)).collect();
+    Local { seg, field }
 }
 
 /// Whether segment `k` has a meshed face on either side.
@@ -269,7 +280,7 @@ struct Crossing {
 fn crossings(
     c: &Cleaned,
     arr: &Arrangement,
-    local: &[f64],
+    local: &Local,
     axis: usize,
     t: f64,
 ) -> Option<(Vec<Crossing>, f64)> {
@@ -303,9 +314,9 @@ fn crossings(
         );
         let (above, below) = if up { (left, right) } else { (right, left) };
         let len = d.length();
-        let snap = if s * len < SNAP * local[seg.a] && s <= 0.5 {
+        let snap = if s * len < SNAP * local.seg[seg.a] && s <= 0.5 {
             Some(seg.a)
-        } else if (1.0 - s) * len < SNAP * local[seg.b] {
+        } else if (1.0 - s) * len < SNAP * local.seg[seg.b] {
             Some(seg.b)
         } else {
             None
@@ -325,7 +336,7 @@ fn crossings(
     }
     for pair in found.windows(2) {
         let (x, y) = (pair[0], pair[1]);
-        let size = local[c.segments[x.seg].a].min(local[c.segments[y.seg].a]);
+        let size = local.seg[c.segments[x.seg].a].min(local.seg[c.segments[y.seg].a]);
         // The faces on either side of a gap must agree, or the graph is
         // not what this walk assumes (overlaps are cleaned away before).
         if y.w - x.w < CLEARANCE * size || x.meshed_above != y.meshed_below {
@@ -336,9 +347,8 @@ fn crossings(
 }
 
 /// Whether the line `axis = t` keeps clear of the vertices in use: every
-/// vertex but the crossed segments' ends at least [`CLEARANCE`] × its
-/// local size from the line (closer, the strip between them would be a
-/// sliver). A crossed segment's end near its crossing is where the cut
+/// vertex but the crossed segments' ends at least [`VERTEX_CLEARANCE`] ×
+/// the field's size there from the line. A crossed segment's end near its crossing is where the cut
 /// passes instead ([`Crossing::snap`]): the cut then bends by less than
 /// that distance, inside the wedge between the segment and the line, which
 /// no other segment enters (it would cross the line between two crossings
@@ -346,7 +356,7 @@ fn crossings(
 /// segments: then the line is refused.
 fn clear_of_vertices(
     c: &Cleaned,
-    local: &[f64],
+    local: &Local,
     axis: usize,
     t: f64,
     found: &[Crossing],
@@ -368,7 +378,7 @@ fn clear_of_vertices(
     }
     (0..c.points.len())
         .filter(|&v| used[v] && on_crossed[v] == 0)
-        .all(|v| (c.points[v][axis] - t).abs() >= CLEARANCE * local[v])
+        .all(|v| (c.points[v][axis] - t).abs() >= VERTEX_CLEARANCE * local.field[v])
 }
 
 /// The clear position nearest `balanced` with the steepest smallest
@@ -376,7 +386,7 @@ fn clear_of_vertices(
 fn place_cut(
     c: &Cleaned,
     arr: &Arrangement,
-    local: &[f64],
+    local: &Local,
     axis: usize,
     balanced: f64,
     extent: f64,
@@ -415,7 +425,7 @@ fn split_graph(job: &Job, axis: usize, cuts: Vec<f64>) -> Option<CutGraph> {
     // Per original segment: (parameter, new point) of each crossing.
     let mut splits: Vec<Vec<(f64, usize)>> = vec![Vec::new(); c.segments.len()];
     let mut cut_segments = Vec::new();
-    let local = local_sizes(c, arr, job.field.cap());
+    let local = local_sizes(c, arr, job.field);
     for &t in &cuts {
         let (found, _) = crossings(c, arr, &local, axis, t)?;
         let mut ids = Vec::with_capacity(found.len());
@@ -643,7 +653,7 @@ impl Part {
 fn merge(
     input: &FrontInput,
     parts: &[Part],
-    outs: Vec<MeshOutput>,
+    outs: Vec<super::FrontMesh>,
     opts: &MeshOptions,
     field: &SizeField,
 ) -> Result<MeshOutput, MeshError> {
@@ -674,8 +684,8 @@ fn merge(
             regions.push(*mesh.data().region.get(f));
         }
         add_counts(&mut counts, &out.counts);
-        flips += out.cleanup_flips;
-        insertions += out.cleanup_insertions;
+        flips += out.cleanup.flips;
+        insertions += out.cleanup.insertions;
     }
     let mut mesh = Mesh::from_faces(positions, &faces)
         .map_err(|e| MeshError::Internal(format!("the parts do not merge: {e}")))?;
