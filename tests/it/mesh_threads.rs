@@ -129,27 +129,26 @@ fn the_archipelago_in_two_parts() {
 }
 
 #[test]
-fn the_rotor_in_two_parts() {
-    check_against_one(&bench("rotor"), 0.02, 2, None);
+fn the_rotor_in_two_and_three_parts() {
+    let g = bench("rotor");
+    for threads in [2, 3] {
+        check_against_one(&g, 0.02, threads, None);
+    }
 }
 
-/// Three parts of the real domains: valid, conforming, the same χ and the
-/// same mesh twice (their quality is the report's open point: a cut
-/// through a slot's corner costs the rotor degrees).
+/// Three parts of the archipelago: valid, conforming, the same χ and the
+/// same mesh twice (its quality is the report's open point: one triangle
+/// at 27.9° where one thread's smallest is 30.0°).
 #[test]
-fn the_real_domains_in_three_parts_are_valid() {
-    for name in ["archipelago", "rotor"] {
-        let g = bench(name);
-        let one = run(&g, 0.02, 1);
-        let three = run(&g, 0.02, 3);
-        assert_eq!(three.parts, 3, "{name}");
-        let chi = one.out.mesh.euler_characteristic();
-        mesh_support::check_pslg_mesh(&g, &three, meshed_area(&one), chi);
-        assert!(
-            fingerprint(&three) == fingerprint(&run(&g, 0.02, 3)),
-            "{name}"
-        );
-    }
+fn the_archipelago_in_three_parts_is_valid() {
+    let g = bench("archipelago");
+    let one = run(&g, 0.02, 1);
+    let three = run(&g, 0.02, 3);
+    assert_eq!(three.parts, 3);
+    let chi = one.out.mesh.euler_characteristic();
+    mesh_support::check_pslg_mesh(&g, &three, meshed_area(&one), chi);
+    assert!(three.out.quality.min_angle > 27.0);
+    assert!(fingerprint(&three) == fingerprint(&run(&g, 0.02, 3)));
 }
 
 /// A region point on one side of a cut still fills its whole face: the
