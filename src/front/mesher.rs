@@ -21,6 +21,29 @@ use crate::mesh::{HalfEdgeId, Mesh, VertexId};
 /// After this many failed attempts on one edge the front is stuck there.
 const MAX_FAILS: u8 = 8;
 
+/// Front corners (degrees) a coarsening step may fill: nearly straight.
+/// Wider windows spike corners whose neighbours then close badly (on the
+/// 10⁴-gon: 150–210° made a 27.3° triangle; 140–220° 135k triangles and
+/// 27.2°, 120–240° 145k, against 101k and 30.1° here).
+const COARSEN_CORNER: (f64, f64) = (160.0, 200.0);
+/// A coarsening step is taken when the front edge it makes (the two short
+/// edges' lengths together) is at most this times the field a layer in:
+/// up to ~1.5× the field where it is made, at or below it a layer or two
+/// later as the field grows. Measured on issue #17's cases (`tools/bench-sizing`):
+/// 1.3 left the 10⁴-gon at 111k triangles, 1.42–1.48 at 101k with
+/// 1.48 keeping the airfoil at 30°, 1.6 coarsened so early the later
+/// layers lost their rhythm (106k).
+const COARSEN_BELOW: f64 = 1.48;
+/// The longest edge a coarsening step may leave, over the field at its
+/// triangle's centroid: issue #17 asks each triangle's longest edge within
+/// ~1.5× the field there (bg_cone.ply: 1.45 left 4 triangles over 1.5×,
+/// 1.4 none; 1.35 cost the 10⁴-gon 16% more triangles).
+const COARSEN_LONGEST: f64 = 1.4;
+/// The coarsening point's height over the corner, as multiples of the
+/// short edges' mean length: its right triangles have their smallest
+/// angle atan(1/1.5) = 33.7° at the top.
+const COARSEN_HEIGHT: (f64, f64) = (0.7, 1.5);
+
 /// A corner of the front at a vertex: the edge arriving and the edge leaving.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 struct Corner {
@@ -499,6 +522,11 @@ impl<'o> Mesher<'o> {
                 }
             }
         }
+        if !self.uniform {
+            if let Some(k) = self.try_coarsen(e, ends, acc)? {
+                return Ok(Some(k));
+            }
+        }
         let (at_b, ang) = ends[0];
         if ang > close_max && ang <= two_max {
             if let Some(k) = self.try_advance_two(e, at_b, acc)? {
@@ -552,25 +580,113 @@ impl<'o> Mesher<'o> {
     ) -> Result<Option<StepKind>, MeshError> {
         let f = &self.front;
         let (pe, ne) = (f.prev(e), f.next(e));
+        let (leaving, arriving) = if at_b { (ne, e) } else { (e, pe) };
+        let (pv, dir) = self.corner_bisector(e, at_b);
+        let s = self.size_for(0.5 * (f.len(leaving) + f.len(arriving)), pv, f.e(e).lp);
+        self.advance_two_to(e, at_b, pv + dir * s, s, acc)
+    }
+
+    /// The front vertex at `b` (or `a`) of edge `e` and the unit bisector
+    /// of its corner, or (straight: the paper's 180° threshold) the left
+    /// normal of the edge leaving it.
+    fn corner_bisector(&self, e: u32, at_b: bool) -> (DVec2, DVec2) {
+        let f = &self.front;
         // The corner at v lies between the edges `leaving` and `arriving`.
         let (v, leaving, arriving) = if at_b {
-            (f.dest(e), ne, e)
+            (f.dest(e), f.next(e), e)
         } else {
-            (f.origin(e), e, pe)
+            (f.origin(e), e, f.prev(e))
         };
         let pv = f.pos(v);
         let out_dir = (f.pos(f.dest(leaving)) - pv).normalize();
         let in_dir = (f.pos(f.origin(arriving)) - pv).normalize();
-        let s = self.size_for(0.5 * (f.len(leaving) + f.len(arriving)), pv, f.e(e).lp);
-        // The corner is at most straight, so the unit sum is its bisector,
-        // or (straight: the paper's 180° threshold) the left normal.
         let sum = out_dir + in_dir;
         let dir = if sum.length_squared() > 1e-18 {
             sum.normalize()
         } else {
             out_dir.perp()
         };
-        let p = pv + dir * s;
+        (pv, dir)
+    }
+
+    /// Coarsening where the front is much finer than the field: at a
+    /// nearly straight corner between two short edges, one new point over
+    /// the corner's vertex replaces both edges (advance-two's topology:
+    /// two triangles, one vertex). A point per edge keeps a straight
+    /// front's edge count from layer to layer whatever the point's height
+    /// (the next layer's edges join neighbouring apexes), so the front can
+    /// only coarsen by such shared points: done over every other vertex,
+    /// the corners left between them (about 180° less twice the triangles'
+    /// angle) close, and the next layer's edges are twice as long.
+    fn try_coarsen(
+        &mut self,
+        e: u32,
+        ends: [(bool, f64); 2],
+        acc: Accept,
+    ) -> Result<Option<StepKind>, MeshError> {
+        let (lo, hi) = (
+            geom::pseudo_angle(COARSEN_CORNER.0.to_radians()),
+            geom::pseudo_angle(COARSEN_CORNER.1.to_radians()),
+        );
+        let mut order = ends;
+        // The straightest corner first: its spike leaves the other end's
+        // corner to close later.
+        order.sort_by(|x, y| (x.1 - 2.0).abs().total_cmp(&(y.1 - 2.0).abs()));
+        let region = self.loop_region_of(e);
+        for (at_b, ang) in order {
+            if ang < lo || ang > hi {
+                continue;
+            }
+            let f = &self.front;
+            let other = if at_b { f.next(e) } else { f.prev(e) };
+            let (l, l2) = (f.len(e), f.len(other));
+            let (pv, dir) = self.corner_bisector(e, at_b);
+            let mean = 0.5 * (l + l2);
+            // The field where the next layer's edges will lie, about one
+            // edge in: the new front edge between two such points is l + l2.
+            let target = self.field.at(pv + dir * mean, region);
+            // Only where the field grows ahead: a front running into a
+            // finer part (a background's fine tip from its coarse side)
+            // must not carry a doubled edge there.
+            if (l + l2) > COARSEN_BELOW * target || target < self.field.at(pv, region) {
+                continue;
+            }
+            let height = (target * target - mean * mean)
+                .max(0.0)
+                .sqrt()
+                .clamp(COARSEN_HEIGHT.0 * mean, COARSEN_HEIGHT.1 * mean);
+            // The long edge's triangle (the close between two such points)
+            // has its centroid about 2/3 of the height in: keep the edge
+            // within COARSEN_LONGEST of the field there.
+            if (l + l2) > COARSEN_LONGEST * self.field.at(pv + dir * (2.0 / 3.0 * height), region) {
+                continue;
+            }
+            if let Some(k) = self.advance_two_to(e, at_b, pv + dir * height, height, acc)? {
+                return Ok(Some(k));
+            }
+        }
+        Ok(None)
+    }
+
+    /// The region of the loop of front edge `e` (0: none).
+    fn loop_region_of(&self, e: u32) -> u32 {
+        let lp = self.front.e(e).lp;
+        self.loop_region.get(lp as usize).copied().unwrap_or(0)
+    }
+
+    /// Advance-two at `b` (or `a`) of edge `e` to the new point `p`, kept
+    /// 0.6·s clear of the front: the triangle on the edge whose far end is
+    /// not the corner's vertex, then the one closing that corner.
+    fn advance_two_to(
+        &mut self,
+        e: u32,
+        at_b: bool,
+        p: DVec2,
+        s: f64,
+        acc: Accept,
+    ) -> Result<Option<StepKind>, MeshError> {
+        let f = &self.front;
+        let (pe, ne) = (f.prev(e), f.next(e));
         if !self.is_clean(p, s, [f.origin(e), f.dest(e)]) {
             return Ok(None);
         }

@@ -88,8 +88,10 @@ fn the_airfoil_gap_meshes_at_28_degrees() {
     mesh_support::check_pslg_mesh(&g, &out, area, -1);
     let q = &out.out.quality;
     assert!(q.min_angle >= 28.0, "{}", q.min_angle);
-    // Triangle: 2450. The issue asks 2×; this is 2.07× (see the README's sizing section).
-    assert!(q.triangles <= 5200, "{}", q.triangles);
+    // Triangle `pq30a0.003247595` (A = 1.5·(√3/4)·0.05², as tools/bench-sizing
+    // runs it): 2450. The issue asks at most 2× (before the front's
+    // coarsening step: 5079).
+    assert!(q.triangles <= 2 * 2450, "{}", q.triangles);
     // Across the gap the triangles are the gap's size, not h.
     let gap = DVec2::new(0.676, 0.5);
     let across = longest_edges(&out);
@@ -152,7 +154,14 @@ fn region_max_areas_are_local() {
 fn a_circle_of_short_segments_meshes() {
     // Issue #17's circle at 10⁵ vertices runs in tools/bench-sizing (release);
     // here 4000 (segments 1.6e-3 long at h = 0.05).
-    let n = 4000;
+    let out = mesh_circle(4000);
+    let z = out.out.sizes;
+    assert!(z.min < 2e-3 && z.max == 0.05, "{z:?}");
+}
+
+/// The unit circle as an n-gon meshed at h = 0.05, default grade, checked
+/// valid, min angle ≥ 28°.
+fn mesh_circle(n: usize) -> PslgOutput {
     let pts: Vec<(f64, f64)> = (0..n)
         .map(|i| {
             let t = std::f64::consts::TAU * i as f64 / n as f64;
@@ -169,8 +178,22 @@ fn a_circle_of_short_segments_meshes() {
         "{}",
         out.out.quality.min_angle
     );
+    out
+}
+
+/// Where the front is much finer than the field (the graded layers off a
+/// circle of short segments) it coarsens: the count stays within the
+/// issue's 2× of Triangle and edges are near their target on average.
+#[test]
+fn a_graded_circle_coarsens_to_within_twice_triangles_count() {
+    let out = mesh_circle(2000);
+    // Triangle `pq30a0.003247595` on the same 2000-gon (A = 1.5·(√3/4)·0.05²,
+    // tools/bench_sizing.py's comparison): 11400 (`pq30` alone: 9334).
+    // Before the coarsening step: 30844 (2.7×); with it ~20.6k.
+    let n = out.out.quality.triangles;
+    assert!(n <= 2 * 11400, "{n}");
     let z = out.out.sizes;
-    assert!(z.min < 2e-3 && z.max == 0.05, "{z:?}");
+    assert!(z.ratio_mean >= 0.8, "{z:?}");
 }
 
 #[test]
