@@ -21,11 +21,15 @@ use crate::mesh::{HalfEdgeId, Mesh, VertexId};
 /// After this many failed attempts on one edge the front is stuck there.
 const MAX_FAILS: u8 = 8;
 
-/// Front corners (degrees) a coarsening step may fill: nearly straight.
-/// Wider windows spike corners whose neighbours then close badly (on the
-/// 10⁴-gon: 150–210° made a 27.3° triangle; 140–220° 135k triangles and
-/// 27.2°, 120–240° 145k, against 101k and 30.1° here).
-const COARSEN_CORNER: (f64, f64) = (160.0, 200.0);
+/// Front corners (degrees) a coarsening step may fill: nearly straight,
+/// and not reflex. Wider windows spike corners whose neighbours then close
+/// badly (on the 10⁴-gon: 150–210° made a 27.3° triangle; 140–220° 135k
+/// triangles and 27.2°, 120–240° 145k, against 101k and 30.1° here).
+/// Reflex corners (a front expanding round a hole) coarsened with the
+/// point on their own bisector took the airfoil to 4187 triangles but
+/// made a 27.3° triangle there (to 200°) or 13 of 720 triangles over 1.5×
+/// the field under bg_cone.ply (to 190°): left out.
+const COARSEN_CORNER: (f64, f64) = (160.0, 180.0);
 /// A coarsening step is taken when the front edge it makes (the two short
 /// edges' lengths together) is at most this times the field a layer in:
 /// up to ~1.5× the field where it is made, at or below it a layer or two

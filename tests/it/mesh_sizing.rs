@@ -189,7 +189,7 @@ fn a_graded_circle_coarsens_to_within_twice_triangles_count() {
     let out = mesh_circle(2000);
     // Triangle `pq30a0.003247595` on the same 2000-gon (A = 1.5·(√3/4)·0.05²,
     // tools/bench_sizing.py's comparison): 11400 (`pq30` alone: 9334).
-    // Before the coarsening step: 30844 (2.7×); with it ~20.6k.
+    // Before the coarsening step: 30844 (2.7×); with it 21314.
     let n = out.out.quality.triangles;
     assert!(n <= 2 * 11400, "{n}");
     let z = out.out.sizes;
