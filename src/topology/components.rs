@@ -42,6 +42,12 @@ impl Components {
         }
     }
 
+    /// Components from a label per vertex, labels `0..count` numbered by
+    /// smallest vertex.
+    pub(super) fn from_labels(of_vertex: Vec<u32>, count: usize) -> Self {
+        Self { of_vertex, count }
+    }
+
     /// How many components.
     pub fn count(&self) -> usize {
         self.count
@@ -49,7 +55,12 @@ impl Components {
 
     /// The component of `v`, in 0..count.
     pub fn of_vertex(&self, v: VertexId) -> usize {
-        self.of_vertex[v.index()] as usize
+        self.of_index(v.index())
+    }
+
+    /// The component of the vertex with index `v`.
+    pub(super) fn of_index(&self, v: usize) -> usize {
+        self.of_vertex[v] as usize
     }
 }
 

@@ -32,4 +32,18 @@ impl DefectCounts {
             inconsistently_oriented_edges: p.inconsistently_oriented_edges.len(),
         }
     }
+
+    /// Surfaces and points only: what the closed forms need (isolated
+    /// vertices are points).
+    pub fn cellular_surface(&self) -> bool {
+        self.non_manifold_edges == 0
+            && self.non_manifold_vertices == 0
+            && self.degenerate_faces == 0
+            && self.duplicate_faces == 0
+    }
+
+    /// The winding as stored agrees across every edge with two faces.
+    pub fn consistently_oriented(&self) -> bool {
+        self.inconsistently_oriented_edges == 0
+    }
 }

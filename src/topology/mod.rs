@@ -9,6 +9,9 @@
 //! - **closed forms** (`closed_form`) when every component is a surface or
 //!   a point: χ, boundary loops and orientability per component classify it,
 //!   and the classification gives H₀, H₁, H₂ in O(1). Linear time overall.
+//! - **straight from a triangle list** ([`report_triangles`]) for the same
+//!   surfaces, without the half-edge mesh: sides matched by sorting packed
+//!   keys, components and fans by disjoint sets. Anything else falls back.
 //! - **exact** ([`homology::exact`]) for everything else (non-manifold edges
 //!   and vertices, degenerate or duplicate faces): sparse Smith-normal-form
 //!   elimination of the boundary matrix.
@@ -18,6 +21,7 @@ mod classify;
 mod closed_form;
 mod components;
 mod defects;
+mod fast;
 pub mod generators;
 pub mod homology;
 mod orientation;
@@ -25,6 +29,7 @@ mod orientation;
 pub use classify::SurfaceClass;
 pub use components::Components;
 pub use defects::DefectCounts;
+pub use fast::report_triangles;
 pub use generators::{generators, GeneratorMethod, Generators};
 pub use homology::{AbelianGroup, Homology, HomologyOverflow};
 
@@ -129,15 +134,8 @@ fn build(mesh: &Mesh, force_exact: bool) -> TopologyReport {
     let defects = DefectCounts::of(mesh);
     let components = Components::of(mesh);
     let loops = mesh.boundary_loops();
-    // Surfaces and points only: what the closed forms need.
-    let cellular_surface = defects.non_manifold_edges == 0
-        && defects.non_manifold_vertices == 0
-        && defects.degenerate_faces == 0
-        && defects.duplicate_faces == 0;
-    let manifold = cellular_surface && defects.isolated_vertices == 0;
-    let consistently_oriented = defects.inconsistently_oriented_edges == 0;
-    let classes = if cellular_surface {
-        classify_components(mesh, &components, &loops, consistently_oriented)
+    let classes = if defects.cellular_surface() {
+        classify_components(mesh, &components, &loops, defects.consistently_oriented())
     } else {
         None
     };
@@ -147,33 +145,90 @@ fn build(mesh: &Mesh, force_exact: bool) -> TopologyReport {
         }
         _ => (homology::exact(mesh, &components), HomologyMethod::Exact),
     };
+    let homology = match homology {
+        Ok(h) => figures(&h),
+        Err(overflow) => homology::field_fallback(mesh, &components, overflow),
+    };
+    let counts = ReportCounts {
+        vertices: mesh.n_vertices(),
+        edges: mesh.n_edges(),
+        faces: mesh.n_faces(),
+        components: components.count(),
+        // An edge with one face has exactly one true-boundary free half-edge.
+        boundary_edges: mesh.halfedges().filter(|&h| mesh.is_boundary(h)).count(),
+        boundary_loops: loops.len(),
+        defects,
+    };
+    assemble(counts, classes, homology, homology_method)
+}
+
+/// The counts of a report, however they were found.
+struct ReportCounts {
+    vertices: usize,
+    edges: usize,
+    faces: usize,
+    components: usize,
+    boundary_edges: usize,
+    boundary_loops: usize,
+    defects: DefectCounts,
+}
+
+/// Betti numbers over Z/2, Z/3, Q and the groups over Z as text.
+type HomologyFigures = ([u64; 3], [u64; 3], [u64; 3], [String; 3]);
+
+fn figures(h: &Homology) -> HomologyFigures {
+    (h.betti_mod(2), h.betti_mod(3), h.betti_q(), h.to_strings())
+}
+
+/// The report of a complex whose components are surfaces or points, from
+/// its counts, census and orientability per component (the fast path);
+/// `None` if some component's counts fit no surface.
+fn closed_form_report(
+    counts: ReportCounts,
+    census: &[ComponentCensus],
+    orientable: Vec<bool>,
+) -> Option<TopologyReport> {
+    let classes = classify(census, orientable)?;
+    let homology = figures(&sum_closed_forms(&classes));
+    Some(assemble(
+        counts,
+        Some(classes),
+        homology,
+        HomologyMethod::ClosedForm,
+    ))
+}
+
+/// The report's fields from what was found.
+fn assemble(
+    counts: ReportCounts,
+    classes: Option<Vec<SurfaceClass>>,
+    (betti_z2, betti_z3, betti_q, homology_z): HomologyFigures,
+    homology_method: HomologyMethod,
+) -> TopologyReport {
+    let defects = counts.defects;
+    let manifold = defects.cellular_surface() && defects.isolated_vertices == 0;
     // A manifold whose counts fit no surface cannot happen; if it did, the
     // classification fields stay null rather than guess.
     let surfaces = classes.filter(|_| manifold);
     let orientable = surfaces
         .as_ref()
         .map(|c| c.iter().all(|k| k.crosscaps().is_none()));
-    let (betti_z2, betti_z3, betti_q, homology_z) = match homology {
-        Ok(h) => (h.betti_mod(2), h.betti_mod(3), h.betti_q(), h.to_strings()),
-        Err(overflow) => homology::field_fallback(mesh, &components, overflow),
-    };
     TopologyReport {
-        vertices: mesh.n_vertices(),
-        edges: mesh.n_edges(),
-        faces: mesh.n_faces(),
+        vertices: counts.vertices,
+        edges: counts.edges,
+        faces: counts.faces,
         isolated_vertices: defects.isolated_vertices,
-        euler_characteristic: mesh.euler_characteristic(),
-        components: components.count(),
-        // An edge with one face has exactly one true-boundary free half-edge.
-        boundary_edges: mesh.halfedges().filter(|&h| mesh.is_boundary(h)).count(),
-        boundary_loops: loops.len(),
+        euler_characteristic: counts.vertices as i64 - counts.edges as i64 + counts.faces as i64,
+        components: counts.components,
+        boundary_edges: counts.boundary_edges,
+        boundary_loops: counts.boundary_loops,
         non_manifold_edges: defects.non_manifold_edges,
         non_manifold_vertices: defects.non_manifold_vertices,
         degenerate_faces: defects.degenerate_faces,
         duplicate_faces: defects.duplicate_faces,
         manifold,
         orientable,
-        consistently_oriented,
+        consistently_oriented: defects.consistently_oriented(),
         genus: surfaces
             .as_ref()
             .filter(|_| orientable == Some(true))
@@ -205,7 +260,13 @@ fn classify_components(
     } else {
         orientation::orientable_components(mesh, components)
     };
-    census::census(mesh, components, loops)
+    classify(&census::census(mesh, components, loops), orientable)
+}
+
+/// Each component's class from its census and orientability, or `None`
+/// if some component's counts fit no surface.
+fn classify(census: &[ComponentCensus], orientable: Vec<bool>) -> Option<Vec<SurfaceClass>> {
+    census
         .iter()
         .zip(orientable)
         .map(|(c, o): (&ComponentCensus, bool)| {

@@ -1,0 +1,112 @@
+//! The sides of a triangle list sorted by edge: a counting sort by the
+//! smaller vertex (one pass over the faces to count, one to scatter), each
+//! bucket then sorted by its entries' packed keys. No hashing, and every
+//! entry is one `u64`: `hi << 32 | side << 1 | leaves_lo`.
+
+use crate::FaceList;
+
+/// Side `s` is face `s / 3`'s side from corner `s % 3` to the next corner.
+pub struct Sides {
+    /// Bucket `lo` (sides whose smaller vertex is `lo`) is
+    /// `entries[ends[lo - 1]..ends[lo]]` (from 0 for `lo = 0`).
+    ends: Vec<u32>,
+    entries: Vec<Side>,
+}
+
+/// One sorted side: its larger vertex, its id, whether it runs lo → hi.
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub struct Side(u64);
+
+impl Side {
+    pub fn hi(self) -> u32 {
+        (self.0 >> 32) as u32
+    }
+
+    pub fn id(self) -> u32 {
+        (self.0 as u32) >> 1
+    }
+
+    pub fn face(self) -> u32 {
+        self.id() / 3
+    }
+
+    pub fn leaves_lo(self) -> bool {
+        self.0 & 1 == 1
+    }
+
+    /// The corners of this side's face at its lo and at its hi vertex.
+    pub fn corners(self) -> (u32, u32) {
+        let s = self.id();
+        let next = s - s % 3 + (s % 3 + 1) % 3;
+        if self.leaves_lo() {
+            (s, next)
+        } else {
+            (next, s)
+        }
+    }
+}
+
+impl Sides {
+    /// The sorted sides of `faces` over `n_vertices`, or `None` unless every
+    /// face is a triangle of three distinct in-range vertices and the ids
+    /// fit (the caller then takes the general path, which reports why).
+    pub fn of(n_vertices: usize, faces: &FaceList) -> Option<Sides> {
+        let corners = faces.indices();
+        let fits = n_vertices < u32::MAX as usize && corners.len() < (u32::MAX / 2) as usize;
+        if !fits || corners.len() != 3 * faces.len() || faces.iter().any(|f| f.len() != 3) {
+            return None;
+        }
+        let mut ends = vec![0u32; n_vertices];
+        for t in corners.chunks_exact(3) {
+            let (a, b, c) = (t[0], t[1], t[2]);
+            let n = n_vertices as u32;
+            if a >= n || b >= n || c >= n || a == b || b == c || c == a {
+                return None;
+            }
+            for lo in [a.min(b), b.min(c), c.min(a)] {
+                ends[lo as usize] += 1;
+            }
+        }
+        let mut sum = 0;
+        for e in &mut ends {
+            sum += *e;
+            *e = sum - *e;
+        }
+        // `ends` now holds each bucket's start; scattering advances it to
+        // the bucket's end.
+        let mut entries = vec![Side(0); corners.len()];
+        for (s, (&v, &w)) in corners.iter().zip(next_corners(corners)).enumerate() {
+            let (lo, hi) = (v.min(w), v.max(w));
+            let slot = &mut ends[lo as usize];
+            entries[*slot as usize] =
+                Side((u64::from(hi) << 32) | ((s as u64) << 1) | u64::from(v == lo));
+            *slot += 1;
+        }
+        Some(Sides { ends, entries })
+    }
+
+    /// Each edge as `(lo, hi, its sides)`, in (lo, hi) order, sides by id;
+    /// stops at the first `None` from `visit`.
+    pub fn for_each_edge(
+        &mut self,
+        mut visit: impl FnMut(u32, u32, &[Side]) -> Option<()>,
+    ) -> Option<()> {
+        let mut start = 0;
+        for (lo, &end) in self.ends.iter().enumerate() {
+            let bucket = &mut self.entries[start as usize..end as usize];
+            start = end;
+            // Buckets hold a few sides each: the standard library's sort
+            // is an insertion sort at these lengths.
+            bucket.sort_unstable();
+            for group in bucket.chunk_by(|a, b| a.hi() == b.hi()) {
+                visit(lo as u32, group[0].hi(), group)?;
+            }
+        }
+        Some(())
+    }
+}
+
+/// The corner after each corner in its triangle.
+fn next_corners(corners: &[u32]) -> impl Iterator<Item = &u32> {
+    corners.chunks_exact(3).flat_map(|t| [&t[1], &t[2], &t[0]])
+}
