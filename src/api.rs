@@ -177,7 +177,7 @@ mod info;
 mod pslg;
 #[cfg(feature = "serde")]
 pub use info::with_warnings;
-pub use info::{info, mesh_diameter, Info};
+pub use info::{info, info_generators, info_triangles, mesh_diameter, GeneratorsError, Info};
 pub use pslg::pslg_document;
 
 #[cfg(test)]

@@ -91,7 +91,9 @@ pub use api::{
 // `chimesh info --json`'s object, shared by the binary and the Python package.
 #[cfg(feature = "serde")]
 pub use api::with_warnings;
-pub use api::{info, mesh_diameter, pslg_document, Info};
+pub use api::{
+    info, info_generators, info_triangles, mesh_diameter, pslg_document, GeneratorsError, Info,
+};
 pub use error::Error;
 pub use front::Domain;
 pub use glam;

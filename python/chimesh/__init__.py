@@ -303,12 +303,14 @@ def write(mesh, path):
     return dropped
 
 
-def info(mesh, generators=False):
+def info(mesh, generators=False, shortest=False):
     """`chimesh info --json`'s object as a dict: counts, defects, components,
     boundary, orientability, genus, the surface's name, Betti numbers over
     Z/2, Q and Z/3, homology over Z with torsion, mesh diameter and the read's
-    warnings; `generators=True` adds the homology generators."""
-    return json.loads(mesh._core.info(generators))
+    warnings; `generators=True` adds the homology generators
+    (`chimesh info --generators`), and `shortest=True` with it makes the Z/2
+    basis a shortest one (`--shortest`)."""
+    return json.loads(mesh._core.info(generators, shortest))
 
 
 def canon(mesh, precision=None):

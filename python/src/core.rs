@@ -4,6 +4,7 @@
 //! text and diff are calls on it; arrays are made on request.
 
 use std::path::PathBuf;
+use std::sync::OnceLock;
 
 use chimesh::canon::{self, DiffOptions};
 use chimesh::io::attributes::{
@@ -18,30 +19,48 @@ use pyo3::types::PyDict;
 use crate::columns::{from_numpy, points, to_numpy};
 use crate::errors::{py_err, refuse, to_py};
 
-/// A mesh: its document and its half-edge structure, immutable.
+/// A mesh: its document and its half-edge structure, immutable. A file's
+/// mesh is built on first use: the report of a triangle surface needs none.
 #[pyclass(frozen, module = "chimesh._chimesh")]
 pub struct Core {
     pub doc: Document,
-    pub mesh: Mesh,
+    mesh: OnceLock<Mesh>,
     /// The reader's quirks and the mesher's repairs, as messages.
     pub warnings: Vec<String>,
 }
 
 impl Core {
-    /// `doc` with its mesh built; a face that cannot be built is an error
-    /// placed in `file` when there is one.
+    /// A core over `mesh` and the document made from it.
+    pub fn with_mesh(doc: Document, mesh: Mesh, warnings: Vec<String>) -> Core {
+        Core {
+            doc,
+            mesh: OnceLock::from(mesh),
+            warnings,
+        }
+    }
+
+    /// `doc`, checked so that its mesh can be built later; a face that
+    /// cannot be built is an error placed in `file` when there is one.
     fn build(doc: Document, file: Option<&std::path::Path>) -> Result<Core, chimesh::Error> {
-        let mesh = match file {
-            Some(path) => doc
-                .to_mesh()
-                .map_err(|e| io::placed(&Input::from(path), e))?,
-            None => doc.to_mesh()?,
-        };
+        if let Err(e) = Mesh::check_faces(doc.positions.len(), &doc.faces) {
+            return Err(match file {
+                Some(path) => io::placed(&Input::from(path), e).into(),
+                None => e.into(),
+            });
+        }
         let warnings = doc.warnings.iter().map(|w| w.to_string()).collect();
         Ok(Core {
             doc,
-            mesh,
+            mesh: OnceLock::new(),
             warnings,
+        })
+    }
+
+    /// The half-edge mesh, built on first use (`build` checked the faces).
+    pub fn mesh(&self) -> &Mesh {
+        self.mesh.get_or_init(|| {
+            Mesh::from_faces(self.doc.positions.clone(), &self.doc.faces)
+                .expect("Core::build checked that the faces build")
         })
     }
 }
@@ -139,15 +158,30 @@ impl Core {
     }
 
     /// `chimesh info --json`'s object as JSON text, with the homology
-    /// generators when asked.
-    #[pyo3(signature = (generators = false))]
-    fn info(&self, py: Python<'_>, generators: bool) -> PyResult<String> {
+    /// generators when asked (a shortest basis with `shortest`).
+    #[pyo3(signature = (generators = false, shortest = false))]
+    fn info(&self, py: Python<'_>, generators: bool, shortest: bool) -> PyResult<String> {
+        if shortest && !generators {
+            return Err(refuse("shortest=True needs generators=True".to_string()));
+        }
         py.detach(|| {
-            let g = match generators {
-                true => Some(chimesh::topology::generators(&self.mesh).map_err(py_err)?),
-                false => None,
+            let fast = match generators {
+                false => chimesh::info_triangles(&self.doc.positions, &self.doc.faces),
+                true => None,
             };
-            let info = chimesh::info(&self.mesh, g.as_ref());
+            let info = match fast {
+                Some(info) => info,
+                None => {
+                    let g = match generators {
+                        true => Some(
+                            chimesh::info_generators(self.mesh(), shortest)
+                                .map_err(|e| refuse(e.to_string()))?,
+                        ),
+                        false => None,
+                    };
+                    chimesh::info(self.mesh(), g.as_ref())
+                }
+            };
             let warnings: Vec<_> = self.doc.warnings.iter().collect();
             let json = serde_json::to_string(&chimesh::with_warnings(&info, &warnings));
             json.map_err(|e| refuse(format!("cannot encode the report as JSON: {e}")))

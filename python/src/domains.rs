@@ -21,11 +21,7 @@ use crate::errors::{py_err, refuse, to_py};
 fn built(mesh: chimesh::Mesh, comment: String, warnings: Vec<String>) -> Core {
     let mut doc = Document::from_mesh(&mesh);
     doc.comments.push(comment);
-    Core {
-        doc,
-        mesh,
-        warnings,
-    }
+    Core::with_mesh(doc, mesh, warnings)
 }
 
 /// One of the seven kinds glued from the meshed unit square, embedded in
@@ -146,11 +142,8 @@ pub fn mesh(py: Python<'_>, domain: &Bound<'_, PyAny>, h: f64, options: Options)
         .detach(|| front::mesh_pslg(&pslg, &opts))
         .map_err(py_err)?;
     let doc = chimesh::pslg_document(&res.out.mesh, &TriangleFiles::new(&res, pslg.base));
-    Ok(Core {
-        doc,
-        warnings: res.warnings.iter().map(|w| w.to_string()).collect(),
-        mesh: res.out.mesh,
-    })
+    let warnings = res.warnings.iter().map(|w| w.to_string()).collect();
+    Ok(Core::with_mesh(doc, res.out.mesh, warnings))
 }
 
 /// A built-in domain, else a Triangle file, as `chimesh mesh DOMAIN` decides.

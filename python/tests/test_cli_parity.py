@@ -43,6 +43,33 @@ def test_info_with_generators_is_the_cli_object(cli):
     assert ours == theirs
 
 
+def test_info_with_shortest_generators_is_the_cli_object(cli):
+    name = rel(fixture("topology/torus.ply"))
+    ours = chimesh.info(chimesh.read(fixture("topology/torus.ply")), generators=True, shortest=True)
+    theirs = cli.json("info", "--json", "--generators", "--shortest", name)
+    for r in (ours, theirs):
+        r.pop("warnings")
+    assert ours["generators"]["method"] == "shortest"
+    assert ours == theirs
+
+
+def test_shortest_needs_generators():
+    with pytest.raises(chimesh.Error, match="shortest=True needs generators=True"):
+        chimesh.info(chimesh.surface("torus", h=0.25), shortest=True)
+
+
+def test_info_of_a_large_triangle_file_is_the_cli_object(cli, tmp_path):
+    # Large enough to be mapped, triangles: the fast report on both sides,
+    # and the half-edge mesh's report where the library is asked for it.
+    m = chimesh.surface("klein", h=0.02)
+    path = tmp_path / "klein.ply"
+    chimesh.write(m, path)
+    ours = chimesh.info(chimesh.read(path, mmap=True))
+    theirs = cli.json("info", "--json", path)
+    assert ours == theirs
+    assert ours["homology_z"] == ["Z", "Z + Z/2", "0"]
+
+
 @pytest.mark.parametrize("name", FILES)
 def test_canon_is_the_cli_text(cli, name):
     assert chimesh.canon(chimesh.read(fixture(name))) == cli("canon", fixture(name)).stdout

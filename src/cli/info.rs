@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use chimesh::io::{self, Input};
+use chimesh::io::{self, Document, Input};
 use chimesh::topology::{self, HomologyMethod, TopologyReport};
 
 use super::info_cycles as cycles;
@@ -38,6 +38,15 @@ pub struct Args {
 pub fn run(args: Args) -> Result<ExitCode, CliError> {
     let outputs = cycles::output_formats(&args.outputs)?;
     let doc = args.read.read(&args.file)?;
+    if args.json && !args.generators {
+        // Triangle surfaces need no half-edge mesh for the report.
+        if let Some(info) = chimesh::info_triangles(&doc.positions, &doc.faces) {
+            let mut out = Stdout::lock();
+            print_json(&mut out, &info, &doc)?;
+            out.finish()?;
+            return Ok(ExitCode::SUCCESS);
+        }
+    }
     let mesh = doc.to_mesh().map_err(|e| io::placed(&args.file, e))?;
     let generators = if args.generators {
         Some(cycles::generators(&mesh, args.shortest)?)
@@ -52,14 +61,7 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
         }
     }
     if args.json {
-        let warnings: Vec<_> = doc.warnings.iter().collect();
-        let info = chimesh::info(&mesh, generators.as_ref());
-        let json = json_with_warnings(&info, &warnings);
-        let text = serde_json::to_string(&json).map_err(|e| CliError::Message {
-            message: format!("cannot encode the report as JSON: {e}"),
-            code: 2,
-        })?;
-        writeln!(out, "{text}")?;
+        print_json(&mut out, &chimesh::info(&mesh, generators.as_ref()), &doc)?;
     } else {
         let report = topology::report(&mesh);
         let diameter = chimesh::mesh_diameter(&mesh);
@@ -74,6 +76,18 @@ pub fn run(args: Args) -> Result<ExitCode, CliError> {
     }
     out.finish()?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// `info --json`'s line: the report and the reader's warnings.
+fn print_json(out: &mut Stdout, info: &chimesh::Info, doc: &Document) -> Result<(), CliError> {
+    let warnings: Vec<_> = doc.warnings.iter().collect();
+    let json = json_with_warnings(info, &warnings);
+    let text = serde_json::to_string(&json).map_err(|e| CliError::Message {
+        message: format!("cannot encode the report as JSON: {e}"),
+        code: 2,
+    })?;
+    writeln!(out, "{text}")?;
+    Ok(())
 }
 
 /// The report as aligned `label  value` lines; "-" where a value does not

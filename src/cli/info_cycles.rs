@@ -8,8 +8,7 @@ use chimesh::io::attributes::{
     Column, Element, Family, Property, PropertyData, PropertyKind, Scalar, TypeName,
 };
 use chimesh::io::{self, Document, Format};
-use chimesh::topology::generators::shortest::shortest_basis;
-use chimesh::topology::{self, GeneratorMethod, Generators};
+use chimesh::topology::Generators;
 use chimesh::{EdgeId, FaceList, Mesh};
 
 use super::CliError;
@@ -53,18 +52,7 @@ pub fn output_formats(paths: &[PathBuf]) -> Result<Vec<(&PathBuf, Target)>, CliE
 
 /// The generators, with the Z/2 basis replaced by a shortest one when asked.
 pub fn generators(mesh: &Mesh, shortest: bool) -> Result<Generators, CliError> {
-    let mut g = topology::generators(mesh).map_err(|e| refuse(format!("generators: {e}")))?;
-    if shortest {
-        let basis = shortest_basis(mesh, &edge_lengths(mesh))
-            .map_err(|e| refuse(format!("--shortest: {e}")))?;
-        g.z2 = basis.into_iter().map(|(_, cycle)| cycle).collect();
-        g.method = GeneratorMethod::Shortest;
-    }
-    Ok(g)
-}
-
-fn edge_lengths(mesh: &Mesh) -> Vec<f64> {
-    mesh.edges().map(|e| mesh.edge_length(e)).collect()
+    chimesh::info_generators(mesh, shortest).map_err(|e| refuse(e.to_string()))
 }
 
 /// The table lines: counts, lengths and orders.

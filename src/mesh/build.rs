@@ -74,6 +74,34 @@ impl Mesh {
         Ok(mesh)
     }
 
+    /// Whether [`Mesh::from_faces`] would build `faces` over `n_vertices`
+    /// vertices, without building: the same error it would give, or `Ok`.
+    ///
+    /// # Errors
+    /// As [`Mesh::from_faces`].
+    pub fn check_faces(n_vertices: usize, faces: &FaceList) -> Result<(), BuildError> {
+        check_sizes(n_vertices, faces)?;
+        // The common case in one vectorized pass; the walk finds the face.
+        let in_range = faces.indices().iter().all(|&v| (v as usize) < n_vertices);
+        if in_range && faces.offsets().windows(2).all(|w| w[0] < w[1]) {
+            return Ok(());
+        }
+        for (f, face) in faces.iter().enumerate() {
+            if face.is_empty() {
+                return Err(BuildError::EmptyFace { face: f });
+            }
+            if let Some(corner) = face.iter().position(|&v| v as usize >= n_vertices) {
+                return Err(BuildError::IndexOutOfRange {
+                    face: f,
+                    corner,
+                    index: face[corner],
+                    vertices: n_vertices,
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// [`Mesh::from_faces`] for triangles.
     pub fn from_triangles(
         positions: Vec<DVec3>,

@@ -39,6 +39,7 @@ mod surface_props;
 mod surface_snapshots;
 mod surface_topology;
 mod surface_words;
+mod topology_fast;
 mod topology_fixtures;
 mod topology_props;
 mod topology_shortest;
