@@ -35,7 +35,7 @@ pub fn report_triangles(
 ) -> Option<TopologyReport> {
     let mut sides = Sides::of(n_vertices, faces)?;
     let mut scan = Scan::run(n_vertices, faces.len(), &mut sides, on_edge)?;
-    let isolated_vertices = scan.single_fans(faces.indices())?;
+    let isolated_vertices = scan.single_fans(faces.len())?;
     let components = scan.components();
     let census = scan.census(&components, faces);
     // Two triangles on the same three vertices share all their edges: a
@@ -75,6 +75,10 @@ struct Scan {
     vertex_sets: DisjointSets,
     /// Corners joined across interior edges: a vertex's fans.
     corner_sets: DisjointSets,
+    /// Unions of `corner_sets` that merged two fans.
+    fan_merges: usize,
+    /// Vertices on some edge.
+    used: Vec<bool>,
 }
 
 impl Scan {
@@ -92,11 +96,15 @@ impl Scan {
             inconsistent: 0,
             vertex_sets: DisjointSets::new(n_vertices),
             corner_sets: DisjointSets::new(3 * n_faces),
+            fan_merges: 0,
+            used: vec![false; n_vertices],
         };
         sides.for_each_edge(|lo, hi, group| {
             on_edge(lo, hi);
             scan.edges += 1;
             scan.edges_at[lo as usize] += 1;
+            scan.used[lo as usize] = true;
+            scan.used[hi as usize] = true;
             scan.vertex_sets.union(lo, hi);
             match *group {
                 [_] => scan.boundary.push((lo, hi)),
@@ -113,23 +121,17 @@ impl Scan {
     fn join(&mut self, s: Side, t: Side) {
         self.inconsistent += usize::from(s.leaves_lo() == t.leaves_lo());
         let ((s_lo, s_hi), (t_lo, t_hi)) = (s.corners(), t.corners());
-        self.corner_sets.union(s_lo, t_lo);
-        self.corner_sets.union(s_hi, t_hi);
+        let merged = [(s_lo, t_lo), (s_hi, t_hi)].map(|(a, b)| self.corner_sets.union(a, b));
+        self.fan_merges += merged.iter().filter(|&&m| m).count();
     }
 
     /// How many vertices have no corner, or `None` if one has more than
-    /// one fan (a fan is a set of corners; its root is its smallest corner).
-    fn single_fans(&mut self, corners: &[u32]) -> Option<usize> {
-        let mut used = vec![false; self.edges_at.len()];
-        for (c, &v) in corners.iter().enumerate() {
-            if self.corner_sets.find(c as u32) == c as u32 {
-                if used[v as usize] {
-                    return None;
-                }
-                used[v as usize] = true;
-            }
-        }
-        Some(used.iter().filter(|&&u| !u).count())
+    /// one fan. Each merge joins two fans of one vertex, so the vertices
+    /// have 3F − merges fans in all: one per used vertex exactly when
+    /// that is the number of used vertices (each has at least one).
+    fn single_fans(&self, n_faces: usize) -> Option<usize> {
+        let used = self.used.iter().filter(|&&u| u).count();
+        (3 * n_faces - self.fan_merges == used).then_some(self.used.len() - used)
     }
 
     /// Components numbered by their smallest vertex.

@@ -10,18 +10,16 @@ pub struct Sides {
     /// Bucket `lo` (sides whose smaller vertex is `lo`) is
     /// `entries[ends[lo - 1]..ends[lo]]` (from 0 for `lo = 0`).
     ends: Vec<u32>,
-    entries: Vec<Side>,
+    /// Packed [`Side`]s (kept as `u64` so the allocation is zeroed by
+    /// the allocator, not by a pass of its own).
+    entries: Vec<u64>,
 }
 
-/// One sorted side: its larger vertex, its id, whether it runs lo → hi.
-#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+/// One sorted side: its id and whether it runs lo → hi.
+#[derive(Clone, Copy)]
 pub struct Side(u64);
 
 impl Side {
-    pub fn hi(self) -> u32 {
-        (self.0 >> 32) as u32
-    }
-
     pub fn id(self) -> u32 {
         (self.0 as u32) >> 1
     }
@@ -74,12 +72,12 @@ impl Sides {
         }
         // `ends` now holds each bucket's start; scattering advances it to
         // the bucket's end.
-        let mut entries = vec![Side(0); corners.len()];
+        let mut entries = vec![0u64; corners.len()];
         for (s, (&v, &w)) in corners.iter().zip(next_corners(corners)).enumerate() {
             let (lo, hi) = (v.min(w), v.max(w));
             let slot = &mut ends[lo as usize];
             entries[*slot as usize] =
-                Side((u64::from(hi) << 32) | ((s as u64) << 1) | u64::from(v == lo));
+                (u64::from(hi) << 32) | ((s as u64) << 1) | u64::from(v == lo);
             *slot += 1;
         }
         Some(Sides { ends, entries })
@@ -92,14 +90,20 @@ impl Sides {
         mut visit: impl FnMut(u32, u32, &[Side]) -> Option<()>,
     ) -> Option<()> {
         let mut start = 0;
+        let mut group = Vec::with_capacity(8);
         for (lo, &end) in self.ends.iter().enumerate() {
             let bucket = &mut self.entries[start as usize..end as usize];
             start = end;
             // Buckets hold a few sides each: the standard library's sort
             // is an insertion sort at these lengths.
             bucket.sort_unstable();
-            for group in bucket.chunk_by(|a, b| a.hi() == b.hi()) {
-                visit(lo as u32, group[0].hi(), group)?;
+            let mut rest = &bucket[..];
+            while let Some(&first) = rest.first() {
+                let n = rest.iter().take_while(|&&e| e >> 32 == first >> 32).count();
+                group.clear();
+                group.extend(rest[..n].iter().map(|&e| Side(e)));
+                visit(lo as u32, (first >> 32) as u32, &group)?;
+                rest = &rest[n..];
             }
         }
         Some(())
