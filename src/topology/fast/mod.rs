@@ -16,7 +16,7 @@
 mod sides;
 mod union_find;
 
-use sides::{Side, Sides};
+use sides::{EdgeSides, Side, Sides};
 use union_find::{DisjointSets, ParitySets};
 
 use super::census::ComponentCensus;
@@ -99,17 +99,22 @@ impl Scan {
             fan_merges: 0,
             used: vec![false; n_vertices],
         };
-        sides.for_each_edge(|lo, hi, group| {
+        // The root of the current bucket's vertex: one find per bucket.
+        let (mut bucket, mut root) = (u32::MAX, 0);
+        sides.for_each_edge(|lo, hi, sides| {
             on_edge(lo, hi);
             scan.edges += 1;
             scan.edges_at[lo as usize] += 1;
             scan.used[lo as usize] = true;
             scan.used[hi as usize] = true;
-            scan.vertex_sets.union(lo, hi);
-            match *group {
-                [_] => scan.boundary.push((lo, hi)),
-                [s, t] => scan.join(s, t),
-                _ => return None,
+            if lo != bucket {
+                (bucket, root) = (lo, scan.vertex_sets.find(lo));
+            }
+            root = scan.vertex_sets.union_root(root, hi);
+            match sides {
+                EdgeSides::One => scan.boundary.push((lo, hi)),
+                EdgeSides::Two(s, t) => scan.join(s, t),
+                EdgeSides::More => return None,
             }
             Some(())
         })?;
@@ -205,8 +210,8 @@ fn orientable_components(
     let mut orientable = vec![true; components.count()];
     let mut colours = ParitySets::new(faces.len());
     let corners = faces.indices();
-    let _ = sides.for_each_edge(|_, _, group| {
-        if let [s, t] = *group {
+    let _ = sides.for_each_edge(|_, _, sides| {
+        if let EdgeSides::Two(s, t) = sides {
             if !colours.relate(s.face(), t.face(), s.leaves_lo() == t.leaves_lo()) {
                 let first = corners[3 * s.face() as usize] as usize;
                 orientable[components.of_index(first)] = false;
@@ -215,6 +220,14 @@ fn orientable_components(
         Some(())
     });
     orientable
+}
+
+/// `n` copies of `value` in a vector advised onto huge pages (one fault
+/// per 2 MiB instead of per 4 KiB for these large, fresh arrays).
+fn huge_filled<T: Clone>(n: usize, value: T) -> Vec<T> {
+    let mut v = crate::huge::vec_with_capacity(n);
+    v.resize(n, value);
+    v
 }
 
 #[cfg(test)]

@@ -51,7 +51,12 @@ impl Sides {
     pub fn of(n_vertices: usize, faces: &FaceList) -> Option<Sides> {
         let corners = faces.indices();
         let fits = n_vertices < u32::MAX as usize && corners.len() < (u32::MAX / 2) as usize;
-        if !fits || corners.len() != 3 * faces.len() || faces.iter().any(|f| f.len() != 3) {
+        let triangles = faces
+            .offsets()
+            .iter()
+            .enumerate()
+            .all(|(i, &o)| o as usize == 3 * i);
+        if !fits || !triangles {
             return None;
         }
         let mut ends = vec![0u32; n_vertices];
@@ -72,25 +77,30 @@ impl Sides {
         }
         // `ends` now holds each bucket's start; scattering advances it to
         // the bucket's end.
-        let mut entries = vec![0u64; corners.len()];
-        for (s, (&v, &w)) in corners.iter().zip(next_corners(corners)).enumerate() {
-            let (lo, hi) = (v.min(w), v.max(w));
-            let slot = &mut ends[lo as usize];
-            entries[*slot as usize] =
-                (u64::from(hi) << 32) | ((s as u64) << 1) | u64::from(v == lo);
-            *slot += 1;
+        let mut entries = super::huge_filled(corners.len(), 0u64);
+        for (f, t) in corners.chunks_exact(3).enumerate() {
+            let s = 3 * f as u64;
+            for (j, (v, w)) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])]
+                .into_iter()
+                .enumerate()
+            {
+                let (lo, hi) = (v.min(w), v.max(w));
+                let slot = &mut ends[lo as usize];
+                entries[*slot as usize] =
+                    (u64::from(hi) << 32) | ((s + j as u64) << 1) | u64::from(v == lo);
+                *slot += 1;
+            }
         }
         Some(Sides { ends, entries })
     }
 
-    /// Each edge as `(lo, hi, its sides)`, in (lo, hi) order, sides by id;
-    /// stops at the first `None` from `visit`.
+    /// Each edge as `(lo, hi, its sides)`, in (lo, hi) order; stops at
+    /// the first `None` from `visit`.
     pub fn for_each_edge(
         &mut self,
-        mut visit: impl FnMut(u32, u32, &[Side]) -> Option<()>,
+        mut visit: impl FnMut(u32, u32, EdgeSides) -> Option<()>,
     ) -> Option<()> {
         let mut start = 0;
-        let mut group = Vec::with_capacity(8);
         for (lo, &end) in self.ends.iter().enumerate() {
             let bucket = &mut self.entries[start as usize..end as usize];
             start = end;
@@ -100,9 +110,12 @@ impl Sides {
             let mut rest = &bucket[..];
             while let Some(&first) = rest.first() {
                 let n = rest.iter().take_while(|&&e| e >> 32 == first >> 32).count();
-                group.clear();
-                group.extend(rest[..n].iter().map(|&e| Side(e)));
-                visit(lo as u32, (first >> 32) as u32, &group)?;
+                let sides = match rest[..n] {
+                    [_] => EdgeSides::One,
+                    [s, t] => EdgeSides::Two(Side(s), Side(t)),
+                    _ => EdgeSides::More,
+                };
+                visit(lo as u32, (first >> 32) as u32, sides)?;
                 rest = &rest[n..];
             }
         }
@@ -110,7 +123,13 @@ impl Sides {
     }
 }
 
-/// The corner after each corner in its triangle.
-fn next_corners(corners: &[u32]) -> impl Iterator<Item = &u32> {
-    corners.chunks_exact(3).flat_map(|t| [&t[1], &t[2], &t[0]])
+/// The sides along one edge, by id.
+#[derive(Clone, Copy)]
+pub enum EdgeSides {
+    /// A boundary edge.
+    One,
+    /// An interior edge.
+    Two(Side, Side),
+    /// A singular edge (on three faces or more).
+    More,
 }

@@ -12,9 +12,9 @@ pub struct DisjointSets {
 impl DisjointSets {
     /// `n` singletons.
     pub fn new(n: usize) -> Self {
-        Self {
-            parent: (0..n as u32).collect(),
-        }
+        let mut parent = crate::huge::vec_with_capacity(n);
+        parent.extend(0..n as u32);
+        Self { parent }
     }
 
     /// The root of `x`'s set, halving the path on the way.
@@ -28,6 +28,16 @@ impl DisjointSets {
             self.parent[x as usize] = grand;
             x = grand;
         }
+    }
+
+    /// Merges `b`'s set into the set whose root is `root`; returns the
+    /// merged set's root (saves the find of `root` for a run of unions
+    /// with one vertex).
+    pub fn union_root(&mut self, root: u32, b: u32) -> u32 {
+        let rb = self.find(b);
+        let (lo, hi) = if root < rb { (root, rb) } else { (rb, root) };
+        self.parent[hi as usize] = lo;
+        lo
     }
 
     /// Merges the sets of `a` and `b`; false when they were one already.
@@ -104,6 +114,11 @@ mod tests {
         assert!(s.union(1, 4));
         assert!(!s.union(4, 3));
         assert_eq!((s.find(4), s.find(0), s.find(2)), (1, 0, 2));
+        // A run of unions with 4: the root follows the merged set.
+        let four = s.find(4);
+        let root = s.union_root(four, 0);
+        assert_eq!((root, s.union_root(root, 2)), (0, 0));
+        assert_eq!((s.find(3), s.find(2)), (0, 0));
     }
 
     #[test]
