@@ -5,7 +5,9 @@ use std::fmt::Write as _;
 
 use super::text::float_text;
 use super::{Column, MeshTable};
-use crate::io::attributes::{Column as Values, Element, PropertyData, PropertyKind};
+use crate::io::attributes::{
+    Column as Values, CornerPool, Element, PropertyData, PropertyKind, Semantic,
+};
 use crate::io::obj::{VertexColors, NO_INDEX};
 use crate::io::Document;
 use crate::Mesh;
@@ -168,7 +170,10 @@ fn element_columns(element: &Element) -> Vec<Column> {
                             .join(" ")
                     })
                     .collect(),
-                PropertyData::Position(_) | PropertyData::FaceIndices => return None,
+                // Per-corner pools are corner columns (`add_obj_columns`).
+                PropertyData::Position(_) | PropertyData::FaceIndices | PropertyData::Corner(_) => {
+                    return None
+                }
             };
             Some(Column {
                 name: p.name.clone(),
@@ -211,45 +216,32 @@ fn obj_color_column(table: &mut MeshTable, doc: &Document) {
 
 fn add_obj_columns(table: &mut MeshTable, doc: &Document) {
     let obj = &doc.extras.obj;
-    let triple = |v: [f64; 3]| {
-        format!(
-            "{} {} {}",
-            float_text(v[0]),
-            float_text(v[1]),
-            float_text(v[2])
-        )
-    };
     obj_color_column(table, doc);
     // Corner attributes by value, not index: indices depend on file order.
-    if !obj.corner_texcoords.is_empty() {
-        let values = obj
-            .corner_texcoords
+    let pools = [
+        (Semantic::Texcoord, "vt", "obj texcoord"),
+        (Semantic::Normal, "vn", "obj normal"),
+    ];
+    for (semantic, name, type_name) in pools {
+        let Some(pool) = doc.attributes.corner(semantic) else {
+            continue;
+        };
+        if pool.index.is_empty() {
+            continue;
+        }
+        // A `vt` line's own count of numbers (the normal pool has none).
+        let dims = |r: u32| match semantic {
+            Semantic::Texcoord => obj.texcoord_dims.get(r as usize).map(|&d| usize::from(d)),
+            _ => None,
+        };
+        let values = pool
+            .index
             .iter()
-            .map(|&t| {
-                lookup(t, &obj.texcoords, |tc| {
-                    tc.uvw[..tc.dims as usize]
-                        .iter()
-                        .map(|&x| float_text(x))
-                        .collect::<Vec<_>>()
-                        .join(",")
-                })
-            })
+            .map(|&r| entry_text(pool, r, dims(r)))
             .collect();
         table.corner_columns.push(Column {
-            name: "vt".into(),
-            type_name: "obj texcoord".into(),
-            values,
-        });
-    }
-    if !obj.corner_normals.is_empty() {
-        let values = obj
-            .corner_normals
-            .iter()
-            .map(|&n| lookup(n, &obj.normals, |v| triple(v.to_array()).replace(' ', ",")))
-            .collect();
-        table.corner_columns.push(Column {
-            name: "vn".into(),
-            type_name: "obj normal".into(),
+            name: name.into(),
+            type_name: type_name.into(),
             values,
         });
     }
@@ -295,11 +287,19 @@ fn add_obj_columns(table: &mut MeshTable, doc: &Document) {
     }
 }
 
-fn lookup<T>(index: u32, items: &[T], text: impl Fn(&T) -> String) -> String {
-    if index == NO_INDEX {
+/// Pool entry `r`'s first `dims` channels (all without), comma-separated:
+/// `-` for no entry, `#r?` for one past the pool.
+fn entry_text(pool: &CornerPool, r: u32, dims: Option<usize>) -> String {
+    if r == NO_INDEX {
         return "-".into();
     }
-    items
-        .get(index as usize)
-        .map_or_else(|| format!("#{index}?"), text)
+    if r as usize >= pool.len() {
+        return format!("#{r}?");
+    }
+    let n = dims.unwrap_or(pool.pool.len()).min(pool.pool.len());
+    pool.pool[..n]
+        .iter()
+        .map(|c| float_text(c.get_f64(r as usize)))
+        .collect::<Vec<_>>()
+        .join(",")
 }

@@ -11,7 +11,7 @@
 use super::text::float_text;
 use super::{Column, MeshTable};
 use crate::io::attributes::{
-    as_written, full_scale, scalar_group, Element, PropertyData, PropertyKind, Scalar,
+    as_written, full_scale, scalar_group, CornerPool, Element, PropertyData, PropertyKind, Scalar,
     Semantic as Meaning, CROSSWALK,
 };
 use crate::io::obj::{VertexColors, NO_INDEX};
@@ -116,42 +116,40 @@ fn semantic(meaning: Meaning, channels: usize, values: Vec<String>) -> Column {
 /// a corner column.
 fn ply_corners(table: &mut MeshTable, e: &Element, faces: &FaceList) {
     for row in &CROSSWALK {
-        let meaning = row.semantic;
         let Some(p) = row.ply_corner_list.and_then(|name| e.property(name)) else {
             continue;
         };
         let PropertyData::List { offsets, values } = &p.data else {
             continue;
         };
-        let fits = offsets.len() == faces.len() + 1
-            && faces.iter().zip(offsets.windows(2)).all(|(f, w)| {
-                let n = (w[1] - w[0]) as usize;
-                n == 0 || n == 2 * f.len()
-            });
-        if !fits {
+        let Some(pool) = CornerPool::from_corner_list(offsets, values, faces, 2) else {
             continue;
-        }
-        let mut corner = Vec::with_capacity(faces.n_corners());
-        for (f, w) in faces.iter().zip(offsets.windows(2)) {
-            for k in 0..f.len() {
-                corner.push(if w[0] == w[1] {
-                    "-".to_string()
-                } else {
-                    let at = w[0] as usize + 2 * k;
-                    join([values.get_f64(at), values.get_f64(at + 1)].into_iter())
-                });
-            }
-        }
+        };
         table.face_columns.retain(|c| c.name != p.name);
-        table.corner_columns.push(semantic(meaning, 2, corner));
+        table
+            .corner_columns
+            .push(semantic(row.semantic, 2, pool_values(&pool, 2)));
     }
 }
 
-/// The value text of a `vn` or `vt` by its index.
-type ValueOf<'a> = &'a dyn Fn(u32) -> Option<String>;
+/// Each corner's pool entry, its first `channels` channels (0 past the
+/// pool's own): `-` for a corner without one, `#r?` for one past the pool.
+fn pool_values(pool: &CornerPool, channels: usize) -> Vec<String> {
+    pool.index
+        .iter()
+        .map(|&r| match r {
+            NO_INDEX => "-".into(),
+            r if (r as usize) < pool.len() => {
+                join((0..channels).map(|k| pool.value(r, k).unwrap_or(0.0)))
+            }
+            r => format!("#{r}?"),
+        })
+        .collect()
+}
 
-/// OBJ colours, and `vn` / `vt` per vertex where every corner of a vertex
-/// agrees (per corner otherwise), in place of `canon`'s OBJ columns.
+/// OBJ colours, and the per-corner pools (`vn`, `vt`) per vertex where
+/// every corner of a vertex agrees (per corner otherwise), in place of
+/// `canon`'s OBJ columns.
 fn obj_semantics(table: &mut MeshTable, doc: &Document) {
     let (obj, faces) = (&doc.extras.obj, &doc.faces);
     let n = table.positions.len();
@@ -171,38 +169,19 @@ fn obj_semantics(table: &mut MeshTable, doc: &Document) {
             .vertex_columns
             .push(semantic(Meaning::Color, channels, values));
     }
-    let normals = |r: u32| {
-        obj.normals
-            .get(r as usize)
-            .map(|v| join(v.to_array().into_iter()))
-    };
-    let texcoords = |r: u32| {
-        obj.texcoords
-            .get(r as usize)
-            .map(|t| join(t.uvw[..2].iter().copied()))
-    };
-    let corner: [(Meaning, &str, &[u32], ValueOf<'_>); 2] = [
-        (Meaning::Normal, "obj normal", &obj.corner_normals, &normals),
-        (
-            Meaning::Texcoord,
-            "obj texcoord",
-            &obj.corner_texcoords,
-            &texcoords,
-        ),
+    let pools = [
+        (Meaning::Normal, "obj normal", 3),
+        (Meaning::Texcoord, "obj texcoord", 2),
     ];
-    for (meaning, stored, refs, value) in corner {
-        if refs.is_empty() {
+    for (meaning, stored, channels) in pools {
+        let Some(pool) = doc.attributes.corner(meaning) else {
+            continue;
+        };
+        if pool.index.is_empty() {
             continue;
         }
         table.corner_columns.retain(|c| c.type_name != stored);
-        let values: Vec<String> = refs
-            .iter()
-            .map(|&r| match r {
-                NO_INDEX => "-".into(),
-                r => value(r).unwrap_or_else(|| format!("#{r}?")),
-            })
-            .collect();
-        let channels = if meaning == Meaning::Normal { 3 } else { 2 };
+        let values = pool_values(pool, channels);
         match per_vertex(faces, &values, n) {
             Some(v) => table.vertex_columns.push(semantic(meaning, channels, v)),
             None => table

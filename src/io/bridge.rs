@@ -1,16 +1,19 @@
-//! Carrying data across formats: PLY normals, colours and texture
-//! coordinates become OBJ `vn`, vertex colours and `vt`, and back. Whatever
-//! the target cannot hold is named, never lost silently.
+//! Carrying data across formats: the policy of which format can hold what
+//! where. Every reader fills the one attribute table (per-vertex and
+//! per-face columns, per-corner pools); this decides, per target, where
+//! each meaning goes: a per-corner normal or texture coordinate on which
+//! every corner of a vertex agrees becomes a PLY vertex property, a UV
+//! seam MeshLab's per-corner `texcoord` list, PLY vertex normals OBJ
+//! per-corner `vn`. Whatever the target cannot hold is named, never lost
+//! silently.
 
 use std::borrow::Cow;
 
-use glam::DVec3;
-
 use super::attributes::{
-    describe, land, scalar_group, Attribute, AttributeTable, Column, Element, Property,
+    describe, land, scalar_group, Attribute, AttributeTable, Column, CornerPool, Element, Property,
     PropertyData, PropertyKind, Scalar, Semantic, TypeName,
 };
-use super::obj::{ObjData, TexCoord, VertexColors, NO_INDEX};
+use super::obj::{ObjData, VertexColors};
 use super::ply::complete_table;
 use super::Document;
 use crate::FaceList;
@@ -57,12 +60,14 @@ pub(crate) fn ply_table(doc: &Document) -> Tabled<'_> {
         obj_info: Cow::Borrowed(&doc.extras.ply.obj_info),
     };
     // Not read from PLY: no table, or OBJ data beside it (OBJ colours and
-    // `w` are table columns).
-    let not_ply = doc.attributes.is_empty() || !doc.extras.obj.is_empty();
+    // `w` are table columns), or per-corner pools (PLY's own per-corner
+    // list is a list).
+    let pools = has_corner_pools(&doc.attributes);
+    let not_ply = doc.attributes.is_empty() || !doc.extras.obj.is_empty() || pools;
     if not_ply && doc.extras.ply.is_empty() {
         out.obj_info = Cow::Owned(lift_obj_info(&mut out.comments));
     }
-    if doc.extras.obj.is_empty() {
+    if doc.extras.obj.is_empty() && !pools {
         return out;
     }
     let Tabled {
@@ -74,10 +79,11 @@ pub(crate) fn ply_table(doc: &Document) -> Tabled<'_> {
     let mut table = table.into_owned();
     let mut dropped = Vec::new();
     let obj = &doc.extras.obj;
+    let [texcoord, normal] = take_corner_pools(&mut table, doc);
     if let Some(vi) = table.elements.iter().position(Element::holds_positions) {
         let vertex = &mut table.elements[vi];
-        normals_to_ply(vertex, doc, &mut dropped);
-        texcoords_to_ply(&mut table, vi, doc, &mut dropped);
+        normals_to_ply(vertex, normal.as_ref(), doc, &mut dropped);
+        texcoords_to_ply(&mut table, vi, texcoord.as_ref(), doc, &mut dropped);
     }
     let plain = obj.colored.iter().filter(|&&c| !c).count();
     if plain > 0 {
@@ -234,50 +240,56 @@ fn textures_to_ply(table: &mut AttributeTable, doc: &Document) -> Vec<String> {
         .collect()
 }
 
-/// Which OBJ arrays hold values a PLY file stored as `float`: the OBJ
-/// writer gives those the f32's shortest digits (`0.382683`, not the
-/// f64 expansion `0.38268300890922546`, nearly twice as long), which read
-/// back as f64 round to the same f32.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub(crate) struct Single {
-    pub position: bool,
-    pub texcoord: bool,
-    pub normal: bool,
+/// What the OBJ writer writes besides positions and faces.
+pub(crate) struct ObjOut<'a> {
+    /// What only OBJ holds.
+    pub obj: Cow<'a, ObjData>,
+    /// Positions a PLY file stored as `float`: the OBJ writer gives them
+    /// the f32's shortest digits (`0.382683`, not the f64 expansion
+    /// `0.38268300890922546`, nearly twice as long), which read back as
+    /// f64 round to the same f32. (Pools keep their column types.)
+    pub f32_positions: bool,
+    /// The `vt` pool and the corners' indices into it.
+    pub texcoord: Option<Cow<'a, CornerPool>>,
+    /// The `vn` pool and the corners' indices into it.
+    pub normal: Option<Cow<'a, CornerPool>>,
+    /// What OBJ cannot carry.
+    pub dropped: Vec<String>,
+    /// The material library's text, when PLY `TextureFile` comments became materials.
+    pub mtl: Option<String>,
 }
 
-/// The OBJ data to write `doc` with, which of its arrays are f32 data,
-/// what PLY data it could not carry, and the text of the material library
-/// `mtl_name` (the name the OBJ's `mtllib` gives it) to write beside it,
-/// if the PLY named texture files.
-pub(crate) fn obj_data<'a>(
-    doc: &'a Document,
-    mtl_name: Option<&str>,
-) -> (Cow<'a, ObjData>, Single, Vec<String>, Option<String>) {
+/// What to write `doc` as OBJ with (see [`ObjOut`]); `mtl_name` is the
+/// name the OBJ's `mtllib` gives a material library written beside it, if
+/// the PLY named texture files.
+pub(crate) fn obj_data<'a>(doc: &'a Document, mtl_name: Option<&str>) -> ObjOut<'a> {
+    let pool = |s| doc.attributes.corner(s).map(Cow::Borrowed);
+    let mut out = ObjOut {
+        obj: Cow::Borrowed(&doc.extras.obj),
+        f32_positions: false,
+        texcoord: pool(Semantic::Texcoord),
+        normal: pool(Semantic::Normal),
+        dropped: Vec::new(),
+        mtl: None,
+    };
     if doc.attributes.is_empty()
         && doc.extras.ply.is_empty()
         && !doc.comments.iter().any(|c| c.starts_with(TEXTURE_FILE))
     {
-        return (
-            Cow::Borrowed(&doc.extras.obj),
-            Single::default(),
-            Vec::new(),
-            None,
-        );
+        return out;
     }
     let mut obj = doc.extras.obj.clone();
-    let mut single = Single::default();
-    let mut dropped = Vec::new();
     for e in &doc.attributes.elements {
         if e.holds_positions() {
-            single = vertex_singles(e, &doc.extras.obj);
-            vertex_to_obj(e, doc, &mut obj, &mut dropped);
+            out.f32_positions = f32_positions(e);
+            vertex_to_obj(e, doc, &mut out);
         } else if e.holds_faces() {
-            single.texcoord |= face_to_obj(e, doc, &mut obj, &mut dropped);
+            face_to_obj(e, doc, &mut out);
         } else if e.name == "edge" && obj.lines.is_empty() {
-            edges_to_obj(e, &mut obj, &mut dropped);
+            edges_to_obj(e, &mut obj, &mut out.dropped);
         } else {
             let names: Vec<&str> = e.properties.iter().map(|p| p.name.as_str()).collect();
-            dropped.push(format!(
+            out.dropped.push(format!(
                 "element `{}` ({} elements; properties {})",
                 e.name,
                 e.count,
@@ -293,8 +305,49 @@ pub(crate) fn obj_data<'a>(
             .iter()
             .map(|i| format!("{OBJ_INFO}{i}")),
     );
-    let mtl = texture_files_to_obj(doc, &mut obj, mtl_name, &mut dropped);
-    (Cow::Owned(obj), single, dropped, mtl)
+    out.mtl = texture_files_to_obj(doc, &mut obj, mtl_name, &mut out.dropped);
+    out.obj = Cow::Owned(obj);
+    out
+}
+
+/// Whether the table holds a per-corner pool (which only PLY cannot write as is).
+fn has_corner_pools(table: &AttributeTable) -> bool {
+    table.face().is_some_and(|f| {
+        f.properties
+            .iter()
+            .any(|p| matches!(p.data, PropertyData::Corner(_)))
+    })
+}
+
+/// Takes the per-corner `texcoord` and `normal` pools out of the face
+/// element (PLY holds them per vertex or as a list, which the caller
+/// decides); a face element left without faces or properties (an OBJ of
+/// lines whose points had `vt`) goes too, as a table without the pools
+/// would not have had it.
+fn take_corner_pools(table: &mut AttributeTable, doc: &Document) -> [Option<CornerPool>; 2] {
+    let Some(fi) = table.elements.iter().position(Element::holds_faces) else {
+        return [None, None];
+    };
+    let face = &mut table.elements[fi];
+    let mut take = |s: Semantic| {
+        let at = face
+            .properties
+            .iter()
+            .position(|p| p.name == s.name() && matches!(p.data, PropertyData::Corner(_)))?;
+        match face.properties.remove(at).data {
+            PropertyData::Corner(pool) => Some(pool),
+            _ => None,
+        }
+    };
+    let pools = [take(Semantic::Texcoord), take(Semantic::Normal)];
+    let bare = face
+        .properties
+        .iter()
+        .all(|p| matches!(p.data, PropertyData::FaceIndices));
+    if bare && doc.faces.is_empty() && pools.iter().any(Option::is_some) {
+        table.elements.remove(fi);
+    }
+    pools
 }
 
 /// MeshLab's prefix for a PLY comment naming a texture image.
@@ -356,34 +409,17 @@ fn texture_files_to_obj(
     Some(mtl)
 }
 
-/// Whether every named property of `e` is declared `float` (or, for
-/// positions, whether x, y and z are).
-fn all_f32(e: &Element, names: &[&str]) -> bool {
-    names
-        .iter()
-        .all(|n| e.property(n).is_some_and(declared_f32))
-}
-
 fn declared_f32(p: &Property) -> bool {
     matches!(p.kind, PropertyKind::Scalar(t) if t.scalar == Scalar::F32)
 }
 
-/// The [`Single`] flags of the arrays `vertex_to_obj` fills from `e`
-/// (an array the document's OBJ data already holds stays f64).
-fn vertex_singles(e: &Element, obj: &ObjData) -> Single {
+/// Whether `e`'s x, y and z are declared `float`.
+fn f32_positions(e: &Element) -> bool {
     let positions = e
         .properties
         .iter()
         .filter(|p| matches!(p.data, PropertyData::Position(_)));
-    Single {
-        position: positions.clone().count() == 3 && positions.clone().all(declared_f32),
-        texcoord: obj.texcoords.is_empty()
-            && texcoord_names()
-                .iter()
-                .find(|n| scalar_group(e, n).is_some())
-                .is_some_and(|n| all_f32(e, n)),
-        normal: obj.normals.is_empty() && all_f32(e, &["nx", "ny", "nz"]),
-    }
+    positions.clone().count() == 3 && positions.clone().all(declared_f32)
 }
 
 /// The `tristrips` element a reader decoded, as written to `target`
@@ -425,9 +461,13 @@ fn unused_vertices(doc: &Document) -> usize {
     used.iter().filter(|&&u| !u).count()
 }
 
-fn vertex_to_obj(e: &Element, doc: &Document, obj: &mut ObjData, dropped: &mut Vec<String>) {
+/// The vertex element's meanings as OBJ holds them: normals and texture
+/// coordinates per corner (each corner the value of its vertex), colours
+/// and `w` on the `v` lines (the writer reads them from the table).
+fn vertex_to_obj(e: &Element, doc: &Document, out: &mut ObjOut<'_>) {
     let mut used: Vec<&str> = Vec::new();
     let unused = unused_vertices(doc);
+    let dropped = &mut out.dropped;
     let mut unattached = |what: &str| {
         if unused > 0 {
             dropped.push(format!(
@@ -435,12 +475,17 @@ fn vertex_to_obj(e: &Element, doc: &Document, obj: &mut ObjData, dropped: &mut V
             ));
         }
     };
-    if let (Some(c), true) = (columns(e, ["nx", "ny", "nz"]), obj.normals.is_empty()) {
-        obj.normals = (0..c[0].len())
-            .map(|i| DVec3::new(c[0].get_f64(i), c[1].get_f64(i), c[2].get_f64(i)))
-            .collect();
-        obj.corner_normals = doc.faces.indices().to_vec();
-        used.extend(["nx", "ny", "nz"]);
+    let per_vertex = |names: &[&str]| {
+        let columns = scalar_group(e, names)?;
+        Some(CornerPool::per_vertex(
+            columns.into_iter().cloned().collect(),
+            &doc.faces,
+        ))
+    };
+    let normal_names = ["nx", "ny", "nz"];
+    if let (Some(pool), true) = (per_vertex(&normal_names), out.normal.is_none()) {
+        out.normal = Some(Cow::Owned(pool));
+        used.extend(normal_names);
         unattached("normals");
     }
     // The OBJ writer reads colours from the table (`VertexColors`); PLY
@@ -456,20 +501,13 @@ fn vertex_to_obj(e: &Element, doc: &Document, obj: &mut ObjData, dropped: &mut V
     }
     let found = texcoord_names()
         .iter()
-        .find_map(|n| scalar_group(e, n).map(|c| (*n, c)));
-    if let Some((names, c)) = found {
-        if obj.texcoords.is_empty() {
-            obj.texcoords = (0..c[0].len())
-                .map(|i| TexCoord {
-                    uvw: [c[0].get_f64(i), c[1].get_f64(i), 0.0],
-                    dims: 2,
-                })
-                .collect();
-            obj.corner_texcoords = doc.faces.indices().to_vec();
-            used.extend(names.iter().copied());
-            unattached("texture coordinates");
-        }
+        .find_map(|n| per_vertex(n).map(|p| (*n, p)));
+    if let (Some((names, pool)), true) = (found, out.texcoord.is_none()) {
+        out.texcoord = Some(Cow::Owned(pool));
+        used.extend(names.iter().copied());
+        unattached("texture coordinates");
     }
+    let dropped = &mut out.dropped;
     // `w` is OBJ's own (`v x y z w`, written from the table by the OBJ
     // writer), but a `v` line with a colour has no room for it.
     if let Some(w) = e.scalar("w") {
@@ -491,64 +529,32 @@ fn vertex_to_obj(e: &Element, doc: &Document, obj: &mut ObjData, dropped: &mut V
     }
 }
 
-/// Carries the face element's properties; true when per-corner texture
-/// coordinates came from a `float` list.
-fn face_to_obj(e: &Element, doc: &Document, obj: &mut ObjData, dropped: &mut Vec<String>) -> bool {
-    let mut single = false;
+/// Carries the face element's properties: its per-corner pools, and
+/// MeshLab's per-corner `texcoord` list as the `vt` pool.
+fn face_to_obj(e: &Element, doc: &Document, out: &mut ObjOut<'_>) {
+    let carried = [Semantic::Texcoord, Semantic::Normal];
     for p in &e.properties {
         match &p.data {
             PropertyData::FaceIndices => {}
+            PropertyData::Corner(_) if carried.iter().any(|s| s.name() == p.name) => {}
             // Carried as the faces' `usemtl` (texture_files_to_obj).
             PropertyData::Scalar(_)
                 if p.name == "texnumber"
                     && doc.comments.iter().any(|c| c.starts_with(TEXTURE_FILE)) => {}
             PropertyData::List { offsets, values }
-                if p.name == "texcoord" && obj.corner_texcoords.is_empty() =>
+                if p.name == "texcoord" && out.texcoord.is_none() =>
             {
-                if wedge_texcoords_to_obj(offsets, values, &doc.faces, obj) {
-                    single = values.scalar() == Scalar::F32;
-                } else {
-                    dropped.push(format!(
+                match CornerPool::from_corner_list(offsets, values, &doc.faces, 2) {
+                    Some(pool) => out.texcoord = Some(Cow::Owned(pool)),
+                    None => out.dropped.push(format!(
                         "{} (not two values per corner)",
                         describe(&e.name, p)
-                    ));
+                    )),
                 }
             }
-            _ => dropped.push(describe(&e.name, p)),
+            _ => out.dropped.push(describe(&e.name, p)),
         }
     }
-    single
-}
-
-/// MeshLab's per-corner `texcoord` list (u v per corner, or empty) as `vt`.
-fn wedge_texcoords_to_obj(
-    offsets: &[u32],
-    values: &Column,
-    faces: &FaceList,
-    obj: &mut ObjData,
-) -> bool {
-    let fits = faces
-        .iter()
-        .zip(offsets.windows(2))
-        .all(|(f, w)| matches!(w[1] - w[0], 0) || (w[1] - w[0]) as usize == 2 * f.len());
-    if !fits || offsets.len() != faces.len() + 1 {
-        return false;
-    }
-    for (f, w) in faces.iter().zip(offsets.windows(2)) {
-        for k in 0..f.len() {
-            if w[1] == w[0] {
-                obj.corner_texcoords.push(NO_INDEX);
-                continue;
-            }
-            let at = w[0] as usize + 2 * k;
-            obj.corner_texcoords.push(obj.texcoords.len() as u32);
-            obj.texcoords.push(TexCoord {
-                uvw: [values.get_f64(at), values.get_f64(at + 1), 0.0],
-                dims: 2,
-            });
-        }
-    }
-    true
 }
 
 fn edges_to_obj(e: &Element, obj: &mut ObjData, dropped: &mut Vec<String>) {
@@ -679,18 +685,33 @@ fn absent<T>(per: &[Option<T>], what: &str, zero: &str, dropped: &mut Vec<String
     }
 }
 
-fn normals_to_ply(vertex: &mut Element, doc: &Document, dropped: &mut Vec<String>) {
-    let obj = &doc.extras.obj;
-    if obj.corner_normals.is_empty() {
-        if !obj.normals.is_empty() {
-            dropped.push(format!(
-                "{} `vn` normals no face corner uses",
-                obj.normals.len()
-            ));
-        }
-        return;
+/// Entry `r` of `pool`'s first `N` channels (0 where it has fewer).
+fn entry<const N: usize>(pool: &CornerPool, r: usize) -> [f64; N] {
+    std::array::from_fn(|k| pool.value(r as u32, k).unwrap_or(0.0))
+}
+
+/// Whether a pool has entries but no corner uses any (named as dropped).
+fn unused_pool(pool: &CornerPool, what: &str, dropped: &mut Vec<String>) -> bool {
+    if !pool.index.is_empty() {
+        return false;
     }
-    match per_vertex(&obj.corner_normals, &obj.normals, &doc.faces, doc.positions.len()) {
+    if !pool.is_empty() {
+        dropped.push(format!("{} {what} no face corner uses", pool.len()));
+    }
+    true
+}
+
+fn normals_to_ply(
+    vertex: &mut Element,
+    pool: Option<&CornerPool>,
+    doc: &Document,
+    dropped: &mut Vec<String>,
+) {
+    let Some(pool) = pool.filter(|p| !unused_pool(p, "`vn` normals", dropped)) else {
+        return;
+    };
+    let values: Vec<[f64; 3]> = (0..pool.len()).map(|r| entry(pool, r)).collect();
+    match per_vertex(&pool.index, &values, &doc.faces, doc.positions.len()) {
         Ok(normals) => {
             absent(&normals, "a normal", "0 0 0", dropped);
             let axis = |k: usize| normals.iter().map(move |n| n.map_or(0.0, |n| n[k]));
@@ -706,24 +727,20 @@ fn normals_to_ply(vertex: &mut Element, doc: &Document, dropped: &mut Vec<String
 fn texcoords_to_ply(
     table: &mut AttributeTable,
     vi: usize,
+    pool: Option<&CornerPool>,
     doc: &Document,
     dropped: &mut Vec<String>,
 ) {
-    let obj = &doc.extras.obj;
-    if obj.corner_texcoords.is_empty() {
-        if !obj.texcoords.is_empty() {
-            dropped.push(format!(
-                "{} `vt` texture coordinates no face corner uses",
-                obj.texcoords.len()
-            ));
-        }
+    let what = "`vt` texture coordinates";
+    let Some(pool) = pool.filter(|p| !unused_pool(p, what, dropped)) else {
         return;
-    }
-    if obj.texcoords.iter().any(|t| t.dims == 3 && t.uvw[2] != 0.0) {
+    };
+    let third = pool.pool.get(2);
+    if third.is_some_and(|w| (0..w.len()).any(|i| w.get_f64(i) != 0.0)) {
         dropped.push("the third texture coordinate (`vt u v w`)".into());
     }
-    let uv: Vec<[f64; 2]> = obj.texcoords.iter().map(|t| [t.uvw[0], t.uvw[1]]).collect();
-    match per_vertex(&obj.corner_texcoords, &uv, &doc.faces, doc.positions.len()) {
+    let uv: Vec<[f64; 2]> = (0..pool.len()).map(|r| entry(pool, r)).collect();
+    match per_vertex(&pool.index, &uv, &doc.faces, doc.positions.len()) {
         Ok(per) => {
             absent(&per, "a texture coordinate", "0 0", dropped);
             let channel = |k: usize| per.iter().map(move |t| t.map_or(0.0, |t| t[k]));
@@ -732,12 +749,12 @@ fn texcoords_to_ply(
                 &mut table.elements[vi],
                 Semantic::Texcoord,
                 columns,
-                "`vt` texture coordinates",
+                what,
                 dropped,
             );
         }
         Err(_) => match table.elements.iter().position(Element::holds_faces) {
-            Some(fi) => wedge_texcoords_to_ply(&mut table.elements[fi], doc, &uv, dropped),
+            Some(fi) => wedge_texcoords_to_ply(&mut table.elements[fi], pool, doc, dropped),
             None => dropped.push("`vt` texture coordinates (no face element)".into()),
         },
     }
@@ -749,8 +766,8 @@ fn texcoords_to_ply(
 /// of the file after an empty one.
 fn wedge_texcoords_to_ply(
     face: &mut Element,
+    pool: &CornerPool,
     doc: &Document,
-    uv: &[[f64; 2]],
     dropped: &mut Vec<String>,
 ) {
     if face.property("texcoord").is_some() {
@@ -759,17 +776,7 @@ fn wedge_texcoords_to_ply(
         );
         return;
     }
-    let refs = &doc.extras.obj.corner_texcoords;
-    let (mut offsets, mut values) = (vec![0u32], Vec::with_capacity(2 * refs.len()));
-    let mut lacking = 0;
-    for w in doc.faces.offsets().windows(2) {
-        let corners = &refs[w[0] as usize..w[1] as usize];
-        for &r in corners {
-            values.extend(uv.get(r as usize).copied().unwrap_or([0.0; 2]));
-        }
-        lacking += usize::from(corners.iter().any(|&r| r as usize >= uv.len()));
-        offsets.push(values.len() as u32);
-    }
+    let (offsets, values, lacking) = pool.to_corner_list(&doc.faces, 2);
     if lacking > 0 {
         dropped.push(format!(
             "the absence of `vt` on corners of {lacking} faces (written as texture coordinate 0 0)"

@@ -38,7 +38,7 @@ impl BadCorner {
 pub struct Extras {
     /// What PLY alone holds: `obj_info`, decoded strips' bookkeeping.
     pub ply: PlyExtras,
-    /// OBJ texture coordinates, normals, per-corner indices, lines, groups, materials.
+    /// What OBJ alone holds: lines, groups, materials, `vt` dimensions.
     pub obj: ObjData,
 }
 
@@ -55,7 +55,8 @@ pub struct Extras {
 ///             vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n";
 /// let doc = io::read_bytes(text.as_bytes(), "quad.obj", None)?;
 /// assert_eq!((doc.positions.len(), doc.faces.len()), (4, 1));
-/// assert_eq!(doc.extras.obj.texcoords.len(), 4);
+/// let uv = doc.attributes.corner(io::attributes::Semantic::Texcoord).unwrap();
+/// assert_eq!(uv.len(), 4);
 ///
 /// // The mesh sees positions and faces only; the document keeps the rest.
 /// let mesh = doc.to_mesh()?;

@@ -503,20 +503,22 @@ fn to_bytes_named(
 
 /// The OBJ text of `doc`, its report and its material library's text.
 fn obj_bytes(doc: &Document, mtl_name: Option<&str>) -> (Vec<u8>, WriteReport, Option<String>) {
-    let (obj, single, mut dropped, mtl) = bridge::obj_data(doc, mtl_name);
+    let mut data = bridge::obj_data(doc, mtl_name);
+    let dropped = &mut data.dropped;
     let empty = doc.faces.iter().filter(|f| f.is_empty()).count();
     if empty > 0 {
         dropped.push(format!(
             "{empty} faces without corners (an OBJ face needs at least one vertex)"
         ));
     }
-    let converted = bridge::strips_report(doc, "`f` faces", &mut dropped);
+    let converted = bridge::strips_report(doc, "`f` faces", dropped);
+    let bytes = obj::write_obj(doc, &data);
     let report = WriteReport {
-        dropped,
+        dropped: data.dropped,
         converted,
         ..WriteReport::default()
     };
-    (obj::write_obj(doc, &obj, single), report, mtl)
+    (bytes, report, data.mtl)
 }
 
 /// [`to_bytes`], then compressed as `compression` says; `name` is the

@@ -9,7 +9,7 @@
 
 use std::collections::HashMap;
 
-use super::attributes::{Column, Element, PropertyData};
+use super::attributes::{Column, Element, PropertyData, Semantic};
 use super::obj::NO_INDEX;
 use super::Document;
 use crate::FaceList;
@@ -46,15 +46,23 @@ fn value_ids<T, K: std::hash::Hash + Eq>(
         .collect()
 }
 
+/// [`value_ids`] of the per-corner pool of meaning `s`, by its first
+/// `channels` channels (a texture coordinate's `w` does not split).
+fn pool_ids(doc: &Document, s: Semantic, channels: usize) -> Vec<u32> {
+    let Some(pool) = doc.attributes.corner(s) else {
+        return Vec::new();
+    };
+    let entries: Vec<u32> = (0..pool.len() as u32).collect();
+    value_ids(&pool.index, &entries, |&r| {
+        let bits = |k: usize| pool.value(r, k).map_or(0, f64::to_bits);
+        [bits(0), bits(1), if channels > 2 { bits(2) } else { 0 }]
+    })
+}
+
 fn plan(doc: &Document) -> Plan {
-    let obj = &doc.extras.obj;
     let corners = doc.faces.n_corners();
-    let normal = value_ids(&obj.corner_normals, &obj.normals, |n| {
-        n.to_array().map(f64::to_bits)
-    });
-    let uv = value_ids(&obj.corner_texcoords, &obj.texcoords, |t| {
-        [t.uvw[0].to_bits(), t.uvw[1].to_bits()]
-    });
+    let normal = pool_ids(doc, Semantic::Normal, 3);
+    let uv = pool_ids(doc, Semantic::Texcoord, 2);
     let at = |ids: &[u32], c: usize| ids.get(c).copied().unwrap_or(NO_INDEX);
     let mut copies = vec![0u32; doc.positions.len()];
     let mut seen: HashMap<(u32, u32, u32), u32> = HashMap::new();
@@ -82,7 +90,12 @@ fn plan(doc: &Document) -> Plan {
 /// How many vertices `split_vertices` would copy (those whose corners use
 /// more than one normal/texture-coordinate pair).
 pub fn vertices_to_split(doc: &Document) -> usize {
-    if doc.extras.obj.corner_normals.is_empty() && doc.extras.obj.corner_texcoords.is_empty() {
+    let used = |s| {
+        doc.attributes
+            .corner(s)
+            .is_some_and(|p| !p.index.is_empty())
+    };
+    if !used(Semantic::Normal) && !used(Semantic::Texcoord) {
         return 0;
     }
     let p = plan(doc);
@@ -153,7 +166,8 @@ fn split_element(e: &mut Element, source: &[usize], base: &[u32]) {
                     *values = values.gather(picks.into_iter());
                     *offsets = new_offsets;
                 }
-                PropertyData::Position(_) | PropertyData::FaceIndices => {}
+                PropertyData::Position(_) | PropertyData::FaceIndices | PropertyData::Corner(_) => {
+                }
             }
         }
     } else if e.name == "edge" {

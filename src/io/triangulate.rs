@@ -44,22 +44,16 @@ pub fn triangulate(doc: &Document) -> Result<Document, BuildError> {
     }
     let mut out = doc.clone();
     out.faces = faces;
-    remap_obj(&mut out, &source_face, &source_corner);
+    remap_obj(&mut out, &source_face);
     if let Some(e) = out.attributes.elements.iter_mut().find(|e| e.holds_faces()) {
         remap_face_element(e, [&doc.faces, &out.faces], &source_face, &source_corner);
     }
     Ok(out)
 }
 
-fn remap_obj(doc: &mut Document, source_face: &[usize], source_corner: &[usize]) {
+fn remap_obj(doc: &mut Document, source_face: &[usize]) {
     let obj = &mut doc.extras.obj;
     let gather = |v: &[u32], picks: &[usize]| picks.iter().map(|&i| v[i]).collect::<Vec<_>>();
-    if !obj.corner_texcoords.is_empty() {
-        obj.corner_texcoords = gather(&obj.corner_texcoords, source_corner);
-    }
-    if !obj.corner_normals.is_empty() {
-        obj.corner_normals = gather(&obj.corner_normals, source_corner);
-    }
     if !obj.face_states.is_empty() {
         obj.face_states = gather(&obj.face_states, source_face);
     }
@@ -92,7 +86,11 @@ fn remap_face_element(
                 *values = values.gather(picks.into_iter());
                 *offsets = new_offsets;
             }
-            PropertyData::Position(_) | PropertyData::FaceIndices => {}
+            // A triangle's corners are corners of the polygon: each keeps its value.
+            PropertyData::Corner(pool) if !pool.index.is_empty() => {
+                pool.index = source_corner.iter().map(|&c| pool.at(c)).collect();
+            }
+            PropertyData::Position(_) | PropertyData::FaceIndices | PropertyData::Corner(_) => {}
         }
     }
 }

@@ -5,7 +5,7 @@
 //! refuses (or one that misreads silently elsewhere); `canon` can call it
 //! before trusting a document built in memory.
 
-use super::attributes::{Element, PropertyData, PropertyKind};
+use super::attributes::{CornerPool, Element, PropertyData, PropertyKind, Semantic};
 use super::obj::{ObjData, NO_INDEX};
 use super::Document;
 use crate::FaceList;
@@ -15,9 +15,9 @@ use crate::FaceList;
 pub enum Referent {
     /// A position.
     Vertex,
-    /// An OBJ texture coordinate.
+    /// An entry of the per-corner texture-coordinate pool (OBJ `vt`).
     TexCoord,
-    /// An OBJ normal.
+    /// An entry of the per-corner normal pool (OBJ `vn`).
     Normal,
 }
 
@@ -129,7 +129,8 @@ impl Document {
             Referent::Vertex,
             n,
         )?;
-        check_obj(&self.extras.obj, &self.faces, n)?;
+        let texcoords = self.attributes.corner(Semantic::Texcoord);
+        check_obj(&self.extras.obj, &self.faces, n, texcoords)?;
         self.attributes
             .elements
             .iter()
@@ -137,21 +138,20 @@ impl Document {
     }
 }
 
-fn check_obj(obj: &ObjData, faces: &FaceList, n: usize) -> Result<(), DocumentError> {
-    let corners = faces.n_corners();
-    let parallel: [(&str, usize, usize, &'static str); 6] = [
+fn check_obj(
+    obj: &ObjData,
+    faces: &FaceList,
+    n: usize,
+    texcoords: Option<&CornerPool>,
+) -> Result<(), DocumentError> {
+    let n_texcoords = texcoords.map_or(0, CornerPool::len);
+    let parallel: [(&str, usize, usize, &'static str); 5] = [
         ("obj vertex colour marks", obj.colored.len(), n, "vertices"),
         (
-            "obj corner texture coordinates",
-            obj.corner_texcoords.len(),
-            corners,
-            "face corners",
-        ),
-        (
-            "obj corner normals",
-            obj.corner_normals.len(),
-            corners,
-            "face corners",
+            "obj texture coordinate dimensions",
+            obj.texcoord_dims.len(),
+            n_texcoords,
+            "texture coordinates",
         ),
         (
             "obj line texture coordinates",
@@ -182,34 +182,17 @@ fn check_obj(obj: &ObjData, faces: &FaceList, n: usize) -> Result<(), DocumentEr
             });
         }
     }
-    if let Some((index, t)) = obj
-        .texcoords
+    if let Some((index, &dims)) = obj
+        .texcoord_dims
         .iter()
         .enumerate()
-        .find(|(_, t)| !(1..=3).contains(&t.dims))
+        .find(|(_, &d)| !(1..=3).contains(&d))
     {
-        return Err(DocumentError::TexCoordDims {
-            index,
-            dims: t.dims,
-        });
+        return Err(DocumentError::TexCoordDims { index, dims });
     }
     let (t, v) = (Referent::TexCoord, Referent::Vertex);
-    references("face", faces, &obj.corner_texcoords, t, obj.texcoords.len())?;
-    references(
-        "face",
-        faces,
-        &obj.corner_normals,
-        Referent::Normal,
-        obj.normals.len(),
-    )?;
     references("line", &obj.lines, obj.lines.indices(), v, n)?;
-    references(
-        "line",
-        &obj.lines,
-        &obj.line_texcoords,
-        t,
-        obj.texcoords.len(),
-    )?;
+    references("line", &obj.lines, &obj.line_texcoords, t, n_texcoords)?;
     references("point", &obj.points, obj.points.indices(), v, n)?;
     states("face", &obj.face_states, obj.states.len())?;
     states("line", &obj.line_states, obj.states.len())
@@ -279,6 +262,10 @@ pub(crate) fn check_element(doc: &Document, e: &Element) -> Result<(), DocumentE
             (PropertyData::List { offsets, values }, PropertyKind::List { .. }) => {
                 list_problem(offsets, values.len(), n, of)
             }
+            (PropertyData::Corner(pool), PropertyKind::List { .. }) => {
+                check_pool(doc, &p.name, pool)?;
+                None
+            }
             (PropertyData::Scalar(_) | PropertyData::Position(_), PropertyKind::Scalar(_))
             | (PropertyData::FaceIndices, PropertyKind::List { .. }) => None,
             _ => Some("holds data that does not match its declared kind".into()),
@@ -292,6 +279,31 @@ pub(crate) fn check_element(doc: &Document, e: &Element) -> Result<(), DocumentE
         }
     }
     Ok(())
+}
+
+/// A per-corner pool's channels are as long as each other, its index has
+/// one entry per face corner (or none), and each entry is in the pool.
+fn check_pool(doc: &Document, name: &str, pool: &CornerPool) -> Result<(), DocumentError> {
+    let corners = doc.faces.n_corners();
+    let lens = pool.pool.iter().map(|c| c.len());
+    let parallel = [(pool.index.len(), corners, "face corners")]
+        .into_iter()
+        .chain(lens.map(|len| (len, pool.len(), "pool entries")));
+    for (len, expected, of) in parallel {
+        if len != 0 && len != expected {
+            return Err(DocumentError::Length {
+                what: format!("per-corner `{name}`"),
+                len,
+                expected,
+                of,
+            });
+        }
+    }
+    let what = match name {
+        n if n == Semantic::Normal.name() => Referent::Normal,
+        _ => Referent::TexCoord,
+    };
+    references("face", &doc.faces, &pool.index, what, pool.len())
 }
 
 fn list_problem(offsets: &[u32], values: usize, n: usize, of: &str) -> Option<String> {

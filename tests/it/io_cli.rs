@@ -3,6 +3,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
+use chimesh::io::attributes::Semantic;
+
 use crate::common;
 
 fn fixture(name: &str) -> PathBuf {
@@ -647,11 +649,14 @@ fn split_vertices_keeps_flat_normals_and_seams_in_ply() {
     };
     let (nx, u) = (col("nx"), col("texture_u"));
     for (c, &v) in ply.faces.indices().iter().enumerate() {
-        let n = obj.extras.obj.normals[obj.extras.obj.corner_normals[c] as usize];
-        let t = obj.extras.obj.texcoords[obj.extras.obj.corner_texcoords[c] as usize];
+        let value = |s: Semantic| {
+            let p = obj.attributes.corner(s).unwrap();
+            p.value(p.index[c], 0).unwrap()
+        };
+        let (n, t) = (value(Semantic::Normal), value(Semantic::Texcoord));
         // `-0.4472136` is an f32's shortest digits: the normal is a PLY float.
-        assert_eq!(nx.get_f64(v as usize), f64::from(n.x as f32), "corner {c}");
-        assert_eq!(u.get_f64(v as usize) as f32, t.uvw[0] as f32, "corner {c}");
+        assert_eq!(nx.get_f64(v as usize), f64::from(n as f32), "corner {c}");
+        assert_eq!(u.get_f64(v as usize) as f32, t as f32, "corner {c}");
         assert_eq!(
             ply.positions[v as usize],
             obj.positions[obj.faces.indices()[c] as usize]

@@ -3,8 +3,10 @@
 
 use std::path::{Path, PathBuf};
 
-use chimesh::io::attributes::Column;
-use chimesh::io::obj::{ObjState, TexCoord, NO_INDEX};
+use chimesh::io::attributes::{
+    Column, CornerPool, PropertyData, PropertyKind, Scalar, Semantic, TypeName,
+};
+use chimesh::io::obj::{ObjState, NO_INDEX};
 use chimesh::io::{self, Document, Format};
 use glam::DVec3;
 
@@ -58,6 +60,18 @@ fn colours_mixed_with_plain_vertices() {
     assert_eq!(doc.comments, ["colours on some v lines only"]);
 }
 
+/// The per-corner index of meaning `s` (empty without one).
+fn corner_index(doc: &Document, s: Semantic) -> Vec<u32> {
+    doc.attributes
+        .corner(s)
+        .map_or_else(Vec::new, |p| p.index.clone())
+}
+
+/// The per-corner pool of meaning `s`, which the document must have.
+fn pool(doc: &Document, s: Semantic) -> &CornerPool {
+    doc.attributes.corner(s).expect("a per-corner pool")
+}
+
 #[test]
 fn all_four_corner_forms() {
     let doc = read("corner-forms.obj");
@@ -67,27 +81,28 @@ fn all_four_corner_forms() {
     );
     let n = NO_INDEX;
     assert_eq!(
-        doc.extras.obj.corner_texcoords,
+        corner_index(&doc, Semantic::Texcoord),
         [n, n, n, 0, 2, 1, n, n, n, 1, 2, 0]
     );
     assert_eq!(
-        doc.extras.obj.corner_normals,
+        corner_index(&doc, Semantic::Normal),
         [n, n, n, n, n, n, 0, 0, 0, 0, 0, 0]
     );
-    assert_eq!(
-        doc.extras.obj.texcoords[2],
-        TexCoord {
-            uvw: [1., 1., 0.],
-            dims: 2
-        }
-    );
+    // `vt u v` lines: a pool of two double channels, no dimensions to keep.
+    let uv = pool(&doc, Semantic::Texcoord);
+    assert_eq!(uv.entry(2, 3), Some(vec![1., 1.]));
+    assert!(doc.extras.obj.texcoord_dims.is_empty());
+    // The table holds them on the face element, as per-corner properties.
+    let face = doc.attributes.face().unwrap();
+    assert!(face.corner(Semantic::Normal).is_some());
+    assert_eq!(doc.check(), Ok(()));
 }
 
 #[test]
 fn relative_indices_count_from_the_line_they_are_on() {
     let doc = read("negative-indices-interleaved.obj");
     assert_eq!(faces(&doc), [vec![0, 1, 2], vec![1, 3, 2], vec![4, 3, 1]]);
-    assert_eq!(&doc.extras.obj.corner_texcoords[6..], [0, 0, 0]);
+    assert_eq!(&corner_index(&doc, Semantic::Texcoord)[6..], [0, 0, 0]);
 }
 
 #[test]
@@ -140,8 +155,8 @@ fn files_written_by_openmesh_and_meshlab() {
     let om = read("openmesh-torus-normals.obj");
     assert_eq!(
         (
-            om.extras.obj.normals.len(),
-            om.extras.obj.corner_normals.len()
+            pool(&om, Semantic::Normal).len(),
+            corner_index(&om, Semantic::Normal).len()
         ),
         (96, 576)
     );
@@ -167,7 +182,7 @@ fn crlf_blank_lines_and_trailing_comments() {
 fn a_uv_seam_does_not_cut_the_surface() {
     let doc = read("uv-seam-cube.obj");
     assert_eq!(doc.positions.len(), 8);
-    assert_eq!(doc.extras.obj.texcoords.len(), 5);
+    assert_eq!(pool(&doc, Semantic::Texcoord).len(), 5);
     let mesh = doc.to_mesh().unwrap();
     assert_eq!(
         (mesh.n_vertices(), mesh.n_edges(), mesh.n_faces()),
@@ -271,12 +286,8 @@ fn obj_extras_cross_to_ply_and_back() {
     assert_eq!(back.faces, doc.faces);
     assert_eq!(colors(&back), colors(&doc));
     let uv = |d: &Document| {
-        d.extras
-            .obj
-            .corner_texcoords
-            .iter()
-            .map(|&t| d.extras.obj.texcoords[t as usize].uvw)
-            .collect::<Vec<_>>()
+        let p = pool(d, Semantic::Texcoord);
+        p.index.iter().map(|&t| p.entry(t, 2)).collect::<Vec<_>>()
     };
     assert_eq!(uv(&back), uv(&doc));
 }
@@ -442,14 +453,50 @@ fn triangle_with_extras() -> Document {
         faces,
         ..Document::default()
     };
-    doc.extras.obj.texcoords = vec![TexCoord {
-        uvw: [0.5, 0.5, 0.0],
-        dims: 2,
-    }];
-    doc.extras.obj.normals = vec![DVec3::Z];
-    doc.extras.obj.corner_texcoords = vec![0; 3];
-    doc.extras.obj.corner_normals = vec![0; 3];
+    let texcoord = CornerPool {
+        pool: vec![Column::F64(vec![0.5]); 2],
+        index: vec![0; 3],
+    };
+    let normal = CornerPool {
+        pool: [0.0, 0.0, 1.0].map(|x| Column::F64(vec![x])).to_vec(),
+        index: vec![0; 3],
+    };
+    let mut face = chimesh::io::attributes::Element {
+        name: "face".into(),
+        count: 1,
+        properties: Vec::new(),
+    };
+    face.properties.push(chimesh::io::attributes::Property {
+        name: "vertex_indices".into(),
+        kind: list_kind(Scalar::I32),
+        data: PropertyData::FaceIndices,
+    });
+    for (name, pool) in [("texcoord", texcoord), ("normal", normal)] {
+        face.properties.push(chimesh::io::attributes::Property {
+            name: name.into(),
+            kind: list_kind(Scalar::F64),
+            data: PropertyData::Corner(pool),
+        });
+    }
+    doc.attributes.elements.push(face);
     doc
+}
+
+fn list_kind(item: Scalar) -> PropertyKind {
+    PropertyKind::List {
+        count: TypeName::new(Scalar::U8),
+        item: TypeName::new(item),
+    }
+}
+
+/// The per-corner pool of meaning `s`, to spoil.
+fn pool_mut(doc: &mut Document, s: Semantic) -> &mut CornerPool {
+    let face = doc.attributes.element_mut("face").unwrap();
+    let p = face.properties.iter_mut().find(|p| p.name == s.name());
+    match p.map(|p| &mut p.data) {
+        Some(PropertyData::Corner(pool)) => pool,
+        _ => panic!("no per-corner {}", s.name()),
+    }
 }
 
 #[test]
@@ -457,11 +504,11 @@ fn inconsistent_documents_are_refused_by_every_writer_and_nothing_is_written() {
     type Spoil = fn(&mut Document);
     let cases: [(Spoil, &str); 5] = [
         (
-            |d| d.extras.obj.corner_normals[2] = 1,
+            |d| pool_mut(d, Semantic::Normal).index[2] = 1,
             "face 0 corner 2 refers to normal 1, but there are only 1 normals",
         ),
         (
-            |d| d.extras.obj.corner_texcoords[1] = 4,
+            |d| pool_mut(d, Semantic::Texcoord).index[1] = 4,
             "face 0 corner 1 refers to texture coordinate 4, but there are only 1 texture coordinates",
         ),
         (
@@ -469,11 +516,11 @@ fn inconsistent_documents_are_refused_by_every_writer_and_nothing_is_written() {
             "face 0 corner 2 refers to vertex 2, but there are only 2 vertices",
         ),
         (
-            |d| d.extras.obj.corner_normals.truncate(2),
-            "obj corner normals has 2 entries for 3 face corners",
+            |d| pool_mut(d, Semantic::Normal).index.truncate(2),
+            "per-corner `normal` has 2 entries for 3 face corners",
         ),
         (
-            |d| d.extras.obj.texcoords[0].dims = 7,
+            |d| d.extras.obj.texcoord_dims = vec![7],
             "texture coordinate 0 has 7 coordinates (1 to 3 allowed)",
         ),
     ];
@@ -532,10 +579,10 @@ fn corners_ending_in_a_slash_read_without_it() {
     let (doc, w, err) = lenient_and_strict("quirk-corner-trailing-slash.obj");
     assert_eq!(faces(&doc), [[0, 1, 2], [2, 1, 0]]);
     assert_eq!(
-        doc.extras.obj.corner_texcoords,
+        corner_index(&doc, Semantic::Texcoord),
         [0, 1, 2, NO_INDEX, NO_INDEX, NO_INDEX]
     );
-    assert!(doc.extras.obj.corner_normals.is_empty());
+    assert!(corner_index(&doc, Semantic::Normal).is_empty());
     assert_eq!(
         suffix(&w),
         ["quirk-corner-trailing-slash.obj: line 7: 6 face corners ending in `/`, read without it"]
@@ -553,10 +600,10 @@ fn references_to_undefined_texcoords_and_normals_are_dropped() {
     let (doc, w, err) = lenient_and_strict("quirk-undefined-texcoord-normal.obj");
     assert_eq!(faces(&doc), [[0, 1, 2], [0, 2, 1]]);
     assert_eq!(
-        doc.extras.obj.corner_texcoords,
+        corner_index(&doc, Semantic::Texcoord),
         [0, NO_INDEX, NO_INDEX, NO_INDEX, NO_INDEX, NO_INDEX]
     );
-    assert!(doc.extras.obj.corner_normals.is_empty());
+    assert!(corner_index(&doc, Semantic::Normal).is_empty());
     assert_eq!(
         suffix(&w),
         [
@@ -700,11 +747,12 @@ proptest::proptest! {
         let doc = vertices_ply("float", &wide);
         let (obj, _) = io::to_bytes(&doc, Format::Obj).unwrap();
         let back = io::read_bytes(&obj, "v.obj", Some(Format::Obj)).unwrap();
+        let normals = pool(&back, Semantic::Normal);
         let read: Vec<f64> = back
             .positions
             .iter()
-            .zip(&back.extras.obj.normals)
-            .flat_map(|(p, q)| p.to_array().into_iter().chain(q.to_array()))
+            .enumerate()
+            .flat_map(|(i, p)| p.to_array().into_iter().chain(normals.entry(i as u32, 3).unwrap()))
             .collect();
         let bits = |v: &[f64]| v.iter().map(|&x| (x as f32).to_bits()).collect::<Vec<_>>();
         proptest::prop_assert_eq!(bits(&read), bits(&wide), "{}", String::from_utf8_lossy(&obj));
@@ -736,8 +784,8 @@ fn splitting_vertices_makes_every_corner_agree_and_is_idempotent() {
         );
     }
     assert_eq!(
-        split.extras.obj.corner_texcoords,
-        doc.extras.obj.corner_texcoords
+        corner_index(&split, Semantic::Texcoord),
+        corner_index(&doc, Semantic::Texcoord)
     );
 }
 

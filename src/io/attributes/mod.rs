@@ -18,10 +18,16 @@
 //!
 //! OBJ's `v x y z w` is the vertex property `w`, as 4OFF's, and its
 //! `v … r g b [a]` colours the vertex `red green blue [alpha]` (the OBJ
-//! extras mark the plain lines). Not yet neutral: OBJ's per-corner
-//! `vn`/`vt` pools are still kept in the OBJ extras
-//! ([`ObjData`](super::obj::ObjData)) and mapped to and from these rows by
-//! the bridge; the table has no per-corner kind besides PLY face lists.
+//! extras mark the plain lines). Per-corner data is a face property whose
+//! data is a [`CornerPool`] (a pool of typed values and one index per
+//! face corner), under its meaning's name (`texcoord`, `normal`): OBJ's
+//! `vt` and `vn` fill it; MeshLab's per-corner `texcoord` list and
+//! per-vertex values are read as one ([`CornerPool::from_corner_list`],
+//! [`CornerPool::per_vertex`]) wherever a writer or `canon` needs corners.
+//! The bridge (`io/bridge.rs`) is then policy only: where each target
+//! keeps a pool (OBJ as is; PLY per vertex where every corner of a vertex
+//! agrees, else as MeshLab's list; OFF and STL not at all), and what it
+//! drops.
 
 mod column;
 mod crosswalk;
@@ -31,4 +37,6 @@ pub(crate) use column::{as_written, each_column};
 pub use column::{Column, Scalar, TypeName};
 pub(crate) use crosswalk::{describe, element_note, land, scalar_group};
 pub use crosswalk::{full_scale, Attribute, Attributes, Carries, Family, Row, Semantic, CROSSWALK};
-pub use table::{AttributeTable, Element, Property, PropertyData, PropertyKind};
+pub use table::{
+    AttributeTable, CornerPool, Element, Property, PropertyData, PropertyKind, NO_INDEX,
+};

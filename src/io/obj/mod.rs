@@ -1,13 +1,13 @@
-//! Wavefront OBJ: everything beyond positions and face corners that a file
-//! holds, and its reader and writer. Texture coordinates and normals are
-//! per corner, so a UV seam never changes the topology: positions alone
-//! define connectivity.
+//! Wavefront OBJ: what only OBJ holds (groups, materials, lines, …), and
+//! its reader and writer. Texture coordinates and normals are per corner,
+//! so a UV seam never changes the topology: positions alone define
+//! connectivity. They are the face element's per-corner `texcoord` and
+//! `normal` ([`CornerPool`](super::attributes::CornerPool)), as every
+//! format's per-corner data is.
 
 mod mtl;
 mod read;
 mod write;
-
-use glam::DVec3;
 
 use super::attributes::{as_written, full_scale, scalar_group, Column, Semantic};
 use super::Document;
@@ -19,17 +19,7 @@ pub(crate) use read::read_obj;
 pub(crate) use read::{locate_statement, read_obj_with};
 pub(crate) use write::write_obj;
 
-/// "No index" in the per-corner and per-point index arrays.
-pub const NO_INDEX: u32 = u32::MAX;
-
-/// A `vt` line: one to three coordinates.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TexCoord {
-    /// u, v, w (0 where the line gave fewer).
-    pub uvw: [f64; 3],
-    /// How many coordinates the line gave (1 to 3).
-    pub dims: u8,
-}
+pub use super::attributes::NO_INDEX;
 
 /// The `o`, `g`, `s` and `usemtl` settings in force for a face or line,
 /// each the statement's text as written (`None` before the first one).
@@ -45,10 +35,12 @@ pub struct ObjState {
     pub material: Option<String>,
 }
 
-/// OBJ data besides positions and face corners (a `v` line's `w` is the
-/// vertex property `w` of the attribute table, as 4OFF's). Every per-vertex or
-/// per-corner array is empty when the file gave no such value at all, and
-/// otherwise runs parallel to positions (or to `faces.indices()`).
+/// OBJ data besides positions, face corners and what the attribute table
+/// holds (a `v` line's `w` is the vertex property `w`, as 4OFF's; its
+/// colour the vertex colour; `vt` and `vn` the face element's per-corner
+/// `texcoord` and `normal`). Every per-vertex or per-point array is empty
+/// when the file gave no such value at all, and otherwise runs parallel to
+/// positions (or to the lines' points).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ObjData {
     /// Per vertex, whether its `v` line had a colour (`v x y z r g b
@@ -57,17 +49,13 @@ pub struct ObjData {
     /// (black, alpha 1, on plain lines); this says which lines were plain,
     /// for `canon` and the OBJ writer.
     pub colored: Vec<bool>,
-    /// `vt` lines, in file order.
-    pub texcoords: Vec<TexCoord>,
-    /// `vn` lines, in file order.
-    pub normals: Vec<DVec3>,
-    /// Per face corner: index into `texcoords`, or [`NO_INDEX`].
-    pub corner_texcoords: Vec<u32>,
-    /// Per face corner: index into `normals`, or [`NO_INDEX`].
-    pub corner_normals: Vec<u32>,
+    /// Per `vt` line, how many numbers it gave (1 to 3), when the lines
+    /// differ; empty when each gave as many as the per-corner `texcoord`
+    /// pool has channels (the longest line's count).
+    pub texcoord_dims: Vec<u8>,
     /// `l` polylines, as position indices.
     pub lines: FaceList,
-    /// Per polyline point: index into `texcoords`, or [`NO_INDEX`].
+    /// Per polyline point: index into the per-corner `texcoord` pool, or [`NO_INDEX`].
     pub line_texcoords: Vec<u32>,
     /// `p` statements, as position indices.
     pub points: FaceList,
@@ -102,10 +90,7 @@ impl ObjData {
     /// True when nothing beyond positions and faces is stored.
     pub fn is_empty(&self) -> bool {
         self.colored.is_empty()
-            && self.texcoords.is_empty()
-            && self.normals.is_empty()
-            && self.corner_texcoords.is_empty()
-            && self.corner_normals.is_empty()
+            && self.texcoord_dims.is_empty()
             && self.lines.is_empty()
             && self.points.is_empty()
             && self.face_states.is_empty()

@@ -12,11 +12,13 @@ use nom::combinator::opt;
 use nom::sequence::preceded;
 use nom::{IResult, Parser};
 
-use super::{ObjState, TexCoord, NO_INDEX};
-use crate::io::attributes::{land, Attribute, Column, Semantic};
+use super::{ObjState, NO_INDEX};
+use crate::io::attributes::{
+    land, Attribute, Column, CornerPool, Element, Property, PropertyData, Scalar, Semantic,
+};
 use crate::io::bridge::color_columns;
 use crate::io::error::{excerpt, IoError, Location};
-use crate::io::ply::complete_table;
+use crate::io::ply::{complete_table, default_face_element};
 use crate::io::warning::Quirks;
 use crate::io::{number, quick, Document, ReadOptions, WarningKind};
 use crate::FaceList;
@@ -123,6 +125,21 @@ struct Reader<'a> {
     /// `ObjData::trailing`. Faces do not clear this (they cost nothing
     /// extra); the next state statement does, seeing that the counts moved.
     pending_states: ((usize, usize), Vec<String>),
+    /// `vt` and `vn` lines and the corners' references to them.
+    pools: Pools,
+}
+
+/// `vt` and `vn` lines, and per face corner the index of each (or
+/// [`NO_INDEX`]; empty until a corner has one), until `finish` lands them
+/// in the face element as per-corner attributes.
+#[derive(Default)]
+struct Pools {
+    texcoords: Vec<[f64; 3]>,
+    /// How many numbers each `vt` line gave (1 to 3).
+    dims: Vec<u8>,
+    normals: Vec<[f64; 3]>,
+    corner_texcoords: Vec<u32>,
+    corner_normals: Vec<u32>,
 }
 
 /// Physical lines joined where one ends in `\`, with the first line's number.
@@ -400,8 +417,8 @@ impl Reader<'_> {
         }
         // As add_face does for corners without texture coordinates or normals.
         let added = self.face_indices.len() - before;
-        let obj = &mut self.doc.extras.obj;
-        for refs in [&mut obj.corner_texcoords, &mut obj.corner_normals] {
+        let pools = &mut self.pools;
+        for refs in [&mut pools.corner_texcoords, &mut pools.corner_normals] {
             if !refs.is_empty() {
                 refs.resize(refs.len() + added, NO_INDEX);
             }
@@ -447,11 +464,8 @@ impl Reader<'_> {
         if n == 0 {
             return Err(self.error("`vt u [v [w]]`", rest));
         }
-        self.doc
-            .extras
-            .obj
-            .texcoords
-            .push(TexCoord { uvw, dims: n as u8 });
+        self.pools.texcoords.push(uvw);
+        self.pools.dims.push(n as u8);
         Ok(())
     }
 
@@ -460,7 +474,7 @@ impl Reader<'_> {
         if n != 3 {
             return Err(self.error("`vn x y z`", rest));
         }
-        self.doc.extras.obj.normals.push(DVec3::from_array(v));
+        self.pools.normals.push(v);
         Ok(())
     }
 
@@ -506,8 +520,8 @@ impl Reader<'_> {
             };
             let counts = (
                 self.doc.positions.len(),
-                self.doc.extras.obj.texcoords.len(),
-                self.doc.extras.obj.normals.len(),
+                self.pools.texcoords.len(),
+                self.pools.normals.len(),
             );
             let opt = |x: Option<i64>, count, what| {
                 x.map(|x| self.resolve(x, count, what, token)).transpose()
@@ -545,7 +559,7 @@ impl Reader<'_> {
 
     fn add_face(&mut self, corners: &[Corner]) {
         let before = self.face_indices.len();
-        let obj = &mut self.doc.extras.obj;
+        let obj = &mut self.pools;
         let with_t = keep(
             &mut obj.corner_texcoords,
             before,
@@ -687,6 +701,7 @@ impl Reader<'_> {
         })?;
         self.drop_missing_references(bytes)?;
         self.land_vertex_properties();
+        self.land_corner_properties();
         self.doc.warnings = self.quirks.finish();
         Ok(self.doc)
     }
@@ -725,18 +740,59 @@ impl Reader<'_> {
         self.doc.attributes = table;
     }
 
+    /// `vt` and `vn` as the face element's per-corner `texcoord` and
+    /// `normal` (double, one channel per number: u v [w] as many as the
+    /// longest `vt` line gave, 0 past a shorter line's own, which
+    /// `ObjData::texcoord_dims` then records). A file without `vt` (or
+    /// `vn`) lines has no such property; one whose lines no corner uses
+    /// keeps them with an empty index.
+    fn land_corner_properties(&mut self) {
+        let pools = std::mem::take(&mut self.pools);
+        if pools.texcoords.is_empty() && pools.normals.is_empty() {
+            return;
+        }
+        let mut table = complete_table(&self.doc).into_owned();
+        // A file of lines alone still has a face element to hold the pool
+        // its lines' `vt` refer to.
+        if table.face().is_none() {
+            table.elements.push(default_face_element(&self.doc));
+        }
+        let Some(face) = table.elements.iter_mut().find(|e| e.holds_faces()) else {
+            return;
+        };
+        let width = pools.dims.iter().copied().max().unwrap_or(0);
+        if pools.dims.iter().any(|&d| d != width) {
+            self.doc.extras.obj.texcoord_dims = pools.dims;
+        }
+        let columns = |values: &[[f64; 3]], n: usize| -> Vec<Column> {
+            (0..n)
+                .map(|k| Column::F64(values.iter().map(|v| v[k]).collect()))
+                .collect()
+        };
+        let texcoord = (Semantic::Texcoord, &pools.texcoords, width as usize);
+        let normal = (Semantic::Normal, &pools.normals, 3);
+        let indices = [pools.corner_texcoords, pools.corner_normals];
+        for ((semantic, values, n), index) in [texcoord, normal].into_iter().zip(indices) {
+            if !values.is_empty() {
+                let pool = CornerPool {
+                    pool: columns(values, n),
+                    index,
+                };
+                push_corner(face, semantic, pool);
+            }
+        }
+        self.doc.attributes = table;
+    }
+
     /// Face and line references to texture coordinates or normals past the
     /// last one the file defines become [`NO_INDEX`] (positions stand), one
     /// quirk per reference; strict, the first is the error naming its line.
     fn drop_missing_references(&mut self, bytes: &[u8]) -> Result<(), IoError> {
-        let (n_texcoords, n_normals) = (
-            self.doc.extras.obj.texcoords.len(),
-            self.doc.extras.obj.normals.len(),
-        );
-        let obj = &mut self.doc.extras.obj;
+        let (n_texcoords, n_normals) = (self.pools.texcoords.len(), self.pools.normals.len());
+        let (obj, pools) = (&mut self.doc.extras.obj, &mut self.pools);
         let checks = [
             (
-                &mut obj.corner_texcoords,
+                &mut pools.corner_texcoords,
                 n_texcoords,
                 WarningKind::MissingTexcoord,
                 &self.doc.faces,
@@ -744,7 +800,7 @@ impl Reader<'_> {
                 &b"f"[..],
             ),
             (
-                &mut obj.corner_normals,
+                &mut pools.corner_normals,
                 n_normals,
                 WarningKind::MissingNormal,
                 &self.doc.faces,
@@ -792,6 +848,17 @@ impl Reader<'_> {
         }
         Ok(())
     }
+}
+
+/// Appends the per-corner attribute `pool` of meaning `semantic` to the
+/// face element, declared as a list of its pool's type.
+fn push_corner(face: &mut Element, semantic: Semantic, pool: CornerPool) {
+    let item = pool.pool.first().map_or(Scalar::F64, Column::scalar);
+    face.properties.push(Property {
+        name: semantic.name().into(),
+        kind: pool.list_kind(item),
+        data: PropertyData::Corner(pool),
+    });
 }
 
 /// Whether a per-corner array is kept: once any corner has a value, every

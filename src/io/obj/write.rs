@@ -4,15 +4,17 @@
 
 use super::{ObjData, ObjState, VertexColors, NO_INDEX};
 use crate::huge;
-use crate::io::attributes::Scalar;
-use crate::io::bridge::Single;
+use crate::io::attributes::{CornerPool, Scalar};
+use crate::io::bridge::ObjOut;
 use crate::io::Document;
 
-pub(crate) fn write_obj(doc: &Document, obj: &ObjData, single: Single) -> Vec<u8> {
+pub(crate) fn write_obj(doc: &Document, data: &ObjOut<'_>) -> Vec<u8> {
+    let obj: &ObjData = &data.obj;
     let mut w = Writer {
-        single,
+        f32_positions: data.f32_positions,
         out: huge::vec_with_capacity(doc.positions.len() * 40 + doc.faces.n_corners() * 10),
     };
+    let (texcoord, normal) = (data.texcoord.as_deref(), data.normal.as_deref());
     for c in doc.comments.iter().chain(&obj.comments) {
         w.line(&["#", &c.replace(['\n', '\r'], " ")]);
     }
@@ -20,21 +22,13 @@ pub(crate) fn write_obj(doc: &Document, obj: &ObjData, single: Single) -> Vec<u8
         w.line(&["mtllib", m]);
     }
     w.vertices(doc);
-    for t in &obj.texcoords {
-        w.keyword(b"vt");
-        let f32s = w.single.texcoord;
-        t.uvw[..t.dims as usize]
-            .iter()
-            .for_each(|&x| w.float(x, f32s));
-        w.end();
+    if let Some(t) = texcoord {
+        w.pool(b"vt", t, &obj.texcoord_dims);
     }
-    for n in &obj.normals {
-        w.keyword(b"vn");
-        let f32s = w.single.normal;
-        n.to_array().into_iter().for_each(|x| w.float(x, f32s));
-        w.end();
+    if let Some(n) = normal {
+        w.pool(b"vn", n, &[]);
     }
-    w.faces(doc, obj);
+    w.faces(doc, obj, [texcoord, normal]);
     w.lines(obj);
     for p in obj.points.iter() {
         w.keyword(b"p");
@@ -54,7 +48,7 @@ pub(crate) fn write_obj(doc: &Document, obj: &ObjData, single: Single) -> Vec<u8
 
 struct Writer {
     out: Vec<u8>,
-    single: Single,
+    f32_positions: bool,
 }
 
 impl Writer {
@@ -98,6 +92,21 @@ impl Writer {
         }
     }
 
+    /// One `keyword` line per pool entry: its first `dims[r]` channels
+    /// (every channel where `dims` says nothing), a `float` channel with
+    /// the f32's shortest digits.
+    fn pool(&mut self, keyword: &[u8], pool: &CornerPool, dims: &[u8]) {
+        let width = pool.pool.len();
+        for r in 0..pool.len() {
+            self.keyword(keyword);
+            let n = dims.get(r).map_or(width, |&d| usize::from(d).min(width));
+            for c in &pool.pool[..n] {
+                self.float(c.get_f64(r), c.scalar() == Scalar::F32);
+            }
+            self.end();
+        }
+    }
+
     fn vertices(&mut self, doc: &Document) {
         // `v x y z w`: the vertex property `w` (OBJ's own, or 4OFF's).
         let w = doc.attributes.vertex().and_then(|e| e.scalar("w"));
@@ -106,7 +115,7 @@ impl Writer {
         let colors = VertexColors::of(doc);
         for (i, p) in doc.positions.iter().enumerate() {
             self.keyword(b"v");
-            let position = self.single.position;
+            let position = self.f32_positions;
             p.to_array()
                 .into_iter()
                 .for_each(|x| self.float(x, position));
@@ -124,9 +133,9 @@ impl Writer {
         }
     }
 
-    fn faces(&mut self, doc: &Document, obj: &ObjData) {
+    fn faces(&mut self, doc: &Document, obj: &ObjData, pools: [Option<&CornerPool>; 2]) {
         let mut state = ObjState::default();
-        let at = |refs: &[u32], k: usize| refs.get(k).copied().unwrap_or(NO_INDEX);
+        let at = |p: Option<&CornerPool>, k: usize| p.map_or(NO_INDEX, |p| p.at(k));
         // A face without corners has no OBJ form (`to_bytes` names them as dropped).
         let mut unused = obj.unused_states.iter().peekable();
         for (f, face) in doc.faces.iter().enumerate().filter(|(_, c)| !c.is_empty()) {
@@ -137,11 +146,7 @@ impl Writer {
             self.keyword(b"f");
             let first = doc.faces.offsets()[f] as usize;
             for (k, &v) in face.iter().enumerate() {
-                self.corner(
-                    v,
-                    at(&obj.corner_texcoords, first + k),
-                    at(&obj.corner_normals, first + k),
-                );
+                self.corner(v, at(pools[0], first + k), at(pools[1], first + k));
             }
             self.end();
         }

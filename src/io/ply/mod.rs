@@ -18,7 +18,7 @@ pub(crate) use locate::locate_face;
 pub(crate) use read::read_ply;
 pub(crate) use read::read_ply_with;
 pub use strips::Strips;
-pub(crate) use write::{complete_table, write_ply};
+pub(crate) use write::{complete_table, default_face_element, write_ply};
 
 /// What only PLY holds: its `obj_info` header lines and the bookkeeping
 /// of a decoded `tristrips` element. Elements and properties themselves

@@ -181,7 +181,10 @@ fn pad(face: &mut Element, n: usize) -> Vec<String> {
                 let last = offsets.last().copied().unwrap_or(0);
                 offsets.extend(std::iter::repeat_n(last, n));
             }
-            PropertyData::Position(_) | PropertyData::FaceIndices => continue,
+            // The PLY reader makes no per-corner pools.
+            PropertyData::Position(_) | PropertyData::FaceIndices | PropertyData::Corner(_) => {
+                continue
+            }
         }
         names.push(p.name.clone());
     }

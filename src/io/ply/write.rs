@@ -101,7 +101,7 @@ fn default_vertex_element(table: &AttributeTable) -> Element {
     e
 }
 
-fn default_face_element(doc: &Document) -> Element {
+pub(crate) fn default_face_element(doc: &Document) -> Element {
     let max_degree = doc.faces.iter().map(<[u32]>::len).max().unwrap_or(0);
     let count = if max_degree > 255 {
         Scalar::U32
@@ -160,6 +160,10 @@ fn check_element(doc: &Document, e: &Element) -> Result<(), String> {
                         item.as_str()
                     ));
                 }
+            }
+            // The bridge lays pools out as vertex properties or lists first.
+            (PropertyData::Corner(_), _) => {
+                return Err(format!("{}: a per-corner pool has no PLY form", what()))
             }
             _ => {}
         }
