@@ -9,7 +9,7 @@ use crate::io::attributes::{
     Column as Values, CornerPool, Element, PropertyData, PropertyKind, Semantic,
 };
 use crate::io::obj::{VertexColors, NO_INDEX};
-use crate::io::Document;
+use crate::io::{Document, FaceGroups};
 use crate::Mesh;
 
 /// The canonical text of a read file, with a counts-and-topology header.
@@ -124,6 +124,7 @@ impl MeshTable {
                 ));
             }
         }
+        group_column(&mut table, doc);
         add_obj_columns(&mut table, doc);
         table
     }
@@ -214,6 +215,23 @@ fn obj_color_column(table: &mut MeshTable, doc: &Document) {
     });
 }
 
+/// The face groups, whichever format named them (STL solids, OBJ `g`):
+/// one `group (name)` column, `-` for a face in none.
+fn group_column(table: &mut MeshTable, doc: &Document) {
+    let groups = FaceGroups::of(doc);
+    if groups.is_empty() {
+        return;
+    }
+    let values = (0..doc.faces.len())
+        .map(|f| groups.name(f).unwrap_or("-").to_string())
+        .collect();
+    table.face_columns.push(Column {
+        name: "group".into(),
+        type_name: "name".into(),
+        values,
+    });
+}
+
 fn add_obj_columns(table: &mut MeshTable, doc: &Document) {
     let obj = &doc.extras.obj;
     obj_color_column(table, doc);
@@ -246,15 +264,15 @@ fn add_obj_columns(table: &mut MeshTable, doc: &Document) {
         });
     }
     if !obj.face_states.is_empty() {
-        let values = obj
+        let values: Vec<String> = obj
             .face_states
             .iter()
             .map(|&s| {
                 obj.states.get(s as usize).map_or_else(String::new, |st| {
                     let mut out = String::new();
+                    // `g` is the group column.
                     for (key, v) in [
                         ("o", &st.object),
-                        ("g", &st.group),
                         ("s", &st.smoothing),
                         ("usemtl", &st.material),
                     ] {
@@ -271,11 +289,14 @@ fn add_obj_columns(table: &mut MeshTable, doc: &Document) {
                 })
             })
             .collect();
-        table.face_columns.push(Column {
-            name: "state".into(),
-            type_name: "obj o/g/s/usemtl".into(),
-            values,
-        });
+        // Faces with groups alone have nothing more to say.
+        if values.iter().any(|v| v != "-") {
+            table.face_columns.push(Column {
+                name: "state".into(),
+                type_name: "obj o/s/usemtl".into(),
+                values,
+            });
+        }
     }
     for lib in &obj.mtllibs {
         table.notes.push(format!("mtllib {lib}"));

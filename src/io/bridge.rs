@@ -45,14 +45,23 @@ pub(crate) fn ply_table_converted<'a>(
     doc: &'a Document,
     faces_as: &str,
 ) -> (Tabled<'a>, Vec<String>) {
-    let mut tabled = ply_table(doc);
+    let mut tabled = ply_table(doc, false);
+    if !doc.groups.is_empty() {
+        let names: Vec<String> = doc.groups.names.iter().map(|n| format!("`{n}`")).collect();
+        tabled.dropped.push(format!(
+            "{} face groups ({}): no PLY or OFF form",
+            names.len(),
+            names.join(", ")
+        ));
+    }
     let mut converted = strips_report(doc, faces_as, &mut tabled.dropped);
     converted.extend(textures_converted(doc));
     (tabled, converted)
 }
 
-/// The table to write `doc` with (see [`Tabled`]).
-pub(crate) fn ply_table(doc: &Document) -> Tabled<'_> {
+/// The table to write `doc` with (see [`Tabled`]), for a target that
+/// carries face groups (ASCII STL) or not.
+pub(crate) fn ply_table(doc: &Document, groups: bool) -> Tabled<'_> {
     let mut out = Tabled {
         table: complete_table(doc),
         dropped: Vec::new(),
@@ -96,7 +105,7 @@ pub(crate) fn ply_table(doc: &Document) -> Tabled<'_> {
         dropped.push(format!("{} `p` point statements", obj.points.len()));
     }
     comments.extend(textures_to_ply(&mut table, doc));
-    states_report(obj, &mut dropped);
+    states_report(obj, groups, &mut dropped);
     if let Some((_, first)) = obj.unused_states.first() {
         dropped.push(format!(
             "{} OBJ statements naming objects, groups or materials without faces (`{first}`, …)",
@@ -165,7 +174,22 @@ fn lift_obj_info(comments: &mut Vec<String>) -> Vec<String> {
 
 /// Names the OBJ states PLY cannot hold. Materials whose images became
 /// `TextureFile` comments (and a face `texnumber`) are carried, not dropped.
-fn states_report(obj: &ObjData, dropped: &mut Vec<String>) {
+/// With `groups` (ASCII STL, which writes `g` as solids), states that
+/// name a group alone lose nothing.
+fn states_report(obj: &ObjData, groups: bool, dropped: &mut Vec<String>) {
+    if groups {
+        let lost = obj
+            .states
+            .iter()
+            .filter(|s| s.object.is_some() || s.smoothing.is_some() || s.material.is_some())
+            .count();
+        if lost > 0 {
+            dropped.push(format!(
+                "OBJ objects, smoothing groups and materials ({lost} states; groups are carried as solids)"
+            ));
+        }
+        return;
+    }
     if obj.textures.is_empty() {
         if obj.states.iter().any(|s| *s != Default::default()) {
             dropped.push(format!(
@@ -274,11 +298,13 @@ pub(crate) fn obj_data<'a>(doc: &'a Document, mtl_name: Option<&str>) -> ObjOut<
     };
     if doc.attributes.is_empty()
         && doc.extras.ply.is_empty()
+        && doc.groups.is_empty()
         && !doc.comments.iter().any(|c| c.starts_with(TEXTURE_FILE))
     {
         return out;
     }
     let mut obj = doc.extras.obj.clone();
+    groups_to_obj(doc, &mut obj);
     for e in &doc.attributes.elements {
         if e.holds_positions() {
             out.f32_positions = f32_positions(e);
@@ -308,6 +334,28 @@ pub(crate) fn obj_data<'a>(doc: &'a Document, mtl_name: Option<&str>) -> ObjOut<
     out.mtl = texture_files_to_obj(doc, &mut obj, mtl_name, &mut out.dropped);
     out.obj = Cow::Owned(obj);
     out
+}
+
+/// The document's face groups (STL solids) as OBJ `g` states, unless
+/// the OBJ data has states of its own.
+fn groups_to_obj(doc: &Document, obj: &mut ObjData) {
+    if doc.groups.is_empty() || !obj.states.is_empty() {
+        return;
+    }
+    let state = |name: &String| super::obj::ObjState {
+        group: Some(name.clone()),
+        ..Default::default()
+    };
+    obj.states = std::iter::once(Default::default())
+        .chain(doc.groups.names.iter().map(state))
+        .collect();
+    // State 0 is a face in no group; group g is state g + 1.
+    obj.face_states = doc
+        .groups
+        .of_face
+        .iter()
+        .map(|&g| g.wrapping_add(1))
+        .collect();
 }
 
 /// Whether the table holds a per-corner pool (which only PLY cannot write as is).

@@ -77,6 +77,10 @@ pub struct Document {
     /// Every element and property with its declared type, meanings under
     /// their crosswalk names.
     pub attributes: AttributeTable,
+    /// Named face groups of a format without OBJ's state table (STL's
+    /// solids); an OBJ file's `g` stays in its states.
+    /// [`FaceGroups::of`](super::FaceGroups::of) reads either.
+    pub groups: super::FaceGroups,
     /// Each format's own extras.
     pub extras: Extras,
     /// Quirks read past (a missing `.mtl` file, trailing bytes, unknown

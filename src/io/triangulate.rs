@@ -57,6 +57,9 @@ fn remap_obj(doc: &mut Document, source_face: &[usize]) {
     if !obj.face_states.is_empty() {
         obj.face_states = gather(&obj.face_states, source_face);
     }
+    if !doc.groups.of_face.is_empty() {
+        doc.groups.of_face = gather(&doc.groups.of_face, source_face);
+    }
 }
 
 /// Scalar face properties are repeated per triangle; a list with two values

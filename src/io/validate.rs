@@ -77,6 +77,16 @@ pub enum DocumentError {
         /// How many states there are.
         count: usize,
     },
+    /// A face whose group index is past [`FaceGroups::names`](super::FaceGroups::names).
+    #[error("face {face} is in group {index}, but there are only {count} groups")]
+    Group {
+        /// The face.
+        face: usize,
+        /// The group index.
+        index: u32,
+        /// How many groups there are.
+        count: usize,
+    },
     /// An array that runs parallel to others has the wrong length.
     #[error("{what} has {len} entries for {expected} {of}")]
     Length {
@@ -129,6 +139,23 @@ impl Document {
             Referent::Vertex,
             n,
         )?;
+        let groups = &self.groups;
+        if !groups.of_face.is_empty() && groups.of_face.len() != self.faces.len() {
+            return Err(DocumentError::Length {
+                what: "face groups".into(),
+                len: groups.of_face.len(),
+                expected: self.faces.len(),
+                of: "faces",
+            });
+        }
+        let bad_group = |&g: &u32| g != NO_INDEX && g as usize >= groups.names.len();
+        if let Some(face) = groups.of_face.iter().position(bad_group) {
+            return Err(DocumentError::Group {
+                face,
+                index: groups.of_face[face],
+                count: groups.names.len(),
+            });
+        }
         let texcoords = self.attributes.corner(Semantic::Texcoord);
         check_obj(&self.extras.obj, &self.faces, n, texcoords)?;
         self.attributes

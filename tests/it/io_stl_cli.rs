@@ -44,8 +44,9 @@ fn stl_documents_hold_welded_positions_normals_and_colours() {
     let axis = |k: usize| Column::F32(data.normals.iter().map(|n| n[k]).collect());
     assert_eq!(*normals, [axis(0), axis(1), axis(2)]);
     assert!(a.vertex.is_empty() && a.extras.is_empty(), "{a:?}");
-    // One named solid: its name is kept.
-    assert_eq!(cube.comments, ["stl solid 0..12 cube"]);
+    // One named solid: a face group.
+    assert_eq!(cube.groups.names, ["cube"]);
+    assert!(cube.comments.is_empty(), "{:?}", cube.comments);
 
     let viscam = read("stl-binary-colours-viscam.stl");
     let a = Attributes::of(&viscam.attributes);
@@ -63,10 +64,95 @@ fn stl_documents_hold_welded_positions_normals_and_colours() {
     assert_eq!(a.face(Semantic::Color).unwrap().channels.len(), 3);
 
     let multi = read("stl-multi-solid.stl");
-    assert_eq!(
-        multi.comments,
-        ["stl solid 0..12 unit cube", "stl solid 12..16 tetra hedron"]
+    assert_eq!(multi.groups.names, ["unit cube", "tetra hedron"]);
+    let mut expected = vec![0; 12];
+    expected.extend([1; 4]);
+    assert_eq!(multi.groups.of_face, expected);
+}
+
+/// The names and facet ranges of an ASCII STL's solids.
+fn solids_of(bytes: &[u8]) -> Vec<(String, std::ops::Range<u32>)> {
+    let data = stl::read(bytes, "s.stl", &ReadOptions::default()).unwrap();
+    data.solids
+        .iter()
+        .map(|s| (s.name.clone(), s.facets.clone()))
+        .collect()
+}
+
+/// `canon`'s group column (sorted: canon orders faces by their corners),
+/// after checking that the text declares it.
+fn canon_groups(doc: &Document) -> Vec<String> {
+    let text = chimesh::canon::document_text(doc, chimesh::canon::DEFAULT_PRECISION);
+    assert!(text.contains("group (name)"), "{text}");
+    let table = chimesh::canon::MeshTable::from_document(doc);
+    let column = table.face_columns.iter().find(|c| c.name == "group");
+    let mut groups = column.expect("a group column").values.clone();
+    groups.sort();
+    groups
+}
+
+#[test]
+fn stl_solids_and_obj_groups_are_one_face_group() {
+    // STL -> OBJ: a `g` per solid, read back as the same groups.
+    let multi = read("stl-multi-solid.stl");
+    let (obj, report) = io::to_bytes(&multi, Format::Obj).unwrap();
+    let text = String::from_utf8(obj.clone()).unwrap();
+    assert!(
+        text.contains("\ng unit cube\n") && text.contains("\ng tetra hedron\n"),
+        "{text}"
     );
+    assert!(
+        report.dropped.iter().all(|d| !d.contains("group")),
+        "{report:?}"
+    );
+    let back = io::read_bytes(&obj, "multi.obj", Some(Format::Obj)).unwrap();
+    assert_eq!(*io::FaceGroups::of(&back), multi.groups);
+    // canon shows the groups alike, whichever format named them.
+    assert_eq!(canon_groups(&back), canon_groups(&multi));
+    // OBJ -> ASCII STL: the same solids again.
+    let (ascii, _) = io::to_bytes(&back, Format::StlAscii).unwrap();
+    let original = std::fs::read(fixture("stl-multi-solid.stl")).unwrap();
+    assert_eq!(solids_of(&ascii), solids_of(&original));
+    // Binary STL has no names: the report says so.
+    let (_, report) = io::to_bytes(&multi, Format::Stl).unwrap();
+    assert!(
+        report.dropped.contains(
+            &"2 face groups (`unit cube`, `tetra hedron`): binary STL has no solid names; --to stl-ascii keeps them"
+                .to_string()
+        ),
+        "{report:?}"
+    );
+    // PLY has no groups either.
+    let (_, report) = io::to_bytes(&multi, Format::PlyBinaryLe).unwrap();
+    assert!(
+        report
+            .dropped
+            .iter()
+            .any(|d| d.starts_with("2 face groups")),
+        "{report:?}"
+    );
+}
+
+#[test]
+fn obj_groups_become_one_solid_each() {
+    // The quad base triangulates to two facets, both in `base`.
+    let doc = read("obj-groups-pyramid.obj");
+    let (ascii, report) = io::to_bytes(&doc, Format::StlAscii).unwrap();
+    assert_eq!(
+        solids_of(&ascii),
+        [("base".to_string(), 0..2), ("four sides".to_string(), 2..6)]
+    );
+    assert!(report.dropped.is_empty(), "{report:?}");
+    let text = String::from_utf8(ascii).unwrap();
+    assert!(text.contains("endsolid four sides\n"), "{text}");
+    // Read back, the STL's groups are the OBJ's.
+    let stl = io::read_bytes(text.as_bytes(), "p.stl", Some(Format::StlAscii)).unwrap();
+    assert_eq!(stl.groups.names, ["base", "four sides"]);
+    assert_eq!(canon_groups(&stl), {
+        let mut g = vec!["base".to_string(); 2];
+        g.extend(vec!["four sides".to_string(); 4]);
+        g
+    });
 }
 
 #[test]
@@ -120,10 +206,17 @@ fn every_command_reads_stl_plain_gzipped_and_piped() {
             ok(&[command, name]);
         }
     }
-    // The ASCII and binary cubes hold the same mesh.
+    // The ASCII and binary cubes hold the same mesh; only the ASCII one
+    // names its solid (a face group).
     let out = chimesh(&["diff", "stl-ascii-cube.stl", "stl-binary-header-solid.stl"]);
-    assert_eq!(out.status.code(), Some(0), "{}", common::stdout(&out));
-    ok(&["diff", "stl-ascii-cube.stl", gz]);
+    assert_eq!(out.status.code(), Some(1), "{}", common::stdout(&out));
+    let report = common::stdout(&out);
+    assert!(
+        report.contains("only in A: face property `group` (name)"),
+        "{report}"
+    );
+    assert_eq!(report.lines().count(), 3, "{report}");
+    ok(&["diff", "stl-binary-header-solid.stl", gz]);
     let svg = dir.path().join("v.svg").display().to_string();
     ok(&["view", "stl-ascii-cube.stl", "-o", &svg]);
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
@@ -257,17 +350,31 @@ fn stl_through_ply_comes_back_byte_for_byte() {
             assert_eq!(written[..80], original[..80], "{name}");
         }
     }
-    // Solid names go through PLY comments and back into ASCII STL.
-    let ply = dir.path().join("m.ply");
-    ok(&["convert", "stl-multi-solid.stl", ply.to_str().unwrap()]);
-    let out = ok(&["convert", ply.to_str().unwrap(), "-", "--to", "stl-ascii"]);
+    // Solid names are face groups: OBJ keeps them (`g`), PLY has no place
+    // for them and says so.
+    let obj = dir.path().join("m.obj");
+    ok(&["convert", "stl-multi-solid.stl", obj.to_str().unwrap()]);
+    let out = ok(&["convert", obj.to_str().unwrap(), "-", "--to", "stl-ascii"]);
     let text = common::stdout(&out);
     assert!(
         text.contains("endsolid unit cube\nsolid tetra hedron\n"),
         "{text}"
     );
-    let out = ok(&["convert", ply.to_str().unwrap(), "-", "--to", "stl"]);
-    assert!(common::stderr(&out).contains("2 solid names (binary STL has none"));
+    let out = ok(&["convert", obj.to_str().unwrap(), "-", "--to", "stl"]);
+    // Binary: the OBJ's groups are named with its states.
+    assert!(
+        common::stderr(&out)
+            .contains("OBJ objects, groups, smoothing groups and materials (2 states)"),
+        "{}",
+        common::stderr(&out)
+    );
+    let out = ok(&["convert", "stl-multi-solid.stl", "-", "--to", "ply"]);
+    assert!(
+        common::stderr(&out)
+            .contains("2 face groups (`unit cube`, `tetra hedron`): no PLY or OFF form"),
+        "{}",
+        common::stderr(&out)
+    );
 }
 
 /// A PLY written by hand (float positions, facet normals as face

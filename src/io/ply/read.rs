@@ -297,6 +297,7 @@ impl<'a> Body<'a> {
                 ..Extras::default()
             },
             warnings: quirks.finish(),
+            ..Document::default()
         })
     }
 }

@@ -11,11 +11,10 @@
 //! - the raw attribute field: the face property [`ATTRIBUTE`] (`ushort`),
 //!   only when some facet's is not zero, so that STL → PLY → STL gives the
 //!   same bytes back whatever convention they follow;
-//! - solid names: [comments](SOLID_COMMENT) `stl solid A..B NAME`, one per
-//!   named solid, with its facet range. The document's only group store is
-//!   OBJ's state table, which drives the OBJ writer; comments survive PLY,
-//!   OBJ and OFF, and the STL writer turns them back into solids when they
-//!   still cover its facets;
+//! - solid names: the document's face groups ([`Document::groups`]), one
+//!   per distinct name, when some solid has a name: OBJ writes them as
+//!   `g NAME`, the ASCII STL writer as one solid per run of faces, `canon`
+//!   as the `group` column (as it does OBJ's `g`);
 //! - a Materialise header (whose `COLOR=` and `MATERIAL=` say how the
 //!   attribute field is read): the comment [`HEADER_COMMENT`] and its 80
 //!   bytes in hex, which the binary writer writes back, so that the field
@@ -30,14 +29,11 @@ use crate::io::attributes::{
 };
 use crate::io::error::IoError;
 use crate::io::ply::complete_table;
-use crate::io::{Document, ReadOptions};
+use crate::io::{Document, FaceGroups, ReadOptions};
 use crate::FaceList;
 
 /// The face property that keeps STL's 2-byte attribute field.
 pub const ATTRIBUTE: &str = "stl_attribute";
-
-/// How a comment names a solid: `stl solid 0..12 unit cube`.
-pub const SOLID_COMMENT: &str = "stl solid ";
 
 /// How a comment keeps a Materialise header: `stl header ` and 160 hex digits.
 pub const HEADER_COMMENT: &str = "stl header ";
@@ -71,7 +67,7 @@ pub(crate) fn read_stl_with(
             .map(|p| DVec3::from_array(p.map(f64::from)))
             .collect(),
         faces,
-        comments: solid_comments(&data.solids),
+        groups: solid_groups(&data.solids),
         ..Document::default()
     };
     doc.attributes = table(&doc, &data);
@@ -100,60 +96,14 @@ pub(super) fn header_from_comment(comment: &str) -> Option<[u8; 80]> {
     Some(h)
 }
 
-/// A comment per named solid (an unnamed single solid needs none).
-fn solid_comments(solids: &[Solid]) -> Vec<String> {
-    if solids.iter().all(|s| s.name.is_empty()) {
-        return Vec::new();
-    }
-    solids
-        .iter()
-        .map(|s| {
-            format!(
-                "{SOLID_COMMENT}{}..{} {}",
-                s.facets.start, s.facets.end, s.name
-            )
-        })
-        .collect()
-}
-
-/// The solids the comments of a document with `facets` triangles name,
-/// when they cover all of them in order; `None` otherwise (and when none
-/// is named). The second value counts the other comments.
-pub(super) fn solids_from_comments(
-    comments: &[String],
-    facets: usize,
-) -> (Option<Vec<Solid>>, usize) {
-    let mut solids = Vec::new();
-    let mut others = 0;
-    let mut covered = true;
-    for c in comments {
-        let Some(rest) = c.strip_prefix(SOLID_COMMENT) else {
-            others += usize::from(header_from_comment(c).is_none());
-            continue;
-        };
-        match parse_solid(rest) {
-            Some(s) if s.facets.start == solids.last().map_or(0, |p: &Solid| p.facets.end) => {
-                solids.push(s)
-            }
-            _ => covered = false,
-        }
-    }
-    let complete = covered
-        && solids
-            .last()
-            .is_some_and(|s| s.facets.end as usize == facets);
-    (complete.then_some(solids), others)
-}
-
-/// `A..B NAME`.
-fn parse_solid(text: &str) -> Option<Solid> {
-    let (range, name) = text.split_once(' ').unwrap_or((text, ""));
-    let (a, b) = range.split_once("..")?;
-    let (start, end) = (a.parse().ok()?, b.parse().ok()?);
-    (start <= end).then(|| Solid {
-        name: name.to_string(),
-        facets: start..end,
-    })
+/// The solids as face groups (none when no solid has a name: a binary
+/// file, or an ASCII one of `solid` alone).
+fn solid_groups(solids: &[Solid]) -> FaceGroups {
+    let per_face = solids.iter().flat_map(|s| {
+        let name = Some(s.name.as_str()).filter(|n| !n.is_empty());
+        s.facets.clone().map(move |_| name)
+    });
+    FaceGroups::from_names(per_face)
 }
 
 /// The table: `float` positions, the face normals, colours and attribute field.
@@ -216,28 +166,24 @@ mod tests {
     use super::*;
 
     #[test]
-    fn solid_comments_read_back_only_when_they_cover_the_facets() {
-        let solids = vec![
+    fn named_solids_become_face_groups() {
+        let solids = [
             Solid {
                 name: "unit cube".into(),
-                facets: 0..12,
+                facets: 0..2,
             },
             Solid {
                 name: String::new(),
-                facets: 12..16,
+                facets: 2..3,
+            },
+            Solid {
+                name: "unit cube".into(),
+                facets: 3..4,
             },
         ];
-        let mut comments = solid_comments(&solids);
-        assert_eq!(comments, ["stl solid 0..12 unit cube", "stl solid 12..16 "]);
-        comments.push("made by hand".into());
-        assert_eq!(
-            solids_from_comments(&comments, 16),
-            (Some(solids.clone()), 1)
-        );
-        assert_eq!(solids_from_comments(&comments, 17).0, None);
-        comments.swap(0, 1);
-        assert_eq!(solids_from_comments(&comments, 16).0, None);
-        assert!(solid_comments(&[Solid::default()]).is_empty());
-        assert_eq!(parse_solid("5..3 x"), None);
+        let g = solid_groups(&solids);
+        assert_eq!(g.names, ["unit cube"]);
+        assert_eq!(g.of_face, [0, 0, crate::io::obj::NO_INDEX, 0]);
+        assert!(solid_groups(&[Solid::default()]).is_empty());
     }
 }

@@ -7,16 +7,18 @@
 //! - the attribute field: the face property [`ATTRIBUTE`] as it was read;
 //!   without it, face colours are packed as VisCAM 15-bit colours (bit 15
 //!   set; an alpha of 0 means "no colour" and packs as 0);
-//! - solids (ASCII only): from the `stl solid A..B NAME` comments when they
-//!   cover the facets written.
+//! - solids (ASCII only): one per run of consecutive facets in one face
+//!   group ([`FaceGroups::of`]: STL's own solids, OBJ's `g`), named after
+//!   it (a run in no group: a solid without a name). Binary STL has no
+//!   names: its report names the groups as dropped.
 
-use super::document::{header_from_comment, solids_from_comments, ATTRIBUTE};
-use super::{write_ascii, write_binary, StlMesh};
+use super::document::{header_from_comment, ATTRIBUTE};
+use super::{write_ascii, write_binary, Solid, StlMesh};
 use crate::io::attributes::{
     element_note, Attribute, AttributeTable, Attributes, Column, PropertyData, Semantic,
 };
 use crate::io::error::IoError;
-use crate::io::{bridge, Document, WriteReport};
+use crate::io::{bridge, Document, FaceGroups, WriteReport};
 
 /// VisCAM's "this facet has a colour" bit.
 const VALID: u16 = 1 << 15;
@@ -53,7 +55,7 @@ pub(crate) fn write_stl(
         mut dropped,
         comments,
         ..
-    } = bridge::ply_table(doc);
+    } = bridge::ply_table(doc, ascii);
     report
         .converted
         .extend(bridge::strips_report(doc, "STL facets", &mut dropped));
@@ -77,21 +79,14 @@ pub(crate) fn write_stl(
         .iter()
         .filter_map(|c| <[u32; 3]>::try_from(c).ok())
         .collect();
-    let (solids, others) = solids_from_comments(&comments, triangles.len());
+    let others = comments
+        .iter()
+        .filter(|c| header_from_comment(c).is_none())
+        .count();
     if others > 0 {
         dropped.push(format!("comments ({others} lines; STL has none)"));
     }
-    let solids = match (solids, ascii) {
-        (Some(s), true) => s,
-        (Some(s), false) if s.len() > 1 || !s[0].name.is_empty() => {
-            dropped.push(format!(
-                "{} solid names (binary STL has none; --to stl-ascii keeps them)",
-                s.len()
-            ));
-            Vec::new()
-        }
-        _ => Vec::new(),
-    };
+    let solids = solids(doc, &kept, ascii, &mut dropped);
     let attributes = plan.attributes(&mut dropped);
     let header = comments.iter().find_map(|c| header_from_comment(c));
     if ascii
@@ -121,6 +116,37 @@ pub(crate) fn write_stl(
     })?;
     report.dropped = dropped;
     Ok((bytes, report))
+}
+
+/// The solids of the facets `kept` (face indices): one per run of one
+/// face group, for ASCII; none for binary (naming the groups dropped) or
+/// without groups.
+fn solids(doc: &Document, kept: &[usize], ascii: bool, dropped: &mut Vec<String>) -> Vec<Solid> {
+    let groups = FaceGroups::of(doc);
+    if groups.is_empty() {
+        return Vec::new();
+    }
+    // An OBJ's groups are named with its other states (`bridge::ply_table`).
+    if !ascii && !doc.groups.is_empty() {
+        let names: Vec<String> = groups.names.iter().map(|n| format!("`{n}`")).collect();
+        dropped.push(format!(
+            "{} face groups ({}): binary STL has no solid names; --to stl-ascii keeps them",
+            names.len(),
+            names.join(", ")
+        ));
+        return Vec::new();
+    }
+    if !ascii {
+        return Vec::new();
+    }
+    groups
+        .runs(kept)
+        .into_iter()
+        .map(|(name, facets)| Solid {
+            name: name.unwrap_or_default().to_string(),
+            facets,
+        })
+        .collect()
 }
 
 /// Positions as STL's `float`, naming the precision a `double` loses.

@@ -91,7 +91,7 @@ use super::warning::{Quirks, ReadOptions, Warning};
 
 pub use color::{facet_colors, ColorConvention, FacetColors};
 pub(crate) use document::read_stl_with;
-pub use document::{ATTRIBUTE, SOLID_COMMENT};
+pub use document::ATTRIBUTE;
 pub(crate) use export::write_stl;
 pub use weld::{soup, weld, WeldError, Welded};
 pub use write::{facet_normal, write_ascii, write_binary, StlMesh, StlWriteError, BINARY_HEADER};
