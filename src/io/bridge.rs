@@ -47,12 +47,8 @@ pub(crate) fn ply_table_converted<'a>(
 ) -> (Tabled<'a>, Vec<String>) {
     let mut tabled = ply_table(doc, false);
     if !doc.groups.is_empty() {
-        let names: Vec<String> = doc.groups.names.iter().map(|n| format!("`{n}`")).collect();
-        tabled.dropped.push(format!(
-            "{} face groups ({}): no PLY or OFF form",
-            names.len(),
-            names.join(", ")
-        ));
+        let groups = doc.groups.describe();
+        tabled.dropped.push(format!("{groups}: no PLY or OFF form"));
     }
     let mut converted = strips_report(doc, faces_as, &mut tabled.dropped);
     converted.extend(textures_converted(doc));

@@ -71,6 +71,13 @@ impl FaceGroups {
         out
     }
 
+    /// `2 face groups (`a`, `b`)`: how reports name them.
+    pub fn describe(&self) -> String {
+        let names: Vec<String> = self.names.iter().map(|n| format!("`{n}`")).collect();
+        let s = if names.len() == 1 { "" } else { "s" };
+        format!("{} face group{s} ({})", names.len(), names.join(", "))
+    }
+
     /// The groups of `doc`: its own ([`Document::groups`]), else the `g`
     /// of its OBJ faces' states.
     pub fn of(doc: &Document) -> Cow<'_, FaceGroups> {
@@ -105,5 +112,8 @@ mod tests {
         // Runs over the faces kept (a writer skipping face 2).
         assert_eq!(g.runs(&[0, 1, 3]), [(Some("a"), 0..2), (Some("b"), 2..3)]);
         assert!(FaceGroups::from_names([None, None].into_iter()).is_empty());
+        assert_eq!(g.describe(), "2 face groups (`a`, `b`)");
+        let one = FaceGroups::from_names([Some("x")].into_iter());
+        assert_eq!(one.describe(), "1 face group (`x`)");
     }
 }

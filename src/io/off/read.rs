@@ -668,8 +668,12 @@ pub(super) struct Faces {
 impl<'a> Reader<'a, '_> {
     fn faces(&mut self, layout: &Layout) -> Result<Faces, IoError> {
         let n = layout.faces;
+        // Room for the faces the header declares, as far as the bytes left
+        // can hold them (`3 a b c` and a line end is 8 bytes at least), so
+        // that a lying count allocates no more than the file's size.
+        let room = n.min(self.lines.left() / 8);
         let mut faces = Faces {
-            list: FaceList::default(),
+            list: FaceList::with_capacity(room, 3 * room),
             colors: Colors::new(),
             first_line: 0,
         };

@@ -128,11 +128,9 @@ fn solids(doc: &Document, kept: &[usize], ascii: bool, dropped: &mut Vec<String>
     }
     // An OBJ's groups are named with its other states (`bridge::ply_table`).
     if !ascii && !doc.groups.is_empty() {
-        let names: Vec<String> = groups.names.iter().map(|n| format!("`{n}`")).collect();
         dropped.push(format!(
-            "{} face groups ({}): binary STL has no solid names; --to stl-ascii keeps them",
-            names.len(),
-            names.join(", ")
+            "{}: binary STL has no solid names; --to stl-ascii keeps them",
+            groups.describe()
         ));
         return Vec::new();
     }
