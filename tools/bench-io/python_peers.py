@@ -1,7 +1,7 @@
 """Times the Python peers on one STL or OFF file for tools/bench-io (src/main.rs,
 python_peers).
 
-usage: python_peers.py FILE binary|ascii|off   (binary and ascii: STL)
+usage: python_peers.py FILE binary|ascii|off|convert   (binary, ascii, convert: STL)
 
 Prints "LIBRARY OPERATION CPU_SECONDS" lines, the median of up to three runs
 (one when a run takes over two seconds), for the operations
@@ -12,6 +12,9 @@ Prints "LIBRARY OPERATION CPU_SECONDS" lines, the median of up to three runs
 and, for OFF (trimesh and meshio),
   read       the file into the library's mesh (trimesh with process=False)
   write      OFF, to memory where the library allows it
+and, for convert (trimesh and meshio), an STL file to binary PLY on disk:
+  convert    trimesh.load + export (its default load, which merges vertices, as
+             chimesh welds); meshio.read + meshio.write
 A library that is not installed, or fails, is skipped with a note on stderr.
 """
 
@@ -87,10 +90,28 @@ def meshio_off(path, report):
         report("write", lambda: meshio.write(out, m))
 
 
+def trimesh_convert(path, report):
+    import trimesh
+
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "out.ply")
+        report("convert", lambda: trimesh.load(path).export(out))
+
+
+def meshio_convert(path, report):
+    import meshio
+
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "out.ply")
+        report("convert", lambda: meshio.write(out, meshio.read(path), binary=True))
+
+
 def main():
     path, encoding = sys.argv[1], sys.argv[2]
     binary = encoding == "binary"
-    if encoding == "off":
+    if encoding == "convert":
+        peers = [("trimesh", trimesh_convert), ("meshio", meshio_convert)]
+    elif encoding == "off":
         peers = [("trimesh", trimesh_off), ("meshio", meshio_off)]
     else:
         peers = [

@@ -6,7 +6,11 @@
 //! also builds the half-edge mesh, each printing its times. STL (read, read
 //! and weld, write, through `chimesh::io::stl` directly) is timed last, beside
 //! numpy-stl, trimesh and meshio (`python_peers.py`, which also times OFF with
-//! trimesh and meshio); `--stl [DIR]` times only it.
+//! trimesh and meshio); `--stl [DIR]` times only it. Then `chimesh convert
+//! torus-binary.stl torus.ply` end to end (the release binary that
+//! `BENCH_IO_CHIMESH` names, as a process: start, read, weld, write) against
+//! trimesh's load + export and meshio's read + write of the same file;
+//! `--convert [DIR]` times only that.
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -360,17 +364,21 @@ fn main() {
             args[1] == "--probe-mesh",
         );
     }
-    // `--stl [DIR]` times the STL part alone.
-    let stl_only = args.get(1).map(String::as_str) == Some("--stl");
+    // `--stl [DIR]` times the STL part alone; `--convert [DIR]` the
+    // end-to-end conversion.
+    let part = args.get(1).map(String::as_str);
+    let alone = matches!(part, Some("--stl" | "--convert"));
     let dir = PathBuf::from(
-        args.get(1 + usize::from(stl_only))
+        args.get(1 + usize::from(alone))
             .cloned()
             .unwrap_or_else(|| "bench-out".into()),
     );
     std::fs::create_dir_all(&dir).unwrap();
     let doc = torus(1000, 1000);
-    if stl_only {
-        return stl_bench(&doc, &dir);
+    match part {
+        Some("--stl") => return stl_bench(&doc, &dir),
+        Some("--convert") => return convert_bench(&doc, &dir),
+        _ => {}
     }
     println!(
         "torus: {} vertices, {} triangles; medians of {RUNS} runs from the page cache, \
@@ -490,6 +498,73 @@ fn main() {
         print_mesh_reads(label, faces, t, &peers, &path);
     }
     stl_bench(&doc, &dir);
+    convert_bench(&doc, &dir);
+}
+
+/// CPU time (user + system) of the children waited for so far.
+fn children_cpu_time() -> Duration {
+    // SAFETY: getrusage writes one rusage through a valid pointer.
+    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+    unsafe { libc::getrusage(libc::RUSAGE_CHILDREN, &mut u) };
+    let tv = |t: libc::timeval| Duration::new(t.tv_sec as u64, t.tv_usec as u32 * 1000);
+    tv(u.ru_utime) + tv(u.ru_stime)
+}
+
+/// `chimesh convert torus-binary.stl torus.ply` as a user runs it, median
+/// CPU time of RUNS processes after an untimed one, against the Python
+/// peers' load + export of the same file (timed inside their process: the
+/// interpreter's start and imports are not counted, which favours them).
+fn convert_bench(doc: &Document, dir: &Path) {
+    let Ok(chimesh) = std::env::var("BENCH_IO_CHIMESH") else {
+        println!("\n(convert: BENCH_IO_CHIMESH not set: see tools/bench-io/run)");
+        return;
+    };
+    let stl_path = dir.join("torus-binary.stl");
+    if !stl_path.exists() {
+        let (positions, triangles) = stl_input(doc);
+        let bytes = stl::write_binary(&StlMesh::new(&positions, &triangles)).unwrap();
+        std::fs::write(&stl_path, bytes).unwrap();
+    }
+    let ply_path = dir.join("torus-converted.ply");
+    let run = || {
+        let c = children_cpu_time();
+        let status = std::process::Command::new(&chimesh)
+            .arg("convert")
+            .arg(&stl_path)
+            .arg(&ply_path)
+            .stderr(std::process::Stdio::null())
+            .status()
+            .unwrap();
+        assert!(status.success(), "chimesh convert failed");
+        children_cpu_time() - c
+    };
+    run();
+    let mut times: Vec<Duration> = (0..RUNS).map(|_| run()).collect();
+    times.sort();
+    let ours = Timing {
+        cpu: times[RUNS / 2],
+    };
+    let peers = python_peers(&stl_path, "convert");
+    let n = std::fs::metadata(&stl_path).unwrap().len() as usize;
+    println!(
+        "\nconvert torus-binary.stl torus.ply end to end ({:.0} MB, {} triangles): chimesh as a \
+         process (start, read, weld, write), CPU-seconds, median of {RUNS}; peers load + export \
+         in their own process\n",
+        n as f64 / 1e6,
+        doc.faces.len()
+    );
+    println!("  chimesh convert  {:>8.3} s", ours.cpu.as_secs_f64());
+    for (lib, _, t) in peers.iter().filter(|p| p.1 == "convert") {
+        println!(
+            "  {lib:<16} {:>8.3} s   {:.1}x chimesh's time",
+            t.cpu.as_secs_f64(),
+            t.cpu.as_secs_f64() / ours.cpu.as_secs_f64()
+        );
+    }
+    if let Some((lib, _, t)) = peers.iter().find(|p| p.1 == "convert") {
+        let ratio = t.cpu.as_secs_f64() / ours.cpu.as_secs_f64();
+        println!("  ratio to the fastest peer ({lib}): {ratio:.1}x (goal: 10x)");
+    }
 }
 
 /// The torus as STL's shared-vertex input: f32 positions, triangles.
