@@ -21,6 +21,7 @@ pub mod attributes;
 mod bridge;
 mod document;
 mod error;
+mod groups;
 mod gzip;
 mod locate;
 mod number;
@@ -40,6 +41,7 @@ use std::path::Path;
 pub use atomic::write_atomic;
 pub use document::{BadCorner, Document, Extras};
 pub use error::{IoError, Location};
+pub use groups::FaceGroups;
 pub use gzip::Compression;
 pub use locate::{face_location, locate_face, placed};
 pub use source::Input;
@@ -503,20 +505,22 @@ fn to_bytes_named(
 
 /// The OBJ text of `doc`, its report and its material library's text.
 fn obj_bytes(doc: &Document, mtl_name: Option<&str>) -> (Vec<u8>, WriteReport, Option<String>) {
-    let (obj, single, mut dropped, mtl) = bridge::obj_data(doc, mtl_name);
+    let mut data = bridge::obj_data(doc, mtl_name);
+    let dropped = &mut data.dropped;
     let empty = doc.faces.iter().filter(|f| f.is_empty()).count();
     if empty > 0 {
         dropped.push(format!(
             "{empty} faces without corners (an OBJ face needs at least one vertex)"
         ));
     }
-    let converted = bridge::strips_report(doc, "`f` faces", &mut dropped);
+    let converted = bridge::strips_report(doc, "`f` faces", dropped);
+    let bytes = obj::write_obj(doc, &data);
     let report = WriteReport {
-        dropped,
+        dropped: data.dropped,
         converted,
         ..WriteReport::default()
     };
-    (obj::write_obj(doc, &obj, single), report, mtl)
+    (bytes, report, data.mtl)
 }
 
 /// [`to_bytes`], then compressed as `compression` says; `name` is the
