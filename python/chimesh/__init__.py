@@ -147,8 +147,13 @@ class Mesh:
 
     @property
     def corner_attributes(self):
-        """Per-corner properties (a face list such as PLY's `texcoord`), each
-        an array with one row per corner, in face order."""
+        """Per-corner properties as a pool and its index: `name`, an (P, k)
+        array of the file's dtype (OBJ's `vt`/`vn` lines in file order;
+        a PLY face list such as MeshLab's `texcoord`: its corners' values in
+        face order), and `name_index`, int64 (C,): each face corner's pool
+        row in `face_indices` order, -1 for a corner without a value.
+        `pool[index]` gives one row per corner; `from_arrays` takes the
+        same pairs back, bit for bit."""
         return self._attributes()[2]
 
     @property
@@ -183,8 +188,14 @@ class Mesh:
         Attributes are 1-D numpy arrays of PLY's types (int8 … float64;
         int64 and bool are narrowed when their values fit). Keyword
         attributes go to the vertices when they have n rows, else to the
-        faces when they have F; the dicts say it explicitly (corner
-        attributes: one row per face corner, optionally several columns).
+        faces when they have F; the dicts say it explicitly.
+
+        Corner attributes are the pairs `corner_attributes` gives: a pool
+        `name` (P, k) with `name_index` (C,) integers, -1 for a corner
+        without a value (`texcoord` and `normal` stay a pool, as OBJ's
+        `vt`/`vn`; any other name becomes a PLY face list, so each face has
+        values on all its corners or on none), or an array alone with one
+        row per face corner, optionally several columns.
         """
         vertices = np.ascontiguousarray(vertices, dtype=np.float64)
         if vertices.ndim != 2 or vertices.shape[1:] != (3,):

@@ -38,7 +38,12 @@ class Mesh:
     @property
     def face_attributes(self) -> Dict[str, np.ndarray]: ...
     @property
-    def corner_attributes(self) -> Dict[str, np.ndarray]: ...
+    def corner_attributes(self) -> Dict[str, np.ndarray]:
+        """Per-corner attributes, each a pool and its index: `name` an (P, k)
+        array of the file's dtype (OBJ's `vt`/`vn` lines; a PLY face list's
+        corners in face order) and `name_index` an int64 (C,) array, each
+        face corner's pool row in `face_indices` order, -1 for none."""
+        ...
     @property
     def elements(self) -> Dict[str, Dict[str, np.ndarray]]: ...
     @property
@@ -53,7 +58,11 @@ class Mesh:
         face_attributes: Optional[Mapping[str, npt.ArrayLike]] = ...,
         corner_attributes: Optional[Mapping[str, npt.ArrayLike]] = ...,
         **attributes: npt.ArrayLike,
-    ) -> "Mesh": ...
+    ) -> "Mesh":
+        """`corner_attributes` as `Mesh.corner_attributes` gives them (a pool
+        `name` with `name_index`, -1 for none), or an array with one row per
+        face corner."""
+        ...
     def to_trimesh(self, **kwargs: Any) -> Any: ...
     @classmethod
     def from_trimesh(cls, m: Any) -> "Mesh": ...

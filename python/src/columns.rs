@@ -15,13 +15,31 @@ pub fn to_numpy<'py>(
     values: &Column,
     width: usize,
 ) -> PyResult<Bound<'py, PyAny>> {
+    array(py, values, (width > 1).then_some(width))
+}
+
+/// `values` as a 2-D array of rows of `width` (a (P, k) pool; (0, 0)
+/// for a pool of no channel).
+pub fn rows_to_numpy<'py>(
+    py: Python<'py>,
+    values: &Column,
+    width: usize,
+) -> PyResult<Bound<'py, PyAny>> {
+    array(py, values, Some(width))
+}
+
+/// `values` flat, or in rows of `width` when given.
+fn array<'py>(
+    py: Python<'py>,
+    values: &Column,
+    width: Option<usize>,
+) -> PyResult<Bound<'py, PyAny>> {
     macro_rules! array {
         ($v:expr) => {{
             let flat = PyArray1::from_slice(py, $v);
-            if width > 1 {
-                Ok(flat.reshape([$v.len() / width, width])?.into_any())
-            } else {
-                Ok(flat.into_any())
+            match width {
+                Some(k) => Ok(flat.reshape([$v.len() / k.max(1), k])?.into_any()),
+                None => Ok(flat.into_any()),
             }
         }};
     }

@@ -8,7 +8,7 @@ use std::sync::OnceLock;
 
 use chimesh::canon::{self, DiffOptions};
 use chimesh::io::attributes::{
-    Column, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
+    Column, CornerPool, Element, Property, PropertyData, PropertyKind, Scalar, TypeName,
 };
 use chimesh::io::{self, Document, Format, Input, ReadOptions};
 use chimesh::{FaceList, Mesh};
@@ -17,6 +17,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::columns::{from_numpy, points, to_numpy};
+use crate::corners::{corner_property, pool_arrays, INDEX_SUFFIX};
 use crate::errors::{py_err, refuse, to_py};
 
 /// A mesh: its document and its half-edge structure, immutable. A file's
@@ -120,8 +121,10 @@ impl Core {
 
     /// The attribute table as `(vertex, face, corner, elements)` dicts of
     /// numpy arrays, in file order; `elements` maps each other element
-    /// (PLY's `edge`, …) to its properties. A list property that is not one
-    /// value group per face corner is left out (and still written back).
+    /// (PLY's `edge`, …) to its properties. Each corner attribute is a pool
+    /// and its index (`corners.rs`): OBJ's `vt`/`vn` as read, a PLY face
+    /// list of a value group per corner as the pool of its corners. A list
+    /// property of any other form is left out (and still written back).
     fn attributes<'py>(&self, py: Python<'py>) -> PyResult<[Bound<'py, PyDict>; 4]> {
         let [vertex, face, corner, elements] = std::array::from_fn(|_| PyDict::new(py));
         for element in &self.doc.attributes.elements {
@@ -140,9 +143,16 @@ impl Core {
                         target.set_item(&p.name, to_numpy(py, column, 1)?)?
                     }
                     PropertyData::List { offsets, values } if target.is(&face) => {
-                        if let Some(width) = corner_width(&self.doc.faces, offsets) {
-                            corner.set_item(&p.name, to_numpy(py, values, width)?)?;
+                        let faces = &self.doc.faces;
+                        let pool = corner_width(faces, offsets).and_then(|width| {
+                            CornerPool::from_corner_list(offsets, values, faces, width)
+                        });
+                        if let Some(pool) = pool {
+                            self.set_pool(&corner, &p.name, &pool)?;
                         }
+                    }
+                    PropertyData::Corner(pool) if target.is(&face) => {
+                        self.set_pool(&corner, &p.name, pool)?
                     }
                     _ => {}
                 }
@@ -209,6 +219,15 @@ impl Core {
             .detach(|| io::write(&path, &self.doc, format))
             .map_err(py_err)?;
         Ok((report.dropped, report.converted))
+    }
+}
+
+impl Core {
+    /// `pool` in `corner` as `name` (its rows) and `name_index`.
+    fn set_pool(&self, corner: &Bound<'_, PyDict>, name: &str, pool: &CornerPool) -> PyResult<()> {
+        let (rows, index) = pool_arrays(corner.py(), pool, self.doc.faces.n_corners())?;
+        corner.set_item(name, rows)?;
+        corner.set_item(format!("{name}{INDEX_SUFFIX}"), index)
     }
 }
 
@@ -373,7 +392,8 @@ fn count_type(longest: usize) -> TypeName {
 }
 
 /// The face element: `vertex_indices`, the face attributes, then each
-/// corner attribute as a list property of `k` values per corner.
+/// corner attribute (a pool with its `_index`, or a row per corner; see
+/// `corners.rs`).
 fn face_element(
     doc: &Document,
     attributes: &Bound<'_, PyDict>,
@@ -396,23 +416,20 @@ fn face_element(
     properties.extend(scalar_properties(attributes, faces.len(), "face")?);
     for (name, array) in corners.iter() {
         let name: String = name.extract()?;
-        let (values, width) = from_numpy(&array, &name)?;
-        if values.len() != faces.n_corners() * width {
-            return Err(refuse(format!(
-                "corner attribute `{name}`: expected {} rows, one per face corner, got {}",
-                faces.n_corners(),
-                values.len() / width.max(1)
-            )));
+        // `x_index` is the index of the pool `x`, when there is one.
+        if let Some(base) = name.strip_suffix(INDEX_SUFFIX) {
+            if corners.contains(base)? {
+                continue;
+            }
         }
-        let offsets = faces.offsets().iter().map(|&o| o * width as u32).collect();
-        properties.push(Property {
-            name,
-            kind: PropertyKind::List {
-                count: count_type(longest * width),
-                item: TypeName::new(values.scalar()),
-            },
-            data: PropertyData::List { offsets, values },
-        });
+        let values = from_numpy(&array, &name)?;
+        let index_name = format!("{name}{INDEX_SUFFIX}");
+        let index = match corners.get_item(&index_name)? {
+            Some(a) => Some(from_numpy(&a, &index_name)?),
+            None => None,
+        };
+        let count = count_type(longest * values.1);
+        properties.push(corner_property(name, values, index, faces, count)?);
     }
     Ok(Element {
         name: "face".into(),

@@ -6,6 +6,7 @@
 
 mod columns;
 mod core;
+mod corners;
 mod domains;
 mod errors;
 
