@@ -75,6 +75,8 @@ def test_attributes_keep_their_dtypes_through_binary_ply(tmp_path):
         (b.corner_attributes["texcoord"], texcoord),
     ]:
         assert got.dtype == want.dtype and got.tobytes() == want.tobytes()
+    # The list reads as a pool of the corners in order.
+    assert np.array_equal(b.corner_attributes["texcoord_index"], np.arange(3 * f))
     assert not chimesh.diff(a, b)
 
 
