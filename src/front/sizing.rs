@@ -839,6 +839,16 @@ fn segment_segment_distance(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
         .min(segment_distance(d, a, b))
 }
 
+/// How far (relative) a segment may run over a whole number of field sizes
+/// and still be cut into that many parts. On a regular n-gon the feature
+/// size at a vertex (the distance to the nearest feature not adjacent) is
+/// a hair below the segment's own length: 4e-8 relative on the 10⁴-gon,
+/// 1e-6 on the 2000-gon. With a slack of 1e-9 every segment was halved
+/// (the 10⁴-gon: 20k boundary edges, 101 200 triangles; 90 540 at 1e-4,
+/// Triangle 50 272). 1e-3 already changed the airfoil gap's mesh and 1e-2
+/// gave it a 14° triangle; 1e-4 leaves issue #17's other cases as they were.
+const PART_SLACK: f64 = 1e-4;
+
 /// Points splitting segment a→b so that each part is about the field's
 /// size there (the integral of 1/size over the segment, rounded up to a
 /// whole number of parts, shared out equally); the ends are not included.
@@ -860,7 +870,7 @@ pub(crate) fn split_by_field(a: DVec2, b: DVec2, size: &dyn Fn(DVec2) -> f64) ->
         s = s_next;
         samples.push((t.min(1.0), acc));
     }
-    let n = (acc * (1.0 - 1e-9)).ceil().max(1.0) as usize;
+    let n = (acc * (1.0 - PART_SLACK)).ceil().max(1.0) as usize;
     let mut out = Vec::with_capacity(n.saturating_sub(1));
     let mut k = 0;
     for j in 1..n {

@@ -189,9 +189,18 @@ fn a_graded_circle_coarsens_to_within_twice_triangles_count() {
     let out = mesh_circle(2000);
     // Triangle `pq30a0.003247595` on the same 2000-gon (A = 1.5·(√3/4)·0.05²,
     // tools/bench_sizing.py's comparison): 11400 (`pq30` alone: 9334).
-    // Before the coarsening step: 30844 (2.7×); with it 21314.
+    // Before the coarsening step: 30844 (2.7×); with it 21314, each segment
+    // halved (the feature size there a hair below its length); 19282 whole.
     let n = out.out.quality.triangles;
-    assert!(n <= 2 * 11400, "{n}");
+    assert!(n * 100 <= 175 * 11400, "{n}");
+    // The 2000 segments stay whole: a split point would lie 1.2e-6 inside
+    // the circle, the first interior layer ~2.7e-3 (a segment's 0.87×).
+    let m = &out.out.mesh;
+    let on_circle = m
+        .vertices()
+        .filter(|&v| m.position(v).truncate().length() > 1.0 - 1e-4)
+        .count();
+    assert_eq!(on_circle, 2000);
     let z = out.out.sizes;
     assert!(z.ratio_mean >= 0.8, "{z:?}");
 }
