@@ -28,7 +28,8 @@ const MAX_FAILS: u8 = 8;
 /// Reflex corners (a front expanding round a hole) coarsened with the
 /// point on their own bisector took the airfoil to 4187 triangles but
 /// made a 27.3° triangle there (to 200°) or 13 of 720 triangles over 1.5×
-/// the field under bg_cone.ply (to 190°): left out.
+/// the field under bg_cone.ply (to 190°): left out. (The 10⁴-gon's 101k
+/// figures here predate `PART_SLACK` in `sizing.rs`: its segments halved.)
 const COARSEN_CORNER: (f64, f64) = (160.0, 180.0);
 /// A coarsening step is taken when the front edge it makes (the two short
 /// edges' lengths together) is at most this times the field a layer in:
@@ -36,7 +37,9 @@ const COARSEN_CORNER: (f64, f64) = (160.0, 180.0);
 /// later as the field grows. Measured on issue #17's cases (`tools/bench-sizing`):
 /// 1.3 left the 10⁴-gon at 111k triangles, 1.42–1.48 at 101k with
 /// 1.48 keeping the airfoil at 30°, 1.6 coarsened so early the later
-/// layers lost their rhythm (106k).
+/// layers lost their rhythm (106k). On the boundary layer itself (both
+/// edges input segments) even 2.0 here and for [`COARSEN_LONGEST`] took
+/// the 10⁴-gon from 90 540 to 95 604 triangles.
 const COARSEN_BELOW: f64 = 1.48;
 /// The longest edge a coarsening step may leave, over the field at its
 /// triangle's centroid: issue #17 asks each triangle's longest edge within
@@ -620,7 +623,10 @@ impl<'o> Mesher<'o> {
     /// smoothly (×1.5 per layer at most) away from edges of other lengths.
     /// (The field a layer further in, where the new sides' midpoints lie,
     /// saved 1% of the triangles on the airfoil and made a 6° triangle
-    /// under a background field.)
+    /// under a background field. The larger of the field here and at the
+    /// equilateral apex: airfoil gap 4649 → 4459, the 10⁴-gon unchanged,
+    /// but 9 of bg_cone.ply's 674 triangles over 1.5× the field, the worst
+    /// 1.67×, and a 27.2° triangle on the archipelago variants.)
     fn size_for(&self, l: f64, p: DVec2, lp: u32) -> f64 {
         let target = if self.uniform {
             self.h
