@@ -24,6 +24,7 @@ KNOWN = [
     ("custom-elements.ply", "trimesh", "ply-[lb]e", "trimesh reads a binary `edge` element as a structured array it then refuses ('edges are not (n, 2)')"),
     ("4off-homogeneous.off", "*", "off", "OpenMesh and MeshLab do not read `4OFF` (a homogeneous coordinate after x y z)"),
     ("vertex-w-weights.obj", "*", "off", "OBJ's `v x y z w` is written as `4OFF` (w kept), which OpenMesh and MeshLab do not read"),
+    ("obj-groups-pyramid.obj", "meshlab", "stl-ascii", "MeshLab's ASCII STL reader loses a facet after an `endsolid` / `solid` pair when the next solid's name holds a space (`four sides`; `foursides` reads all 6)"),
     ("mixed-polygons.ply", "meshlab", "off", "MeshLab's OFF importer triangulates polygons itself and keeps 3 of the 6 triangles of this fixture's degenerate quad and pentagon (its PLY importer keeps all)"),
 ]
 

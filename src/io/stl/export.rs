@@ -137,14 +137,37 @@ fn solids(doc: &Document, kept: &[usize], ascii: bool, dropped: &mut Vec<String>
     if !ascii {
         return Vec::new();
     }
-    groups
+    let mut changed = 0;
+    let solids = groups
         .runs(kept)
         .into_iter()
-        .map(|(name, facets)| Solid {
-            name: name.unwrap_or_default().to_string(),
-            facets,
+        .map(|(name, facets)| {
+            let name = ascii_name(name.unwrap_or_default());
+            changed += usize::from(matches!(name, std::borrow::Cow::Owned(_)));
+            Solid {
+                name: name.into_owned(),
+                facets,
+            }
         })
-        .collect()
+        .collect();
+    if changed > 0 {
+        dropped.push(format!(
+            "the characters outside printable ASCII of {changed} solid name(s), written as `_` \
+             (an ASCII STL is ASCII: readers such as MeshLab take other bytes for a binary file)"
+        ));
+    }
+    solids
+}
+
+/// `name` with every character outside printable ASCII as `_`.
+fn ascii_name(name: &str) -> std::borrow::Cow<'_, str> {
+    if name.bytes().all(|b| (b' '..=b'~').contains(&b)) {
+        return name.into();
+    }
+    name.chars()
+        .map(|c| if (' '..='~').contains(&c) { c } else { '_' })
+        .collect::<String>()
+        .into()
 }
 
 /// Positions as STL's `float`, naming the precision a `double` loses.
@@ -285,5 +308,15 @@ mod tests {
         let mut none = rgb(255, 255, 255);
         none.channels.push(Column::U8(vec![0]));
         assert_eq!(viscam(&none, 0), (0, true));
+    }
+
+    #[test]
+    fn solid_names_are_written_in_printable_ascii() {
+        assert!(matches!(
+            ascii_name("four sides"),
+            std::borrow::Cow::Borrowed("four sides")
+        ));
+        assert_eq!(ascii_name("caf\u{e9}\tbar"), "caf__bar");
+        assert_eq!(ascii_name("caf\u{fffd}"), "caf_");
     }
 }
