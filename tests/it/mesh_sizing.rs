@@ -7,6 +7,7 @@ use crate::common;
 use crate::mesh_support;
 
 use chimesh::front::{mesh_pslg, Pslg, PslgOptions, PslgOutput, Sizing};
+use chimesh::mesh::Mesh;
 use common::{chimesh, chimesh_ok, stderr};
 use glam::DVec2;
 
@@ -31,8 +32,7 @@ fn mesh(g: &Pslg, h: f64, grade: f64) -> PslgOutput {
 }
 
 /// Longest edge of each triangle, with its centroid.
-fn longest_edges(out: &PslgOutput) -> Vec<(DVec2, f64)> {
-    let m = &out.out.mesh;
+fn longest_edges(m: &Mesh) -> Vec<(DVec2, f64)> {
     m.faces()
         .map(|f| {
             let p: Vec<DVec2> = m
@@ -56,7 +56,7 @@ fn a_tiny_hole_by_a_long_edge_is_graded() {
     assert!(q.min_angle >= 28.0, "{}", q.min_angle);
     // Triangle: 1018; the issue allows 2×.
     assert!(q.triangles <= 2036, "{}", q.triangles);
-    let edges = longest_edges(&out);
+    let edges = longest_edges(&out.out.mesh);
     let hole = DVec2::new(0.501, 0.004);
     let near = edges.iter().filter(|(c, _)| c.distance(hole) < 0.005);
     assert!(near.clone().count() > 0 && near.clone().all(|&(_, l)| l < 0.01));
@@ -94,7 +94,7 @@ fn the_airfoil_gap_meshes_at_28_degrees() {
     assert!(q.triangles <= 2 * 2450, "{}", q.triangles);
     // Across the gap the triangles are the gap's size, not h.
     let gap = DVec2::new(0.676, 0.5);
-    let across = longest_edges(&out);
+    let across = longest_edges(&out.out.mesh);
     let in_gap: Vec<f64> = across
         .iter()
         .filter(|(c, _)| c.distance(gap) < 0.001)
@@ -297,15 +297,7 @@ fn a_ply_background_field_is_followed() {
     let m = &out.mesh;
     let mut worst = (0.0f64, DVec2::ZERO);
     let mut over = 0usize;
-    for f in m.faces() {
-        let p: Vec<DVec2> = m
-            .face_vertices(f)
-            .map(|v| m.position(v).truncate())
-            .collect();
-        let longest = (0..3)
-            .map(|i| p[i].distance(p[(i + 1) % 3]))
-            .fold(0.0, f64::max);
-        let c = (p[0] + p[1] + p[2]) / 3.0;
+    for (c, longest) in longest_edges(m) {
         over += usize::from(longest > 1.5 * field(c));
         if longest / field(c) > worst.0 {
             worst = (longest / field(c), c);

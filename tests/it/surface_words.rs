@@ -373,10 +373,7 @@ fn mesh_json_reports_the_mesh_of_k() {
         .unwrap();
     let longest = mesh
         .edges()
-        .map(|e| {
-            let (a, b) = mesh.edge_vertices(e);
-            mesh.position(a).distance(mesh.position(b))
-        })
+        .map(|e| mesh.edge_length(e))
         .fold(0.0, f64::max);
     assert_eq!(d, longest);
     assert!(d >= 0.2, "no shorter than the boundary segments: {d}");

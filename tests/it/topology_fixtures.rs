@@ -48,10 +48,7 @@ fn cli_table_and_json() {
     let mesh = load(Path::new(file));
     let longest = mesh
         .edges()
-        .map(|e| {
-            let (a, b) = mesh.edge_vertices(e);
-            mesh.position(a).distance(mesh.position(b))
-        })
+        .map(|e| mesh.edge_length(e))
         .fold(0.0, f64::max);
     let diameter = parsed.as_object_mut().unwrap().remove("mesh_diameter");
     assert_eq!(diameter, Some(serde_json::json!(longest)));
