@@ -612,16 +612,6 @@ fn sub_input(input: &FrontInput, loops: &[usize], outer: impl Fn(usize) -> bool)
     part
 }
 
-/// `into` plus `more`, kind by kind.
-fn add_counts(into: &mut StepCounts, more: &StepCounts) {
-    into.close += more.close;
-    into.advance_two += more.advance_two;
-    into.advance_one += more.advance_one;
-    into.split += more.split;
-    into.merge += more.merge;
-    into.finish += more.finish;
-}
-
 fn undirected(a: u32, b: u32) -> (u32, u32) {
     (a.min(b), a.max(b))
 }
@@ -683,7 +673,7 @@ fn merge(
             faces.push(&corners);
             regions.push(*mesh.data().region.get(f));
         }
-        add_counts(&mut counts, &out.counts);
+        counts += &out.counts;
         flips += out.cleanup.flips;
         insertions += out.cleanup.insertions;
     }

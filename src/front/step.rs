@@ -140,6 +140,18 @@ impl StepCounts {
     }
 }
 
+/// The counts of two runs together (the parts of a parallel mesh).
+impl std::ops::AddAssign<&StepCounts> for StepCounts {
+    fn add_assign(&mut self, more: &StepCounts) {
+        self.close += more.close;
+        self.advance_two += more.advance_two;
+        self.advance_one += more.advance_one;
+        self.split += more.split;
+        self.merge += more.merge;
+        self.finish += more.finish;
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
